@@ -1,0 +1,2 @@
+add_executable(splinepost main.cpp cli.cpp)
+target_link_libraries(splinepost PRIVATE splinepost_core Qt5::Core splinepost_warnings)

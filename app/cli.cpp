@@ -1,0 +1,226 @@
+#include "app/cli.h"
+
+#include "core/export/path_json.h"
+#include "core/pipeline/pipeline.h"
+#include "core/util/file_io.h"
+#include "core/util/tolerances.h"
+
+#include <QCommandLineParser>
+#include <QCoreApplication>
+#include <QFileInfo>
+#include <QStringList>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <unistd.h>
+
+namespace sp::app {
+
+namespace {
+
+int exitCodeFor(util::ErrorCode code)
+{
+    switch (code) {
+    case util::ErrorCode::BadInput: return kExitDataError;
+    case util::ErrorCode::InputMissing: return kExitNoInput;
+    case util::ErrorCode::OutputNotWritable: return kExitCantCreate;
+    case util::ErrorCode::InvalidOptions: return kExitUsage;
+    case util::ErrorCode::Cancelled: return kExitInternal;
+    case util::ErrorCode::Internal: return kExitInternal;
+    }
+    return kExitInternal;
+}
+
+int usageError(const std::string& message)
+{
+    std::fprintf(stderr, "splinepost: %s\nTry 'splinepost --help' for more information.\n",
+                 message.c_str());
+    return kExitUsage;
+}
+
+int reportError(const util::Error& error)
+{
+    for (const auto& d : error.diagnostics)
+        std::fprintf(stderr, "%s\n", d.format().c_str());
+    if (error.diagnostics.empty() || error.diagnostics.size() > 1)
+        std::fprintf(stderr, "splinepost: %s\n", error.message.c_str());
+    return exitCodeFor(error.code);
+}
+
+bool parseNumber(const QString& text, double& out)
+{
+    bool ok = false;
+    out = text.toDouble(&ok);
+    return ok && std::isfinite(out);
+}
+
+std::string withThousands(std::size_t n)
+{
+    std::string s = std::to_string(n);
+    for (int i = static_cast<int>(s.size()) - 3; i > 0; i -= 3)
+        s.insert(static_cast<std::size_t>(i), ",");
+    return s;
+}
+
+} // namespace
+
+int runCli()
+{
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral(
+        "SplinePost fits CNC G01 programs with quadratic B-splines within a tolerance.\n"
+        "Batch use: splinepost --cli INPUT -o OUTPUT --format json [options]\n\n"
+        "Exit status: 0 ok, 64 usage error, 65 bad input data, 66 input missing or\n"
+        "unreadable, 70 internal error, 73 output not writable."));
+    const QCommandLineOption helpOption = parser.addHelpOption();
+    const QCommandLineOption versionOption = parser.addVersionOption();
+    const QCommandLineOption cliOption(QStringLiteral("cli"), QStringLiteral("Run headless (batch)."));
+    const QCommandLineOption outputOption({QStringLiteral("o"), QStringLiteral("output")},
+                                          QStringLiteral("Write the result to FILE."),
+                                          QStringLiteral("FILE"));
+    const QCommandLineOption formatOption(
+        QStringLiteral("format"), QStringLiteral("Output format: json (path JSON). Default: json."),
+        QStringLiteral("FORMAT"), QStringLiteral("json"));
+    const QCommandLineOption toleranceOption(
+        QStringLiteral("tolerance"),
+        QStringLiteral("Two-sided fitting tolerance in mm. Default: 0.01."), QStringLiteral("MM"),
+        QStringLiteral("0.01"));
+    const QCommandLineOption reportOption(QStringLiteral("report"),
+                                          QStringLiteral("Write a JSON run report to FILE."),
+                                          QStringLiteral("FILE"));
+    const QCommandLineOption machineOption(
+        QStringLiteral("machine"), QStringLiteral("Machine profile JSON (see README)."),
+        QStringLiteral("FILE"));
+    const QCommandLineOption accOption(
+        QStringLiteral("acc"),
+        QStringLiteral("Axis acceleration bounds in mm/s^2. Default: 3000,3000,1000."),
+        QStringLiteral("AX,AY,AZ"));
+    const QCommandLineOption feedOption(QStringLiteral("feed"),
+                                        QStringLiteral("Maximum feed in mm/min. Default: 6000."),
+                                        QStringLiteral("F"));
+    const QCommandLineOption alphaOption(
+        QStringLiteral("alpha"), QStringLiteral("Curvature breaking coefficient (eq. 2). Default: 4."),
+        QStringLiteral("A"));
+    const QCommandLineOption breakOption(
+        QStringLiteral("break-length"),
+        QStringLiteral("G01 segments longer than this stay lines, in mm. Default: 5."),
+        QStringLiteral("MM"));
+    const QCommandLineOption quietOption({QStringLiteral("q"), QStringLiteral("quiet")},
+                                         QStringLiteral("No summary line, no progress."));
+    parser.addOptions({cliOption, outputOption, formatOption, toleranceOption, reportOption,
+                       machineOption, accOption, feedOption, alphaOption, breakOption, quietOption});
+    parser.addPositionalArgument(QStringLiteral("INPUT"), QStringLiteral("G-code program to read."));
+
+    if (!parser.parse(QCoreApplication::arguments()))
+        return usageError(parser.errorText().toStdString());
+    if (parser.isSet(helpOption)) {
+        std::fputs(parser.helpText().toUtf8().constData(), stdout);
+        return kExitOk;
+    }
+    if (parser.isSet(versionOption)) {
+        std::printf("splinepost %s\n", SPLINEPOST_VERSION);
+        return kExitOk;
+    }
+    const QStringList inputs = parser.positionalArguments();
+    if (inputs.size() != 1)
+        return usageError(inputs.isEmpty() ? "missing INPUT" : "exactly one INPUT expected");
+    const std::string input = inputs.front().toStdString();
+    const std::string format = parser.value(formatOption).toStdString();
+    if (format != "json")
+        return usageError("unknown --format '" + format + "' (this build writes: json)");
+    if (!parser.isSet(outputOption) && !parser.isSet(reportOption))
+        return usageError("nothing to write: give -o OUTPUT and/or --report FILE");
+
+    pipeline::PipelineOptions options;
+    if (parser.isSet(machineOption)) {
+        auto profile = planning::readMachineProfile(parser.value(machineOption).toStdString());
+        if (!profile) {
+            const auto& e = profile.error();
+            if (e.diagnostics.empty())
+                std::fprintf(stderr, "%s\n", e.message.c_str());
+            for (const auto& d : e.diagnostics)
+                std::fprintf(stderr, "%s\n", d.format().c_str());
+            return e.code == util::ErrorCode::InputMissing ? kExitNoInput : kExitUsage;
+        }
+        options.machine = *profile;
+    }
+    if (!parseNumber(parser.value(toleranceOption), options.tolerance))
+        return usageError("--tolerance needs a number of mm");
+    if (parser.isSet(accOption)) {
+        const QStringList parts = parser.value(accOption).split(QLatin1Char(','));
+        if (parts.size() != 3)
+            return usageError("--acc needs three numbers AX,AY,AZ in mm/s^2");
+        for (int i = 0; i < 3; ++i)
+            if (!parseNumber(parts[i], options.machine.acceleration[i]))
+                return usageError("--acc needs three numbers AX,AY,AZ in mm/s^2");
+    }
+    if (parser.isSet(feedOption)) {
+        double f = 0.0;
+        if (!parseNumber(parser.value(feedOption), f))
+            return usageError("--feed needs a number of mm/min");
+        options.machine.maxFeed = f / util::kSecondsPerMinute;
+    }
+    if (parser.isSet(alphaOption) && !parseNumber(parser.value(alphaOption), options.machine.alpha))
+        return usageError("--alpha needs a number");
+    if (parser.isSet(breakOption) &&
+        !parseNumber(parser.value(breakOption), options.machine.breakLength))
+        return usageError("--break-length needs a number of mm");
+    if (const std::string problems = options.validate(); !problems.empty())
+        return usageError(problems);
+
+    const bool quiet = parser.isSet(quietOption);
+    const bool tty = isatty(fileno(stderr)) != 0;
+    util::ProgressSink progress;
+    if (tty && !quiet)
+        progress = [](std::string_view stage, double f) {
+            std::fprintf(stderr, "\r%.*s %3d%%", static_cast<int>(stage.size()), stage.data(),
+                         static_cast<int>(f * 100.0 + 0.5));
+            std::fflush(stderr);
+        };
+    auto result = pipeline::runPipeline(input, options, &progress);
+    if (tty && !quiet)
+        std::fprintf(stderr, "\r\033[K");
+    if (!result)
+        return reportError(result.error());
+    for (const auto& w : result->program.warnings)
+        std::fprintf(stderr, "%s\n", w.format().c_str());
+    if (result->program.warningCount > result->program.warnings.size())
+        std::fprintf(stderr, "splinepost: %zu more warnings not shown\n",
+                     result->program.warningCount - result->program.warnings.size());
+
+    if (parser.isSet(outputOption)) {
+        const std::string out = parser.value(outputOption).toStdString();
+        const std::string text =
+            exporting::pathToJson(result->program, result->path, options.tolerance);
+        auto written = util::writeFileAtomically(out, text, input);
+        if (!written) {
+            std::fprintf(stderr, "%s\n", written.error().message.c_str());
+            return kExitCantCreate;
+        }
+    }
+    if (parser.isSet(reportOption)) {
+        const std::string rep = parser.value(reportOption).toStdString();
+        auto written = util::writeFileAtomically(rep, pipeline::makeReport(*result, options), input);
+        if (!written) {
+            std::fprintf(stderr, "%s\n", written.error().message.c_str());
+            return kExitCantCreate;
+        }
+    }
+    if (!quiet) {
+        const auto& ps = result->programStats;
+        const auto& fs = result->path.stats;
+        const std::string name = QFileInfo(inputs.front()).fileName().toStdString();
+        std::printf("%s: %s G01 segments -> %s splines (%s pieces) + %s lines; "
+                    "compression %.2f (pieces %.2f); max deviation %.4f mm <= %.4g mm; %.3f s\n",
+                    name.c_str(), withThousands(ps.g01Segments).c_str(),
+                    withThousands(fs.splines).c_str(), withThousands(fs.pieces).c_str(),
+                    withThousands(fs.lines).c_str(),
+                    fs.splines ? static_cast<double>(ps.g01Segments) / fs.splines : 0.0,
+                    fs.pieces ? static_cast<double>(ps.g01Segments) / fs.pieces : 0.0,
+                    fs.maxDeviation, options.tolerance, result->readSeconds + result->fitSeconds);
+    }
+    return kExitOk;
+}
+
+} // namespace sp::app

@@ -1,0 +1,25 @@
+# The engine: C++17 + Eigen (+ nlohmann-json). No Qt.
+add_library(splinepost_core STATIC
+  util/error.cpp
+  util/file_io.cpp
+  geometry/polynomial.cpp
+  geometry/quadratic_bezier.cpp
+  geometry/quadratic_bspline.cpp
+  gcode/line_parser.cpp
+  gcode/reader.cpp
+  fitting/fit_options.cpp
+  fitting/curvature.cpp
+  fitting/bspline_interpolation.cpp
+  fitting/deviation.cpp
+  fitting/feature_points.cpp
+  fitting/fitter.cpp
+  fitting/douglas_peucker.cpp
+  planning/machine_profile.cpp
+  export/path_json.cpp
+  pipeline/pipeline.cpp
+)
+target_include_directories(splinepost_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(splinepost_core
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE splinepost_warnings)
+target_compile_definitions(splinepost_core PUBLIC SPLINEPOST_VERSION="${PROJECT_VERSION}")

@@ -1,0 +1,29 @@
+#include "core/fitting/fit_options.h"
+
+#include <cmath>
+
+namespace sp::fitting {
+
+std::string FitOptions::validate() const
+{
+    std::string out;
+    auto bad = [&out](const std::string& m) { out += (out.empty() ? "" : "; ") + m; };
+    if (!(tolerance > 0.0) || !std::isfinite(tolerance))
+        bad("tolerance must be a positive number of mm");
+    else if (tolerance < 1e-6)
+        bad("tolerance below 1e-6 mm is beneath any machine's resolution");
+    if (!(alpha > 0.0) || !std::isfinite(alpha))
+        bad("alpha must be positive");
+    for (int i = 0; i < 3; ++i)
+        if (!(acceleration[i] > 0.0) || !std::isfinite(acceleration[i]))
+            bad(std::string("acceleration of axis ") + "XYZ"[i] + " must be positive");
+    if (!(maxFeed > 0.0) || !std::isfinite(maxFeed))
+        bad("feed must be positive");
+    if (!(breakLength > 0.0) || !std::isfinite(breakLength))
+        bad("break length must be positive");
+    if (curvatureWindow < 0.0 || !std::isfinite(curvatureWindow))
+        bad("curvature window must not be negative");
+    return out;
+}
+
+} // namespace sp::fitting

@@ -1,0 +1,28 @@
+#pragma once
+/// @file Options of the fitting stage (paper §3).
+
+#include "core/geometry/vec3.h"
+
+#include <string>
+
+namespace sp::fitting {
+
+struct FitOptions {
+    double tolerance = 0.01;  ///< two-sided fitting tolerance [mm]
+    double alpha = 4.0;       ///< eq. (2) coefficient [1]; the paper uses 4 or 9
+    geometry::Vec3 acceleration{3000.0, 3000.0, 1000.0}; ///< axis bounds Ax, Ay, Az [mm/s²]
+    double maxFeed = 100.0;   ///< F of eq. (2) [mm/s] (6000 mm/min)
+    double breakLength = 5.0; ///< G01 segments longer than this stay lines [mm] (§3.1)
+    /// Arc-length window of the discrete curvature estimator [mm]; 0 = 10 × tolerance.
+    double curvatureWindow = 0.0;
+
+    /// eq. (2): κmax = α·amax/F², with amax the combined acceleration of all axes, read as the
+    /// Euclidean norm of the axis bounds [1/mm].
+    double kappaMax() const { return alpha * acceleration.norm() / (maxFeed * maxFeed); }
+    double window() const { return curvatureWindow > 0.0 ? curvatureWindow : 10.0 * tolerance; }
+
+    /// Empty when valid, else one message per problem, naming the option.
+    std::string validate() const;
+};
+
+} // namespace sp::fitting

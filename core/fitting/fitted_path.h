@@ -1,0 +1,64 @@
+#pragma once
+/// @file The fitted tool path: every motion of the program, in order, as lines, quadratic
+/// B-splines and arcs.
+
+#include "core/geometry/quadratic_bspline.h"
+#include "core/gcode/program.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace sp::fitting {
+
+using geometry::Vec3;
+
+enum class SegmentType : std::uint8_t { Line, BSpline, Arc };
+
+struct PathSegment {
+    SegmentType type = SegmentType::Line;
+    bool rapid = false;            ///< a G0 (or home) move
+    Vec3 start, end;               ///< [mm]
+    double feed = 0.0;             ///< programmed feed [mm/s]; 0 = machine maximum
+    std::int32_t spline = -1;      ///< index into FittedPath::splines for BSpline
+    std::int32_t arc = -1;         ///< index into Program::arcs for Arc
+    bool clockwise = false;        ///< for Arc
+    std::uint32_t firstMotion = 0; ///< motions covered, inclusive
+    std::uint32_t lastMotion = 0;
+    std::uint32_t firstLine = 0;   ///< source lines covered, inclusive
+    std::uint32_t lastLine = 0;
+};
+
+/// Per spline: how many G01 points it stands for and its feature points.
+struct SplineInfo {
+    std::uint32_t featurePoints = 0;
+};
+
+struct FitStats {
+    std::size_t points = 0;         ///< G01 points in fitted runs (run starts included)
+    std::size_t runs = 0;           ///< G1 runs (paper §3.1 groups before breaking)
+    std::size_t splines = 0;
+    std::size_t pieces = 0;         ///< quadratic spans of all splines
+    std::size_t lines = 0;          ///< elements kept as lines: long or merged collinear G1
+                                    ///< segments, and G1 blocks passed through (unfittedG01)
+    std::size_t unfittedG01 = 0;    ///< moving G1 blocks not fitted because they carry other
+                                    ///< words (E, M, S, A, ..., block delete)
+    std::size_t breakingPoints = 0; ///< interior points where a run is split (distance,
+                                    ///< curvature, or the tolerance guarantee)
+    std::size_t curvatureBreaks = 0;
+    std::size_t distanceBreaks = 0;
+    std::size_t guaranteeBreaks = 0; ///< splits made because no feature point could be added
+    std::size_t featurePoints = 0;
+    double maxDeviation = 0.0;       ///< measured two-sided maximum [mm]
+    /// Baseline: segments a 3D Douglas–Peucker simplification of the same runs keeps at the
+    /// same tolerance (unfitted G1 blocks count one each, as in `lines`).
+    std::size_t douglasPeuckerSegments = 0;
+};
+
+struct FittedPath {
+    std::vector<PathSegment> segments;
+    std::vector<geometry::QuadraticBSpline> splines;
+    std::vector<SplineInfo> splineInfo;
+    FitStats stats;
+};
+
+} // namespace sp::fitting

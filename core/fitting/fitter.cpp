@@ -1,0 +1,371 @@
+#include "core/fitting/fitter.h"
+
+#include "core/fitting/bspline_interpolation.h"
+#include "core/fitting/curvature.h"
+#include "core/fitting/deviation.h"
+#include "core/fitting/douglas_peucker.h"
+#include "core/fitting/feature_points.h"
+#include "core/util/tolerances.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace sp::fitting {
+
+using geometry::QuadraticBezier;
+using geometry::QuadraticBSpline;
+
+namespace {
+
+/// Fits the points of one run; see fitPolyline().
+class RunFitter {
+public:
+    RunFitter(const std::vector<Vec3>& points, const FitOptions& options, FittedPath& path)
+        : m_p(points), m_opt(options), m_path(path), m_tol(options.tolerance)
+    {
+    }
+
+    std::vector<RunElement> run();
+
+private:
+    struct Range {
+        std::size_t a, b;
+    };
+    void fitRange(std::size_t a, std::size_t b, std::vector<Range>& work);
+    bool chordFits(std::size_t a, std::size_t b) const;
+    std::vector<std::size_t> initialFeatures(std::size_t a, std::size_t b) const;
+    void emitLine(std::size_t a, std::size_t b)
+    {
+        m_out.push_back({false, a, b, -1});
+        ++m_path.stats.lines;
+    }
+
+    const std::vector<Vec3>& m_p;
+    const FitOptions& m_opt;
+    FittedPath& m_path;
+    const double m_tol;
+    std::vector<double> m_s;
+    std::vector<double> m_kappa;
+    std::vector<RunElement> m_out;
+    double m_floor = 0.0;
+};
+
+bool RunFitter::chordFits(std::size_t a, std::size_t b) const
+{
+    // Every vertex within tol of the chord puts the whole polyline inside the chord's capsule
+    // (it is convex), and the polyline's projection covers the chord, so this one-sided test
+    // is two-sided.
+    for (std::size_t k = a + 1; k < b; ++k)
+        if (geometry::distanceToSegment(m_p[k], m_p[a], m_p[b]) > m_tol)
+            return false;
+    return true;
+}
+
+std::vector<std::size_t> RunFitter::initialFeatures(std::size_t a, std::size_t b) const
+{
+    std::vector<std::size_t> f;
+    f.push_back(a);
+    for (std::size_t i : curvatureExtrema(m_kappa, a, b, m_floor))
+        f.push_back(i);
+    f.push_back(b);
+    if (f.size() == 2) {
+        // A triplet needs a middle point: the one farthest from the chord.
+        std::size_t worst = a + 1;
+        double dmax = -1.0;
+        for (std::size_t k = a + 1; k < b; ++k) {
+            const double d = geometry::distanceToSegment(m_p[k], m_p[a], m_p[b]);
+            if (d > dmax) {
+                dmax = d;
+                worst = k;
+            }
+        }
+        f.insert(f.begin() + 1, worst);
+    }
+    return f;
+}
+
+void RunFitter::fitRange(std::size_t a, std::size_t b, std::vector<Range>& work)
+{
+    if (b == a + 1 || chordFits(a, b)) {
+        emitLine(a, b);
+        return;
+    }
+    std::vector<std::size_t> features = initialFeatures(a, b);
+    selectFeaturePoints(m_p, m_s, features, m_tol);
+
+    std::vector<Vec3> fp;
+    std::vector<double> fs;
+    std::vector<char> isFeature(b - a + 1, 0);
+    for (std::size_t f : features)
+        isFeature[f - a] = 1;
+
+    for (;;) {
+        fp.clear();
+        fs.clear();
+        for (std::size_t f : features) {
+            fp.push_back(m_p[f]);
+            fs.push_back(m_s[f]);
+        }
+        QuadraticBSpline spline = interpolateQuadratic(fp, fs);
+        const std::vector<QuadraticBezier> spans = spline.toBezier();
+        const std::size_t m = features.size() - 1; // spans: m − 1; span j holds feature j + 1
+        std::vector<std::size_t> additions;
+        std::size_t splitAt = 0;
+        double worstSeen = 0.0;
+        // Span j covers spline parameters [s_j, s_{j+1}] ⊂ [t_j, t_{j+2}] (midpoint knots), so
+        // its original polyline lies between features j and j + 2.
+        for (std::size_t j = 0; j < spans.size(); ++j) {
+            const std::size_t fa = features[j];
+            const std::size_t fb = features[std::min(j + 2, m)];
+            const double u0 = spline.knots[j + 2], u1 = spline.knots[j + 3];
+            // (a) original points whose parameter falls in this span, against spans j−1..j+1.
+            double dPoint = 0.0;
+            std::size_t worstPoint = 0;
+            for (std::size_t k = fa; k <= fb; ++k) {
+                if (m_s[k] < u0 || m_s[k] > u1 || isFeature[k - a])
+                    continue;
+                double d = spans[j].distanceTo(m_p[k]);
+                if (j > 0)
+                    d = std::min(d, spans[j - 1].distanceTo(m_p[k]));
+                if (j + 1 < spans.size())
+                    d = std::min(d, spans[j + 1].distanceTo(m_p[k]));
+                if (d > dPoint) {
+                    dPoint = d;
+                    worstPoint = k;
+                }
+            }
+            // (b) the span against the polyline between features j and j+2, one segment of
+            // margin on each side.
+            const std::size_t seg0 = fa > a ? fa - 1 : a;
+            const std::size_t seg1 = std::min(fb + 1, b);
+            const SpanCheck sc = checkSpanAgainstPolyline(spans[j], m_p, seg0, seg1, m_tol);
+            worstSeen = std::max({worstSeen, dPoint, sc.measured});
+            if (dPoint <= m_tol && sc.ok)
+                continue;
+            std::size_t add = 0;
+            if (dPoint > m_tol) {
+                add = worstPoint;
+            } else {
+                // The span bulges between points: add the free point nearest in parameter to
+                // the worst sample.
+                const double uw = u0 + sc.uWorst * (u1 - u0);
+                double best = std::numeric_limits<double>::infinity();
+                for (std::size_t k = fa + 1; k < fb; ++k) {
+                    if (isFeature[k - a])
+                        continue;
+                    const double dd = std::abs(m_s[k] - uw);
+                    if (dd < best) {
+                        best = dd;
+                        add = k;
+                    }
+                }
+            }
+            if (add == 0) {
+                // Every point near this span is already a feature point and the spline still
+                // leaves the tolerance: split the range at the span's own feature point.
+                splitAt = features[std::min(j + 1, m - 1)];
+                break;
+            }
+            additions.push_back(add);
+        }
+        if (splitAt != 0 && splitAt > a && splitAt < b) {
+            ++m_path.stats.guaranteeBreaks;
+            work.push_back({splitAt, b});
+            work.push_back({a, splitAt});
+            return;
+        }
+        if (additions.empty()) {
+            m_path.stats.maxDeviation = std::max(m_path.stats.maxDeviation, worstSeen);
+            m_path.stats.featurePoints += features.size();
+            m_path.stats.pieces += spans.size();
+            ++m_path.stats.splines;
+            m_out.push_back({true, a, b, static_cast<std::int32_t>(m_path.splines.size())});
+            m_path.splines.push_back(std::move(spline));
+            m_path.splineInfo.push_back({static_cast<std::uint32_t>(features.size())});
+            return;
+        }
+        for (std::size_t k : additions)
+            isFeature[k - a] = 1;
+        features.insert(features.end(), additions.begin(), additions.end());
+        std::sort(features.begin(), features.end());
+        features.erase(std::unique(features.begin(), features.end()), features.end());
+    }
+}
+
+std::vector<RunElement> RunFitter::run()
+{
+    const std::size_t n = m_p.size();
+    if (n < 2)
+        return {};
+    m_s = cumulativeLength(m_p);
+    m_kappa = discreteCurvature(m_p, m_s, m_opt.window());
+    // Curvature below this bends a break-length chord by less than the tolerance (sagitta
+    // κ L²/8): such extrema are noise, not shape.
+    m_floor = 8.0 * m_tol / (m_opt.breakLength * m_opt.breakLength);
+    const double kappaMax = m_opt.kappaMax();
+
+    // §3.1: breaking points by distance (both ends of a long segment) and by curvature.
+    std::vector<char> brk(n, 0);
+    brk[0] = brk[n - 1] = 1;
+    std::vector<char> longSeg(n, 0);
+    for (std::size_t k = 0; k + 1 < n; ++k) {
+        if (m_s[k + 1] - m_s[k] > m_opt.breakLength) {
+            longSeg[k] = 1;
+            for (std::size_t e : {k, k + 1})
+                if (!brk[e]) {
+                    brk[e] = 1;
+                    ++m_path.stats.distanceBreaks;
+                }
+        }
+    }
+    for (std::size_t k = 1; k + 1 < n; ++k)
+        if (!brk[k] && m_kappa[k] > kappaMax) {
+            brk[k] = 1;
+            ++m_path.stats.curvatureBreaks;
+        }
+
+    std::vector<Range> work;
+    std::size_t a = 0;
+    for (std::size_t k = 1; k < n; ++k) {
+        if (!brk[k])
+            continue;
+        if (longSeg[a] && k == a + 1) {
+            emitLine(a, k);
+        } else {
+            work.push_back({a, k});
+            while (!work.empty()) {
+                const Range r = work.back();
+                work.pop_back();
+                fitRange(r.a, r.b, work);
+            }
+        }
+        a = k;
+    }
+    m_path.stats.breakingPoints = m_path.stats.distanceBreaks + m_path.stats.curvatureBreaks +
+                                  m_path.stats.guaranteeBreaks;
+    return std::move(m_out);
+}
+
+} // namespace
+
+std::vector<RunElement> fitPolyline(const std::vector<Vec3>& points, const FitOptions& options,
+                                    FittedPath& path)
+{
+    RunFitter fitter(points, options, path);
+    return fitter.run();
+}
+
+util::Expected<FittedPath> fitProgram(const gcode::Program& program, const FitOptions& options,
+                                      const util::ProgressSink* progress,
+                                      const util::CancelToken* cancel)
+{
+    if (const std::string problems = options.validate(); !problems.empty())
+        return util::makeError(util::ErrorCode::InvalidOptions, problems);
+
+    using gcode::BlockKind;
+    using gcode::MotionType;
+    FittedPath path;
+    const auto& motions = program.motions;
+    const std::size_t nm = motions.size();
+    util::ProgressThrottle throttle(progress, "fit");
+
+    auto lineOf = [&](std::size_t mi) { return program.motionLine(mi); };
+    auto fittable = [&](std::size_t mi) {
+        const gcode::Motion& m = motions[mi];
+        return m.type == MotionType::Linear &&
+               !(program.blocks[m.block].flags & gcode::kExtraWords);
+    };
+    // Whether motions mi and mi+1 may share a run: same feed, and no block other than blank
+    // lines between them (a comment or a modal line ends the run, so that export keeps it).
+    auto continues = [&](std::size_t mi) {
+        const gcode::Motion& m0 = motions[mi];
+        const gcode::Motion& m1 = motions[mi + 1];
+        if (std::abs(m0.feed - m1.feed) > util::kRelativeEps * std::max(m0.feed, m1.feed))
+            return false;
+        for (std::uint32_t b = m0.block + 1; b < m1.block; ++b)
+            if (program.blocks[b].kind != BlockKind::Empty)
+                return false;
+        return m1.block != m0.block;
+    };
+
+    std::vector<Vec3> pts;
+    std::vector<std::uint32_t> ptMotion; // motion whose end is the point
+    std::size_t i = 0;
+    while (i < nm) {
+        if (cancel != nullptr && cancel->cancelled())
+            return util::makeError(util::ErrorCode::Cancelled, "fitting cancelled");
+        throttle.report(static_cast<double>(i) / static_cast<double>(nm));
+        const gcode::Motion& m = motions[i];
+        const Vec3& start = program.motionStart(i);
+        if (!fittable(i)) {
+            const bool moves = (m.end - start).norm() > util::kSamePointMm;
+            if (moves || m.type == MotionType::ArcCW || m.type == MotionType::ArcCCW) {
+                PathSegment seg;
+                seg.start = start;
+                seg.end = m.end;
+                seg.feed = m.feed;
+                seg.firstMotion = seg.lastMotion = static_cast<std::uint32_t>(i);
+                seg.firstLine = seg.lastLine = lineOf(i);
+                if (m.type == MotionType::ArcCW || m.type == MotionType::ArcCCW) {
+                    seg.type = SegmentType::Arc;
+                    seg.arc = m.arc;
+                    seg.clockwise = m.type == MotionType::ArcCW;
+                } else {
+                    seg.rapid = m.type == MotionType::Rapid;
+                    if (m.type == MotionType::Linear) {
+                        ++path.stats.unfittedG01;
+                        ++path.stats.lines;
+                        ++path.stats.douglasPeuckerSegments;
+                    }
+                }
+                path.segments.push_back(seg);
+            }
+            ++i;
+            continue;
+        }
+        // A G1 run: i … j.
+        std::size_t j = i;
+        while (j + 1 < nm && fittable(j + 1) && continues(j))
+            ++j;
+        pts.clear();
+        ptMotion.clear();
+        pts.push_back(start);
+        ptMotion.push_back(static_cast<std::uint32_t>(i)); // the run's start
+        for (std::size_t k = i; k <= j; ++k) {
+            if ((motions[k].end - pts.back()).norm() > util::kSamePointMm) {
+                pts.push_back(motions[k].end);
+                ptMotion.push_back(static_cast<std::uint32_t>(k));
+            }
+        }
+        ++path.stats.runs;
+        if (pts.size() >= 2) {
+            path.stats.points += pts.size();
+            path.stats.douglasPeuckerSegments += douglasPeucker(pts, options.tolerance).size() - 1;
+            const std::vector<RunElement> elems = fitPolyline(pts, options, path);
+            for (std::size_t e = 0; e < elems.size(); ++e) {
+                const RunElement& el = elems[e];
+                PathSegment seg;
+                seg.type = el.spline ? SegmentType::BSpline : SegmentType::Line;
+                seg.spline = el.splineIndex;
+                seg.start = pts[el.first];
+                seg.end = pts[el.last];
+                seg.feed = m.feed;
+                // Motions: from the one after the element's first point (the run's first for
+                // the first element) to the one ending at its last point (the run's last for
+                // the last element, so trailing zero-length moves are covered too).
+                seg.firstMotion = e == 0 ? static_cast<std::uint32_t>(i) : ptMotion[el.first] + 1;
+                seg.lastMotion = e + 1 == elems.size() ? static_cast<std::uint32_t>(j)
+                                                       : ptMotion[el.last];
+                seg.firstLine = lineOf(seg.firstMotion);
+                seg.lastLine = lineOf(seg.lastMotion);
+                path.segments.push_back(seg);
+            }
+        }
+        i = j + 1;
+    }
+    throttle.report(1.0);
+    return path;
+}
+
+} // namespace sp::fitting

@@ -1,0 +1,105 @@
+#pragma once
+/// @file The program model: every source line as a block (with its text), and the tool motion
+/// as absolute positions in mm.
+
+#include "core/geometry/vec3.h"
+#include "core/util/error.h"
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace sp::gcode {
+
+using geometry::Vec3;
+
+enum class MotionType : std::uint8_t { Rapid, Linear, ArcCW, ArcCCW };
+
+/// Arc plane. Viewing conventions (right-handed, as LinuxCNC and Fanuc): XY seen from +Z,
+/// ZX (G18) seen from +Y, YZ (G19) seen from +X; G2 is clockwise as seen so.
+enum class Plane : std::uint8_t { XY, ZX, YZ };
+
+enum class Units : std::uint8_t { Millimetre, Inch };
+
+enum class BlockKind : std::uint8_t {
+    Empty,   ///< blank line
+    Comment, ///< comments only
+    Motion,  ///< a block that moves the tool (see Program::motions)
+    Other,   ///< anything else (modal codes, M/S/T words, dwell, %, O number, ...): passthrough
+};
+
+/// Block flags.
+enum BlockFlag : std::uint8_t {
+    kBlockDelete = 1u << 0, ///< starts with `/`; executed (the switch is off by default)
+    kExtraWords = 1u << 1,  ///< a motion block that carries words other than G0-G3, axes, IJKR, F, N
+    kHasComment = 1u << 2,  ///< the line carries a comment
+};
+
+/// One source line.
+struct Block {
+    std::uint64_t textOffset = 0; ///< into Program::text
+    std::uint32_t textLength = 0; ///< without the line terminator
+    std::uint32_t line = 0;       ///< 1-based source line
+    std::int32_t motion = -1;     ///< index into Program::motions, or −1
+    BlockKind kind = BlockKind::Empty;
+    std::uint8_t flags = 0; ///< BlockFlag bits
+};
+
+/// Arc geometry of a G2/G3 motion.
+struct ArcData {
+    Vec3 center;         ///< [mm]; the coordinate along the plane normal is the start's
+    Plane plane = Plane::XY;
+    std::uint32_t extraTurns = 0; ///< full turns beyond the first (P word − 1)
+};
+
+/// One motion. It starts where the previous one ended (Program::start for the first).
+struct Motion {
+    Vec3 end;               ///< [mm], absolute, in the frame in force at program start
+    double feed = 0.0;      ///< programmed feed [mm/s]; 0 when none was set (machine maximum)
+    std::uint32_t block = 0; ///< index into Program::blocks
+    std::int32_t arc = -1;   ///< index into Program::arcs for G2/G3
+    MotionType type = MotionType::Rapid;
+};
+
+/// A G92 offset change: from block `block` on, program coordinates = positions − offset.
+struct OffsetChange {
+    std::uint32_t block = 0;
+    Vec3 offset;
+};
+
+struct Program {
+    std::string path;                 ///< file name used in diagnostics
+    std::string text;                 ///< the whole source
+    std::vector<Block> blocks;        ///< one per source line, in order
+    std::vector<Motion> motions;      ///< in order
+    std::vector<ArcData> arcs;
+    std::vector<OffsetChange> offsetChanges;
+    std::vector<util::Diagnostic> warnings; ///< at most ReadOptions::maxWarnings kept
+    std::size_t warningCount = 0;           ///< all warnings, including those not kept
+    Vec3 start = Vec3::Zero();        ///< position before the first motion [mm]
+    Units units = Units::Millimetre;  ///< units of the first G20/G21 (or mm)
+    bool unitsChanged = false;        ///< both G20 and G21 occur
+
+    std::string_view blockText(std::size_t i) const
+    {
+        const Block& b = blocks[i];
+        return std::string_view(text).substr(b.textOffset, b.textLength);
+    }
+    /// Start point of motion i [mm].
+    const Vec3& motionStart(std::size_t i) const { return i == 0 ? start : motions[i - 1].end; }
+    std::uint32_t motionLine(std::size_t i) const { return blocks[motions[i].block].line; }
+};
+
+/// Counts the CLI report needs.
+struct ProgramStats {
+    std::size_t lines = 0;          ///< source lines
+    std::size_t motionBlocks = 0;   ///< G1/G2/G3 blocks that move
+    std::size_t g01Segments = 0;    ///< G1 blocks that move
+    std::size_t zeroLengthG01 = 0;  ///< G1 blocks that do not move
+    std::size_t rapids = 0;         ///< G0 blocks
+    std::size_t arcs = 0;           ///< G2/G3 blocks
+};
+ProgramStats computeStats(const Program& program);
+
+} // namespace sp::gcode

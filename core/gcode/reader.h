@@ -1,0 +1,30 @@
+#pragma once
+/// @file G-code reader: RS274/NGC as CAM systems write it (LinuxCNC and Fanuc flavours).
+
+#include "core/gcode/program.h"
+#include "core/util/cancel.h"
+#include "core/util/expected.h"
+
+#include <string>
+
+namespace sp::gcode {
+
+struct ReadOptions {
+    std::string fileName;         ///< used in diagnostics
+    std::size_t maxErrors = 20;   ///< stop after this many errors
+    std::size_t maxWarnings = 50; ///< keep at most this many warnings (all are counted)
+    Vec3 initialPosition = Vec3::Zero(); ///< tool position before the first move [mm]
+};
+
+/// Reads a program from its text. Inch programs are converted to mm here, once; feeds to mm/s.
+/// On failure the Error (BadInput) carries every diagnostic found, up to maxErrors.
+util::Expected<Program> readProgram(std::string text, const ReadOptions& options,
+                                    const util::ProgressSink* progress = nullptr,
+                                    const util::CancelToken* cancel = nullptr);
+
+/// Reads the file at `path` (InputMissing when it cannot be read), then readProgram().
+util::Expected<Program> readProgramFile(const std::string& path, ReadOptions options = {},
+                                        const util::ProgressSink* progress = nullptr,
+                                        const util::CancelToken* cancel = nullptr);
+
+} // namespace sp::gcode

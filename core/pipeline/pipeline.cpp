@@ -1,0 +1,127 @@
+#include "core/pipeline/pipeline.h"
+
+#include "core/fitting/fitter.h"
+#include "core/gcode/reader.h"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+
+namespace sp::pipeline {
+
+namespace {
+double secondsSince(std::chrono::steady_clock::time_point t0)
+{
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+} // namespace
+
+fitting::FitOptions PipelineOptions::fitOptions() const
+{
+    fitting::FitOptions f;
+    f.tolerance = tolerance;
+    f.alpha = machine.alpha;
+    f.acceleration = machine.acceleration;
+    f.maxFeed = machine.maxFeed;
+    f.breakLength = machine.breakLength;
+    return f;
+}
+
+std::string PipelineOptions::validate() const
+{
+    std::string out = machine.validate();
+    const std::string fit = fitOptions().validate();
+    if (!fit.empty())
+        out += (out.empty() ? "" : "; ") + fit;
+    return out;
+}
+
+util::Expected<PipelineResult> runPipelineOnProgram(gcode::Program program,
+                                                    const PipelineOptions& options,
+                                                    const util::ProgressSink* progress,
+                                                    const util::CancelToken* cancel)
+{
+    if (const std::string problems = options.validate(); !problems.empty())
+        return util::makeError(util::ErrorCode::InvalidOptions, problems);
+    PipelineResult result;
+    result.program = std::move(program);
+    result.programStats = gcode::computeStats(result.program);
+    const auto t0 = std::chrono::steady_clock::now();
+    auto fitted = fitting::fitProgram(result.program, options.fitOptions(), progress, cancel);
+    if (!fitted)
+        return fitted.takeError();
+    result.path = std::move(fitted).value();
+    result.fitSeconds = secondsSince(t0);
+    return result;
+}
+
+util::Expected<PipelineResult> runPipeline(const std::string& inputPath,
+                                           const PipelineOptions& options,
+                                           const util::ProgressSink* progress,
+                                           const util::CancelToken* cancel)
+{
+    if (const std::string problems = options.validate(); !problems.empty())
+        return util::makeError(util::ErrorCode::InvalidOptions, problems);
+    const auto t0 = std::chrono::steady_clock::now();
+    auto program = gcode::readProgramFile(inputPath, {}, progress, cancel);
+    if (!program)
+        return program.takeError();
+    const double readSeconds = secondsSince(t0);
+    auto result = runPipelineOnProgram(std::move(program).value(), options, progress, cancel);
+    if (result)
+        result->readSeconds = readSeconds;
+    return result;
+}
+
+std::string makeReport(const PipelineResult& r, const PipelineOptions& options)
+{
+    using nlohmann::json;
+    const auto& ps = r.programStats;
+    const auto& fs = r.path.stats;
+    auto ratio = [](std::size_t num, std::size_t den) {
+        return den == 0 ? json(nullptr) : json(static_cast<double>(num) / static_cast<double>(den));
+    };
+    json j;
+    j["splinepost_version"] = SPLINEPOST_VERSION;
+    j["input"] = {
+        {"path", r.program.path},
+        {"lines", ps.lines},
+        {"motion_blocks", ps.motionBlocks},
+        {"g01_segments", ps.g01Segments},
+        {"zero_length_g01", ps.zeroLengthG01},
+        {"rapids", ps.rapids},
+        {"arcs", ps.arcs},
+        {"points", fs.points},
+        {"units", r.program.units == gcode::Units::Inch ? "inch" : "mm"},
+        {"warnings", r.program.warningCount},
+        {"seconds", r.readSeconds},
+    };
+    j["fit"] = {
+        {"tolerance_mm", options.tolerance},
+        {"alpha", options.machine.alpha},
+        {"kappa_max_per_mm", options.fitOptions().kappaMax()},
+        {"break_length_mm", options.machine.breakLength},
+        {"runs", fs.runs},
+        {"splines", fs.splines},
+        {"pieces", fs.pieces},
+        {"lines", fs.lines},
+        {"unfitted_g01", fs.unfittedG01},
+        {"elements", fs.pieces + fs.lines},
+        {"breaking_points", fs.breakingPoints},
+        {"breaking_points_by",
+         {{"distance", fs.distanceBreaks},
+          {"curvature", fs.curvatureBreaks},
+          {"tolerance_guarantee", fs.guaranteeBreaks}}},
+        {"feature_points", fs.featurePoints},
+        {"compression_ratio", ratio(ps.g01Segments, fs.splines)},
+        {"piece_compression_ratio", ratio(ps.g01Segments, fs.pieces)},
+        {"element_compression_ratio", ratio(ps.g01Segments, fs.pieces + fs.lines)},
+        {"max_deviation_mm", fs.maxDeviation},
+        {"douglas_peucker_segments", fs.douglasPeuckerSegments},
+        {"elements_vs_douglas_peucker", ratio(fs.pieces + fs.lines, fs.douglasPeuckerSegments)},
+        {"seconds", r.fitSeconds},
+    };
+    return j.dump(2) + "\n";
+}
+
+} // namespace sp::pipeline

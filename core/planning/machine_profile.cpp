@@ -1,0 +1,161 @@
+#include "core/planning/machine_profile.h"
+
+#include "core/util/file_io.h"
+#include "core/util/tolerances.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+
+namespace sp::planning {
+
+using nlohmann::json;
+using util::Diagnostic;
+using util::ErrorCode;
+
+namespace {
+constexpr const char* kFormat = "splinepost-machine";
+
+bool positive(double v) { return v > 0.0 && std::isfinite(v); }
+
+// Line and column of byte offset `at` in `text` (1-based).
+void locate(const std::string& text, std::size_t at, std::uint32_t& line, std::uint32_t& col)
+{
+    line = 1;
+    col = 1;
+    for (std::size_t i = 0; i < at && i < text.size(); ++i) {
+        if (text[i] == '\n') {
+            ++line;
+            col = 1;
+        } else {
+            ++col;
+        }
+    }
+}
+} // namespace
+
+std::string MachineProfile::validate() const
+{
+    std::string out;
+    auto bad = [&out](const std::string& m) { out += (out.empty() ? "" : "; ") + m; };
+    for (int i = 0; i < 3; ++i) {
+        if (!positive(acceleration[i]))
+            bad(std::string("acceleration of axis ") + "XYZ"[i] + " must be positive");
+        if (!positive(velocity[i]))
+            bad(std::string("velocity of axis ") + "XYZ"[i] + " must be positive");
+    }
+    if (!positive(maxFeed))
+        bad("max feed must be positive");
+    if (!positive(rapidFeed))
+        bad("rapid feed must be positive");
+    if (!positive(period))
+        bad("sampling period must be positive");
+    else if (period > 1.0)
+        bad("sampling period above 1 s is not a servo period");
+    if (chordError < 0.0 || !std::isfinite(chordError))
+        bad("chord error must be zero (off) or positive");
+    if (!positive(alpha))
+        bad("alpha must be positive");
+    if (!positive(breakLength))
+        bad("break length must be positive");
+    return out;
+}
+
+util::Expected<MachineProfile> parseMachineProfile(const std::string& text,
+                                                   const std::string& fileName)
+{
+    auto fail = [&](std::size_t at, std::string msg) {
+        Diagnostic d{Diagnostic::Severity::Error, fileName, 0, 0, msg};
+        if (at != std::string::npos)
+            locate(text, at, d.line, d.column);
+        return util::makeError(ErrorCode::BadInput, d.format(), {d});
+    };
+    json j;
+    try {
+        j = json::parse(text);
+    } catch (const json::parse_error& e) {
+        return fail(e.byte > 0 ? e.byte - 1 : 0, std::string("invalid JSON: ") + e.what());
+    }
+    if (!j.is_object())
+        return fail(std::string::npos, "a machine profile is a JSON object");
+    MachineProfile p;
+    const double perMin = 1.0 / util::kSecondsPerMinute;
+    try {
+        for (auto it = j.begin(); it != j.end(); ++it) {
+            const std::string& key = it.key();
+            const json& v = it.value();
+            auto vec3 = [&](Vec3& out, double scale) {
+                if (!v.is_array() || v.size() != 3)
+                    throw std::runtime_error("'" + key + "' must be an array of three numbers");
+                for (int i = 0; i < 3; ++i)
+                    out[i] = v.at(static_cast<std::size_t>(i)).get<double>() * scale;
+            };
+            auto num = [&](double& out, double scale) {
+                if (!v.is_number())
+                    throw std::runtime_error("'" + key + "' must be a number");
+                out = v.get<double>() * scale;
+            };
+            if (key == "format") {
+                if (v != kFormat)
+                    throw std::runtime_error("'format' must be \"splinepost-machine\"");
+            } else if (key == "version") {
+                if (v != 1)
+                    throw std::runtime_error("unsupported 'version' (this build reads 1)");
+            } else if (key == "name") {
+                p.name = v.get<std::string>();
+            } else if (key == "acceleration_mm_s2") {
+                vec3(p.acceleration, 1.0);
+            } else if (key == "velocity_mm_min") {
+                vec3(p.velocity, perMin);
+            } else if (key == "max_feed_mm_min") {
+                num(p.maxFeed, perMin);
+            } else if (key == "rapid_feed_mm_min") {
+                num(p.rapidFeed, perMin);
+            } else if (key == "sampling_period_ms") {
+                num(p.period, 1e-3);
+            } else if (key == "chord_error_mm") {
+                num(p.chordError, 1.0);
+            } else if (key == "alpha") {
+                num(p.alpha, 1.0);
+            } else if (key == "break_length_mm") {
+                num(p.breakLength, 1.0);
+            } else {
+                throw std::runtime_error("unknown field '" + key + "'");
+            }
+        }
+    } catch (const std::exception& e) {
+        return fail(std::string::npos, e.what());
+    }
+    if (const std::string problems = p.validate(); !problems.empty())
+        return util::makeError(ErrorCode::InvalidOptions, fileName + ": error: " + problems);
+    return p;
+}
+
+util::Expected<MachineProfile> readMachineProfile(const std::string& path)
+{
+    auto text = util::readFile(path);
+    if (!text)
+        return text.takeError();
+    return parseMachineProfile(*text, path);
+}
+
+std::string machineProfileToJson(const MachineProfile& p)
+{
+    const double perMin = util::kSecondsPerMinute;
+    json j;
+    j["format"] = kFormat;
+    j["version"] = 1;
+    j["name"] = p.name;
+    j["acceleration_mm_s2"] = {p.acceleration.x(), p.acceleration.y(), p.acceleration.z()};
+    j["velocity_mm_min"] = {p.velocity.x() * perMin, p.velocity.y() * perMin,
+                            p.velocity.z() * perMin};
+    j["max_feed_mm_min"] = p.maxFeed * perMin;
+    j["rapid_feed_mm_min"] = p.rapidFeed * perMin;
+    j["sampling_period_ms"] = p.period * 1e3;
+    j["chord_error_mm"] = p.chordError;
+    j["alpha"] = p.alpha;
+    j["break_length_mm"] = p.breakLength;
+    return j.dump(2);
+}
+
+} // namespace sp::planning

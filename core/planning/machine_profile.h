@@ -1,0 +1,40 @@
+#pragma once
+/// @file The machine: axis bounds, feeds, sampling period, tolerances. One JSON file format
+/// (documented in the README), built-in defaults, validation with precise messages.
+
+#include "core/geometry/vec3.h"
+#include "core/util/expected.h"
+
+#include <string>
+
+namespace sp::planning {
+
+using geometry::Vec3;
+
+struct MachineProfile {
+    std::string name = "default 3-axis mill";
+    Vec3 acceleration{3000.0, 3000.0, 1000.0}; ///< axis bounds Ax, Ay, Az [mm/s²]
+    Vec3 velocity{250.0, 250.0, 100.0};        ///< axis velocity bounds [mm/s]
+    double maxFeed = 100.0;    ///< cutting feed limit F [mm/s] (6000 mm/min)
+    double rapidFeed = 250.0;  ///< G0 feed [mm/s] (15000 mm/min)
+    double period = 0.001;     ///< interpolation sampling period T [s]
+    double chordError = 0.001; ///< interpolator chord tolerance δ [mm]; 0 turns the bound off
+    double alpha = 4.0;        ///< eq. (2) coefficient [1]
+    double breakLength = 5.0;  ///< segments longer than this stay lines [mm]
+
+    /// Empty when valid, else "; "-separated messages naming each field.
+    std::string validate() const;
+};
+
+/// Reads a profile from JSON text (format "splinepost-machine", version 1). Fields that are
+/// absent keep their defaults; unknown fields are an error (a misspelt key must not be
+/// silently ignored). Errors: BadInput with the file, line and column of a JSON syntax error,
+/// or the field at fault; InvalidOptions when the values fail validate().
+util::Expected<MachineProfile> parseMachineProfile(const std::string& text,
+                                                   const std::string& fileName);
+util::Expected<MachineProfile> readMachineProfile(const std::string& path);
+
+/// The profile as JSON text (the same format parseMachineProfile() reads).
+std::string machineProfileToJson(const MachineProfile& profile);
+
+} // namespace sp::planning

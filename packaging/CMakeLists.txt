@@ -1,0 +1,1 @@
+# Packaging (CPack DEB, desktop file, AppStream, man page) is issue 7.

@@ -1,0 +1,53 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(splinepost_testgen STATIC tools/program_generator.cpp)
+target_include_directories(splinepost_testgen PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(splinepost_testgen PRIVATE splinepost_warnings)
+
+add_executable(splinepost_make_sample tools/make_sample.cpp)
+target_link_libraries(splinepost_make_sample PRIVATE splinepost_testgen splinepost_warnings)
+
+add_executable(splinepost_core_tests
+  core/test_main.cpp
+  core/test_util.cpp
+  core/test_geometry.cpp
+  core/test_gcode_reader.cpp
+  core/test_fitting.cpp
+  core/test_machine_profile.cpp
+  core/test_pipeline.cpp
+  core/test_corpus.cpp
+)
+target_link_libraries(splinepost_core_tests PRIVATE splinepost_core splinepost_testgen GTest::gtest
+                      splinepost_warnings)
+# Real programs written by others live beside the project; tests skip with a message without them.
+target_compile_definitions(splinepost_core_tests PRIVATE
+  SPLINEPOST_TESTDATA_DIR="${PROJECT_SOURCE_DIR}/../shared/testdata"
+  SPLINEPOST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(splinepost_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core TIMEOUT 600)
+
+# The bundled sample is generated: regenerating it must give the committed file.
+add_test(NAME sample_is_generated
+  COMMAND ${CMAKE_COMMAND} -DGENERATOR=$<TARGET_FILE:splinepost_make_sample>
+          -DEXPECTED=${PROJECT_SOURCE_DIR}/resources/samples/vase.ngc
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/vase.regenerated.ngc
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_sample.cmake)
+set_tests_properties(sample_is_generated PROPERTIES LABELS cli)
+
+# CLI golden tests: tests/cli/<case>/{args, input..., expected_exit, expected_stdout?,
+# expected_stderr?, expected_output?}.
+file(GLOB cli_cases LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/cli/*)
+foreach(case_dir ${cli_cases})
+  if(IS_DIRECTORY ${case_dir} AND EXISTS ${case_dir}/args)
+    get_filename_component(case ${case_dir} NAME)
+    add_test(NAME cli_${case}
+      COMMAND ${CMAKE_COMMAND} -DSPLINEPOST=$<TARGET_FILE:splinepost> -DCASE_DIR=${case_dir}
+              -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli/${case}
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_case.cmake)
+    set_tests_properties(cli_${case} PROPERTIES LABELS cli)
+  endif()
+endforeach()
+
+if(SPLINEPOST_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

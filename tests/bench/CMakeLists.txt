@@ -1,0 +1,7 @@
+find_package(benchmark REQUIRED)
+add_executable(splinepost_bench bench_read_fit.cpp)
+target_link_libraries(splinepost_bench PRIVATE splinepost_core splinepost_testgen benchmark::benchmark
+                      splinepost_warnings)
+
+add_executable(splinepost_make_raster make_raster.cpp)
+target_link_libraries(splinepost_make_raster PRIVATE splinepost_testgen splinepost_warnings)

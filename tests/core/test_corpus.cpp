@@ -1,0 +1,120 @@
+// Real programs written by others (../shared/testdata, see its README). Each must read without
+// error and fit within 0.01 mm; the compression ratios are printed. Skips where the folder is
+// absent.
+#include "core/fitting/fitter.h"
+#include "core/gcode/reader.h"
+#include "core/pipeline/pipeline.h"
+
+#include "tests/core/fit_checker.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path testdataDir()
+{
+    if (const char* env = std::getenv("SPLINEPOST_TESTDATA"))
+        return env;
+    return SPLINEPOST_TESTDATA_DIR;
+}
+
+std::vector<fs::path> corpusPrograms()
+{
+    std::vector<fs::path> out;
+    const fs::path dir = testdataDir();
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec))
+        return out;
+    for (const auto& caseDir : fs::directory_iterator(dir)) {
+        if (!caseDir.is_directory() || caseDir.path().filename().string().rfind("gcode_", 0) != 0)
+            continue;
+        for (const auto& f : fs::directory_iterator(caseDir.path())) {
+            const std::string ext = f.path().extension().string();
+            if (ext == ".ngc" || ext == ".nc" || ext == ".gcode")
+                out.push_back(f.path());
+        }
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+} // namespace
+
+TEST(Corpus, EveryProgramReadsAndFitsWithinTolerance)
+{
+    const auto programs = corpusPrograms();
+    if (programs.empty())
+        GTEST_SKIP() << "no G-code corpus at " << testdataDir()
+                     << " (set SPLINEPOST_TESTDATA to the shared testdata folder)";
+    sp::pipeline::PipelineOptions o;
+    o.tolerance = 0.01;
+    std::printf("%-24s %8s %8s %8s %8s %8s %9s %9s %9s\n", "program", "G01", "splines", "pieces",
+                "lines", "DP", "ratio", "piece", "vs DP");
+    for (const auto& path : programs) {
+        SCOPED_TRACE(path.string());
+        auto r = sp::pipeline::runPipeline(path.string(), o);
+        ASSERT_TRUE(r.ok()) << r.error().message
+                            << (r.error().diagnostics.empty() ? "" : "\n" + r.error().diagnostics[0].format());
+        const auto& ps = r->programStats;
+        const auto& fs = r->path.stats;
+        EXPECT_LE(fs.maxDeviation, o.tolerance);
+        EXPECT_LE(fs.pieces + fs.lines, fs.douglasPeuckerSegments * 4 + 1);
+        std::printf("%-24s %8zu %8zu %8zu %8zu %8zu %9.2f %9.2f %9.3f\n",
+                    path.filename().string().c_str(), ps.g01Segments, fs.splines, fs.pieces, fs.lines,
+                    fs.douglasPeuckerSegments,
+                    fs.splines ? double(ps.g01Segments) / double(fs.splines) : 0.0,
+                    fs.pieces ? double(ps.g01Segments) / double(fs.pieces) : 0.0,
+                    fs.douglasPeuckerSegments ? double(fs.pieces + fs.lines) / double(fs.douglasPeuckerSegments) : 0.0);
+    }
+}
+
+// The fitter's own bookkeeping, checked by the independent brute-force distance on the first
+// runs of each program (the checker is quadratic, so only a bounded number of points).
+TEST(Corpus, IndependentTwoSidedCheckOnRealRuns)
+{
+    const auto programs = corpusPrograms();
+    if (programs.empty())
+        GTEST_SKIP() << "no G-code corpus at " << testdataDir();
+    sp::fitting::FitOptions fo;
+    fo.tolerance = 0.01;
+    for (const auto& path : programs) {
+        SCOPED_TRACE(path.string());
+        auto prog = sp::gcode::readProgramFile(path.string());
+        ASSERT_TRUE(prog.ok());
+        // Collect the first 1500 points of plain G1 motion, split where other motions intervene.
+        std::vector<sp::geometry::Vec3> pts;
+        std::size_t checked = 0;
+        auto flush = [&]() {
+            if (pts.size() >= 2) {
+                sp::fitting::FittedPath fp;
+                const auto elems = sp::fitting::fitPolyline(pts, fo, fp);
+                const double d = sp::testing::twoSidedDistance(pts, sp::testing::curveOf(pts, elems, fp), 16);
+                EXPECT_LE(d, fo.tolerance * (1 + 1e-6));
+                checked += pts.size();
+            }
+            pts.clear();
+        };
+        for (std::size_t i = 0; i < prog->motions.size() && checked < 1500; ++i) {
+            const auto& m = prog->motions[i];
+            const bool plain = m.type == sp::gcode::MotionType::Linear &&
+                               !(prog->blocks[m.block].flags & sp::gcode::kExtraWords);
+            if (!plain) {
+                flush();
+                continue;
+            }
+            if (pts.empty())
+                pts.push_back(prog->motionStart(i));
+            if ((m.end - pts.back()).norm() > 1e-9)
+                pts.push_back(m.end);
+            if (pts.size() >= 400)
+                flush();
+        }
+        flush();
+    }
+}

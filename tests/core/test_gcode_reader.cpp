@@ -1,0 +1,319 @@
+#include "core/gcode/line_parser.h"
+#include "core/gcode/reader.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace sp::gcode;
+
+namespace {
+
+Program readOk(const std::string& text)
+{
+    ReadOptions o;
+    o.fileName = "t.ngc";
+    auto r = readProgram(text, o);
+    if (!r.ok()) {
+        std::string all;
+        for (const auto& d : r.error().diagnostics)
+            all += d.format() + "\n";
+        ADD_FAILURE() << "unexpected read error for:\n" << text << "\n" << all;
+        return Program{};
+    }
+    return std::move(r).value();
+}
+
+void expectNear(const Vec3& a, const Vec3& b, double tol = 1e-9)
+{
+    EXPECT_NEAR(a.x(), b.x(), tol);
+    EXPECT_NEAR(a.y(), b.y(), tol);
+    EXPECT_NEAR(a.z(), b.z(), tol);
+}
+
+double evaluate(const std::string& expr, ParameterStore& params, bool* ok = nullptr)
+{
+    NormalizedLine line;
+    line.normalize(expr);
+    LineParser p(params);
+    double v = NAN;
+    const bool good = p.evaluate(line, v);
+    if (ok != nullptr)
+        *ok = good;
+    return v;
+}
+
+} // namespace
+
+TEST(GcodeReader, WordsWithAndWithoutSpacesLowerCaseAndG01)
+{
+    const Program p = readOk("N40G90\ng01 x1 y2 z3 f600\nG1X23.68Z-17.336\nG1 X  0.0238 Y  0.0918\n");
+    ASSERT_EQ(p.motions.size(), 3u);
+    expectNear(p.motions[0].end, Vec3(1, 2, 3));
+    expectNear(p.motions[1].end, Vec3(23.68, 2, -17.336));
+    expectNear(p.motions[2].end, Vec3(0.0238, 0.0918, -17.336));
+    EXPECT_NEAR(p.motions[0].feed, 10.0, 1e-12); // 600 mm/min = 10 mm/s
+    EXPECT_EQ(p.motions[1].type, MotionType::Linear);
+    EXPECT_EQ(p.blocks[0].kind, BlockKind::Other);
+    EXPECT_EQ(p.blocks[1].motion, 0);
+    EXPECT_EQ(p.motionLine(2), 4u);
+    EXPECT_EQ(p.blockText(2), "G1X23.68Z-17.336");
+}
+
+TEST(GcodeReader, ModalMotionWithoutGWord)
+{
+    const Program p = readOk("G1 X1 F100\nY2\nX3 Z-1\nG0 Z5\nX0\n");
+    ASSERT_EQ(p.motions.size(), 5u);
+    EXPECT_EQ(p.motions[1].type, MotionType::Linear);
+    EXPECT_EQ(p.motions[2].type, MotionType::Linear);
+    EXPECT_EQ(p.motions[4].type, MotionType::Rapid);
+    expectNear(p.motions[2].end, Vec3(3, 2, -1));
+    expectNear(p.motions[4].end, Vec3(0, 2, 5));
+}
+
+TEST(GcodeReader, CommentsPercentProgramNumberBlockDelete)
+{
+    const Program p = readOk("%\nO1000 (NAME)\n(header comment)\n; semicolon comment\n"
+                             "G1 X1 F100 (inline) ; trailing\n/G1 X2\n\n%\n");
+    ASSERT_EQ(p.blocks.size(), 8u);
+    EXPECT_EQ(p.blocks[0].kind, BlockKind::Other);
+    EXPECT_EQ(p.blocks[1].kind, BlockKind::Other);
+    EXPECT_EQ(p.blocks[2].kind, BlockKind::Comment);
+    EXPECT_EQ(p.blocks[3].kind, BlockKind::Comment);
+    EXPECT_EQ(p.blocks[4].kind, BlockKind::Motion);
+    EXPECT_TRUE(p.blocks[4].flags & kHasComment);
+    EXPECT_EQ(p.blocks[5].kind, BlockKind::Motion);
+    EXPECT_TRUE(p.blocks[5].flags & kBlockDelete);
+    EXPECT_TRUE(p.blocks[5].flags & kExtraWords) << "a block-delete block is never fitted";
+    EXPECT_EQ(p.blocks[6].kind, BlockKind::Empty);
+    EXPECT_EQ(p.blocks[7].kind, BlockKind::Other);
+}
+
+TEST(GcodeReader, InchProgramsAreConvertedOnce)
+{
+    const Program p = readOk("G20 F6\nG1 X1 Y0.5 Z-0.01\n");
+    ASSERT_EQ(p.motions.size(), 1u);
+    expectNear(p.motions[0].end, Vec3(25.4, 12.7, -0.254));
+    EXPECT_NEAR(p.motions[0].feed, 6.0 * 25.4 / 60.0, 1e-12);
+    EXPECT_EQ(p.units, Units::Inch);
+}
+
+TEST(GcodeReader, IncrementalAndG92)
+{
+    const Program p = readOk("G1 X1 Y1 F100\nG91\nX1\nX1 Y-1\nG90\nG92 X0 Y0\nG1 X1\n");
+    ASSERT_EQ(p.motions.size(), 4u);
+    expectNear(p.motions[1].end, Vec3(2, 1, 0));
+    expectNear(p.motions[2].end, Vec3(3, 0, 0));
+    // After G92 X0 Y0 at (3, 0), program X1 is position 4.
+    expectNear(p.motions[3].end, Vec3(4, 0, 0));
+    ASSERT_EQ(p.offsetChanges.size(), 1u);
+    expectNear(p.offsetChanges[0].offset, Vec3(3, 0, 0));
+}
+
+TEST(GcodeReader, ArcsInAllPlanesWithIjkAndR)
+{
+    const Program p = readOk("G17 G1 X10 Y0 F100\nG3 X0 Y10 I-10 J0\n"
+                             "G18 G2 X10 Z-10 I10 K0\n"
+                             "G19 G0 Y0 Z0\nG2 Y10 Z0 R5\n"
+                             "G17 G3 X0 Y10 Z-3 I-5 J0 P2\n");
+    ASSERT_EQ(p.arcs.size(), 4u);
+    expectNear(p.arcs[0].center, Vec3(0, 0, 0));
+    EXPECT_EQ(p.motions[1].type, MotionType::ArcCCW);
+    EXPECT_EQ(p.arcs[1].plane, Plane::ZX);
+    expectNear(p.arcs[1].center, Vec3(10, 10, 0)); // start (0,10,0) + I10 K0
+    EXPECT_EQ(p.arcs[2].plane, Plane::YZ);
+    // R5 between (y,z) = (0,0) and (10,0): a half circle, center at y = 5.
+    expectNear(p.arcs[2].center, Vec3(10, 5, 0), 1e-9);
+    EXPECT_EQ(p.arcs[3].extraTurns, 1u);
+    expectNear(p.motions.back().end, Vec3(0, 10, -3)); // helical
+    expectNear(p.arcs[3].center, Vec3(5, 10, 0));
+}
+
+TEST(GcodeReader, AbsoluteArcCentersG901)
+{
+    const Program p = readOk("G90.1 G1 X10 Y0 F100\nG3 X0 Y10 I0 J0\n");
+    ASSERT_EQ(p.arcs.size(), 1u);
+    expectNear(p.arcs[0].center, Vec3(0, 0, 0));
+}
+
+TEST(GcodeReader, ParametersAndExpressions)
+{
+    const Program p = readOk("#<xscale> = 2.0\n#1 = 3\n#<_g> = [#1 * 2]\n"
+                             "G1 X[#<xscale>*53.] Y[#1 + 1] Z-[#<_g>/4] F[100*2]\n"
+                             "#2=[ATAN[1]/[1]]\nG1 X#2\n#1=5 X#1\n");
+    ASSERT_EQ(p.motions.size(), 3u);
+    expectNear(p.motions[0].end, Vec3(106, 4, -1.5));
+    EXPECT_NEAR(p.motions[0].feed, 200.0 / 60.0, 1e-12);
+    EXPECT_NEAR(p.motions[1].end.x(), 45.0, 1e-12);
+    // Assignments take effect after the line: X#1 still reads 3 on the line that sets #1=5.
+    EXPECT_NEAR(p.motions[2].end.x(), 3.0, 1e-12);
+}
+
+TEST(GcodeExpressions, OperatorsPrecedenceAndFunctions)
+{
+    ParameterStore params;
+    struct Case {
+        const char* expr;
+        double value;
+    } cases[] = {
+        {"[1+2*3]", 7},          {"[[1+2]*3]", 9},      {"[2**3**2]", 64}, // left to right
+        {"[7 MOD 3]", 1},        {"[-7 MOD 3]", 2},     {"[10/4]", 2.5},
+        {"[1 LT 2]", 1},         {"[2 EQ 2.0000001]", 1}, {"[1 AND 0]", 0},
+        {"[1 OR 0]", 1},         {"[1 XOR 1]", 0},      {"SIN[30]", 0.5},
+        {"COS[60]", 0.5},        {"ABS[-2]", 2},        {"SQRT[16]", 4},
+        {"FIX[-2.5]", -3},       {"FUP[2.1]", 3},       {"ROUND[2.5]", 3},
+        {"ATAN[1]/[-1]", 135},   {"LN[EXP[2]]", 2},     {"-[2+3]", -5},
+        {"[1 + 2 GT 2]", 1},     {"ACOS[0]", 90},       {"ASIN[1]", 90},
+        {"TAN[45]", 1},
+    };
+    for (const auto& c : cases) {
+        bool ok = false;
+        const double v = evaluate(c.expr, params, &ok);
+        ASSERT_TRUE(ok) << c.expr;
+        EXPECT_NEAR(v, c.value, 1e-9) << c.expr;
+    }
+}
+
+TEST(GcodeReader, PassthroughBlocksAreKeptInOrder)
+{
+    const std::string text = "T1 M6\nG43 H1\nS15000 M3\nG54\nG64 P0.01\nG4 P1.5\nG28\n"
+                             "G1 X1 E0.5 F100\nM201 X500 Y500 Z100 E5000\nM84 X Y E\nM30\n";
+    const Program p = readOk(text);
+    ASSERT_EQ(p.blocks.size(), 11u);
+    for (int i : {0, 1, 2, 3, 4, 5, 8, 9, 10})
+        EXPECT_EQ(p.blocks[static_cast<std::size_t>(i)].kind, BlockKind::Other) << "line " << i + 1;
+    EXPECT_EQ(p.blocks[7].kind, BlockKind::Motion);
+    EXPECT_TRUE(p.blocks[7].flags & kExtraWords) << "E makes the block one we keep as it is";
+    EXPECT_EQ(p.blockText(1), "G43 H1");
+    EXPECT_EQ(p.motions.back().end.x(), 1.0);
+}
+
+TEST(GcodeReader, ZeroLengthAndNoMotion)
+{
+    const Program empty = readOk("");
+    EXPECT_TRUE(empty.motions.empty());
+    const Program comments = readOk("(nothing)\n%\n");
+    EXPECT_TRUE(comments.motions.empty());
+    const Program p = readOk("G1 X1 F100\nX1\nX1\n");
+    const ProgramStats s = computeStats(p);
+    EXPECT_EQ(s.g01Segments, 1u);
+    EXPECT_EQ(s.zeroLengthG01, 2u);
+    EXPECT_EQ(s.motionBlocks, 1u);
+}
+
+TEST(GcodeReader, CrlfLineEndings)
+{
+    const Program p = readOk("G1 X1 F100\r\nY2\r\n");
+    ASSERT_EQ(p.motions.size(), 2u);
+    EXPECT_EQ(p.blockText(0), "G1 X1 F100");
+}
+
+struct ErrorCase {
+    const char* text;
+    std::uint32_t line;
+    std::uint32_t column;
+    const char* message;
+};
+
+class GcodeReaderErrors : public ::testing::TestWithParam<ErrorCase> {};
+
+TEST_P(GcodeReaderErrors, ReportsLineColumnAndReason)
+{
+    const ErrorCase& c = GetParam();
+    ReadOptions o;
+    o.fileName = "bad.ngc";
+    auto r = readProgram(c.text, o);
+    ASSERT_FALSE(r.ok()) << c.text;
+    EXPECT_EQ(r.error().code, sp::util::ErrorCode::BadInput);
+    ASSERT_FALSE(r.error().diagnostics.empty());
+    const auto& d = r.error().diagnostics.front();
+    EXPECT_EQ(d.file, "bad.ngc");
+    EXPECT_EQ(d.line, c.line) << d.format();
+    EXPECT_EQ(d.column, c.column) << d.format();
+    EXPECT_NE(d.message.find(c.message), std::string::npos) << d.format();
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, GcodeReaderErrors,
+    ::testing::Values(
+        ErrorCase{"G1 X1 F100\nG1 X\n", 2, 4, "missing value after 'X'"},
+        ErrorCase{"G1 X1 @ F100\n", 1, 7, "unexpected character '@'"},
+        ErrorCase{"G1 X1 X2 F100\n", 1, 7, "appears twice"},
+        ErrorCase{"X1\n", 1, 1, "without a motion mode"},
+        ErrorCase{"G0 G1 X1\n", 1, 4, "two motion codes"},
+        ErrorCase{"G1 X1 (open comment\n", 1, 7, "not closed"},
+        ErrorCase{"G1 X[1+2 F100\n", 1, 10, "expected ']'"},
+        ErrorCase{"G1 X[1/0] F100\n", 1, 7, "division by zero"},
+        ErrorCase{"G1 X#<nope> F100\n", 1, 5, "#<NOPE> is not defined"},
+        ErrorCase{"G1 X1.2.3\n", 1, 8, "two decimal points"},
+        ErrorCase{"G81 X1 Y1 Z-1 R1\n", 1, 1, "canned cycle"},
+        ErrorCase{"G7.5 X1\n", 1, 1, "unknown G code G7.5"},
+        ErrorCase{"G1 X0 Y0 F100\nG2 X10 Y0 I3 J0\n", 2, 11, "radius to end of arc"},
+        ErrorCase{"G1 X0 Y0 F100\nG2 X10 Y0 R2\n", 2, 11, "smaller than half"},
+        ErrorCase{"O100 sub\n", 1, 1, "O-word"},
+        ErrorCase{"G1 X1 F-5\n", 1, 7, "negative feed"},
+        ErrorCase{"G1 X1 F100\nG93 X2\n", 2, 1, "inverse-time"},
+        ErrorCase{"G1 X SQRT[-1] F1\n", 1, 6, "SQRT of a negative"}));
+
+TEST(GcodeReader, CollectsSeveralErrorsBeforeGivingUp)
+{
+    ReadOptions o;
+    o.maxErrors = 3;
+    auto r = readProgram("G1 X\nG1 Y\nG1 Z\nG1 X\nG1 Y\n", o);
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().diagnostics.size(), 3u);
+    EXPECT_EQ(r.error().diagnostics[2].line, 3u);
+}
+
+TEST(GcodeReader, GarbageNeverCrashes)
+{
+    std::mt19937 rng(12345);
+    const std::string alphabet = "GXYZIJKRFNM0123456789.-+[]#<>()=;/ %\n\tEOSABC*";
+    for (int round = 0; round < 3000; ++round) {
+        std::string text;
+        const int len = static_cast<int>(rng() % 80);
+        for (int i = 0; i < len; ++i)
+            text += alphabet[rng() % alphabet.size()];
+        auto r = readProgram(text, {});
+        if (!r.ok()) {
+            for (const auto& d : r.error().diagnostics) {
+                EXPECT_GE(d.line, 1u) << text;
+                EXPECT_FALSE(d.message.empty()) << text;
+            }
+        } else {
+            for (const auto& m : r->motions)
+                EXPECT_TRUE(m.end.allFinite()) << text;
+        }
+    }
+}
+
+TEST(GcodeReader, BinaryFileIsRejected)
+{
+    std::string text = "G1 X1\n";
+    text += '\0';
+    auto r = readProgram(text, {});
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().diagnostics.front().line, 2u);
+}
+
+TEST(GcodeReader, DeepNestingIsAnErrorNotAStackOverflow)
+{
+    std::string expr(5000, '[');
+    expr = "G1 X" + expr + "1" + std::string(5000, ']') + " F1\n";
+    auto r = readProgram(expr, {});
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error().diagnostics.front().message.find("nested too deeply"), std::string::npos);
+}
+
+TEST(GcodeReader, ExactDecimalParsing)
+{
+    // The fast path must round like strtod.
+    const char* numbers[] = {"0.1", "123.456", "-17.336", "0.000001", "99999.9999", "1.", ".5",
+                             "12345678901234567890.5"};
+    for (const char* n : numbers) {
+        const Program p = readOk(std::string("G1 X") + n + " F1\n");
+        ASSERT_EQ(p.motions.size(), 1u);
+        EXPECT_EQ(p.motions[0].end.x(), std::strtod(n, nullptr)) << n;
+    }
+}

@@ -1,0 +1,94 @@
+#include "core/export/path_json.h"
+#include "core/pipeline/pipeline.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+using nlohmann::json;
+using namespace sp::pipeline;
+
+namespace {
+std::string samplePath() { return std::string(SPLINEPOST_SOURCE_DIR) + "/resources/samples/vase.ngc"; }
+} // namespace
+
+TEST(Pipeline, SampleFitsWithinToleranceAndCompresses)
+{
+    PipelineOptions o;
+    auto r = runPipeline(samplePath(), o);
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    const auto& fs = r->path.stats;
+    EXPECT_GT(r->programStats.g01Segments, 8000u);
+    EXPECT_LE(fs.maxDeviation, o.tolerance);
+    EXPECT_GT(fs.splines, 0u);
+    EXPECT_LT((fs.pieces + fs.lines) * 3, r->programStats.g01Segments)
+        << "a smooth vase finish compresses at least 3:1";
+    const json report = json::parse(makeReport(*r, o));
+    EXPECT_EQ(report["input"]["g01_segments"], r->programStats.g01Segments);
+    EXPECT_EQ(report["fit"]["splines"], fs.splines);
+    EXPECT_LE(report["fit"]["max_deviation_mm"].get<double>(), 0.01);
+    for (const char* key : {"tolerance_mm", "pieces", "lines", "breaking_points", "feature_points",
+                            "compression_ratio", "piece_compression_ratio", "seconds"})
+        EXPECT_TRUE(report["fit"].contains(key)) << key;
+    for (const char* key : {"path", "lines", "motion_blocks", "g01_segments", "points"})
+        EXPECT_TRUE(report["input"].contains(key)) << key;
+}
+
+TEST(Pipeline, PathJsonChainsAndCoversTheProgram)
+{
+    PipelineOptions o;
+    auto r = runPipeline(samplePath(), o);
+    ASSERT_TRUE(r.ok());
+    const json doc = json::parse(sp::exporting::pathToJson(r->program, r->path, o.tolerance));
+    EXPECT_EQ(doc["format"], "splinepost-path");
+    EXPECT_EQ(doc["version"], 1);
+    EXPECT_EQ(doc["units"], "mm");
+    const auto& segs = doc["segments"];
+    ASSERT_FALSE(segs.empty());
+    std::vector<double> prevEnd;
+    int lastLine = 0;
+    for (const auto& s : segs) {
+        std::vector<double> start, end;
+        if (s["type"] == "bspline") {
+            EXPECT_EQ(s["degree"], 2);
+            EXPECT_EQ(s["knots"].size(), s["control_points"].size() + 3);
+            start = s["control_points"].front().get<std::vector<double>>();
+            end = s["control_points"].back().get<std::vector<double>>();
+        } else {
+            start = s["start"].get<std::vector<double>>();
+            end = s["end"].get<std::vector<double>>();
+        }
+        if (!prevEnd.empty()) {
+            for (int a = 0; a < 3; ++a)
+                EXPECT_NEAR(start[static_cast<std::size_t>(a)], prevEnd[static_cast<std::size_t>(a)], 1e-12);
+        }
+        prevEnd = end;
+        const auto lines = s["source_lines"].get<std::vector<int>>();
+        EXPECT_LE(lines[0], lines[1]);
+        EXPECT_GT(lines[0], lastLine - 1) << "segments in program order";
+        lastLine = lines[1];
+        EXPECT_TRUE(s.contains("feed"));
+    }
+    EXPECT_TRUE(segs.front().value("rapid", false)) << "the sample starts with a rapid";
+}
+
+TEST(Pipeline, MissingInputAndBadOptions)
+{
+    PipelineOptions o;
+    auto missing = runPipeline("/nonexistent/program.ngc", o);
+    ASSERT_FALSE(missing.ok());
+    EXPECT_EQ(missing.error().code, sp::util::ErrorCode::InputMissing);
+    o.tolerance = 0;
+    auto bad = runPipeline(samplePath(), o);
+    ASSERT_FALSE(bad.ok());
+    EXPECT_EQ(bad.error().code, sp::util::ErrorCode::InvalidOptions);
+}
+
+TEST(Pipeline, CancelStopsTheRun)
+{
+    sp::util::CancelToken cancel;
+    cancel.cancel();
+    PipelineOptions o;
+    auto r = runPipeline(samplePath(), o, nullptr, &cancel);
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().code, sp::util::ErrorCode::Cancelled);
+}

@@ -1,0 +1,19 @@
+#pragma once
+/// @file Generators of G-code programs for the bundled sample, tests and benchmarks.
+
+#include <cstddef>
+#include <string>
+
+namespace sp::testgen {
+
+/// The bundled sample: the upper half of a vase (a surface of revolution about Y, radius
+/// r(y) = 20 + 6 sin(2πy/60) + 3 cos(2πy/25) mm) finished by ball-nose passes in the parallel
+/// planes x = −10 … 10 mm (1 mm step-over), y sampled every 0.2 mm, zig-zag, 3 decimals: the
+/// "cutting plane method" of the paper's §4.3.
+std::string makeVaseProgram();
+
+/// A smooth 3D raster of `segments` G01 moves (z = 3 sin(x/7) cos(y/11) on a 0.5 mm grid,
+/// 0.5 mm step-over, zig-zag passes of 2000 segments), for throughput benchmarks.
+std::string makeRasterProgram(std::size_t segments);
+
+} // namespace sp::testgen

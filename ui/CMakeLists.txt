@@ -1,0 +1,1 @@
+# The Qt Widgets desktop application is issue 6; nothing is built here yet.
