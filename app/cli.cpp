@@ -106,10 +106,15 @@ int runCli()
         QStringLiteral("break-length"),
         QStringLiteral("G01 segments longer than this stay lines, in mm. Default: 5."),
         QStringLiteral("MM"));
+    const QCommandLineOption methodOption(
+        QStringLiteral("method"),
+        QStringLiteral("Fitting method: approximate (least-squares span chain, default) or paper "
+                       "(Algorithm 1 feature points and B-spline interpolation)."),
+        QStringLiteral("METHOD"), QStringLiteral("approximate"));
     const QCommandLineOption quietOption({QStringLiteral("q"), QStringLiteral("quiet")},
                                          QStringLiteral("No summary line, no progress."));
     parser.addOptions({cliOption, outputOption, formatOption, toleranceOption, reportOption,
-                       machineOption, accOption, feedOption, alphaOption, breakOption, quietOption});
+                       machineOption, accOption, feedOption, alphaOption, breakOption, methodOption, quietOption});
     parser.addPositionalArgument(QStringLiteral("INPUT"), QStringLiteral("G-code program to read."));
 
     if (!parser.parse(QCoreApplication::arguments()))
@@ -145,6 +150,11 @@ int runCli()
         }
         options.machine = *profile;
     }
+    const QString method = parser.value(methodOption);
+    if (method == QLatin1String("paper"))
+        options.fitMethod = fitting::FitMethod::Paper;
+    else if (method != QLatin1String("approximate"))
+        return usageError("unknown --method '" + method.toStdString() + "' (approximate or paper)");
     if (!parseNumber(parser.value(toleranceOption), options.tolerance))
         return usageError("--tolerance needs a number of mm");
     if (parser.isSet(accOption)) {

@@ -12,6 +12,7 @@ add_library(splinepost_core STATIC
   fitting/bspline_interpolation.cpp
   fitting/deviation.cpp
   fitting/feature_points.cpp
+  fitting/span_chain.cpp
   fitting/fitter.cpp
   fitting/douglas_peucker.cpp
   planning/machine_profile.cpp

@@ -14,60 +14,123 @@ double distanceToPolyline(const std::vector<Vec3>& points, std::size_t seg0, std
     return best;
 }
 
-SpanCheck checkSpanAgainstPolyline(const QuadraticBezier& span, const std::vector<Vec3>& points,
-                                   std::size_t seg0, std::size_t seg1, double tolerance)
+namespace {
+// The piece of `b` over [s, t] as a Bézier curve (blossoming).
+QuadraticBezier subPiece(const QuadraticBezier& b, double s, double t)
 {
+    const Vec3 mid = (1 - s) * (1 - t) * b.p0 + ((1 - s) * t + s * (1 - t)) * b.p1 + s * t * b.p2;
+    return {b.point(s), mid, b.point(t)};
+}
+
+// Splits at u = 1/2 (de Casteljau).
+void split(const QuadraticBezier& b, QuadraticBezier& left, QuadraticBezier& right)
+{
+    const Vec3 a = 0.5 * (b.p0 + b.p1), c = 0.5 * (b.p1 + b.p2), m = 0.5 * (a + c);
+    left = {b.p0, a, m};
+    right = {m, c, b.p2};
+}
+} // namespace
+
+SpanCheck checkSpanAgainstPolyline(const QuadraticBezier& span, const std::vector<Vec3>& points,
+                                   std::size_t seg0, std::size_t seg1, double tolerance,
+                                   const double* params)
+{
+    // Certificate: the distance to one segment is a convex function, and a Bézier piece lies
+    // in the convex hull of its control points; so when all three control points of a piece
+    // are within the tolerance of one segment, the whole piece is. Pieces that no single
+    // segment certifies are split (de Casteljau) until they are, or until a sampled point of
+    // the curve is itself out of tolerance. Near a polyline vertex both neighbouring segments
+    // are tried; pieces too small to split further (below 1e-4 of the tolerance) are accepted
+    // on their sampled distance, which then differs from the true one by less than that.
     SpanCheck result;
-    auto dist = [&](double u) {
-        const double d = distanceToPolyline(points, seg0, seg1, span.point(u));
-        if (d > result.measured) {
-            result.measured = d;
-            result.uWorst = u;
-        }
-        return d;
+    struct Piece {
+        QuadraticBezier bz;
+        double u0, u1;
+        std::size_t hint;
     };
-    struct Interval {
-        double u0, u1, d0, d1;
-    };
-    constexpr int kInitial = 4;
-    // Below this arc length the bound (d_a + d_b + ℓ)/2 differs from max(d_a, d_b) by less
-    // than 1e-4 of the tolerance: accept on the samples.
-    const double minArc = 1e-4 * tolerance;
-    Interval stack[64];
+    const double minSize = 1e-4 * tolerance;
+    constexpr int kStack = 96;
+    Piece stack[kStack];
     int top = 0;
-    double uPrev = 0.0, dPrev = dist(0.0);
-    if (dPrev > tolerance) {
-        result.ok = false;
-        return result;
-    }
-    for (int k = 1; k <= kInitial; ++k) {
-        const double u = static_cast<double>(k) / kInitial;
-        const double d = dist(u);
-        if (d > tolerance) {
+    // With the points' curve parameters known, start from the piece between each pair of
+    // neighbouring points' parameters, which usually the segment between them certifies at
+    // once; the remaining pieces are subdivided as usual. Pieces are pushed right to left so
+    // that they are examined in curve order.
+    std::size_t next = seg1; // segments not yet pushed: seg0 .. next − 1
+    auto pushInitial = [&]() {
+        if (params == nullptr) {
+            if (next == seg1) {
+                stack[top++] = {span, 0.0, 1.0, seg0};
+                next = seg0;
+            }
+            return;
+        }
+        while (next > seg0 && top < kStack / 2) {
+            --next;
+            const std::size_t k = next - seg0;
+            const double s0 = params[k], s1 = params[k + 1];
+            stack[top++] = {subPiece(span, s0, s1), s0, s1, next};
+        }
+    };
+    pushInitial();
+    while (top > 0 || next > seg0) {
+        if (top == 0) {
+            pushInitial();
+            continue;
+        }
+        const Piece pc = stack[--top];
+        // The nearest segment to the piece's middle point: pieces come left to right, so
+        // search near the previous piece's segment first, and the whole window only when that
+        // finds nothing within the tolerance (a local search only overestimates).
+        const Vec3 mid = pc.bz.point(0.5);
+        double dMid = std::numeric_limits<double>::infinity();
+        std::size_t near = pc.hint;
+        auto search = [&](std::size_t from, std::size_t to) {
+            for (std::size_t i = from; i < to; ++i) {
+                const double d = geometry::distanceToSegment(mid, points[i], points[i + 1]);
+                if (d < dMid) {
+                    dMid = d;
+                    near = i;
+                }
+            }
+        };
+        constexpr std::size_t kLocal = 3;
+        search(pc.hint > seg0 + kLocal ? pc.hint - kLocal : seg0, std::min(pc.hint + kLocal + 1, seg1));
+        if (dMid > tolerance)
+            search(seg0, seg1);
+        if (dMid > result.measured) {
+            result.measured = dMid;
+            result.uWorst = 0.5 * (pc.u0 + pc.u1);
+        }
+        if (dMid > tolerance) {
             result.ok = false;
             return result;
         }
-        stack[top++] = {uPrev, u, dPrev, d};
-        uPrev = u;
-        dPrev = d;
-        while (top > 0) {
-            const Interval iv = stack[--top];
-            const double len = span.arcLengthBound(iv.u0, iv.u1);
-            if (0.5 * (iv.d0 + iv.d1 + len) <= tolerance || len < minArc)
-                continue;
-            const double um = 0.5 * (iv.u0 + iv.u1);
-            const double dm = dist(um);
-            if (dm > tolerance) {
-                result.ok = false;
-                return result;
-            }
-            if (top + 2 > 64) { // deeper than len < minArc allows for any sane span: not certified
-                result.ok = false;
-                return result;
-            }
-            stack[top++] = {um, iv.u1, dm, iv.d1};
-            stack[top++] = {iv.u0, um, iv.d0, dm};
+        auto within = [&](const Vec3& a, const Vec3& b) {
+            return geometry::distanceToSegment(pc.bz.p0, a, b) <= tolerance &&
+                   geometry::distanceToSegment(pc.bz.p1, a, b) <= tolerance &&
+                   geometry::distanceToSegment(pc.bz.p2, a, b) <= tolerance;
+        };
+        bool certified = false;
+        const std::size_t lo = near > seg0 ? near - 1 : seg0;
+        for (std::size_t i = lo; i <= near + 1 && i < seg1 && !certified; ++i) {
+            // One segment's tube, or the ball around its end vertex (both convex).
+            certified = within(points[i], points[i + 1]) || within(points[i + 1], points[i + 1]);
         }
+        if (certified)
+            continue;
+        const double size = (pc.bz.p1 - pc.bz.p0).norm() + (pc.bz.p2 - pc.bz.p1).norm();
+        if (size < minSize)
+            continue; // sampled distance within tolerance, piece negligibly small
+        if (top + 2 > kStack) { // deeper than any sane span needs: not certified
+            result.ok = false;
+            return result;
+        }
+        QuadraticBezier l, r;
+        split(pc.bz, l, r);
+        const double um = 0.5 * (pc.u0 + pc.u1);
+        stack[top++] = {r, um, pc.u1, near};
+        stack[top++] = {l, pc.u0, um, near};
     }
     return result;
 }

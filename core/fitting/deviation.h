@@ -21,13 +21,13 @@ struct SpanCheck {
     bool ok = true;        ///< every point of the span is within the tolerance, certified
 };
 
-/// Whether every point of `span` lies within `tolerance` of polyline segments seg0 … seg1−1.
-///
-/// Certified by adaptive sampling: the distance to a fixed set is 1-Lipschitz along the curve,
-/// so between samples a, b joined by an arc of length ℓ it is at most (d_a + d_b + ℓ)/2;
-/// intervals are bisected until that bound is within the tolerance (ℓ is bounded above by
-/// QuadraticBezier::arcLengthBound), or a sample exceeds it.
+/// Whether every point of `span` lies within `tolerance` of polyline segments seg0 … seg1−1,
+/// certified by convex-hull subdivision (see the implementation), with the largest distance
+/// sampled on the way.
+/// `params`, when given, holds seg1 − seg0 + 1 non-decreasing curve parameters of the points
+/// seg0 … seg1 (from 0 to 1): a starting partition that makes the check much cheaper.
 SpanCheck checkSpanAgainstPolyline(const QuadraticBezier& span, const std::vector<Vec3>& points,
-                                   std::size_t seg0, std::size_t seg1, double tolerance);
+                                   std::size_t seg0, std::size_t seg1, double tolerance,
+                                   const double* params = nullptr);
 
 } // namespace sp::fitting

@@ -7,7 +7,18 @@
 
 namespace sp::fitting {
 
+/// How a group between breaking points becomes splines.
+enum class FitMethod {
+    /// Greedy least-squares chain of tangent-continuous quadratic spans (span_chain.h):
+    /// fewer spans for the same two-sided tolerance. The default.
+    Approximate,
+    /// The paper as written: Algorithm 1 feature points, then B-spline interpolation (§3.3),
+    /// with feature points added (or the group split) until the two-sided tolerance holds.
+    Paper,
+};
+
 struct FitOptions {
+    FitMethod method = FitMethod::Approximate;
     double tolerance = 0.01;  ///< two-sided fitting tolerance [mm]
     double alpha = 4.0;       ///< eq. (2) coefficient [1]; the paper uses 4 or 9
     geometry::Vec3 acceleration{3000.0, 3000.0, 1000.0}; ///< axis bounds Ax, Ay, Az [mm/s²]
@@ -15,6 +26,9 @@ struct FitOptions {
     double breakLength = 5.0; ///< G01 segments longer than this stay lines [mm] (§3.1)
     /// Arc-length window of the discrete curvature estimator [mm]; 0 = 10 × tolerance.
     double curvatureWindow = 0.0;
+    /// Also count what a Douglas–Peucker simplifier keeps (FitStats::douglasPeuckerSegments),
+    /// the baseline the report compares with. Costs about a quarter of the fitting time.
+    bool douglasPeuckerBaseline = true;
 
     /// eq. (2): κmax = α·amax/F², with amax the combined acceleration of all axes, read as the
     /// Euclidean norm of the axis bounds [1/mm].

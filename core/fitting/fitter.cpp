@@ -5,6 +5,7 @@
 #include "core/fitting/deviation.h"
 #include "core/fitting/douglas_peucker.h"
 #include "core/fitting/feature_points.h"
+#include "core/fitting/span_chain.h"
 #include "core/util/tolerances.h"
 
 #include <algorithm>
@@ -33,6 +34,18 @@ private:
         std::size_t a, b;
     };
     void fitRange(std::size_t a, std::size_t b, std::vector<Range>& work);
+    void fitRangeByApproximation(std::size_t a, std::size_t b);
+    void mergeCollinearLines();
+    void emitSpline(std::size_t a, std::size_t b, QuadraticBSpline spline, std::size_t features,
+                    std::size_t pieces)
+    {
+        ++m_path.stats.splines;
+        m_path.stats.pieces += pieces;
+        m_path.stats.featurePoints += features;
+        m_out.push_back({true, a, b, static_cast<std::int32_t>(m_path.splines.size())});
+        m_path.splines.push_back(std::move(spline));
+        m_path.splineInfo.push_back({static_cast<std::uint32_t>(features)});
+    }
     bool chordFits(std::size_t a, std::size_t b) const;
     std::vector<std::size_t> initialFeatures(std::size_t a, std::size_t b) const;
     void emitLine(std::size_t a, std::size_t b)
@@ -85,10 +98,47 @@ std::vector<std::size_t> RunFitter::initialFeatures(std::size_t a, std::size_t b
     return f;
 }
 
+void RunFitter::fitRangeByApproximation(std::size_t a, std::size_t b)
+{
+    const ChainResult chain = fitSpanChain(m_p, m_s, a, b, m_tol);
+    m_path.stats.maxDeviation = std::max(m_path.stats.maxDeviation, chain.maxDeviation);
+    std::vector<QuadraticBezier> group;
+    std::size_t groupStart = a;
+    auto flush = [&](std::size_t end) {
+        if (group.empty())
+            return;
+        const QuadraticBezier& only = group.front();
+        const double chord = (only.p2 - only.p0).norm();
+        if (group.size() == 1 &&
+            (only.p1 - 0.5 * (only.p0 + only.p2)).norm() <= util::kRelativeEps * 1e3 * chord) {
+            emitLine(groupStart, end); // a straight span is a line
+        } else {
+            // Feature points: the points the spline passes through (its span ends).
+            emitSpline(groupStart, end, splineFromTangentChain(group), group.size() + 1,
+                       group.size());
+        }
+        group.clear();
+    };
+    for (const ChainSpan& span : chain.spans) {
+        // Spans fitted under the tangent constraint join tangentially by construction; free
+        // spans may too (by symmetry, as on a circle), and then share the spline as well.
+        if (!group.empty() && !joinsTangentially(group.back(), span.bezier))
+            flush(span.first);
+        if (group.empty())
+            groupStart = span.first;
+        group.push_back(span.bezier);
+    }
+    flush(b);
+}
+
 void RunFitter::fitRange(std::size_t a, std::size_t b, std::vector<Range>& work)
 {
     if (b == a + 1 || chordFits(a, b)) {
         emitLine(a, b);
+        return;
+    }
+    if (m_opt.method == FitMethod::Approximate) {
+        fitRangeByApproximation(a, b);
         return;
     }
     std::vector<std::size_t> features = initialFeatures(a, b);
@@ -177,12 +227,7 @@ void RunFitter::fitRange(std::size_t a, std::size_t b, std::vector<Range>& work)
         }
         if (additions.empty()) {
             m_path.stats.maxDeviation = std::max(m_path.stats.maxDeviation, worstSeen);
-            m_path.stats.featurePoints += features.size();
-            m_path.stats.pieces += spans.size();
-            ++m_path.stats.splines;
-            m_out.push_back({true, a, b, static_cast<std::int32_t>(m_path.splines.size())});
-            m_path.splines.push_back(std::move(spline));
-            m_path.splineInfo.push_back({static_cast<std::uint32_t>(features.size())});
+            emitSpline(a, b, std::move(spline), features.size(), spans.size());
             return;
         }
         for (std::size_t k : additions)
@@ -191,6 +236,29 @@ void RunFitter::fitRange(std::size_t a, std::size_t b, std::vector<Range>& work)
         std::sort(features.begin(), features.end());
         features.erase(std::unique(features.begin(), features.end()), features.end());
     }
+}
+
+// Neighbouring lines whose union still lies within the tolerance of one chord become one
+// line (breaking points are where the fit may bend, not where it must). Bounded in points per
+// merged line so that a long collinear chain stays linear in cost.
+void RunFitter::mergeCollinearLines()
+{
+    constexpr std::size_t kMaxMergedPoints = 4096;
+    std::vector<RunElement> merged;
+    merged.reserve(m_out.size());
+    for (const RunElement& e : m_out) {
+        if (!merged.empty()) {
+            RunElement& last = merged.back();
+            if (!last.spline && !e.spline && e.last - last.first <= kMaxMergedPoints &&
+                chordFits(last.first, e.last)) {
+                last.last = e.last;
+                --m_path.stats.lines;
+                continue;
+            }
+        }
+        merged.push_back(e);
+    }
+    m_out.swap(merged);
 }
 
 std::vector<RunElement> RunFitter::run()
@@ -219,11 +287,30 @@ std::vector<RunElement> RunFitter::run()
                 }
         }
     }
-    for (std::size_t k = 1; k + 1 < n; ++k)
-        if (!brk[k] && m_kappa[k] > kappaMax) {
+    // Algorithm 2, step 2: the curvature extrema are the initial feature points, and those
+    // above κmax are breaking points. "Extremum" is read within the estimator's window: only
+    // the largest value within one window on each side breaks (the first of equal values), so
+    // one corner is one breaking point however finely it is sampled.
+    const double window = m_opt.window();
+    std::size_t lo = 0, hi = 0;
+    for (std::size_t k = 1; k + 1 < n; ++k) {
+        while (m_s[k] - m_s[lo] > window)
+            ++lo;
+        if (hi < k)
+            hi = k;
+        while (hi + 1 < n && m_s[hi + 1] - m_s[k] <= window)
+            ++hi;
+        if (brk[k] || !(m_kappa[k] > kappaMax))
+            continue;
+        bool extremum = true;
+        for (std::size_t j = lo; j <= hi && extremum; ++j)
+            if (j != k && (m_kappa[j] > m_kappa[k] || (m_kappa[j] == m_kappa[k] && j < k)))
+                extremum = false;
+        if (extremum) {
             brk[k] = 1;
             ++m_path.stats.curvatureBreaks;
         }
+    }
 
     std::vector<Range> work;
     std::size_t a = 0;
@@ -242,6 +329,7 @@ std::vector<RunElement> RunFitter::run()
         }
         a = k;
     }
+    mergeCollinearLines();
     m_path.stats.breakingPoints = m_path.stats.distanceBreaks + m_path.stats.curvatureBreaks +
                                   m_path.stats.guaranteeBreaks;
     return std::move(m_out);
@@ -341,7 +429,9 @@ util::Expected<FittedPath> fitProgram(const gcode::Program& program, const FitOp
         ++path.stats.runs;
         if (pts.size() >= 2) {
             path.stats.points += pts.size();
-            path.stats.douglasPeuckerSegments += douglasPeucker(pts, options.tolerance).size() - 1;
+            if (options.douglasPeuckerBaseline)
+                path.stats.douglasPeuckerSegments +=
+                    douglasPeucker(pts, options.tolerance).size() - 1;
             const std::vector<RunElement> elems = fitPolyline(pts, options, path);
             for (std::size_t e = 0; e < elems.size(); ++e) {
                 const RunElement& el = elems[e];

@@ -20,6 +20,7 @@ fitting::FitOptions PipelineOptions::fitOptions() const
 {
     fitting::FitOptions f;
     f.tolerance = tolerance;
+    f.method = fitMethod;
     f.alpha = machine.alpha;
     f.acceleration = machine.acceleration;
     f.maxFeed = machine.maxFeed;
@@ -98,6 +99,7 @@ std::string makeReport(const PipelineResult& r, const PipelineOptions& options)
     };
     j["fit"] = {
         {"tolerance_mm", options.tolerance},
+        {"method", options.fitMethod == fitting::FitMethod::Paper ? "paper" : "approximate"},
         {"alpha", options.machine.alpha},
         {"kappa_max_per_mm", options.fitOptions().kappaMax()},
         {"break_length_mm", options.machine.breakLength},

@@ -16,6 +16,7 @@ namespace sp::pipeline {
 struct PipelineOptions {
     planning::MachineProfile machine;
     double tolerance = 0.01; ///< fitting tolerance [mm]
+    fitting::FitMethod fitMethod = fitting::FitMethod::Approximate;
 
     /// The fitting options this profile and tolerance imply.
     fitting::FitOptions fitOptions() const;

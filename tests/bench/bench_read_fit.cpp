@@ -44,6 +44,7 @@ void BM_Fit(benchmark::State& state)
 {
     auto p = sp::gcode::readProgram(programText(), {});
     sp::fitting::FitOptions o;
+    o.douglasPeuckerBaseline = false; // the baseline is for reports, not part of fitting
     std::size_t points = 0, elements = 0;
     for (auto _ : state) {
         auto f = sp::fitting::fitProgram(*p, o);
@@ -73,7 +74,9 @@ void BM_PeakMemory(benchmark::State& state)
         const pid_t pid = fork();
         if (pid == 0) {
             auto p = sp::gcode::readProgramFile(path);
-            auto f = sp::fitting::fitProgram(*p, {});
+            sp::fitting::FitOptions o;
+            o.douglasPeuckerBaseline = false;
+            auto f = sp::fitting::fitProgram(*p, o);
             _exit(f.ok() ? 0 : 1);
         }
         int status = 0;

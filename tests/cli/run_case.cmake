@@ -1,5 +1,6 @@
 # One CLI golden case. CASE_DIR holds:
-#   args             the command line after `splinepost`, one argument per line; @CASE@ is the
+#   args             the command line after `splinepost`, one argument per line, run in the
+#                    case folder (so relative names are path-independent); @CASE@ is the
 #                    case folder, @WORK@ a scratch folder
 #   expected_exit    the exit status
 #   expected_stdout  (optional) exact standard output
@@ -15,7 +16,7 @@ foreach(a ${raw_args})
   string(REPLACE "@WORK@" "${WORK_DIR}" a "${a}")
   list(APPEND args "${a}")
 endforeach()
-execute_process(COMMAND ${SPLINEPOST} ${args}
+execute_process(COMMAND ${SPLINEPOST} ${args} WORKING_DIRECTORY ${CASE_DIR}
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 file(READ ${CASE_DIR}/expected_exit want_rc)
 string(STRIP "${want_rc}" want_rc)

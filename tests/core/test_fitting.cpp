@@ -248,7 +248,6 @@ TEST(Fitting, CompressesSmoothPaths)
     FittedPath path;
     const auto p = circle(20, 2000);
     fitPolyline(p, options(0.01), path);
-    EXPECT_EQ(path.stats.splines, 1u);
     EXPECT_LT(path.stats.pieces * 10, p.size()) << "a finely sampled circle needs few spans";
 }
 
