@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <cstring>
+#include <exception>
 
 int main(int argc, char** argv)
 {
@@ -22,5 +23,10 @@ int main(int argc, char** argv)
                              "run 'splinepost --cli INPUT -o OUTPUT' (see --help)\n");
         return sp::app::kExitUsage;
     }
-    return sp::app::runCli();
+    try {
+        return sp::app::runCli();
+    } catch (const std::exception& e) { // core never throws across its API; Qt or the STL might
+        std::fprintf(stderr, "splinepost: internal error: %s\n", e.what());
+        return sp::app::kExitInternal;
+    }
 }

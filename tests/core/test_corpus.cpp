@@ -64,7 +64,8 @@ TEST(Corpus, EveryProgramReadsAndFitsWithinTolerance)
         const auto& ps = r->programStats;
         const auto& fs = r->path.stats;
         EXPECT_LE(fs.maxDeviation, o.tolerance);
-        EXPECT_LE(fs.pieces + fs.lines, fs.douglasPeuckerSegments * 4 + 1);
+        // Never more elements than a polyline simplifier keeps at the same tolerance.
+        EXPECT_LE(fs.pieces + fs.lines, fs.douglasPeuckerSegments);
         std::printf("%-24s %8zu %8zu %8zu %8zu %8zu %9.2f %9.2f %9.3f\n",
                     path.filename().string().c_str(), ps.g01Segments, fs.splines, fs.pieces, fs.lines,
                     fs.douglasPeuckerSegments,
