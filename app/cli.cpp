@@ -199,24 +199,17 @@ int runCli()
         std::fprintf(stderr, "splinepost: %zu more warnings not shown\n",
                      result->program.warningCount - result->program.warnings.size());
 
-    if (parser.isSet(outputOption)) {
-        const std::string out = parser.value(outputOption).toStdString();
-        const std::string text =
-            exporting::pathToJson(result->program, result->path, options.tolerance);
-        auto written = util::writeFileAtomically(out, text, input);
-        if (!written) {
+    auto write = [&](const QCommandLineOption& option, const std::string& text) {
+        auto written = util::writeFileAtomically(parser.value(option).toStdString(), text, input);
+        if (!written)
             std::fprintf(stderr, "%s\n", written.error().message.c_str());
-            return kExitCantCreate;
-        }
-    }
-    if (parser.isSet(reportOption)) {
-        const std::string rep = parser.value(reportOption).toStdString();
-        auto written = util::writeFileAtomically(rep, pipeline::makeReport(*result, options), input);
-        if (!written) {
-            std::fprintf(stderr, "%s\n", written.error().message.c_str());
-            return kExitCantCreate;
-        }
-    }
+        return written.ok();
+    };
+    if (parser.isSet(outputOption) &&
+        !write(outputOption, exporting::pathToJson(result->program, result->path, options.tolerance)))
+        return kExitCantCreate;
+    if (parser.isSet(reportOption) && !write(reportOption, pipeline::makeReport(*result, options)))
+        return kExitCantCreate;
     if (!quiet) {
         const auto& ps = result->programStats;
         const auto& fs = result->path.stats;

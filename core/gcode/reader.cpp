@@ -136,12 +136,10 @@ Vec3 Reader::axisTarget(bool absolute) const
 
 bool Reader::addMotion(Block& block, MotionType type, const Vec3& end, std::int32_t arc)
 {
-    if (block.motion >= 0) {
-        // A second motion from the same block (G28 via an intermediate point): keep the block
-        // pointing at its first motion; both motions point back at the block.
-    } else {
+    // A block may make two motions (G28 via an intermediate point): it points at its first;
+    // both point back at the block.
+    if (block.motion < 0)
         block.motion = static_cast<std::int32_t>(m_program.motions.size());
-    }
     block.kind = BlockKind::Motion;
     Motion m;
     m.end = end;

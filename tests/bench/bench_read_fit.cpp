@@ -28,7 +28,12 @@ void BM_Read(benchmark::State& state)
     const std::string& text = programText();
     std::size_t lines = 0;
     for (auto _ : state) {
-        auto p = sp::gcode::readProgram(text, {});
+        // The reader takes the file's text by value (readProgramFile moves it in); copying it
+        // here is the benchmark's cost, not the reader's.
+        state.PauseTiming();
+        std::string copy = text;
+        state.ResumeTiming();
+        auto p = sp::gcode::readProgram(std::move(copy), {});
         if (!p.ok())
             state.SkipWithError("read failed");
         lines = p->blocks.size();
