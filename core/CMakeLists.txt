@@ -16,6 +16,7 @@ add_library(splinepost_core STATIC
   fitting/fitter.cpp
   fitting/douglas_peucker.cpp
   planning/machine_profile.cpp
+  planning/reachability.cpp
   export/path_json.cpp
   pipeline/pipeline.cpp
 )

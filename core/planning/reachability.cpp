@@ -1,0 +1,142 @@
+#include "core/planning/reachability.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace sp::planning {
+
+namespace {
+
+// a·x + b·w ≤ c
+struct Halfplane {
+    double a, b, c;
+};
+
+constexpr double kFeasEps = 1e-9; // relative slack when testing LP vertices
+
+bool satisfies(const std::vector<Halfplane>& hs, double x, double w)
+{
+    for (const auto& h : hs) {
+        const double scale = std::abs(h.a * x) + std::abs(h.b * w) + std::abs(h.c) + 1e-300;
+        if (h.a * x + h.b * w - h.c > kFeasEps * scale)
+            return false;
+    }
+    return true;
+}
+
+// Min and max of x over {(x, w) : hs} by vertex enumeration (the sets here are small, closed,
+// and bounded in x). Returns false when empty.
+bool rangeOfX(const std::vector<Halfplane>& hs, double& lo, double& hi)
+{
+    lo = std::numeric_limits<double>::infinity();
+    hi = -lo;
+    const std::size_t n = hs.size();
+    for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t j = i + 1; j < n; ++j) {
+            const double det = hs[i].a * hs[j].b - hs[j].a * hs[i].b;
+            if (std::abs(det) < 1e-300)
+                continue;
+            const double x = (hs[i].c * hs[j].b - hs[j].c * hs[i].b) / det;
+            const double w = (hs[i].a * hs[j].c - hs[j].a * hs[i].c) / det;
+            if (std::isfinite(x) && std::isfinite(w) && satisfies(hs, x, w)) {
+                lo = std::min(lo, x);
+                hi = std::max(hi, x);
+            }
+        }
+    return lo <= hi;
+}
+
+} // namespace
+
+util::Expected<ReachabilityProfile> planByReachability(const ReachabilityProblem& p)
+{
+    if (!p.derivatives || !(p.u1 > p.u0) || p.steps < 1)
+        return util::makeError(util::ErrorCode::InvalidOptions, "bad reachability problem");
+    const std::size_t n = p.steps;
+    const double du = (p.u1 - p.u0) / static_cast<double>(n);
+    std::vector<Vec3> d1(n + 1), d2(n + 1);
+    std::vector<double> xcap(n + 1);
+    ReachabilityProfile prof;
+    prof.u.resize(n + 1);
+    for (std::size_t i = 0; i <= n; ++i) {
+        prof.u[i] = p.u0 + du * static_cast<double>(i);
+        p.derivatives(prof.u[i], d1[i], d2[i]);
+        const double s2 = d1[i].squaredNorm();
+        double cap = s2 > 0.0 ? p.feed * p.feed / s2 : std::numeric_limits<double>::infinity();
+        for (int a = 0; a < 3; ++a)
+            if (d1[i][a] != 0.0)
+                cap = std::min(cap, p.velocity[a] * p.velocity[a] / (d1[i][a] * d1[i][a]));
+        xcap[i] = cap;
+    }
+    auto speedToX = [&](double v, std::size_t i) { return v * v / d1[i].squaredNorm(); };
+    const double x0 = speedToX(p.v0, 0), xe = speedToX(p.ve, n);
+
+    // Constraints of step i on (x_i, w): accelerations at both ends, x within its cap.
+    auto stepConstraints = [&](std::size_t i, std::vector<Halfplane>& hs) {
+        hs.clear();
+        for (int a = 0; a < 3; ++a) {
+            const double A = p.acceleration[a];
+            // at u_i: d2 x + d1 w
+            hs.push_back({d2[i][a], d1[i][a], A});
+            hs.push_back({-d2[i][a], -d1[i][a], A});
+            // at u_{i+1}: d2' (x + 2 w du) + d1' w
+            const double bw = 2.0 * du * d2[i + 1][a] + d1[i + 1][a];
+            hs.push_back({d2[i + 1][a], bw, A});
+            hs.push_back({-d2[i + 1][a], -bw, A});
+        }
+        hs.push_back({-1.0, 0.0, 0.0});
+        hs.push_back({1.0, 0.0, xcap[i]});
+    };
+
+    // Backward pass: [lo_i, hi_i] from which the end state is reachable.
+    std::vector<double> lo(n + 1), hi(n + 1);
+    lo[n] = hi[n] = xe;
+    if (xe > xcap[n] * (1 + 1e-9))
+        return util::makeError(util::ErrorCode::BadInput, "end speed above the velocity limit");
+    std::vector<Halfplane> hs;
+    for (std::size_t i = n; i-- > 0;) {
+        stepConstraints(i, hs);
+        hs.push_back({1.0, 2.0 * du, hi[i + 1]});   // x + 2 w du ≤ hi_{i+1}
+        hs.push_back({-1.0, -2.0 * du, -lo[i + 1]}); // x + 2 w du ≥ lo_{i+1}
+        if (!rangeOfX(hs, lo[i], hi[i]))
+            return util::makeError(util::ErrorCode::BadInput, "no admissible motion to the end speed");
+        lo[i] = std::max(lo[i], 0.0);
+    }
+    if (x0 > hi[0] * (1 + 1e-9) + 1e-15 || x0 < lo[0] * (1 - 1e-9) - 1e-15)
+        return util::makeError(util::ErrorCode::BadInput, "start speed not admissible");
+
+    // Forward pass: the greatest w keeping x_{i+1} in [lo, hi] and the step's constraints.
+    std::vector<double> x(n + 1);
+    x[0] = std::clamp(x0, lo[0], hi[0]);
+    for (std::size_t i = 0; i < n; ++i) {
+        stepConstraints(i, hs);
+        double wlo = -std::numeric_limits<double>::infinity(), whi = -wlo;
+        auto bound = [&](double b, double rhs) { // b w ≤ rhs
+            if (b > 0.0)
+                whi = std::min(whi, rhs / b);
+            else if (b < 0.0)
+                wlo = std::max(wlo, rhs / b);
+        };
+        for (const auto& h : hs)
+            bound(h.b, h.c - h.a * x[i]);
+        bound(2.0 * du, hi[i + 1] - x[i]);
+        bound(-2.0 * du, x[i] - lo[i + 1]);
+        const double w = whi >= wlo ? whi : 0.5 * (wlo + whi); // rounding: stay in the middle
+        x[i + 1] = std::clamp(x[i] + 2.0 * w * du, lo[i + 1], hi[i + 1]);
+    }
+    prof.speed.resize(n + 1);
+    for (std::size_t i = 0; i <= n; ++i)
+        prof.speed[i] = std::sqrt(std::max(0.0, x[i])) * d1[i].norm();
+    double t = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double r = std::sqrt(std::max(0.0, x[i])) + std::sqrt(std::max(0.0, x[i + 1]));
+        if (r <= 0.0)
+            return util::makeError(util::ErrorCode::BadInput, "the motion stops inside the path");
+        t += 2.0 * du / r;
+    }
+    prof.time = t;
+    return prof;
+}
+
+} // namespace sp::planning
