@@ -17,6 +17,8 @@ add_library(splinepost_core STATIC
   fitting/douglas_peucker.cpp
   planning/machine_profile.cpp
   planning/reachability.cpp
+  planning/vlc.cpp
+  planning/integration_curve.cpp
   export/path_json.cpp
   pipeline/pipeline.cpp
 )

@@ -18,6 +18,7 @@ add_executable(splinepost_core_tests
   core/test_pipeline.cpp
   core/test_corpus.cpp
   core/test_planning_oracle.cpp
+  core/test_vlc.cpp
 )
 target_link_libraries(splinepost_core_tests PRIVATE splinepost_core splinepost_testgen GTest::gtest
                       splinepost_warnings)

@@ -224,24 +224,66 @@ TEST(SpanCheck, CertifiesAndRejects)
     EXPECT_GT(bad.measured, 0.01);
 }
 
-TEST(Fitting, TwoSidedGuaranteeOnAnalyticPaths)
+class FittingMethods : public ::testing::TestWithParam<FitMethod> {
+protected:
+    FitOptions opts(double tol) const
+    {
+        FitOptions o = options(tol);
+        o.method = GetParam();
+        return o;
+    }
+};
+
+TEST_P(FittingMethods, TwoSidedGuaranteeOnAnalyticPaths)
 {
     for (double tol : {0.001, 0.01, 0.1}) {
-        expectTwoSided(circle(10, 720), options(tol), "circle r10");
-        expectTwoSided(circle(1, 100), options(tol), "circle r1");
-        expectTwoSided(helix(5, 2, 900, 3), options(tol), "helix");
-        expectTwoSided(sine(2, 15, 60, 0.2), options(tol), "sine");
+        expectTwoSided(circle(10, 720), opts(tol), "circle r10");
+        expectTwoSided(circle(1, 100), opts(tol), "circle r1");
+        expectTwoSided(helix(5, 2, 900, 3), opts(tol), "helix");
+        expectTwoSided(sine(2, 15, 60, 0.2), opts(tol), "sine");
     }
 }
 
-TEST(Fitting, TwoSidedGuaranteeOnRandomPaths)
+TEST_P(FittingMethods, TwoSidedGuaranteeOnRandomPaths)
 {
     std::mt19937 rng(2024);
     for (int round = 0; round < 30; ++round) {
         const auto p = randomPath(rng, 400);
-        expectTwoSided(p, options(0.01), ("random round " + std::to_string(round)).c_str());
+        expectTwoSided(p, opts(0.01), ("random round " + std::to_string(round)).c_str());
     }
 }
+
+TEST_P(FittingMethods, TwoSidedGuaranteeOnKinkyPaths)
+{
+    // Zig-zags, reversals, tiny and long segments mixed: what real programs do at corners.
+    std::mt19937 rng(77);
+    std::uniform_real_distribution<double> U(-1, 1);
+    std::uniform_int_distribution<int> kind(0, 9);
+    for (int round = 0; round < 30; ++round) {
+        std::vector<Vec3> p{Vec3::Zero()};
+        for (int i = 0; i < 300; ++i) {
+            Vec3 step(0.3, 0.05 * U(rng), 0.02 * U(rng));
+            switch (kind(rng)) {
+            case 0: step = -p.back() + p[p.size() > 1 ? p.size() - 2 : 0]; break; // reversal
+            case 1: step *= 40.0; break;                                          // long segment
+            case 2: step *= 0.001; break;                                         // micro segment
+            case 3: step = Vec3(U(rng), U(rng), U(rng)); break;                   // sharp turn
+            default: break;
+            }
+            const Vec3 q = p.back() + step;
+            if ((q - p.back()).norm() > 1e-9)
+                p.push_back(q);
+        }
+        expectTwoSided(p, opts(0.01), ("kinky round " + std::to_string(round)).c_str());
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Both, FittingMethods,
+                         ::testing::Values(FitMethod::Approximate, FitMethod::Paper),
+                         [](const auto& info) {
+                             return info.param == FitMethod::Paper ? std::string("Paper")
+                                                                   : std::string("Approximate");
+                         });
 
 TEST(Fitting, CompressesSmoothPaths)
 {

@@ -1,0 +1,100 @@
+#include "core/planning/vlc.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+using namespace sp::planning;
+
+namespace {
+// Whether some w satisfies |d2_i x + d1_i w| <= A_i for all axes (brute force on intervals).
+bool admissible(const Vec3& d1, const Vec3& d2, const Vec3& A, double x)
+{
+    double lo = -std::numeric_limits<double>::infinity(), hi = -lo;
+    for (int i = 0; i < 3; ++i) {
+        if (d1[i] == 0.0) {
+            if (std::abs(d2[i] * x) > A[i])
+                return false;
+            continue;
+        }
+        const double a = (-A[i] - d2[i] * x) / d1[i], b = (A[i] - d2[i] * x) / d1[i];
+        lo = std::max(lo, std::min(a, b));
+        hi = std::min(hi, std::max(a, b));
+    }
+    return lo <= hi;
+}
+} // namespace
+
+TEST(Vlc, CircleClosedForm)
+{
+    // v² = (Ax|nx| + Ay|ny|)·R on a circle of radius R in XY (planning notes).
+    const double R = 7.0;
+    const Vec3 A(3000, 2000, 1000);
+    for (double u = 0.05; u < 6.28; u += 0.1) {
+        const Vec3 d1(-R * std::sin(u), R * std::cos(u), 0), d2(-R * std::cos(u), -R * std::sin(u), 0);
+        const double v = std::sqrt(accelerationLimitX(d1, d2, A)) * d1.norm();
+        const double expected = std::sqrt((A.x() * std::abs(std::cos(u)) + A.y() * std::abs(std::sin(u))) * R);
+        EXPECT_NEAR(v, expected, 1e-9 * expected) << "u=" << u;
+    }
+}
+
+TEST(Vlc, IsTheLargestAdmissibleSpeed)
+{
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> U(-5, 5);
+    const Vec3 A(3000, 3000, 1000);
+    for (int k = 0; k < 2000; ++k) {
+        const Vec3 d1(U(rng), U(rng), U(rng)), d2(U(rng), U(rng), U(rng));
+        const double x = accelerationLimitX(d1, d2, A);
+        ASSERT_TRUE(std::isfinite(x));
+        EXPECT_TRUE(admissible(d1, d2, A, x * (1 - 1e-9))) << k;
+        EXPECT_FALSE(admissible(d1, d2, A, x * (1 + 1e-6))) << k;
+    }
+}
+
+TEST(Vlc, StraightLineIsBoundedByFeedAndAxisVelocity)
+{
+    SpeedBounds b;
+    b.feed = 100;
+    EXPECT_DOUBLE_EQ(speedLimit({1, 0, 0}, {0, 0, 0}, b), 100);
+    b.velocity = {50, 1e9, 1e9};
+    EXPECT_NEAR(speedLimit({1, 1, 0}, {0, 0, 0}, b), 50 * std::sqrt(2.0), 1e-9);
+}
+
+TEST(Vlc, ChordErrorBound)
+{
+    SpeedBounds b;
+    b.acceleration = {1e12, 1e12, 1e12};
+    b.chordError = 0.001;
+    b.period = 0.001;
+    const double R = 2.0;
+    const double v = speedLimit({0, R, 0}, {-R, 0, 0}, b); // circle point, radius R
+    EXPECT_NEAR(v, 2.0 / 0.001 * std::sqrt(2 * R * 0.001 - 1e-6), 1e-6);
+}
+
+#include "core/planning/integration_curve.h"
+
+TEST(IntegrationCurve, HoldsTheControlAxisAtItsBound)
+{
+    // Along a quadratic span, the closed-form curve of eq. (6) must give the control axis
+    // exactly s·A_H: a_H = H''·x + H'·x'/2 with x = v²/σ² (x' by central differences).
+    const sp::geometry::QuadraticBezier path{{0, 0, 0}, {10, 4, 1}, {18, -3, 2}};
+    for (int axis : {0, 1}) {
+        for (double sign : {1.0, -1.0}) {
+            const double A = 2000.0;
+            const auto c = IntegrationCurve::through(path, axis, sign, A, 0.3, 120.0);
+            EXPECT_NEAR(std::sqrt(c.speedSquared(path, 0.3)), 120.0, 1e-9);
+            for (double u = 0.25; u <= 0.35; u += 0.01) {
+                auto x = [&](double uu) { return c.speedSquared(path, uu) / path.derivative(uu).squaredNorm(); };
+                const double h = 1e-6;
+                if (x(u - h) <= 0 || x(u + h) <= 0)
+                    continue;
+                const double dx = (x(u + h) - x(u - h)) / (2 * h);
+                const double a = path.secondDerivative()[axis] * x(u) + path.derivative(u)[axis] * dx / 2;
+                EXPECT_NEAR(a, sign * A, 1e-3 * A) << "axis " << axis << " u=" << u;
+            }
+        }
+    }
+}
