@@ -19,6 +19,8 @@ add_library(splinepost_core STATIC
   planning/reachability.cpp
   planning/vlc.cpp
   planning/integration_curve.cpp
+  planning/path_piece.cpp
+  planning/planner.cpp
   export/path_json.cpp
   pipeline/pipeline.cpp
 )

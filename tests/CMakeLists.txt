@@ -19,6 +19,7 @@ add_executable(splinepost_core_tests
   core/test_corpus.cpp
   core/test_planning_oracle.cpp
   core/test_vlc.cpp
+  core/test_planner.cpp
 )
 target_link_libraries(splinepost_core_tests PRIVATE splinepost_core splinepost_testgen GTest::gtest
                       splinepost_warnings)

@@ -1,0 +1,142 @@
+#include "core/planning/path_piece.h"
+
+#include "core/util/tolerances.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sp::planning {
+
+namespace {
+constexpr double kTwoPi = 6.283185307179586476925;
+}
+
+Vec3 PathPiece::point(double u) const
+{
+    if (kind == Kind::Quadratic)
+        return bz.point(u);
+    const double th = theta0 + u * sweep;
+    return center + radius * (std::cos(th) * e1 + std::sin(th) * e2) + u * rise * normal;
+}
+
+void PathPiece::derivatives(double u, Vec3& d1, Vec3& d2) const
+{
+    if (kind == Kind::Quadratic) {
+        d1 = bz.derivative(u);
+        d2 = bz.secondDerivative();
+        return;
+    }
+    const double th = theta0 + u * sweep;
+    const double c = std::cos(th), s = std::sin(th);
+    d1 = sweep * radius * (-s * e1 + c * e2) + rise * normal;
+    d2 = -sweep * sweep * radius * (c * e1 + s * e2);
+}
+
+double PathPiece::coordinateDelta(int axis, double ua, double ub) const
+{
+    const double du = ub - ua;
+    if (kind == Kind::Quadratic) {
+        const double a = bz.p0[axis] - 2.0 * bz.p1[axis] + bz.p2[axis];
+        const double b = 2.0 * (bz.p1[axis] - bz.p0[axis]);
+        return du * (a * (ua + ub) + b);
+    }
+    const double ta = theta0 + ua * sweep, tb = theta0 + ub * sweep;
+    const double sm = std::sin(0.5 * (tb - ta)), mid = 0.5 * (ta + tb);
+    const double dc = -2.0 * std::sin(mid) * sm; // cos tb − cos ta
+    const double ds = 2.0 * std::cos(mid) * sm;  // sin tb − sin ta
+    return radius * (dc * e1[axis] + ds * e2[axis]) + du * rise * normal[axis];
+}
+
+double PathPiece::length() const
+{
+    if (kind == Kind::Arc)
+        return std::hypot(sweep * radius, rise);
+    // 8-point Gauss–Legendre on |B'(u)| (smooth on a quadratic span).
+    static const double x[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267,
+                                0.9602898564975363};
+    static const double w[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745,
+                                0.1012285362903763};
+    double sum = 0.0;
+    for (int i = 0; i < 4; ++i)
+        sum += w[i] * (bz.derivative(0.5 + 0.5 * x[i]).norm() + bz.derivative(0.5 - 0.5 * x[i]).norm());
+    return 0.5 * sum;
+}
+
+std::vector<PathPiece> buildPieces(const gcode::Program& program, const fitting::FittedPath& path,
+                                   const PieceOptions& options)
+{
+    std::vector<PathPiece> pieces;
+    for (std::size_t si = 0; si < path.segments.size(); ++si) {
+        const fitting::PathSegment& seg = path.segments[si];
+        double cap = seg.rapid ? options.rapidFeed : options.maxFeed;
+        if (!seg.rapid && !options.ignoreProgramFeed && seg.feed > 0.0)
+            cap = std::min(cap, seg.feed);
+        PathPiece base;
+        base.feedCap = cap;
+        base.rapid = seg.rapid;
+        base.segment = static_cast<std::uint32_t>(si);
+        switch (seg.type) {
+        case fitting::SegmentType::Line:
+            base.bz = {seg.start, 0.5 * (seg.start + seg.end), seg.end};
+            pieces.push_back(base);
+            break;
+        case fitting::SegmentType::BSpline:
+            for (const auto& bz : path.splines[static_cast<std::size_t>(seg.spline)].toBezier()) {
+                base.bz = bz;
+                pieces.push_back(base);
+            }
+            break;
+        case fitting::SegmentType::Arc: {
+            const gcode::ArcData& arc = program.arcs[static_cast<std::size_t>(seg.arc)];
+            int a0 = 0, a1 = 1, an = 2;
+            if (arc.plane == gcode::Plane::ZX) {
+                a0 = 2; a1 = 0; an = 1;
+            } else if (arc.plane == gcode::Plane::YZ) {
+                a0 = 1; a1 = 2; an = 0;
+            }
+            base.kind = PathPiece::Kind::Arc;
+            base.e1 = Vec3::Unit(a0);
+            base.e2 = Vec3::Unit(a1);
+            base.normal = Vec3::Unit(an);
+            base.center = arc.center;
+            const double s0 = seg.start[a0] - arc.center[a0], s1 = seg.start[a1] - arc.center[a1];
+            const double t0 = seg.end[a0] - arc.center[a0], t1 = seg.end[a1] - arc.center[a1];
+            base.radius = std::hypot(s0, s1);
+            base.theta0 = std::atan2(s1, s0);
+            double end = std::atan2(t1, t0);
+            // Counter-clockwise (seen from +normal) is increasing θ in (e1, e2).
+            double sweep = end - base.theta0;
+            if (seg.clockwise) {
+                while (sweep >= 0.0) sweep -= kTwoPi;
+            } else {
+                while (sweep <= 0.0) sweep += kTwoPi;
+            }
+            // A full circle (start == end) is one turn, not none.
+            sweep += (seg.clockwise ? -kTwoPi : kTwoPi) * arc.extraTurns;
+            base.sweep = sweep;
+            base.rise = seg.end[an] - seg.start[an];
+            base.center[an] = seg.start[an];
+            pieces.push_back(base);
+            break;
+        }
+        }
+    }
+    // Stops: at the first piece, between rapid and feed moves, and where the tangent turns.
+    for (std::size_t i = 0; i < pieces.size(); ++i) {
+        if (i == 0 || pieces[i].rapid != pieces[i - 1].rapid) {
+            pieces[i].stopBefore = true;
+            continue;
+        }
+        Vec3 a1, a2, b1, b2;
+        pieces[i - 1].derivatives(1.0, a1, a2);
+        pieces[i].derivatives(0.0, b1, b2);
+        const double na = a1.norm(), nb = b1.norm();
+        const double c = na > 0 && nb > 0 ? a1.dot(b1) / (na * nb) : -1.0;
+        const double angle = std::acos(std::clamp(c, -1.0, 1.0));
+        const bool joined = (pieces[i - 1].point(1.0) - pieces[i].point(0.0)).norm() <= 1e-9;
+        pieces[i].stopBefore = !joined || !(angle <= kCornerAngle);
+    }
+    return pieces;
+}
+
+} // namespace sp::planning

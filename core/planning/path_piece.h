@@ -1,0 +1,49 @@
+#pragma once
+/// @file The path as the planner sees it: quadratic pieces (spline spans and lines, which are
+/// straight quadratics) and circular/helical arcs, each on u ∈ [0, 1].
+
+#include "core/fitting/fitted_path.h"
+#include "core/gcode/program.h"
+#include "core/geometry/quadratic_bezier.h"
+
+#include <vector>
+
+namespace sp::planning {
+
+using geometry::QuadraticBezier;
+using geometry::Vec3;
+
+struct PathPiece {
+    enum class Kind : std::uint8_t { Quadratic, Arc };
+    Kind kind = Kind::Quadratic;
+    QuadraticBezier bz; ///< Quadratic: the span; a line has its middle point at the midpoint
+    // Arc: P(u) = center + radius (cos θ e1 + sin θ e2) + u·rise·normal, θ = theta0 + u·sweep.
+    Vec3 center = Vec3::Zero(), e1 = Vec3::UnitX(), e2 = Vec3::UnitY(), normal = Vec3::UnitZ();
+    double radius = 0.0, theta0 = 0.0, sweep = 0.0, rise = 0.0;
+    double feedCap = 0.0;     ///< tangential speed bound of this piece [mm/s]
+    bool rapid = false;
+    std::uint32_t segment = 0; ///< index into FittedPath::segments
+    bool stopBefore = false;   ///< the path has a tangent discontinuity at its start
+
+    Vec3 point(double u) const;
+    void derivatives(double u, Vec3& d1, Vec3& d2) const;
+    double length() const; ///< arc length [mm]
+    /// P_axis(ub) − P_axis(ua), computed without cancellation [mm].
+    double coordinateDelta(int axis, double ua, double ub) const;
+};
+
+/// Junctions whose tangent directions differ by more than this are corners: the speed must be
+/// zero there under finite acceleration [rad].
+inline constexpr double kCornerAngle = 1e-6;
+
+struct PieceOptions {
+    double maxFeed = 100.0;   ///< [mm/s]
+    double rapidFeed = 250.0; ///< [mm/s]
+    bool ignoreProgramFeed = false;
+};
+
+/// The pieces of a fitted path, in order, with their feed caps and the stops between them.
+std::vector<PathPiece> buildPieces(const gcode::Program& program, const fitting::FittedPath& path,
+                                   const PieceOptions& options);
+
+} // namespace sp::planning

@@ -1,0 +1,813 @@
+#include "core/planning/planner.h"
+
+#include "core/geometry/polynomial.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace sp::planning {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kPi = 3.14159265358979323846;
+// An axis whose parametric speed is below this fraction of σ does not take part in control
+// (its bound on ü is effectively infinite there).
+constexpr double kMovingAxis = 1e-12;
+// Parameter resolution of events inside a step.
+constexpr double kParamEps = 1e-13;
+// Relative size below which an axis velocity counts as zero at a switching point.
+constexpr double kSingular = 1e-9;
+// Parameter distance skipped after a singular start when looking for events: the double root
+// there splits by about the square root of the rounding error.
+constexpr double kSingularSkip = 1e-6;
+// Relative width by which the ü interval may appear inverted on the VLC through rounding.
+constexpr double kVlcSlack = 1e-7;
+// Step taken off a zero of an axis velocity before integrating from it [parameter].
+constexpr double kNudge = 1e-9;
+// Transitions allowed in one step before it is subdivided.
+constexpr int kMaxTransitions = 64;
+
+/// A closed-form curve of eq. (6) on [u0, u1] of one piece: x(u) = (n + 2 s A H(u)) / H'(u)².
+struct Curve {
+    double u0 = 0.0, u1 = 0.0;
+    int axis = 0;
+    double sign = 1.0, accel = 0.0;
+    double uRef = 0.0, h2Ref = 0.0; ///< ḣ² = h2Ref at uRef: n = h2Ref − 2sA·H(uRef) in eq. (6)
+    bool singular = false; ///< starts where its control axis stands still (ḣ = 0, H' = 0)
+};
+
+// ḣ² along the curve, n + 2sA·H(u), formed from the reference point with a well-conditioned
+// coordinate difference (no cancellation between n and 2sA·H near the reference).
+double hdot2(const PathPiece& p, const Curve& c, double u)
+{
+    return c.h2Ref + 2.0 * c.sign * c.accel * p.coordinateDelta(c.axis, c.uRef, u);
+}
+
+double curveX(const PathPiece& p, const Curve& c, double u)
+{
+    Vec3 d1, d2;
+    p.derivatives(u, d1, d2);
+    if (c.singular && p.kind == PathPiece::Kind::Quadratic) {
+        // ḣ = 0 where H' = 0 on a quadratic: H − H_k = (H''/2)(u − u_k)², so x = sA/H''
+        // everywhere on the curve, exactly (computing it from n would cancel catastrophically).
+        const double lim = d2[c.axis] != 0.0 ? c.sign * c.accel / d2[c.axis] : kInf;
+        return lim > 0.0 ? lim : kInf;
+    }
+    const double hp = d1[c.axis];
+    const double num = hdot2(p, c, u);
+    if (c.singular && std::abs(hp) <= kSingular * d1.norm()) {
+        // Where the control axis stops (H' = 0) on a curve with ḣ = 0 there, both numerator and
+        // denominator vanish to second order: x → sA/H'' (removable singularity).
+        const double lim = d2[c.axis] != 0.0 ? c.sign * c.accel / d2[c.axis] : kInf;
+        return lim > 0.0 ? lim : kInf;
+    }
+    return hp != 0.0 ? std::max(0.0, num) / (hp * hp) : kInf;
+}
+
+// x' along the curve: from ḣ² = n + 2sAH and x = ḣ²/H'²: x' = 2sA/H' − 2ḣ²H''/H'³.
+double curveSlope(const PathPiece& p, const Curve& c, double u)
+{
+    if (c.singular && p.kind == PathPiece::Kind::Quadratic)
+        return 0.0; // x is constant on it (see curveX)
+    Vec3 d1, d2;
+    p.derivatives(u, d1, d2);
+    const double hp = d1[c.axis];
+    const double h2 = hdot2(p, c, u);
+    return 2.0 * c.sign * c.accel / hp - 2.0 * h2 * d2[c.axis] / (hp * hp * hp);
+}
+
+Curve curveThrough(const PathPiece& p, int axis, double sign, double accel, double u, double x)
+{
+    Vec3 d1, d2;
+    p.derivatives(u, d1, d2);
+    Curve c;
+    c.axis = axis;
+    c.sign = sign;
+    c.accel = accel;
+    c.uRef = u;
+    c.h2Ref = d1[axis] * d1[axis] * x;
+    c.u0 = c.u1 = u;
+    return c;
+}
+
+/// The bounds of ü at (u, x) from every moving axis: hi = min of the upper bounds, lo = max of
+/// the lower bounds (a_i = P_i''x + P_i'ü ∈ [−A_i, A_i]).
+struct UddotBounds {
+    double lo = -kInf, hi = kInf;
+    int loAxis = -1, hiAxis = -1;
+};
+
+UddotBounds uddotBounds(const Vec3& d1, const Vec3& d2, double x, const Vec3& A)
+{
+    UddotBounds b;
+    const double sigma = d1.norm();
+    for (int i = 0; i < 3; ++i) {
+        if (std::abs(d1[i]) <= kMovingAxis * sigma)
+            continue;
+        const double s = d1[i] > 0 ? 1.0 : -1.0;
+        const double up = (s * A[i] - d2[i] * x) / d1[i];
+        const double dn = (-s * A[i] - d2[i] * x) / d1[i];
+        if (up < b.hi) {
+            b.hi = up;
+            b.hiAxis = i;
+        }
+        if (dn > b.lo) {
+            b.lo = dn;
+            b.loAxis = i;
+        }
+    }
+    return b;
+}
+
+// How far the curve violates the axis bounds at v: max_K |a_K|/A_K − 1 (≤ 0 inside).
+double violation(const PathPiece& p, const Curve& c, double v, const Vec3& A)
+{
+    Vec3 d1, d2;
+    p.derivatives(v, d1, d2);
+    const double x = curveX(p, c, v);
+    if (!std::isfinite(x))
+        return kInf;
+    const double xp = curveSlope(p, c, v);
+    double worst = -1.0;
+    for (int K = 0; K < 3; ++K)
+        worst = std::max(worst, std::abs(d2[K] * x + d1[K] * xp / 2.0) / A[K] - 1.0);
+    return worst;
+}
+
+/// Candidate control axes at (u, x), best first: for forward integration the axis of the least
+/// upper bound of ü (maximum acceleration), for backward the greatest lower bound (maximum
+/// deceleration). Near-ties, and points where an axis stands still (its bound is then
+/// undefined), are decided by looking a little ahead: the trajectory follows the lowest of the
+/// candidate curves (x' = 2·min or 2·max of the bounds).
+std::vector<Curve> candidateAxes(const PathPiece& p, double u, double x, double dir, double uLimit,
+                                 const Vec3& A)
+{
+    Vec3 d1, d2;
+    p.derivatives(u, d1, d2);
+    const double sigma = d1.norm();
+    struct Cand {
+        Curve c;
+        double bound, ahead;
+    };
+    std::vector<Cand> cands;
+    const double step = std::max(1e-9, 1e-7 * std::abs(uLimit - u));
+    const double ahead = std::clamp(u + dir * step, 0.0, 1.0);
+    for (int i = 0; i < 3; ++i) {
+        if (std::abs(d1[i]) <= kMovingAxis * sigma)
+            continue;
+        const double s = d1[i] > 0 ? 1.0 : -1.0;
+        const double b = dir > 0 ? (s * A[i] - d2[i] * x) / d1[i] : (-s * A[i] - d2[i] * x) / d1[i];
+        // Forward: the active bound is a_i = s·A_i; backward: a_i = −s·A_i.
+        const Curve c = curveThrough(p, i, dir > 0 ? s : -s, A[i], u, x);
+        cands.push_back({c, b, curveX(p, c, ahead)});
+    }
+    std::sort(cands.begin(), cands.end(), [&](const Cand& l, const Cand& r) {
+        const double scale = std::abs(l.bound) + std::abs(r.bound) + 1e-300;
+        if (std::abs(l.bound - r.bound) > 1e-9 * scale)
+            return dir > 0 ? l.bound < r.bound : l.bound > r.bound;
+        return l.ahead < r.ahead;
+    });
+    std::vector<Curve> out;
+    for (const Cand& c : cands)
+        out.push_back(c.c);
+    return out;
+}
+
+/// The first parameter after u (in direction dir, up to uEnd) where the curve leaves its
+/// validity: another axis reaches its bound (an axis transition), the control axis stops
+/// (H' = 0) or the axis speed vanishes (ḣ² = 0). Returns uEnd when none.
+///
+/// On a quadratic piece the transition is a root of a cubic (§4.1): along the curve of axis H,
+/// a_K = s_K A_K multiplied by H'³ reads (n + 2sA_H H)(P_K''H' − P_K'H'') + sA_H P_K' H'² −
+/// s_K A_K H'³ = 0, where P_K''H' − P_K'H'' is constant. On an arc, the same conditions are
+/// located by sampling and bisection.
+double nextEvent(const PathPiece& p, const Curve& c, double u, double dir, double uEnd,
+                 const Vec3& A)
+{
+    // On a quadratic, a singular curve has x constant and ü = 0 (see curveX): every axis
+    // acceleration P_K''x is constant along it, so nothing can happen before the step's end.
+    if (c.singular && p.kind == PathPiece::Kind::Quadratic)
+        return uEnd;
+    // A singular start is itself a (double) root of every condition: look past it.
+    const double skip = c.singular ? kSingularSkip : kParamEps;
+    auto ahead = [&](double r) {
+        return dir > 0 ? (r > u + skip && r < uEnd) : (r < u - skip && r > uEnd);
+    };
+    double best = uEnd;
+    auto consider = [&](double r) {
+        if (ahead(r) && (dir > 0 ? r < best : r > best))
+            best = r;
+    };
+    const int H = c.axis;
+    const double sA = c.sign * c.accel;
+    const double cn = c.h2Ref - 2.0 * sA * p.point(c.uRef)[H]; // n of eq. (6)
+    if (p.kind == PathPiece::Kind::Quadratic) {
+        const Vec3 qa = p.bz.p0 - 2.0 * p.bz.p1 + p.bz.p2; // P = qa u² + qb u + qc
+        const Vec3 qb = 2.0 * (p.bz.p1 - p.bz.p0);
+        const Vec3 qc = p.bz.p0;
+        const double L = 2.0 * qa[H], M = qb[H]; // H' = L u + M
+        std::array<double, 3> roots{};
+        if (L != 0.0)
+            consider(-M / L);
+        const int nq = geometry::solveQuadratic(sA * 2.0 * qa[H], sA * 2.0 * qb[H], cn + sA * 2.0 * qc[H], roots);
+        for (int i = 0; i < nq; ++i)
+            consider(roots[i]);
+        for (int K = 0; K < 3; ++K) {
+            if (K == H)
+                continue;
+            const double C = 2.0 * qa[K] * qb[H] - 2.0 * qa[H] * qb[K];
+            const double aK = qa[K], bK = qb[K];
+            for (double sK : {1.0, -1.0}) {
+                const double c3 = sA * 2.0 * aK * L * L - sK * A[K] * L * L * L;
+                const double c2 = C * sA * 2.0 * qa[H] + sA * (4.0 * aK * L * M + bK * L * L) -
+                                  3.0 * sK * A[K] * L * L * M;
+                const double c1 = C * sA * 2.0 * qb[H] + sA * (2.0 * aK * M * M + 2.0 * bK * L * M) -
+                                  3.0 * sK * A[K] * L * M * M;
+                const double c0 = C * (cn + sA * 2.0 * qc[H]) + sA * bK * M * M - sK * A[K] * M * M * M;
+                const int n = geometry::solveCubic(c3, c2, c1, c0, roots);
+                for (int i = 0; i < n; ++i)
+                    consider(roots[i]);
+            }
+        }
+        return best;
+    }
+    // Arc: sample, then bisect the first sign change of the violation measure.
+    auto violation = [&](double v) {
+        Vec3 d1, d2;
+        p.derivatives(v, d1, d2);
+        const double hp = d1[H];
+        const double h2 = hdot2(p, c, v);
+        if (hp == 0.0 || h2 <= 0.0)
+            return 1.0;
+        const double x = h2 / (hp * hp);
+        const double xp = curveSlope(p, c, v);
+        double worst = -1.0;
+        for (int K = 0; K < 3; ++K) {
+            if (K == H)
+                continue;
+            const double aK = d2[K] * x + d1[K] * xp / 2.0;
+            worst = std::max(worst, std::abs(aK) / A[K] - 1.0);
+        }
+        return worst;
+    };
+    Vec3 d1s, d2s;
+    p.derivatives(u, d1s, d2s);
+    const double hpSign = d1s[H] > 0 ? 1.0 : -1.0;
+    constexpr int kSamples = 24;
+    double prev = u;
+    for (int k = 1; k <= kSamples; ++k) {
+        const double v = u + (uEnd - u) * k / kSamples;
+        Vec3 d1, d2;
+        p.derivatives(v, d1, d2);
+        const bool bad = violation(v) > 1e-12 || d1[H] * hpSign <= 0.0;
+        if (bad) {
+            double lo = prev, hi = v;
+            for (int it = 0; it < 60; ++it) {
+                const double mid = 0.5 * (lo + hi);
+                Vec3 e1, e2;
+                p.derivatives(mid, e1, e2);
+                if (violation(mid) > 1e-12 || e1[H] * hpSign <= 0.0)
+                    hi = mid;
+                else
+                    lo = mid;
+            }
+            return lo;
+        }
+        prev = v;
+    }
+    return uEnd;
+}
+
+/// Integrates the extremal curve (maximum acceleration forward, maximum deceleration backward)
+/// over [ua, ub] from x at the start (forward: ua; backward: ub). The curves are appended in
+/// increasing u. Returns the parameter where the curve first leaves the admissible region
+/// (the VLC), or the far end when it stays inside; xFar is x there (valid when it stayed in).
+double integrate(const PathPiece& p, double ua, double ub, double x, double dir, const Vec3& A,
+                 std::vector<Curve>& out, double& xFar)
+{
+    const std::size_t first = out.size();
+    double u = dir > 0 ? ua : ub;
+    const double uEnd = dir > 0 ? ub : ua;
+    double reached = uEnd;
+    bool exceeded = false;
+    Curve prev;
+    bool havePrev = false;
+    for (int it = 0; it <= kMaxTransitions; ++it) {
+        Vec3 d1, d2;
+        p.derivatives(u, d1, d2);
+        const UddotBounds b = uddotBounds(d1, d2, x, A);
+        // Nodes are clipped to the VLC itself, where the interval of ü closes to a point:
+        // allow for the rounding of that clip.
+        if (b.lo > b.hi + kVlcSlack * (std::abs(b.hi) + std::abs(b.lo) + 1e-300)) {
+            exceeded = true; // above the VLC: beyond here the curve is of no use (Remark 4.1)
+            reached = u;
+            break;
+        }
+        // The first candidate whose curve stays within every axis bound just ahead; then
+        // the arc ends at its next event, or where a sampled check finds it leaving the bounds
+        // (a bound that was tight at the start and tightens further has no root to find).
+        // At a zero of some P_K' (a switching point of §4.1) on K's own bound x = A_K/|P_K''|,
+        // the extremal curve is K's with ḣ_K = 0 there: n = −2sA_K K(u). Elsewhere the axis
+        // is stepped off by a negligible amount, where its curve is well conditioned.
+        std::vector<Curve> cands;
+        {
+            Vec3 e1, e2;
+            p.derivatives(u, e1, e2);
+            for (int i = 0; i < 3; ++i) {
+                if (!(std::abs(e1[i]) <= kSingular * e1.norm() && e2[i] != 0.0))
+                    continue;
+                const double xk = A[i] / std::abs(e2[i]);
+                if (std::abs(x - xk) <= 1e-6 * xk) {
+                    Curve sc;
+                    sc.axis = i;
+                    sc.sign = e2[i] > 0 ? 1.0 : -1.0;
+                    sc.accel = A[i];
+                    sc.uRef = u;
+                    sc.h2Ref = 0.0;
+                    sc.singular = true;
+                    cands.push_back(sc);
+                } else {
+                    const double nudged = u + dir * kNudge;
+                    if (dir > 0 ? nudged < uEnd : nudged > uEnd)
+                        u = nudged;
+                }
+            }
+        }
+        for (const Curve& c2 : candidateAxes(p, u, x, dir, uEnd, A)) {
+            // Continuing on the same singular curve after an event: keep it exact.
+            if (havePrev && prev.singular && c2.axis == prev.axis && c2.sign == prev.sign)
+                cands.push_back(prev);
+            else
+                cands.push_back(c2);
+        }
+        Curve c;
+        double e = uEnd;
+        bool found = false;
+        for (const Curve& cand : cands) {
+            double ev = it == kMaxTransitions ? uEnd : nextEvent(p, cand, u, dir, uEnd, A);
+            constexpr int kChecks = 8;
+            double prev = u;
+            bool immediate = false;
+            for (int k = 1; k <= kChecks; ++k) {
+                const double v = u + (ev - u) * k / kChecks;
+                if (violation(p, cand, v, A) > kVlcSlack * 10) {
+                    double lo = prev, hi = v;
+                    for (int b2 = 0; b2 < 60; ++b2) {
+                        const double mid = 0.5 * (lo + hi);
+                        if (violation(p, cand, mid, A) > kVlcSlack * 10)
+                            hi = mid;
+                        else
+                            lo = mid;
+                    }
+                    if (std::abs(lo - u) <= kParamEps * 10)
+                        immediate = true;
+                    ev = lo;
+                    break;
+                }
+                prev = v;
+            }
+            if (immediate)
+                continue;
+            c = cand;
+            e = ev;
+            found = true;
+            break;
+        }
+        if (!found) {
+            exceeded = true; // no extremal curve continues: above the VLC (Remark 4.1)
+            reached = u;
+            break;
+        }
+        c.u0 = std::min(u, e);
+        c.u1 = std::max(u, e);
+        out.push_back(c);
+        prev = c;
+        havePrev = true;
+        x = curveX(p, c, e);
+        u = e;
+        if (!std::isfinite(x)) {
+            exceeded = true;
+            reached = u;
+            break;
+        }
+        if (u == uEnd)
+            break;
+    }
+    if (dir < 0)
+        std::reverse(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
+    xFar = exceeded ? kInf : x;
+    return exceeded ? reached : uEnd;
+}
+
+/// x = u̇² of the velocity caps only (feed, axis velocity, chord error), not the VLC.
+double velocityCapX(const PathPiece& p, double u, const SpeedBounds& bounds)
+{
+    SpeedBounds b = bounds;
+    b.feed = p.feedCap;
+    b.acceleration = Vec3::Constant(kInf);
+    Vec3 d1, d2;
+    p.derivatives(u, d1, d2);
+    const double v = speedLimit(d1, d2, b);
+    return v * v / d1.squaredNorm();
+}
+
+/// Whether the profile may follow the velocity cap at u: the cap is below the VLC and the ü it
+/// needs (half its slope) lies within the admissible interval. Points where the VLC is the
+/// binding cap count as followable (the passes handle the VLC itself).
+bool capFollowable(const PathPiece& p, double u, const SpeedBounds& bounds)
+{
+    Vec3 d1, d2;
+    p.derivatives(u, d1, d2);
+    const double xv = velocityCapX(p, u, bounds);
+    const double xa = accelerationLimitX(d1, d2, bounds.acceleration);
+    if (!(xv < xa))
+        return true;
+    const double h = 1e-6;
+    const double ua = std::max(0.0, u - h), ub = std::min(1.0, u + h);
+    const double w = 0.5 * (velocityCapX(p, ub, bounds) - velocityCapX(p, ua, bounds)) / (ub - ua);
+    const UddotBounds b = uddotBounds(d1, d2, xv, bounds.acceleration);
+    const double slack = 1e-9 * (std::abs(b.lo) + std::abs(b.hi));
+    return w >= b.lo - slack && w <= b.hi + slack;
+}
+
+/// Parameters of the nodes of a piece: its ends, the switching points of §4.1 and a few more
+/// where the velocity caps may have their minima.
+///
+/// On a quadratic span P' is linear and P'' constant, so each pair bound of eq. (7) in
+/// x = u̇², (A_i|P_j'| + A_j|P_i'|)/|P_i''P_j' − P_j''P_i'|, is piecewise linear in u: its kinks
+/// are the zeros of the P_i', and the VLC's slope discontinuities are those kinks and the
+/// intersections of two pair bounds (eq. (9)). There are no tangency switching points: on a
+/// linear piece of the VLC with constraints i, j active, the only admissible ü is the constant
+/// w = (s_iA_iP_j'' − s_jA_jP_i'')/D, so an extremal trajectory on the VLC has slope x' = 2w
+/// while the VLC has slope −w; they never touch tangentially unless w = 0, where the VLC is
+/// flat and admissible to follow. The interior knots of a spline are piece ends.
+std::vector<double> pieceNodes(const PathPiece& p, const SpeedBounds& bounds)
+{
+    const Vec3& A = bounds.acceleration;
+    std::vector<double> nodes{0.0, 1.0};
+    auto add = [&](double u) {
+        if (u > 1e-9 && u < 1.0 - 1e-9 && std::isfinite(u))
+            nodes.push_back(u);
+    };
+    if (p.kind == PathPiece::Kind::Quadratic) {
+        const Vec3 qa = p.bz.p0 - 2.0 * p.bz.p1 + p.bz.p2;
+        const Vec3 qb = 2.0 * (p.bz.p1 - p.bz.p0);
+        std::vector<double> kinks{0.0, 1.0};
+        for (int i = 0; i < 3; ++i)
+            if (qa[i] != 0.0) {
+                const double r = -qb[i] / (2.0 * qa[i]);
+                add(r);
+                if (r > 0.0 && r < 1.0)
+                    kinks.push_back(r);
+            }
+        std::sort(kinks.begin(), kinks.end());
+        // Pair bounds as linear functions α + βu on each sub-interval between kinks.
+        for (std::size_t k = 0; k + 1 < kinks.size(); ++k) {
+            const double mid = 0.5 * (kinks[k] + kinks[k + 1]);
+            double alpha[3], beta[3];
+            bool ok[3];
+            int idx = 0;
+            for (int i = 0; i < 3; ++i)
+                for (int j = i + 1; j < 3; ++j, ++idx) {
+                    const double D = std::abs(2.0 * qa[i] * (2.0 * qa[j] * mid + qb[j]) -
+                                              2.0 * qa[j] * (2.0 * qa[i] * mid + qb[i]));
+                    ok[idx] = D > 0.0;
+                    if (!ok[idx])
+                        continue;
+                    const double si = (2.0 * qa[i] * mid + qb[i]) >= 0 ? 1.0 : -1.0;
+                    const double sj = (2.0 * qa[j] * mid + qb[j]) >= 0 ? 1.0 : -1.0;
+                    // A_i |P_j'| + A_j |P_i'| = A_i s_j (2a_j u + b_j) + A_j s_i (2a_i u + b_i)
+                    alpha[idx] = (A[i] * sj * qb[j] + A[j] * si * qb[i]) / D;
+                    beta[idx] = (A[i] * sj * 2.0 * qa[j] + A[j] * si * 2.0 * qa[i]) / D;
+                }
+            for (int m = 0; m < 3; ++m)
+                for (int q = m + 1; q < 3; ++q)
+                    if (ok[m] && ok[q] && beta[m] != beta[q]) {
+                        const double r = (alpha[q] - alpha[m]) / (beta[m] - beta[q]);
+                        if (r > kinks[k] && r < kinks[k + 1])
+                            add(r);
+                    }
+        }
+        // Curvature maximum (vertex of the parabola), where a chord-error cap is lowest.
+        const double aa = qa.squaredNorm();
+        if (aa > 0.0)
+            add(-qb.dot(qa) / (2.0 * aa));
+        add(1.0 / 3.0);
+        add(2.0 / 3.0);
+    } else {
+        // Arcs: the zeros of each axis velocity component (θ at multiples of π/2 in the plane)
+        // and a node at least every π/8, where the VLC is evaluated exactly.
+        const double sweep = std::abs(p.sweep);
+        const int parts = std::max(2, static_cast<int>(std::ceil(sweep / (kPi / 8.0))));
+        for (int k = 1; k < parts; ++k)
+            add(static_cast<double>(k) / parts);
+        const double lo = std::min(p.theta0, p.theta0 + p.sweep), hi = std::max(p.theta0, p.theta0 + p.sweep);
+        for (double th = std::ceil(lo / (kPi / 2.0)) * (kPi / 2.0); th < hi; th += kPi / 2.0)
+            add((th - p.theta0) / p.sweep);
+    }
+    // The velocity caps (feed, axis velocity, chord error) can be followed only where the ü
+    // they need is admissible; where that changes, the profile must leave or join them, and
+    // the passes need a node there (the velocity-limit analogue of the tangency points).
+    {
+        constexpr int kScan = 32;
+        bool prevOk = true;
+        double prevU = 0.0;
+        for (int k = 0; k <= kScan; ++k) {
+            const double u = static_cast<double>(k) / kScan;
+            const bool ok = capFollowable(p, u, bounds);
+            if (k > 0 && ok != prevOk) {
+                double lo = prevU, hi = u;
+                for (int it = 0; it < 40; ++it) {
+                    const double mid = 0.5 * (lo + hi);
+                    (capFollowable(p, mid, bounds) == prevOk ? lo : hi) = mid;
+                }
+                add(lo);
+                add(hi);
+            }
+            prevOk = ok;
+            prevU = u;
+        }
+    }
+    std::sort(nodes.begin(), nodes.end());
+    nodes.erase(std::unique(nodes.begin(), nodes.end(),
+                            [](double a, double b) { return std::abs(a - b) < 1e-12; }),
+                nodes.end());
+    return nodes;
+}
+
+double sigmaAt(const PathPiece& p, double u)
+{
+    Vec3 d1, d2;
+    p.derivatives(u, d1, d2);
+    return d1.norm();
+}
+
+// Time along an integration curve: ḧ = sA is constant, so Δt = Δḣ / (sA), ḣ = H'·√x.
+double curveTime(const PathPiece& p, const Curve& c, double ua, double ub)
+{
+    Vec3 d1a, d2a, d1b, d2b;
+    p.derivatives(ua, d1a, d2a);
+    p.derivatives(ub, d1b, d2b);
+    const double ha = d1a[c.axis] * std::sqrt(curveX(p, c, ua));
+    const double hb = d1b[c.axis] * std::sqrt(curveX(p, c, ub));
+    const double dt = (hb - ha) / (c.sign * c.accel);
+    return std::max(0.0, dt);
+}
+
+// Time along the cap: ∫ du/√x by 8-point Gauss–Legendre (the cap is smooth and positive).
+double capTime(const PathPiece& p, const SpeedBounds& b, double ua, double ub)
+{
+    static const double xg[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267,
+                                 0.9602898564975363};
+    static const double wg[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745,
+                                 0.1012285362903763};
+    const double m = 0.5 * (ua + ub), h = 0.5 * (ub - ua);
+    double sum = 0.0;
+    for (int i = 0; i < 4; ++i)
+        sum += wg[i] * (1.0 / std::sqrt(capX(p, m + h * xg[i], b)) +
+                        1.0 / std::sqrt(capX(p, m - h * xg[i], b)));
+    return h * sum;
+}
+
+struct Step {
+    std::uint32_t piece;
+    double ua, ub;
+    std::vector<Curve> fwd, bwd;
+    double fwdReach = 0.0; ///< forward curves valid on [ua, fwdReach]
+    double bwdReach = 0.0; ///< backward curves valid on [bwdReach, ub]
+};
+
+// x of a list of curves at u (the curves cover [front.u0, back.u1] in order); inf outside.
+double curvesX(const PathPiece& p, const std::vector<Curve>& cs, double u, double lo, double hi)
+{
+    if (cs.empty() || u < lo - 1e-15 || u > hi + 1e-15)
+        return kInf;
+    for (const Curve& c : cs)
+        if (u <= c.u1 + 1e-15)
+            return curveX(p, c, u);
+    return curveX(p, cs.back(), u);
+}
+
+} // namespace
+
+double capX(const PathPiece& piece, double u, const SpeedBounds& bounds)
+{
+    Vec3 d1, d2;
+    piece.derivatives(u, d1, d2);
+    SpeedBounds b = bounds;
+    b.feed = piece.feedCap;
+    const double v = speedLimit(d1, d2, b);
+    const double s2 = d1.squaredNorm();
+    return s2 > 0.0 ? v * v / s2 : 0.0;
+}
+
+double arcX(const Plan& plan, const ProfileArc& arc, double u)
+{
+    const PathPiece& p = plan.pieces[arc.piece];
+    if (arc.axis < 0)
+        return capX(p, u, plan.bounds);
+    Curve c;
+    c.axis = arc.axis;
+    c.sign = arc.sign;
+    c.accel = arc.accel;
+    c.uRef = arc.uRef;
+    c.h2Ref = arc.h2Ref;
+    c.singular = arc.singular;
+    return curveX(p, c, u);
+}
+
+double arcTimeTo(const Plan& plan, const ProfileArc& arc, double u)
+{
+    const PathPiece& p = plan.pieces[arc.piece];
+    if (arc.axis < 0)
+        return capTime(p, plan.bounds, arc.u0, u);
+    Curve c;
+    c.axis = arc.axis;
+    c.sign = arc.sign;
+    c.accel = arc.accel;
+    c.uRef = arc.uRef;
+    c.h2Ref = arc.h2Ref;
+    c.singular = arc.singular;
+    return curveTime(p, c, arc.u0, u);
+}
+
+namespace {
+
+/// Plans pieces [first, last) that start and end at rest and join tangentially in between.
+void planChain(const std::vector<PathPiece>& pieces, std::size_t first, std::size_t last,
+               const SpeedBounds& bounds, std::vector<ProfileArc>& arcs, double& clock)
+{
+    const Vec3& A = bounds.acceleration;
+    std::vector<Step> steps;
+    for (std::size_t pi = first; pi < last; ++pi) {
+        const std::vector<double> nodes = pieceNodes(pieces[pi], bounds);
+        for (std::size_t k = 0; k + 1 < nodes.size(); ++k)
+            steps.push_back({static_cast<std::uint32_t>(pi), nodes[k], nodes[k + 1], {}, {}, 0, 0});
+    }
+    const std::size_t ns = steps.size();
+    // v² caps at the step boundaries: both sides of a piece boundary (a knot) count.
+    std::vector<double> capV2(ns + 1);
+    for (std::size_t k = 0; k <= ns; ++k) {
+        double c = kInf;
+        if (k < ns) {
+            const PathPiece& p = pieces[steps[k].piece];
+            c = std::min(c, capX(p, steps[k].ua, bounds) * std::pow(sigmaAt(p, steps[k].ua), 2));
+        }
+        if (k > 0) {
+            const PathPiece& p = pieces[steps[k - 1].piece];
+            c = std::min(c, capX(p, steps[k - 1].ub, bounds) * std::pow(sigmaAt(p, steps[k - 1].ub), 2));
+        }
+        capV2[k] = c;
+    }
+    capV2[0] = 0.0;  // at rest at the start
+    capV2[ns] = 0.0; // and at the end
+
+    // Forward pass (Algorithm 3, step 2): maximum acceleration from v0 = 0, clipped at nodes.
+    double v2 = 0.0;
+    for (std::size_t k = 0; k < ns; ++k) {
+        Step& s = steps[k];
+        const PathPiece& p = pieces[s.piece];
+        v2 = std::min(v2, capV2[k]);
+        double xFar = 0.0;
+        s.fwdReach = integrate(p, s.ua, s.ub, v2 / std::pow(sigmaAt(p, s.ua), 2), 1.0, A, s.fwd, xFar);
+        v2 = std::isfinite(xFar) ? xFar * std::pow(sigmaAt(p, s.ub), 2) : kInf;
+    }
+    // Backward pass: maximum deceleration from ve = 0.
+    v2 = 0.0;
+    for (std::size_t k = ns; k-- > 0;) {
+        Step& s = steps[k];
+        const PathPiece& p = pieces[s.piece];
+        v2 = std::min(v2, capV2[k + 1]);
+        double xFar = 0.0;
+        s.bwdReach = integrate(p, s.ua, s.ub, v2 / std::pow(sigmaAt(p, s.ub), 2), -1.0, A, s.bwd, xFar);
+        v2 = std::isfinite(xFar) ? xFar * std::pow(sigmaAt(p, s.ua), 2) : kInf;
+    }
+
+    // Steps 3-5: the planned curve is the lower envelope of the forward curves, the backward
+    // curves and the cap. With a node at every switching point, the backward curve from a
+    // node on the VLC is what the repair of step 5 computes; the envelope is taken per step.
+    for (Step& s : steps) {
+        const PathPiece& p = pieces[s.piece];
+        auto which = [&](double u, double& x) {
+            const double f = curvesX(p, s.fwd, u, s.ua, s.fwdReach);
+            const double b = curvesX(p, s.bwd, u, s.bwdReach, s.ub);
+            const double c = capX(p, u, bounds);
+            if (f <= b && f <= c) {
+                x = f;
+                return 0;
+            }
+            if (b <= c) {
+                x = b;
+                return 1;
+            }
+            x = c;
+            return 2;
+        };
+        // Sample, then bisect every change of the minimum.
+        constexpr int kSamples = 16;
+        std::vector<std::pair<double, int>> runs; // (start u, source)
+        double xs = 0.0;
+        int prevSrc = which(s.ua, xs);
+        runs.push_back({s.ua, prevSrc});
+        double prevU = s.ua;
+        for (int k = 1; k <= kSamples; ++k) {
+            const double u = s.ua + (s.ub - s.ua) * k / kSamples;
+            const int src = which(u, xs);
+            if (src != prevSrc) {
+                double lo = prevU, hi = u;
+                for (int it = 0; it < 50; ++it) {
+                    const double mid = 0.5 * (lo + hi);
+                    if (which(mid, xs) == prevSrc)
+                        lo = mid;
+                    else
+                        hi = mid;
+                }
+                runs.push_back({hi, src});
+                prevSrc = src;
+            }
+            prevU = u;
+        }
+        for (std::size_t r = 0; r < runs.size(); ++r) {
+            const double ra = runs[r].first;
+            const double rb = r + 1 < runs.size() ? runs[r + 1].first : s.ub;
+            if (rb - ra <= kParamEps)
+                continue;
+            const int src = runs[r].second;
+            if (src == 2) {
+                // Follow the cap exactly (the paper's min(vsd, vlim) of §4.2); its time by
+                // quadrature, the cap being smooth and positive there.
+                ProfileArc arc;
+                arc.piece = s.piece;
+                arc.u0 = ra;
+                arc.u1 = rb;
+                arc.axis = -1;
+                arc.t0 = clock;
+                clock += capTime(p, bounds, ra, rb);
+                arc.t1 = clock;
+                arcs.push_back(arc);
+                continue;
+            }
+            const std::vector<Curve>& cs = src == 0 ? s.fwd : s.bwd;
+            for (const Curve& c : cs) {
+                const double a = std::max(ra, c.u0), b = std::min(rb, c.u1);
+                if (b - a <= kParamEps)
+                    continue;
+                ProfileArc arc;
+                arc.piece = s.piece;
+                arc.u0 = a;
+                arc.u1 = b;
+                arc.axis = static_cast<std::int8_t>(c.axis);
+                arc.sign = c.sign;
+                arc.accel = c.accel;
+                arc.uRef = c.uRef;
+                arc.h2Ref = c.h2Ref;
+                arc.singular = c.singular;
+                arc.t0 = clock;
+                clock += curveTime(p, c, a, b);
+                arc.t1 = clock;
+                arcs.push_back(arc);
+            }
+        }
+    }
+}
+
+} // namespace
+
+util::Expected<Plan> planPieces(std::vector<PathPiece> pieces, const PlanOptions& options,
+                                const util::ProgressSink* progress, const util::CancelToken* cancel)
+{
+    Plan plan;
+    plan.pieces = std::move(pieces);
+    plan.bounds = options.bounds;
+    util::ProgressThrottle throttle(progress, "plan");
+    double clock = 0.0;
+    std::size_t first = 0;
+    const std::size_t n = plan.pieces.size();
+    for (std::size_t i = 1; i <= n; ++i) {
+        if (i < n && !plan.pieces[i].stopBefore)
+            continue;
+        if (cancel != nullptr && cancel->cancelled())
+            return util::makeError(util::ErrorCode::Cancelled, "planning cancelled");
+        const double t0 = clock;
+        planChain(plan.pieces, first, i, options.bounds, plan.arcs, clock);
+        if (!plan.pieces[first].rapid)
+            plan.feedTime += clock - t0;
+        if (i < n)
+            ++plan.stops;
+        first = i;
+        throttle.report(static_cast<double>(i) / static_cast<double>(n));
+    }
+    plan.time = clock;
+    return plan;
+}
+
+util::Expected<Plan> planPath(const gcode::Program& program, const fitting::FittedPath& path,
+                              const PlanOptions& options, const util::ProgressSink* progress,
+                              const util::CancelToken* cancel)
+{
+    return planPieces(buildPieces(program, path, options.pieces), options, progress, cancel);
+}
+
+} // namespace sp::planning

@@ -1,0 +1,65 @@
+#pragma once
+/// @file Time-optimal feedrate planning under per-axis acceleration bounds (paper §4,
+/// Algorithm 3), over the whole program with junction look-ahead.
+
+#include "core/planning/path_piece.h"
+#include "core/planning/vlc.h"
+#include "core/util/cancel.h"
+#include "core/util/expected.h"
+
+#include <vector>
+
+namespace sp::planning {
+
+/// One stretch of the planned motion on one piece, in closed form.
+///
+/// axis ≥ 0: an integration curve of eq. (6): the control axis H = axis is held at acceleration
+/// sign·accel, and x(u) = u̇² = (n + 2·sign·accel·H(u)) / H'(u)² with n = h2Ref −
+/// 2·sign·accel·H(uRef) (ḣ² = h2Ref at uRef; stored so, x is evaluated without cancellation).
+/// axis = −1: the motion follows the speed cap (feed, axis velocity or chord-error bound).
+struct ProfileArc {
+    std::uint32_t piece = 0;
+    double u0 = 0.0, u1 = 0.0; ///< parameter range on the piece
+    double t0 = 0.0, t1 = 0.0; ///< time range [s]
+    std::int8_t axis = -1;
+    double sign = 1.0, accel = 0.0;
+    double uRef = 0.0, h2Ref = 0.0;
+    bool singular = false; ///< starts where H' = 0 with ḣ = 0 (x = sA/H'' on a quadratic)
+};
+
+struct PlanOptions {
+    SpeedBounds bounds;        ///< acceleration, axis velocity, period, chord error (feed per piece)
+    PieceOptions pieces;       ///< feeds
+};
+
+struct Plan {
+    std::vector<PathPiece> pieces;
+    SpeedBounds bounds;           ///< what the plan was made for (feed per piece)
+    std::vector<ProfileArc> arcs; ///< in time order, contiguous
+    double time = 0.0;            ///< whole motion [s]
+    double feedTime = 0.0;        ///< cutting moves (not rapids) [s]
+    std::size_t stops = 0;        ///< points inside the motion where the speed is zero
+};
+
+/// x = u̇² of an arc at parameter u (on its piece).
+double arcX(const Plan& plan, const ProfileArc& arc, double u);
+/// The speed cap of a piece as x = u̇² at u (the VLC of eqs. (7)–(8) together with the feed,
+/// axis-velocity and chord-error bounds).
+double capX(const PathPiece& piece, double u, const SpeedBounds& bounds);
+
+/// Time from arc.u0 to u along an arc [s] (closed form for integration curves).
+double arcTimeTo(const Plan& plan, const ProfileArc& arc, double u);
+
+/// Plans the motion along the fitted path: the time-optimal speed for the bounds, stopping only
+/// at corners (tangent discontinuities), at rapid/feed changes and at the ends.
+util::Expected<Plan> planPath(const gcode::Program& program, const fitting::FittedPath& path,
+                              const PlanOptions& options,
+                              const util::ProgressSink* progress = nullptr,
+                              const util::CancelToken* cancel = nullptr);
+
+/// Plans an explicit list of pieces (for tests and callers that build paths themselves).
+util::Expected<Plan> planPieces(std::vector<PathPiece> pieces, const PlanOptions& options,
+                                const util::ProgressSink* progress = nullptr,
+                                const util::CancelToken* cancel = nullptr);
+
+} // namespace sp::planning
