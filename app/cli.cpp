@@ -1,6 +1,7 @@
 #include "app/cli.h"
 
 #include "core/export/path_json.h"
+#include "core/export/setpoints_csv.h"
 #include "core/pipeline/pipeline.h"
 #include "core/util/file_io.h"
 #include "core/util/tolerances.h"
@@ -80,7 +81,9 @@ int runCli()
                                           QStringLiteral("Write the result to FILE."),
                                           QStringLiteral("FILE"));
     const QCommandLineOption formatOption(
-        QStringLiteral("format"), QStringLiteral("Output format: json (path JSON). Default: json."),
+        QStringLiteral("format"),
+        QStringLiteral("Output format: json (path JSON with the planned speed) or setpoints "
+                       "(CSV t,x,y,z,speed,ax,ay,az, one row per period). Default: json."),
         QStringLiteral("FORMAT"), QStringLiteral("json"));
     const QCommandLineOption toleranceOption(
         QStringLiteral("tolerance"),
@@ -111,10 +114,22 @@ int runCli()
         QStringLiteral("Fitting method: approximate (least-squares span chain, default) or paper "
                        "(Algorithm 1 feature points and B-spline interpolation)."),
         QStringLiteral("METHOD"), QStringLiteral("approximate"));
+    const QCommandLineOption periodOption(
+        QStringLiteral("period"), QStringLiteral("Interpolation sampling period in ms. Default: 1."),
+        QStringLiteral("MS"));
+    const QCommandLineOption chordOption(
+        QStringLiteral("chord-error"),
+        QStringLiteral("Interpolation chord tolerance in mm; 0 turns that bound off. Default: 0.001."),
+        QStringLiteral("MM"));
+    const QCommandLineOption ignoreFeedOption(
+        QStringLiteral("ignore-program-feed"),
+        QStringLiteral("Plan every cutting move at the machine's maximum feed (for programs whose "
+                       "F words are placeholders)."));
     const QCommandLineOption quietOption({QStringLiteral("q"), QStringLiteral("quiet")},
                                          QStringLiteral("No summary line, no progress."));
     parser.addOptions({cliOption, outputOption, formatOption, toleranceOption, reportOption,
-                       machineOption, accOption, feedOption, alphaOption, breakOption, methodOption, quietOption});
+                       machineOption, accOption, feedOption, alphaOption, breakOption, methodOption, periodOption, chordOption,
+                       ignoreFeedOption, quietOption});
     parser.addPositionalArgument(QStringLiteral("INPUT"), QStringLiteral("G-code program to read."));
 
     if (!parser.parse(QCoreApplication::arguments()))
@@ -132,8 +147,8 @@ int runCli()
         return usageError(inputs.isEmpty() ? "missing INPUT" : "exactly one INPUT expected");
     const std::string input = inputs.front().toStdString();
     const std::string format = parser.value(formatOption).toStdString();
-    if (format != "json")
-        return usageError("unknown --format '" + format + "' (this build writes: json)");
+    if (format != "json" && format != "setpoints")
+        return usageError("unknown --format '" + format + "' (json or setpoints)");
     if (!parser.isSet(outputOption) && !parser.isSet(reportOption))
         return usageError("nothing to write: give -o OUTPUT and/or --report FILE");
 
@@ -171,6 +186,16 @@ int runCli()
             return usageError("--feed needs a number of mm/min");
         options.machine.maxFeed = f / util::kSecondsPerMinute;
     }
+    if (parser.isSet(periodOption)) {
+        double ms = 0.0;
+        if (!parseNumber(parser.value(periodOption), ms))
+            return usageError("--period needs a number of ms");
+        options.machine.period = ms * 1e-3;
+    }
+    if (parser.isSet(chordOption) &&
+        !parseNumber(parser.value(chordOption), options.machine.chordError))
+        return usageError("--chord-error needs a number of mm");
+    options.ignoreProgramFeed = parser.isSet(ignoreFeedOption);
     if (parser.isSet(alphaOption) && !parseNumber(parser.value(alphaOption), options.machine.alpha))
         return usageError("--alpha needs a number");
     if (parser.isSet(breakOption) &&
@@ -205,9 +230,14 @@ int runCli()
             std::fprintf(stderr, "%s\n", written.error().message.c_str());
         return written.ok();
     };
-    if (parser.isSet(outputOption) &&
-        !write(outputOption, exporting::pathToJson(result->program, result->path, options.tolerance)))
-        return kExitCantCreate;
+    if (parser.isSet(outputOption)) {
+        const std::string text =
+            format == "setpoints"
+                ? exporting::setpointsToCsv(result->plan, options.machine.period)
+                : exporting::pathToJson(result->program, result->path, options.tolerance, &result->plan);
+        if (!write(outputOption, text))
+            return kExitCantCreate;
+    }
     if (parser.isSet(reportOption) && !write(reportOption, pipeline::makeReport(*result, options)))
         return kExitCantCreate;
     if (!quiet) {
@@ -215,13 +245,15 @@ int runCli()
         const auto& fs = result->path.stats;
         const std::string name = QFileInfo(inputs.front()).fileName().toStdString();
         std::printf("%s: %s G01 segments -> %s splines (%s pieces) + %s lines; "
-                    "compression %.2f (pieces %.2f); max deviation %.4f mm <= %.4g mm; %.3f s\n",
+                    "compression %.2f (pieces %.2f); max deviation %.4f mm <= %.4g mm; "
+                    "cycle time %.2f s; %.3f s\n",
                     name.c_str(), withThousands(ps.g01Segments).c_str(),
                     withThousands(fs.splines).c_str(), withThousands(fs.pieces).c_str(),
                     withThousands(fs.lines).c_str(),
                     fs.splines ? static_cast<double>(ps.g01Segments) / fs.splines : 0.0,
                     fs.pieces ? static_cast<double>(ps.g01Segments) / fs.pieces : 0.0,
-                    fs.maxDeviation, options.tolerance, result->readSeconds + result->fitSeconds);
+                    fs.maxDeviation, options.tolerance, result->plan.time,
+                    result->readSeconds + result->fitSeconds + result->planSeconds);
     }
     return kExitOk;
 }

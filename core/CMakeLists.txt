@@ -21,7 +21,9 @@ add_library(splinepost_core STATIC
   planning/integration_curve.cpp
   planning/path_piece.cpp
   planning/planner.cpp
+  interpolation/interpolator.cpp
   export/path_json.cpp
+  export/setpoints_csv.cpp
   pipeline/pipeline.cpp
 )
 target_include_directories(splinepost_core PUBLIC ${PROJECT_SOURCE_DIR})

@@ -28,6 +28,19 @@ fitting::FitOptions PipelineOptions::fitOptions() const
     return f;
 }
 
+planning::PlanOptions PipelineOptions::planOptions() const
+{
+    planning::PlanOptions p;
+    p.bounds.acceleration = machine.acceleration;
+    p.bounds.velocity = machine.velocity;
+    p.bounds.period = machine.period;
+    p.bounds.chordError = machine.chordError;
+    p.pieces.maxFeed = machine.maxFeed;
+    p.pieces.rapidFeed = machine.rapidFeed;
+    p.pieces.ignoreProgramFeed = ignoreProgramFeed;
+    return p;
+}
+
 std::string PipelineOptions::validate() const
 {
     std::string out = machine.validate();
@@ -53,6 +66,14 @@ util::Expected<PipelineResult> runPipelineOnProgram(gcode::Program program,
         return fitted.takeError();
     result.path = std::move(fitted).value();
     result.fitSeconds = secondsSince(t0);
+    const auto t1 = std::chrono::steady_clock::now();
+    auto plan = planning::planPath(result.program, result.path, options.planOptions(), progress, cancel);
+    if (!plan)
+        return plan.takeError();
+    result.plan = std::move(plan).value();
+    result.interpolation =
+        interpolation::interpolate(result.plan, options.machine.period, [](const interpolation::Setpoint&) {});
+    result.planSeconds = secondsSince(t1);
     return result;
 }
 
@@ -122,6 +143,17 @@ std::string makeReport(const PipelineResult& r, const PipelineOptions& options)
         {"douglas_peucker_segments", fs.douglasPeuckerSegments},
         {"elements_vs_douglas_peucker", ratio(fs.pieces + fs.lines, fs.douglasPeuckerSegments)},
         {"seconds", r.fitSeconds},
+    };
+    j["plan"] = {
+        {"cycle_time_s", r.plan.time},
+        {"feed_time_s", r.plan.feedTime},
+        {"stops", r.plan.stops},
+        {"interpolation_points", r.interpolation.points},
+        {"max_axis_acc_ratio", r.interpolation.maxAxisAccRatio},
+        {"max_feed_ratio", r.interpolation.maxFeedRatio},
+        {"ignore_program_feed", options.ignoreProgramFeed},
+        {"seconds", r.planSeconds},
+        {"machine", json::parse(planning::machineProfileToJson(options.machine))},
     };
     return j.dump(2) + "\n";
 }

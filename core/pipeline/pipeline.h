@@ -5,6 +5,8 @@
 #include "core/fitting/fit_options.h"
 #include "core/fitting/fitted_path.h"
 #include "core/gcode/program.h"
+#include "core/interpolation/interpolator.h"
+#include "core/planning/planner.h"
 #include "core/planning/machine_profile.h"
 #include "core/util/cancel.h"
 #include "core/util/expected.h"
@@ -17,6 +19,12 @@ struct PipelineOptions {
     planning::MachineProfile machine;
     double tolerance = 0.01; ///< fitting tolerance [mm]
     fitting::FitMethod fitMethod = fitting::FitMethod::Approximate;
+    /// Plan every cutting move at the machine's maximum feed (programs whose F words are
+    /// placeholders); otherwise a lower programmed feed bounds the speed of its block.
+    bool ignoreProgramFeed = false;
+
+    /// The planner's options this profile implies.
+    planning::PlanOptions planOptions() const;
 
     /// The fitting options this profile and tolerance imply.
     fitting::FitOptions fitOptions() const;
@@ -27,11 +35,14 @@ struct PipelineResult {
     gcode::Program program;
     gcode::ProgramStats programStats;
     fitting::FittedPath path;
+    planning::Plan plan;
+    interpolation::InterpolationStats interpolation;
     double readSeconds = 0.0;
     double fitSeconds = 0.0;
+    double planSeconds = 0.0; ///< planning and interpolation
 };
 
-/// Reads `inputPath` and fits it. Errors: InputMissing, BadInput (with diagnostics),
+/// Reads `inputPath`, fits, plans and interpolates it. Errors: InputMissing, BadInput (with diagnostics),
 /// InvalidOptions, Cancelled.
 util::Expected<PipelineResult> runPipeline(const std::string& inputPath,
                                            const PipelineOptions& options,

@@ -16,7 +16,8 @@ Vec3 PathPiece::point(double u) const
     if (kind == Kind::Quadratic)
         return bz.point(u);
     const double th = theta0 + u * sweep;
-    return center + radius * (std::cos(th) * e1 + std::sin(th) * e2) + u * rise * normal;
+    const double r = radius + u * radiusChange;
+    return center + r * (std::cos(th) * e1 + std::sin(th) * e2) + u * rise * normal;
 }
 
 void PathPiece::derivatives(double u, Vec3& d1, Vec3& d2) const
@@ -28,8 +29,10 @@ void PathPiece::derivatives(double u, Vec3& d1, Vec3& d2) const
     }
     const double th = theta0 + u * sweep;
     const double c = std::cos(th), s = std::sin(th);
-    d1 = sweep * radius * (-s * e1 + c * e2) + rise * normal;
-    d2 = -sweep * sweep * radius * (c * e1 + s * e2);
+    const double r = radius + u * radiusChange, dr = radiusChange;
+    const Vec3 radial = c * e1 + s * e2, tangential = -s * e1 + c * e2;
+    d1 = dr * radial + sweep * r * tangential + rise * normal;
+    d2 = 2.0 * dr * sweep * tangential - sweep * sweep * r * radial;
 }
 
 double PathPiece::coordinateDelta(int axis, double ua, double ub) const
@@ -44,21 +47,29 @@ double PathPiece::coordinateDelta(int axis, double ua, double ub) const
     const double sm = std::sin(0.5 * (tb - ta)), mid = 0.5 * (ta + tb);
     const double dc = -2.0 * std::sin(mid) * sm; // cos tb − cos ta
     const double ds = 2.0 * std::cos(mid) * sm;  // sin tb − sin ta
-    return radius * (dc * e1[axis] + ds * e2[axis]) + du * rise * normal[axis];
+    const double rb = radius + ub * radiusChange;
+    // r_b cos θb − r_a cos θa = r_b (cos θb − cos θa) + (r_b − r_a) cos θa, likewise for sin.
+    return rb * (dc * e1[axis] + ds * e2[axis]) +
+           du * radiusChange * (std::cos(ta) * e1[axis] + std::sin(ta) * e2[axis]) +
+           du * rise * normal[axis];
 }
 
 double PathPiece::length() const
 {
-    if (kind == Kind::Arc)
+    if (kind == Kind::Arc && radiusChange == 0.0)
         return std::hypot(sweep * radius, rise);
-    // 8-point Gauss–Legendre on |B'(u)| (smooth on a quadratic span).
+    // 8-point Gauss–Legendre on |P'(u)| (smooth on a quadratic span and on an arc).
     static const double x[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267,
                                 0.9602898564975363};
     static const double w[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745,
                                 0.1012285362903763};
     double sum = 0.0;
-    for (int i = 0; i < 4; ++i)
-        sum += w[i] * (bz.derivative(0.5 + 0.5 * x[i]).norm() + bz.derivative(0.5 - 0.5 * x[i]).norm());
+    for (int i = 0; i < 4; ++i) {
+        Vec3 d1a, d2a, d1b, d2b;
+        derivatives(0.5 + 0.5 * x[i], d1a, d2a);
+        derivatives(0.5 - 0.5 * x[i], d1b, d2b);
+        sum += w[i] * (d1a.norm() + d1b.norm());
+    }
     return 0.5 * sum;
 }
 
@@ -102,6 +113,7 @@ std::vector<PathPiece> buildPieces(const gcode::Program& program, const fitting:
             const double s0 = seg.start[a0] - arc.center[a0], s1 = seg.start[a1] - arc.center[a1];
             const double t0 = seg.end[a0] - arc.center[a0], t1 = seg.end[a1] - arc.center[a1];
             base.radius = std::hypot(s0, s1);
+            base.radiusChange = std::hypot(t0, t1) - base.radius;
             base.theta0 = std::atan2(s1, s0);
             double end = std::atan2(t1, t0);
             // Counter-clockwise (seen from +normal) is increasing θ in (e1, e2).

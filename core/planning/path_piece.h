@@ -17,9 +17,12 @@ struct PathPiece {
     enum class Kind : std::uint8_t { Quadratic, Arc };
     Kind kind = Kind::Quadratic;
     QuadraticBezier bz; ///< Quadratic: the span; a line has its middle point at the midpoint
-    // Arc: P(u) = center + radius (cos θ e1 + sin θ e2) + u·rise·normal, θ = theta0 + u·sweep.
+    // Arc: P(u) = center + r(u) (cos θ e1 + sin θ e2) + u·rise·normal, θ = theta0 + u·sweep,
+    // r(u) = radius + u·radiusChange: the end radius of a G2/G3 may differ from the start's
+    // within the reader's tolerance, and the radius is blended as LinuxCNC does, so that the
+    // arc ends exactly at its programmed end point.
     Vec3 center = Vec3::Zero(), e1 = Vec3::UnitX(), e2 = Vec3::UnitY(), normal = Vec3::UnitZ();
-    double radius = 0.0, theta0 = 0.0, sweep = 0.0, rise = 0.0;
+    double radius = 0.0, radiusChange = 0.0, theta0 = 0.0, sweep = 0.0, rise = 0.0;
     double feedCap = 0.0;     ///< tangential speed bound of this piece [mm/s]
     bool rapid = false;
     std::uint32_t segment = 0; ///< index into FittedPath::segments

@@ -635,14 +635,26 @@ double arcTimeTo(const Plan& plan, const ProfileArc& arc, double u)
 
 namespace {
 
-/// Plans pieces [first, last) that start and end at rest and join tangentially in between.
-void planChain(const std::vector<PathPiece>& pieces, std::size_t first, std::size_t last,
-               const SpeedBounds& bounds, std::vector<ProfileArc>& arcs, double& clock)
+// Plans pieces [first, last) that start and end at rest and join tangentially in between.
+// Returns false when a stretch following the cap was found not followable; `extra` then holds
+// the nodes to add (per piece, relative to `first`) before planning the chain again.
+bool planChainOnce(const std::vector<PathPiece>& pieces, std::size_t first, std::size_t last,
+                   const SpeedBounds& bounds, std::vector<ProfileArc>& arcs, double& clock,
+                   std::vector<std::vector<double>>& extra)
 {
     const Vec3& A = bounds.acceleration;
+    bool followable = true;
     std::vector<Step> steps;
     for (std::size_t pi = first; pi < last; ++pi) {
-        const std::vector<double> nodes = pieceNodes(pieces[pi], bounds);
+        std::vector<double> nodes = pieceNodes(pieces[pi], bounds);
+        const auto& more = extra[pi - first];
+        if (!more.empty()) {
+            nodes.insert(nodes.end(), more.begin(), more.end());
+            std::sort(nodes.begin(), nodes.end());
+            nodes.erase(std::unique(nodes.begin(), nodes.end(),
+                                    [](double a, double b) { return std::abs(a - b) < 1e-12; }),
+                        nodes.end());
+        }
         for (std::size_t k = 0; k + 1 < nodes.size(); ++k)
             steps.push_back({static_cast<std::uint32_t>(pi), nodes[k], nodes[k + 1], {}, {}, 0, 0});
     }
@@ -714,8 +726,9 @@ void planChain(const std::vector<PathPiece>& pieces, std::size_t first, std::siz
         double prevU = s.ua;
         for (int k = 1; k <= kSamples; ++k) {
             const double u = s.ua + (s.ub - s.ua) * k / kSamples;
-            const int src = which(u, xs);
-            if (src != prevSrc) {
+            // Several changes may lie between two samples: find them one after the other, each
+            // new source read just past its boundary.
+            for (int guard = 0; guard < 8 && which(u, xs) != prevSrc; ++guard) {
                 double lo = prevU, hi = u;
                 for (int it = 0; it < 50; ++it) {
                     const double mid = 0.5 * (lo + hi);
@@ -724,8 +737,9 @@ void planChain(const std::vector<PathPiece>& pieces, std::size_t first, std::siz
                     else
                         hi = mid;
                 }
-                runs.push_back({hi, src});
-                prevSrc = src;
+                prevSrc = which(hi, xs);
+                runs.push_back({hi, prevSrc});
+                prevU = hi;
             }
             prevU = u;
         }
@@ -737,7 +751,29 @@ void planChain(const std::vector<PathPiece>& pieces, std::size_t first, std::siz
             const int src = runs[r].second;
             if (src == 2) {
                 // Follow the cap exactly (the paper's min(vsd, vlim) of §4.2); its time by
-                // quadrature, the cap being smooth and positive there.
+                // quadrature, the cap being smooth and positive there. Where the cap varies on
+                // a finer scale than the node scan saw (near-cusp spans), a stretch may turn out
+                // not followable: then its boundaries become nodes and the chain is planned
+                // again.
+                constexpr int kFollowChecks = 16;
+                bool prevOk = capFollowable(p, ra, bounds);
+                double prevU = ra;
+                for (int q = 1; q <= kFollowChecks; ++q) {
+                    const double uq = ra + (rb - ra) * q / kFollowChecks;
+                    const bool ok = capFollowable(p, uq, bounds);
+                    if (ok != prevOk || !ok) {
+                        followable = false;
+                        double lo = prevU, hi = uq;
+                        for (int it = 0; it < 40 && ok != prevOk; ++it) {
+                            const double mid = 0.5 * (lo + hi);
+                            (capFollowable(p, mid, bounds) == prevOk ? lo : hi) = mid;
+                        }
+                        extra[s.piece - first].push_back(lo);
+                        extra[s.piece - first].push_back(hi);
+                    }
+                    prevOk = ok;
+                    prevU = uq;
+                }
                 ProfileArc arc;
                 arc.piece = s.piece;
                 arc.u0 = ra;
@@ -770,6 +806,23 @@ void planChain(const std::vector<PathPiece>& pieces, std::size_t first, std::siz
                 arcs.push_back(arc);
             }
         }
+    }
+    return followable;
+}
+
+/// Plans pieces [first, last) that start and end at rest and join tangentially in between.
+void planChain(const std::vector<PathPiece>& pieces, std::size_t first, std::size_t last,
+               const SpeedBounds& bounds, std::vector<ProfileArc>& arcs, double& clock)
+{
+    constexpr int kRefinements = 6;
+    std::vector<std::vector<double>> extra(last - first);
+    const std::size_t arcsBefore = arcs.size();
+    const double clockBefore = clock;
+    for (int round = 0;; ++round) {
+        if (planChainOnce(pieces, first, last, bounds, arcs, clock, extra) || round == kRefinements)
+            return;
+        arcs.resize(arcsBefore);
+        clock = clockBefore;
     }
 }
 

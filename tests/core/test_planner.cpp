@@ -139,3 +139,79 @@ TEST(Planner, ArcMatchesTheOracle)
     EXPECT_NEAR(plan->time, oracle, 2e-3 * oracle);
     EXPECT_LE(worstAccelRatio(*plan), 1.0 + 2e-3);
 }
+
+#include "core/interpolation/interpolator.h"
+
+namespace {
+// Splits a span at its parameter midpoint (de Casteljau): the two halves join with C1.
+std::vector<PathPiece> splitSpan(const PathPiece& p, int levels)
+{
+    std::vector<PathPiece> out{p};
+    for (int l = 0; l < levels; ++l) {
+        std::vector<PathPiece> next;
+        for (const PathPiece& q : out) {
+            const Vec3 a = 0.5 * (q.bz.p0 + q.bz.p1), c = 0.5 * (q.bz.p1 + q.bz.p2), m = 0.5 * (a + c);
+            PathPiece left = q, right = q;
+            left.bz = {q.bz.p0, a, m};
+            right.bz = {m, c, q.bz.p2};
+            next.push_back(left);
+            next.push_back(right);
+        }
+        out.swap(next);
+    }
+    return out;
+}
+} // namespace
+
+TEST(Planner, TangentJunctionsDoNotStopAndMatchTheUnsplitSpan)
+{
+    std::mt19937 rng(9);
+    std::uniform_real_distribution<double> U(-20, 20);
+    const PlanOptions o = options();
+    for (int round = 0; round < 10; ++round) {
+        const PathPiece p = quadratic({0, 0, 0}, {U(rng), U(rng), 0.3 * U(rng)}, {U(rng), U(rng), 0.3 * U(rng)});
+        auto whole = planPieces({p}, o);
+        auto pieces = splitSpan(p, 3); // 8 C1 pieces, no stops between them
+        auto split = planPieces(pieces, o);
+        ASSERT_TRUE(whole.ok() && split.ok());
+        EXPECT_EQ(split->stops, 0u);
+        EXPECT_NEAR(split->time, whole->time, 1e-6 * whole->time) << "round " << round;
+        // Stopping at every junction, as the paper's per-curve planning does, is slower.
+        std::vector<PathPiece> stopping = pieces;
+        for (auto& q : stopping)
+            q.stopBefore = true;
+        auto stopped = planPieces(stopping, o);
+        ASSERT_TRUE(stopped.ok());
+        EXPECT_GT(stopped->time, split->time * 1.05) << "round " << round;
+    }
+}
+
+TEST(Interpolator, StreamFollowsThePlanWithinTheBounds)
+{
+    std::mt19937 rng(21);
+    std::uniform_real_distribution<double> U(-30, 30);
+    for (int round = 0; round < 10; ++round) {
+        PlanOptions o = options();
+        std::vector<PathPiece> pieces = splitSpan(
+            quadratic({0, 0, 0}, {U(rng), U(rng), 0.2 * U(rng)}, {U(rng), U(rng), 0.2 * U(rng)}, 120.0), 2);
+        pieces.push_back(quadratic(pieces.back().bz.p2, pieces.back().bz.p2 + Vec3(5, 0, 0),
+                                   pieces.back().bz.p2 + Vec3(10, 0, 0), 120.0));
+        pieces.back().stopBefore = true;
+        auto plan = planPieces(pieces, o);
+        ASSERT_TRUE(plan.ok());
+        const double T = 0.001;
+        std::vector<sp::interpolation::Setpoint> pts;
+        const auto stats = sp::interpolation::interpolate(*plan, T, [&](const auto& s) { pts.push_back(s); });
+        ASSERT_GE(pts.size(), 3u);
+        EXPECT_EQ(pts.size(), stats.points);
+        EXPECT_NEAR(pts.front().t, 0.0, 1e-15);
+        EXPECT_LT((pts.front().position - pieces.front().bz.p0).norm(), 1e-12);
+        EXPECT_LT((pts.back().position - pieces.back().bz.p2).norm(), 1e-12) << "the last lands on the end";
+        EXPECT_GE(pts.back().t, plan->time - 1e-12);
+        EXPECT_LT(pts.back().t, plan->time + T);
+        for (std::size_t i = 1; i < pts.size(); ++i)
+            EXPECT_NEAR(pts[i].t - pts[i - 1].t, T, 1e-12);
+        EXPECT_LE(stats.maxAxisAccRatio, 1.005) << "round " << round;
+        EXPECT_LE(stats.maxFeedRatio, 1.0 + 1e-9) << "round " << round;
+    }
+}
