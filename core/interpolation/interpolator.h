@@ -11,9 +11,9 @@ using geometry::Vec3;
 
 struct Setpoint {
     double t = 0.0;     ///< [s]
-    Vec3 position;      ///< [mm]
+    Vec3 position = Vec3::Zero(); ///< [mm]
     double speed = 0.0; ///< planned tangential speed [mm/s]
-    Vec3 acceleration;  ///< per axis, by second differences of the positions [mm/s²]
+    Vec3 acceleration = Vec3::Zero(); ///< per axis, by second differences [mm/s²]; 0 on the first
 };
 
 struct InterpolationStats {

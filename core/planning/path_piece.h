@@ -16,7 +16,7 @@ using geometry::Vec3;
 struct PathPiece {
     enum class Kind : std::uint8_t { Quadratic, Arc };
     Kind kind = Kind::Quadratic;
-    QuadraticBezier bz; ///< Quadratic: the span; a line has its middle point at the midpoint
+    QuadraticBezier bz{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()}; ///< Quadratic: the span; a line has its middle point at the midpoint
     // Arc: P(u) = center + r(u) (cos θ e1 + sin θ e2) + u·rise·normal, θ = theta0 + u·sweep,
     // r(u) = radius + u·radiusChange: the end radius of a G2/G3 may differ from the start's
     // within the reader's tolerance, and the radius is blended as LinuxCNC does, so that the

@@ -53,37 +53,61 @@ util::Expected<ReachabilityProfile> planByReachability(const ReachabilityProblem
 {
     if (!p.derivatives || !(p.u1 > p.u0) || p.steps < 1)
         return util::makeError(util::ErrorCode::InvalidOptions, "bad reachability problem");
-    const std::size_t n = p.steps;
-    const double du = (p.u1 - p.u0) / static_cast<double>(n);
-    std::vector<Vec3> d1(n + 1), d2(n + 1);
-    std::vector<double> xcap(n + 1);
+    // Grid: uniform between breaks, steps shared in proportion to the intervals' lengths.
+    std::vector<double> cuts{p.u0};
+    for (double b : p.breaks)
+        if (b > cuts.back() && b < p.u1)
+            cuts.push_back(b);
+    cuts.push_back(p.u1);
     ReachabilityProfile prof;
-    prof.u.resize(n + 1);
+    prof.u.push_back(p.u0);
+    for (std::size_t c = 0; c + 1 < cuts.size(); ++c) {
+        const double share = (cuts[c + 1] - cuts[c]) / (p.u1 - p.u0);
+        const std::size_t k = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(share * static_cast<double>(p.steps))));
+        for (std::size_t j = 1; j <= k; ++j)
+            prof.u.push_back(cuts[c] + (cuts[c + 1] - cuts[c]) * static_cast<double>(j) / static_cast<double>(k));
+    }
+    const std::size_t n = prof.u.size() - 1;
+    // Derivatives at each grid point from the right (for the step starting there) and from the
+    // left (for the step ending there).
+    std::vector<Vec3> d1(n + 1), d2(n + 1), d1L(n + 1), d2L(n + 1);
+    std::vector<double> xcap(n + 1);
+    auto eval = [&](double u, int side, Vec3& a, Vec3& b) {
+        if (p.sidedDerivatives)
+            p.sidedDerivatives(u, side, a, b);
+        else
+            p.derivatives(u, a, b);
+    };
     for (std::size_t i = 0; i <= n; ++i) {
-        prof.u[i] = p.u0 + du * static_cast<double>(i);
-        p.derivatives(prof.u[i], d1[i], d2[i]);
-        const double s2 = d1[i].squaredNorm();
-        double cap = s2 > 0.0 ? p.feed * p.feed / s2 : std::numeric_limits<double>::infinity();
-        for (int a = 0; a < 3; ++a)
-            if (d1[i][a] != 0.0)
-                cap = std::min(cap, p.velocity[a] * p.velocity[a] / (d1[i][a] * d1[i][a]));
+        eval(prof.u[i], +1, d1[i], d2[i]);
+        eval(prof.u[i], -1, d1L[i], d2L[i]);
+        double cap = std::numeric_limits<double>::infinity();
+        for (const auto* side : {&d1[i], &d1L[i]}) {
+            const double s2 = side->squaredNorm();
+            if (s2 > 0.0)
+                cap = std::min(cap, p.feed * p.feed / s2);
+            for (int a = 0; a < 3; ++a)
+                if ((*side)[a] != 0.0)
+                    cap = std::min(cap, p.velocity[a] * p.velocity[a] / ((*side)[a] * (*side)[a]));
+        }
         xcap[i] = cap;
     }
     auto speedToX = [&](double v, std::size_t i) { return v * v / d1[i].squaredNorm(); };
-    const double x0 = speedToX(p.v0, 0), xe = speedToX(p.ve, n);
+    const double x0 = speedToX(p.v0, 0), xe = p.ve * p.ve / d1L[n].squaredNorm();
 
     // Constraints of step i on (x_i, w): accelerations at both ends, x within its cap.
     auto stepConstraints = [&](std::size_t i, std::vector<Halfplane>& hs) {
+        const double du = prof.u[i + 1] - prof.u[i];
         hs.clear();
         for (int a = 0; a < 3; ++a) {
             const double A = p.acceleration[a];
             // at u_i: d2 x + d1 w
             hs.push_back({d2[i][a], d1[i][a], A});
             hs.push_back({-d2[i][a], -d1[i][a], A});
-            // at u_{i+1}: d2' (x + 2 w du) + d1' w
-            const double bw = 2.0 * du * d2[i + 1][a] + d1[i + 1][a];
-            hs.push_back({d2[i + 1][a], bw, A});
-            hs.push_back({-d2[i + 1][a], -bw, A});
+            // at u_{i+1}, from the left: d2' (x + 2 w du) + d1' w
+            const double bw = 2.0 * du * d2L[i + 1][a] + d1L[i + 1][a];
+            hs.push_back({d2L[i + 1][a], bw, A});
+            hs.push_back({-d2L[i + 1][a], -bw, A});
         }
         hs.push_back({-1.0, 0.0, 0.0});
         hs.push_back({1.0, 0.0, xcap[i]});
@@ -97,6 +121,7 @@ util::Expected<ReachabilityProfile> planByReachability(const ReachabilityProblem
     std::vector<Halfplane> hs;
     for (std::size_t i = n; i-- > 0;) {
         stepConstraints(i, hs);
+        const double du = prof.u[i + 1] - prof.u[i];
         hs.push_back({1.0, 2.0 * du, hi[i + 1]});   // x + 2 w du ≤ hi_{i+1}
         hs.push_back({-1.0, -2.0 * du, -lo[i + 1]}); // x + 2 w du ≥ lo_{i+1}
         if (!rangeOfX(hs, lo[i], hi[i]))
@@ -110,6 +135,7 @@ util::Expected<ReachabilityProfile> planByReachability(const ReachabilityProblem
     std::vector<double> x(n + 1);
     x[0] = std::clamp(x0, lo[0], hi[0]);
     for (std::size_t i = 0; i < n; ++i) {
+        const double du = prof.u[i + 1] - prof.u[i];
         stepConstraints(i, hs);
         double wlo = -std::numeric_limits<double>::infinity(), whi = -wlo;
         auto bound = [&](double b, double rhs) { // b w ≤ rhs
@@ -127,9 +153,10 @@ util::Expected<ReachabilityProfile> planByReachability(const ReachabilityProblem
     }
     prof.speed.resize(n + 1);
     for (std::size_t i = 0; i <= n; ++i)
-        prof.speed[i] = std::sqrt(std::max(0.0, x[i])) * d1[i].norm();
+        prof.speed[i] = std::sqrt(std::max(0.0, x[i])) * (i == n ? d1L[i] : d1[i]).norm();
     double t = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
+        const double du = prof.u[i + 1] - prof.u[i];
         const double r = std::sqrt(std::max(0.0, x[i])) + std::sqrt(std::max(0.0, x[i + 1]));
         if (r <= 0.0)
             return util::makeError(util::ErrorCode::BadInput, "the motion stops inside the path");

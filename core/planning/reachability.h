@@ -25,6 +25,11 @@ using geometry::Vec3;
 struct ReachabilityProblem {
     /// First and second derivative of the path with respect to its parameter at u.
     std::function<void(double u, Vec3& d1, Vec3& d2)> derivatives;
+    /// Interior parameters where the second derivative jumps (the knots of a spline): grid
+    /// points are placed on them, and `sidedDerivatives` (when set) gives the one-sided limits
+    /// there (side −1 from the left, +1 from the right), so the bounds hold on both sides.
+    std::vector<double> breaks;
+    std::function<void(double u, int side, Vec3& d1, Vec3& d2)> sidedDerivatives;
     double u0 = 0.0, u1 = 1.0;       ///< parameter range
     std::size_t steps = 1000;        ///< grid steps
     Vec3 acceleration{3000, 3000, 1000}; ///< axis bounds [mm/s²]

@@ -54,8 +54,8 @@ TEST(Corpus, EveryProgramReadsAndFitsWithinTolerance)
                      << " (set SPLINEPOST_TESTDATA to the shared testdata folder)";
     sp::pipeline::PipelineOptions o;
     o.tolerance = 0.01;
-    std::printf("%-24s %8s %8s %8s %8s %8s %9s %9s %9s\n", "program", "G01", "splines", "pieces",
-                "lines", "DP", "ratio", "piece", "vs DP");
+    std::printf("%-24s %8s %8s %8s %8s %8s %9s %9s %9s %10s %7s %8s\n", "program", "G01", "splines",
+                "pieces", "lines", "DP", "ratio", "piece", "vs DP", "cycle [s]", "stops", "acc");
     for (const auto& path : programs) {
         SCOPED_TRACE(path.string());
         auto r = sp::pipeline::runPipeline(path.string(), o);
@@ -66,12 +66,19 @@ TEST(Corpus, EveryProgramReadsAndFitsWithinTolerance)
         EXPECT_LE(fs.maxDeviation, o.tolerance);
         // Never more elements than a polyline simplifier keeps at the same tolerance.
         EXPECT_LE(fs.pieces + fs.lines, fs.douglasPeuckerSegments);
-        std::printf("%-24s %8zu %8zu %8zu %8zu %8zu %9.2f %9.2f %9.3f\n",
+        // Planned and interpolated within the bounds (issue: axis bound by at most 0.5%).
+        const auto& ip = r->interpolation;
+        EXPECT_GT(r->plan.time, 0.0);
+        EXPECT_LE(ip.maxAxisAccRatio, 1.005);
+        EXPECT_LE(ip.maxFeedRatio, 1.0 + 1e-6);
+        EXPECT_NEAR(ip.duration, r->plan.time, o.machine.period);
+        std::printf("%-24s %8zu %8zu %8zu %8zu %8zu %9.2f %9.2f %9.3f %10.2f %7zu %8.4f\n",
                     path.filename().string().c_str(), ps.g01Segments, fs.splines, fs.pieces, fs.lines,
                     fs.douglasPeuckerSegments,
                     fs.splines ? double(ps.g01Segments) / double(fs.splines) : 0.0,
                     fs.pieces ? double(ps.g01Segments) / double(fs.pieces) : 0.0,
-                    fs.douglasPeuckerSegments ? double(fs.pieces + fs.lines) / double(fs.douglasPeuckerSegments) : 0.0);
+                    fs.douglasPeuckerSegments ? double(fs.pieces + fs.lines) / double(fs.douglasPeuckerSegments) : 0.0,
+                    r->plan.time, r->plan.stops, ip.maxAxisAccRatio);
     }
 }
 

@@ -2,6 +2,8 @@
 #include "core/pipeline/pipeline.h"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 using nlohmann::json;
@@ -31,6 +33,15 @@ TEST(Pipeline, SampleFitsWithinToleranceAndCompresses)
         EXPECT_TRUE(report["fit"].contains(key)) << key;
     for (const char* key : {"path", "lines", "motion_blocks", "g01_segments", "points"})
         EXPECT_TRUE(report["input"].contains(key)) << key;
+    for (const char* key : {"cycle_time_s", "feed_time_s", "interpolation_points", "max_axis_acc_ratio",
+                            "max_feed_ratio", "seconds", "machine"})
+        EXPECT_TRUE(report["plan"].contains(key)) << key;
+    EXPECT_LE(report["plan"]["max_axis_acc_ratio"].get<double>(), 1.005);
+    EXPECT_GT(report["plan"]["cycle_time_s"].get<double>(), report["plan"]["feed_time_s"].get<double>() * 0.999);
+    // Every setpoint is a period apart, so the count follows from the cycle time.
+    EXPECT_NEAR(report["plan"]["interpolation_points"].get<double>(),
+                std::ceil(report["plan"]["cycle_time_s"].get<double>() / o.machine.period) + 1, 1.0);
+    EXPECT_EQ(report["plan"]["machine"]["format"], "splinepost-machine");
 }
 
 TEST(Pipeline, PathJsonChainsAndCoversTheProgram)

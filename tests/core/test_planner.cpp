@@ -215,3 +215,70 @@ TEST(Interpolator, StreamFollowsThePlanWithinTheBounds)
         EXPECT_LE(stats.maxFeedRatio, 1.0 + 1e-9) << "round " << round;
     }
 }
+
+#include "core/fitting/fitter.h"
+
+TEST(Planner, FittedSplinesMatchTheOracle)
+{
+    // Random smooth paths, fitted; each multi-span spline is planned as its chain of spans and
+    // by the oracle in the spline's own (C1) parameter.
+    std::mt19937 rng(31);
+    std::normal_distribution<double> turn(0.0, 0.12);
+    int compared = 0;
+    for (int round = 0; round < 12; ++round) {
+        std::vector<Vec3> pts{Vec3::Zero()};
+        double heading = 0, climb = 0;
+        for (int i = 0; i < 300; ++i) {
+            heading += turn(rng);
+            climb = 0.95 * climb + 0.3 * turn(rng);
+            pts.push_back(pts.back() + 0.4 * Vec3(std::cos(heading), std::sin(heading), climb));
+        }
+        sp::fitting::FittedPath path;
+        sp::fitting::FitOptions fo;
+        fo.tolerance = 0.01;
+        fo.method = round % 2 ? sp::fitting::FitMethod::Paper : sp::fitting::FitMethod::Approximate;
+        sp::fitting::fitPolyline(pts, fo, path);
+        for (const auto& spline : path.splines) {
+            const auto spans = spline.toBezier();
+            if (spans.size() < 2)
+                continue;
+            std::vector<PathPiece> pieces;
+            std::vector<double> starts, lengths;
+            for (std::size_t i = 0; i < spans.size(); ++i) {
+                pieces.push_back(quadratic(spans[i].p0, spans[i].p1, spans[i].p2, 80.0));
+                starts.push_back(spline.spanStart(i));
+                lengths.push_back(spline.spanEnd(i) - spline.spanStart(i));
+            }
+            PlanOptions o = options();
+            auto plan = planPieces(pieces, o);
+            ASSERT_TRUE(plan.ok());
+            EXPECT_EQ(plan->stops, 0u) << "a C1 spline is one chain";
+            ReachabilityProblem rp;
+            rp.sidedDerivatives = [&](double U, int side, Vec3& d1, Vec3& d2) {
+                std::size_t i = 0;
+                // At a knot, the left side belongs to the span ending there.
+                while (i + 1 < spans.size() &&
+                       (side < 0 ? U > starts[i] + lengths[i] : U >= starts[i] + lengths[i]))
+                    ++i;
+                const double h = lengths[i];
+                const double u = std::clamp((U - starts[i]) / h, 0.0, 1.0);
+                d1 = spans[i].derivative(u) / h;
+                d2 = spans[i].secondDerivative() / (h * h);
+            };
+            rp.derivatives = [&](double U, Vec3& d1, Vec3& d2) { rp.sidedDerivatives(U, 1, d1, d2); };
+            for (std::size_t i = 1; i < spans.size(); ++i)
+                rp.breaks.push_back(starts[i]);
+            rp.u0 = spline.startParameter();
+            rp.u1 = spline.endParameter();
+            rp.steps = 40000;
+            rp.acceleration = o.bounds.acceleration;
+            rp.feed = 80.0;
+            auto oracle = planByReachability(rp);
+            ASSERT_TRUE(oracle.ok());
+            EXPECT_NEAR(plan->time, oracle->time, 1e-3 * oracle->time) << "round " << round;
+            EXPECT_LE(worstAccelRatio(*plan), 1.0 + 1e-3) << "round " << round;
+            ++compared;
+        }
+    }
+    EXPECT_GT(compared, 5);
+}
