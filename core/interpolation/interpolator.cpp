@@ -10,14 +10,34 @@ using planning::ProfileArc;
 
 namespace {
 
-// The parameter on `arc` reached at time t (arc.t0 ≤ t ≤ arc.t1).
-double solveParameter(const Plan& plan, const ProfileArc& arc, double t, double guess)
+// Time from ua to ub on a stretch that follows the speed cap: 3-point Gauss–Legendre, accurate
+// over the short intervals of one period (the cap is smooth and positive there).
+double capTimeBetween(const Plan& plan, const ProfileArc& arc, double ua, double ub)
 {
-    const double target = t - arc.t0;
-    double lo = arc.u0, hi = arc.u1;
+    static const double xg[3] = {-0.7745966692414834, 0.0, 0.7745966692414834};
+    static const double wg[3] = {0.5555555555555556, 0.8888888888888888, 0.5555555555555556};
+    const double m = 0.5 * (ua + ub), h = 0.5 * (ub - ua);
+    double sum = 0.0;
+    for (int i = 0; i < 3; ++i)
+        sum += wg[i] / std::sqrt(planning::arcX(plan, arc, m + h * xg[i]));
+    return h * sum;
+}
+
+// The parameter on `arc` reached at time t (arc.t0 <= t <= arc.t1). On integration curves the
+// time law is closed form (from the arc's start); on cap stretches it is integrated from
+// (uBase, tBase), the previous setpoint on the same stretch, or the stretch's start.
+double solveParameter(const Plan& plan, const ProfileArc& arc, double t, double guess,
+                      double uBase, double tBase)
+{
+    const bool cap = arc.axis < 0;
+    auto timeAt = [&](double u) {
+        return cap ? tBase + capTimeBetween(plan, arc, uBase, u)
+                   : arc.t0 + planning::arcTimeTo(plan, arc, u);
+    };
+    double lo = cap ? uBase : arc.u0, hi = arc.u1;
     double u = std::clamp(guess, lo, hi);
     for (int it = 0; it < 60; ++it) {
-        const double f = planning::arcTimeTo(plan, arc, u) - target;
+        const double f = timeAt(u) - t;
         if (std::abs(f) <= 1e-13)
             return u;
         if (f > 0.0)
@@ -47,6 +67,8 @@ InterpolationStats interpolate(const Plan& plan, double period,
     const std::size_t last = static_cast<std::size_t>(std::ceil(plan.time / period - 1e-9));
     std::size_t ai = 0;
     double u = plan.arcs.front().u0;
+    std::size_t baseArc = static_cast<std::size_t>(-1);
+    double uBase = 0.0, tBase = 0.0;
     Setpoint prev2, prev1;
     std::size_t count = 0;
     auto emit = [&](const Setpoint& s) {
@@ -84,7 +106,14 @@ InterpolationStats interpolate(const Plan& plan, double period,
             Vec3 d1, d2;
             piece.derivatives(u, d1, d2);
             const double guess = u + prev1.speed * period / std::max(d1.norm(), 1e-300);
-            u = solveParameter(plan, arc, t, guess);
+            if (baseArc != ai) {
+                baseArc = ai;
+                uBase = arc.u0;
+                tBase = arc.t0;
+            }
+            u = solveParameter(plan, arc, t, guess, uBase, tBase);
+            uBase = u;
+            tBase = t;
             piece.derivatives(u, d1, d2);
             s.position = piece.point(u);
             s.speed = d1.norm() * std::sqrt(std::max(0.0, planning::arcX(plan, arc, u)));
