@@ -5,3 +5,7 @@ target_link_libraries(splinepost_bench PRIVATE splinepost_core splinepost_testge
 
 add_executable(splinepost_make_raster make_raster.cpp)
 target_link_libraries(splinepost_make_raster PRIVATE splinepost_testgen splinepost_warnings)
+
+add_executable(splinepost_bench_plan bench_plan.cpp)
+target_link_libraries(splinepost_bench_plan PRIVATE splinepost_core splinepost_testgen benchmark::benchmark
+                      splinepost_warnings)
