@@ -5,6 +5,9 @@ add_library(splinepost_testgen STATIC tools/program_generator.cpp)
 target_include_directories(splinepost_testgen PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(splinepost_testgen PRIVATE splinepost_warnings)
 
+add_executable(splinepost_json_compare tools/json_compare.cpp)
+target_link_libraries(splinepost_json_compare PRIVATE nlohmann_json::nlohmann_json splinepost_warnings)
+
 add_executable(splinepost_make_sample tools/make_sample.cpp)
 target_link_libraries(splinepost_make_sample PRIVATE splinepost_testgen splinepost_warnings)
 
@@ -45,6 +48,7 @@ foreach(case_dir ${cli_cases})
     get_filename_component(case ${case_dir} NAME)
     add_test(NAME cli_${case}
       COMMAND ${CMAKE_COMMAND} -DSPLINEPOST=$<TARGET_FILE:splinepost> -DCASE_DIR=${case_dir}
+              -DJSON_COMPARE=$<TARGET_FILE:splinepost_json_compare>
               -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli/${case}
               -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_case.cmake)
     set_tests_properties(cli_${case} PROPERTIES LABELS cli)

@@ -255,7 +255,7 @@ double nextEvent(const PathPiece& p, const Curve& c, double u, double dir, doubl
     Vec3 d1s, d2s;
     p.derivatives(u, d1s, d2s);
     const double hpSign = d1s[H] > 0 ? 1.0 : -1.0;
-    constexpr int kSamples = 12;
+    constexpr int kSamples = 8;
     double prev = u;
     for (int k = 1; k <= kSamples; ++k) {
         const double v = u + (uEnd - u) * k / kSamples;
@@ -264,7 +264,7 @@ double nextEvent(const PathPiece& p, const Curve& c, double u, double dir, doubl
         const bool bad = violation(v) > 1e-12 || d1[H] * hpSign <= 0.0;
         if (bad) {
             double lo = prev, hi = v;
-            for (int it = 0; it < 45; ++it) {
+            for (int it = 0; it < 36; ++it) { // 2^-36 of the interval: below any setpoint's effect
                 const double mid = 0.5 * (lo + hi);
                 Vec3 e1, e2;
                 p.derivatives(mid, e1, e2);

@@ -5,7 +5,8 @@
 #   expected_exit    the exit status
 #   expected_stdout  (optional) exact standard output
 #   expected_stderr  (optional) exact standard error, @CASE@ substituted
-#   expected_output  (optional) exact content of @WORK@/out
+#   expected_output  (optional) exact content of @WORK@/out; expected_output.json instead: the
+#                    same JSON, numbers within a relative 1e-9 (splinepost_json_compare)
 #   expected_absent  (optional) names of files in @WORK@ that must not exist afterwards
 file(REMOVE_RECURSE ${WORK_DIR})
 file(MAKE_DIRECTORY ${WORK_DIR})
@@ -47,6 +48,13 @@ if(EXISTS ${CASE_DIR}/expected_output)
     if(NOT got STREQUAL want)
       string(APPEND failed "output differs from expected_output\n--- got\n${got}---\n")
     endif()
+  endif()
+endif()
+if(EXISTS ${CASE_DIR}/expected_output.json)
+  execute_process(COMMAND ${JSON_COMPARE} ${CASE_DIR}/expected_output.json ${WORK_DIR}/out
+    RESULT_VARIABLE cmp_rc ERROR_VARIABLE cmp_err)
+  if(NOT cmp_rc EQUAL 0)
+    string(APPEND failed "output differs from expected_output.json: ${cmp_err}\n")
   endif()
 endif()
 if(EXISTS ${CASE_DIR}/expected_absent)
