@@ -603,11 +603,10 @@ double capX(const PathPiece& piece, double u, const SpeedBounds& bounds)
     return s2 > 0.0 ? v * v / s2 : 0.0;
 }
 
-double arcX(const Plan& plan, const ProfileArc& arc, double u)
+namespace {
+// The integration curve a profile arc stores.
+Curve curveOf(const ProfileArc& arc)
 {
-    const PathPiece& p = plan.pieces[arc.piece];
-    if (arc.axis < 0)
-        return capX(p, u, plan.bounds);
     Curve c;
     c.axis = arc.axis;
     c.sign = arc.sign;
@@ -615,22 +614,20 @@ double arcX(const Plan& plan, const ProfileArc& arc, double u)
     c.uRef = arc.uRef;
     c.h2Ref = arc.h2Ref;
     c.singular = arc.singular;
-    return curveX(p, c, u);
+    return c;
+}
+} // namespace
+
+double arcX(const Plan& plan, const ProfileArc& arc, double u)
+{
+    const PathPiece& p = plan.pieces[arc.piece];
+    return arc.axis < 0 ? capX(p, u, plan.bounds) : curveX(p, curveOf(arc), u);
 }
 
 double arcTimeTo(const Plan& plan, const ProfileArc& arc, double u)
 {
     const PathPiece& p = plan.pieces[arc.piece];
-    if (arc.axis < 0)
-        return capTime(p, plan.bounds, arc.u0, u);
-    Curve c;
-    c.axis = arc.axis;
-    c.sign = arc.sign;
-    c.accel = arc.accel;
-    c.uRef = arc.uRef;
-    c.h2Ref = arc.h2Ref;
-    c.singular = arc.singular;
-    return curveTime(p, c, arc.u0, u);
+    return arc.axis < 0 ? capTime(p, plan.bounds, arc.u0, u) : curveTime(p, curveOf(arc), arc.u0, u);
 }
 
 namespace {
