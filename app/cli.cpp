@@ -1,5 +1,6 @@
 #include "app/cli.h"
 
+#include "core/export/gcode_writer.h"
 #include "core/export/path_json.h"
 #include "core/export/setpoints_csv.h"
 #include "core/pipeline/pipeline.h"
@@ -82,8 +83,9 @@ int runCli()
                                           QStringLiteral("FILE"));
     const QCommandLineOption formatOption(
         QStringLiteral("format"),
-        QStringLiteral("Output format: json (path JSON with the planned speed) or setpoints "
-                       "(CSV t,x,y,z,speed,ax,ay,az, one row per period). Default: json."),
+        QStringLiteral("Output format: fanuc (G06.2 NURBS), linuxcnc (G5.1), g01 (normalised "
+                       "G01), json (path JSON with the planned speed) or setpoints (CSV "
+                       "t,x,y,z,speed,ax,ay,az, one row per period). Default: json."),
         QStringLiteral("FORMAT"), QStringLiteral("json"));
     const QCommandLineOption toleranceOption(
         QStringLiteral("tolerance"),
@@ -125,11 +127,15 @@ int runCli()
         QStringLiteral("ignore-program-feed"),
         QStringLiteral("Plan every cutting move at the machine's maximum feed (for programs whose "
                        "F words are placeholders)."));
+    const QCommandLineOption precisionOption(
+        QStringLiteral("precision"),
+        QStringLiteral("Decimals of G-code output. Default: 4 in mm programs, 5 in inch."),
+        QStringLiteral("N"));
     const QCommandLineOption quietOption({QStringLiteral("q"), QStringLiteral("quiet")},
                                          QStringLiteral("No summary line, no progress."));
     parser.addOptions({cliOption, outputOption, formatOption, toleranceOption, reportOption,
                        machineOption, accOption, feedOption, alphaOption, breakOption, methodOption, periodOption, chordOption,
-                       ignoreFeedOption, quietOption});
+                       ignoreFeedOption, precisionOption, quietOption});
     parser.addPositionalArgument(QStringLiteral("INPUT"), QStringLiteral("G-code program to read."));
 
     if (!parser.parse(QCoreApplication::arguments()))
@@ -147,8 +153,16 @@ int runCli()
         return usageError(inputs.isEmpty() ? "missing INPUT" : "exactly one INPUT expected");
     const std::string input = inputs.front().toStdString();
     const std::string format = parser.value(formatOption).toStdString();
-    if (format != "json" && format != "setpoints")
-        return usageError("unknown --format '" + format + "' (json or setpoints)");
+    const bool gcodeFormat = format == "fanuc" || format == "linuxcnc" || format == "g01";
+    if (format != "json" && format != "setpoints" && !gcodeFormat)
+        return usageError("unknown --format '" + format + "' (fanuc, linuxcnc, g01, json or setpoints)");
+    int precision = -1;
+    if (parser.isSet(precisionOption)) {
+        bool ok = false;
+        precision = parser.value(precisionOption).toInt(&ok);
+        if (!ok || precision < 0 || precision > 9)
+            return usageError("--precision needs a number of decimals from 0 to 9");
+    }
     if (!parser.isSet(outputOption) && !parser.isSet(reportOption))
         return usageError("nothing to write: give -o OUTPUT and/or --report FILE");
 
@@ -230,15 +244,46 @@ int runCli()
             std::fprintf(stderr, "%s\n", written.error().message.c_str());
         return written.ok();
     };
+    pipeline::OutputSummary outSummary;
     if (parser.isSet(outputOption)) {
-        const std::string text =
-            format == "setpoints"
-                ? exporting::setpointsToCsv(result->plan, options.machine.period)
-                : exporting::pathToJson(result->program, result->path, options.tolerance, &result->plan);
+        std::string text;
+        if (format == "setpoints") {
+            text = exporting::setpointsToCsv(result->plan, options.machine.period);
+        } else if (format == "json") {
+            text = exporting::pathToJson(result->program, result->path, options.tolerance, &result->plan);
+        } else {
+            exporting::GcodeWriteOptions go;
+            go.dialect = format == "fanuc" ? exporting::GcodeDialect::Fanuc
+                         : format == "linuxcnc" ? exporting::GcodeDialect::LinuxCnc
+                                                : exporting::GcodeDialect::G01;
+            go.precision = precision;
+            char header[256];
+            std::snprintf(header, sizeof header,
+                          "SplinePost %s, format %s, tolerance %g mm, machine: A %g %g %g mm/s2, F %g mm/min",
+                          SPLINEPOST_VERSION, format.c_str(), options.tolerance,
+                          options.machine.acceleration.x(), options.machine.acceleration.y(),
+                          options.machine.acceleration.z(),
+                          options.machine.maxFeed * util::kSecondsPerMinute);
+            go.headerComment = header;
+            const exporting::GcodeWriteResult gw = exporting::writeGcode(result->program, result->path, go);
+            text = gw.text;
+            outSummary.blocks = gw.motionBlocks;
+            outSummary.zFallbackSplines = gw.zFallbackSplines;
+            outSummary.knotFallbackSplines = gw.knotFallbackSplines;
+            if (gw.zFallbackSplines > 0)
+                std::fprintf(stderr, "splinepost: warning: %zu splines move in Z; LinuxCNC's G5.1 "
+                                     "is XY only, so they keep their G1 blocks\n",
+                             gw.zFallbackSplines);
+        }
         if (!write(outputOption, text))
             return kExitCantCreate;
+        outSummary.written = true;
+        outSummary.path = parser.value(outputOption).toStdString();
+        outSummary.format = format;
+        outSummary.bytes = text.size();
     }
-    if (parser.isSet(reportOption) && !write(reportOption, pipeline::makeReport(*result, options)))
+    if (parser.isSet(reportOption) &&
+        !write(reportOption, pipeline::makeReport(*result, options, &outSummary)))
         return kExitCantCreate;
     if (!quiet) {
         const auto& ps = result->programStats;

@@ -24,6 +24,7 @@ add_library(splinepost_core STATIC
   interpolation/interpolator.cpp
   export/path_json.cpp
   export/setpoints_csv.cpp
+  export/gcode_writer.cpp
   pipeline/pipeline.cpp
 )
 target_include_directories(splinepost_core PUBLIC ${PROJECT_SOURCE_DIR})

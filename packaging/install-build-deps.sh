@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages SplinePost builds and tests with, when any is missing.
 # Runs apt-get as root (directly, or through sudo when not root). Safe to run repeatedly.
+# linuxcnc-uspace brings rs274, LinuxCNC's standalone interpreter, which the tests use as a real
+# client of the linuxcnc export (installed without its recommends).
 set -euo pipefail
 
 packages=(
@@ -8,6 +10,7 @@ packages=(
   qtbase5-dev libqt5charts5-dev qttools5-dev qttools5-dev-tools
   libeigen3-dev libassimp-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  linuxcnc-uspace
 )
 
 missing=()

@@ -23,6 +23,7 @@ add_executable(splinepost_core_tests
   core/test_planning_oracle.cpp
   core/test_vlc.cpp
   core/test_planner.cpp
+  core/test_gcode_writer.cpp
 )
 target_link_libraries(splinepost_core_tests PRIVATE splinepost_core splinepost_testgen GTest::gtest
                       splinepost_warnings)
@@ -54,6 +55,14 @@ foreach(case_dir ${cli_cases})
     set_tests_properties(cli_${case} PROPERTIES LABELS cli)
   endif()
 endforeach()
+
+# LinuxCNC's rs274 reads our linuxcnc exports of the corpus (skipped without rs274 or corpus).
+add_test(NAME rs274_reads_linuxcnc_exports
+  COMMAND ${CMAKE_COMMAND} -DSPLINEPOST=$<TARGET_FILE:splinepost>
+          -DTESTDATA=${PROJECT_SOURCE_DIR}/../shared/testdata
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/rs274
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/rs274_check.cmake)
+set_tests_properties(rs274_reads_linuxcnc_exports PROPERTIES LABELS cli SKIP_RETURN_CODE 77 TIMEOUT 900)
 
 if(SPLINEPOST_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -34,6 +34,15 @@ enum BlockFlag : std::uint8_t {
     kBlockDelete = 1u << 0, ///< starts with `/`; executed (the switch is off by default)
     kExtraWords = 1u << 1,  ///< a motion block that carries words other than G0-G3, axes, IJKR, F, N
     kHasComment = 1u << 2,  ///< the line carries a comment
+    kInchUnits = 1u << 3,   ///< G20 in force after this block
+    kIncremental = 1u << 4, ///< G91 in force after this block
+    kExplicitMotion = 1u << 5, ///< the block writes its motion G code (G0/G1/G2/G3) itself
+};
+
+/// Modal state after a block, for writers that insert blocks of their own.
+struct BlockModal {
+    std::uint8_t plane = 0;  ///< Plane as integer
+    std::uint8_t motion = 0; ///< 0 none, 1 G0, 2 G1, 3 G2, 4 G3
 };
 
 /// One source line.
@@ -44,6 +53,7 @@ struct Block {
     std::int32_t motion = -1;     ///< index into Program::motions, or −1
     BlockKind kind = BlockKind::Empty;
     std::uint8_t flags = 0; ///< BlockFlag bits
+    BlockModal modal;       ///< plane and motion mode in force after the block
 };
 
 /// Arc geometry of a G2/G3 motion.

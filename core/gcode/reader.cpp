@@ -491,8 +491,19 @@ bool Reader::run(const util::ProgressSink* progress, const util::CancelToken* ca
                 else if (!executeLine(block))
                     m_params.discardPending();
                 m_params.commit();
+                for (int g = 0; g < m_words.gCount; ++g) {
+                    const int code = m_words.gCodes[static_cast<std::size_t>(g)];
+                    if (code == 0 || code == 10 || code == 20 || code == 30)
+                        block.flags |= kExplicitMotion;
+                }
             }
         }
+        if (m_state.inch)
+            block.flags |= kInchUnits;
+        if (!m_state.absolute)
+            block.flags |= kIncremental;
+        block.modal.plane = static_cast<std::uint8_t>(m_state.plane);
+        block.modal.motion = static_cast<std::uint8_t>(m_state.motion < 0 ? 0 : m_state.motion / 10 + 1);
         m_program.blocks.push_back(block);
         if (m_errors.size() >= m_options.maxErrors)
             return false;

@@ -95,7 +95,8 @@ util::Expected<PipelineResult> runPipeline(const std::string& inputPath,
     return result;
 }
 
-std::string makeReport(const PipelineResult& r, const PipelineOptions& options)
+std::string makeReport(const PipelineResult& r, const PipelineOptions& options,
+                       const OutputSummary* output)
 {
     using nlohmann::json;
     const auto& ps = r.programStats;
@@ -155,6 +156,17 @@ std::string makeReport(const PipelineResult& r, const PipelineOptions& options)
         {"seconds", r.planSeconds},
         {"machine", json::parse(planning::machineProfileToJson(options.machine))},
     };
+    if (output != nullptr && output->written) {
+        j["output"] = {{"path", output->path}, {"format", output->format}, {"bytes", output->bytes}};
+        const bool gcode = output->format == "fanuc" || output->format == "linuxcnc" || output->format == "g01";
+        if (gcode) {
+            j["output"]["blocks"] = output->blocks;
+            j["output"]["z_fallback_splines"] = output->zFallbackSplines;
+            j["output"]["knot_fallback_splines"] = output->knotFallbackSplines;
+            j["compression"] = {{"block_ratio", ratio(ps.motionBlocks, output->blocks)},
+                                {"byte_ratio", ratio(r.program.text.size(), output->bytes)}};
+        }
+    }
     return j.dump(2) + "\n";
 }
 

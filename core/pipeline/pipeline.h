@@ -55,7 +55,18 @@ util::Expected<PipelineResult> runPipelineOnProgram(gcode::Program program,
                                                     const util::ProgressSink* progress = nullptr,
                                                     const util::CancelToken* cancel = nullptr);
 
+/// What was written, for the report's `output` and `compression` sections.
+struct OutputSummary {
+    bool written = false;
+    std::string path, format;
+    std::size_t bytes = 0;
+    std::size_t blocks = 0; ///< motion blocks written (G-code formats)
+    std::size_t zFallbackSplines = 0;
+    std::size_t knotFallbackSplines = 0;
+};
+
 /// The run report (JSON text; fields documented in the README).
-std::string makeReport(const PipelineResult& result, const PipelineOptions& options);
+std::string makeReport(const PipelineResult& result, const PipelineOptions& options,
+                       const OutputSummary* output = nullptr);
 
 } // namespace sp::pipeline

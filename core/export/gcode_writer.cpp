@@ -1,0 +1,283 @@
+#include "core/export/gcode_writer.h"
+
+#include "core/util/tolerances.h"
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+namespace sp::exporting {
+
+using geometry::Vec3;
+using gcode::Block;
+using gcode::BlockKind;
+using gcode::MotionType;
+
+namespace {
+
+class Writer {
+public:
+    Writer(const gcode::Program& program, const fitting::FittedPath& path,
+           const GcodeWriteOptions& options)
+        : m_program(program), m_path(path), m_opt(options)
+    {
+    }
+
+    GcodeWriteResult run();
+
+private:
+    // A coordinate in the program's units at block b, as written [units].
+    std::string number(double mm, bool inch) const
+    {
+        const int decimals = m_opt.precision >= 0 ? m_opt.precision : (inch ? 5 : 4);
+        const double v = inch ? mm / util::kMmPerInch : mm;
+        const double scale = std::pow(10.0, decimals);
+        double r = std::round(v * scale) / scale;
+        if (r == 0.0)
+            r = 0.0; // no "-0."
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%.*f", decimals, r);
+        // Trailing zeros carry nothing: "12.5000" → "12.5", "3.0000" → "3."
+        std::string s(buf);
+        if (s.find('.') != std::string::npos) {
+            while (!s.empty() && s.back() == '0')
+                s.pop_back();
+        }
+        return s;
+    }
+    std::string axes(const Vec3& p, std::uint32_t block) const
+    {
+        const Block& b = m_program.blocks[block];
+        const bool inch = b.flags & gcode::kInchUnits;
+        const Vec3 q = p - offsetAt(block);
+        return "X" + number(q.x(), inch) + " Y" + number(q.y(), inch) + " Z" + number(q.z(), inch);
+    }
+    std::string feedWord(double mmPerSecond, std::uint32_t block) const
+    {
+        if (!(mmPerSecond > 0.0))
+            return {};
+        const bool inch = m_program.blocks[block].flags & gcode::kInchUnits;
+        const double perMin = mmPerSecond * util::kSecondsPerMinute / (inch ? util::kMmPerInch : 1.0);
+        // Fixed notation (controllers read no exponents), 3 decimals, trailing zeros dropped.
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%.3f", perMin);
+        std::string f(buf);
+        while (f.back() == '0')
+            f.pop_back();
+        if (f.back() == '.')
+            f.pop_back();
+        return " F" + f;
+    }
+    Vec3 offsetAt(std::uint32_t block) const
+    {
+        Vec3 off = Vec3::Zero();
+        for (const auto& c : m_program.offsetChanges)
+            if (c.block <= block)
+                off = c.offset;
+        return off;
+    }
+    void line(const std::string& s)
+    {
+        m_out.text += s;
+        m_out.text += '\n';
+    }
+    void writeOriginal(std::size_t b)
+    {
+        const Block& blk = m_program.blocks[b];
+        if (m_modalLost && blk.kind == BlockKind::Motion && !(blk.flags & gcode::kExplicitMotion)) {
+            // A spline block changed the modal motion: restore the program's own before a
+            // block that relies on it.
+            static const char* kModes[] = {"", "G0", "G1", "G2", "G3"};
+            line(kModes[blk.modal.motion]);
+        }
+        if (blk.kind == BlockKind::Motion || (blk.flags & gcode::kExplicitMotion))
+            m_modalLost = false;
+        line(std::string(m_program.blockText(b)));
+        if (blk.kind == BlockKind::Motion && movesAtFeed(static_cast<std::size_t>(blk.motion)))
+            ++m_out.motionBlocks;
+    }
+    // A G1/G2/G3 that moves: what input.motion_blocks counts, so that the block ratio compares
+    // like with like.
+    bool movesAtFeed(std::size_t mi) const
+    {
+        const auto& m = m_program.motions[mi];
+        if (m.type == MotionType::Rapid)
+            return false;
+        return m.type != MotionType::Linear ||
+               (m.end - m_program.motionStart(mi)).norm() > util::kSamePointMm;
+    }
+    bool writeSpline(const fitting::PathSegment& seg, std::uint32_t block);
+    void writeLine(const fitting::PathSegment& seg, std::uint32_t block)
+    {
+        line("G1 " + axes(seg.end, block) + feedWord(seg.feed, block));
+        ++m_out.motionBlocks;
+        m_modalLost = false;
+    }
+    // Wrap an inserted block so it is read in absolute G17 coordinates, as written.
+    void enterAbsolute(std::uint32_t block, bool needXY)
+    {
+        const Block& b = m_program.blocks[block];
+        m_restore.clear();
+        if (b.flags & gcode::kIncremental) {
+            line("G90");
+            m_restore += "G91\n";
+        }
+        if (needXY && b.modal.plane != static_cast<std::uint8_t>(gcode::Plane::XY)) {
+            line("G17");
+            static const char* kPlanes[] = {"G17", "G18", "G19"};
+            m_restore += std::string(kPlanes[b.modal.plane]) + "\n";
+        }
+    }
+    void leaveAbsolute() { m_out.text += m_restore; }
+
+    const gcode::Program& m_program;
+    const fitting::FittedPath& m_path;
+    const GcodeWriteOptions& m_opt;
+    GcodeWriteResult m_out;
+    bool m_modalLost = false;
+    std::string m_restore;
+};
+
+bool Writer::writeSpline(const fitting::PathSegment& seg, std::uint32_t block)
+{
+    const auto& sp = m_path.splines[static_cast<std::size_t>(seg.spline)];
+    const bool inch = m_program.blocks[block].flags & gcode::kInchUnits;
+    if (m_opt.dialect == GcodeDialect::LinuxCnc) {
+        // G5.1 has no Z: a spline that moves in Z keeps its original G1 blocks.
+        const double zTol = 0.5 * std::pow(10.0, -(m_opt.precision >= 0 ? m_opt.precision : (inch ? 5 : 4))) *
+                            (inch ? util::kMmPerInch : 1.0);
+        for (const auto& q : sp.controlPoints)
+            if (std::abs(q.z() - sp.controlPoints.front().z()) > zTol)
+                return false;
+        enterAbsolute(block, true);
+        bool first = true;
+        for (const auto& bz : sp.toBezier()) {
+            const Vec3 off = offsetAt(block);
+            const Vec3 ij = bz.p1 - bz.p0;
+            const Vec3 e = bz.p2 - off;
+            line("G5.1 X" + number(e.x(), inch) + " Y" + number(e.y(), inch) + " I" +
+                 number(ij.x(), inch) + " J" + number(ij.y(), inch) +
+                 (first ? feedWord(seg.feed, block) : std::string()));
+            first = false;
+            ++m_out.motionBlocks;
+        }
+        leaveAbsolute();
+        m_modalLost = true;
+        return true;
+    }
+    // Fanuc G06.2, order 3: one knot per control-point block, then three knot-only blocks.
+    // Knots are written at the coordinate precision; check that rounding keeps them
+    // non-decreasing with no value more than three times (the controller's rule).
+    std::vector<std::string> knots;
+    for (double k : sp.knots)
+        knots.push_back(number(k, inch));
+    {
+        std::vector<double> kv;
+        for (const auto& k : knots)
+            kv.push_back(std::atof(k.c_str()));
+        int run = 1;
+        for (std::size_t i = 1; i < kv.size(); ++i) {
+            if (kv[i] < kv[i - 1])
+                return ++m_out.knotFallbackSplines, false;
+            run = kv[i] == kv[i - 1] ? run + 1 : 1;
+            if (run > 3)
+                return ++m_out.knotFallbackSplines, false;
+        }
+    }
+    enterAbsolute(block, false);
+    const auto& cps = sp.controlPoints;
+    line("G06.2 P3 K" + knots[0] + " " + axes(cps[0], block) + feedWord(seg.feed, block));
+    for (std::size_t i = 1; i < cps.size(); ++i)
+        line("K" + knots[i] + " " + axes(cps[i], block));
+    for (std::size_t i = cps.size(); i < knots.size(); ++i)
+        line("K" + knots[i]);
+    m_out.motionBlocks += knots.size(); // control-point blocks and knot-only blocks
+    leaveAbsolute();
+    m_modalLost = true;
+    return true;
+}
+
+GcodeWriteResult Writer::run()
+{
+    const auto& blocks = m_program.blocks;
+    // Which motions start a fitted segment (a spline or a merged line of a G1 run).
+    std::vector<std::int32_t> segmentAt(m_program.motions.size(), -1);
+    for (std::size_t si = 0; si < m_path.segments.size(); ++si) {
+        const auto& s = m_path.segments[si];
+        const auto& m = m_program.motions[s.firstMotion];
+        const bool fitted = s.type == fitting::SegmentType::BSpline ||
+                            (s.type == fitting::SegmentType::Line && !s.rapid &&
+                             m.type == MotionType::Linear && s.lastMotion > s.firstMotion);
+        if (fitted && m_opt.dialect != GcodeDialect::G01)
+            segmentAt[s.firstMotion] = static_cast<std::int32_t>(si);
+    }
+    bool headerDone = m_opt.headerComment.empty();
+    auto header = [&]() {
+        if (!headerDone)
+            line("(" + m_opt.headerComment + ")");
+        headerDone = true;
+    };
+    std::size_t skipUntilMotion = 0; // motions below this index were written by a segment
+    bool skipping = false;
+    for (std::size_t b = 0; b < blocks.size(); ++b) {
+        const Block& blk = blocks[b];
+        // The header comment goes after a leading % and O number, before anything else.
+        if (!headerDone) {
+            const std::string_view t = m_program.blockText(b);
+            const bool lead = blk.kind == BlockKind::Other && b < 2 &&
+                              (t.find('%') != std::string_view::npos ||
+                               (!t.empty() && (t[0] == 'O' || t[0] == 'o')));
+            if (!lead)
+                header();
+        }
+        if (blk.kind == BlockKind::Motion) {
+            const std::size_t mi = static_cast<std::size_t>(blk.motion);
+            if (skipping && mi < skipUntilMotion)
+                continue;
+            skipping = false;
+            const std::int32_t si = segmentAt[mi];
+            if (si >= 0) {
+                const auto& seg = m_path.segments[static_cast<std::size_t>(si)];
+                bool written = true;
+                if (seg.type == fitting::SegmentType::BSpline) {
+                    written = writeSpline(seg, static_cast<std::uint32_t>(b));
+                    if (!written && m_opt.dialect == GcodeDialect::LinuxCnc)
+                        ++m_out.zFallbackSplines;
+                } else {
+                    writeLine(seg, static_cast<std::uint32_t>(b));
+                }
+                if (written) {
+                    skipping = true;
+                    skipUntilMotion = seg.lastMotion + 1;
+                    continue;
+                }
+            }
+            if (m_opt.dialect == GcodeDialect::G01 &&
+                m_program.motions[mi].type == MotionType::Linear &&
+                !(blk.flags & gcode::kExtraWords)) {
+                const auto& m = m_program.motions[mi];
+                line("G1 " + axes(m.end, static_cast<std::uint32_t>(b)) +
+                     feedWord(m.feed, static_cast<std::uint32_t>(b)));
+                if (movesAtFeed(mi))
+                    ++m_out.motionBlocks;
+                continue;
+            }
+        } else if (skipping && blk.kind == BlockKind::Empty) {
+            continue; // blank lines inside a fitted run carry nothing
+        }
+        writeOriginal(b);
+    }
+    header();
+    return std::move(m_out);
+}
+
+} // namespace
+
+GcodeWriteResult writeGcode(const gcode::Program& program, const fitting::FittedPath& path,
+                            const GcodeWriteOptions& options)
+{
+    Writer w(program, path, options);
+    return w.run();
+}
+
+} // namespace sp::exporting

@@ -1,0 +1,36 @@
+#pragma once
+/// @file The whole program rewritten for a controller: fitted G1 runs replaced by their splines,
+/// every other block kept in its original order and text.
+
+#include "core/fitting/fitted_path.h"
+#include "core/gcode/program.h"
+
+#include <string>
+
+namespace sp::exporting {
+
+enum class GcodeDialect {
+    Fanuc,    ///< G06.2 P3 quadratic NURBS (Fanuc 15i/30i)
+    LinuxCnc, ///< G5.1 quadratic Bézier spans (XY only; spans with Z keep their G1 blocks)
+    G01,      ///< the G01 program itself, normalised (absolute X Y Z on every motion)
+};
+
+struct GcodeWriteOptions {
+    GcodeDialect dialect = GcodeDialect::Fanuc;
+    int precision = -1;        ///< decimals; −1: 4 in mm, 5 in inch programs
+    std::string headerComment; ///< text of the comment recording version, tolerance, machine
+};
+
+struct GcodeWriteResult {
+    std::string text;
+    std::size_t motionBlocks = 0;    ///< motion blocks written (every block of a G06.2 curve)
+    std::size_t zFallbackSplines = 0; ///< LinuxCNC: splines with Z motion written as their G1s
+    std::size_t knotFallbackSplines = 0; ///< Fanuc: splines whose knots collapse at the precision
+};
+
+/// Rewrites `program` with the fitted `path` in `dialect`. Output units follow the input's
+/// (inch programs are written in inch). Blocks that were not fitted are written as they were.
+GcodeWriteResult writeGcode(const gcode::Program& program, const fitting::FittedPath& path,
+                            const GcodeWriteOptions& options);
+
+} // namespace sp::exporting

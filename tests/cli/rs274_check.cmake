@@ -1,0 +1,43 @@
+# LinuxCNC's standalone interpreter as a real client: every program in the shared corpus,
+# exported as --format linuxcnc, must read without error (rs274 -g exits 1 on the first error).
+# Exits with 77 (skipped) where rs274 or the corpus is missing.
+find_program(RS274 rs274)
+if(NOT RS274)
+  message("rs274 not found (Debian package linuxcnc-uspace): skipped")
+  cmake_language(EXIT 77)
+endif()
+file(GLOB programs ${TESTDATA}/gcode_*/*.ngc ${TESTDATA}/gcode_*/*.nc ${TESTDATA}/gcode_*/*.gcode)
+if(NOT programs)
+  message("no G-code corpus at ${TESTDATA}: skipped")
+  cmake_language(EXIT 77)
+endif()
+file(MAKE_DIRECTORY ${WORK_DIR})
+set(failed "")
+foreach(p ${programs})
+  get_filename_component(name ${p} NAME)
+  # A program LinuxCNC rejects itself (e.g. a closing % without an opening one) says nothing
+  # about our export: report it and go on.
+  execute_process(COMMAND ${RS274} -g ${p} RESULT_VARIABLE orc OUTPUT_QUIET ERROR_QUIET TIMEOUT 120)
+  if(NOT orc EQUAL 0)
+    message("${name}: rs274 rejects the original program too; not counted")
+    continue()
+  endif()
+  set(out ${WORK_DIR}/${name}.linuxcnc.ngc)
+  execute_process(COMMAND ${SPLINEPOST} --cli -q ${p} -o ${out} --format linuxcnc
+    RESULT_VARIABLE rc ERROR_QUIET)
+  if(NOT rc EQUAL 0)
+    string(APPEND failed "${name}: splinepost exit ${rc}\n")
+    continue()
+  endif()
+  execute_process(COMMAND ${RS274} -g ${out} RESULT_VARIABLE rc OUTPUT_VARIABLE o ERROR_VARIABLE e
+    TIMEOUT 120)
+  if(NOT rc EQUAL 0)
+    string(REGEX REPLACE "[^\n]*N[.0-9 ]+[A-Z_]+\\([^\n]*\n" "" o "${o}")
+    string(APPEND failed "${name}: rs274 exit ${rc}: ${o}${e}\n")
+  else()
+    message("${name}: rs274 reads the linuxcnc export")
+  endif()
+endforeach()
+if(failed)
+  message(FATAL_ERROR "${failed}")
+endif()

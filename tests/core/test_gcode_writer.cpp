@@ -1,0 +1,196 @@
+#include "core/export/gcode_writer.h"
+#include "core/fitting/fitter.h"
+#include "core/gcode/reader.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <sstream>
+
+using namespace sp;
+using exporting::GcodeDialect;
+
+namespace {
+
+std::string arcProgram(bool inch)
+{
+    // A finely sampled arc, written as G01, between a header and a footer of other blocks.
+    std::string t = "%\nO0042 (TEST)\n";
+    t += inch ? "G20 G90 G17\n" : "G21 G90 G17\n";
+    t += "T1 M6\nS10000 M3\nG0 X0 Y0 Z1\nG1 Z0 F300\n";
+    const double r = inch ? 0.4 : 10.0;
+    for (int i = 1; i <= 120; ++i) {
+        const double a = i * 3.14159265358979 / 120.0;
+        char buf[96];
+        std::snprintf(buf, sizeof buf, "%sX%.4f Y%.4f Z%.4f\n", i == 1 ? "G1 " : "", r - r * std::cos(a),
+                      r * std::sin(a), -0.001 * i * (inch ? 0.04 : 1.0));
+        t += buf;
+    }
+    t += "(finish)\nX0 Y0\nG0 Z1\nM5\nM30\n%\n";
+    return t;
+}
+
+struct Exported {
+    gcode::Program program;
+    fitting::FittedPath path;
+    exporting::GcodeWriteResult out;
+    std::vector<std::string> lines;
+};
+
+Exported exportProgram(const std::string& text, GcodeDialect dialect)
+{
+    Exported e;
+    auto p = gcode::readProgram(text, {});
+    EXPECT_TRUE(p.ok());
+    e.program = std::move(p).value();
+    fitting::FitOptions fo;
+    e.path = std::move(fitting::fitProgram(e.program, fo).value());
+    exporting::GcodeWriteOptions go;
+    go.dialect = dialect;
+    go.headerComment = "test header";
+    e.out = exporting::writeGcode(e.program, e.path, go);
+    std::istringstream in(e.out.text);
+    for (std::string l; std::getline(in, l);)
+        e.lines.push_back(l);
+    return e;
+}
+
+std::map<char, double> wordsOf(const std::string& line)
+{
+    std::map<char, double> w;
+    for (std::size_t i = 0; i < line.size(); ++i) {
+        const char c = line[i];
+        if (c >= 'A' && c <= 'Z') {
+            std::size_t used = 0;
+            const double v = std::stod(line.substr(i + 1), &used);
+            w[c] = v;
+            i += used;
+        }
+    }
+    return w;
+}
+
+} // namespace
+
+TEST(GcodeWriter, FanucCurvesFollowTheG062Rules)
+{
+    const Exported e = exportProgram(arcProgram(false), GcodeDialect::Fanuc);
+    ASSERT_GT(e.path.stats.splines, 0u);
+    std::size_t curves = 0;
+    for (std::size_t i = 0; i < e.lines.size(); ++i) {
+        if (e.lines[i].rfind("G06.2", 0) != 0)
+            continue;
+        ++curves;
+        EXPECT_NE(e.lines[i].find(" P3 "), std::string::npos) << "order 3 in the first block";
+        const auto first = wordsOf(e.lines[i].substr(5));
+        ASSERT_TRUE(first.count('X') && first.count('Y') && first.count('Z')) << "every axis first";
+        // The first control point is the current position: the previous line's end point.
+        std::size_t prev = i;
+        while (prev > 0 && wordsOf(e.lines[prev - 1]).count('X') == 0)
+            --prev;
+        ASSERT_GT(prev, 0u);
+        const auto before = wordsOf(e.lines[prev - 1]);
+        if (before.count('Y')) {
+            EXPECT_NEAR(first.at('X'), before.at('X'), 1e-9);
+            EXPECT_NEAR(first.at('Y'), before.at('Y'), 1e-9);
+        }
+        std::vector<double> knots{first.at('K')};
+        std::size_t controlPoints = 1;
+        std::size_t j = i + 1;
+        for (; j < e.lines.size() && e.lines[j][0] == 'K'; ++j) {
+            const auto w = wordsOf(e.lines[j]);
+            knots.push_back(w.at('K'));
+            if (w.count('X'))
+                ++controlPoints;
+        }
+        EXPECT_EQ(knots.size(), controlPoints + 3);
+        EXPECT_EQ(knots[0], knots[1]);
+        EXPECT_EQ(knots[1], knots[2]);
+        const std::size_t n = knots.size();
+        EXPECT_EQ(knots[n - 1], knots[n - 2]);
+        EXPECT_EQ(knots[n - 2], knots[n - 3]);
+        for (std::size_t k = 1; k < n; ++k)
+            EXPECT_GE(knots[k], knots[k - 1]);
+        std::map<double, int> count;
+        for (double k : knots)
+            EXPECT_LE(++count[k], 3) << "no knot value more than P times";
+        // The three closing blocks carry a knot only.
+        for (std::size_t k = j - 3; k < j; ++k)
+            EXPECT_EQ(wordsOf(e.lines[k]).size(), 1u) << e.lines[k];
+    }
+    EXPECT_EQ(curves, e.path.stats.splines);
+}
+
+TEST(GcodeWriter, EveryOtherBlockIsKeptInOrder)
+{
+    for (GcodeDialect d : {GcodeDialect::Fanuc, GcodeDialect::LinuxCnc, GcodeDialect::G01}) {
+        const Exported e = exportProgram(arcProgram(false), d);
+        std::size_t at = 0;
+        for (std::size_t b = 0; b < e.program.blocks.size(); ++b) {
+            const auto& blk = e.program.blocks[b];
+            if (blk.kind != gcode::BlockKind::Other && blk.kind != gcode::BlockKind::Comment)
+                continue;
+            const std::string text(e.program.blockText(b));
+            while (at < e.lines.size() && e.lines[at] != text)
+                ++at;
+            ASSERT_LT(at, e.lines.size()) << "missing or out of order: " << text;
+        }
+        EXPECT_NE(e.out.text.find("(test header)"), std::string::npos);
+        EXPECT_EQ(e.lines[0], "%") << "the header comment goes after % and the O number";
+        EXPECT_EQ(e.lines[1], "O0042 (TEST)");
+        EXPECT_EQ(e.lines[2], "(test header)");
+    }
+}
+
+TEST(GcodeWriter, ModalG1IsRestoredAfterASpline)
+{
+    const Exported e = exportProgram(arcProgram(false), GcodeDialect::Fanuc);
+    // "X0 Y0" after the comment relies on modal G1: a G1 line must precede it.
+    std::size_t finish = 0;
+    while (finish < e.lines.size() && e.lines[finish] != "(finish)")
+        ++finish;
+    ASSERT_LT(finish + 1, e.lines.size());
+    EXPECT_EQ(e.lines[finish + 1], "G1");
+    EXPECT_EQ(e.lines[finish + 2], "X0 Y0");
+}
+
+TEST(GcodeWriter, InchProgramsAreWrittenInInch)
+{
+    const Exported mm = exportProgram(arcProgram(false), GcodeDialect::G01);
+    const Exported in = exportProgram(arcProgram(true), GcodeDialect::G01);
+    double maxX = 0.0;
+    for (const auto& l : in.lines)
+        if (l.rfind("G1 X", 0) == 0)
+            maxX = std::max(maxX, wordsOf(l).at('X'));
+    EXPECT_NEAR(maxX, 0.8, 1e-4) << "0.8 inch, not 20.32 mm";
+    // 5 decimals in inch, 4 in mm (the defaults).
+    const Exported in5 = exportProgram("G20 G90\nG1 X0.12345 Y0.5 F10\nX0.2 Y0.6\n", GcodeDialect::G01);
+    EXPECT_NE(in5.out.text.find("X0.12345 "), std::string::npos) << in5.out.text;
+    const Exported mm4 = exportProgram("G21 G90\nG1 X0.12346 Y0.5 F10\nX0.2 Y0.6\n", GcodeDialect::G01);
+    EXPECT_NE(mm4.out.text.find("X0.1235 "), std::string::npos) << mm4.out.text;
+    EXPECT_NE(mm4.out.text.find(" F10\n"), std::string::npos) << "feed in the program's units per minute";
+    (void)mm;
+}
+
+TEST(GcodeWriter, LinuxCncKeepsG1WhereASplineMovesInZ)
+{
+    const Exported e = exportProgram(arcProgram(false), GcodeDialect::LinuxCnc);
+    EXPECT_EQ(e.out.zFallbackSplines, e.path.stats.splines) << "the test arc descends in Z";
+    for (const auto& l : e.lines)
+        EXPECT_EQ(l.find("G5.1"), std::string::npos);
+    // A flat arc becomes G5.1 spans.
+    std::string flat = arcProgram(false);
+    for (std::size_t p = flat.find(" Z-"); p != std::string::npos; p = flat.find(" Z-"))
+        flat.erase(p, flat.find('\n', p) - p);
+    const Exported f = exportProgram(flat, GcodeDialect::LinuxCnc);
+    std::size_t g51 = 0;
+    for (const auto& l : f.lines)
+        if (l.rfind("G5.1 ", 0) == 0) {
+            ++g51;
+            const auto w = wordsOf(l.substr(4));
+            EXPECT_TRUE(w.count('X') && w.count('Y') && w.count('I') && w.count('J')) << l;
+        }
+    EXPECT_EQ(g51, f.path.stats.pieces);
+    EXPECT_EQ(f.out.zFallbackSplines, 0u);
+}
