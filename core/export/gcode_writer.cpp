@@ -107,6 +107,8 @@ private:
                (m.end - m_program.motionStart(mi)).norm() > util::kSamePointMm;
     }
     bool writeSpline(const fitting::PathSegment& seg, std::uint32_t block);
+    bool writeNurbs(const geometry::QuadraticBSpline& sp, double feed, std::uint32_t block);
+    geometry::QuadraticBSpline runCurve(std::size_t first, std::size_t last) const;
     void writeLine(const fitting::PathSegment& seg, std::uint32_t block)
     {
         line("G1 " + axes(seg.end, block) + feedWord(seg.feed, block));
@@ -165,9 +167,15 @@ bool Writer::writeSpline(const fitting::PathSegment& seg, std::uint32_t block)
         m_modalLost = true;
         return true;
     }
-    // Fanuc G06.2, order 3: one knot per control-point block, then three knot-only blocks.
-    // Knots are written at the coordinate precision; check that rounding keeps them
-    // non-decreasing with no value more than three times (the controller's rule).
+    return writeNurbs(sp, seg.feed, block);
+}
+
+// Fanuc G06.2, order 3: one knot per control-point block, then three knot-only blocks.
+// Knots are written at the coordinate precision; check that rounding keeps them non-decreasing
+// with no value more than three times (the controller's rule).
+bool Writer::writeNurbs(const geometry::QuadraticBSpline& sp, double feed, std::uint32_t block)
+{
+    const bool inch = m_program.blocks[block].flags & gcode::kInchUnits;
     std::vector<std::string> knots;
     for (double k : sp.knots)
         knots.push_back(number(k, inch));
@@ -186,7 +194,7 @@ bool Writer::writeSpline(const fitting::PathSegment& seg, std::uint32_t block)
     }
     enterAbsolute(block, false);
     const auto& cps = sp.controlPoints;
-    line("G06.2 P3 K" + knots[0] + " " + axes(cps[0], block) + feedWord(seg.feed, block));
+    line("G06.2 P3 K" + knots[0] + " " + axes(cps[0], block) + feedWord(feed, block));
     for (std::size_t i = 1; i < cps.size(); ++i)
         line("K" + knots[i] + " " + axes(cps[i], block));
     for (std::size_t i = cps.size(); i < knots.size(); ++i)
@@ -195,6 +203,38 @@ bool Writer::writeSpline(const fitting::PathSegment& seg, std::uint32_t block)
     leaveAbsolute();
     m_modalLost = true;
     return true;
+}
+
+// All elements of a G1 run, segments first … last, as one quadratic B-spline: each element is
+// a clamped curve (a line is the straight span start, midpoint, end), and neighbours are joined
+// with a double knot, which allows a corner (C0). Fanuc accepts up to P = 3 equal knots, so one
+// G06.2 curve carries the whole run: its cost is the control points plus three closing blocks,
+// instead of that for every element (../shared/reference/fitting-notes.md, block cost).
+geometry::QuadraticBSpline Writer::runCurve(std::size_t first, std::size_t last) const
+{
+    geometry::QuadraticBSpline out;
+    for (std::size_t si = first; si <= last; ++si) {
+        const auto& seg = m_path.segments[si];
+        geometry::QuadraticBSpline e;
+        if (seg.type == fitting::SegmentType::BSpline) {
+            e = m_path.splines[static_cast<std::size_t>(seg.spline)];
+        } else {
+            const double len = (seg.end - seg.start).norm();
+            e.knots = {0.0, 0.0, 0.0, len, len, len};
+            e.controlPoints = {seg.start, 0.5 * (seg.start + seg.end), seg.end};
+        }
+        if (out.controlPoints.empty()) {
+            out = e;
+            continue;
+        }
+        out.knots.pop_back();
+        const double shift = out.knots.back() - e.knots.front();
+        for (std::size_t k = 3; k < e.knots.size(); ++k)
+            out.knots.push_back(e.knots[k] + shift);
+        out.controlPoints.insert(out.controlPoints.end(), e.controlPoints.begin() + 1,
+                                 e.controlPoints.end());
+    }
+    return out;
 }
 
 GcodeWriteResult Writer::run()
@@ -210,6 +250,38 @@ GcodeWriteResult Writer::run()
                              m.type == MotionType::Linear && s.lastMotion > s.firstMotion);
         if (fitted && m_opt.dialect != GcodeDialect::G01)
             segmentAt[s.firstMotion] = static_cast<std::int32_t>(si);
+    }
+    // Fanuc: the first segment of each run, when one curve for the whole run costs fewer
+    // blocks than its elements written one by one.
+    std::vector<std::int32_t> runAt(m_program.motions.size(), -1);
+    std::vector<std::size_t> runLast(m_path.segments.size(), 0);
+    if (m_opt.dialect == GcodeDialect::Fanuc) {
+        for (std::size_t si = 0; si < m_path.segments.size();) {
+            const auto& s0 = m_path.segments[si];
+            std::size_t sj = si;
+            while (s0.run >= 0 && sj + 1 < m_path.segments.size() &&
+                   m_path.segments[sj + 1].run == s0.run)
+                ++sj;
+            if (s0.run >= 0) {
+                std::size_t single = 0, combined = 1 + 3; // start point, closing knots
+                for (std::size_t k = si; k <= sj; ++k) {
+                    const auto& sg = m_path.segments[k];
+                    if (sg.type == fitting::SegmentType::BSpline) {
+                        const std::size_t cps = m_path.splines[static_cast<std::size_t>(sg.spline)].controlPoints.size();
+                        single += cps + 3;
+                        combined += cps - 1;
+                    } else {
+                        single += 1;
+                        combined += 2;
+                    }
+                }
+                if (combined < single) {
+                    runAt[s0.firstMotion] = static_cast<std::int32_t>(si);
+                    runLast[si] = sj;
+                }
+            }
+            si = sj + 1;
+        }
     }
     bool headerDone = m_opt.headerComment.empty();
     auto header = [&]() {
@@ -235,6 +307,16 @@ GcodeWriteResult Writer::run()
             if (skipping && mi < skipUntilMotion)
                 continue;
             skipping = false;
+            if (runAt[mi] >= 0) {
+                const std::size_t r0 = static_cast<std::size_t>(runAt[mi]);
+                const std::size_t r1 = runLast[r0];
+                if (writeNurbs(runCurve(r0, r1), m_path.segments[r0].feed, static_cast<std::uint32_t>(b))) {
+                    skipping = true;
+                    skipUntilMotion = m_path.segments[r1].lastMotion + 1;
+                    continue;
+                }
+                // Knots collapsed at the precision: the elements one by one, below.
+            }
             const std::int32_t si = segmentAt[mi];
             if (si >= 0) {
                 const auto& seg = m_path.segments[static_cast<std::size_t>(si)];

@@ -26,6 +26,7 @@ struct PathSegment {
     std::uint32_t lastMotion = 0;
     std::uint32_t firstLine = 0;   ///< source lines covered, inclusive
     std::uint32_t lastLine = 0;
+    std::int32_t run = -1;         ///< the G1 run (§3.1 group) it was fitted from; −1: not fitted
 };
 
 /// Per spline: how many G01 points it stands for and its feature points.

@@ -449,6 +449,7 @@ util::Expected<FittedPath> fitProgram(const gcode::Program& program, const FitOp
                                                        : ptMotion[el.last];
                 seg.firstLine = lineOf(seg.firstMotion);
                 seg.lastLine = lineOf(seg.lastMotion);
+                seg.run = static_cast<std::int32_t>(path.stats.runs - 1);
                 path.segments.push_back(seg);
             }
         }

@@ -119,7 +119,8 @@ TEST(GcodeWriter, FanucCurvesFollowTheG062Rules)
         for (std::size_t k = j - 3; k < j; ++k)
             EXPECT_EQ(wordsOf(e.lines[k]).size(), 1u) << e.lines[k];
     }
-    EXPECT_EQ(curves, e.path.stats.splines);
+    EXPECT_GE(curves, 1u);
+    EXPECT_LE(curves, e.path.stats.splines) << "a run becomes one curve when that is shorter";
 }
 
 TEST(GcodeWriter, EveryOtherBlockIsKeptInOrder)
