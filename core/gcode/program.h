@@ -14,7 +14,15 @@ namespace sp::gcode {
 
 using geometry::Vec3;
 
-enum class MotionType : std::uint8_t { Rapid, Linear, ArcCW, ArcCCW };
+/// Spline motions read back from spline programs: Quadratic is LinuxCNC's G5.1 (one quadratic
+/// Bézier span), Nurbs a Fanuc G06.2 curve (read when it is quadratic and non-rational).
+enum class MotionType : std::uint8_t { Rapid, Linear, ArcCW, ArcCCW, Quadratic, Nurbs };
+
+/// A quadratic B-spline read from a program: clamped knots and control points [mm].
+struct SplineData {
+    std::vector<double> knots;
+    std::vector<Vec3> controlPoints;
+};
 
 /// Arc plane. Viewing conventions (right-handed, as LinuxCNC and Fanuc): XY seen from +Z,
 /// ZX (G18) seen from +Y, YZ (G19) seen from +X; G2 is clockwise as seen so.
@@ -68,7 +76,8 @@ struct Motion {
     Vec3 end;               ///< [mm], absolute, in the frame in force at program start
     double feed = 0.0;      ///< programmed feed [mm/s]; 0 when none was set (machine maximum)
     std::uint32_t block = 0; ///< index into Program::blocks
-    std::int32_t arc = -1;   ///< index into Program::arcs for G2/G3
+    std::int32_t arc = -1;   ///< index into Program::arcs for G2/G3, into Program::splines for
+                             ///< Quadratic and Nurbs
     MotionType type = MotionType::Rapid;
 };
 
@@ -84,6 +93,7 @@ struct Program {
     std::vector<Block> blocks;        ///< one per source line, in order
     std::vector<Motion> motions;      ///< in order
     std::vector<ArcData> arcs;
+    std::vector<SplineData> splines; ///< G5.1 spans and G06.2 curves
     std::vector<OffsetChange> offsetChanges;
     std::vector<util::Diagnostic> warnings; ///< at most ReadOptions::maxWarnings kept
     std::size_t warningCount = 0;           ///< all warnings, including those not kept
@@ -109,6 +119,7 @@ struct ProgramStats {
     std::size_t zeroLengthG01 = 0;  ///< G1 blocks that do not move
     std::size_t rapids = 0;         ///< G0 blocks
     std::size_t arcs = 0;           ///< G2/G3 blocks
+    std::size_t splineBlocks = 0;   ///< G5.1 blocks and every block of a G06.2 curve
 };
 ProgramStats computeStats(const Program& program);
 

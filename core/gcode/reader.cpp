@@ -103,6 +103,16 @@ private:
     bool executeLine(Block& block);
     bool addMotion(Block& block, MotionType type, const Vec3& end, std::int32_t arc);
     bool arcMotion(Block& block, int code, const Vec3& target);
+    bool quadraticBlock(Block& block, const Vec3& target);
+    bool nurbsBlock(Block& block, bool first);
+    struct NurbsInProgress {
+        bool active = false;
+        int order = 0;
+        std::vector<double> knots;
+        std::vector<Vec3> cps;
+        std::uint32_t firstBlock = 0;
+        std::size_t closing = 0; ///< knot-only blocks seen
+    } m_nurbs;
     Vec3 axisTarget(bool absolute) const;
 
     Program& m_program;
@@ -238,6 +248,119 @@ bool Reader::arcMotion(Block& block, int code, const Vec3& target)
                      static_cast<std::int32_t>(m_program.arcs.size() - 1));
 }
 
+bool Reader::quadraticBlock(Block& block, const Vec3& target)
+{
+    // G5.1 X Y I J: one quadratic Bézier in XY; I, J are the offset from the start to the
+    // control point (LinuxCNC). No Z motion (LinuxCNC 2.9 rejects it too).
+    if (m_words.has('Z')) {
+        error(m_words.col('Z'), "G5.1 has no Z motion");
+        return false;
+    }
+    if (!m_words.has('I') || !m_words.has('J')) {
+        error(m_words.gCount > 0 ? m_words.gColumns[0] : 1, "G5.1 needs both I and J");
+        return false;
+    }
+    if (m_state.plane != Plane::XY) {
+        error(m_words.gCount > 0 ? m_words.gColumns[0] : 1, "G5.1 needs the XY plane (G17)");
+        return false;
+    }
+    const Vec3& start = m_state.position;
+    const Vec3 ctrl = start + Vec3(m_words.get('I'), m_words.get('J'), 0.0) * unit();
+    SplineData sd;
+    const double len = (ctrl - start).norm() + (target - ctrl).norm();
+    sd.knots = {0.0, 0.0, 0.0, len, len, len};
+    sd.controlPoints = {start, ctrl, target};
+    m_program.splines.push_back(std::move(sd));
+    return addMotion(block, MotionType::Quadratic, target,
+                     static_cast<std::int32_t>(m_program.splines.size() - 1));
+}
+
+bool Reader::nurbsBlock(Block& block, bool first)
+{
+    // Fanuc G06.2: the first block carries P (order), a knot and the first control point, which
+    // must be the current position; each further block a knot and a control point; P knot-only
+    // blocks close the curve. Read here: quadratic (P3), non-rational (R1 or absent).
+    const std::uint32_t col = m_words.gCount > 0 ? m_words.gColumns[0] : 1;
+    if (first) {
+        if (m_nurbs.active) {
+            error(col, "G06.2 started inside an unfinished G06.2 curve");
+            return false;
+        }
+        m_nurbs = NurbsInProgress{};
+        m_nurbs.active = true;
+        m_nurbs.order = m_words.has('P') ? static_cast<int>(std::lround(m_words.get('P'))) : 4;
+        m_nurbs.firstBlock = static_cast<std::uint32_t>(m_program.blocks.size());
+        if (m_nurbs.order != 3) {
+            error(m_words.has('P') ? m_words.col('P') : col,
+                  "only quadratic G06.2 curves (P3) are read so far");
+            m_nurbs.active = false;
+            return false;
+        }
+    } else if (!m_nurbs.active) {
+        error(col, "G06.2 block outside a curve");
+        return false;
+    }
+    if (m_words.has('R') && std::abs(m_words.get('R') - 1.0) > 1e-12) {
+        error(m_words.col('R'), "rational G06.2 curves (weights other than 1) are not read yet");
+        m_nurbs.active = false;
+        return false;
+    }
+    if (!m_words.has('K')) {
+        error(col, "G06.2 block without a knot K");
+        m_nurbs.active = false;
+        return false;
+    }
+    const double k = m_words.get('K') * unit();
+    if (!m_nurbs.knots.empty() && k < m_nurbs.knots.back()) {
+        error(m_words.col('K'), "G06.2 knots must not decrease");
+        m_nurbs.active = false;
+        return false;
+    }
+    m_nurbs.knots.push_back(k);
+    const bool hasAxes = m_words.has('X') || m_words.has('Y') || m_words.has('Z');
+    block.kind = BlockKind::Motion;
+    if (hasAxes) {
+        if (m_nurbs.closing > 0) {
+            error(m_words.col('K'), "G06.2 control point after the closing knots");
+            m_nurbs.active = false;
+            return false;
+        }
+        const Vec3 p = axisTarget(true);
+        if (first && (p - m_state.position).norm() > 1e-3) {
+            error(m_words.col(m_words.has('X') ? 'X' : m_words.has('Y') ? 'Y' : 'Z'),
+                  "the first G06.2 control point must be the current position");
+            m_nurbs.active = false;
+            return false;
+        }
+        m_nurbs.cps.push_back(first ? m_state.position : p);
+        // Control points are not positions the tool passes through; the motion is recorded
+        // when the curve closes.
+        return true;
+    }
+    ++m_nurbs.closing;
+    if (m_nurbs.closing < static_cast<std::size_t>(m_nurbs.order))
+        return true;
+    // Closed: check and record.
+    m_nurbs.active = false;
+    if (m_nurbs.cps.size() < 3 || m_nurbs.knots.size() != m_nurbs.cps.size() + 3) {
+        error(m_words.col('K'), "G06.2 curve needs at least 3 control points and 3 more knots");
+        return false;
+    }
+    SplineData sd;
+    sd.knots = m_nurbs.knots;
+    sd.controlPoints = m_nurbs.cps;
+    // Clamp the ends as the controller does (first and last P knots equal).
+    if (sd.knots[0] != sd.knots[2] || sd.knots[sd.knots.size() - 1] != sd.knots[sd.knots.size() - 3]) {
+        error(m_words.col('K'), "G06.2 curve is not clamped (first and last 3 knots must be equal)");
+        return false;
+    }
+    const Vec3 end = sd.controlPoints.back();
+    m_program.splines.push_back(std::move(sd));
+    m_state.motion = -1; // after the curve, axis words need a motion code again
+    return addMotion(block, MotionType::Nurbs, end,
+                     static_cast<std::int32_t>(m_program.splines.size() - 1));
+}
+
 bool Reader::executeLine(Block& block)
 {
     const std::size_t errorsBefore = m_errors.size();
@@ -296,7 +419,15 @@ bool Reader::executeLine(Block& block)
         case 610: case 611: case 640: otherCodes = true; break;
         case 800: m_state.motion = -1; otherCodes = true; break;
         case 960: case 970: case 980: case 990: otherCodes = true; break;
-        case 50: case 51: case 52: case 53: case 62: unsupported("spline motion"); break;
+        case 51: case 62:
+            if (motionCode >= 0) {
+                error(col, "two motion codes on one line");
+                break;
+            }
+            motionCode = g;
+            motionColumn = col;
+            break;
+        case 50: case 52: case 53: unsupported("cubic or NURBS spline in the G5 family"); break;
         case 330: case 331: case 760: unsupported("spindle-synchronised motion"); break;
         case 382: case 383: case 384: case 385: unsupported("probing"); break;
         case 730: case 810: case 820: case 830: case 840: case 850: case 860: case 870:
@@ -395,6 +526,8 @@ bool Reader::executeLine(Block& block)
 
     if (motionCode >= 0)
         m_state.motion = motionCode;
+    if (m_state.motion == 62 && (hasAxes || m_words.has('K')))
+        return nurbsBlock(block, motionCode == 62);
 
     if (!hasAxes) {
         if (motionCode >= 20) {
@@ -418,6 +551,7 @@ bool Reader::executeLine(Block& block)
         block.flags |= kExtraWords;
     const Vec3 target = axisTarget(m_state.absolute);
     switch (m_state.motion) {
+    case 51: return quadraticBlock(block, target);
     case 0: return addMotion(block, MotionType::Rapid, target, -1);
     case 10:
         if (!m_state.feedSet)
@@ -508,6 +642,8 @@ bool Reader::run(const util::ProgressSink* progress, const util::CancelToken* ca
         if (m_errors.size() >= m_options.maxErrors)
             return false;
     }
+    if (m_nurbs.active)
+        error(1, "the program ends inside a G06.2 curve (missing closing knots)");
     throttle.report(1.0);
     return m_errors.empty();
 }
@@ -531,6 +667,16 @@ ProgramStats computeStats(const Program& program)
                 ++s.zeroLengthG01;
             }
             break;
+        case MotionType::Quadratic:
+            ++s.splineBlocks;
+            ++s.motionBlocks;
+            break;
+        case MotionType::Nurbs: {
+            const auto& sd = program.splines[static_cast<std::size_t>(m.arc)];
+            s.splineBlocks += sd.knots.size(); // every block of the curve
+            s.motionBlocks += sd.knots.size();
+            break;
+        }
         default:
             ++s.arcs;
             ++s.motionBlocks; // a full circle has start == end and still moves
