@@ -3,7 +3,11 @@
 #include "core/export/gcode_writer.h"
 #include "core/export/path_json.h"
 #include "core/export/setpoints_csv.h"
+#include "core/gcode/reader.h"
 #include "core/pipeline/pipeline.h"
+#include "core/pipeline/verify.h"
+
+#include <nlohmann/json.hpp>
 #include "core/util/file_io.h"
 #include "core/util/tolerances.h"
 
@@ -131,11 +135,16 @@ int runCli()
         QStringLiteral("precision"),
         QStringLiteral("Decimals of G-code output. Default: 4 in mm programs, 5 in inch."),
         QStringLiteral("N"));
+    const QCommandLineOption verifyOption(
+        QStringLiteral("verify"),
+        QStringLiteral("splinepost --cli --verify ORIGINAL EXPORTED [--tolerance MM]: measure the "
+                       "two-sided distance between the two programs' tool paths; exit 0 when "
+                       "within the tolerance, 1 when not."));
     const QCommandLineOption quietOption({QStringLiteral("q"), QStringLiteral("quiet")},
                                          QStringLiteral("No summary line, no progress."));
     parser.addOptions({cliOption, outputOption, formatOption, toleranceOption, reportOption,
                        machineOption, accOption, feedOption, alphaOption, breakOption, methodOption, periodOption, chordOption,
-                       ignoreFeedOption, precisionOption, quietOption});
+                       ignoreFeedOption, precisionOption, verifyOption, quietOption});
     parser.addPositionalArgument(QStringLiteral("INPUT"), QStringLiteral("G-code program to read."));
 
     if (!parser.parse(QCoreApplication::arguments()))
@@ -149,6 +158,40 @@ int runCli()
         return kExitOk;
     }
     const QStringList inputs = parser.positionalArguments();
+    if (parser.isSet(verifyOption)) {
+        if (inputs.size() != 2)
+            return usageError("--verify needs ORIGINAL and EXPORTED");
+        double tol = 0.0;
+        if (!parseNumber(parser.value(toleranceOption), tol) || !(tol > 0.0))
+            return usageError("--tolerance needs a positive number of mm");
+        std::vector<gcode::Program> programs;
+        for (const QString& f : inputs) {
+            auto p = gcode::readProgramFile(f.toStdString());
+            if (!p)
+                return reportError(p.error());
+            programs.push_back(std::move(p).value());
+        }
+        const pipeline::VerifyResult v = pipeline::comparePaths(programs[0], programs[1], tol);
+        const bool ok = !(v.maxDistance() > tol);
+        std::printf("verify: original to exported %s%.5f mm, exported to original %s%.5f mm: %s "
+                    "the tolerance %g mm\n",
+                    v.capped && v.aToB >= 8 * tol ? ">=" : "", v.aToB,
+                    v.capped && v.bToA >= 8 * tol ? ">=" : "", v.bToA, ok ? "within" : "NOT within", tol);
+        if (parser.isSet(reportOption)) {
+            nlohmann::json j;
+            j["verify"] = {{"original", inputs[0].toStdString()}, {"exported", inputs[1].toStdString()},
+                           {"tolerance_mm", tol}, {"original_to_exported_mm", v.aToB},
+                           {"exported_to_original_mm", v.bToA}, {"capped", v.capped},
+                           {"samples", v.samples}, {"within", ok}};
+            auto w = util::writeFileAtomically(parser.value(reportOption).toStdString(), j.dump(2) + "\n",
+                                              inputs[0].toStdString());
+            if (!w) {
+                std::fprintf(stderr, "%s\n", w.error().message.c_str());
+                return kExitCantCreate;
+            }
+        }
+        return ok ? kExitOk : 1;
+    }
     if (inputs.size() != 1)
         return usageError(inputs.isEmpty() ? "missing INPUT" : "exactly one INPUT expected");
     const std::string input = inputs.front().toStdString();
@@ -218,6 +261,10 @@ int runCli()
     if (const std::string problems = options.validate(); !problems.empty())
         return usageError(problems);
 
+    if (gcodeFormat) {
+        options.exportDecimals = precision;
+        options.exportDefaultDecimals = precision < 0;
+    }
     const bool quiet = parser.isSet(quietOption);
     const bool tty = isatty(fileno(stderr)) != 0;
     util::ProgressSink progress;

@@ -26,6 +26,7 @@ add_library(splinepost_core STATIC
   export/setpoints_csv.cpp
   export/gcode_writer.cpp
   pipeline/pipeline.cpp
+  pipeline/verify.cpp
 )
 target_include_directories(splinepost_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(splinepost_core

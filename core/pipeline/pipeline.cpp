@@ -2,10 +2,12 @@
 
 #include "core/fitting/fitter.h"
 #include "core/gcode/reader.h"
+#include "core/util/tolerances.h"
 
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <cmath>
 
 namespace sp::pipeline {
 
@@ -61,7 +63,18 @@ util::Expected<PipelineResult> runPipelineOnProgram(gcode::Program program,
     result.program = std::move(program);
     result.programStats = gcode::computeStats(result.program);
     const auto t0 = std::chrono::steady_clock::now();
-    auto fitted = fitting::fitProgram(result.program, options.fitOptions(), progress, cancel);
+    fitting::FitOptions fo = options.fitOptions();
+    if (options.exportDecimals >= 0 || options.exportDefaultDecimals) {
+        const bool inch = result.program.units == gcode::Units::Inch;
+        const int d = options.exportDecimals >= 0 ? options.exportDecimals : (inch ? 5 : 4);
+        const double unitMm = inch ? util::kMmPerInch : 1.0;
+        const double allowance = 0.5 * std::pow(10.0, -d) * unitMm * std::sqrt(3.0);
+        if (!(allowance < 0.5 * fo.tolerance))
+            return util::makeError(util::ErrorCode::InvalidOptions,
+                                   "the output precision is too coarse for the tolerance");
+        fo.tolerance -= allowance;
+    }
+    auto fitted = fitting::fitProgram(result.program, fo, progress, cancel);
     if (!fitted)
         return fitted.takeError();
     result.path = std::move(fitted).value();

@@ -22,6 +22,11 @@ struct PipelineOptions {
     /// Plan every cutting move at the machine's maximum feed (programs whose F words are
     /// placeholders); otherwise a lower programmed feed bounds the speed of its block.
     bool ignoreProgramFeed = false;
+    /// Decimals the output will be written with (G-code formats), or −1 when the output keeps
+    /// full precision. The fit then leaves room for that rounding inside the tolerance, so the
+    /// written program still meets it: 0.5·10^−d in each axis, √3 times that in space.
+    int exportDecimals = -1;
+    bool exportDefaultDecimals = false; ///< 4 in mm programs, 5 in inch, decided once read
 
     /// The planner's options this profile implies.
     planning::PlanOptions planOptions() const;

@@ -45,6 +45,7 @@ Exported exportProgram(const std::string& text, GcodeDialect dialect)
     EXPECT_TRUE(p.ok());
     e.program = std::move(p).value();
     fitting::FitOptions fo;
+    fo.tolerance = 0.0099; // room for the 4-decimal rounding of the output, as the pipeline leaves
     e.path = std::move(fitting::fitProgram(e.program, fo).value());
     exporting::GcodeWriteOptions go;
     go.dialect = dialect;
@@ -194,4 +195,61 @@ TEST(GcodeWriter, LinuxCncKeepsG1WhereASplineMovesInZ)
         }
     EXPECT_EQ(g51, f.path.stats.pieces);
     EXPECT_EQ(f.out.zFallbackSplines, 0u);
+}
+
+#include "core/pipeline/verify.h"
+
+TEST(GcodeWriter, RoundTripThroughTheReaderKeepsTheGeometry)
+{
+    // Fit, export, read back: the splines come back as G06.2 curves / G5.1 spans within the
+    // written precision, and the whole path stays within the tolerance of the original.
+    std::string flat = arcProgram(false);
+    for (std::size_t p = flat.find(" Z-"); p != std::string::npos; p = flat.find(" Z-"))
+        flat.erase(p, flat.find('\n', p) - p);
+    for (GcodeDialect d : {GcodeDialect::Fanuc, GcodeDialect::LinuxCnc}) {
+        for (int variant = 0; variant < 2; ++variant) {
+            const std::string text = variant == 0 ? arcProgram(false) : flat;
+            const Exported e = exportProgram(text, d);
+            auto back = gcode::readProgram(e.out.text, {});
+            ASSERT_TRUE(back.ok()) << (back.ok() ? "" : back.error().diagnostics.front().format()) << "\n"
+                                   << e.out.text;
+            std::size_t splineMotions = 0;
+            for (const auto& m : back->motions)
+                splineMotions += m.type == gcode::MotionType::Nurbs || m.type == gcode::MotionType::Quadratic;
+            if (d == GcodeDialect::Fanuc || variant == 1) {
+                EXPECT_GT(splineMotions, 0u);
+            }
+            // The fit left room for the 4-decimal rounding; the tolerance holds two-sided.
+            const auto v = pipeline::comparePaths(e.program, *back, 0.01 + 1e-9);
+            EXPECT_LE(v.maxDistance(), 0.01 + 1e-9);
+            // The end of the motion is the same point.
+            EXPECT_LT((back->motions.back().end - e.program.motions.back().end).norm(), 1e-4);
+        }
+    }
+}
+
+TEST(GcodeReader, SplineBlocksAndTheirErrors)
+{
+    auto ok = gcode::readProgram("G1 X0 Y0 F100\nG5.1 X2 Y0 I1 J1\nG0 Z1\n", {});
+    ASSERT_TRUE(ok.ok());
+    ASSERT_EQ(ok->motions[1].type, gcode::MotionType::Quadratic);
+    EXPECT_NEAR(ok->splines[0].controlPoints[1].y(), 1.0, 1e-12);
+    struct Case {
+        const char* text;
+        const char* message;
+    } cases[] = {
+        {"G1 X0 F100\nG5.1 X2 Y0 I1\n", "both I and J"},
+        {"G1 X0 F100\nG5.1 X2 Y0 Z1 I1 J1\n", "no Z"},
+        {"G1 X0 F100\nG06.2 P4 K0 X0 Y0 Z0\n", "quadratic"},
+        {"G1 X0 F100\nG06.2 P3 K0 X0 Y0 Z0 R2\n", "rational"},
+        {"G1 X0 F100\nG06.2 P3 K0 X5 Y0 Z0\n", "current position"},
+        {"G1 X0 F100\nG06.2 P3 K0 X0 Y0 Z0\nK0 X1 Y1 Z0\nK0 X2 Y0 Z0\nK2\nK2\n", "ends inside"},
+        {"G1 X0 F100\nG06.2 P3 K1 X0 Y0 Z0\nK0 X1 Y1 Z0\n", "must not decrease"},
+    };
+    for (const auto& c : cases) {
+        auto r = gcode::readProgram(c.text, {});
+        ASSERT_FALSE(r.ok()) << c.text;
+        EXPECT_NE(r.error().diagnostics.front().message.find(c.message), std::string::npos)
+            << c.text << " -> " << r.error().diagnostics.front().format();
+    }
 }

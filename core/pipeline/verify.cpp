@@ -1,0 +1,206 @@
+#include "core/pipeline/verify.h"
+
+#include "core/geometry/quadratic_bezier.h"
+#include "core/geometry/quadratic_bspline.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <functional>
+#include <unordered_map>
+#include <vector>
+
+namespace sp::pipeline {
+
+using geometry::QuadraticBezier;
+using geometry::Vec3;
+
+namespace {
+
+constexpr double kTwoPi = 6.283185307179586476925;
+
+// One element of a tool path: a line or a quadratic span (exact), arcs as short chords.
+struct Element {
+    QuadraticBezier bz; // a line is the straight span (p1 at the midpoint)
+    bool straight = false;
+    double distanceTo(const Vec3& p) const
+    {
+        return straight ? geometry::distanceToSegment(p, bz.p0, bz.p2) : bz.distanceTo(p);
+    }
+};
+
+// The elements of every motion of `p`, in order; arcs become chords with an error below `chord`.
+std::vector<Element> elementsOf(const gcode::Program& p, double chord)
+{
+    std::vector<Element> out;
+    auto line = [&](const Vec3& a, const Vec3& b) {
+        if ((b - a).norm() > 0.0)
+            out.push_back({{a, 0.5 * (a + b), b}, true});
+    };
+    for (std::size_t i = 0; i < p.motions.size(); ++i) {
+        const auto& m = p.motions[i];
+        const Vec3 s = p.motionStart(i);
+        switch (m.type) {
+        case gcode::MotionType::Rapid:
+        case gcode::MotionType::Linear:
+            line(s, m.end);
+            break;
+        case gcode::MotionType::ArcCW:
+        case gcode::MotionType::ArcCCW: {
+            const auto& arc = p.arcs[static_cast<std::size_t>(m.arc)];
+            int a0 = 0, a1 = 1, an = 2;
+            if (arc.plane == gcode::Plane::ZX) { a0 = 2; a1 = 0; an = 1; }
+            else if (arc.plane == gcode::Plane::YZ) { a0 = 1; a1 = 2; an = 0; }
+            const double r0 = std::hypot(s[a0] - arc.center[a0], s[a1] - arc.center[a1]);
+            const double r1 = std::hypot(m.end[a0] - arc.center[a0], m.end[a1] - arc.center[a1]);
+            const double th0 = std::atan2(s[a1] - arc.center[a1], s[a0] - arc.center[a0]);
+            double sweep = std::atan2(m.end[a1] - arc.center[a1], m.end[a0] - arc.center[a0]) - th0;
+            const bool cw = m.type == gcode::MotionType::ArcCW;
+            if (cw) { while (sweep >= 0.0) sweep -= kTwoPi; } else { while (sweep <= 0.0) sweep += kTwoPi; }
+            sweep += (cw ? -kTwoPi : kTwoPi) * arc.extraTurns;
+            const double r = std::max(std::min(r0, r1), 1e-9);
+            // Sagitta of a chord spanning angle φ: r(1 − cos(φ/2)) ≤ chord.
+            const double step = 2.0 * std::acos(std::max(-1.0, 1.0 - chord / r));
+            const std::size_t n = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(std::abs(sweep) / step)));
+            Vec3 prev = s;
+            for (std::size_t k = 1; k <= n; ++k) {
+                const double t = static_cast<double>(k) / static_cast<double>(n);
+                Vec3 q = s;
+                const double rr = r0 + t * (r1 - r0), th = th0 + t * sweep;
+                q[a0] = arc.center[a0] + rr * std::cos(th);
+                q[a1] = arc.center[a1] + rr * std::sin(th);
+                q[an] = s[an] + t * (m.end[an] - s[an]);
+                if (k == n)
+                    q = m.end;
+                line(prev, q);
+                prev = q;
+            }
+            break;
+        }
+        case gcode::MotionType::Quadratic:
+        case gcode::MotionType::Nurbs: {
+            const auto& sd = p.splines[static_cast<std::size_t>(m.arc)];
+            geometry::QuadraticBSpline bs;
+            bs.knots = sd.knots;
+            bs.controlPoints = sd.controlPoints;
+            for (const auto& bz : bs.toBezier())
+                out.push_back({bz, false});
+            break;
+        }
+        }
+    }
+    return out;
+}
+
+// Elements in a uniform grid, for nearest-distance queries within a radius.
+class ElementGrid {
+public:
+    ElementGrid(const std::vector<Element>& elems, double radius) : m_radius(radius)
+    {
+        // Long elements are cut into pieces no longer than a cell, so that each one covers a
+        // few cells rather than its whole bounding box.
+        for (const Element& e : elems) {
+            const double len = (e.bz.p1 - e.bz.p0).norm() + (e.bz.p2 - e.bz.p1).norm();
+            const std::size_t n = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(len / radius)));
+            for (std::size_t k = 0; k < n; ++k) {
+                const double s0 = static_cast<double>(k) / n, s1 = static_cast<double>(k + 1) / n;
+                const Vec3 mid = (1 - s0) * (1 - s1) * e.bz.p0 + ((1 - s0) * s1 + s0 * (1 - s1)) * e.bz.p1 +
+                                 s0 * s1 * e.bz.p2;
+                m_elems.push_back({{e.bz.point(s0), mid, e.bz.point(s1)}, e.straight});
+            }
+        }
+        for (std::uint32_t id = 0; id < m_elems.size(); ++id) {
+            const auto& b = m_elems[id].bz;
+            const Vec3 lo = b.p0.cwiseMin(b.p1).cwiseMin(b.p2) - Vec3::Constant(radius);
+            const Vec3 hi = b.p0.cwiseMax(b.p1).cwiseMax(b.p2) + Vec3::Constant(radius);
+            const auto c0 = cellOf(lo), c1 = cellOf(hi);
+            for (long x = c0[0]; x <= c1[0]; ++x)
+                for (long y = c0[1]; y <= c1[1]; ++y)
+                    for (long z = c0[2]; z <= c1[2]; ++z)
+                        m_cells[key(x, y, z)].push_back(id);
+        }
+    }
+
+    /// Distance to the nearest element, or the radius when none is within it.
+    double distance(const Vec3& p) const
+    {
+        const auto c = cellOf(p);
+        const auto it = m_cells.find(key(c[0], c[1], c[2]));
+        double best = m_radius;
+        if (it == m_cells.end())
+            return best;
+        for (std::uint32_t id : it->second)
+            best = std::min(best, m_elems[id].distanceTo(p));
+        return best;
+    }
+
+private:
+    std::array<long, 3> cellOf(const Vec3& p) const
+    {
+        return {static_cast<long>(std::floor(p.x() / m_radius)), static_cast<long>(std::floor(p.y() / m_radius)),
+                static_cast<long>(std::floor(p.z() / m_radius))};
+    }
+    static std::int64_t key(long x, long y, long z)
+    {
+        return (static_cast<std::int64_t>(x) * 73856093) ^ (static_cast<std::int64_t>(y) * 19349663) ^
+               (static_cast<std::int64_t>(z) * 83492791);
+    }
+    std::vector<Element> m_elems;
+    double m_radius;
+    std::unordered_map<std::int64_t, std::vector<std::uint32_t>> m_cells;
+};
+
+// The largest distance from the elements of `from` to those of `to`. Along each element the
+// distance to a fixed set is 1-Lipschitz, so between samples a, b an arc of length ℓ is within
+// (d_a + d_b + ℓ)/2; intervals are bisected until that bound is within the tolerance, or ℓ is
+// below tolerance/1000; the sampled maximum is returned.
+double oneSide(const std::vector<Element>& from, const ElementGrid& to, double tol, bool& capped,
+               std::size_t& samples)
+{
+    double worst = 0.0;
+    struct Iv {
+        double u0, u1, d0, d1;
+    };
+    std::vector<Iv> stack;
+    for (const Element& e : from) {
+        auto dist = [&](double u) {
+            ++samples;
+            const double d = to.distance(e.bz.point(u));
+            if (d >= 8.0 * tol)
+                capped = true;
+            worst = std::max(worst, d);
+            return d;
+        };
+        stack.clear();
+        stack.push_back({0.0, 1.0, dist(0.0), dist(1.0)});
+        while (!stack.empty()) {
+            const Iv iv = stack.back();
+            stack.pop_back();
+            const double len = e.bz.arcLengthBound(iv.u0, iv.u1);
+            if (0.5 * (iv.d0 + iv.d1 + len) <= tol || len < 1e-3 * tol)
+                continue;
+            const double um = 0.5 * (iv.u0 + iv.u1);
+            const double dm = dist(um);
+            if (dm > tol && len < 1e-1 * tol)
+                continue; // already out of tolerance here; no need to resolve it further
+            stack.push_back({um, iv.u1, dm, iv.d1});
+            stack.push_back({iv.u0, um, iv.d0, dm});
+        }
+    }
+    return worst;
+}
+
+} // namespace
+
+VerifyResult comparePaths(const gcode::Program& a, const gcode::Program& b, double tolerance)
+{
+    VerifyResult r;
+    const double chord = tolerance / 1000.0;
+    const std::vector<Element> ea = elementsOf(a, chord), eb = elementsOf(b, chord);
+    const ElementGrid ga(ea, 8.0 * tolerance), gb(eb, 8.0 * tolerance);
+    r.aToB = oneSide(ea, gb, tolerance, r.capped, r.samples);
+    r.bToA = oneSide(eb, ga, tolerance, r.capped, r.samples);
+    return r;
+}
+
+} // namespace sp::pipeline

@@ -1,0 +1,23 @@
+#pragma once
+/// @file Two-sided distance between the tool paths of two programs (`splinepost --cli --verify`).
+
+#include "core/gcode/program.h"
+
+namespace sp::pipeline {
+
+struct VerifyResult {
+    double aToB = 0.0;     ///< largest distance from a point of path A to path B [mm]
+    double bToA = 0.0;     ///< and from B to A [mm]
+    bool capped = false;   ///< some point is farther than the search radius: the value is a floor
+    std::size_t samples = 0;
+    double maxDistance() const { return aToB > bToA ? aToB : bToA; }
+};
+
+/// Compares the whole tool motion of `a` and `b` (every motion, rapids included): lines and
+/// spline spans exactly, arcs as chords within tolerance/1000. Each path is sampled adaptively
+/// against the other (1-Lipschitz bound, as the fitter's certificate), so "within" is certified
+/// up to tolerance/1000; the reported figures are the largest sampled distances. Distances
+/// beyond 8 × tolerance are reported as that radius, with `capped` set.
+VerifyResult comparePaths(const gcode::Program& a, const gcode::Program& b, double tolerance);
+
+} // namespace sp::pipeline
