@@ -248,7 +248,12 @@ GcodeWriteResult Writer::run()
         const bool fitted = s.type == fitting::SegmentType::BSpline ||
                             (s.type == fitting::SegmentType::Line && !s.rapid &&
                              m.type == MotionType::Linear && s.lastMotion > s.firstMotion);
-        if (fitted && m_opt.dialect != GcodeDialect::G01)
+        // A G06.2 curve costs its control points plus three closing blocks: where that is more
+        // than the G1 blocks it replaces, the G1 blocks stay (the output is never longer).
+        const std::size_t motions = s.lastMotion - s.firstMotion + 1;
+        const bool worthIt = !(m_opt.dialect == GcodeDialect::Fanuc && s.type == fitting::SegmentType::BSpline &&
+                               m_path.splines[static_cast<std::size_t>(s.spline)].controlPoints.size() + 3 >= motions);
+        if (fitted && worthIt && m_opt.dialect != GcodeDialect::G01)
             segmentAt[s.firstMotion] = static_cast<std::int32_t>(si);
     }
     // Fanuc: the first segment of each run, when one curve for the whole run costs fewer
@@ -266,9 +271,10 @@ GcodeWriteResult Writer::run()
                 std::size_t single = 0, combined = 1 + 3; // start point, closing knots
                 for (std::size_t k = si; k <= sj; ++k) {
                     const auto& sg = m_path.segments[k];
+                    const std::size_t motions = sg.lastMotion - sg.firstMotion + 1;
                     if (sg.type == fitting::SegmentType::BSpline) {
                         const std::size_t cps = m_path.splines[static_cast<std::size_t>(sg.spline)].controlPoints.size();
-                        single += cps + 3;
+                        single += std::min(cps + 3, motions);
                         combined += cps - 1;
                     } else {
                         single += 1;

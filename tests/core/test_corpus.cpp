@@ -126,3 +126,38 @@ TEST(Corpus, IndependentTwoSidedCheckOnRealRuns)
         flush();
     }
 }
+
+#include "core/export/gcode_writer.h"
+#include "core/pipeline/verify.h"
+
+// Every program exported as Fanuc and LinuxCNC code is no longer than its input and, read back,
+// within the tolerance of the original, two-sided (what `--verify` checks).
+TEST(Corpus, ExportsReadBackWithinToleranceAndNoLonger)
+{
+    const auto programs = corpusPrograms();
+    if (programs.empty())
+        GTEST_SKIP() << "no G-code corpus at " << testdataDir();
+    for (const auto& path : programs) {
+        SCOPED_TRACE(path.string());
+        for (auto dialect : {sp::exporting::GcodeDialect::Fanuc, sp::exporting::GcodeDialect::LinuxCnc}) {
+            sp::pipeline::PipelineOptions o;
+            o.exportDefaultDecimals = true;
+            auto r = sp::pipeline::runPipeline(path.string(), o);
+            ASSERT_TRUE(r.ok());
+            sp::exporting::GcodeWriteOptions go;
+            go.dialect = dialect;
+            const auto out = sp::exporting::writeGcode(r->program, r->path, go);
+            EXPECT_LE(out.motionBlocks, r->programStats.motionBlocks);
+            auto back = sp::gcode::readProgram(out.text, {});
+            ASSERT_TRUE(back.ok()) << back.error().diagnostics.front().format();
+            const auto v = sp::pipeline::comparePaths(r->program, *back, o.tolerance);
+            EXPECT_LE(v.maxDistance(), o.tolerance);
+            std::printf("%-24s %-8s blocks %6zu -> %6zu (%.2f), deviation %.5f mm\n",
+                        path.filename().string().c_str(),
+                        dialect == sp::exporting::GcodeDialect::Fanuc ? "fanuc" : "linuxcnc",
+                        r->programStats.motionBlocks, out.motionBlocks,
+                        double(r->programStats.motionBlocks) / double(std::max<std::size_t>(1, out.motionBlocks)),
+                        v.maxDistance());
+        }
+    }
+}
