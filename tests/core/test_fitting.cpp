@@ -224,6 +224,11 @@ TEST(SpanCheck, CertifiesAndRejects)
     EXPECT_GT(bad.measured, 0.01);
 }
 
+namespace sp::fitting {
+// Shown in test names instead of the enum's bytes.
+void PrintTo(FitMethod m, std::ostream* os) { *os << (m == FitMethod::Paper ? "paper" : "approximate"); }
+} // namespace sp::fitting
+
 class FittingMethods : public ::testing::TestWithParam<FitMethod> {
 protected:
     FitOptions opts(double tol) const

@@ -216,6 +216,9 @@ struct ErrorCase {
     const char* message;
 };
 
+// Shown in test names and failure messages instead of the struct's bytes.
+void PrintTo(const ErrorCase& c, std::ostream* os) { *os << '"' << c.message << '"'; }
+
 class GcodeReaderErrors : public ::testing::TestWithParam<ErrorCase> {};
 
 TEST_P(GcodeReaderErrors, ReportsLineColumnAndReason)
@@ -254,7 +257,8 @@ INSTANTIATE_TEST_SUITE_P(
         ErrorCase{"O100 sub\n", 1, 1, "O-word"},
         ErrorCase{"G1 X1 F-5\n", 1, 7, "negative feed"},
         ErrorCase{"G1 X1 F100\nG93 X2\n", 2, 1, "inverse-time"},
-        ErrorCase{"G1 X SQRT[-1] F1\n", 1, 6, "SQRT of a negative"}));
+        ErrorCase{"G1 X SQRT[-1] F1\n", 1, 6, "SQRT of a negative"}),
+    [](const ::testing::TestParamInfo<ErrorCase>& info) { return "Case" + std::to_string(info.index); });
 
 TEST(GcodeReader, CollectsSeveralErrorsBeforeGivingUp)
 {
