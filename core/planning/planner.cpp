@@ -594,13 +594,28 @@ double curvesX(const PathPiece& p, const std::vector<Curve>& cs, double u, doubl
 
 double capX(const PathPiece& piece, double u, const SpeedBounds& bounds)
 {
+    // speedLimit() squared and divided by σ², formed directly in x = u̇²: it is evaluated for
+    // every sample of the envelope and of the interpolator, so avoid the square roots.
     Vec3 d1, d2;
     piece.derivatives(u, d1, d2);
-    SpeedBounds b = bounds;
-    b.feed = piece.feedCap;
-    const double v = speedLimit(d1, d2, b);
     const double s2 = d1.squaredNorm();
-    return s2 > 0.0 ? v * v / s2 : 0.0;
+    if (!(s2 > 0.0))
+        return 0.0;
+    double x = piece.feedCap * piece.feedCap / s2;
+    x = std::min(x, accelerationLimitX(d1, d2, bounds.acceleration));
+    for (int i = 0; i < 3; ++i)
+        if (d1[i] != 0.0)
+            x = std::min(x, bounds.velocity[i] * bounds.velocity[i] / (d1[i] * d1[i]));
+    if (bounds.chordError > 0.0) {
+        const double cross = d1.cross(d2).norm();
+        if (cross > 0.0) {
+            const double rho = s2 * std::sqrt(s2) / cross; // 1/κ
+            const double delta = std::min(bounds.chordError, rho);
+            const double v2 = 4.0 / (bounds.period * bounds.period) * (2.0 * rho * delta - delta * delta);
+            x = std::min(x, v2 / s2);
+        }
+    }
+    return x;
 }
 
 namespace {
@@ -727,7 +742,7 @@ bool planChainOnce(const std::vector<PathPiece>& pieces, std::size_t first, std:
             // new source read just past its boundary.
             for (int guard = 0; guard < 8 && which(u, xs) != prevSrc; ++guard) {
                 double lo = prevU, hi = u;
-                for (int it = 0; it < 50; ++it) {
+                for (int it = 0; it < 36; ++it) { // 2^-36 of a step
                     const double mid = 0.5 * (lo + hi);
                     if (which(mid, xs) == prevSrc)
                         lo = mid;

@@ -98,3 +98,26 @@ TEST(IntegrationCurve, HoldsTheControlAxisAtItsBound)
         }
     }
 }
+
+#include "core/planning/planner.h"
+
+TEST(Vlc, CapXIsTheSpeedLimitInParameterTerms)
+{
+    std::mt19937 rng(4);
+    std::uniform_real_distribution<double> U(-5, 5);
+    SpeedBounds b;
+    b.velocity = {120, 150, 60};
+    b.chordError = 0.001;
+    for (int k = 0; k < 500; ++k) {
+        PathPiece p;
+        p.bz = {{U(rng), U(rng), U(rng)}, {U(rng), U(rng), U(rng)}, {U(rng), U(rng), U(rng)}};
+        p.feedCap = 50 + 10 * std::abs(U(rng));
+        const double u = 0.5 + 0.1 * U(rng);
+        Vec3 d1, d2;
+        p.derivatives(u, d1, d2);
+        SpeedBounds bf = b;
+        bf.feed = p.feedCap;
+        const double v = speedLimit(d1, d2, bf);
+        EXPECT_NEAR(capX(p, u, b), v * v / d1.squaredNorm(), 1e-9 * v * v / d1.squaredNorm()) << k;
+    }
+}
