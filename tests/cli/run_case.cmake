@@ -6,7 +6,8 @@
 #   expected_stdout  (optional) exact standard output
 #   expected_stderr  (optional) exact standard error, @CASE@ substituted
 #   expected_output  (optional) exact content of @WORK@/out; expected_output.json instead: the
-#                    same JSON, numbers within a relative 1e-9 (splinepost_json_compare)
+#                    same JSON, numbers within a relative 1e-9 (splinepost_json_compare), without
+#                    the keys listed in json_ignore (one per line), if that file exists
 #   expected_absent  (optional) names of files in @WORK@ that must not exist afterwards
 file(REMOVE_RECURSE ${WORK_DIR})
 file(MAKE_DIRECTORY ${WORK_DIR})
@@ -51,7 +52,11 @@ if(EXISTS ${CASE_DIR}/expected_output)
   endif()
 endif()
 if(EXISTS ${CASE_DIR}/expected_output.json)
-  execute_process(COMMAND ${JSON_COMPARE} ${CASE_DIR}/expected_output.json ${WORK_DIR}/out
+  set(ignored "")
+  if(EXISTS ${CASE_DIR}/json_ignore)
+    file(STRINGS ${CASE_DIR}/json_ignore ignored)
+  endif()
+  execute_process(COMMAND ${JSON_COMPARE} ${CASE_DIR}/expected_output.json ${WORK_DIR}/out 1e-9 ${ignored}
     RESULT_VARIABLE cmp_rc ERROR_VARIABLE cmp_err)
   if(NOT cmp_rc EQUAL 0)
     string(APPEND failed "output differs from expected_output.json: ${cmp_err}\n")

@@ -49,7 +49,7 @@ TEST(Pipeline, PathJsonChainsAndCoversTheProgram)
     PipelineOptions o;
     auto r = runPipeline(samplePath(), o);
     ASSERT_TRUE(r.ok());
-    const json doc = json::parse(sp::exporting::pathToJson(r->program, r->path, o.tolerance));
+    const json doc = json::parse(sp::exporting::pathToJson(r->program, r->path, o.tolerance, &r->plan));
     EXPECT_EQ(doc["format"], "splinepost-path");
     EXPECT_EQ(doc["version"], 1);
     EXPECT_EQ(doc["units"], "mm");
@@ -78,6 +78,17 @@ TEST(Pipeline, PathJsonChainsAndCoversTheProgram)
         EXPECT_GT(lines[0], lastLine - 1) << "segments in program order";
         lastLine = lines[1];
         EXPECT_TRUE(s.contains("feed"));
+        // The planned motion: its time span and speeds at the ends of its stretches.
+        ASSERT_TRUE(s.contains("plan"));
+        const auto t = s["plan"]["t"].get<std::vector<double>>();
+        ASSERT_EQ(t.size(), 2u);
+        EXPECT_LE(t[0], t[1]);
+        EXPECT_GE(s["plan"]["v"].size(), 2u);
+        for (const auto& tv : s["plan"]["v"]) {
+            EXPECT_GE(tv[0].get<double>(), t[0] - 1e-12);
+            EXPECT_LE(tv[0].get<double>(), t[1] + 1e-12);
+            EXPECT_GE(tv[1].get<double>(), 0.0);
+        }
     }
     EXPECT_TRUE(segs.front().value("rapid", false)) << "the sample starts with a rapid";
 }

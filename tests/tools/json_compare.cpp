@@ -1,5 +1,5 @@
 // Compares two JSON files structurally, numbers within a relative tolerance (default 1e-9):
-//   splinepost_json_compare EXPECTED GOT [REL_TOL]
+//   splinepost_json_compare EXPECTED GOT [REL_TOL [IGNORED_KEY ...]]
 // Exit 0 when equal, 1 with the first difference on stderr, 2 on unreadable input. Golden files
 // that hold results of transcendental functions (arcs) may differ in the last bits between
 // processors whose libm takes other code paths.
@@ -10,11 +10,14 @@
 #include <cstdlib>
 #include <fstream>
 #include <string>
+#include <vector>
+#include <algorithm>
 
 using nlohmann::json;
 
 namespace {
 double g_tol = 1e-9;
+std::vector<std::string> g_ignored; // object keys not compared (implementation detail)
 
 bool same(const json& a, const json& b, const std::string& where)
 {
@@ -45,6 +48,8 @@ bool same(const json& a, const json& b, const std::string& where)
             return false;
         }
         for (auto it = a.begin(); it != a.end(); ++it) {
+            if (std::find(g_ignored.begin(), g_ignored.end(), it.key()) != g_ignored.end())
+                continue;
             if (!b.contains(it.key())) {
                 std::fprintf(stderr, "%s: missing key %s\n", where.c_str(), it.key().c_str());
                 return false;
@@ -68,6 +73,8 @@ int main(int argc, char** argv)
         return 2;
     if (argc > 3)
         g_tol = std::atof(argv[3]);
+    for (int i = 4; i < argc; ++i)
+        g_ignored.push_back(argv[i]);
     std::ifstream fa(argv[1]), fb(argv[2]);
     if (!fa || !fb)
         return 2;
