@@ -379,7 +379,7 @@ bool Reader::executeLine(Block& block)
                            " (" + what + ") is not supported");
         };
         switch (g) {
-        case 0: case 10: case 20: case 30:
+        case 0: case 10: case 20: case 30: case 51: case 62: // G0-G3, G5.1, G06.2
             if (motionCode >= 0) {
                 error(col, "two motion codes on one line");
                 break;
@@ -419,14 +419,6 @@ bool Reader::executeLine(Block& block)
         case 610: case 611: case 640: otherCodes = true; break;
         case 800: m_state.motion = -1; otherCodes = true; break;
         case 960: case 970: case 980: case 990: otherCodes = true; break;
-        case 51: case 62:
-            if (motionCode >= 0) {
-                error(col, "two motion codes on one line");
-                break;
-            }
-            motionCode = g;
-            motionColumn = col;
-            break;
         case 50: case 52: case 53: unsupported("cubic or NURBS spline in the G5 family"); break;
         case 330: case 331: case 760: unsupported("spindle-synchronised motion"); break;
         case 382: case 383: case 384: case 385: unsupported("probing"); break;
@@ -627,7 +619,7 @@ bool Reader::run(const util::ProgressSink* progress, const util::CancelToken* ca
                 m_params.commit();
                 for (int g = 0; g < m_words.gCount; ++g) {
                     const int code = m_words.gCodes[static_cast<std::size_t>(g)];
-                    if (code == 0 || code == 10 || code == 20 || code == 30)
+                    if (code == 0 || code == 10 || code == 20 || code == 30 || code == 51 || code == 62)
                         block.flags |= kExplicitMotion;
                 }
             }
