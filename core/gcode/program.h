@@ -111,6 +111,17 @@ struct Program {
     std::uint32_t motionLine(std::size_t i) const { return blocks[motions[i].block].line; }
 };
 
+/// The geometry of a G2/G3 in its plane: axis indices (first, second, normal), start and end
+/// radius [mm], start angle and signed sweep [rad] (counter-clockwise seen from +normal is
+/// positive; a full circle, start == end, is one turn, plus its extra turns).
+struct ArcGeometry {
+    int a0 = 0, a1 = 1, an = 2;
+    double r0 = 0.0, r1 = 0.0, theta0 = 0.0, sweep = 0.0;
+};
+/// The plane's axis indices: XY → (0, 1, 2), ZX → (2, 0, 1), YZ → (1, 2, 0).
+void planeAxes(Plane plane, int& a0, int& a1, int& an);
+ArcGeometry arcGeometry(const ArcData& arc, const Vec3& start, const Vec3& end, bool clockwise);
+
 /// Counts the CLI report needs.
 struct ProgramStats {
     std::size_t lines = 0;          ///< source lines

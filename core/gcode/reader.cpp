@@ -166,12 +166,8 @@ bool Reader::arcMotion(Block& block, int code, const Vec3& target)
 {
     // Plane axes (first, second) and the normal (helical) axis.
     int a0 = 0, a1 = 1, an = 2;
-    char l0 = 'I', l1 = 'J';
-    if (m_state.plane == Plane::ZX) {
-        a0 = 2; a1 = 0; an = 1; l0 = 'K'; l1 = 'I';
-    } else if (m_state.plane == Plane::YZ) {
-        a0 = 1; a1 = 2; an = 0; l0 = 'J'; l1 = 'K';
-    }
+    planeAxes(m_state.plane, a0, a1, an);
+    const char l0 = "IJK"[a0], l1 = "IJK"[a1]; // the center-offset letters of those axes
     const Vec3& start = m_state.position;
     const double u = unit();
     const bool ccw = code == 30;
@@ -641,6 +637,38 @@ bool Reader::run(const util::ProgressSink* progress, const util::CancelToken* ca
 }
 
 } // namespace
+
+void planeAxes(Plane plane, int& a0, int& a1, int& an)
+{
+    a0 = 0; a1 = 1; an = 2;
+    if (plane == Plane::ZX) {
+        a0 = 2; a1 = 0; an = 1;
+    } else if (plane == Plane::YZ) {
+        a0 = 1; a1 = 2; an = 0;
+    }
+}
+
+ArcGeometry arcGeometry(const ArcData& arc, const Vec3& start, const Vec3& end, bool clockwise)
+{
+    constexpr double kTwoPi = 6.283185307179586476925;
+    ArcGeometry g;
+    planeAxes(arc.plane, g.a0, g.a1, g.an);
+    const double s0 = start[g.a0] - arc.center[g.a0], s1 = start[g.a1] - arc.center[g.a1];
+    const double t0 = end[g.a0] - arc.center[g.a0], t1 = end[g.a1] - arc.center[g.a1];
+    g.r0 = std::hypot(s0, s1);
+    g.r1 = std::hypot(t0, t1);
+    g.theta0 = std::atan2(s1, s0);
+    double sweep = std::atan2(t1, t0) - g.theta0;
+    if (clockwise) {
+        while (sweep >= 0.0)
+            sweep -= kTwoPi;
+    } else {
+        while (sweep <= 0.0)
+            sweep += kTwoPi;
+    }
+    g.sweep = sweep + (clockwise ? -kTwoPi : kTwoPi) * arc.extraTurns;
+    return g;
+}
 
 ProgramStats computeStats(const Program& program)
 {

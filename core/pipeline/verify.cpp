@@ -17,8 +17,6 @@ using geometry::Vec3;
 
 namespace {
 
-constexpr double kTwoPi = 6.283185307179586476925;
-
 // One element of a tool path: a line or a quadratic span (exact), arcs as short chords.
 struct Element {
     QuadraticBezier bz; // a line is the straight span (p1 at the midpoint)
@@ -48,16 +46,9 @@ std::vector<Element> elementsOf(const gcode::Program& p, double chord)
         case gcode::MotionType::ArcCW:
         case gcode::MotionType::ArcCCW: {
             const auto& arc = p.arcs[static_cast<std::size_t>(m.arc)];
-            int a0 = 0, a1 = 1, an = 2;
-            if (arc.plane == gcode::Plane::ZX) { a0 = 2; a1 = 0; an = 1; }
-            else if (arc.plane == gcode::Plane::YZ) { a0 = 1; a1 = 2; an = 0; }
-            const double r0 = std::hypot(s[a0] - arc.center[a0], s[a1] - arc.center[a1]);
-            const double r1 = std::hypot(m.end[a0] - arc.center[a0], m.end[a1] - arc.center[a1]);
-            const double th0 = std::atan2(s[a1] - arc.center[a1], s[a0] - arc.center[a0]);
-            double sweep = std::atan2(m.end[a1] - arc.center[a1], m.end[a0] - arc.center[a0]) - th0;
-            const bool cw = m.type == gcode::MotionType::ArcCW;
-            if (cw) { while (sweep >= 0.0) sweep -= kTwoPi; } else { while (sweep <= 0.0) sweep += kTwoPi; }
-            sweep += (cw ? -kTwoPi : kTwoPi) * arc.extraTurns;
+            const gcode::ArcGeometry g = gcode::arcGeometry(arc, s, m.end, m.type == gcode::MotionType::ArcCW);
+            const int a0 = g.a0, a1 = g.a1, an = g.an;
+            const double r0 = g.r0, r1 = g.r1, th0 = g.theta0, sweep = g.sweep;
             const double r = std::max(std::min(r0, r1), 1e-9);
             // Sagitta of a chord spanning angle φ: r(1 − cos(φ/2)) ≤ chord.
             const double step = 2.0 * std::acos(std::max(-1.0, 1.0 - chord / r));

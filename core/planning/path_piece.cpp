@@ -7,10 +7,6 @@
 
 namespace sp::planning {
 
-namespace {
-constexpr double kTwoPi = 6.283185307179586476925;
-}
-
 Vec3 PathPiece::point(double u) const
 {
     if (kind == Kind::Quadratic)
@@ -99,33 +95,17 @@ std::vector<PathPiece> buildPieces(const gcode::Program& program, const fitting:
             break;
         case fitting::SegmentType::Arc: {
             const gcode::ArcData& arc = program.arcs[static_cast<std::size_t>(seg.arc)];
-            int a0 = 0, a1 = 1, an = 2;
-            if (arc.plane == gcode::Plane::ZX) {
-                a0 = 2; a1 = 0; an = 1;
-            } else if (arc.plane == gcode::Plane::YZ) {
-                a0 = 1; a1 = 2; an = 0;
-            }
+            const gcode::ArcGeometry g = gcode::arcGeometry(arc, seg.start, seg.end, seg.clockwise);
+            const int an = g.an;
             base.kind = PathPiece::Kind::Arc;
-            base.e1 = Vec3::Unit(a0);
-            base.e2 = Vec3::Unit(a1);
+            base.e1 = Vec3::Unit(g.a0);
+            base.e2 = Vec3::Unit(g.a1);
             base.normal = Vec3::Unit(an);
             base.center = arc.center;
-            const double s0 = seg.start[a0] - arc.center[a0], s1 = seg.start[a1] - arc.center[a1];
-            const double t0 = seg.end[a0] - arc.center[a0], t1 = seg.end[a1] - arc.center[a1];
-            base.radius = std::hypot(s0, s1);
-            base.radiusChange = std::hypot(t0, t1) - base.radius;
-            base.theta0 = std::atan2(s1, s0);
-            double end = std::atan2(t1, t0);
-            // Counter-clockwise (seen from +normal) is increasing θ in (e1, e2).
-            double sweep = end - base.theta0;
-            if (seg.clockwise) {
-                while (sweep >= 0.0) sweep -= kTwoPi;
-            } else {
-                while (sweep <= 0.0) sweep += kTwoPi;
-            }
-            // A full circle (start == end) is one turn, not none.
-            sweep += (seg.clockwise ? -kTwoPi : kTwoPi) * arc.extraTurns;
-            base.sweep = sweep;
+            base.radius = g.r0;
+            base.radiusChange = g.r1 - g.r0;
+            base.theta0 = g.theta0;
+            base.sweep = g.sweep;
             base.rise = seg.end[an] - seg.start[an];
             base.center[an] = seg.start[an];
             pieces.push_back(base);
