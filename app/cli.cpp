@@ -16,6 +16,7 @@
 #include <QFileInfo>
 #include <QStringList>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -142,10 +143,64 @@ int runCli()
                        "within the tolerance, 1 when not."));
     const QCommandLineOption quietOption({QStringLiteral("q"), QStringLiteral("quiet")},
                                          QStringLiteral("No summary line, no progress."));
+    // Mesh inputs (STL, OBJ, PLY, OFF, ...): the raster finishing toolpath.
+    const QCommandLineOption toolOption(
+        QStringLiteral("tool"),
+        QStringLiteral("Mesh input: cutter ball:R or flat:R, R the radius in mm. Default: ball:3."),
+        QStringLiteral("SHAPE:R"));
+    const QCommandLineOption stepoverOption(
+        QStringLiteral("stepover"), QStringLiteral("Mesh input: distance between passes in mm. Default: 0.5."),
+        QStringLiteral("MM"));
+    const QCommandLineOption directionOption(
+        QStringLiteral("direction"),
+        QStringLiteral("Mesh input: passes along x, y or at an angle in degrees from X. Default: x."),
+        QStringLiteral("x|y|DEG"));
+    const QCommandLineOption patternOption(
+        QStringLiteral("pattern"),
+        QStringLiteral("Mesh input: zigzag (linked passes) or oneway (retract between passes). "
+                       "Default: zigzag."),
+        QStringLiteral("PATTERN"));
+    const QCommandLineOption meshScaleOption(
+        QStringLiteral("mesh-scale"), QStringLiteral("Mesh input: model units to mm. Default: 1."),
+        QStringLiteral("S"));
+    const QCommandLineOption yUpOption(QStringLiteral("y-up"),
+                                       QStringLiteral("Mesh input: the model is Y-up; turn it Z-up."));
+    const QCommandLineOption marginOption(
+        QStringLiteral("margin"),
+        QStringLiteral("Mesh input: passes extend this far beyond the part, in mm. Default: the tool radius."),
+        QStringLiteral("MM"));
+    const QCommandLineOption safeOption(
+        QStringLiteral("safe-height"),
+        QStringLiteral("Mesh input: retract height above the part's top, in mm. Default: 5."),
+        QStringLiteral("MM"));
+    const QCommandLineOption meshTolOption(
+        QStringLiteral("toolpath-tolerance"),
+        QStringLiteral("Mesh input: chord tolerance of the G01 toolpath, in mm. Default: 0.002."),
+        QStringLiteral("MM"));
+    const QCommandLineOption sampleStepOption(
+        QStringLiteral("sample-step"),
+        QStringLiteral("Mesh input: initial drop-cutter step along a pass, in mm. Default: 0.1."),
+        QStringLiteral("MM"));
+    const QCommandLineOption cutFeedOption(
+        QStringLiteral("cut-feed"),
+        QStringLiteral("Mesh input: programmed cutting feed in mm/min. Default: the machine's maximum feed."),
+        QStringLiteral("F"));
+    const QCommandLineOption plungeOption(
+        QStringLiteral("plunge-feed"),
+        QStringLiteral("Mesh input: plunge feed in mm/min. Default: a third of the cutting feed."),
+        QStringLiteral("F"));
+    const QCommandLineOption spindleOption(
+        QStringLiteral("spindle"), QStringLiteral("Mesh input: spindle speed in rpm; 0 writes none. Default: 10000."),
+        QStringLiteral("RPM"));
     parser.addOptions({cliOption, outputOption, formatOption, toleranceOption, reportOption,
                        machineOption, accOption, feedOption, alphaOption, breakOption, methodOption, periodOption, chordOption,
-                       ignoreFeedOption, precisionOption, verifyOption, quietOption});
-    parser.addPositionalArgument(QStringLiteral("INPUT"), QStringLiteral("G-code program to read."));
+                       ignoreFeedOption, precisionOption, verifyOption, quietOption, toolOption,
+                       stepoverOption, directionOption, patternOption, meshScaleOption, yUpOption,
+                       marginOption, safeOption, meshTolOption, sampleStepOption, cutFeedOption,
+                       plungeOption, spindleOption});
+    parser.addPositionalArgument(QStringLiteral("INPUT"),
+                                 QStringLiteral("G-code program, or mesh (STL, OBJ, PLY, OFF, ...) to "
+                                                "make a raster finishing toolpath from."));
 
     if (!parser.parse(QCoreApplication::arguments()))
         return usageError(parser.errorText().toStdString());
@@ -258,6 +313,56 @@ int runCli()
     if (parser.isSet(breakOption) &&
         !parseNumber(parser.value(breakOption), options.machine.breakLength))
         return usageError("--break-length needs a number of mm");
+    {
+        auto& ro = options.raster;
+        if (parser.isSet(toolOption)) {
+            if (const std::string why = mesh::Cutter::parse(parser.value(toolOption).toStdString(), ro.cutter);
+                !why.empty())
+                return usageError("--tool: " + why);
+        }
+        struct NumberOption {
+            const QCommandLineOption& option;
+            double& target;
+            const char* what;
+        };
+        double cutFeed = options.machine.maxFeed * util::kSecondsPerMinute, plunge = -1.0;
+        const NumberOption numbers[] = {
+            {stepoverOption, ro.stepOver, "--stepover needs a number of mm"},
+            {meshScaleOption, options.meshImport.scale, "--mesh-scale needs a number"},
+            {marginOption, ro.margin, "--margin needs a number of mm"},
+            {safeOption, ro.safeHeight, "--safe-height needs a number of mm"},
+            {meshTolOption, ro.chordTolerance, "--toolpath-tolerance needs a number of mm"},
+            {sampleStepOption, ro.sampleStep, "--sample-step needs a number of mm"},
+            {cutFeedOption, cutFeed, "--cut-feed needs a number of mm/min"},
+            {plungeOption, plunge, "--plunge-feed needs a number of mm/min"},
+            {spindleOption, ro.spindle, "--spindle needs a number of rpm"},
+        };
+        for (const NumberOption& n : numbers)
+            if (parser.isSet(n.option) && !parseNumber(parser.value(n.option), n.target))
+                return usageError(n.what);
+        ro.feed = cutFeed;
+        ro.plungeFeed = plunge >= 0.0 ? plunge : cutFeed / 3.0;
+        ro.minStep = std::min(ro.minStep, ro.sampleStep);
+        if (parser.isSet(directionOption)) {
+            const QString d = parser.value(directionOption).toLower();
+            if (d == QLatin1String("x"))
+                ro.angleDeg = 0.0;
+            else if (d == QLatin1String("y"))
+                ro.angleDeg = 90.0;
+            else if (!parseNumber(d, ro.angleDeg))
+                return usageError("--direction needs x, y or an angle in degrees");
+        }
+        if (parser.isSet(patternOption)) {
+            const QString p = parser.value(patternOption);
+            if (p == QLatin1String("zigzag"))
+                ro.pattern = mesh::RasterPattern::ZigZag;
+            else if (p == QLatin1String("oneway"))
+                ro.pattern = mesh::RasterPattern::OneWay;
+            else
+                return usageError("unknown --pattern '" + p.toStdString() + "' (zigzag or oneway)");
+        }
+        options.meshImport.yUp = parser.isSet(yUpOption);
+    }
     if (const std::string problems = options.validate(); !problems.empty())
         return usageError(problems);
 
@@ -336,6 +441,14 @@ int runCli()
         const auto& ps = result->programStats;
         const auto& fs = result->path.stats;
         const std::string name = QFileInfo(inputs.front()).fileName().toStdString();
+        if (result->meshRun) {
+            const auto& m = *result->meshRun;
+            std::printf("%s: %s triangles (%zu degenerate skipped) -> %s passes, %s tool positions "
+                        "(%s, %.3f s)\n",
+                        name.c_str(), withThousands(m.mesh.triangles).c_str(), m.mesh.degenerateSkipped,
+                        withThousands(m.passes).c_str(), withThousands(m.points).c_str(),
+                        m.cutter.c_str(), m.toolpathSeconds);
+        }
         std::printf("%s: %s G01 segments -> %s splines (%s pieces) + %s lines; "
                     "compression %.2f (pieces %.2f); max deviation %.4f mm <= %.4g mm; "
                     "cycle time %.2f s; %.3f s\n",
@@ -345,7 +458,8 @@ int runCli()
                     fs.splines ? static_cast<double>(ps.g01Segments) / fs.splines : 0.0,
                     fs.pieces ? static_cast<double>(ps.g01Segments) / fs.pieces : 0.0,
                     fs.maxDeviation, options.tolerance, result->plan.time,
-                    result->readSeconds + result->fitSeconds + result->planSeconds);
+                    result->readSeconds + result->fitSeconds + result->planSeconds +
+                        (result->meshRun ? result->meshRun->importSeconds + result->meshRun->toolpathSeconds : 0.0));
     }
     return kExitOk;
 }

@@ -1,10 +1,13 @@
-# The engine: C++17 + Eigen (+ nlohmann-json). No Qt.
+# The engine: C++17 + Eigen (+ nlohmann-json, assimp). No Qt.
+find_package(assimp REQUIRED)
+find_package(Threads REQUIRED)
 add_library(splinepost_core STATIC
   util/error.cpp
   util/file_io.cpp
   geometry/polynomial.cpp
   geometry/quadratic_bezier.cpp
   geometry/quadratic_bspline.cpp
+  geometry/douglas_peucker.cpp
   gcode/line_parser.cpp
   gcode/reader.cpp
   fitting/fit_options.cpp
@@ -14,7 +17,6 @@ add_library(splinepost_core STATIC
   fitting/feature_points.cpp
   fitting/span_chain.cpp
   fitting/fitter.cpp
-  fitting/douglas_peucker.cpp
   planning/machine_profile.cpp
   planning/reachability.cpp
   planning/vlc.cpp
@@ -25,11 +27,15 @@ add_library(splinepost_core STATIC
   export/path_json.cpp
   export/setpoints_csv.cpp
   export/gcode_writer.cpp
+  mesh/mesh_import.cpp
+  mesh/drop_cutter.cpp
+  mesh/raster.cpp
   pipeline/pipeline.cpp
   pipeline/verify.cpp
 )
 target_include_directories(splinepost_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(splinepost_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE assimp::assimp Threads::Threads
   PRIVATE splinepost_warnings)
 target_compile_definitions(splinepost_core PUBLIC SPLINEPOST_VERSION="${PROJECT_VERSION}")

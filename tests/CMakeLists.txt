@@ -1,8 +1,9 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(splinepost_testgen STATIC tools/program_generator.cpp)
+add_library(splinepost_testgen STATIC tools/program_generator.cpp tools/mesh_generator.cpp)
 target_include_directories(splinepost_testgen PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(splinepost_testgen PUBLIC Eigen3::Eigen)
 target_link_libraries(splinepost_testgen PRIVATE splinepost_warnings)
 
 add_executable(splinepost_json_compare tools/json_compare.cpp)
@@ -24,6 +25,7 @@ add_executable(splinepost_core_tests
   core/test_vlc.cpp
   core/test_planner.cpp
   core/test_gcode_writer.cpp
+  core/test_mesh.cpp
 )
 target_link_libraries(splinepost_core_tests PRIVATE splinepost_core splinepost_testgen GTest::gtest
                       splinepost_warnings)

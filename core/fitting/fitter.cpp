@@ -3,7 +3,7 @@
 #include "core/fitting/bspline_interpolation.h"
 #include "core/fitting/curvature.h"
 #include "core/fitting/deviation.h"
-#include "core/fitting/douglas_peucker.h"
+#include "core/geometry/douglas_peucker.h"
 #include "core/fitting/feature_points.h"
 #include "core/fitting/span_chain.h"
 #include "core/util/tolerances.h"
@@ -451,7 +451,7 @@ util::Expected<FittedPath> fitProgram(const gcode::Program& program, const FitOp
             path.stats.points += pts.size();
             if (options.douglasPeuckerBaseline)
                 path.stats.douglasPeuckerSegments +=
-                    douglasPeucker(pts, options.tolerance).size() - 1;
+                    geometry::douglasPeucker(pts, options.tolerance).size() - 1;
             const std::vector<RunElement> elems = fitPolyline(pts, options, path);
             for (std::size_t e = 0; e < elems.size(); ++e) {
                 const RunElement& el = elems[e];

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <filesystem>
 #include <cmath>
 
 namespace sp::pipeline {
@@ -46,6 +47,8 @@ planning::PlanOptions PipelineOptions::planOptions() const
 std::string PipelineOptions::validate() const
 {
     std::string out = machine.validate();
+    if (const std::string r = raster.validate(); !r.empty())
+        out += (out.empty() ? "" : "; ") + r;
     const std::string fit = fitOptions().validate();
     if (!fit.empty())
         out += (out.empty() ? "" : "; ") + fit;
@@ -97,6 +100,39 @@ util::Expected<PipelineResult> runPipeline(const std::string& inputPath,
 {
     if (const std::string problems = options.validate(); !problems.empty())
         return util::makeError(util::ErrorCode::InvalidOptions, problems);
+    if (mesh::isMeshFile(inputPath)) {
+        MeshRun run;
+        const auto ti = std::chrono::steady_clock::now();
+        auto model = mesh::importMesh(inputPath, options.meshImport);
+        if (!model)
+            return model.takeError();
+        run.importSeconds = secondsSince(ti);
+        run.mesh = model->stats;
+        auto toolpath = mesh::rasterToolpath(*model, options.raster, progress, cancel);
+        if (!toolpath)
+            return toolpath.takeError();
+        run.points = toolpath->points;
+        run.queries = toolpath->queries;
+        run.toolpathSeconds = toolpath->seconds;
+        run.cutter = options.raster.cutter.describe();
+        run.passes = toolpath->rasterPasses;
+        const std::string name = std::filesystem::path(inputPath).filename().string();
+        gcode::ReadOptions ro;
+        ro.fileName = inputPath + " (generated toolpath)";
+        const auto t0 = std::chrono::steady_clock::now();
+        auto program = gcode::readProgram(mesh::writeProgram(*toolpath, options.raster, name), ro,
+                                          progress, cancel);
+        if (!program)
+            return program.takeError(); // a bug: our own program must read
+        program->path = inputPath;
+        const double readSeconds = secondsSince(t0);
+        auto result = runPipelineOnProgram(std::move(program).value(), options, progress, cancel);
+        if (result) {
+            result->readSeconds = readSeconds;
+            result->meshRun = run;
+        }
+        return result;
+    }
     const auto t0 = std::chrono::steady_clock::now();
     auto program = gcode::readProgramFile(inputPath, {}, progress, cancel);
     if (!program)
@@ -132,6 +168,32 @@ std::string makeReport(const PipelineResult& r, const PipelineOptions& options,
         {"warnings", r.program.warningCount},
         {"seconds", r.readSeconds},
     };
+    if (r.meshRun) {
+        const auto& m = *r.meshRun;
+        const auto& bb = m.mesh.bounds;
+        j["mesh"] = {
+            {"meshes", m.mesh.meshes},
+            {"triangles", m.mesh.triangles},
+            {"degenerate_skipped", m.mesh.degenerateSkipped},
+            {"non_triangle_faces", m.mesh.nonTriangleFaces},
+            {"bounds", {{"min", {bb.min.x(), bb.min.y(), bb.min.z()}},
+                        {"max", {bb.max.x(), bb.max.y(), bb.max.z()}}}},
+            {"scale", options.meshImport.scale},
+            {"y_up", options.meshImport.yUp},
+            {"seconds", m.importSeconds},
+        };
+        j["toolpath"] = {
+            {"cutter", m.cutter},
+            {"stepover_mm", options.raster.stepOver},
+            {"angle_deg", options.raster.angleDeg},
+            {"pattern", options.raster.pattern == mesh::RasterPattern::ZigZag ? "zigzag" : "oneway"},
+            {"tolerance_mm", options.raster.chordTolerance},
+            {"passes", m.passes},
+            {"points", m.points},
+            {"drop_cutter_queries", m.queries},
+            {"seconds", m.toolpathSeconds},
+        };
+    }
     j["fit"] = {
         {"tolerance_mm", options.tolerance},
         {"method", options.fitMethod == fitting::FitMethod::Paper ? "paper" : "approximate"},

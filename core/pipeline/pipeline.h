@@ -6,11 +6,14 @@
 #include "core/fitting/fitted_path.h"
 #include "core/gcode/program.h"
 #include "core/interpolation/interpolator.h"
+#include "core/mesh/mesh_import.h"
+#include "core/mesh/raster.h"
 #include "core/planning/planner.h"
 #include "core/planning/machine_profile.h"
 #include "core/util/cancel.h"
 #include "core/util/expected.h"
 
+#include <optional>
 #include <string>
 
 namespace sp::pipeline {
@@ -28,6 +31,10 @@ struct PipelineOptions {
     int exportDecimals = -1;
     bool exportDefaultDecimals = false; ///< 4 in mm programs, 5 in inch, decided once read
 
+    /// For mesh inputs (mesh::isMeshFile): how the model is read and the toolpath made.
+    mesh::ImportOptions meshImport;
+    mesh::RasterOptions raster;
+
     /// The planner's options this profile implies.
     planning::PlanOptions planOptions() const;
 
@@ -36,7 +43,19 @@ struct PipelineOptions {
     std::string validate() const;
 };
 
+/// What the mesh stage did, for meshes.
+struct MeshRun {
+    mesh::MeshStats mesh;
+    std::size_t passes = 0;  ///< raster passes
+    std::size_t points = 0;  ///< tool positions in the generated program
+    std::size_t queries = 0; ///< drop-cutter queries
+    double importSeconds = 0.0;
+    double toolpathSeconds = 0.0;
+    std::string cutter;      ///< "ball R3 mm"
+};
+
 struct PipelineResult {
+    std::optional<MeshRun> meshRun; ///< set when the input was a mesh
     gcode::Program program;
     gcode::ProgramStats programStats;
     fitting::FittedPath path;
@@ -47,8 +66,10 @@ struct PipelineResult {
     double planSeconds = 0.0; ///< planning and interpolation
 };
 
-/// Reads `inputPath`, fits, plans and interpolates it. Errors: InputMissing, BadInput (with diagnostics),
-/// InvalidOptions, Cancelled.
+/// Reads `inputPath`, fits, plans and interpolates it. A mesh (mesh::isMeshFile) is first turned
+/// into a raster finishing program (options.raster), which then runs as any program; its text
+/// is the result's program text, so the g01 export writes it. Errors: InputMissing, BadInput
+/// (with diagnostics), InvalidOptions, Cancelled.
 util::Expected<PipelineResult> runPipeline(const std::string& inputPath,
                                            const PipelineOptions& options,
                                            const util::ProgressSink* progress = nullptr,

@@ -9,3 +9,7 @@ target_link_libraries(splinepost_make_raster PRIVATE splinepost_testgen splinepo
 add_executable(splinepost_bench_plan bench_plan.cpp)
 target_link_libraries(splinepost_bench_plan PRIVATE splinepost_core splinepost_testgen benchmark::benchmark
                       splinepost_warnings)
+
+add_executable(splinepost_bench_mesh bench_mesh.cpp)
+target_link_libraries(splinepost_bench_mesh PRIVATE splinepost_core splinepost_testgen benchmark::benchmark
+                      splinepost_warnings)

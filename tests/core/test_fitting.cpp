@@ -1,7 +1,7 @@
 #include "core/fitting/bspline_interpolation.h"
 #include "core/fitting/curvature.h"
 #include "core/fitting/deviation.h"
-#include "core/fitting/douglas_peucker.h"
+#include "core/geometry/douglas_peucker.h"
 #include "core/fitting/feature_points.h"
 #include "core/fitting/fitter.h"
 #include "core/gcode/reader.h"
@@ -17,6 +17,7 @@
 using namespace sp::fitting;
 using sp::geometry::QuadraticBezier;
 using sp::geometry::Vec3;
+using sp::geometry::douglasPeucker;
 
 namespace {
 

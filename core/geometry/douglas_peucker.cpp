@@ -1,11 +1,11 @@
-#include "core/fitting/douglas_peucker.h"
+#include "core/geometry/douglas_peucker.h"
 
 #include <algorithm>
 #include <utility>
 
-namespace sp::fitting {
+namespace sp::geometry {
 
-std::vector<std::size_t> douglasPeucker(const std::vector<geometry::Vec3>& points, double tolerance)
+std::vector<std::size_t> douglasPeucker(const std::vector<Vec3>& points, double tolerance)
 {
     const std::size_t n = points.size();
     if (n <= 2) {
@@ -42,4 +42,4 @@ std::vector<std::size_t> douglasPeucker(const std::vector<geometry::Vec3>& point
     return out;
 }
 
-} // namespace sp::fitting
+} // namespace sp::geometry
