@@ -32,6 +32,7 @@ add_library(splinepost_core STATIC
   mesh/raster.cpp
   pipeline/pipeline.cpp
   pipeline/verify.cpp
+  pipeline/inspection.cpp
 )
 target_include_directories(splinepost_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(splinepost_core

@@ -59,6 +59,10 @@ struct FittedPath {
     std::vector<PathSegment> segments;
     std::vector<geometry::QuadraticBSpline> splines;
     std::vector<SplineInfo> splineInfo;
+    /// Where the fit broke the runs (§3.1 distance and curvature breaks, tolerance splits) and
+    /// the points its splines pass through, for inspection [mm]. One entry per counted point.
+    std::vector<Vec3> breakingPoints;
+    std::vector<Vec3> featurePoints;
     FitStats stats;
 };
 

@@ -22,8 +22,9 @@ namespace {
 /// Fits the points of one run; see fitPolyline().
 class RunFitter {
 public:
-    RunFitter(const std::vector<Vec3>& points, const FitOptions& options, FittedPath& path)
-        : m_p(points), m_opt(options), m_path(path), m_tol(options.tolerance)
+    RunFitter(const std::vector<Vec3>& points, const FitOptions& options, FittedPath& path,
+              const FitStatsSink* live = nullptr)
+        : m_p(points), m_opt(options), m_path(path), m_tol(options.tolerance), m_live(live)
     {
     }
 
@@ -36,15 +37,20 @@ private:
     void fitRange(std::size_t a, std::size_t b, std::vector<Range>& work);
     void fitRangeByApproximation(std::size_t a, std::size_t b);
     void mergeCollinearLines();
-    void emitSpline(std::size_t a, std::size_t b, QuadraticBSpline spline, std::size_t features,
-                    std::size_t pieces)
+    void emitSpline(std::size_t a, std::size_t b, QuadraticBSpline spline,
+                    const std::vector<Vec3>& featurePositions, std::size_t pieces)
     {
+        const std::size_t features = featurePositions.size();
         ++m_path.stats.splines;
         m_path.stats.pieces += pieces;
         m_path.stats.featurePoints += features;
+        m_path.featurePoints.insert(m_path.featurePoints.end(), featurePositions.begin(),
+                                    featurePositions.end());
         m_out.push_back({true, a, b, static_cast<std::int32_t>(m_path.splines.size())});
         m_path.splines.push_back(std::move(spline));
         m_path.splineInfo.push_back({static_cast<std::uint32_t>(features)});
+        if (m_live != nullptr && *m_live && (m_path.stats.splines & 7u) == 0)
+            (*m_live)(m_path.stats);
     }
     bool chordFits(std::size_t a, std::size_t b) const;
     std::vector<std::size_t> initialFeatures(std::size_t a, std::size_t b) const;
@@ -58,6 +64,7 @@ private:
     const FitOptions& m_opt;
     FittedPath& m_path;
     const double m_tol;
+    const FitStatsSink* m_live;
     std::vector<double> m_s;
     std::vector<double> m_kappa;
     std::vector<RunElement> m_out;
@@ -114,8 +121,12 @@ void RunFitter::fitRangeByApproximation(std::size_t a, std::size_t b)
             emitLine(groupStart, end); // a straight span is a line
         } else {
             // Feature points: the points the spline passes through (its span ends).
-            emitSpline(groupStart, end, splineFromTangentChain(group), group.size() + 1,
-                       group.size());
+            std::vector<Vec3> ends;
+            ends.reserve(group.size() + 1);
+            for (const QuadraticBezier& q : group)
+                ends.push_back(q.p0);
+            ends.push_back(group.back().p2);
+            emitSpline(groupStart, end, splineFromTangentChain(group), ends, group.size());
         }
         group.clear();
     };
@@ -221,13 +232,18 @@ void RunFitter::fitRange(std::size_t a, std::size_t b, std::vector<Range>& work)
         }
         if (splitAt != 0 && splitAt > a && splitAt < b) {
             ++m_path.stats.guaranteeBreaks;
+            m_path.breakingPoints.push_back(m_p[splitAt]);
             work.push_back({splitAt, b});
             work.push_back({a, splitAt});
             return;
         }
         if (additions.empty()) {
             m_path.stats.maxDeviation = std::max(m_path.stats.maxDeviation, worstSeen);
-            emitSpline(a, b, std::move(spline), features.size(), spans.size());
+            std::vector<Vec3> at;
+            at.reserve(features.size());
+            for (std::size_t k : features)
+                at.push_back(m_p[k]);
+            emitSpline(a, b, std::move(spline), at, spans.size());
             return;
         }
         for (std::size_t k : additions)
@@ -284,6 +300,7 @@ std::vector<RunElement> RunFitter::run()
                 if (!brk[e]) {
                     brk[e] = 1;
                     ++m_path.stats.distanceBreaks;
+                    m_path.breakingPoints.push_back(m_p[e]);
                 }
         }
     }
@@ -309,6 +326,7 @@ std::vector<RunElement> RunFitter::run()
         if (extremum) {
             brk[k] = 1;
             ++m_path.stats.curvatureBreaks;
+            m_path.breakingPoints.push_back(m_p[k]);
         }
     }
 
@@ -344,9 +362,18 @@ std::vector<RunElement> fitPolyline(const std::vector<Vec3>& points, const FitOp
     return fitter.run();
 }
 
+namespace {
+std::vector<RunElement> fitPolylineLive(const std::vector<Vec3>& points, const FitOptions& options,
+                                        FittedPath& path, const FitStatsSink* live)
+{
+    RunFitter fitter(points, options, path, live);
+    return fitter.run();
+}
+} // namespace
+
 util::Expected<FittedPath> fitProgram(const gcode::Program& program, const FitOptions& options,
                                       const util::ProgressSink* progress,
-                                      const util::CancelToken* cancel)
+                                      const util::CancelToken* cancel, const FitStatsSink* liveStats)
 {
     if (const std::string problems = options.validate(); !problems.empty())
         return util::makeError(util::ErrorCode::InvalidOptions, problems);
@@ -380,10 +407,15 @@ util::Expected<FittedPath> fitProgram(const gcode::Program& program, const FitOp
     std::vector<Vec3> pts;
     std::vector<std::uint32_t> ptMotion; // motion whose end is the point
     std::size_t i = 0;
+    std::size_t nextLive = 0;
     while (i < nm) {
         if (cancel != nullptr && cancel->cancelled())
             return util::makeError(util::ErrorCode::Cancelled, "fitting cancelled");
         throttle.report(static_cast<double>(i) / static_cast<double>(nm));
+        if (liveStats != nullptr && *liveStats && i >= nextLive) {
+            (*liveStats)(path.stats);
+            nextLive = i + std::max<std::size_t>(1, nm / 100);
+        }
         const gcode::Motion& m = motions[i];
         const Vec3& start = program.motionStart(i);
         if (!fittable(i)) {
@@ -452,7 +484,7 @@ util::Expected<FittedPath> fitProgram(const gcode::Program& program, const FitOp
             if (options.douglasPeuckerBaseline)
                 path.stats.douglasPeuckerSegments +=
                     geometry::douglasPeucker(pts, options.tolerance).size() - 1;
-            const std::vector<RunElement> elems = fitPolyline(pts, options, path);
+            const std::vector<RunElement> elems = fitPolylineLive(pts, options, path, liveStats);
             for (std::size_t e = 0; e < elems.size(); ++e) {
                 const RunElement& el = elems[e];
                 PathSegment seg;

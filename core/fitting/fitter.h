@@ -9,6 +9,7 @@
 #include "core/util/cancel.h"
 #include "core/util/expected.h"
 
+#include <functional>
 #include <vector>
 
 namespace sp::fitting {
@@ -30,9 +31,12 @@ std::vector<RunElement> fitPolyline(const std::vector<Vec3>& points, const FitOp
 
 /// Algorithm 2 over a whole program: G1 runs are fitted, everything else (rapids, arcs, G1
 /// blocks with other words) is carried over as it is. Segments chain end to start in program
-/// order. Errors: InvalidOptions, Cancelled.
+/// order. `liveStats`, when given, receives the statistics so far about every 1% of the
+/// motions (from the fitting thread). Errors: InvalidOptions, Cancelled.
+using FitStatsSink = std::function<void(const FitStats&)>;
 util::Expected<FittedPath> fitProgram(const gcode::Program& program, const FitOptions& options,
                                       const util::ProgressSink* progress = nullptr,
-                                      const util::CancelToken* cancel = nullptr);
+                                      const util::CancelToken* cancel = nullptr,
+                                      const FitStatsSink* liveStats = nullptr);
 
 } // namespace sp::fitting

@@ -77,7 +77,8 @@ util::Expected<PipelineResult> runPipelineOnProgram(gcode::Program program,
                                    "the output precision is too coarse for the tolerance");
         fo.tolerance -= allowance;
     }
-    auto fitted = fitting::fitProgram(result.program, fo, progress, cancel);
+    auto fitted = fitting::fitProgram(result.program, fo, progress, cancel,
+                                      options.liveFitStats ? &options.liveFitStats : nullptr);
     if (!fitted)
         return fitted.takeError();
     result.path = std::move(fitted).value();

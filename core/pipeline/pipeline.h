@@ -3,6 +3,7 @@
 /// later stages).
 
 #include "core/fitting/fit_options.h"
+#include "core/fitting/fitter.h"
 #include "core/fitting/fitted_path.h"
 #include "core/gcode/program.h"
 #include "core/interpolation/interpolator.h"
@@ -34,6 +35,9 @@ struct PipelineOptions {
     /// For mesh inputs (mesh::isMeshFile): how the model is read and the toolpath made.
     mesh::ImportOptions meshImport;
     mesh::RasterOptions raster;
+
+    /// Receives the fitting statistics while the fit runs (GUI live statistics); may be empty.
+    fitting::FitStatsSink liveFitStats;
 
     /// The planner's options this profile implies.
     planning::PlanOptions planOptions() const;

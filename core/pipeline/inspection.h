@@ -1,0 +1,58 @@
+#pragma once
+/// @file What the inspector shows, computed from a pipeline result without Qt: the original
+/// tool path and the fitted one as polylines with their source lines, the velocity profile
+/// along the path (paper Fig. 5) and the setpoint stream with per-axis accelerations (Figs. 6–7).
+
+#include "core/pipeline/pipeline.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace sp::pipeline {
+
+using geometry::Vec3;
+
+/// A polyline in strips. Vertex i ends the move from vertex i − 1, except where a strip starts.
+struct ToolpathSamples {
+    enum Kind : std::uint8_t { StripStart = 0, Feed = 1, Rapid = 2 };
+    std::vector<Vec3> points;            ///< [mm]
+    std::vector<std::uint8_t> kind;      ///< per vertex: how the move ending there is made
+    std::vector<std::uint32_t> line;     ///< per vertex: 1-based source line of that move
+    std::vector<float> speed;            ///< per vertex: planned speed [mm/s] (fitted path only)
+    std::vector<double> s;               ///< per vertex: arc length from the start [mm] (fitted)
+};
+
+/// Along the path, per sample: arc length s [mm], the acceleration VLC of eqs. (7)–(8) [mm/s]
+/// (+inf where the accelerations do not bound the speed), the whole speed cap (VLC with the
+/// feed, axis-velocity and chord-error bounds) and the planned speed [mm/s].
+struct VelocityProfile {
+    std::vector<double> s, vlc, cap, v;
+};
+
+/// The setpoint stream: time [s], arc length travelled (sum of chords) [mm], speed realised
+/// between setpoints (chord / T) [mm/s], per-axis acceleration (second differences) [mm/s²]
+/// and position [mm].
+struct SetpointSeries {
+    double period = 0.001;
+    Vec3 bounds = Vec3::Zero(); ///< axis acceleration bounds [mm/s²]
+    std::vector<double> t, s, v, ax, ay, az;
+    std::vector<Vec3> position;
+};
+
+struct Inspection {
+    ToolpathSamples original; ///< the program as read (arcs and splines sampled)
+    ToolpathSamples fitted;   ///< the fitted path as planned, coloured by planned speed
+    VelocityProfile profile;
+    SetpointSeries setpoints;
+    float maxSpeed = 0.0f;    ///< highest planned speed [mm/s]
+};
+
+/// Samples every piece of the plan and the whole setpoint stream (interpolates again).
+/// Cancelled returns an empty Inspection.
+Inspection inspect(const PipelineResult& result, const PipelineOptions& options,
+                   const util::CancelToken* cancel = nullptr);
+
+/// Index of the vertex of `samples` with arc length nearest `s` (fitted samples).
+std::size_t nearestByArcLength(const ToolpathSamples& samples, double s);
+
+} // namespace sp::pipeline
