@@ -1,2 +1,2 @@
 add_executable(splinepost main.cpp cli.cpp)
-target_link_libraries(splinepost PRIVATE splinepost_core Qt5::Core splinepost_warnings)
+target_link_libraries(splinepost PRIVATE splinepost_core splinepost_ui Qt5::Core splinepost_warnings)

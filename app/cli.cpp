@@ -1,10 +1,8 @@
 #include "app/cli.h"
 
-#include "core/export/gcode_writer.h"
-#include "core/export/path_json.h"
-#include "core/export/setpoints_csv.h"
 #include "core/gcode/reader.h"
 #include "core/pipeline/pipeline.h"
+#include "core/pipeline/render_output.h"
 #include "core/pipeline/verify.h"
 
 #include <nlohmann/json.hpp>
@@ -366,9 +364,10 @@ int runCli()
     if (const std::string problems = options.validate(); !problems.empty())
         return usageError(problems);
 
-    if (gcodeFormat) {
-        options.exportDecimals = precision;
-        options.exportDefaultDecimals = precision < 0;
+    {
+        pipeline::OutputFormat fmt = pipeline::OutputFormat::Json;
+        pipeline::parseOutputFormat(format, fmt);
+        options = pipeline::optionsForExport(options, fmt, precision);
     }
     const bool quiet = parser.isSet(quietOption);
     const bool tty = isatty(fileno(stderr)) != 0;
@@ -398,35 +397,17 @@ int runCli()
     };
     pipeline::OutputSummary outSummary;
     if (parser.isSet(outputOption)) {
-        std::string text;
-        if (format == "setpoints") {
-            text = exporting::setpointsToCsv(result->plan, options.machine.period);
-        } else if (format == "json") {
-            text = exporting::pathToJson(result->program, result->path, options.tolerance, &result->plan);
-        } else {
-            exporting::GcodeWriteOptions go;
-            go.dialect = format == "fanuc" ? exporting::GcodeDialect::Fanuc
-                         : format == "linuxcnc" ? exporting::GcodeDialect::LinuxCnc
-                                                : exporting::GcodeDialect::G01;
-            go.precision = precision;
-            char header[256];
-            std::snprintf(header, sizeof header,
-                          "SplinePost %s, format %s, tolerance %g mm, machine: A %g %g %g mm/s2, F %g mm/min",
-                          SPLINEPOST_VERSION, format.c_str(), options.tolerance,
-                          options.machine.acceleration.x(), options.machine.acceleration.y(),
-                          options.machine.acceleration.z(),
-                          options.machine.maxFeed * util::kSecondsPerMinute);
-            go.headerComment = header;
-            const exporting::GcodeWriteResult gw = exporting::writeGcode(result->program, result->path, go);
-            text = gw.text;
-            outSummary.blocks = gw.motionBlocks;
-            outSummary.zFallbackSplines = gw.zFallbackSplines;
-            outSummary.knotFallbackSplines = gw.knotFallbackSplines;
-            if (gw.zFallbackSplines > 0)
-                std::fprintf(stderr, "splinepost: warning: %zu splines move in Z; LinuxCNC's G5.1 "
-                                     "is XY only, so they keep their G1 blocks\n",
-                             gw.zFallbackSplines);
-        }
+        pipeline::OutputFormat fmt = pipeline::OutputFormat::Json;
+        pipeline::parseOutputFormat(format, fmt);
+        const pipeline::RenderedOutput rendered = pipeline::renderOutput(*result, options, fmt, precision);
+        const std::string& text = rendered.text;
+        outSummary.blocks = rendered.blocks;
+        outSummary.zFallbackSplines = rendered.zFallbackSplines;
+        outSummary.knotFallbackSplines = rendered.knotFallbackSplines;
+        if (rendered.zFallbackSplines > 0)
+            std::fprintf(stderr, "splinepost: warning: %zu splines move in Z; LinuxCNC's G5.1 "
+                                 "is XY only, so they keep their G1 blocks\n",
+                         rendered.zFallbackSplines);
         if (!write(outputOption, text))
             return kExitCantCreate;
         outSummary.written = true;

@@ -33,6 +33,7 @@ add_library(splinepost_core STATIC
   pipeline/pipeline.cpp
   pipeline/verify.cpp
   pipeline/inspection.cpp
+  pipeline/render_output.cpp
 )
 target_include_directories(splinepost_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(splinepost_core

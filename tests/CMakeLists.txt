@@ -69,3 +69,24 @@ set_tests_properties(rs274_reads_linuxcnc_exports PROPERTIES LABELS cli SKIP_RET
 if(SPLINEPOST_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+# The desktop application (Qt Test, labelled gui): under Xvfb, since the 3D view needs OpenGL.
+find_package(Qt5 5.15 REQUIRED COMPONENTS Test LinguistTools)
+add_executable(splinepost_gui_tests ui/test_gui.cpp)
+set_target_properties(splinepost_gui_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(splinepost_gui_tests PRIVATE splinepost_ui splinepost_testgen Qt5::Test splinepost_warnings)
+target_compile_definitions(splinepost_gui_tests PRIVATE SPLINEPOST_EXECUTABLE="$<TARGET_FILE:splinepost>")
+add_dependencies(splinepost_gui_tests splinepost)
+find_program(XVFB_RUN xvfb-run)
+if(XVFB_RUN)
+  add_test(NAME gui_tests COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:splinepost_gui_tests>)
+else()
+  add_test(NAME gui_tests COMMAND ${CMAKE_COMMAND} -E echo "xvfb-run not found: GUI tests skipped")
+  set_tests_properties(gui_tests PROPERTIES SKIP_REGULAR_EXPRESSION "skipped")
+endif()
+set_tests_properties(gui_tests PROPERTIES LABELS gui TIMEOUT 900
+  ENVIRONMENT "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/gui_config;XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}/gui_runtime")
+add_test(NAME translations_complete
+  COMMAND ${CMAKE_COMMAND} -DLUPDATE=$<TARGET_FILE:Qt5::lupdate> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/translations_check -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/translations_check.cmake)
+set_tests_properties(translations_complete PROPERTIES LABELS gui)

@@ -1,1 +1,1 @@
-# Translations (splinepost_<lang>.ts) come with the GUI's strings (issue 6).
+# The .ts files here are compiled by ui/CMakeLists.txt (qt5_add_translation) and embedded.

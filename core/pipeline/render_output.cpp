@@ -1,0 +1,86 @@
+#include "core/pipeline/render_output.h"
+
+#include "core/export/gcode_writer.h"
+#include "core/export/path_json.h"
+#include "core/export/setpoints_csv.h"
+#include "core/util/tolerances.h"
+
+#include <cstdio>
+
+namespace sp::pipeline {
+
+namespace {
+struct Named {
+    const char* name;
+    OutputFormat format;
+};
+constexpr Named kFormats[] = {{"json", OutputFormat::Json},
+                              {"setpoints", OutputFormat::Setpoints},
+                              {"fanuc", OutputFormat::Fanuc},
+                              {"linuxcnc", OutputFormat::LinuxCnc},
+                              {"g01", OutputFormat::G01}};
+} // namespace
+
+bool parseOutputFormat(const std::string& name, OutputFormat& out)
+{
+    for (const Named& n : kFormats)
+        if (name == n.name) {
+            out = n.format;
+            return true;
+        }
+    return false;
+}
+
+const char* outputFormatName(OutputFormat format)
+{
+    for (const Named& n : kFormats)
+        if (n.format == format)
+            return n.name;
+    return "json";
+}
+
+PipelineOptions optionsForExport(PipelineOptions options, OutputFormat format, int precision)
+{
+    if (isGcodeFormat(format)) {
+        options.exportDecimals = precision;
+        options.exportDefaultDecimals = precision < 0;
+    } else {
+        options.exportDecimals = -1;
+        options.exportDefaultDecimals = false;
+    }
+    return options;
+}
+
+RenderedOutput renderOutput(const PipelineResult& result, const PipelineOptions& options,
+                            OutputFormat format, int precision)
+{
+    RenderedOutput out;
+    if (format == OutputFormat::Setpoints) {
+        out.text = exporting::setpointsToCsv(result.plan, options.machine.period);
+        return out;
+    }
+    if (format == OutputFormat::Json) {
+        out.text = exporting::pathToJson(result.program, result.path, options.tolerance, &result.plan);
+        return out;
+    }
+    exporting::GcodeWriteOptions go;
+    go.dialect = format == OutputFormat::Fanuc      ? exporting::GcodeDialect::Fanuc
+                 : format == OutputFormat::LinuxCnc ? exporting::GcodeDialect::LinuxCnc
+                                                    : exporting::GcodeDialect::G01;
+    go.precision = precision;
+    char header[256];
+    std::snprintf(header, sizeof header,
+                  "SplinePost %s, format %s, tolerance %g mm, machine: A %g %g %g mm/s2, F %g mm/min",
+                  SPLINEPOST_VERSION, outputFormatName(format), options.tolerance,
+                  options.machine.acceleration.x(), options.machine.acceleration.y(),
+                  options.machine.acceleration.z(), options.machine.maxFeed * util::kSecondsPerMinute);
+    go.headerComment = header;
+    const exporting::GcodeWriteResult gw = exporting::writeGcode(result.program, result.path, go);
+    out.text = gw.text;
+    out.blocks = gw.motionBlocks;
+    out.zFallbackSplines = gw.zFallbackSplines;
+    out.knotFallbackSplines = gw.knotFallbackSplines;
+    return out;
+}
+
+} // namespace sp::pipeline

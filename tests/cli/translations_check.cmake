@@ -1,0 +1,21 @@
+# Every string the UI shows has a German and a Simplified Chinese translation: lupdate is run on
+# copies of the .ts files against the current sources; no entry may be left unfinished.
+foreach(lang de zh_CN)
+  set(ts ${WORK_DIR}/splinepost_${lang}.ts)
+  file(MAKE_DIRECTORY ${WORK_DIR})
+  configure_file(${SOURCE_DIR}/translations/splinepost_${lang}.ts ${ts} COPYONLY)
+  execute_process(COMMAND ${LUPDATE} -no-obsolete -locations none -I ${SOURCE_DIR} ${SOURCE_DIR}/ui -ts ${ts}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "lupdate failed: ${out}${err}")
+  endif()
+  file(READ ${ts} text)
+  string(REGEX MATCHALL "<source>[^<]*</source>[ \n\t]*<translation type=\"unfinished\"" missing "${text}")
+  list(LENGTH missing n)
+  if(n GREATER 0)
+    message(FATAL_ERROR "${lang}: ${n} strings without translation:\n${missing}")
+  endif()
+  string(REGEX MATCHALL "<message>" messages "${text}")
+  list(LENGTH messages count)
+  message(STATUS "${lang}: ${count} strings, all translated")
+endforeach()

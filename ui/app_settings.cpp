@@ -1,0 +1,43 @@
+#include "ui/app_settings.h"
+
+#include <QSettings>
+
+namespace sp::ui {
+
+namespace {
+QSettings store() { return QSettings(QStringLiteral("SplinePost"), QStringLiteral("splinepost")); }
+} // namespace
+
+AppSettings::AppSettings() = default;
+
+QByteArray AppSettings::windowGeometry() const { return store().value(QStringLiteral("window/geometry")).toByteArray(); }
+void AppSettings::setWindowGeometry(const QByteArray& g) { store().setValue(QStringLiteral("window/geometry"), g); }
+QByteArray AppSettings::windowState() const { return store().value(QStringLiteral("window/state")).toByteArray(); }
+void AppSettings::setWindowState(const QByteArray& s) { store().setValue(QStringLiteral("window/state"), s); }
+
+QString AppSettings::lastFolder() const { return store().value(QStringLiteral("files/lastFolder")).toString(); }
+void AppSettings::setLastFolder(const QString& folder) { store().setValue(QStringLiteral("files/lastFolder"), folder); }
+
+QStringList AppSettings::recentFiles() const { return store().value(QStringLiteral("files/recent")).toStringList(); }
+void AppSettings::addRecentFile(const QString& path)
+{
+    QStringList list = recentFiles();
+    list.removeAll(path);
+    list.prepend(path);
+    while (list.size() > kMaxRecent)
+        list.removeLast();
+    store().setValue(QStringLiteral("files/recent"), list);
+}
+
+QString AppSettings::machineProfileJson() const { return store().value(QStringLiteral("machine/profile")).toString(); }
+void AppSettings::setMachineProfileJson(const QString& json) { store().setValue(QStringLiteral("machine/profile"), json); }
+
+double AppSettings::tolerance() const { return store().value(QStringLiteral("fit/tolerance"), 0.01).toDouble(); }
+void AppSettings::setTolerance(double mm) { store().setValue(QStringLiteral("fit/tolerance"), mm); }
+
+QString AppSettings::language() const { return store().value(QStringLiteral("ui/language")).toString(); }
+void AppSettings::setLanguage(const QString& code) { store().setValue(QStringLiteral("ui/language"), code); }
+
+bool AppSettings::firstStart() const { return recentFiles().isEmpty(); }
+
+} // namespace sp::ui

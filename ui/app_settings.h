@@ -1,0 +1,40 @@
+#pragma once
+/// @file The one place the application reads and writes QSettings.
+
+#include <QByteArray>
+#include <QString>
+#include <QStringList>
+
+namespace sp::ui {
+
+class AppSettings {
+public:
+    AppSettings();
+
+    QByteArray windowGeometry() const;
+    void setWindowGeometry(const QByteArray& g);
+    QByteArray windowState() const;
+    void setWindowState(const QByteArray& s);
+
+    QString lastFolder() const;
+    void setLastFolder(const QString& folder);
+
+    QStringList recentFiles() const;
+    void addRecentFile(const QString& path); ///< most recent first, at most kMaxRecent
+    static constexpr int kMaxRecent = 8;
+
+    /// Machine profile JSON as last used (empty: the built-in default).
+    QString machineProfileJson() const;
+    void setMachineProfileJson(const QString& json);
+
+    double tolerance() const; ///< [mm]
+    void setTolerance(double mm);
+
+    /// UI language: "" follows the system locale, else "en", "de", "zh_CN".
+    QString language() const;
+    void setLanguage(const QString& code);
+
+    bool firstStart() const; ///< no file was ever opened
+};
+
+} // namespace sp::ui

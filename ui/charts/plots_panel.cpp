@@ -1,0 +1,212 @@
+#include "ui/charts/plots_panel.h"
+
+#include "ui/charts/decimate.h"
+
+#include <QMouseEvent>
+#include <QWheelEvent>
+#include <QtCharts/QChart>
+#include <QtCharts/QLegendMarker>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace QtCharts;
+
+namespace sp::ui {
+
+void ClickableChartView::mousePressEvent(QMouseEvent* e)
+{
+    m_press = e->pos();
+    QChartView::mousePressEvent(e);
+}
+
+void ClickableChartView::mouseReleaseEvent(QMouseEvent* e)
+{
+    if (e->button() == Qt::LeftButton && (e->pos() - m_press).manhattanLength() < 4) {
+        emit clickedAt(chart()->mapToValue(chart()->mapFromScene(mapToScene(e->pos()))));
+        // A click is not a zoom: let the rubber band see a release without a drag.
+    }
+    QChartView::mouseReleaseEvent(e);
+}
+
+void ClickableChartView::wheelEvent(QWheelEvent* e)
+{
+    // Wheel pans along x by a tenth of the plot width per step.
+    const qreal steps = e->angleDelta().y() / 120.0;
+    chart()->scroll(-steps * chart()->plotArea().width() / 10.0, 0);
+    e->accept();
+}
+
+namespace {
+
+QLineSeries* makeSeries(QChart* chart, const QString& name, const QString& objectName, const QColor& colour,
+                        qreal width = 1.5)
+{
+    auto* s = new QLineSeries(chart);
+    s->setName(name);
+    s->setObjectName(objectName);
+    QPen pen(colour);
+    pen.setWidthF(width);
+    s->setPen(pen);
+    s->setUseOpenGL(false);
+    chart->addSeries(s);
+    return s;
+}
+
+ClickableChartView* makeView(QChart* chart, QWidget* parent, const QString& name)
+{
+    auto* v = new ClickableChartView(chart, parent);
+    v->setObjectName(name);
+    v->setRenderHint(QPainter::Antialiasing);
+    v->setRubberBand(QChartView::RectangleRubberBand);
+    return v;
+}
+
+} // namespace
+
+PlotsPanel::PlotsPanel(QWidget* parent) : QTabWidget(parent)
+{
+    setObjectName(QStringLiteral("plotsPanel"));
+
+    auto* vc = new QChart;
+    vc->setTitle(tr("Velocity along the path"));
+    m_vlc = makeSeries(vc, tr("VLC (axis accelerations)"), QStringLiteral("vlcSeries"), QColor(150, 150, 150), 1.0);
+    m_cap = makeSeries(vc, tr("Speed limit (VLC, feed, chord error)"), QStringLiteral("capSeries"), QColor(230, 140, 40), 1.0);
+    m_planned = makeSeries(vc, tr("Planned speed"), QStringLiteral("plannedSeries"), QColor(30, 90, 200), 2.0);
+    m_interpolated = makeSeries(vc, tr("At the interpolation points"), QStringLiteral("interpolatedSeries"), QColor(20, 160, 60), 1.0);
+    m_sAxis = new QValueAxis(vc);
+    m_sAxis->setTitleText(tr("arc length [mm]"));
+    m_vAxis = new QValueAxis(vc);
+    m_vAxis->setTitleText(tr("speed [mm/s]"));
+    vc->addAxis(m_sAxis, Qt::AlignBottom);
+    vc->addAxis(m_vAxis, Qt::AlignLeft);
+    for (QLineSeries* s : {m_vlc, m_cap, m_planned, m_interpolated}) {
+        s->attachAxis(m_sAxis);
+        s->attachAxis(m_vAxis);
+    }
+    vc->legend()->setAlignment(Qt::AlignRight);
+    vc->setMargins(QMargins(4, 4, 4, 4));
+    m_velocityView = makeView(vc, this, QStringLiteral("velocityChart"));
+    addTab(m_velocityView, tr("Velocity"));
+
+    auto* ac = new QChart;
+    ac->setTitle(tr("Axis accelerations at the interpolation points"));
+    const QColor colours[3] = {QColor(200, 40, 40), QColor(40, 150, 40), QColor(40, 80, 200)};
+    const char* names[3] = {"axSeries", "aySeries", "azSeries"};
+    const QString labels[3] = {tr("X"), tr("Y"), tr("Z")};
+    for (int i = 0; i < 3; ++i)
+        m_acc[i] = makeSeries(ac, tr("a%1").arg(labels[i]), QLatin1String(names[i]), colours[i], 1.0);
+    for (int i = 0; i < 6; ++i) {
+        QColor c = colours[i / 2];
+        c.setAlpha(140);
+        m_bounds[i] = makeSeries(ac, i % 2 == 0 ? tr("±A%1").arg(labels[i / 2]) : QString(),
+                                 QStringLiteral("boundSeries%1").arg(i), c, 1.0);
+        QPen pen = m_bounds[i]->pen();
+        pen.setStyle(Qt::DashLine);
+        m_bounds[i]->setPen(pen);
+    }
+    m_tAxis = new QValueAxis(ac);
+    m_tAxis->setTitleText(tr("time [s]"));
+    m_aAxis = new QValueAxis(ac);
+    m_aAxis->setTitleText(tr("acceleration [mm/s²]"));
+    ac->addAxis(m_tAxis, Qt::AlignBottom);
+    ac->addAxis(m_aAxis, Qt::AlignLeft);
+    for (QLineSeries* s : m_acc) {
+        s->attachAxis(m_tAxis);
+        s->attachAxis(m_aAxis);
+    }
+    for (QLineSeries* s : m_bounds) {
+        s->attachAxis(m_tAxis);
+        s->attachAxis(m_aAxis);
+    }
+    // Legend entries for the lower bound lines would repeat the upper ones.
+    for (int i = 1; i < 6; i += 2)
+        ac->legend()->markers(m_bounds[i]).value(0)->setVisible(false);
+    ac->legend()->setAlignment(Qt::AlignRight);
+    ac->setMargins(QMargins(4, 4, 4, 4));
+    m_accelView = makeView(ac, this, QStringLiteral("accelerationChart"));
+    addTab(m_accelView, tr("Accelerations"));
+
+    connect(m_sAxis, &QValueAxis::rangeChanged, this, [this]() { redecimateVelocity(); });
+    connect(m_tAxis, &QValueAxis::rangeChanged, this, [this]() { redecimateAcceleration(); });
+    connect(m_velocityView, &ClickableChartView::clickedAt, this, [this](QPointF v) { emit arcLengthClicked(v.x()); });
+    connect(m_accelView, &ClickableChartView::clickedAt, this, [this](QPointF v) { emit timeClicked(v.x()); });
+}
+
+QLineSeries* PlotsPanel::series(const QString& name) const
+{
+    for (QLineSeries* s : {m_vlc, m_cap, m_planned, m_interpolated, m_acc[0], m_acc[1], m_acc[2]})
+        if (s->objectName() == name)
+            return s;
+    return nullptr;
+}
+
+int PlotsPanel::buckets(const QChartView* view) const
+{
+    return std::max(200, static_cast<int>(view->chart()->plotArea().width()));
+}
+
+void PlotsPanel::clear()
+{
+    m_outcome.reset();
+    for (QLineSeries* s : {m_vlc, m_cap, m_planned, m_interpolated, m_acc[0], m_acc[1], m_acc[2]})
+        s->clear();
+    for (QLineSeries* s : m_bounds)
+        s->clear();
+}
+
+void PlotsPanel::setOutcome(RunOutcomePtr outcome)
+{
+    m_outcome = std::move(outcome);
+    if (!m_outcome)
+        return clear();
+    const auto& in = m_outcome->inspection;
+    m_updating = true;
+    const double sMax = in.profile.s.empty() ? 1.0 : std::max(1e-9, in.profile.s.back());
+    double vTop = 1.0;
+    for (double v : in.profile.cap)
+        if (std::isfinite(v))
+            vTop = std::max(vTop, v);
+    m_sAxis->setRange(0.0, sMax);
+    m_vAxis->setRange(0.0, 1.15 * vTop);
+    const double tMax = in.setpoints.t.empty() ? 1.0 : std::max(1e-9, in.setpoints.t.back());
+    const geometry::Vec3 A = in.setpoints.bounds;
+    const double aTop = 1.15 * std::max({A.x(), A.y(), A.z(), 1.0});
+    m_tAxis->setRange(0.0, tMax);
+    m_aAxis->setRange(-aTop, aTop);
+    for (int i = 0; i < 3; ++i) {
+        m_bounds[2 * i]->replace(QVector<QPointF>{{0.0, A[i]}, {tMax, A[i]}});
+        m_bounds[2 * i + 1]->replace(QVector<QPointF>{{0.0, -A[i]}, {tMax, -A[i]}});
+    }
+    m_updating = false;
+    redecimateVelocity();
+    redecimateAcceleration();
+}
+
+void PlotsPanel::redecimateVelocity()
+{
+    if (m_updating || !m_outcome)
+        return;
+    const auto& in = m_outcome->inspection;
+    const double x0 = m_sAxis->min(), x1 = m_sAxis->max();
+    const int n = buckets(m_velocityView);
+    const double clip = 1.1 * m_vAxis->max();
+    m_vlc->replace(decimateMinMax(in.profile.s, in.profile.vlc, x0, x1, n, clip));
+    m_cap->replace(decimateMinMax(in.profile.s, in.profile.cap, x0, x1, n, clip));
+    m_planned->replace(decimateMinMax(in.profile.s, in.profile.v, x0, x1, n, clip));
+    m_interpolated->replace(decimateMinMax(in.setpoints.s, in.setpoints.v, x0, x1, n, clip));
+}
+
+void PlotsPanel::redecimateAcceleration()
+{
+    if (m_updating || !m_outcome)
+        return;
+    const auto& sp = m_outcome->inspection.setpoints;
+    const double x0 = m_tAxis->min(), x1 = m_tAxis->max();
+    const int n = buckets(m_accelView);
+    m_acc[0]->replace(decimateMinMax(sp.t, sp.ax, x0, x1, n));
+    m_acc[1]->replace(decimateMinMax(sp.t, sp.ay, x0, x1, n));
+    m_acc[2]->replace(decimateMinMax(sp.t, sp.az, x0, x1, n));
+}
+
+} // namespace sp::ui

@@ -1,0 +1,81 @@
+#pragma once
+/// @file The main window wires the panels together; each panel owns its widgets.
+
+#include "ui/app_settings.h"
+#include "ui/models/pipeline_runner.h"
+
+#include <QMainWindow>
+
+class QLabel;
+class QMenu;
+
+namespace sp::ui {
+
+class FittingPanel;
+class PlotsPanel;
+class ProgramView;
+class ToolpathView;
+class InputErrorsDialog;
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    explicit MainWindow(QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    /// Opens a program or a mesh and runs the pipeline on it.
+    void openFile(const QString& path);
+    /// Re-runs the current file with the panel's settings and the machine profile.
+    void rerun();
+    void exportDialog();
+    void editMachineProfile();
+
+    RunOutcomePtr outcome() const { return m_outcome; }
+    PipelineRunner* runner() const { return m_runner; }
+    FittingPanel* fittingPanel() const { return m_fitting; }
+    PlotsPanel* plotsPanel() const { return m_plots; }
+    ProgramView* programView() const { return m_program; }
+    ToolpathView* toolpathView() const { return m_view; }
+    InputErrorsDialog* errorsDialog() const { return m_errors; }
+    const planning::MachineProfile& machineProfile() const { return m_profile; }
+    void setMachineProfile(const planning::MachineProfile& profile);
+    /// The pipeline options the window runs with (the CLI's defaults plus the panel and profile).
+    pipeline::PipelineOptions currentOptions() const;
+
+    /// The bundled sample program (installed share folder, else the source tree).
+    static QString samplePath();
+
+signals:
+    void runFinished();
+    void runFailed();
+
+protected:
+    void closeEvent(QCloseEvent* e) override;
+    void dragEnterEvent(QDragEnterEvent* e) override;
+    void dropEvent(QDropEvent* e) override;
+
+private:
+    void buildActions();
+    void onFinished(RunOutcomePtr outcome);
+    void onFailed(const util::Error& error, const QString& path);
+    void updateRecentMenu();
+    void showStatus();
+
+    AppSettings m_settings;
+    planning::MachineProfile m_profile;
+    QString m_path;
+    RunOutcomePtr m_outcome;
+    PipelineRunner* m_runner;
+    FittingPanel* m_fitting;
+    PlotsPanel* m_plots;
+    ProgramView* m_program;
+    ToolpathView* m_view;
+    InputErrorsDialog* m_errors = nullptr;
+    QMenu* m_recent = nullptr;
+    QLabel* m_statusUnits;
+    QLabel* m_statusSegments;
+    QLabel* m_statusCompression;
+    QLabel* m_statusCycle;
+};
+
+} // namespace sp::ui

@@ -1,0 +1,113 @@
+#include "ui/models/pipeline_runner.h"
+
+#include <QElapsedTimer>
+#include <QMetaObject>
+#include <QtConcurrent>
+
+#include <atomic>
+#include <mutex>
+
+namespace sp::ui {
+
+/// One run's shared state: the worker writes, the GUI thread reads once the future is done.
+struct PipelineRunner::Job {
+    QString path;
+    pipeline::PipelineOptions options;
+    util::CancelToken cancel;
+    std::shared_ptr<RunOutcome> outcome;
+    std::optional<util::Error> error;
+    QElapsedTimer sinceSignal; ///< throttles queued signals to ~30 per second
+    std::mutex signalMutex;
+};
+
+PipelineRunner::PipelineRunner(QObject* parent) : QObject(parent)
+{
+    qRegisterMetaType<sp::ui::RunOutcomePtr>();
+    qRegisterMetaType<sp::fitting::FitStats>();
+    qRegisterMetaType<sp::util::Error>();
+    connect(&m_watcher, &QFutureWatcher<void>::finished, this, &PipelineRunner::onJobDone);
+}
+
+PipelineRunner::~PipelineRunner()
+{
+    cancel();
+    wait();
+}
+
+bool PipelineRunner::isRunning() const { return m_watcher.isRunning(); }
+
+void PipelineRunner::cancel()
+{
+    if (m_job)
+        m_job->cancel.cancel();
+}
+
+void PipelineRunner::wait() { m_watcher.waitForFinished(); }
+
+void PipelineRunner::start(const QString& path, const pipeline::PipelineOptions& options)
+{
+    if (m_job) {
+        m_job->cancel.cancel();
+        m_watcher.waitForFinished();
+        // The finished signal of the old job is queued; it checks the job it belongs to.
+    }
+    auto job = std::make_shared<Job>();
+    job->path = path;
+    job->options = options;
+    job->sinceSignal.start();
+    QPointer<PipelineRunner> self(this);
+    // Progress and live statistics: queued to this object, at most ~30 per second.
+    auto ready = [job]() {
+        std::lock_guard<std::mutex> lock(job->signalMutex);
+        if (job->sinceSignal.elapsed() < 33)
+            return false;
+        job->sinceSignal.restart();
+        return true;
+    };
+    job->options.liveFitStats = [this, job, ready](const fitting::FitStats& s) {
+        if (ready())
+            QMetaObject::invokeMethod(this, [this, s]() { emit liveStats(s); }, Qt::QueuedConnection);
+    };
+    m_job = job;
+    m_watcher.setFuture(QtConcurrent::run([this, job, ready]() {
+        const util::ProgressSink sink = [this, ready](std::string_view stage, double f) {
+            if (f < 1.0 && !ready())
+                return;
+            const QString name = QString::fromUtf8(stage.data(), static_cast<int>(stage.size()));
+            QMetaObject::invokeMethod(this, [this, name, f]() { emit progress(name, f); }, Qt::QueuedConnection);
+        };
+        auto r = pipeline::runPipeline(job->path.toStdString(), job->options, &sink, &job->cancel);
+        if (!r) {
+            job->error = r.takeError();
+            return;
+        }
+        auto outcome = std::make_shared<RunOutcome>();
+        outcome->inputPath = job->path;
+        outcome->options = job->options;
+        outcome->options.liveFitStats = nullptr; // the outcome outlives the runner's lambdas
+        outcome->result = std::move(r).value();
+        sink("inspect", 0.0);
+        outcome->inspection = pipeline::inspect(outcome->result, outcome->options, &job->cancel);
+        if (job->cancel.cancelled()) {
+            job->error = util::makeError(util::ErrorCode::Cancelled, "cancelled");
+            return;
+        }
+        job->outcome = std::move(outcome);
+    }));
+}
+
+void PipelineRunner::onJobDone()
+{
+    const std::shared_ptr<Job> job = m_job;
+    if (!job)
+        return;
+    if (job->outcome) {
+        emit finished(job->outcome);
+    } else if (job->error && job->error->code == util::ErrorCode::Cancelled) {
+        emit cancelled();
+    } else if (job->error) {
+        emit failed(*job->error, job->path);
+    }
+}
+
+} // namespace sp::ui

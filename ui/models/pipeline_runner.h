@@ -1,0 +1,58 @@
+#pragma once
+/// @file Runs the pipeline off the GUI thread (QtConcurrent) on a snapshot of the inputs:
+/// throttled progress and live statistics come back as queued signals, cancel goes through a
+/// CancelToken that core polls.
+
+#include "core/pipeline/inspection.h"
+#include "core/pipeline/pipeline.h"
+
+#include <QFutureWatcher>
+#include <QObject>
+#include <QString>
+
+#include <memory>
+
+namespace sp::ui {
+
+/// A finished run: the result and what the inspector shows of it. Immutable once made.
+struct RunOutcome {
+    QString inputPath;
+    pipeline::PipelineOptions options;
+    pipeline::PipelineResult result;
+    pipeline::Inspection inspection;
+};
+using RunOutcomePtr = std::shared_ptr<const RunOutcome>;
+
+class PipelineRunner : public QObject {
+    Q_OBJECT
+public:
+    explicit PipelineRunner(QObject* parent = nullptr);
+    ~PipelineRunner() override;
+
+    /// Starts a run of `path` with `options` (a running one is cancelled first).
+    void start(const QString& path, const pipeline::PipelineOptions& options);
+    void cancel();
+    bool isRunning() const;
+    /// Blocks until the current run, if any, has finished (tests, shutdown).
+    void wait();
+
+signals:
+    void progress(const QString& stage, double fraction);
+    void liveStats(const sp::fitting::FitStats& stats);
+    void finished(sp::ui::RunOutcomePtr outcome);
+    void failed(const sp::util::Error& error, const QString& inputPath);
+    void cancelled();
+
+private:
+    struct Job;
+    void onJobDone();
+
+    std::shared_ptr<Job> m_job;
+    QFutureWatcher<void> m_watcher;
+};
+
+} // namespace sp::ui
+
+Q_DECLARE_METATYPE(sp::ui::RunOutcomePtr)
+Q_DECLARE_METATYPE(sp::fitting::FitStats)
+Q_DECLARE_METATYPE(sp::util::Error)
