@@ -2,7 +2,9 @@
 # Installs the Debian 12 packages SplinePost builds and tests with, when any is missing.
 # Runs apt-get as root (directly, or through sudo when not root). Safe to run repeatedly.
 # linuxcnc-uspace brings rs274, LinuxCNC's standalone interpreter, which the tests use as a real
-# client of the linuxcnc export (installed without its recommends).
+# client of the linuxcnc export (installed without its recommends). Xvfb with Mesa's software
+# OpenGL runs the GUI tests and the screenshot without a display or GPU; the WenQuanYi font
+# shows the Chinese translation.
 set -euo pipefail
 
 packages=(
@@ -11,6 +13,7 @@ packages=(
   libeigen3-dev libassimp-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   linuxcnc-uspace
+  xvfb xauth libgl1-mesa-dri fonts-wqy-microhei
 )
 
 missing=()

@@ -117,7 +117,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
         if (!m_outcome || m_outcome->inspection.setpoints.t.empty())
             return;
         const auto& sp = m_outcome->inspection.setpoints;
-        const std::size_t i = std::min(sp.t.size() - 1, static_cast<std::size_t>(std::max(0.0, std::round(t / sp.period))));
+        const std::size_t i = std::min<std::size_t>(sp.t.size() - 1, static_cast<std::size_t>(std::lower_bound(sp.t.begin(), sp.t.end(), t) - sp.t.begin()));
         m_view->showMarker(sp.position[i]);
     });
 
@@ -276,7 +276,7 @@ void MainWindow::openFile(const QString& path)
     if (!mesh::isMeshFile(path.toStdString())) {
         QFile f(path);
         if (f.open(QIODevice::ReadOnly))
-            m_program->setProgramText(QString::fromUtf8(f.readAll()));
+            m_program->setProgramText(f.readAll());
     } else {
         m_program->setProgramText(tr("(making the toolpath from the mesh…)"));
     }
@@ -302,7 +302,7 @@ void MainWindow::onFinished(RunOutcomePtr outcome)
     m_fitting->setRunning(false);
     m_fitting->showResult(m_outcome->result);
     if (m_outcome->result.meshRun)
-        m_program->setProgramText(QString::fromStdString(m_outcome->result.program.text));
+        m_program->setProgramText(QByteArray::fromStdString(m_outcome->result.program.text));
     m_view->setInspection(std::shared_ptr<const pipeline::Inspection>(m_outcome, &m_outcome->inspection),
                           m_outcome->result.path.breakingPoints, m_outcome->result.path.featurePoints);
     m_plots->setOutcome(m_outcome);

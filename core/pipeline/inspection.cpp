@@ -132,33 +132,75 @@ Inspection inspect(const PipelineResult& r, const PipelineOptions& options, cons
         }
     }
 
-    // Setpoints, realised speed and accelerations.
+    // Setpoints, realised speed and accelerations (grouped when the stream is long).
     auto& sp = out.setpoints;
     sp.period = options.machine.period;
     sp.bounds = options.machine.acceleration;
+    const std::size_t total = r.interpolation.points;
+    sp.stride = total > kMaxSetpointRows ? (2 * total + kMaxSetpointRows - 1) / kMaxSetpointRows : 1;
     double travelled = 0.0;
     Vec3 prev = Vec3::Zero();
     bool first = true;
     bool stopped = false;
+    struct Group {
+        double t = 0, s = 0;
+        Vec3 position = Vec3::Zero();
+        double lo[4], hi[4];
+        std::size_t n = 0;
+    } g;
+    auto flush = [&]() {
+        if (g.n == 0)
+            return;
+        for (const double* row : {g.lo, g.hi}) {
+            sp.t.push_back(g.t);
+            sp.s.push_back(g.s);
+            sp.v.push_back(row[0]);
+            sp.ax.push_back(row[1]);
+            sp.ay.push_back(row[2]);
+            sp.az.push_back(row[3]);
+            sp.position.push_back(g.position);
+        }
+        g.n = 0;
+    };
     interpolation::interpolate(plan, options.machine.period, [&](const interpolation::Setpoint& p) {
         if (stopped)
             return;
-        if (cancel != nullptr && (sp.t.size() & 65535) == 0 && cancel->cancelled()) {
+        if (cancel != nullptr && (sp.count & 65535) == 0 && cancel->cancelled()) {
             stopped = true;
             return;
         }
+        ++sp.count;
         const double chord = first ? 0.0 : (p.position - prev).norm();
         travelled += chord;
-        sp.t.push_back(p.t);
-        sp.s.push_back(travelled);
-        sp.v.push_back(first ? 0.0 : chord / options.machine.period);
-        sp.ax.push_back(p.acceleration.x());
-        sp.ay.push_back(p.acceleration.y());
-        sp.az.push_back(p.acceleration.z());
-        sp.position.push_back(p.position);
+        const double v = first ? 0.0 : chord / options.machine.period;
         prev = p.position;
         first = false;
+        if (sp.stride == 1) {
+            sp.t.push_back(p.t);
+            sp.s.push_back(travelled);
+            sp.v.push_back(v);
+            sp.ax.push_back(p.acceleration.x());
+            sp.ay.push_back(p.acceleration.y());
+            sp.az.push_back(p.acceleration.z());
+            sp.position.push_back(p.position);
+            return;
+        }
+        const double row[4] = {v, p.acceleration.x(), p.acceleration.y(), p.acceleration.z()};
+        if (g.n == 0) {
+            g.t = p.t;
+            g.s = travelled;
+            g.position = p.position;
+            for (int k = 0; k < 4; ++k)
+                g.lo[k] = g.hi[k] = row[k];
+        }
+        for (int k = 0; k < 4; ++k) {
+            g.lo[k] = std::min(g.lo[k], row[k]);
+            g.hi[k] = std::max(g.hi[k], row[k]);
+        }
+        if (++g.n == sp.stride)
+            flush();
     });
+    flush();
     if (stopped)
         return {};
     return out;

@@ -31,8 +31,14 @@ struct VelocityProfile {
 
 /// The setpoint stream: time [s], arc length travelled (sum of chords) [mm], speed realised
 /// between setpoints (chord / T) [mm/s], per-axis acceleration (second differences) [mm/s²]
-/// and position [mm].
+/// and position [mm]. Up to kMaxSetpointRows rows one per setpoint (stride 1); a longer stream
+/// is kept as two rows per group of `stride` setpoints, the group's minima and its maxima of
+/// every column (at the group's first time, arc length and position), so plots keep every peak
+/// in bounded memory.
+constexpr std::size_t kMaxSetpointRows = 2000000;
 struct SetpointSeries {
+    std::size_t stride = 1;
+    std::size_t count = 0; ///< setpoints in the stream
     double period = 0.001;
     Vec3 bounds = Vec3::Zero(); ///< axis acceleration bounds [mm/s²]
     std::vector<double> t, s, v, ax, ay, az;

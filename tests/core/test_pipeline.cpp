@@ -149,6 +149,8 @@ TEST(Inspection, SamplesFollowThePlanAndTheSetpointStream)
     EXPECT_GT(in.maxSpeed, 10.0f);
     // The stream: one row per setpoint, within the axis bounds, ending where the path ends.
     const auto& sp = in.setpoints;
+    EXPECT_EQ(sp.stride, 1u);
+    EXPECT_EQ(sp.count, r->interpolation.points);
     EXPECT_EQ(sp.t.size(), r->interpolation.points);
     double worst = 0;
     for (std::size_t i = 0; i < sp.t.size(); ++i)
@@ -158,4 +160,24 @@ TEST(Inspection, SamplesFollowThePlanAndTheSetpointStream)
     EXPECT_NEAR(sp.s.back(), f.s.back(), 0.01 * f.s.back());
     EXPECT_EQ(nearestByArcLength(f, f.s.back() + 1), f.s.size() - 1);
     EXPECT_EQ(nearestByArcLength(f, -1), 0u);
+}
+
+TEST(Inspection, ALongStreamIsGroupedAndKeepsItsPeaks)
+{
+    PipelineOptions o;
+    o.machine.period = 1e-5; // 100 kHz: millions of setpoints on the sample
+    auto r = runPipeline(samplePath(), o);
+    ASSERT_TRUE(r.ok());
+    ASSERT_GT(r->interpolation.points, kMaxSetpointRows);
+    const Inspection in = inspect(*r, o);
+    const auto& sp = in.setpoints;
+    EXPECT_GT(sp.stride, 1u);
+    EXPECT_EQ(sp.count, r->interpolation.points);
+    EXPECT_LE(sp.t.size(), kMaxSetpointRows + 2);
+    EXPECT_TRUE(std::is_sorted(sp.t.begin(), sp.t.end()));
+    double worst = 0;
+    for (std::size_t i = 0; i < sp.t.size(); ++i)
+        worst = std::max({worst, std::abs(sp.ax[i]) / sp.bounds.x(), std::abs(sp.ay[i]) / sp.bounds.y(),
+                          std::abs(sp.az[i]) / sp.bounds.z()});
+    EXPECT_NEAR(worst, r->interpolation.maxAxisAccRatio, 1e-12);
 }

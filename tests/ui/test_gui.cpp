@@ -18,7 +18,6 @@
 #include <QFile>
 #include <QImage>
 #include <QLabel>
-#include <QTextBlock>
 #include <QListWidget>
 #include <QLocale>
 #include <QProcess>
@@ -181,11 +180,15 @@ private slots:
         QSignalSpy done(&w, &MainWindow::runFinished);
         w.openFile(MainWindow::samplePath());
         QVERIFY(waitFor(done));
-        // Program → 3D: putting the cursor on line 100 highlights that line's move.
+        // Program → 3D: clicking line 100 highlights that line's move; the arrow key moves on.
         ProgramView* text = w.programView();
-        QTextCursor c(text->document()->findBlockByNumber(99));
-        text->setTextCursor(c);
+        QCOMPARE(text->lineCount(), 8436);
+        QTest::mouseClick(text->viewport(), Qt::LeftButton, {}, text->linePosition(100));
+        QCOMPARE(text->currentLine(), 100);
         QCOMPARE(w.toolpathView()->highlightedLine(), 100u);
+        QTest::keyClick(text, Qt::Key_Down);
+        QCOMPARE(w.toolpathView()->highlightedLine(), 101u);
+        QVERIFY(text->lineText(101).startsWith(QStringLiteral("G1")));
         // 3D → program: clicking the middle of line 2000's move selects line 2000.
         const auto& o = w.outcome()->inspection.original;
         std::size_t k = 0;
