@@ -15,9 +15,16 @@
 #include <QStringList>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <filesystem>
+#include <mutex>
+#include <set>
+#include <thread>
+#include <vector>
 #include <cstdio>
 #include <string>
+#include <sys/resource.h>
 #include <unistd.h>
 
 namespace sp::app {
@@ -68,6 +75,129 @@ std::string withThousands(std::size_t n)
     return s;
 }
 
+/// One input through the pipeline to its output and report. Messages are collected, not
+/// printed, so that parallel batch runs print each file's lines together.
+struct FileJob {
+    std::string input, output, report; ///< output and report may be empty
+};
+struct FileOutcome {
+    int exitCode = kExitOk;
+    std::string out, err;  ///< stdout and stderr text
+    std::string error;     ///< the failure, one line (batch report)
+    nlohmann::json report; ///< the run report, when the run succeeded
+};
+
+std::string errorText(const util::Error& error)
+{
+    std::string text;
+    for (const auto& d : error.diagnostics)
+        text += d.format() + "\n";
+    if (error.diagnostics.empty() || error.diagnostics.size() > 1)
+        text += "splinepost: " + error.message + "\n";
+    return text;
+}
+
+std::string outputSuffix(pipeline::OutputFormat f)
+{
+    switch (f) {
+    case pipeline::OutputFormat::Json: return ".path.json";
+    case pipeline::OutputFormat::Setpoints: return ".setpoints.csv";
+    case pipeline::OutputFormat::Fanuc: return ".fanuc.nc";
+    case pipeline::OutputFormat::LinuxCnc: return ".linuxcnc.ngc";
+    case pipeline::OutputFormat::G01: return ".g01.ngc";
+    }
+    return ".out";
+}
+
+FileOutcome processFile(const FileJob& job, const pipeline::PipelineOptions& options, pipeline::OutputFormat fmt,
+                        int precision, bool quiet, const util::ProgressSink* progress, bool clearProgress,
+                        bool measureMemory)
+{
+    FileOutcome o;
+    auto result = pipeline::runPipeline(job.input, options, progress);
+    if (clearProgress)
+        std::fprintf(stderr, "\r\033[K");
+    if (!result) {
+        o.err = errorText(result.error());
+        o.error = result.error().message;
+        o.exitCode = exitCodeFor(result.error().code);
+        return o;
+    }
+    for (const auto& w : result->program.warnings)
+        o.err += w.format() + "\n";
+    if (result->program.warningCount > result->program.warnings.size())
+        o.err += "splinepost: " + std::to_string(result->program.warningCount - result->program.warnings.size()) +
+                 " more warnings not shown\n";
+    auto write = [&](const std::string& path, const std::string& text) {
+        auto written = util::writeFileAtomically(path, text, job.input);
+        if (!written) {
+            o.err += written.error().message + "\n";
+            o.error = written.error().message;
+            o.exitCode = kExitCantCreate;
+        }
+        return written.ok();
+    };
+    pipeline::OutputSummary outSummary;
+    if (!job.output.empty()) {
+        if (pipeline::isGcodeFormat(fmt)) {
+            // The plan is summarised already (time, stops); a G-code export needs only the path,
+            // so its pieces and arcs (about 70 bytes per input line) go before the text is made.
+            result->plan.arcs = {};
+            result->plan.pieces = {};
+        }
+        const pipeline::RenderedOutput rendered = pipeline::renderOutput(*result, options, fmt, precision);
+        outSummary.blocks = rendered.blocks;
+        outSummary.zFallbackSplines = rendered.zFallbackSplines;
+        outSummary.knotFallbackSplines = rendered.knotFallbackSplines;
+        if (rendered.zFallbackSplines > 0)
+            o.err += "splinepost: warning: " + std::to_string(rendered.zFallbackSplines) +
+                     " splines move in Z; LinuxCNC's G5.1 is XY only, so they keep their G1 blocks\n";
+        if (!write(job.output, rendered.text))
+            return o;
+        outSummary.written = true;
+        outSummary.path = job.output;
+        outSummary.format = pipeline::outputFormatName(fmt);
+        outSummary.bytes = rendered.text.size();
+    }
+    if (measureMemory) {
+        struct rusage usage {};
+        if (getrusage(RUSAGE_SELF, &usage) == 0)
+            outSummary.peakRssBytes = static_cast<std::size_t>(usage.ru_maxrss) * 1024; // Linux: kB
+    }
+    const std::string report = pipeline::makeReport(*result, options, &outSummary);
+    o.report = nlohmann::json::parse(report);
+    if (!job.report.empty() && !write(job.report, report))
+        return o;
+    if (!quiet) {
+        const auto& ps = result->programStats;
+        const auto& fs = result->path.stats;
+        const std::string name = std::filesystem::path(job.input).filename().string();
+        char line[1024];
+        if (result->meshRun) {
+            const auto& m = *result->meshRun;
+            std::snprintf(line, sizeof line,
+                          "%s: %s triangles (%zu degenerate skipped) -> %s passes, %s tool positions (%s, %.3f s)\n",
+                          name.c_str(), withThousands(m.mesh.triangles).c_str(), m.mesh.degenerateSkipped,
+                          withThousands(m.passes).c_str(), withThousands(m.points).c_str(), m.cutter.c_str(),
+                          m.toolpathSeconds);
+            o.out += line;
+        }
+        std::snprintf(line, sizeof line,
+                      "%s: %s G01 segments -> %s splines (%s pieces) + %s lines; "
+                      "compression %.2f (pieces %.2f); max deviation %.4f mm <= %.4g mm; "
+                      "cycle time %.2f s; %.3f s\n",
+                      name.c_str(), withThousands(ps.g01Segments).c_str(), withThousands(fs.splines).c_str(),
+                      withThousands(fs.pieces).c_str(), withThousands(fs.lines).c_str(),
+                      fs.splines ? static_cast<double>(ps.g01Segments) / fs.splines : 0.0,
+                      fs.pieces ? static_cast<double>(ps.g01Segments) / fs.pieces : 0.0, fs.maxDeviation,
+                      options.tolerance, result->plan.time,
+                      result->readSeconds + result->fitSeconds + result->planSeconds +
+                          (result->meshRun ? result->meshRun->importSeconds + result->meshRun->toolpathSeconds : 0.0));
+        o.out += line;
+    }
+    return o;
+}
+
 } // namespace
 
 int runCli()
@@ -75,9 +205,11 @@ int runCli()
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral(
         "SplinePost fits CNC G01 programs with quadratic B-splines within a tolerance.\n"
-        "Batch use: splinepost --cli INPUT -o OUTPUT --format json [options]\n\n"
+        "Batch use: splinepost --cli INPUT -o OUTPUT --format json [options]\n"
+        "       or: splinepost --cli INPUT... -O DIR [--report FILE] [options]\n\n"
         "Exit status: 0 ok, 64 usage error, 65 bad input data, 66 input missing or\n"
-        "unreadable, 70 internal error, 73 output not writable."));
+        "unreadable, 70 internal error, 73 output not writable. With -O DIR: 0 when every\n"
+        "file succeeded, else the status of the first file that failed."));
     const QCommandLineOption helpOption = parser.addHelpOption();
     const QCommandLineOption versionOption = parser.addVersionOption();
     const QCommandLineOption cliOption(QStringLiteral("cli"), QStringLiteral("Run headless (batch)."));
@@ -139,6 +271,11 @@ int runCli()
         QStringLiteral("splinepost --cli --verify ORIGINAL EXPORTED [--tolerance MM]: measure the "
                        "two-sided distance between the two programs' tool paths; exit 0 when "
                        "within the tolerance, 1 when not."));
+    const QCommandLineOption outputDirOption(
+        {QStringLiteral("O"), QStringLiteral("output-dir")},
+        QStringLiteral("Batch: write each INPUT's output into DIR (INPUT may be several files, run "
+                       "on every core; --report then lists every file)."),
+        QStringLiteral("DIR"));
     const QCommandLineOption quietOption({QStringLiteral("q"), QStringLiteral("quiet")},
                                          QStringLiteral("No summary line, no progress."));
     // Mesh inputs (STL, OBJ, PLY, OFF, ...): the raster finishing toolpath.
@@ -192,7 +329,7 @@ int runCli()
         QStringLiteral("RPM"));
     parser.addOptions({cliOption, outputOption, formatOption, toleranceOption, reportOption,
                        machineOption, accOption, feedOption, alphaOption, breakOption, methodOption, periodOption, chordOption,
-                       ignoreFeedOption, precisionOption, verifyOption, quietOption, toolOption,
+                       ignoreFeedOption, precisionOption, verifyOption, quietOption, outputDirOption, toolOption,
                        stepoverOption, directionOption, patternOption, meshScaleOption, yUpOption,
                        marginOption, safeOption, meshTolOption, sampleStepOption, cutFeedOption,
                        plungeOption, spindleOption});
@@ -245,9 +382,13 @@ int runCli()
         }
         return ok ? kExitOk : 1;
     }
-    if (inputs.size() != 1)
-        return usageError(inputs.isEmpty() ? "missing INPUT" : "exactly one INPUT expected");
-    const std::string input = inputs.front().toStdString();
+    const bool batch = parser.isSet(outputDirOption);
+    if (inputs.isEmpty())
+        return usageError("missing INPUT");
+    if (!batch && inputs.size() != 1)
+        return usageError("several INPUTs need an output folder: -O DIR");
+    if (batch && parser.isSet(outputOption))
+        return usageError("-o names one output; with -O DIR each input gets its own");
     const std::string format = parser.value(formatOption).toStdString();
     const bool gcodeFormat = format == "fanuc" || format == "linuxcnc" || format == "g01";
     if (format != "json" && format != "setpoints" && !gcodeFormat)
@@ -259,7 +400,7 @@ int runCli()
         if (!ok || precision < 0 || precision > 9)
             return usageError("--precision needs a number of decimals from 0 to 9");
     }
-    if (!parser.isSet(outputOption) && !parser.isSet(reportOption))
+    if (!parser.isSet(outputOption) && !parser.isSet(reportOption) && !batch)
         return usageError("nothing to write: give -o OUTPUT and/or --report FILE");
 
     pipeline::PipelineOptions options;
@@ -365,84 +506,122 @@ int runCli()
         return usageError(problems);
 
     {
-        pipeline::OutputFormat fmt = pipeline::OutputFormat::Json;
-        pipeline::parseOutputFormat(format, fmt);
-        options = pipeline::optionsForExport(options, fmt, precision);
+        pipeline::OutputFormat exportFormat = pipeline::OutputFormat::Json;
+        pipeline::parseOutputFormat(format, exportFormat);
+        options = pipeline::optionsForExport(options, exportFormat, precision);
     }
     const bool quiet = parser.isSet(quietOption);
-    const bool tty = isatty(fileno(stderr)) != 0;
-    util::ProgressSink progress;
-    if (tty && !quiet)
-        progress = [](std::string_view stage, double f) {
-            std::fprintf(stderr, "\r%.*s %3d%%", static_cast<int>(stage.size()), stage.data(),
-                         static_cast<int>(f * 100.0 + 0.5));
-            std::fflush(stderr);
-        };
-    auto result = pipeline::runPipeline(input, options, &progress);
-    if (tty && !quiet)
-        std::fprintf(stderr, "\r\033[K");
-    if (!result)
-        return reportError(result.error());
-    for (const auto& w : result->program.warnings)
-        std::fprintf(stderr, "%s\n", w.format().c_str());
-    if (result->program.warningCount > result->program.warnings.size())
-        std::fprintf(stderr, "splinepost: %zu more warnings not shown\n",
-                     result->program.warningCount - result->program.warnings.size());
+    pipeline::OutputFormat fmt = pipeline::OutputFormat::Json;
+    pipeline::parseOutputFormat(format, fmt);
 
-    auto write = [&](const QCommandLineOption& option, const std::string& text) {
-        auto written = util::writeFileAtomically(parser.value(option).toStdString(), text, input);
-        if (!written)
-            std::fprintf(stderr, "%s\n", written.error().message.c_str());
-        return written.ok();
-    };
-    pipeline::OutputSummary outSummary;
-    if (parser.isSet(outputOption)) {
-        pipeline::OutputFormat fmt = pipeline::OutputFormat::Json;
-        pipeline::parseOutputFormat(format, fmt);
-        const pipeline::RenderedOutput rendered = pipeline::renderOutput(*result, options, fmt, precision);
-        const std::string& text = rendered.text;
-        outSummary.blocks = rendered.blocks;
-        outSummary.zFallbackSplines = rendered.zFallbackSplines;
-        outSummary.knotFallbackSplines = rendered.knotFallbackSplines;
-        if (rendered.zFallbackSplines > 0)
-            std::fprintf(stderr, "splinepost: warning: %zu splines move in Z; LinuxCNC's G5.1 "
-                                 "is XY only, so they keep their G1 blocks\n",
-                         rendered.zFallbackSplines);
-        if (!write(outputOption, text))
-            return kExitCantCreate;
-        outSummary.written = true;
-        outSummary.path = parser.value(outputOption).toStdString();
-        outSummary.format = format;
-        outSummary.bytes = text.size();
+    if (!batch) {
+        const bool tty = isatty(fileno(stderr)) != 0;
+        util::ProgressSink progress;
+        if (tty && !quiet)
+            progress = [](std::string_view stage, double f) {
+                std::fprintf(stderr, "\r%.*s %3d%%", static_cast<int>(stage.size()), stage.data(),
+                             static_cast<int>(f * 100.0 + 0.5));
+                std::fflush(stderr);
+            };
+        FileJob job{inputs.front().toStdString(),
+                    parser.isSet(outputOption) ? parser.value(outputOption).toStdString() : std::string(),
+                    parser.isSet(reportOption) ? parser.value(reportOption).toStdString() : std::string()};
+        const FileOutcome outcome = processFile(job, options, fmt, precision, quiet, &progress, tty && !quiet, true);
+        std::fputs(outcome.err.c_str(), stderr);
+        std::fputs(outcome.out.c_str(), stdout);
+        return outcome.exitCode;
     }
-    if (parser.isSet(reportOption) &&
-        !write(reportOption, pipeline::makeReport(*result, options, &outSummary)))
+
+    // Batch: every input into the output folder, on every core; one failure fails that file only.
+    const std::string dir = parser.value(outputDirOption).toStdString();
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (!std::filesystem::is_directory(dir, ec)) {
+        std::fprintf(stderr, "splinepost: cannot create the output folder %s\n", dir.c_str());
         return kExitCantCreate;
-    if (!quiet) {
-        const auto& ps = result->programStats;
-        const auto& fs = result->path.stats;
-        const std::string name = QFileInfo(inputs.front()).fileName().toStdString();
-        if (result->meshRun) {
-            const auto& m = *result->meshRun;
-            std::printf("%s: %s triangles (%zu degenerate skipped) -> %s passes, %s tool positions "
-                        "(%s, %.3f s)\n",
-                        name.c_str(), withThousands(m.mesh.triangles).c_str(), m.mesh.degenerateSkipped,
-                        withThousands(m.passes).c_str(), withThousands(m.points).c_str(),
-                        m.cutter.c_str(), m.toolpathSeconds);
-        }
-        std::printf("%s: %s G01 segments -> %s splines (%s pieces) + %s lines; "
-                    "compression %.2f (pieces %.2f); max deviation %.4f mm <= %.4g mm; "
-                    "cycle time %.2f s; %.3f s\n",
-                    name.c_str(), withThousands(ps.g01Segments).c_str(),
-                    withThousands(fs.splines).c_str(), withThousands(fs.pieces).c_str(),
-                    withThousands(fs.lines).c_str(),
-                    fs.splines ? static_cast<double>(ps.g01Segments) / fs.splines : 0.0,
-                    fs.pieces ? static_cast<double>(ps.g01Segments) / fs.pieces : 0.0,
-                    fs.maxDeviation, options.tolerance, result->plan.time,
-                    result->readSeconds + result->fitSeconds + result->planSeconds +
-                        (result->meshRun ? result->meshRun->importSeconds + result->meshRun->toolpathSeconds : 0.0));
     }
-    return kExitOk;
+    std::vector<FileJob> jobs;
+    std::set<std::string> taken;
+    for (const QString& in : inputs) {
+        const std::string stem = std::filesystem::path(in.toStdString()).stem().string();
+        std::string name = stem + outputSuffix(fmt);
+        for (int k = 2; taken.count(name) != 0; ++k)
+            name = stem + "-" + std::to_string(k) + outputSuffix(fmt);
+        taken.insert(name);
+        jobs.push_back({in.toStdString(), (std::filesystem::path(dir) / name).string(), std::string()});
+    }
+    std::vector<FileOutcome> outcomes(jobs.size());
+    std::atomic<std::size_t> next{0};
+    std::mutex printMutex;
+    std::vector<char> done(jobs.size(), 0);
+    std::size_t printed = 0;
+    auto work = [&]() {
+        for (;;) {
+            const std::size_t k = next.fetch_add(1);
+            if (k >= jobs.size())
+                return;
+            FileOutcome outcome = processFile(jobs[k], options, fmt, precision, quiet, nullptr, false, false);
+            // Printed in input order, each file as soon as it and those before it are done.
+            std::lock_guard<std::mutex> lock(printMutex);
+            outcomes[k] = std::move(outcome);
+            done[k] = 1;
+            while (printed < jobs.size() && done[printed]) {
+                std::fputs(outcomes[printed].err.c_str(), stderr);
+                std::fputs(outcomes[printed].out.c_str(), stdout);
+                ++printed;
+            }
+            std::fflush(stdout);
+        }
+    };
+    const unsigned threads = std::min<unsigned>(std::max(1u, std::thread::hardware_concurrency()),
+                                                static_cast<unsigned>(jobs.size()));
+    std::vector<std::thread> pool;
+    for (unsigned t = 1; t < threads; ++t)
+        pool.emplace_back(work);
+    work();
+    for (auto& t : pool)
+        t.join();
+
+    int exitCode = kExitOk;
+    std::vector<std::string> failed;
+    nlohmann::json files = nlohmann::json::array();
+    for (std::size_t k = 0; k < jobs.size(); ++k) {
+        nlohmann::json entry = {{"input", jobs[k].input}, {"exit_code", outcomes[k].exitCode},
+                                {"ok", outcomes[k].exitCode == kExitOk}};
+        if (outcomes[k].exitCode == kExitOk)
+            entry["output"] = jobs[k].output;
+        if (!outcomes[k].report.is_null())
+            entry["report"] = outcomes[k].report;
+        if (!outcomes[k].error.empty())
+            entry["error"] = outcomes[k].error;
+        files.push_back(entry);
+        if (outcomes[k].exitCode != kExitOk) {
+            failed.push_back(jobs[k].input);
+            if (exitCode == kExitOk)
+                exitCode = outcomes[k].exitCode;
+        }
+    }
+    if (parser.isSet(reportOption)) {
+        nlohmann::json j;
+        j["splinepost_version"] = SPLINEPOST_VERSION;
+        j["files"] = files;
+        j["summary"] = {{"files", jobs.size()}, {"failed", failed.size()}, {"output_dir", dir},
+                        {"format", format}};
+        auto w = util::writeFileAtomically(parser.value(reportOption).toStdString(), j.dump(2) + "\n");
+        if (!w) {
+            std::fprintf(stderr, "%s\n", w.error().message.c_str());
+            return kExitCantCreate;
+        }
+    }
+    if (!failed.empty()) {
+        std::string names;
+        for (const std::string& f : failed)
+            names += (names.empty() ? "" : ", ") + f;
+        std::fprintf(stderr, "splinepost: %zu of %zu files failed: %s\n", failed.size(), jobs.size(), names.c_str());
+    } else if (!quiet) {
+        std::printf("splinepost: %zu files written to %s\n", jobs.size(), dir.c_str());
+    }
+    return exitCode;
 }
 
 } // namespace sp::app

@@ -470,6 +470,8 @@ util::Expected<FittedPath> fitProgram(const gcode::Program& program, const FitOp
             ++j;
         pts.clear();
         ptMotion.clear();
+        pts.reserve(j - i + 2); // a run can be the whole program: no doubling copies
+        ptMotion.reserve(j - i + 2);
         pts.push_back(start);
         ptMotion.push_back(static_cast<std::uint32_t>(i)); // the run's start
         for (std::size_t k = i; k <= j; ++k) {

@@ -243,6 +243,13 @@ std::string makeReport(const PipelineResult& r, const PipelineOptions& options,
                                 {"byte_ratio", ratio(r.program.text.size(), output->bytes)}};
         }
     }
+    if (output != nullptr && output->peakRssBytes > 0) {
+        j["run"] = {{"peak_rss_bytes", output->peakRssBytes},
+                    {"peak_rss_bytes_per_input_line",
+                     ps.lines ? static_cast<double>(output->peakRssBytes) / static_cast<double>(ps.lines) : 0.0},
+                    {"seconds", r.readSeconds + r.fitSeconds + r.planSeconds +
+                                    (r.meshRun ? r.meshRun->importSeconds + r.meshRun->toolpathSeconds : 0.0)}};
+    }
     return j.dump(2) + "\n";
 }
 

@@ -73,6 +73,13 @@ std::vector<PathPiece> buildPieces(const gcode::Program& program, const fitting:
                                    const PieceOptions& options)
 {
     std::vector<PathPiece> pieces;
+    // Sized up front: a piece is ~230 bytes, and growing by doubling would hold two copies.
+    std::size_t count = 0;
+    for (const fitting::PathSegment& seg : path.segments)
+        count += seg.type == fitting::SegmentType::BSpline && seg.spline >= 0
+                     ? path.splines[static_cast<std::size_t>(seg.spline)].spanCount()
+                     : 1;
+    pieces.reserve(count);
     for (std::size_t si = 0; si < path.segments.size(); ++si) {
         const fitting::PathSegment& seg = path.segments[si];
         double cap = seg.rapid ? options.rapidFeed : options.maxFeed;

@@ -651,7 +651,7 @@ namespace {
 // Returns false when a stretch following the cap was found not followable; `extra` then holds
 // the nodes to add (per piece, relative to `first`) before planning the chain again.
 bool planChainOnce(const std::vector<PathPiece>& pieces, std::size_t first, std::size_t last,
-                   const SpeedBounds& bounds, std::vector<ProfileArc>& arcs, double& clock,
+                   const SpeedBounds& bounds, std::deque<ProfileArc>& arcs, double& clock,
                    std::vector<std::vector<double>>& extra)
 {
     const Vec3& A = bounds.acceleration;
@@ -807,7 +807,7 @@ bool planChainOnce(const std::vector<PathPiece>& pieces, std::size_t first, std:
                 arc.u0 = a;
                 arc.u1 = b;
                 arc.axis = static_cast<std::int8_t>(c.axis);
-                arc.sign = c.sign;
+                arc.sign = static_cast<std::int8_t>(c.sign > 0.0 ? 1 : -1);
                 arc.accel = c.accel;
                 arc.uRef = c.uRef;
                 arc.h2Ref = c.h2Ref;
@@ -824,7 +824,7 @@ bool planChainOnce(const std::vector<PathPiece>& pieces, std::size_t first, std:
 
 /// Plans pieces [first, last) that start and end at rest and join tangentially in between.
 void planChain(const std::vector<PathPiece>& pieces, std::size_t first, std::size_t last,
-               const SpeedBounds& bounds, std::vector<ProfileArc>& arcs, double& clock)
+               const SpeedBounds& bounds, std::deque<ProfileArc>& arcs, double& clock)
 {
     constexpr int kRefinements = 6;
     std::vector<std::vector<double>> extra(last - first);

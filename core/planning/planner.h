@@ -7,6 +7,7 @@
 #include "core/util/cancel.h"
 #include "core/util/expected.h"
 
+#include <deque>
 #include <vector>
 
 namespace sp::planning {
@@ -19,12 +20,13 @@ namespace sp::planning {
 /// axis = −1: the motion follows the speed cap (feed, axis velocity or chord-error bound).
 struct ProfileArc {
     std::uint32_t piece = 0;
+    std::int8_t axis = -1;
+    bool singular = false; ///< starts where H' = 0 with ḣ = 0 (x = sA/H'' on a quadratic)
+    std::int8_t sign = 1;  ///< ±1 (a byte: 64 bytes per arc, millions of arcs on big programs)
     double u0 = 0.0, u1 = 0.0; ///< parameter range on the piece
     double t0 = 0.0, t1 = 0.0; ///< time range [s]
-    std::int8_t axis = -1;
-    double sign = 1.0, accel = 0.0;
+    double accel = 0.0;
     double uRef = 0.0, h2Ref = 0.0;
-    bool singular = false; ///< starts where H' = 0 with ḣ = 0 (x = sA/H'' on a quadratic)
 };
 
 struct PlanOptions {
@@ -35,7 +37,9 @@ struct PlanOptions {
 struct Plan {
     std::vector<PathPiece> pieces;
     SpeedBounds bounds;           ///< what the plan was made for (feed per piece)
-    std::vector<ProfileArc> arcs; ///< in time order, contiguous
+    /// In time order, contiguous. A deque: a million-line program has millions of arcs, and a
+    /// deque grows without the copy (and twice the memory) a vector's reallocation needs.
+    std::deque<ProfileArc> arcs;
     double time = 0.0;            ///< whole motion [s]
     double feedTime = 0.0;        ///< cutting moves (not rapids) [s]
     std::size_t stops = 0;        ///< points inside the motion where the speed is zero

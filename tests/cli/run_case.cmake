@@ -9,6 +9,7 @@
 #                    same JSON, numbers within a relative 1e-9 (splinepost_json_compare), without
 #                    the keys listed in json_ignore (one per line), if that file exists
 #   expected_absent  (optional) names of files in @WORK@ that must not exist afterwards
+#   expected_present (optional) names of files in @WORK@ that must exist afterwards
 file(REMOVE_RECURSE ${WORK_DIR})
 file(MAKE_DIRECTORY ${WORK_DIR})
 file(STRINGS ${CASE_DIR}/args raw_args)
@@ -67,6 +68,14 @@ if(EXISTS ${CASE_DIR}/expected_absent)
   foreach(f ${absent})
     if(EXISTS ${WORK_DIR}/${f})
       string(APPEND failed "${f} must not have been written\n")
+    endif()
+  endforeach()
+endif()
+if(EXISTS ${CASE_DIR}/expected_present)
+  file(STRINGS ${CASE_DIR}/expected_present present)
+  foreach(f ${present})
+    if(NOT EXISTS ${WORK_DIR}/${f})
+      string(APPEND failed "${f} was not written\n")
     endif()
   endforeach()
 endif()
