@@ -4,7 +4,8 @@
 # linuxcnc-uspace brings rs274, LinuxCNC's standalone interpreter, which the tests use as a real
 # client of the linuxcnc export (installed without its recommends). Xvfb with Mesa's software
 # OpenGL runs the GUI tests and the screenshot without a display or GPU; the WenQuanYi font
-# shows the Chinese translation.
+# shows the Chinese translation. The packaging checks use desktop-file-validate, appstreamcli,
+# lintian and rsvg-convert (icons); clang with its runtime builds the fuzzers and sanitizers.
 set -euo pipefail
 
 packages=(
@@ -14,6 +15,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   linuxcnc-uspace
   xvfb xauth libgl1-mesa-dri fonts-wqy-microhei
+  desktop-file-utils appstream lintian librsvg2-bin dpkg-dev file
+  clang libclang-rt-14-dev
 )
 
 missing=()

@@ -90,3 +90,24 @@ add_test(NAME translations_complete
   COMMAND ${CMAKE_COMMAND} -DLUPDATE=$<TARGET_FILE:Qt5::lupdate> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/translations_check -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/translations_check.cmake)
 set_tests_properties(translations_complete PROPERTIES LABELS gui)
+
+# Packaging: the desktop file, the AppStream metainfo and the Debian package (lintian).
+find_program(DESKTOP_FILE_VALIDATE desktop-file-validate)
+find_program(APPSTREAMCLI appstreamcli)
+find_program(LINTIAN lintian)
+if(DESKTOP_FILE_VALIDATE)
+  add_test(NAME desktop_file_valid
+    COMMAND ${DESKTOP_FILE_VALIDATE} ${PROJECT_SOURCE_DIR}/packaging/org.splinepost.SplinePost.desktop)
+  set_tests_properties(desktop_file_valid PROPERTIES LABELS packaging)
+endif()
+if(APPSTREAMCLI)
+  add_test(NAME appstream_valid
+    COMMAND ${APPSTREAMCLI} validate --no-net ${PROJECT_SOURCE_DIR}/packaging/org.splinepost.SplinePost.metainfo.xml)
+  set_tests_properties(appstream_valid PROPERTIES LABELS packaging)
+endif()
+if(LINTIAN)
+  add_test(NAME debian_package_lintian
+    COMMAND ${CMAKE_COMMAND} -DCPACK=${CMAKE_CPACK_COMMAND} -DLINTIAN=${LINTIAN} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/package_check.cmake)
+  set_tests_properties(debian_package_lintian PROPERTIES LABELS packaging TIMEOUT 900 RUN_SERIAL TRUE)
+endif()

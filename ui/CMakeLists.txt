@@ -43,3 +43,5 @@ target_link_libraries(splinepost_ui
   PRIVATE splinepost_warnings)
 target_compile_definitions(splinepost_ui PRIVATE
   SPLINEPOST_SAMPLE_PATH="${PROJECT_SOURCE_DIR}/resources/samples/vase.ngc")
+include(GNUInstallDirs)
+install(FILES ${SPLINEPOST_QM} DESTINATION ${CMAKE_INSTALL_DATADIR}/splinepost/translations)

@@ -27,8 +27,12 @@ void installTranslators(const char* code)
     auto* qt = new QTranslator(qApp);
     if (qt->load(locale, QStringLiteral("qtbase"), QStringLiteral("_"), QLibraryInfo::location(QLibraryInfo::TranslationsPath)))
         QCoreApplication::installTranslator(qt);
+    // The installed .qm files first (a translation updated without a rebuild), else the ones
+    // compiled in.
     auto* own = new QTranslator(qApp);
-    if (own->load(locale, QStringLiteral("splinepost"), QStringLiteral("_"), QStringLiteral(":/translations")))
+    const QString installed = QCoreApplication::applicationDirPath() + QStringLiteral("/../share/splinepost/translations");
+    if (own->load(locale, QStringLiteral("splinepost"), QStringLiteral("_"), installed) ||
+        own->load(locale, QStringLiteral("splinepost"), QStringLiteral("_"), QStringLiteral(":/translations")))
         QCoreApplication::installTranslator(own);
 }
 
