@@ -84,8 +84,11 @@ else()
   add_test(NAME gui_tests COMMAND ${CMAKE_COMMAND} -E echo "xvfb-run not found: GUI tests skipped")
   set_tests_properties(gui_tests PROPERTIES SKIP_REGULAR_EXPRESSION "skipped")
 endif()
+# In the sanitizer build, leak detection is off for the GUI: Mesa's OpenGL driver is unloaded
+# before LeakSanitizer looks, so its allocations show as "<unknown module>" and cannot be
+# suppressed by name. Address and undefined-behaviour checks stay on.
 set_tests_properties(gui_tests PROPERTIES LABELS gui TIMEOUT 900
-  ENVIRONMENT "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/gui_config;XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}/gui_runtime")
+  ENVIRONMENT "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/gui_config;XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}/gui_runtime;ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 add_test(NAME translations_complete
   COMMAND ${CMAKE_COMMAND} -DLUPDATE=$<TARGET_FILE:Qt5::lupdate> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/translations_check -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/translations_check.cmake)
@@ -111,3 +114,5 @@ if(LINTIAN)
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/package_check.cmake)
   set_tests_properties(debian_package_lintian PROPERTIES LABELS packaging TIMEOUT 900 RUN_SERIAL TRUE)
 endif()
+
+add_subdirectory(fuzz)

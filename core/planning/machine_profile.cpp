@@ -18,20 +18,6 @@ constexpr const char* kFormat = "splinepost-machine";
 
 bool positive(double v) { return v > 0.0 && std::isfinite(v); }
 
-// Line and column of byte offset `at` in `text` (1-based).
-void locate(const std::string& text, std::size_t at, std::uint32_t& line, std::uint32_t& col)
-{
-    line = 1;
-    col = 1;
-    for (std::size_t i = 0; i < at && i < text.size(); ++i) {
-        if (text[i] == '\n') {
-            ++line;
-            col = 1;
-        } else {
-            ++col;
-        }
-    }
-}
 } // namespace
 
 std::string MachineProfile::validate() const
@@ -67,7 +53,7 @@ util::Expected<MachineProfile> parseMachineProfile(const std::string& text,
     auto fail = [&](std::size_t at, std::string msg) {
         Diagnostic d{Diagnostic::Severity::Error, fileName, 0, 0, msg};
         if (at != std::string::npos)
-            locate(text, at, d.line, d.column);
+            util::locateOffset(text, at, d.line, d.column);
         return util::makeError(ErrorCode::BadInput, d.format(), {d});
     };
     json j;

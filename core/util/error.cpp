@@ -15,4 +15,18 @@ std::string Diagnostic::format() const
     return out;
 }
 
+void locateOffset(const std::string& text, std::size_t at, std::uint32_t& line, std::uint32_t& column)
+{
+    line = 1;
+    column = 1;
+    for (std::size_t i = 0; i < at && i < text.size(); ++i) {
+        if (text[i] == '\n') {
+            ++line;
+            column = 1;
+        } else {
+            ++column;
+        }
+    }
+}
+
 } // namespace sp::util

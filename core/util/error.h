@@ -30,6 +30,10 @@ struct Diagnostic {
     std::string format() const;
 };
 
+/// Line and column (1-based) of byte offset `at` in `text`, for errors of parsers that report
+/// offsets (JSON).
+void locateOffset(const std::string& text, std::size_t at, std::uint32_t& line, std::uint32_t& column);
+
 /// The failure half of Expected<T>.
 struct Error {
     ErrorCode code = ErrorCode::Internal;

@@ -1,0 +1,83 @@
+#include "tests/fuzz/fuzz_targets.h"
+
+#include "core/export/path_json.h"
+#include "core/fitting/fitter.h"
+#include "core/gcode/reader.h"
+#include "core/planning/machine_profile.h"
+
+#include <cstdlib>
+
+namespace sp::fuzz {
+
+namespace {
+std::string text(const std::uint8_t* data, std::size_t size)
+{
+    return std::string(reinterpret_cast<const char*>(data), size);
+}
+
+/// An invariant the fuzzer must never break: abort, so it counts as a crash.
+void check(bool ok)
+{
+    if (!ok)
+        std::abort();
+}
+} // namespace
+
+int gcodeReader(const std::uint8_t* data, std::size_t size)
+{
+    gcode::ReadOptions options;
+    options.fileName = "fuzz.ngc";
+    auto program = gcode::readProgram(text(data, size), options);
+    if (!program) {
+        // A failed read always says where.
+        check(!program.error().diagnostics.empty() || !program.error().message.empty());
+        return 0;
+    }
+    check(program->blocks.size() >= 1 || size == 0);
+    for (const auto& m : program->motions)
+        check(m.block < program->blocks.size());
+    // Small programs go through the fitter too (its tolerance guarantee must hold).
+    if (program->motions.size() <= 64) {
+        fitting::FitOptions fo;
+        fo.tolerance = 0.01;
+        auto path = fitting::fitProgram(*program, fo);
+        if (path)
+            check(!(path->stats.maxDeviation > fo.tolerance * (1 + 1e-9)));
+    }
+    return 0;
+}
+
+int machineProfile(const std::uint8_t* data, std::size_t size)
+{
+    auto p = planning::parseMachineProfile(text(data, size), "fuzz.json");
+    if (p) {
+        check(p->validate().empty());
+        // What is written reads back the same.
+        auto again = planning::parseMachineProfile(planning::machineProfileToJson(*p), "again.json");
+        check(again.ok());
+        check(again->acceleration == p->acceleration && again->maxFeed == p->maxFeed);
+    }
+    return 0;
+}
+
+int pathJson(const std::uint8_t* data, std::size_t size)
+{
+    auto doc = exporting::readPathJson(text(data, size), "fuzz.path.json");
+    if (doc)
+        for (const auto& s : doc->segments)
+            check(s.type != fitting::SegmentType::BSpline || s.spline.valid());
+    return 0;
+}
+
+Target targetByName(const std::string& name)
+{
+    if (name == "gcode")
+        return gcodeReader;
+    if (name == "machine")
+        return machineProfile;
+    if (name == "path")
+        return pathJson;
+    return nullptr;
+}
+
+} // namespace sp::fuzz
