@@ -114,6 +114,9 @@ util::Expected<PathDocument> readPathJson(const std::string& text, const std::st
         doc = json::parse(text);
     } catch (const json::parse_error& e) {
         return fail(e.byte > 0 ? e.byte - 1 : 0, std::string("invalid JSON: ") + e.what());
+    } catch (const json::exception& e) {
+        // Not a syntax error but still unreadable, e.g. a number too large (found by fuzzing).
+        return fail(std::string::npos, std::string("invalid JSON: ") + e.what());
     }
     if (!doc.is_object())
         return fail(std::string::npos, "path JSON is an object");

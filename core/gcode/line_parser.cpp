@@ -369,7 +369,8 @@ bool LineParser::parseParameterTarget(int& number, std::string& name)
         return fail(at, "expected a parameter number or <name> after '#'");
     }
     const double r = std::round(v);
-    if (std::abs(v - r) > 1e-6 || !m_params.validNumber(static_cast<int>(r)))
+    // Range first: casting a double outside int's range is undefined (found by fuzzing).
+    if (!(std::abs(r) < 1e6) || std::abs(v - r) > 1e-6 || !m_params.validNumber(static_cast<int>(r)))
         return fail(at, "parameter number must be an integer from 1 to 5602");
     number = static_cast<int>(r);
     return true;

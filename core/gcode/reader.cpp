@@ -233,8 +233,8 @@ bool Reader::arcMotion(Block& block, int code, const Vec3& target)
     arc.plane = m_state.plane;
     if (m_words.has('P')) {
         const double p = m_words.get('P');
-        if (p < 1.0 || std::abs(p - std::round(p)) > 1e-9) {
-            error(m_words.col('P'), "arc turn count P must be a positive integer");
+        if (p < 1.0 || p > 1e6 || std::abs(p - std::round(p)) > 1e-9) {
+            error(m_words.col('P'), "arc turn count P must be an integer from 1 to 1000000");
             return false;
         }
         arc.extraTurns = static_cast<std::uint32_t>(std::round(p)) - 1;
@@ -284,7 +284,8 @@ bool Reader::nurbsBlock(Block& block, bool first)
         }
         m_nurbs = NurbsInProgress{};
         m_nurbs.active = true;
-        m_nurbs.order = m_words.has('P') ? static_cast<int>(std::lround(m_words.get('P'))) : 4;
+        const double order = m_words.has('P') ? m_words.get('P') : 4.0;
+        m_nurbs.order = std::abs(order) < 100.0 ? static_cast<int>(std::lround(order)) : -1;
         m_nurbs.firstBlock = static_cast<std::uint32_t>(m_program.blocks.size());
         if (m_nurbs.order != 3) {
             error(m_words.has('P') ? m_words.col('P') : col,

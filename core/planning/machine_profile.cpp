@@ -61,6 +61,9 @@ util::Expected<MachineProfile> parseMachineProfile(const std::string& text,
         j = json::parse(text);
     } catch (const json::parse_error& e) {
         return fail(e.byte > 0 ? e.byte - 1 : 0, std::string("invalid JSON: ") + e.what());
+    } catch (const json::exception& e) {
+        // Not a syntax error but still unreadable, e.g. a number too large (found by fuzzing).
+        return fail(std::string::npos, std::string("invalid JSON: ") + e.what());
     }
     if (!j.is_object())
         return fail(std::string::npos, "a machine profile is a JSON object");

@@ -321,3 +321,14 @@ TEST(GcodeReader, ExactDecimalParsing)
         EXPECT_EQ(p.motions[0].end.x(), std::strtod(n, nullptr)) << n;
     }
 }
+
+TEST(Reader, ParameterNumbersBeyondIntAndHugeTurnCountsAreErrors)
+{
+    // Found by fuzzing: #100000000000000000000000600 was cast to int (undefined behaviour).
+    for (const char* text : {"#100000000000000000000000600 = 1\n", "G1 X#100000000000000000000\n",
+                             "G2 X1 Y0 I0.5 J0 P100000000000000000000\n",
+                             "G06.2 P10000000000000000000000 K0 X0 Y0\n"}) {
+        auto p = sp::gcode::readProgram(text, {});
+        EXPECT_FALSE(p.ok()) << text;
+    }
+}

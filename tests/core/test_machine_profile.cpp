@@ -51,3 +51,12 @@ TEST(MachineProfile, UnknownFieldsAndBadValuesAreErrors)
     ASSERT_FALSE(shape.ok());
     EXPECT_NE(shape.error().message.find("three numbers"), std::string::npos);
 }
+
+TEST(MachineProfile, ANumberTooLargeForJsonIsABadInputNotACrash)
+{
+    // Found by fuzzing: nlohmann throws out_of_range, not parse_error, for this.
+    auto p = sp::planning::parseMachineProfile("{\"alpha\": 1E1111111111}", "big.json");
+    ASSERT_FALSE(p.ok());
+    EXPECT_EQ(p.error().code, sp::util::ErrorCode::BadInput);
+    EXPECT_NE(p.error().message.find("big.json"), std::string::npos);
+}

@@ -1,7 +1,7 @@
 # Fuzzing. The targets (fuzz_targets.cpp) run in every build over the seeds and the regressions
 # (tests/fuzz/regressions/<target>/: every crash found becomes a file there). With
 # -DSPLINEPOST_FUZZ=ON and clang (`cmake --preset fuzz`), libFuzzer executables are built too and
-# CTest runs each for SPLINEPOST_FUZZ_SECONDS on a corpus seeded from tests/fuzz/seeds.
+# CTest runs each a fixed number of times on a corpus seeded from tests/fuzz/seeds.
 add_library(splinepost_fuzz_targets STATIC fuzz_targets.cpp)
 target_link_libraries(splinepost_fuzz_targets PUBLIC splinepost_core PRIVATE splinepost_warnings)
 
@@ -20,7 +20,12 @@ foreach(target gcode machine path)
 endforeach()
 
 option(SPLINEPOST_FUZZ "Build the libFuzzer executables (needs clang)" OFF)
-set(SPLINEPOST_FUZZ_SECONDS 45 CACHE STRING "How long CTest runs each fuzzer")
+# Each fuzzer makes a fixed number of runs from a fixed seed, so CI repeats exactly the run made
+# here (about 45 s each on this 2-core machine); for open-ended fuzzing run the executable by hand
+# with -max_total_time.
+set(SPLINEPOST_FUZZ_RUNS_gcode 150000 CACHE STRING "Runs of the G-code reader fuzzer under CTest")
+set(SPLINEPOST_FUZZ_RUNS_machine 600000 CACHE STRING "Runs of the machine profile fuzzer under CTest")
+set(SPLINEPOST_FUZZ_RUNS_path 600000 CACHE STRING "Runs of the path JSON fuzzer under CTest")
 if(SPLINEPOST_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "SPLINEPOST_FUZZ needs clang (cmake --preset fuzz)")
@@ -38,11 +43,13 @@ if(SPLINEPOST_FUZZ)
     target_link_libraries(splinepost_fuzz_${target} PRIVATE splinepost_fuzz_targets)
     target_link_options(splinepost_fuzz_${target} PRIVATE -fsanitize=fuzzer)
     set(work ${CMAKE_CURRENT_BINARY_DIR}/fuzz_${target})
-    file(MAKE_DIRECTORY ${work}/corpus)
+    add_test(NAME fuzz_${target}_clean
+      COMMAND ${CMAKE_COMMAND} -DDIR=${work}/corpus -P ${CMAKE_CURRENT_SOURCE_DIR}/clean_corpus.cmake)
+    set_tests_properties(fuzz_${target}_clean PROPERTIES LABELS fuzz FIXTURES_SETUP fuzz_${target}_corpus)
     add_test(NAME fuzz_${target}
-      COMMAND splinepost_fuzz_${target} -max_total_time=${SPLINEPOST_FUZZ_SECONDS} -timeout=10
+      COMMAND splinepost_fuzz_${target} -seed=1 -runs=${SPLINEPOST_FUZZ_RUNS_${target}} -timeout=10
               -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 -artifact_prefix=${work}/
               ${work}/corpus ${fuzz_seed_${target}} ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target})
-    set_tests_properties(fuzz_${target} PROPERTIES LABELS fuzz TIMEOUT 600)
+    set_tests_properties(fuzz_${target} PROPERTIES LABELS fuzz TIMEOUT 900 FIXTURES_REQUIRED fuzz_${target}_corpus)
   endforeach()
 endif()
