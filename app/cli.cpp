@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 #include "core/util/file_io.h"
+#include "core/util/parallel.h"
 #include "core/util/tolerances.h"
 
 #include <QCommandLineParser>
@@ -573,14 +574,7 @@ int runCli()
             std::fflush(stdout);
         }
     };
-    const unsigned threads = std::min<unsigned>(std::max(1u, std::thread::hardware_concurrency()),
-                                                static_cast<unsigned>(jobs.size()));
-    std::vector<std::thread> pool;
-    for (unsigned t = 1; t < threads; ++t)
-        pool.emplace_back(work);
-    work();
-    for (auto& t : pool)
-        t.join();
+    util::runOnThreads(util::threadCount(0, jobs.size()), work);
 
     int exitCode = kExitOk;
     std::vector<std::string> failed;

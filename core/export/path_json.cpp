@@ -1,5 +1,7 @@
 #include "core/export/path_json.h"
 
+#include "core/util/json_text.h"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -110,14 +112,10 @@ util::Expected<PathDocument> readPathJson(const std::string& text, const std::st
         return util::makeError(util::ErrorCode::BadInput, d.format(), {d});
     };
     json doc;
-    try {
-        doc = json::parse(text);
-    } catch (const json::parse_error& e) {
-        return fail(e.byte > 0 ? e.byte - 1 : 0, std::string("invalid JSON: ") + e.what());
-    } catch (const json::exception& e) {
-        // Not a syntax error but still unreadable, e.g. a number too large (found by fuzzing).
-        return fail(std::string::npos, std::string("invalid JSON: ") + e.what());
-    }
+    auto parsed = util::parseJsonText(text, fileName);
+    if (!parsed)
+        return parsed.takeError();
+    doc = std::move(parsed).value();
     if (!doc.is_object())
         return fail(std::string::npos, "path JSON is an object");
     PathDocument out;

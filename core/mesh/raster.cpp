@@ -1,6 +1,7 @@
 #include "core/mesh/raster.h"
 
 #include "core/geometry/douglas_peucker.h"
+#include "core/util/parallel.h"
 
 #include <algorithm>
 #include <atomic>
@@ -185,15 +186,9 @@ util::Expected<Toolpath> rasterToolpath(const TriangleMesh& mesh, const RasterOp
         }
         queries.fetch_add(q);
     };
-    unsigned threads = options.threads > 0 ? static_cast<unsigned>(options.threads)
-                                           : std::max(1u, std::thread::hardware_concurrency());
-    threads = std::min<unsigned>(threads, static_cast<unsigned>(lines.size()));
-    std::vector<std::thread> pool;
-    for (unsigned t = 1; t < threads; ++t)
-        pool.emplace_back(work);
-    work();
-    for (auto& t : pool)
-        t.join();
+    util::runOnThreads(util::threadCount(options.threads > 0 ? static_cast<unsigned>(options.threads) : 0,
+                                         lines.size()),
+                       work);
     if (stop.load() || (cancel != nullptr && cancel->cancelled()))
         return util::makeError(ErrorCode::Cancelled, "cancelled");
 

@@ -3,6 +3,8 @@
 #include "core/util/file_io.h"
 #include "core/util/tolerances.h"
 
+#include "core/util/json_text.h"
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -57,14 +59,10 @@ util::Expected<MachineProfile> parseMachineProfile(const std::string& text,
         return util::makeError(ErrorCode::BadInput, d.format(), {d});
     };
     json j;
-    try {
-        j = json::parse(text);
-    } catch (const json::parse_error& e) {
-        return fail(e.byte > 0 ? e.byte - 1 : 0, std::string("invalid JSON: ") + e.what());
-    } catch (const json::exception& e) {
-        // Not a syntax error but still unreadable, e.g. a number too large (found by fuzzing).
-        return fail(std::string::npos, std::string("invalid JSON: ") + e.what());
-    }
+    auto parsed = util::parseJsonText(text, fileName);
+    if (!parsed)
+        return parsed.takeError();
+    j = std::move(parsed).value();
     if (!j.is_object())
         return fail(std::string::npos, "a machine profile is a JSON object");
     MachineProfile p;

@@ -31,6 +31,16 @@ struct Vertex {
     float x, y, z, r, g, b;
 };
 
+/// Replaces a batch's vertex buffer with `v`.
+template <class Batch>
+void fill(Batch& b, const std::vector<Vertex>& v)
+{
+    b.buffer.bind();
+    b.buffer.allocate(v.data(), static_cast<int>(v.size() * sizeof(Vertex)));
+    b.buffer.release();
+    b.vertices = static_cast<int>(v.size());
+}
+
 void push(std::vector<Vertex>& v, const geometry::Vec3& p, const QVector3D& c)
 {
     v.push_back({static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()), c.x(), c.y(), c.z()});
@@ -254,12 +264,6 @@ void ToolpathView::upload()
         for (const auto& p : m_features)
             push(markers, p, kFeatureColour);
     }
-    auto fill = [](Batch& b, const std::vector<Vertex>& v) {
-        b.buffer.bind();
-        b.buffer.allocate(v.data(), static_cast<int>(v.size() * sizeof(Vertex)));
-        b.buffer.release();
-        b.vertices = static_cast<int>(v.size());
-    };
     fill(m_original, original);
     fill(m_fitted, fitted);
     fill(m_rapids, rapids);
@@ -280,12 +284,6 @@ void ToolpathView::uploadHighlight()
     }
     if (m_hasMarker)
         push(c, m_marker, QVector3D(0.0f, 0.0f, 0.0f));
-    auto fill = [](Batch& b, const std::vector<Vertex>& v) {
-        b.buffer.bind();
-        b.buffer.allocate(v.data(), static_cast<int>(v.size() * sizeof(Vertex)));
-        b.buffer.release();
-        b.vertices = static_cast<int>(v.size());
-    };
     fill(m_highlight, h);
     fill(m_cursor, c);
     m_highlightDirty = false;
