@@ -191,7 +191,7 @@ FileOutcome processFile(const FileJob& job, const pipeline::PipelineOptions& opt
                       withThousands(fs.pieces).c_str(), withThousands(fs.lines).c_str(),
                       fs.splines ? static_cast<double>(ps.g01Segments) / fs.splines : 0.0,
                       fs.pieces ? static_cast<double>(ps.g01Segments) / fs.pieces : 0.0, fs.maxDeviation,
-                      options.tolerance, result->plan.time,
+                      options.tolerance, pipeline::cycleTime(*result),
                       result->readSeconds + result->fitSeconds + result->planSeconds +
                           (result->meshRun ? result->meshRun->importSeconds + result->meshRun->toolpathSeconds : 0.0));
         o.out += line;

@@ -344,7 +344,7 @@ void MainWindow::showStatus()
     const auto& fs = r.path.stats;
     m_statusCompression->setText(fs.splines ? tr("compression %1").arg(loc.toString(static_cast<double>(r.programStats.g01Segments) / static_cast<double>(fs.splines), 'f', 2))
                                             : QString());
-    m_statusCycle->setText(tr("cycle time %1 s").arg(loc.toString(r.plan.time, 'f', 2)));
+    m_statusCycle->setText(tr("cycle time %1 s").arg(loc.toString(pipeline::cycleTime(r), 'f', 2)));
 }
 
 void MainWindow::exportDialog()

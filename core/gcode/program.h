@@ -81,6 +81,12 @@ struct Motion {
     MotionType type = MotionType::Rapid;
 };
 
+/// A G4 dwell: the machine stands still for `seconds` at block `block`.
+struct Dwell {
+    std::uint32_t block = 0;
+    double seconds = 0.0;
+};
+
 /// A G92 offset change: from block `block` on, program coordinates = positions − offset.
 struct OffsetChange {
     std::uint32_t block = 0;
@@ -95,6 +101,7 @@ struct Program {
     std::vector<ArcData> arcs;
     std::vector<SplineData> splines; ///< G5.1 spans and G06.2 curves
     std::vector<OffsetChange> offsetChanges;
+    std::vector<Dwell> dwells;        ///< G4, in program order
     std::vector<util::Diagnostic> warnings; ///< at most ReadOptions::maxWarnings kept
     std::size_t warningCount = 0;           ///< all warnings, including those not kept
     Vec3 start = Vec3::Zero();        ///< position before the first motion [mm]
@@ -131,6 +138,7 @@ struct ProgramStats {
     std::size_t rapids = 0;         ///< G0 blocks
     std::size_t arcs = 0;           ///< G2/G3 blocks
     std::size_t splineBlocks = 0;   ///< G5.1 blocks and every block of a G06.2 curve
+    double dwellSeconds = 0.0;      ///< sum of the G4 dwells
 };
 ProgramStats computeStats(const Program& program);
 

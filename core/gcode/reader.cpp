@@ -460,10 +460,21 @@ bool Reader::executeLine(Block& block)
     if (nonModal >= 0) {
         block.kind = BlockKind::Other;
         switch (nonModal) {
-        case 40:
-            if (!m_words.has('P') && !m_words.has('S')) // S: seconds, in printer firmware
+        case 40: {
+            // RS274/NGC and LinuxCNC: P in seconds; Fanuc's G04 X and printer firmware's S are
+            // seconds too. (Fanuc's G04 P counts milliseconds: such programs should use X.)
+            const char word = m_words.has('P') ? 'P' : m_words.has('X') ? 'X' : m_words.has('S') ? 'S' : 0;
+            if (word == 0) {
                 warning(nonModalColumn, "G4 dwell without P");
+            } else {
+                const double s = m_words.get(word);
+                if (!(s >= 0.0) || s > 1e6)
+                    error(m_words.col(word), "dwell time must be from 0 to 1000000 s");
+                else
+                    m_program.dwells.push_back({static_cast<std::uint32_t>(m_program.blocks.size()), s});
+            }
             break;
+        }
         case 280: case 300: {
             warnOnce(m_warnedHome, nonModalColumn,
                      "G28/G30: the home position is taken as the program origin");
@@ -675,6 +686,8 @@ ProgramStats computeStats(const Program& program)
 {
     ProgramStats s;
     s.lines = program.blocks.size();
+    for (const Dwell& d : program.dwells)
+        s.dwellSeconds += d.seconds;
     for (std::size_t i = 0; i < program.motions.size(); ++i) {
         const Motion& m = program.motions[i];
         const bool moves = (m.end - program.motionStart(i)).norm() > util::kSamePointMm;

@@ -222,7 +222,9 @@ std::string makeReport(const PipelineResult& r, const PipelineOptions& options,
         {"seconds", r.fitSeconds},
     };
     j["plan"] = {
-        {"cycle_time_s", r.plan.time},
+        {"cycle_time_s", cycleTime(r)},
+        {"motion_time_s", r.plan.time},
+        {"dwell_s", ps.dwellSeconds},
         {"feed_time_s", r.plan.feedTime},
         {"stops", r.plan.stops},
         {"interpolation_points", r.interpolation.points},

@@ -70,6 +70,9 @@ struct PipelineResult {
     double planSeconds = 0.0; ///< planning and interpolation
 };
 
+/// The program's cycle time [s]: the planned motion plus its G4 dwells.
+inline double cycleTime(const PipelineResult& r) { return r.plan.time + r.programStats.dwellSeconds; }
+
 /// Reads `inputPath`, fits, plans and interpolates it. A mesh (mesh::isMeshFile) is first turned
 /// into a raster finishing program (options.raster), which then runs as any program; its text
 /// is the result's program text, so the g01 export writes it. Errors: InputMissing, BadInput

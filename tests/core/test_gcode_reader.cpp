@@ -332,3 +332,15 @@ TEST(Reader, ParameterNumbersBeyondIntAndHugeTurnCountsAreErrors)
         EXPECT_FALSE(p.ok()) << text;
     }
 }
+
+TEST(Reader, DwellsAreReadInSeconds)
+{
+    // P (RS274/NGC, LinuxCNC) and X (Fanuc's seconds form) and S (printer firmware): seconds.
+    auto p = sp::gcode::readProgram("G21 G90\nG1 X10 F600\nG4 P1.5\nG04 X2\nG4 S0.25\nG1 X0\n", {});
+    ASSERT_TRUE(p.ok()) << p.error().message;
+    ASSERT_EQ(p->dwells.size(), 3u);
+    EXPECT_EQ(p->dwells[0].block, 2u);
+    EXPECT_DOUBLE_EQ(sp::gcode::computeStats(*p).dwellSeconds, 3.75);
+    EXPECT_EQ(p->motions.size(), 2u) << "G04 X is a time, not a move";
+    EXPECT_FALSE(sp::gcode::readProgram("G4 P-1\n", {}).ok());
+}

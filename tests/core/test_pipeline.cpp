@@ -1,5 +1,6 @@
 #include "core/export/path_json.h"
 #include "core/util/error.h"
+#include "core/gcode/reader.h"
 #include "core/pipeline/inspection.h"
 #include "core/pipeline/pipeline.h"
 
@@ -43,7 +44,7 @@ TEST(Pipeline, SampleFitsWithinToleranceAndCompresses)
     EXPECT_GT(report["plan"]["cycle_time_s"].get<double>(), report["plan"]["feed_time_s"].get<double>() * 0.999);
     // Every setpoint is a period apart, so the count follows from the cycle time.
     EXPECT_NEAR(report["plan"]["interpolation_points"].get<double>(),
-                std::ceil(report["plan"]["cycle_time_s"].get<double>() / o.machine.period) + 1, 1.0);
+                std::ceil(report["plan"]["motion_time_s"].get<double>() / o.machine.period) + 1, 1.0);
     EXPECT_EQ(report["plan"]["machine"]["format"], "splinepost-machine");
 }
 
@@ -225,4 +226,17 @@ TEST(PathJson, BadDocumentsAreLocated)
         ASSERT_FALSE(r.ok()) << seg;
         EXPECT_NE(r.error().message.find("segment "), std::string::npos) << r.error().message;
     }
+}
+
+TEST(Pipeline, DwellsCountInTheCycleTime)
+{
+    const std::string moves = "G21 G90\nG0 X0 Y0 Z0\nG1 X10 F600\n";
+    auto without = runPipelineOnProgram(*sp::gcode::readProgram(moves + "G1 X20\n", {}), PipelineOptions{});
+    auto with = runPipelineOnProgram(*sp::gcode::readProgram(moves + "G4 P2.5\nG1 X20\n", {}), PipelineOptions{});
+    ASSERT_TRUE(without.ok() && with.ok());
+    EXPECT_NEAR(cycleTime(*with) - cycleTime(*without), 2.5, 1e-9);
+    const json report = json::parse(makeReport(*with, PipelineOptions{}));
+    EXPECT_DOUBLE_EQ(report["plan"]["dwell_s"].get<double>(), 2.5);
+    EXPECT_NEAR(report["plan"]["cycle_time_s"].get<double>(),
+                report["plan"]["motion_time_s"].get<double>() + 2.5, 1e-12);
 }

@@ -29,7 +29,7 @@ ExportDialog::Rendered ExportDialog::render(const RunOutcome& outcome, pipeline:
         return r;
     }
     r.output = pipeline::renderOutput(*run, options, format, precision);
-    r.cycleTime = run->plan.time;
+    r.cycleTime = pipeline::cycleTime(*run);
     return r;
 }
 

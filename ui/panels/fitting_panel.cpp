@@ -192,7 +192,7 @@ void FittingPanel::showResult(const pipeline::PipelineResult& r)
     stat(QStringLiteral("g01"))->setText(loc.toString(static_cast<qulonglong>(r.programStats.g01Segments)));
     stat(QStringLiteral("compression"))->setText(s.splines ? loc.toString(g01 / static_cast<double>(s.splines), 'f', 2) : QStringLiteral("–"));
     stat(QStringLiteral("pieceCompression"))->setText(s.pieces ? loc.toString(g01 / static_cast<double>(s.pieces), 'f', 2) : QStringLiteral("–"));
-    stat(QStringLiteral("cycleTime"))->setText(tr("%1 s").arg(loc.toString(r.plan.time, 'f', 2)));
+    stat(QStringLiteral("cycleTime"))->setText(tr("%1 s").arg(loc.toString(pipeline::cycleTime(r), 'f', 2)));
 }
 
 } // namespace sp::ui
