@@ -20,9 +20,10 @@ foreach(target gcode machine path)
 endforeach()
 
 option(SPLINEPOST_FUZZ "Build the libFuzzer executables (needs clang)" OFF)
-# Each fuzzer makes a fixed number of runs from a fixed seed, so CI repeats exactly the run made
-# here (about 45 s each on this 2-core machine); for open-ended fuzzing run the executable by hand
-# with -max_total_time.
+# Each fuzzer makes a fixed number of runs from a fixed seed (about 45 s each on this 2-core
+# machine): the time is bounded, though the inputs reached can differ between checkouts (seed
+# folders are read in directory order). For open-ended fuzzing run the executable by hand with
+# -max_total_time.
 set(SPLINEPOST_FUZZ_RUNS_gcode 150000 CACHE STRING "Runs of the G-code reader fuzzer under CTest")
 set(SPLINEPOST_FUZZ_RUNS_machine 600000 CACHE STRING "Runs of the machine profile fuzzer under CTest")
 set(SPLINEPOST_FUZZ_RUNS_path 600000 CACHE STRING "Runs of the path JSON fuzzer under CTest")

@@ -1,4 +1,3 @@
-# Empties a fuzzer's working corpus, so that every run starts from the seeds alone (with a fixed
-# seed and run count, the same binary then makes the same run everywhere).
+# Empties a fuzzer's working corpus, so that every run starts from the seeds alone.
 file(REMOVE_RECURSE ${DIR})
 file(MAKE_DIRECTORY ${DIR})

@@ -5,6 +5,8 @@
 #include "core/gcode/reader.h"
 #include "core/planning/machine_profile.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 
 namespace sp::fuzz {
@@ -52,10 +54,16 @@ int machineProfile(const std::uint8_t* data, std::size_t size)
     auto p = planning::parseMachineProfile(text(data, size), "fuzz.json");
     if (p) {
         check(p->validate().empty());
-        // What is written reads back the same.
+        // What is written reads back the same, to rounding: feeds are stored per second and
+        // written per minute, so x / 60 · 60 may differ from x in the last bit (found by fuzzing).
         auto again = planning::parseMachineProfile(planning::machineProfileToJson(*p), "again.json");
         check(again.ok());
-        check(again->acceleration == p->acceleration && again->maxFeed == p->maxFeed);
+        auto same = [](double a, double b) { return std::abs(a - b) <= 1e-12 * std::max(std::abs(a), std::abs(b)); };
+        for (int i = 0; i < 3; ++i)
+            check(same(again->acceleration[i], p->acceleration[i]) && same(again->velocity[i], p->velocity[i]));
+        check(same(again->maxFeed, p->maxFeed) && same(again->rapidFeed, p->rapidFeed) &&
+              same(again->period, p->period) && same(again->chordError, p->chordError) &&
+              same(again->alpha, p->alpha) && same(again->breakLength, p->breakLength));
     }
     return 0;
 }
