@@ -5,26 +5,25 @@
 #include "core/pipeline/render_output.h"
 #include "core/pipeline/verify.h"
 
-#include <nlohmann/json.hpp>
 #include "core/util/file_io.h"
 #include "core/util/parallel.h"
 #include "core/util/tolerances.h"
 
+#include <nlohmann/json.hpp>
+
 #include <QCommandLineParser>
 #include <QCoreApplication>
-#include <QFileInfo>
 #include <QStringList>
 
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <mutex>
 #include <set>
-#include <thread>
-#include <vector>
-#include <cstdio>
 #include <string>
+#include <vector>
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -52,12 +51,20 @@ int usageError(const std::string& message)
     return kExitUsage;
 }
 
+/// The error's located messages, one per line, and its summary when there is not exactly one.
+std::string errorText(const util::Error& error)
+{
+    std::string text;
+    for (const auto& d : error.diagnostics)
+        text += d.format() + "\n";
+    if (error.diagnostics.empty() || error.diagnostics.size() > 1)
+        text += "splinepost: " + error.message + "\n";
+    return text;
+}
+
 int reportError(const util::Error& error)
 {
-    for (const auto& d : error.diagnostics)
-        std::fprintf(stderr, "%s\n", d.format().c_str());
-    if (error.diagnostics.empty() || error.diagnostics.size() > 1)
-        std::fprintf(stderr, "splinepost: %s\n", error.message.c_str());
+    std::fputs(errorText(error).c_str(), stderr);
     return exitCodeFor(error.code);
 }
 
@@ -87,28 +94,6 @@ struct FileOutcome {
     std::string error;     ///< the failure, one line (batch report)
     nlohmann::json report; ///< the run report, when the run succeeded
 };
-
-std::string errorText(const util::Error& error)
-{
-    std::string text;
-    for (const auto& d : error.diagnostics)
-        text += d.format() + "\n";
-    if (error.diagnostics.empty() || error.diagnostics.size() > 1)
-        text += "splinepost: " + error.message + "\n";
-    return text;
-}
-
-std::string outputSuffix(pipeline::OutputFormat f)
-{
-    switch (f) {
-    case pipeline::OutputFormat::Json: return ".path.json";
-    case pipeline::OutputFormat::Setpoints: return ".setpoints.csv";
-    case pipeline::OutputFormat::Fanuc: return ".fanuc.nc";
-    case pipeline::OutputFormat::LinuxCnc: return ".linuxcnc.ngc";
-    case pipeline::OutputFormat::G01: return ".g01.ngc";
-    }
-    return ".out";
-}
 
 FileOutcome processFile(const FileJob& job, const pipeline::PipelineOptions& options, pipeline::OutputFormat fmt,
                         int precision, bool quiet, const util::ProgressSink* progress, bool clearProgress,
@@ -192,8 +177,7 @@ FileOutcome processFile(const FileJob& job, const pipeline::PipelineOptions& opt
                       fs.splines ? static_cast<double>(ps.g01Segments) / fs.splines : 0.0,
                       fs.pieces ? static_cast<double>(ps.g01Segments) / fs.pieces : 0.0, fs.maxDeviation,
                       options.tolerance, pipeline::cycleTime(*result),
-                      result->readSeconds + result->fitSeconds + result->planSeconds +
-                          (result->meshRun ? result->meshRun->importSeconds + result->meshRun->toolpathSeconds : 0.0));
+                      pipeline::runSeconds(*result));
         o.out += line;
     }
     return o;
@@ -480,8 +464,7 @@ int runCli()
         for (const NumberOption& n : numbers)
             if (parser.isSet(n.option) && !parseNumber(parser.value(n.option), n.target))
                 return usageError(n.what);
-        ro.feed = cutFeed;
-        ro.plungeFeed = plunge >= 0.0 ? plunge : cutFeed / 3.0;
+        ro.setFeeds(cutFeed, plunge);
         ro.minStep = std::min(ro.minStep, ro.sampleStep);
         if (parser.isSet(directionOption)) {
             const QString d = parser.value(directionOption).toLower();
@@ -545,9 +528,9 @@ int runCli()
     std::set<std::string> taken;
     for (const QString& in : inputs) {
         const std::string stem = std::filesystem::path(in.toStdString()).stem().string();
-        std::string name = stem + outputSuffix(fmt);
+        std::string name = stem + pipeline::outputSuffix(fmt);
         for (int k = 2; taken.count(name) != 0; ++k)
-            name = stem + "-" + std::to_string(k) + outputSuffix(fmt);
+            name = stem + "-" + std::to_string(k) + pipeline::outputSuffix(fmt);
         taken.insert(name);
         jobs.push_back({in.toStdString(), (std::filesystem::path(dir) / name).string(), std::string()});
     }

@@ -250,8 +250,7 @@ pipeline::PipelineOptions MainWindow::currentOptions() const
     m_fitting->applyTo(o);
     // The window shows the fit a G-code export at the default precision would write.
     o.exportDefaultDecimals = true;
-    o.raster.feed = o.machine.maxFeed * util::kSecondsPerMinute;
-    o.raster.plungeFeed = o.raster.feed / 3.0;
+    o.raster.setFeeds(o.machine.maxFeed * util::kSecondsPerMinute);
     return o;
 }
 

@@ -1,5 +1,6 @@
 #include "core/export/gcode_writer.h"
 
+#include "core/util/number_text.h"
 #include "core/util/tolerances.h"
 
 #include <cmath>
@@ -30,20 +31,7 @@ private:
     std::string number(double mm, bool inch) const
     {
         const int decimals = m_opt.precision >= 0 ? m_opt.precision : (inch ? 5 : 4);
-        const double v = inch ? mm / util::kMmPerInch : mm;
-        const double scale = std::pow(10.0, decimals);
-        double r = std::round(v * scale) / scale;
-        if (r == 0.0)
-            r = 0.0; // no "-0."
-        char buf[64];
-        std::snprintf(buf, sizeof buf, "%.*f", decimals, r);
-        // Trailing zeros carry nothing: "12.5000" → "12.5", "3.0000" → "3."
-        std::string s(buf);
-        if (s.find('.') != std::string::npos) {
-            while (!s.empty() && s.back() == '0')
-                s.pop_back();
-        }
-        return s;
+        return util::fixedDecimals(inch ? mm / util::kMmPerInch : mm, decimals, true);
     }
     std::string axes(const Vec3& p, std::uint32_t block) const
     {
@@ -58,15 +46,7 @@ private:
             return {};
         const bool inch = m_program.blocks[block].flags & gcode::kInchUnits;
         const double perMin = mmPerSecond * util::kSecondsPerMinute / (inch ? util::kMmPerInch : 1.0);
-        // Fixed notation (controllers read no exponents), 3 decimals, trailing zeros dropped.
-        char buf[64];
-        std::snprintf(buf, sizeof buf, "%.3f", perMin);
-        std::string f(buf);
-        while (f.back() == '0')
-            f.pop_back();
-        if (f.back() == '.')
-            f.pop_back();
-        return " F" + f;
+        return " F" + util::fixedDecimals(perMin, 3, false);
     }
     Vec3 offsetAt(std::uint32_t block) const
     {

@@ -422,7 +422,6 @@ util::Expected<FittedPath> fitProgram(const gcode::Program& program, const FitOp
             const bool moves = (m.end - start).norm() > util::kSamePointMm;
             if (m.type == MotionType::Quadratic || m.type == MotionType::Nurbs) {
                 // A spline read back from a spline program: carried over as it is.
-                const auto& sd = program.splines[static_cast<std::size_t>(m.arc)];
                 PathSegment seg;
                 seg.type = SegmentType::BSpline;
                 seg.start = start;
@@ -431,10 +430,7 @@ util::Expected<FittedPath> fitProgram(const gcode::Program& program, const FitOp
                 seg.firstMotion = seg.lastMotion = static_cast<std::uint32_t>(i);
                 seg.firstLine = seg.lastLine = lineOf(i);
                 seg.spline = static_cast<std::int32_t>(path.splines.size());
-                geometry::QuadraticBSpline bs;
-                bs.knots = sd.knots;
-                bs.controlPoints = sd.controlPoints;
-                path.splines.push_back(std::move(bs));
+                path.splines.push_back(program.splines[static_cast<std::size_t>(m.arc)]);
                 path.splineInfo.push_back({0});
                 path.segments.push_back(seg);
                 ++i;

@@ -2,6 +2,7 @@
 /// @file The program model: every source line as a block (with its text), and the tool motion
 /// as absolute positions in mm.
 
+#include "core/geometry/quadratic_bspline.h"
 #include "core/geometry/vec3.h"
 #include "core/util/error.h"
 
@@ -19,10 +20,7 @@ using geometry::Vec3;
 enum class MotionType : std::uint8_t { Rapid, Linear, ArcCW, ArcCCW, Quadratic, Nurbs };
 
 /// A quadratic B-spline read from a program: clamped knots and control points [mm].
-struct SplineData {
-    std::vector<double> knots;
-    std::vector<Vec3> controlPoints;
-};
+using SplineData = geometry::QuadraticBSpline;
 
 /// Arc plane. Viewing conventions (right-handed, as LinuxCNC and Fanuc): XY seen from +Z,
 /// ZX (G18) seen from +Y, YZ (G19) seen from +X; G2 is clockwise as seen so.
@@ -128,6 +126,9 @@ struct ArcGeometry {
 /// The plane's axis indices: XY → (0, 1, 2), ZX → (2, 0, 1), YZ → (1, 2, 0).
 void planeAxes(Plane plane, int& a0, int& a1, int& an);
 ArcGeometry arcGeometry(const ArcData& arc, const Vec3& start, const Vec3& end, bool clockwise);
+/// The point at fraction t ∈ [0, 1] of the arc's sweep: the radius blended from r0 to r1, the
+/// coordinate along the plane normal linear from start to end (helix).
+Vec3 arcPoint(const ArcData& arc, const ArcGeometry& g, const Vec3& start, const Vec3& end, double t);
 
 /// Counts the CLI report needs.
 struct ProgramStats {

@@ -682,6 +682,17 @@ ArcGeometry arcGeometry(const ArcData& arc, const Vec3& start, const Vec3& end, 
     return g;
 }
 
+Vec3 arcPoint(const ArcData& arc, const ArcGeometry& g, const Vec3& start, const Vec3& end, double t)
+{
+    const double th = g.theta0 + t * g.sweep;
+    const double r = g.r0 + t * (g.r1 - g.r0);
+    Vec3 p = start;
+    p[g.a0] = arc.center[g.a0] + r * std::cos(th);
+    p[g.a1] = arc.center[g.a1] + r * std::sin(th);
+    p[g.an] = start[g.an] + t * (end[g.an] - start[g.an]);
+    return p;
+}
+
 ProgramStats computeStats(const Program& program)
 {
     ProgramStats s;

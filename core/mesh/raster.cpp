@@ -1,6 +1,7 @@
 #include "core/mesh/raster.h"
 
 #include "core/geometry/douglas_peucker.h"
+#include "core/util/number_text.h"
 #include "core/util/parallel.h"
 
 #include <algorithm>
@@ -221,17 +222,7 @@ namespace {
 /// 4 decimals without trailing zeros; `up` rounds up (Z: rounding never lowers the tool).
 std::string number(double v, bool up = false)
 {
-    double r = up ? std::ceil(v * 1e4 - 1e-6) / 1e4 : std::round(v * 1e4) / 1e4;
-    if (r == 0.0)
-        r = 0.0; // no "-0"
-    char buf[48];
-    std::snprintf(buf, sizeof buf, "%.4f", r);
-    std::string s = buf;
-    while (!s.empty() && s.back() == '0')
-        s.pop_back();
-    if (!s.empty() && s.back() == '.')
-        s.pop_back();
-    return s == "-0" ? "0" : s;
+    return util::fixedDecimals(up ? std::ceil(v * 1e4 - 1e-6) / 1e4 : v, 4, false);
 }
 
 } // namespace

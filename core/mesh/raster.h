@@ -30,6 +30,14 @@ struct RasterOptions {
     int threads = 0;           ///< 0: every core
 
     std::string validate() const; ///< empty when valid, else one message per problem
+
+    /// The cutting feed [mm/min], and the plunge feed: `plunge` when not negative, else a third
+    /// of the cutting feed (the default both the CLI and the GUI use).
+    void setFeeds(double cut, double plunge = -1.0)
+    {
+        feed = cut;
+        plungeFeed = plunge >= 0.0 ? plunge : cut / 3.0;
+    }
 };
 
 /// One cutting pass: tool tip positions [mm], in cutting order.

@@ -46,21 +46,10 @@ void addOriginalProgram(const gcode::Program& program, ToolpathSamples& out)
             const gcode::ArcData& arc = program.arcs[static_cast<std::size_t>(m.arc)];
             const gcode::ArcGeometry g = gcode::arcGeometry(arc, start, m.end, m.type == MotionType::ArcCW);
             const int n = std::clamp(static_cast<int>(std::ceil(std::abs(g.sweep) / 0.1)), 2, 4096);
-            for (int k = 1; k < n; ++k) {
-                const double f = static_cast<double>(k) / n;
-                const double th = g.theta0 + f * g.sweep;
-                const double r = g.r0 + f * (g.r1 - g.r0);
-                Vec3 p = start;
-                p[g.a0] = arc.center[g.a0] + r * std::cos(th);
-                p[g.a1] = arc.center[g.a1] + r * std::sin(th);
-                p[g.an] = start[g.an] + f * (m.end[g.an] - start[g.an]);
-                add(p);
-            }
+            for (int k = 1; k < n; ++k)
+                add(gcode::arcPoint(arc, g, start, m.end, static_cast<double>(k) / n));
         } else if (m.type == MotionType::Quadratic || m.type == MotionType::Nurbs) {
-            const gcode::SplineData& sd = program.splines[static_cast<std::size_t>(m.arc)];
-            geometry::QuadraticBSpline bs;
-            bs.knots = sd.knots;
-            bs.controlPoints = sd.controlPoints;
+            const geometry::QuadraticBSpline& bs = program.splines[static_cast<std::size_t>(m.arc)];
             if (bs.valid()) {
                 const int n = 8 * static_cast<int>(std::max<std::size_t>(1, bs.spanCount()));
                 for (int k = 1; k < n; ++k)

@@ -94,6 +94,32 @@ util::Expected<PipelineResult> runPipelineOnProgram(gcode::Program program,
     return result;
 }
 
+namespace {
+
+/// A mesh made into its raster finishing program (the text a CAM system would write).
+util::Expected<std::string> meshProgramText(const std::string& inputPath, const PipelineOptions& options,
+                                            const util::ProgressSink* progress,
+                                            const util::CancelToken* cancel, MeshRun& run)
+{
+    const auto ti = std::chrono::steady_clock::now();
+    auto model = mesh::importMesh(inputPath, options.meshImport);
+    if (!model)
+        return model.takeError();
+    run.importSeconds = secondsSince(ti);
+    run.mesh = model->stats;
+    auto toolpath = mesh::rasterToolpath(*model, options.raster, progress, cancel);
+    if (!toolpath)
+        return toolpath.takeError();
+    run.points = toolpath->points;
+    run.queries = toolpath->queries;
+    run.toolpathSeconds = toolpath->seconds;
+    run.cutter = options.raster.cutter.describe();
+    run.passes = toolpath->rasterPasses;
+    return mesh::writeProgram(*toolpath, options.raster, std::filesystem::path(inputPath).filename().string());
+}
+
+} // namespace
+
 util::Expected<PipelineResult> runPipeline(const std::string& inputPath,
                                            const PipelineOptions& options,
                                            const util::ProgressSink* progress,
@@ -101,47 +127,35 @@ util::Expected<PipelineResult> runPipeline(const std::string& inputPath,
 {
     if (const std::string problems = options.validate(); !problems.empty())
         return util::makeError(util::ErrorCode::InvalidOptions, problems);
-    if (mesh::isMeshFile(inputPath)) {
-        MeshRun run;
-        const auto ti = std::chrono::steady_clock::now();
-        auto model = mesh::importMesh(inputPath, options.meshImport);
-        if (!model)
-            return model.takeError();
-        run.importSeconds = secondsSince(ti);
-        run.mesh = model->stats;
-        auto toolpath = mesh::rasterToolpath(*model, options.raster, progress, cancel);
-        if (!toolpath)
-            return toolpath.takeError();
-        run.points = toolpath->points;
-        run.queries = toolpath->queries;
-        run.toolpathSeconds = toolpath->seconds;
-        run.cutter = options.raster.cutter.describe();
-        run.passes = toolpath->rasterPasses;
-        const std::string name = std::filesystem::path(inputPath).filename().string();
-        gcode::ReadOptions ro;
-        ro.fileName = inputPath + " (generated toolpath)";
-        const auto t0 = std::chrono::steady_clock::now();
-        auto program = gcode::readProgram(mesh::writeProgram(*toolpath, options.raster, name), ro,
-                                          progress, cancel);
-        if (!program)
-            return program.takeError(); // a bug: our own program must read
-        program->path = inputPath;
-        const double readSeconds = secondsSince(t0);
-        auto result = runPipelineOnProgram(std::move(program).value(), options, progress, cancel);
-        if (result) {
-            result->readSeconds = readSeconds;
-            result->meshRun = run;
-        }
-        return result;
+    const bool isMesh = mesh::isMeshFile(inputPath);
+    MeshRun run;
+    std::string meshText;
+    if (isMesh) {
+        auto text = meshProgramText(inputPath, options, progress, cancel, run);
+        if (!text)
+            return text.takeError();
+        meshText = std::move(text).value();
     }
     const auto t0 = std::chrono::steady_clock::now();
-    auto program = gcode::readProgramFile(inputPath, {}, progress, cancel);
-    if (!program)
+    gcode::ReadOptions ro;
+    ro.fileName = inputPath + " (generated toolpath)";
+    auto program = isMesh ? gcode::readProgram(std::move(meshText), ro, progress, cancel)
+                          : gcode::readProgramFile(inputPath, {}, progress, cancel);
+    if (!program) {
+        if (isMesh && program.error().code != util::ErrorCode::Cancelled)
+            return util::makeError(util::ErrorCode::Internal, "the generated toolpath does not read: " +
+                                                                  program.error().message);
         return program.takeError();
+    }
+    if (isMesh)
+        program->path = inputPath;
     const double readSeconds = secondsSince(t0);
     auto result = runPipelineOnProgram(std::move(program).value(), options, progress, cancel);
-    if (result)
+    if (result) {
         result->readSeconds = readSeconds;
+        if (isMesh)
+            result->meshRun = run;
+    }
     return result;
 }
 
@@ -249,8 +263,7 @@ std::string makeReport(const PipelineResult& r, const PipelineOptions& options,
         j["run"] = {{"peak_rss_bytes", output->peakRssBytes},
                     {"peak_rss_bytes_per_input_line",
                      ps.lines ? static_cast<double>(output->peakRssBytes) / static_cast<double>(ps.lines) : 0.0},
-                    {"seconds", r.readSeconds + r.fitSeconds + r.planSeconds +
-                                    (r.meshRun ? r.meshRun->importSeconds + r.meshRun->toolpathSeconds : 0.0)}};
+                    {"seconds", runSeconds(r)}};
     }
     return j.dump(2) + "\n";
 }

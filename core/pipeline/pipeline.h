@@ -73,6 +73,13 @@ struct PipelineResult {
 /// The program's cycle time [s]: the planned motion plus its G4 dwells.
 inline double cycleTime(const PipelineResult& r) { return r.plan.time + r.programStats.dwellSeconds; }
 
+/// Computing time of the run [s]: mesh import and toolpath (for meshes), read, fit, plan.
+inline double runSeconds(const PipelineResult& r)
+{
+    return r.readSeconds + r.fitSeconds + r.planSeconds +
+           (r.meshRun ? r.meshRun->importSeconds + r.meshRun->toolpathSeconds : 0.0);
+}
+
 /// Reads `inputPath`, fits, plans and interpolates it. A mesh (mesh::isMeshFile) is first turned
 /// into a raster finishing program (options.raster), which then runs as any program; its text
 /// is the result's program text, so the g01 export writes it. Errors: InputMissing, BadInput

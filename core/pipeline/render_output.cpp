@@ -39,6 +39,18 @@ const char* outputFormatName(OutputFormat format)
     return "json";
 }
 
+const char* outputSuffix(OutputFormat format)
+{
+    switch (format) {
+    case OutputFormat::Json: return ".path.json";
+    case OutputFormat::Setpoints: return ".setpoints.csv";
+    case OutputFormat::Fanuc: return ".fanuc.nc";
+    case OutputFormat::LinuxCnc: return ".linuxcnc.ngc";
+    case OutputFormat::G01: return ".g01.ngc";
+    }
+    return ".out";
+}
+
 PipelineOptions optionsForExport(PipelineOptions options, OutputFormat format, int precision)
 {
     if (isGcodeFormat(format)) {

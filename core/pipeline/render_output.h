@@ -13,6 +13,9 @@ enum class OutputFormat { Json, Setpoints, Fanuc, LinuxCnc, G01 };
 /// "json", "setpoints", "fanuc", "linuxcnc", "g01" ↔ OutputFormat; false when unknown.
 bool parseOutputFormat(const std::string& name, OutputFormat& out);
 const char* outputFormatName(OutputFormat format);
+/// The file-name ending an output in `format` gets (batch outputs, the export dialog's suggestion):
+/// ".fanuc.nc", ".linuxcnc.ngc", ".g01.ngc", ".path.json", ".setpoints.csv".
+const char* outputSuffix(OutputFormat format);
 inline bool isGcodeFormat(OutputFormat f)
 {
     return f == OutputFormat::Fanuc || f == OutputFormat::LinuxCnc || f == OutputFormat::G01;

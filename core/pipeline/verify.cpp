@@ -47,22 +47,14 @@ std::vector<Element> elementsOf(const gcode::Program& p, double chord)
         case gcode::MotionType::ArcCCW: {
             const auto& arc = p.arcs[static_cast<std::size_t>(m.arc)];
             const gcode::ArcGeometry g = gcode::arcGeometry(arc, s, m.end, m.type == gcode::MotionType::ArcCW);
-            const int a0 = g.a0, a1 = g.a1, an = g.an;
-            const double r0 = g.r0, r1 = g.r1, th0 = g.theta0, sweep = g.sweep;
-            const double r = std::max(std::min(r0, r1), 1e-9);
+            const double r = std::max(std::min(g.r0, g.r1), 1e-9);
             // Sagitta of a chord spanning angle φ: r(1 − cos(φ/2)) ≤ chord.
             const double step = 2.0 * std::acos(std::max(-1.0, 1.0 - chord / r));
-            const std::size_t n = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(std::abs(sweep) / step)));
+            const std::size_t n = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(std::abs(g.sweep) / step)));
             Vec3 prev = s;
             for (std::size_t k = 1; k <= n; ++k) {
                 const double t = static_cast<double>(k) / static_cast<double>(n);
-                Vec3 q = s;
-                const double rr = r0 + t * (r1 - r0), th = th0 + t * sweep;
-                q[a0] = arc.center[a0] + rr * std::cos(th);
-                q[a1] = arc.center[a1] + rr * std::sin(th);
-                q[an] = s[an] + t * (m.end[an] - s[an]);
-                if (k == n)
-                    q = m.end;
+                const Vec3 q = k == n ? m.end : gcode::arcPoint(arc, g, s, m.end, t);
                 line(prev, q);
                 prev = q;
             }
@@ -70,11 +62,7 @@ std::vector<Element> elementsOf(const gcode::Program& p, double chord)
         }
         case gcode::MotionType::Quadratic:
         case gcode::MotionType::Nurbs: {
-            const auto& sd = p.splines[static_cast<std::size_t>(m.arc)];
-            geometry::QuadraticBSpline bs;
-            bs.knots = sd.knots;
-            bs.controlPoints = sd.controlPoints;
-            for (const auto& bz : bs.toBezier())
+            for (const auto& bz : p.splines[static_cast<std::size_t>(m.arc)].toBezier())
                 out.push_back({bz, false});
             break;
         }

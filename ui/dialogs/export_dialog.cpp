@@ -68,9 +68,7 @@ ExportDialog::ExportDialog(RunOutcomePtr outcome, QWidget* parent) : QDialog(par
     connect(m_save, &QPushButton::clicked, this, [this]() {
         const QFileInfo in(m_outcome->inputPath);
         const auto fmt = static_cast<pipeline::OutputFormat>(m_format->currentData().toInt());
-        const QString suffix = fmt == pipeline::OutputFormat::Json ? QStringLiteral(".path.json")
-                               : fmt == pipeline::OutputFormat::Setpoints ? QStringLiteral(".setpoints.csv")
-                                                                          : QStringLiteral(".%1.ngc").arg(QLatin1String(pipeline::outputFormatName(fmt)));
+        const QString suffix = QLatin1String(pipeline::outputSuffix(fmt));
         const QString path = QFileDialog::getSaveFileName(this, tr("Export"), in.absolutePath() + QLatin1Char('/') + in.completeBaseName() + suffix);
         if (path.isEmpty())
             return;

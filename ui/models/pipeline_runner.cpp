@@ -4,7 +4,6 @@
 #include <QMetaObject>
 #include <QtConcurrent>
 
-#include <atomic>
 #include <mutex>
 
 namespace sp::ui {
@@ -49,13 +48,13 @@ void PipelineRunner::start(const QString& path, const pipeline::PipelineOptions&
     if (m_job) {
         m_job->cancel.cancel();
         m_watcher.waitForFinished();
-        // The finished signal of the old job is queued; it checks the job it belongs to.
+        // setFuture() below drops a finished signal the old future may still have pending, and
+        // onJobDone() emits nothing for a job that has neither outcome nor error.
     }
     auto job = std::make_shared<Job>();
     job->path = path;
     job->options = options;
     job->sinceSignal.start();
-    QPointer<PipelineRunner> self(this);
     // Progress and live statistics: queued to this object, at most ~30 per second.
     auto ready = [job]() {
         std::lock_guard<std::mutex> lock(job->signalMutex);
