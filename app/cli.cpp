@@ -236,6 +236,16 @@ int runCli()
         QStringLiteral("Fitting method: approximate (least-squares span chain, default) or paper "
                        "(Algorithm 1 feature points and B-spline interpolation)."),
         QStringLiteral("METHOD"), QStringLiteral("approximate"));
+    const QCommandLineOption blendOption(
+        QStringLiteral("corner-blend"),
+        QStringLiteral("Blend corners within the corner tolerance so the tool need not stop there "
+                       "(on, default), or stop at every corner as the paper does (off)."),
+        QStringLiteral("on|off"), QStringLiteral("on"));
+    const QCommandLineOption cornerTolOption(
+        QStringLiteral("corner-tolerance"),
+        QStringLiteral("Largest deviation of a corner blend in mm, at most the tolerance. Default: "
+                       "the tolerance."),
+        QStringLiteral("MM"));
     const QCommandLineOption periodOption(
         QStringLiteral("period"), QStringLiteral("Interpolation sampling period in ms. Default: 1."),
         QStringLiteral("MS"));
@@ -313,7 +323,7 @@ int runCli()
         QStringLiteral("spindle"), QStringLiteral("Mesh input: spindle speed in rpm; 0 writes none. Default: 10000."),
         QStringLiteral("RPM"));
     parser.addOptions({cliOption, outputOption, formatOption, toleranceOption, reportOption,
-                       machineOption, accOption, feedOption, alphaOption, breakOption, methodOption, periodOption, chordOption,
+                       machineOption, accOption, feedOption, alphaOption, breakOption, methodOption, blendOption, cornerTolOption, periodOption, chordOption,
                        ignoreFeedOption, precisionOption, verifyOption, quietOption, outputDirOption, toolOption,
                        stepoverOption, directionOption, patternOption, meshScaleOption, yUpOption,
                        marginOption, safeOption, meshTolOption, sampleStepOption, cutFeedOption,
@@ -408,6 +418,18 @@ int runCli()
         return usageError("unknown --method '" + method.toStdString() + "' (approximate or paper)");
     if (!parseNumber(parser.value(toleranceOption), options.tolerance))
         return usageError("--tolerance needs a number of mm");
+    auto onOff = [&](const QCommandLineOption& o, bool& value) {
+        const QString v = parser.value(o);
+        if (v != QLatin1String("on") && v != QLatin1String("off"))
+            return false;
+        value = v == QLatin1String("on");
+        return true;
+    };
+    if (!onOff(blendOption, options.cornerBlend))
+        return usageError("--corner-blend needs on or off");
+    if (parser.isSet(cornerTolOption) &&
+        !parseNumber(parser.value(cornerTolOption), options.cornerTolerance))
+        return usageError("--corner-tolerance needs a number of mm");
     if (parser.isSet(accOption)) {
         const QStringList parts = parser.value(accOption).split(QLatin1Char(','));
         if (parts.size() != 3)

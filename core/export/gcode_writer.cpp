@@ -4,6 +4,7 @@
 #include "core/util/tolerances.h"
 
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <vector>
 
@@ -156,16 +157,33 @@ bool Writer::writeSpline(const fitting::PathSegment& seg, std::uint32_t block)
 bool Writer::writeNurbs(const geometry::QuadraticBSpline& sp, double feed, std::uint32_t block)
 {
     const bool inch = m_program.blocks[block].flags & gcode::kInchUnits;
+    // The knots are the spline's parameter in mm of path length, written in the program's
+    // unit. A parameter change by a constant factor leaves the curve as it is, so where a
+    // short span (a corner blend) would collapse at the written precision the knots are
+    // stretched, up to five integer digits.
+    const int decimals = m_opt.precision >= 0 ? m_opt.precision : (inch ? 5 : 4);
+    const double unit = std::pow(10.0, -decimals) * (inch ? util::kMmPerInch : 1.0);
+    double shortest = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 1; i < sp.knots.size(); ++i)
+        if (sp.knots[i] > sp.knots[i - 1])
+            shortest = std::min(shortest, sp.knots[i] - sp.knots[i - 1]);
+    const double range = sp.knots.back() - sp.knots.front();
+    const double maxKnot = 99999.0 * (inch ? util::kMmPerInch : 1.0);
+    double scale = 1.0;
+    if (shortest < 100.0 * unit && range > 0.0)
+        scale = std::max(1.0, std::min(100.0 * unit / shortest, maxKnot / range));
     std::vector<std::string> knots;
     for (double k : sp.knots)
-        knots.push_back(number(k, inch));
+        knots.push_back(number((k - sp.knots.front()) * scale, inch));
     {
+        // As written: non-decreasing, knots equal only where they are (a rounded-together pair
+        // would change the curve), no value more than three times (the controller's rule).
         std::vector<double> kv;
         for (const auto& k : knots)
             kv.push_back(std::atof(k.c_str()));
         int run = 1;
         for (std::size_t i = 1; i < kv.size(); ++i) {
-            if (kv[i] < kv[i - 1])
+            if (kv[i] < kv[i - 1] || (kv[i] == kv[i - 1]) != (sp.knots[i] == sp.knots[i - 1]))
                 return ++m_out.knotFallbackSplines, false;
             run = kv[i] == kv[i - 1] ? run + 1 : 1;
             if (run > 3)
@@ -308,8 +326,14 @@ GcodeWriteResult Writer::run()
                 const auto& seg = m_path.segments[static_cast<std::size_t>(si)];
                 bool written = true;
                 if (seg.type == fitting::SegmentType::BSpline) {
-                    written = writeSpline(seg, static_cast<std::uint32_t>(b));
-                    if (!written && m_opt.dialect == GcodeDialect::LinuxCnc)
+                    // One G5.1 per span: where that is more blocks than the G1 it replaces
+                    // (blended corners cost a span each), the G1 blocks stay.
+                    const bool longer =
+                        m_opt.dialect == GcodeDialect::LinuxCnc &&
+                        m_path.splines[static_cast<std::size_t>(seg.spline)].spanCount() >
+                            seg.lastMotion - seg.firstMotion + 1;
+                    written = !longer && writeSpline(seg, static_cast<std::uint32_t>(b));
+                    if (!written && !longer && m_opt.dialect == GcodeDialect::LinuxCnc)
                         ++m_out.zFallbackSplines;
                 } else {
                     writeLine(seg, static_cast<std::uint32_t>(b));

@@ -32,7 +32,9 @@ std::string pathToJson(const gcode::Program& program, const fitting::FittedPath&
     std::vector<json> profiles(path.segments.size());
     std::vector<std::pair<double, double>> times(path.segments.size(), {-1.0, -1.0});
     if (plan != nullptr) {
-        for (const planning::ProfileArc& arc : plan->arcs) {
+        for (std::size_t ai = 0; ai < plan->arcs.size(); ++ai) {
+            const planning::ProfileArc& arc = plan->arcs[ai];
+            const double t1 = planning::arcEndTime(*plan, ai);
             const planning::PathPiece& piece = plan->pieces[arc.piece];
             const std::size_t seg = piece.segment;
             auto speed = [&](double u) {
@@ -45,8 +47,8 @@ std::string pathToJson(const gcode::Program& program, const fitting::FittedPath&
                 profiles[seg].push_back(json::array({arc.t0, speed(arc.u0)}));
                 times[seg].first = arc.t0;
             }
-            profiles[seg].push_back(json::array({arc.t1, speed(arc.u1)}));
-            times[seg].second = arc.t1;
+            profiles[seg].push_back(json::array({t1, speed(arc.u1)}));
+            times[seg].second = t1;
         }
     }
     json segments = json::array();

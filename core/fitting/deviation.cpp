@@ -15,13 +15,6 @@ double distanceToPolyline(const std::vector<Vec3>& points, std::size_t seg0, std
 }
 
 namespace {
-// The piece of `b` over [s, t] as a Bézier curve (blossoming).
-QuadraticBezier subPiece(const QuadraticBezier& b, double s, double t)
-{
-    const Vec3 mid = (1 - s) * (1 - t) * b.p0 + ((1 - s) * t + s * (1 - t)) * b.p1 + s * t * b.p2;
-    return {b.point(s), mid, b.point(t)};
-}
-
 // Splits at u = 1/2 (de Casteljau).
 void split(const QuadraticBezier& b, QuadraticBezier& left, QuadraticBezier& right)
 {
@@ -69,7 +62,7 @@ SpanCheck checkSpanAgainstPolyline(const QuadraticBezier& span, const std::vecto
             --next;
             const std::size_t k = next - seg0;
             const double s0 = params[k], s1 = params[k + 1];
-            stack[top++] = {subPiece(span, s0, s1), s0, s1, next};
+            stack[top++] = {span.piece(s0, s1), s0, s1, next};
         }
     };
     pushInitial();

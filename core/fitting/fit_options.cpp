@@ -23,6 +23,10 @@ std::string FitOptions::validate() const
         bad("break length must be positive");
     if (curvatureWindow < 0.0 || !std::isfinite(curvatureWindow))
         bad("curvature window must not be negative");
+    if (cornerTolerance < 0.0 || !std::isfinite(cornerTolerance))
+        bad("corner tolerance must not be negative");
+    else if (cornerTolerance > tolerance * (1.0 + 1e-12) && tolerance > 0.0)
+        bad("corner tolerance must not exceed the fitting tolerance");
     return out;
 }
 

@@ -3,6 +3,7 @@
 
 #include "core/geometry/vec3.h"
 
+#include <algorithm>
 #include <string>
 
 namespace sp::fitting {
@@ -26,6 +27,13 @@ struct FitOptions {
     double breakLength = 5.0; ///< G01 segments longer than this stay lines [mm] (§3.1)
     /// Arc-length window of the discrete curvature estimator [mm]; 0 = 10 × tolerance.
     double curvatureWindow = 0.0;
+    /// Blend corners (corner_blend.h): where fitted elements meet at an angle, a tangent blend
+    /// within `cornerTolerance` replaces the corner, so the tool need not stop there. Off: the
+    /// paper's behaviour, a stop at every breaking point.
+    bool cornerBlend = true;
+    /// Largest deviation a blend may add at a corner [mm]; 0 = the fitting tolerance. Never
+    /// more than the fitting tolerance: the fitted path stays within it everywhere.
+    double cornerTolerance = 0.0;
     /// Also count what a Douglas–Peucker simplifier keeps (FitStats::douglasPeuckerSegments),
     /// the baseline the report compares with. Costs about a quarter of the fitting time.
     bool douglasPeuckerBaseline = true;
@@ -33,6 +41,10 @@ struct FitOptions {
     /// eq. (2): κmax = α·amax/F², with amax the combined acceleration of all axes, read as the
     /// Euclidean norm of the axis bounds [1/mm].
     double kappaMax() const { return alpha * acceleration.norm() / (maxFeed * maxFeed); }
+    double blendTolerance() const
+    {
+        return cornerTolerance > 0.0 ? std::min(cornerTolerance, tolerance) : tolerance;
+    }
     double window() const { return curvatureWindow > 0.0 ? curvatureWindow : 10.0 * tolerance; }
 
     /// Empty when valid, else one message per problem, naming the option.

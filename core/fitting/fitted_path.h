@@ -49,6 +49,14 @@ struct FitStats {
     std::size_t distanceBreaks = 0;
     std::size_t guaranteeBreaks = 0; ///< splits made because no feature point could be added
     std::size_t featurePoints = 0;
+    /// Joins between consecutive elements of a run: tangent continuous (within kC1Angle),
+    /// replaced by a blend, or left as a corner where the tool stops.
+    std::size_t c1Joins = 0;
+    std::size_t blendedCorners = 0;
+    std::size_t c0Joins = 0;
+    /// Why the c0 joins stay corners: blending off, a reversal (turn > 175°), a plunge or
+    /// retract (a line along Z only), or no blend within the corner tolerance.
+    std::size_t c0Unblended = 0, c0Reversals = 0, c0Plunges = 0, c0NoBlend = 0;
     double maxDeviation = 0.0;       ///< measured two-sided maximum [mm]
     /// Baseline: segments a 3D Douglas–Peucker simplification of the same runs keeps at the
     /// same tolerance (unfitted G1 blocks count one each, as in `lines`).

@@ -1,6 +1,7 @@
 #include "core/fitting/fitter.h"
 
 #include "core/fitting/bspline_interpolation.h"
+#include "core/fitting/corner_blend.h"
 #include "core/fitting/curvature.h"
 #include "core/fitting/deviation.h"
 #include "core/geometry/douglas_peucker.h"
@@ -11,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace sp::fitting {
 
@@ -19,11 +21,29 @@ using geometry::QuadraticBSpline;
 
 namespace {
 
+/// Passes statistics on to a live sink with the spline count never going down: joining a run's
+/// elements (joinElements) takes back splines already counted while the run was fitted.
+class LivePublisher {
+public:
+    explicit LivePublisher(const FitStatsSink* sink) : m_sink(sink) {}
+    void operator()(const FitStats& stats)
+    {
+        if (m_sink == nullptr || !*m_sink || stats.splines < m_last)
+            return;
+        m_last = stats.splines;
+        (*m_sink)(stats);
+    }
+
+private:
+    const FitStatsSink* m_sink;
+    std::size_t m_last = 0;
+};
+
 /// Fits the points of one run; see fitPolyline().
 class RunFitter {
 public:
     RunFitter(const std::vector<Vec3>& points, const FitOptions& options, FittedPath& path,
-              const FitStatsSink* live = nullptr)
+              LivePublisher* live = nullptr)
         : m_p(points), m_opt(options), m_path(path), m_tol(options.tolerance), m_live(live)
     {
     }
@@ -36,9 +56,63 @@ private:
     };
     void fitRange(std::size_t a, std::size_t b, std::vector<Range>& work);
     void fitRangeByApproximation(std::size_t a, std::size_t b);
-    void mergeCollinearLines();
-    void emitSpline(std::size_t a, std::size_t b, QuadraticBSpline spline,
-                    const std::vector<Vec3>& featurePositions, std::size_t pieces)
+    // Elements arrive in path order (offerLine, offerSpline) and are joined as they come: a
+    // line that fits one chord with the line before extends it; an element that meets the one
+    // before tangentially, or after a corner blend (corner_blend.h), continues its spline. What
+    // cannot be joined ends the group, which is then written (writeLine, writeSpline). Every
+    // written spline and line therefore starts and ends at a point of the polyline (a stop, or
+    // the run's ends), which is what export fallbacks rely on.
+    struct Group {
+        bool open = false;
+        std::size_t first = 0, last = 0;
+        bool joined = false;  // false: one element as offered (below); true: spans + tail
+        bool line = false;
+        bool tailLine = false; // the tail's element is a line
+        QuadraticBSpline spline;
+        std::vector<Vec3> features;
+        std::optional<TangentChainBuilder> chain; // the final spans so far
+        std::vector<QuadraticBezier> recent;      // the last few of them (for blending)
+        QuadraticBezier tail{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()}; // kept over [tailFrom, 1]
+        double tailFrom = 0.0;
+        std::size_t tailFirst = 0; // first polyline point of the tail's element
+    };
+    void offerLine(std::size_t a, std::size_t b);
+    void offerSpline(std::size_t a, std::size_t b, QuadraticBSpline spline,
+                     std::vector<Vec3> featurePositions);
+    void offer(std::size_t a, std::size_t b, std::vector<QuadraticBezier> spans, bool line,
+               QuadraticBSpline spline, std::vector<Vec3> featurePositions);
+    void flushGroup();
+    // A line along the tool axis only (a plunge or a retract): it meets the cut at an exact
+    // stop, not a blend. That is where the tool engages the material, and it keeps a contour
+    // in its own plane (LinuxCNC's G5.1 is XY only).
+    bool isPlunge(std::size_t a, std::size_t b) const
+    {
+        const Vec3 d = m_p[b] - m_p[a];
+        return std::abs(d.x()) <= util::kSamePointMm && std::abs(d.y()) <= util::kSamePointMm;
+    }
+    void append(const QuadraticBezier& q)
+    {
+        constexpr std::size_t kRecent = 3;
+        Group& g = m_group;
+        if (g.chain)
+            g.chain->add(q);
+        else
+            g.chain.emplace(q);
+        if (g.recent.size() == kRecent)
+            g.recent.erase(g.recent.begin());
+        g.recent.push_back(q);
+    }
+    void publishLive();
+    // Publishes about every 1% of the run's points (point index `at` reached).
+    void publishLiveAt(std::size_t at)
+    {
+        if (m_live == nullptr || at < m_nextLive)
+            return;
+        m_nextLive = at + std::max<std::size_t>(1, m_p.size() / 100);
+        publishLive();
+    }
+    void writeSpline(std::size_t a, std::size_t b, QuadraticBSpline spline,
+                     const std::vector<Vec3>& featurePositions, std::size_t pieces)
     {
         const std::size_t features = featurePositions.size();
         ++m_path.stats.splines;
@@ -49,12 +123,10 @@ private:
         m_out.push_back({true, a, b, static_cast<std::int32_t>(m_path.splines.size())});
         m_path.splines.push_back(std::move(spline));
         m_path.splineInfo.push_back({static_cast<std::uint32_t>(features)});
-        if (m_live != nullptr && *m_live && (m_path.stats.splines & 7u) == 0)
-            (*m_live)(m_path.stats);
     }
     bool chordFits(std::size_t a, std::size_t b) const;
     std::vector<std::size_t> initialFeatures(std::size_t a, std::size_t b) const;
-    void emitLine(std::size_t a, std::size_t b)
+    void writeLine(std::size_t a, std::size_t b)
     {
         m_out.push_back({false, a, b, -1});
         ++m_path.stats.lines;
@@ -64,11 +136,13 @@ private:
     const FitOptions& m_opt;
     FittedPath& m_path;
     const double m_tol;
-    const FitStatsSink* m_live;
+    LivePublisher* m_live;
     std::vector<double> m_s;
     std::vector<double> m_kappa;
     std::vector<RunElement> m_out;
     double m_floor = 0.0;
+    Group m_group;
+    std::size_t m_nextLive = 0;
 };
 
 bool RunFitter::chordFits(std::size_t a, std::size_t b) const
@@ -118,7 +192,7 @@ void RunFitter::fitRangeByApproximation(std::size_t a, std::size_t b)
         const double chord = (only.p2 - only.p0).norm();
         if (group.size() == 1 &&
             (only.p1 - 0.5 * (only.p0 + only.p2)).norm() <= util::kRelativeEps * 1e3 * chord) {
-            emitLine(groupStart, end); // a straight span is a line
+            offerLine(groupStart, end); // a straight span is a line
         } else {
             // Feature points: the points the spline passes through (its span ends).
             std::vector<Vec3> ends;
@@ -126,7 +200,7 @@ void RunFitter::fitRangeByApproximation(std::size_t a, std::size_t b)
             for (const QuadraticBezier& q : group)
                 ends.push_back(q.p0);
             ends.push_back(group.back().p2);
-            emitSpline(groupStart, end, splineFromTangentChain(group), ends, group.size());
+            offerSpline(groupStart, end, splineFromTangentChain(group), std::move(ends));
         }
         group.clear();
     };
@@ -145,7 +219,7 @@ void RunFitter::fitRangeByApproximation(std::size_t a, std::size_t b)
 void RunFitter::fitRange(std::size_t a, std::size_t b, std::vector<Range>& work)
 {
     if (b == a + 1 || chordFits(a, b)) {
-        emitLine(a, b);
+        offerLine(a, b);
         return;
     }
     if (m_opt.method == FitMethod::Approximate) {
@@ -243,7 +317,7 @@ void RunFitter::fitRange(std::size_t a, std::size_t b, std::vector<Range>& work)
             at.reserve(features.size());
             for (std::size_t k : features)
                 at.push_back(m_p[k]);
-            emitSpline(a, b, std::move(spline), at, spans.size());
+            offerSpline(a, b, std::move(spline), std::move(at));
             return;
         }
         for (std::size_t k : additions)
@@ -254,27 +328,167 @@ void RunFitter::fitRange(std::size_t a, std::size_t b, std::vector<Range>& work)
     }
 }
 
-// Neighbouring lines whose union still lies within the tolerance of one chord become one
-// line (breaking points are where the fit may bend, not where it must). Bounded in points per
-// merged line so that a long collinear chain stays linear in cost.
-void RunFitter::mergeCollinearLines()
+void RunFitter::offerLine(std::size_t a, std::size_t b)
 {
+    // Neighbouring lines whose union still lies within the tolerance of one chord become one
+    // line (breaking points are where the fit may bend, not where it must). Bounded in points
+    // per merged line so that a long collinear chain stays linear in cost.
     constexpr std::size_t kMaxMergedPoints = 4096;
-    std::vector<RunElement> merged;
-    merged.reserve(m_out.size());
-    for (const RunElement& e : m_out) {
-        if (!merged.empty()) {
-            RunElement& last = merged.back();
-            if (!last.spline && !e.spline && e.last - last.first <= kMaxMergedPoints &&
-                chordFits(last.first, e.last)) {
-                last.last = e.last;
-                --m_path.stats.lines;
-                continue;
+    Group& g = m_group;
+    if (g.open && !g.joined && g.line && g.last == a && b - g.first <= kMaxMergedPoints &&
+        chordFits(g.first, b)) {
+        g.last = b;
+        return;
+    }
+    offer(a, b, {{m_p[a], 0.5 * (m_p[a] + m_p[b]), m_p[b]}}, true, {}, {});
+}
+
+void RunFitter::offerSpline(std::size_t a, std::size_t b, QuadraticBSpline spline,
+                            std::vector<Vec3> featurePositions)
+{
+    std::vector<QuadraticBezier> spans = spline.toBezier();
+    offer(a, b, std::move(spans), false, std::move(spline), std::move(featurePositions));
+}
+
+void RunFitter::offer(std::size_t a, std::size_t b, std::vector<QuadraticBezier> spans, bool line,
+                      QuadraticBSpline spline, std::vector<Vec3> featurePositions)
+{
+    Group& g = m_group;
+    if (g.open && g.line && !g.joined) {
+        // The line before becomes a straight span once something joins it.
+        const std::size_t f = g.first, l = g.last;
+        g.tail = {m_p[f], 0.5 * (m_p[f] + m_p[l]), m_p[l]};
+    } else if (g.open && !g.joined) {
+        std::vector<QuadraticBezier> own = g.spline.toBezier();
+        g.tail = own.back();
+        own.pop_back();
+        for (const QuadraticBezier& q : own)
+            append(q);
+    }
+    bool joins = false;
+    double bStart = 0.0;
+    std::vector<QuadraticBezier> blend;
+    if (g.open) {
+        if (!g.joined)
+            g.tailFirst = g.first, g.tailFrom = 0.0, g.tailLine = g.line;
+        const QuadraticBezier& b0 = spans.front();
+        if (joinsTangentially(g.tail, b0)) {
+            joins = true;
+            ++m_path.stats.c1Joins;
+        } else if (m_opt.cornerBlend && !(line && isPlunge(a, b)) && !(g.tailLine && isPlunge(g.tailFirst, a))) {
+            constexpr std::size_t kNeighbourSpans = 3;
+            CornerSite site;
+            site.points = &m_p;
+            site.corner = a;
+            site.first = g.tailFirst;
+            site.last = b;
+            site.a = g.tail;
+            site.aStart = g.tailFrom;
+            site.aOthers = g.recent;
+            site.b = b0;
+            const std::size_t nb = spans.size();
+            site.bKeep = nb == 1 ? 1.0 - kMaxTrim : 1.0;
+            // Not the element's last span: the next blend may trim that one.
+            for (std::size_t k = 1; k + 1 < nb && k <= kNeighbourSpans; ++k)
+                site.bOthers.push_back(spans[k]);
+            if (const auto cb = blendCorner(site, m_opt.blendTolerance())) {
+                joins = true;
+                ++m_path.stats.blendedCorners;
+                m_path.stats.maxDeviation = std::max(m_path.stats.maxDeviation, cb->deviation);
+                g.tail = g.tail.piece(g.tailFrom, cb->aEnd);
+                g.tailFrom = 0.0;
+                blend = cb->spans;
+                bStart = cb->bStart;
             }
         }
-        merged.push_back(e);
+        if (!joins) {
+            FitStats& st = m_path.stats;
+            ++st.c0Joins;
+            if (!m_opt.cornerBlend)
+                ++st.c0Unblended;
+            else if ((line && isPlunge(a, b)) || (g.tailLine && isPlunge(g.tailFirst, a)))
+                ++st.c0Plunges;
+            else if (joinAngle(g.tail, b0) > kMaxBlendTurn)
+                ++st.c0Reversals;
+            else
+                ++st.c0NoBlend;
+        }
     }
-    m_out.swap(merged);
+    if (joins) {
+        append(g.tailFrom > 0.0 ? g.tail.piece(g.tailFrom, 1.0) : g.tail);
+        for (const QuadraticBezier& q : blend)
+            append(q);
+        g.joined = true;
+        g.last = b;
+        g.tailFirst = a;
+        g.tailLine = line;
+        g.tail = spans.back();
+        g.tailFrom = spans.size() == 1 ? bStart : 0.0;
+        if (spans.size() > 1) {
+            append(bStart > 0.0 ? spans.front().piece(bStart, 1.0) : spans.front());
+            for (std::size_t k = 1; k + 1 < spans.size(); ++k)
+                append(spans[k]);
+        }
+        publishLiveAt(b);
+        return;
+    }
+    if (g.open)
+        flushGroup();
+    g = Group{};
+    g.open = true;
+    g.first = a;
+    g.last = b;
+    g.line = line;
+    g.spline = std::move(spline);
+    g.features = std::move(featurePositions);
+}
+
+void RunFitter::flushGroup()
+{
+    Group& g = m_group;
+    if (!g.open)
+        return;
+    if (!g.joined && g.line) {
+        writeLine(g.first, g.last);
+    } else {
+        QuadraticBSpline spline;
+        std::vector<Vec3> features;
+        if (g.joined) {
+            append(g.tailFrom > 0.0 ? g.tail.piece(g.tailFrom, 1.0) : g.tail);
+            spline = g.chain->finish();
+        } else {
+            spline = std::move(g.spline);
+            features = std::move(g.features);
+        }
+        if (features.empty()) {
+            // The points the spline passes through: its span ends.
+            const std::size_t n = spline.controlPoints.size();
+            features.reserve(spline.spanCount() + 1);
+            for (std::size_t i = 2; i < n; ++i)
+                if (spline.knots[i + 1] > spline.knots[i])
+                    features.push_back(spline.knotSpan(i).p0);
+            features.push_back(spline.controlPoints.back());
+        }
+        const std::size_t pieces = spline.spanCount();
+        writeSpline(g.first, g.last, std::move(spline), features, pieces);
+    }
+    const std::size_t at = g.last;
+    g = Group{};
+    publishLiveAt(at);
+}
+
+void RunFitter::publishLive()
+{
+    if (m_live == nullptr)
+        return;
+    // What is written so far, with the open group counted as the spline it will become.
+    FitStats s = m_path.stats;
+    const Group& g = m_group;
+    if (g.open && g.joined) {
+        ++s.splines;
+        s.pieces += (g.chain ? g.chain->spans() : 0) + 1;
+    }
+    (*m_live)(s);
 }
 
 std::vector<RunElement> RunFitter::run()
@@ -336,7 +550,7 @@ std::vector<RunElement> RunFitter::run()
         if (!brk[k])
             continue;
         if (longSeg[a] && k == a + 1) {
-            emitLine(a, k);
+            offerLine(a, k);
         } else {
             work.push_back({a, k});
             while (!work.empty()) {
@@ -347,7 +561,7 @@ std::vector<RunElement> RunFitter::run()
         }
         a = k;
     }
-    mergeCollinearLines();
+    flushGroup();
     m_path.stats.breakingPoints = m_path.stats.distanceBreaks + m_path.stats.curvatureBreaks +
                                   m_path.stats.guaranteeBreaks;
     return std::move(m_out);
@@ -364,7 +578,7 @@ std::vector<RunElement> fitPolyline(const std::vector<Vec3>& points, const FitOp
 
 namespace {
 std::vector<RunElement> fitPolylineLive(const std::vector<Vec3>& points, const FitOptions& options,
-                                        FittedPath& path, const FitStatsSink* live)
+                                        FittedPath& path, LivePublisher* live)
 {
     RunFitter fitter(points, options, path, live);
     return fitter.run();
@@ -384,6 +598,7 @@ util::Expected<FittedPath> fitProgram(const gcode::Program& program, const FitOp
     const auto& motions = program.motions;
     const std::size_t nm = motions.size();
     util::ProgressThrottle throttle(progress, "fit");
+    LivePublisher publish(liveStats);
 
     auto lineOf = [&](std::size_t mi) { return program.motionLine(mi); };
     auto fittable = [&](std::size_t mi) {
@@ -412,8 +627,8 @@ util::Expected<FittedPath> fitProgram(const gcode::Program& program, const FitOp
         if (cancel != nullptr && cancel->cancelled())
             return util::makeError(util::ErrorCode::Cancelled, "fitting cancelled");
         throttle.report(static_cast<double>(i) / static_cast<double>(nm));
-        if (liveStats != nullptr && *liveStats && i >= nextLive) {
-            (*liveStats)(path.stats);
+        if (i >= nextLive) {
+            publish(path.stats);
             nextLive = i + std::max<std::size_t>(1, nm / 100);
         }
         const gcode::Motion& m = motions[i];
@@ -482,7 +697,7 @@ util::Expected<FittedPath> fitProgram(const gcode::Program& program, const FitOp
             if (options.douglasPeuckerBaseline)
                 path.stats.douglasPeuckerSegments +=
                     geometry::douglasPeucker(pts, options.tolerance).size() - 1;
-            const std::vector<RunElement> elems = fitPolylineLive(pts, options, path, liveStats);
+            const std::vector<RunElement> elems = fitPolylineLive(pts, options, path, &publish);
             for (std::size_t e = 0; e < elems.size(); ++e) {
                 const RunElement& el = elems[e];
                 PathSegment seg;

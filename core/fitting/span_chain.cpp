@@ -1,9 +1,11 @@
 #include "core/fitting/span_chain.h"
 
+#include "core/fitting/corner_blend.h"
 #include "core/fitting/deviation.h"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace sp::fitting {
 
@@ -11,9 +13,6 @@ namespace {
 
 // Legs shorter than this fraction of the span chord make the tangent direction meaningless.
 constexpr double kMinLegFraction = 1e-6;
-// Tangent directions that agree to this (1 − cos) are the same direction; quadratic spans
-// fitted under the tangent constraint agree to rounding.
-constexpr double kTangentCosTol = 1e-12;
 // A span that breaks tangent continuity (a C0 join, where the planner must stop) is taken
 // only when it covers this many times the points of the tangent-continuous one. Measured on
 // the corpus at 0.01 mm: 1.25 costs about 1% more elements than 1.0 (always the longer) and
@@ -21,6 +20,23 @@ constexpr double kTangentCosTol = 1e-12;
 constexpr double kFreeSpanGain = 1.25;
 // Parameter corrections (closest-point reprojection) after the chord-length start.
 constexpr int kReparameterisations = 2;
+
+// The smallest radius of curvature of a quadratic span: |B' × B''| is constant on it, so the
+// curvature is largest where |B'| is smallest, at the vertex of the parabola (clamped).
+double minimumRadius(const QuadraticBezier& q)
+{
+    const Vec3 d2 = q.secondDerivative();
+    const Vec3 l0 = q.p1 - q.p0;
+    const double dd = d2.squaredNorm();
+    if (!(dd > 0.0))
+        return std::numeric_limits<double>::infinity(); // straight
+    const double u = std::clamp(-2.0 * l0.dot(d2) / dd, 0.0, 1.0); // B'(u) = 2 l0 + u B''
+    const Vec3 d1 = q.derivative(u);
+    const double cross = d1.cross(d2).norm();
+    if (!(cross > 0.0))
+        return std::numeric_limits<double>::infinity();
+    return std::pow(d1.norm(), 3) / cross;
+}
 
 struct SpanFit {
     QuadraticBezier bz;
@@ -110,6 +126,12 @@ public:
         for (std::size_t k = 1; k <= n; ++k)
             if (m_u[k] < m_u[k - 1])
                 return f;
+        // No near-cusp spans: a radius of curvature below the tolerance is never what the data
+        // needs (even a 90° corner is blended with a larger one) and forces the speed to
+        // nearly zero; such a span comes from a leg squeezed to almost nothing by the tangent
+        // constraint or by the least-squares solve. Rejected, the chain takes a shorter span.
+        if (minimumRadius(f.bz) < m_tol)
+            return f;
         const SpanCheck sc = checkSpanAgainstPolyline(f.bz, m_p, a, e, m_tol, m_u.data());
         if (!sc.ok)
             return f;
@@ -179,12 +201,12 @@ private:
 
 bool joinsTangentially(const QuadraticBezier& a, const QuadraticBezier& b)
 {
-    const Vec3 l0 = a.p2 - a.p1, l1 = b.p1 - b.p0;
-    const double n0 = l0.norm(), n1 = l1.norm();
+    // Quadratic spans fitted under the tangent constraint agree to rounding, far inside kC1Angle.
+    const double n0 = (a.p2 - a.p1).norm(), n1 = (b.p1 - b.p0).norm();
     const double scale = std::max((a.p2 - a.p0).norm(), (b.p2 - b.p0).norm());
     if (n0 <= kMinLegFraction * scale || n1 <= kMinLegFraction * scale)
         return false;
-    return 1.0 - l0.dot(l1) / (n0 * n1) <= kTangentCosTol;
+    return joinAngle(a, b) <= kC1Angle;
 }
 
 ChainResult fitSpanChain(const std::vector<Vec3>& p, const std::vector<double>& s, std::size_t a,
@@ -227,41 +249,70 @@ ChainResult fitSpanChain(const std::vector<Vec3>& p, const std::vector<double>& 
     return out;
 }
 
+TangentChainBuilder::TangentChainBuilder(const QuadraticBezier& first)
+{
+    m_spline.knots.assign(3, 0.0);
+    m_spline.controlPoints.push_back(first.p0);
+    m_h = lengthOf(first);
+    push(first);
+}
+
+double TangentChainBuilder::lengthOf(const QuadraticBezier& q)
+{
+    // Half the control polygon bounds the arc length from above; their mean with the chord is
+    // an estimate, only the scale of the parameter depends on it.
+    const double poly = (q.p1 - q.p0).norm() + (q.p2 - q.p1).norm();
+    return std::max(0.5 * (poly + (q.p2 - q.p0).norm()), 1e-12);
+}
+
+void TangentChainBuilder::push(const QuadraticBezier& q)
+{
+    m_spline.controlPoints.push_back(q.p1);
+    m_u += m_h;
+    m_last = q;
+    ++m_spans;
+}
+
+void TangentChainBuilder::add(const QuadraticBezier& next)
+{
+    // A simple knot at the join makes the spline C1 in its parameter, which fixes the ratio of
+    // the neighbouring knot intervals to the legs there: h_{i+1} = h_i·|M_{i+1} − J_i| /
+    // |J_i − M_i|. Along a long chain (a whole raster line with its blends) those ratios
+    // multiply and the intervals drift away from the spans' lengths without bound, until knots
+    // collapse in floating point and at the written precision. Where an interval would drift
+    // more than kMaxDrift from its span's length, the join gets a double knot instead: the
+    // join point becomes a control point, the spline is C0 in its parameter there but still
+    // tangent continuous in space (the legs stay collinear), and the next interval restarts at
+    // its span's length. Fanuc G06.2 allows up to P equal knots.
+    constexpr double kMaxDrift = 4.0;
+    const double in = (m_last.p2 - m_last.p1).norm();
+    const double out = (next.p1 - next.p0).norm();
+    const double natural = lengthOf(next);
+    const double h = in > 0.0 && out > 0.0 ? m_h * out / in : 0.0;
+    m_spline.knots.push_back(m_u);
+    if (h > natural / kMaxDrift && h < natural * kMaxDrift) {
+        m_h = h;
+    } else {
+        m_spline.knots.push_back(m_u);
+        m_spline.controlPoints.push_back(m_last.p2);
+        m_h = natural;
+    }
+    push(next);
+}
+
+geometry::QuadraticBSpline TangentChainBuilder::finish()
+{
+    m_spline.knots.insert(m_spline.knots.end(), 3, m_u);
+    m_spline.controlPoints.push_back(m_last.p2);
+    return std::move(m_spline);
+}
+
 geometry::QuadraticBSpline splineFromTangentChain(const std::vector<QuadraticBezier>& spans)
 {
-    geometry::QuadraticBSpline sp;
-    const std::size_t m = spans.size();
-    std::vector<double> h(m, 1.0);
-    for (std::size_t i = 0; i + 1 < m; ++i) {
-        const double in = (spans[i].p2 - spans[i].p1).norm();
-        const double out = (spans[i + 1].p1 - spans[i + 1].p0).norm();
-        h[i + 1] = h[i] * out / in;
-    }
-    double length = 0.0, hsum = 0.0;
-    for (std::size_t i = 0; i < m; ++i) {
-        length += (spans[i].p1 - spans[i].p0).norm() + (spans[i].p2 - spans[i].p1).norm();
-        hsum += h[i];
-    }
-    // Half the control polygon bounds the arc length from above; use their mean with the chord
-    // as an estimate, only the scale of the parameter depends on it.
-    double chord = 0.0;
-    for (const auto& bz : spans)
-        chord += (bz.p2 - bz.p0).norm();
-    const double scale = 0.5 * (length + chord) / hsum;
-    sp.knots.assign(3, 0.0);
-    double u = 0.0;
-    for (std::size_t i = 0; i < m; ++i) {
-        u += h[i] * scale;
-        if (i + 1 < m)
-            sp.knots.push_back(u);
-    }
-    sp.knots.insert(sp.knots.end(), 3, u);
-    sp.controlPoints.reserve(m + 2);
-    sp.controlPoints.push_back(spans.front().p0);
-    for (const auto& bz : spans)
-        sp.controlPoints.push_back(bz.p1);
-    sp.controlPoints.push_back(spans.back().p2);
-    return sp;
+    TangentChainBuilder b(spans.front());
+    for (std::size_t i = 1; i < spans.size(); ++i)
+        b.add(spans[i]);
+    return b.finish();
 }
 
 } // namespace sp::fitting

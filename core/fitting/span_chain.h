@@ -37,9 +37,28 @@ ChainResult fitSpanChain(const std::vector<Vec3>& p, const std::vector<double>& 
 /// The quadratic B-spline whose Bézier spans are `spans`, which must join with tangent
 /// continuity (each middle control point, the join and the next middle control point in a line,
 /// in that order). Knot intervals h_i follow from the legs at each join J_i:
-/// |J_i − M_i| : |M_{i+1} − J_i| = h_i : h_{i+1}, which makes the spline C1 in its parameter;
-/// they are scaled so that the knot span equals the chain's approximate arc length [mm].
+/// |J_i − M_i| : |M_{i+1} − J_i| = h_i : h_{i+1}, which makes the spline C1 in its parameter,
+/// starting from the first span's approximate arc length [mm]; where an interval would drift
+/// too far from its span's length, the join gets a double knot (tangent continuous in space,
+/// C0 in the parameter; see the implementation).
 geometry::QuadraticBSpline splineFromTangentChain(const std::vector<QuadraticBezier>& spans);
+
+/// splineFromTangentChain() one span at a time, for chains too long to hold as spans.
+class TangentChainBuilder {
+public:
+    explicit TangentChainBuilder(const QuadraticBezier& first);
+    void add(const QuadraticBezier& next); ///< must continue the last span tangentially
+    std::size_t spans() const { return m_spans; }
+    geometry::QuadraticBSpline finish();
+
+private:
+    static double lengthOf(const QuadraticBezier& q);
+    void push(const QuadraticBezier& q);
+    geometry::QuadraticBSpline m_spline;
+    QuadraticBezier m_last{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+    double m_h = 0.0, m_u = 0.0;
+    std::size_t m_spans = 0;
+};
 
 /// Whether span b continues span a tangentially with non-degenerate legs, so that both can be
 /// in one B-spline.

@@ -18,6 +18,14 @@ struct QuadraticBezier {
     /// d²B/du², constant on the span [mm]
     Vec3 secondDerivative() const { return 2.0 * (p2 - 2.0 * p1 + p0); }
 
+    /// The part over [s, t] as a Bézier curve of its own (blossoming): same points, same
+    /// tangent directions at the cut.
+    QuadraticBezier piece(double s, double t) const
+    {
+        const Vec3 mid = (1 - s) * (1 - t) * p0 + ((1 - s) * t + s * (1 - t)) * p1 + s * t * p2;
+        return {point(s), mid, point(t)};
+    }
+
     /// Quadratic Bézier through a, b, c with b reached at parameter `ub` ∈ (0, 1) (paper §3.2:
     /// chord-length parameter of the middle point).
     static QuadraticBezier through(const Vec3& a, const Vec3& b, const Vec3& c, double ub);

@@ -52,6 +52,8 @@ QuadraticBezier spanAtKnot(const QuadraticBSpline& s, std::size_t i)
 }
 } // namespace
 
+QuadraticBezier QuadraticBSpline::knotSpan(std::size_t i) const { return spanAtKnot(*this, i); }
+
 std::size_t QuadraticBSpline::spanCount() const
 {
     std::size_t count = 0;

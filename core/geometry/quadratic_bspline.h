@@ -27,6 +27,10 @@ struct QuadraticBSpline {
     double spanStart(std::size_t i) const;
     double spanEnd(std::size_t i) const;
 
+    /// The span over [knots[i], knots[i+1]] (2 ≤ i < controlPoints.size(); it uses control
+    /// points i−2, i−1, i) as a Bézier curve; empty spans give a point.
+    QuadraticBezier knotSpan(std::size_t i) const;
+
     /// All spans as Bézier curves, in order (the knot insertion of each interior knot to
     /// multiplicity two, done in closed form).
     std::vector<QuadraticBezier> toBezier() const;

@@ -23,7 +23,7 @@ double capTimeBetween(const Plan& plan, const ProfileArc& arc, double ua, double
     return h * sum;
 }
 
-// The parameter on `arc` reached at time t (arc.t0 <= t <= arc.t1). On integration curves the
+// The parameter on `arc` reached at time t (arc.t0 <= t <= its end). On integration curves the
 // time law is closed form (from the arc's start); on cap stretches it is integrated from
 // (uBase, tBase), the previous setpoint on the same stretch, or the stretch's start.
 double solveParameter(const Plan& plan, const ProfileArc& arc, double t, double guess,
@@ -96,7 +96,7 @@ InterpolationStats interpolate(const Plan& plan, double period,
             s.position = plan.pieces[end.piece].point(end.u1);
             s.speed = 0.0;
         } else {
-            while (ai + 1 < plan.arcs.size() && plan.arcs[ai].t1 < t)
+            while (ai + 1 < plan.arcs.size() && planning::arcEndTime(plan, ai) < t)
                 ++ai;
             const ProfileArc& arc = plan.arcs[ai];
             const planning::PathPiece& piece = plan.pieces[arc.piece];

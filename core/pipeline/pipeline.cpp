@@ -24,6 +24,8 @@ fitting::FitOptions PipelineOptions::fitOptions() const
     fitting::FitOptions f;
     f.tolerance = tolerance;
     f.method = fitMethod;
+    f.cornerBlend = cornerBlend;
+    f.cornerTolerance = cornerTolerance;
     f.alpha = machine.alpha;
     f.acceleration = machine.acceleration;
     f.maxFeed = machine.maxFeed;
@@ -76,6 +78,8 @@ util::Expected<PipelineResult> runPipelineOnProgram(gcode::Program program,
             return util::makeError(util::ErrorCode::InvalidOptions,
                                    "the output precision is too coarse for the tolerance");
         fo.tolerance -= allowance;
+        if (fo.cornerTolerance > 0.0)
+            fo.cornerTolerance = std::max(fo.cornerTolerance - allowance, 0.5 * fo.cornerTolerance);
     }
     auto fitted = fitting::fitProgram(result.program, fo, progress, cancel,
                                       options.liveFitStats ? &options.liveFitStats : nullptr);
@@ -227,6 +231,16 @@ std::string makeReport(const PipelineResult& r, const PipelineOptions& options,
           {"curvature", fs.curvatureBreaks},
           {"tolerance_guarantee", fs.guaranteeBreaks}}},
         {"feature_points", fs.featurePoints},
+        {"corner_blend", options.cornerBlend},
+        {"corner_tolerance_mm", options.cornerTolerance > 0.0 ? options.cornerTolerance : options.tolerance},
+        {"c1_joins", fs.c1Joins},
+        {"blended_corners", fs.blendedCorners},
+        {"c0_joins", fs.c0Joins},
+        {"c0_joins_by",
+         {{"blending_off", fs.c0Unblended},
+          {"reversal", fs.c0Reversals},
+          {"plunge", fs.c0Plunges},
+          {"no_blend_within_tolerance", fs.c0NoBlend}}},
         {"compression_ratio", ratio(ps.g01Segments, fs.splines)},
         {"piece_compression_ratio", ratio(ps.g01Segments, fs.pieces)},
         {"element_compression_ratio", ratio(ps.g01Segments, fs.pieces + fs.lines)},

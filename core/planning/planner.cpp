@@ -24,6 +24,10 @@ constexpr double kSingular = 1e-9;
 constexpr double kSingularSkip = 1e-6;
 // Relative width by which the ü interval may appear inverted on the VLC through rounding.
 constexpr double kVlcSlack = 1e-7;
+// Following the VLC itself is admissible only where its slope is an admissible ü (the interval
+// closes to a point there); within this share of the acceleration scale it is taken as followed:
+// the axes then exceed their bounds by at most about that share.
+constexpr double kVlcFollowSlack = 1e-3;
 // Step taken off a zero of an axis velocity before integrating from it [parameter].
 constexpr double kNudge = 1e-9;
 // Transitions allowed in one step before it is subdivided.
@@ -422,13 +426,20 @@ bool capFollowable(const PathPiece& p, double u, const SpeedBounds& bounds)
     p.derivatives(u, d1, d2);
     const double xv = velocityCapX(p, u, bounds);
     const double xa = accelerationLimitX(d1, d2, bounds.acceleration);
-    if (!(xv < xa))
-        return true;
+    const bool velocityBinds = xv < xa;
     const double h = 1e-6;
     const double ua = std::max(0.0, u - h), ub = std::min(1.0, u + h);
-    const double w = 0.5 * (velocityCapX(p, ub, bounds) - velocityCapX(p, ua, bounds)) / (ub - ua);
-    const UddotBounds b = uddotBounds(d1, d2, xv, bounds.acceleration);
-    const double slack = 1e-9 * (std::abs(b.lo) + std::abs(b.hi));
+    auto capAt = [&](double v) {
+        if (velocityBinds)
+            return velocityCapX(p, v, bounds);
+        Vec3 e1, e2;
+        p.derivatives(v, e1, e2);
+        return accelerationLimitX(e1, e2, bounds.acceleration);
+    };
+    const double w = 0.5 * (capAt(ub) - capAt(ua)) / (ub - ua);
+    const UddotBounds b = uddotBounds(d1, d2, velocityBinds ? xv : xa, bounds.acceleration);
+    // On the VLC the interval of ü closes to a point: allow for its rounding.
+    const double slack = (velocityBinds ? 1e-9 : kVlcFollowSlack) * (std::abs(b.lo) + std::abs(b.hi));
     return w >= b.lo - slack && w <= b.hi + slack;
 }
 
@@ -571,12 +582,34 @@ double capTime(const PathPiece& p, const SpeedBounds& b, double ua, double ub)
     return h * sum;
 }
 
+// One step between consecutive nodes of a chain. A chain can be a whole program (every
+// join blended), so a step holds no curves: the backward pass keeps only the x it starts from
+// at the step's end, and the forward sweep integrates both families again, one step at a
+// time (the same integration from the same start, hence the same curves).
 struct Step {
     std::uint32_t piece;
     double ua, ub;
-    std::vector<Curve> fwd, bwd;
-    double fwdReach = 0.0; ///< forward curves valid on [ua, fwdReach]
-    double bwdReach = 0.0; ///< backward curves valid on [bwdReach, ub]
+};
+
+// The steps of a chain, 12 bytes each: the piece and the end parameter (a step starts where
+// the one before it on the same piece ends, or at 0).
+class StepList {
+public:
+    void add(std::uint32_t piece, double ub)
+    {
+        m_piece.push_back(piece);
+        m_ub.push_back(ub);
+    }
+    std::size_t size() const { return m_ub.size(); }
+    Step operator[](std::size_t k) const
+    {
+        const double ua = k > 0 && m_piece[k - 1] == m_piece[k] ? m_ub[k - 1] : 0.0;
+        return {m_piece[k], ua, m_ub[k]};
+    }
+
+private:
+    std::vector<std::uint32_t> m_piece;
+    std::vector<double> m_ub;
 };
 
 // x of a list of curves at u (the curves cover [front.u0, back.u1] in order); inf outside.
@@ -620,12 +653,12 @@ double capX(const PathPiece& piece, double u, const SpeedBounds& bounds)
 
 namespace {
 // The integration curve a profile arc stores.
-Curve curveOf(const ProfileArc& arc)
+Curve curveOf(const Plan& plan, const ProfileArc& arc)
 {
     Curve c;
     c.axis = arc.axis;
     c.sign = arc.sign;
-    c.accel = arc.accel;
+    c.accel = plan.bounds.acceleration[arc.axis];
     c.uRef = arc.uRef;
     c.h2Ref = arc.h2Ref;
     c.singular = arc.singular;
@@ -636,87 +669,91 @@ Curve curveOf(const ProfileArc& arc)
 double arcX(const Plan& plan, const ProfileArc& arc, double u)
 {
     const PathPiece& p = plan.pieces[arc.piece];
-    return arc.axis < 0 ? capX(p, u, plan.bounds) : curveX(p, curveOf(arc), u);
+    return arc.axis < 0 ? capX(p, u, plan.bounds) : curveX(p, curveOf(plan, arc), u);
 }
 
 double arcTimeTo(const Plan& plan, const ProfileArc& arc, double u)
 {
     const PathPiece& p = plan.pieces[arc.piece];
-    return arc.axis < 0 ? capTime(p, plan.bounds, arc.u0, u) : curveTime(p, curveOf(arc), arc.u0, u);
+    return arc.axis < 0 ? capTime(p, plan.bounds, arc.u0, u) : curveTime(p, curveOf(plan, arc), arc.u0, u);
 }
 
 namespace {
 
 // Plans pieces [first, last) that start and end at rest and join tangentially in between.
 // Returns false when a stretch following the cap was found not followable; `extra` then holds
-// the nodes to add (per piece, relative to `first`) before planning the chain again.
+// the nodes to add (piece, parameter) before planning the chain again.
+using ExtraNodes = std::vector<std::pair<std::uint32_t, double>>;
 bool planChainOnce(const std::vector<PathPiece>& pieces, std::size_t first, std::size_t last,
                    const SpeedBounds& bounds, std::deque<ProfileArc>& arcs, double& clock,
-                   std::vector<std::vector<double>>& extra)
+                   ExtraNodes& extra)
 {
     const Vec3& A = bounds.acceleration;
     bool followable = true;
-    std::vector<Step> steps;
+    StepList steps;
+    std::sort(extra.begin(), extra.end());
+    std::size_t next = 0; // into extra
     for (std::size_t pi = first; pi < last; ++pi) {
         std::vector<double> nodes = pieceNodes(pieces[pi], bounds);
-        const auto& more = extra[pi - first];
-        if (!more.empty()) {
-            nodes.insert(nodes.end(), more.begin(), more.end());
+        if (next < extra.size() && extra[next].first == pi) {
+            for (; next < extra.size() && extra[next].first == pi; ++next)
+                nodes.push_back(extra[next].second);
             std::sort(nodes.begin(), nodes.end());
             nodes.erase(std::unique(nodes.begin(), nodes.end(),
                                     [](double a, double b) { return std::abs(a - b) < 1e-12; }),
                         nodes.end());
         }
         for (std::size_t k = 0; k + 1 < nodes.size(); ++k)
-            steps.push_back({static_cast<std::uint32_t>(pi), nodes[k], nodes[k + 1], {}, {}, 0, 0});
+            steps.add(static_cast<std::uint32_t>(pi), nodes[k + 1]);
     }
     const std::size_t ns = steps.size();
-    // v² caps at the step boundaries: both sides of a piece boundary (a knot) count.
-    std::vector<double> capV2(ns + 1);
-    for (std::size_t k = 0; k <= ns; ++k) {
-        double c = kInf;
-        if (k < ns) {
-            const PathPiece& p = pieces[steps[k].piece];
-            c = std::min(c, capX(p, steps[k].ua, bounds) * std::pow(sigmaAt(p, steps[k].ua), 2));
-        }
-        if (k > 0) {
-            const PathPiece& p = pieces[steps[k - 1].piece];
-            c = std::min(c, capX(p, steps[k - 1].ub, bounds) * std::pow(sigmaAt(p, steps[k - 1].ub), 2));
-        }
-        capV2[k] = c;
-    }
-    capV2[0] = 0.0;  // at rest at the start
-    capV2[ns] = 0.0; // and at the end
+    // v² caps at the step boundaries: both sides of a piece boundary (a knot) count; at rest at
+    // the start and at the end.
+    auto capV2 = [&](std::size_t k) {
+        if (k == 0 || k == ns)
+            return 0.0;
+        const Step a = steps[k - 1], b = steps[k];
+        const PathPiece& pa = pieces[a.piece];
+        const PathPiece& pb = pieces[b.piece];
+        return std::min(capX(pa, a.ub, bounds) * std::pow(sigmaAt(pa, a.ub), 2),
+                        capX(pb, b.ua, bounds) * std::pow(sigmaAt(pb, b.ua), 2));
+    };
 
-    // Forward pass (Algorithm 3, step 2): maximum acceleration from v0 = 0, clipped at nodes.
+    // Backward pass (Algorithm 3): maximum deceleration from ve = 0, clipped at nodes; kept is
+    // where each step's backward curves start.
+    std::vector<double> bwdStart(ns);
+    std::vector<Curve> bwd, fwd;
     double v2 = 0.0;
-    for (std::size_t k = 0; k < ns; ++k) {
-        Step& s = steps[k];
-        const PathPiece& p = pieces[s.piece];
-        v2 = std::min(v2, capV2[k]);
-        double xFar = 0.0;
-        s.fwdReach = integrate(p, s.ua, s.ub, v2 / std::pow(sigmaAt(p, s.ua), 2), 1.0, A, s.fwd, xFar);
-        v2 = std::isfinite(xFar) ? xFar * std::pow(sigmaAt(p, s.ub), 2) : kInf;
-    }
-    // Backward pass: maximum deceleration from ve = 0.
-    v2 = 0.0;
     for (std::size_t k = ns; k-- > 0;) {
-        Step& s = steps[k];
+        const Step s = steps[k];
         const PathPiece& p = pieces[s.piece];
-        v2 = std::min(v2, capV2[k + 1]);
+        v2 = std::min(v2, capV2(k + 1));
+        bwdStart[k] = v2;
         double xFar = 0.0;
-        s.bwdReach = integrate(p, s.ua, s.ub, v2 / std::pow(sigmaAt(p, s.ub), 2), -1.0, A, s.bwd, xFar);
+        bwd.clear();
+        integrate(p, s.ua, s.ub, v2 / std::pow(sigmaAt(p, s.ub), 2), -1.0, A, bwd, xFar);
         v2 = std::isfinite(xFar) ? xFar * std::pow(sigmaAt(p, s.ua), 2) : kInf;
     }
 
     // Steps 3-5: the planned curve is the lower envelope of the forward curves, the backward
     // curves and the cap. With a node at every switching point, the backward curve from a
     // node on the VLC is what the repair of step 5 computes; the envelope is taken per step.
-    for (Step& s : steps) {
+    // Forward pass (step 2: maximum acceleration from v0 = 0, clipped at nodes) together with
+    // the envelope, step by step.
+    v2 = 0.0;
+    for (std::size_t k = 0; k < ns; ++k) {
+        const Step s = steps[k];
         const PathPiece& p = pieces[s.piece];
+        v2 = std::min(v2, capV2(k));
+        double xFar = 0.0;
+        fwd.clear();
+        const double fwdReach = integrate(p, s.ua, s.ub, v2 / std::pow(sigmaAt(p, s.ua), 2), 1.0, A, fwd, xFar);
+        v2 = std::isfinite(xFar) ? xFar * std::pow(sigmaAt(p, s.ub), 2) : kInf;
+        bwd.clear();
+        const double bwdReach = integrate(p, s.ua, s.ub, bwdStart[k] / std::pow(sigmaAt(p, s.ub), 2), -1.0, A, bwd, xFar);
         auto which = [&](double u, double& x) {
-            const double f = curvesX(p, s.fwd, u, s.ua, s.fwdReach);
-            const double b = curvesX(p, s.bwd, u, s.bwdReach, s.ub);
+            const double f = curvesX(p, fwd, u, s.ua, fwdReach);
+            const double b = curvesX(p, bwd, u, bwdReach, s.ub);
             const double c = capX(p, u, bounds);
             if (f <= b && f <= c) {
                 x = f;
@@ -768,9 +805,14 @@ bool planChainOnce(const std::vector<PathPiece>& pieces, std::size_t first, std:
                 // not followable: then its boundaries become nodes and the chain is planned
                 // again.
                 constexpr int kFollowChecks = 16;
-                bool prevOk = capFollowable(p, ra, bounds);
+                // A stretch traversed in less than this is left as it is: whatever it exceeds
+                // lasts too short to show in any setpoint (and replanning a chain that may be
+                // the whole program for it would double the planning time).
+                constexpr double kNegligibleSeconds = 1e-7;
+                const double stretchTime = capTime(p, bounds, ra, rb);
+                bool prevOk = stretchTime < kNegligibleSeconds || capFollowable(p, ra, bounds);
                 double prevU = ra;
-                for (int q = 1; q <= kFollowChecks; ++q) {
+                for (int q = 1; q <= kFollowChecks && stretchTime >= kNegligibleSeconds; ++q) {
                     const double uq = ra + (rb - ra) * q / kFollowChecks;
                     const bool ok = capFollowable(p, uq, bounds);
                     if (ok != prevOk || !ok) {
@@ -780,8 +822,8 @@ bool planChainOnce(const std::vector<PathPiece>& pieces, std::size_t first, std:
                             const double mid = 0.5 * (lo + hi);
                             (capFollowable(p, mid, bounds) == prevOk ? lo : hi) = mid;
                         }
-                        extra[s.piece - first].push_back(lo);
-                        extra[s.piece - first].push_back(hi);
+                        extra.push_back({s.piece, lo});
+                        extra.push_back({s.piece, hi});
                     }
                     prevOk = ok;
                     prevU = uq;
@@ -792,12 +834,11 @@ bool planChainOnce(const std::vector<PathPiece>& pieces, std::size_t first, std:
                 arc.u1 = rb;
                 arc.axis = -1;
                 arc.t0 = clock;
-                clock += capTime(p, bounds, ra, rb);
-                arc.t1 = clock;
+                clock += stretchTime;
                 arcs.push_back(arc);
                 continue;
             }
-            const std::vector<Curve>& cs = src == 0 ? s.fwd : s.bwd;
+            const std::vector<Curve>& cs = src == 0 ? fwd : bwd;
             for (const Curve& c : cs) {
                 const double a = std::max(ra, c.u0), b = std::min(rb, c.u1);
                 if (b - a <= kParamEps)
@@ -808,13 +849,11 @@ bool planChainOnce(const std::vector<PathPiece>& pieces, std::size_t first, std:
                 arc.u1 = b;
                 arc.axis = static_cast<std::int8_t>(c.axis);
                 arc.sign = static_cast<std::int8_t>(c.sign > 0.0 ? 1 : -1);
-                arc.accel = c.accel;
                 arc.uRef = c.uRef;
                 arc.h2Ref = c.h2Ref;
                 arc.singular = c.singular;
                 arc.t0 = clock;
                 clock += curveTime(p, c, a, b);
-                arc.t1 = clock;
                 arcs.push_back(arc);
             }
         }
@@ -826,8 +865,8 @@ bool planChainOnce(const std::vector<PathPiece>& pieces, std::size_t first, std:
 void planChain(const std::vector<PathPiece>& pieces, std::size_t first, std::size_t last,
                const SpeedBounds& bounds, std::deque<ProfileArc>& arcs, double& clock)
 {
-    constexpr int kRefinements = 6;
-    std::vector<std::vector<double>> extra(last - first);
+    constexpr int kRefinements = 1;
+    ExtraNodes extra;
     const std::size_t arcsBefore = arcs.size();
     const double clockBefore = clock;
     for (int round = 0;; ++round) {

@@ -15,17 +15,18 @@ namespace sp::planning {
 /// One stretch of the planned motion on one piece, in closed form.
 ///
 /// axis ≥ 0: an integration curve of eq. (6): the control axis H = axis is held at acceleration
-/// sign·accel, and x(u) = u̇² = (n + 2·sign·accel·H(u)) / H'(u)² with n = h2Ref −
-/// 2·sign·accel·H(uRef) (ḣ² = h2Ref at uRef; stored so, x is evaluated without cancellation).
+/// sign·A_axis (the plan's bound), and x(u) = u̇² = (n + 2·sign·A·H(u)) / H'(u)² with n = h2Ref −
+/// 2·sign·A·H(uRef) (ḣ² = h2Ref at uRef; stored so, x is evaluated without cancellation).
 /// axis = −1: the motion follows the speed cap (feed, axis velocity or chord-error bound).
+/// 48 bytes: a million-line program has about a million arcs. Arcs are contiguous in time, so
+/// an arc ends when the next begins (arcEndTime()).
 struct ProfileArc {
     std::uint32_t piece = 0;
     std::int8_t axis = -1;
     bool singular = false; ///< starts where H' = 0 with ḣ = 0 (x = sA/H'' on a quadratic)
-    std::int8_t sign = 1;  ///< ±1 (a byte: 64 bytes per arc, millions of arcs on big programs)
+    std::int8_t sign = 1;  ///< ±1
     double u0 = 0.0, u1 = 0.0; ///< parameter range on the piece
-    double t0 = 0.0, t1 = 0.0; ///< time range [s]
-    double accel = 0.0;
+    double t0 = 0.0;           ///< start time [s]
     double uRef = 0.0, h2Ref = 0.0;
 };
 
@@ -44,6 +45,12 @@ struct Plan {
     double feedTime = 0.0;        ///< cutting moves (not rapids) [s]
     std::size_t stops = 0;        ///< points inside the motion where the speed is zero
 };
+
+/// When arc `i` of the plan ends [s]: the next arc's start, or the end of the motion.
+inline double arcEndTime(const Plan& plan, std::size_t i)
+{
+    return i + 1 < plan.arcs.size() ? plan.arcs[i + 1].t0 : plan.time;
+}
 
 /// x = u̇² of an arc at parameter u (on its piece).
 double arcX(const Plan& plan, const ProfileArc& arc, double u);

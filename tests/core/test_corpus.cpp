@@ -54,31 +54,56 @@ TEST(Corpus, EveryProgramReadsAndFitsWithinTolerance)
                      << " (set SPLINEPOST_TESTDATA to the shared testdata folder)";
     sp::pipeline::PipelineOptions o;
     o.tolerance = 0.01;
-    std::printf("%-24s %8s %8s %8s %8s %8s %9s %9s %9s %10s %7s %8s\n", "program", "G01", "splines",
-                "pieces", "lines", "DP", "ratio", "piece", "vs DP", "cycle [s]", "stops", "acc");
+    sp::pipeline::PipelineOptions paper = o; // stops at every corner, as the paper does
+    paper.cornerBlend = false;
+    std::printf("%-24s %8s %8s %8s %8s %8s %9s %9s %9s %10s %7s %8s %8s %10s %7s\n", "program", "G01",
+                "splines", "pieces", "lines", "DP", "ratio", "piece", "vs DP", "cycle [s]", "stops",
+                "blended", "acc", "unblended", "stops");
     for (const auto& path : programs) {
         SCOPED_TRACE(path.string());
         auto r = sp::pipeline::runPipeline(path.string(), o);
         ASSERT_TRUE(r.ok()) << r.error().message
                             << (r.error().diagnostics.empty() ? "" : "\n" + r.error().diagnostics[0].format());
+        auto u = sp::pipeline::runPipeline(path.string(), paper);
+        ASSERT_TRUE(u.ok());
         const auto& ps = r->programStats;
         const auto& fs = r->path.stats;
         EXPECT_LE(fs.maxDeviation, o.tolerance);
-        // Never more elements than a polyline simplifier keeps at the same tolerance.
-        EXPECT_LE(fs.pieces + fs.lines, fs.douglasPeuckerSegments);
+        EXPECT_LE(u->path.stats.maxDeviation, o.tolerance);
+        // Without blends: never more elements than a polyline simplifier keeps at the same
+        // tolerance (a blend adds a span at each corner it removes).
+        const auto& us = u->path.stats;
+        EXPECT_LE(us.pieces + us.lines, us.douglasPeuckerSegments);
         // Planned and interpolated within the bounds (issue: axis bound by at most 0.5%).
-        const auto& ip = r->interpolation;
-        EXPECT_GT(r->plan.time, 0.0);
-        EXPECT_LE(ip.maxAxisAccRatio, 1.005);
-        EXPECT_LE(ip.maxFeedRatio, 1.0 + 1e-6);
-        EXPECT_NEAR(ip.duration, r->plan.time, o.machine.period);
-        std::printf("%-24s %8zu %8zu %8zu %8zu %8zu %9.2f %9.2f %9.3f %10.2f %7zu %8.4f\n",
+        for (const auto* res : {&*r, &*u}) {
+            const auto& ip = res->interpolation;
+            EXPECT_GT(res->plan.time, 0.0);
+            EXPECT_LE(ip.maxAxisAccRatio, 1.005);
+            EXPECT_LE(ip.maxFeedRatio, 1.0 + 1e-6);
+            EXPECT_NEAR(ip.duration, res->plan.time, o.machine.period);
+        }
+        // The planner stops inside a fitted run only at the joins the fit left as corners, and
+        // those are true corners: reversals and plunges, hardly ever a blend that does not fit.
+        std::size_t insideRuns = 0;
+        const auto& P = r->plan.pieces;
+        for (std::size_t i = 1; i < P.size(); ++i) {
+            const auto& a = r->path.segments[P[i - 1].segment];
+            const auto& b = r->path.segments[P[i].segment];
+            if (P[i].stopBefore && a.run >= 0 && a.run == b.run)
+                ++insideRuns;
+        }
+        EXPECT_EQ(insideRuns, fs.c0Joins);
+        EXPECT_LE(fs.c0NoBlend, (fs.c1Joins + fs.blendedCorners + fs.c0Joins) / 100);
+        EXPECT_LE(r->plan.stops, u->plan.stops);
+        EXPECT_LE(r->plan.feedTime, u->plan.feedTime * (1 + 1e-9));
+        std::printf("%-24s %8zu %8zu %8zu %8zu %8zu %9.2f %9.2f %9.3f %10.2f %7zu %8zu %8.4f %10.2f %7zu\n",
                     path.filename().string().c_str(), ps.g01Segments, fs.splines, fs.pieces, fs.lines,
                     fs.douglasPeuckerSegments,
                     fs.splines ? double(ps.g01Segments) / double(fs.splines) : 0.0,
                     fs.pieces ? double(ps.g01Segments) / double(fs.pieces) : 0.0,
                     fs.douglasPeuckerSegments ? double(fs.pieces + fs.lines) / double(fs.douglasPeuckerSegments) : 0.0,
-                    r->plan.time, r->plan.stops, ip.maxAxisAccRatio);
+                    r->plan.time, r->plan.stops, fs.blendedCorners, r->interpolation.maxAxisAccRatio,
+                    u->plan.time, u->plan.stops);
     }
 }
 
