@@ -82,13 +82,27 @@ private:
     void offer(std::size_t a, std::size_t b, std::vector<QuadraticBezier> spans, bool line,
                QuadraticBSpline spline, std::vector<Vec3> featurePositions);
     void flushGroup();
-    // A line along the tool axis only (a plunge or a retract): it meets the cut at an exact
-    // stop, not a blend. That is where the tool engages the material, and it keeps a contour
-    // in its own plane (LinuxCNC's G5.1 is XY only).
+    // A line along the tool axis only (a plunge or a retract) meeting a cut in a plane of
+    // constant Z: an exact stop there, not a blend. That is where the tool engages the material,
+    // and it keeps each contour level in its own plane (LinuxCNC's G5.1 is XY only). A vertical
+    // stretch of a 3D surface path between slopes is blended as any join.
     bool isPlunge(std::size_t a, std::size_t b) const
     {
         const Vec3 d = m_p[b] - m_p[a];
         return std::abs(d.x()) <= util::kSamePointMm && std::abs(d.y()) <= util::kSamePointMm;
+    }
+    static bool flatInZ(const QuadraticBezier& q)
+    {
+        return std::abs(q.p1.z() - q.p0.z()) <= util::kSamePointMm &&
+               std::abs(q.p2.z() - q.p0.z()) <= util::kSamePointMm;
+    }
+    // Whether the join at point a, between the group's tail and the offered element a … b whose
+    // first span is b0, is a plunge or retract meeting a flat cut.
+    bool plungeJoin(std::size_t a, std::size_t b, bool line, const QuadraticBezier& b0) const
+    {
+        const Group& g = m_group;
+        return (line && isPlunge(a, b) && flatInZ(g.tail)) ||
+               (g.tailLine && isPlunge(g.tailFirst, a) && flatInZ(b0));
     }
     void append(const QuadraticBezier& q)
     {
@@ -375,7 +389,7 @@ void RunFitter::offer(std::size_t a, std::size_t b, std::vector<QuadraticBezier>
         if (joinsTangentially(g.tail, b0)) {
             joins = true;
             ++m_path.stats.c1Joins;
-        } else if (m_opt.cornerBlend && !(line && isPlunge(a, b)) && !(g.tailLine && isPlunge(g.tailFirst, a))) {
+        } else if (m_opt.cornerBlend && !plungeJoin(a, b, line, b0)) {
             constexpr std::size_t kNeighbourSpans = 3;
             CornerSite site;
             site.points = &m_p;
@@ -406,7 +420,7 @@ void RunFitter::offer(std::size_t a, std::size_t b, std::vector<QuadraticBezier>
             ++st.c0Joins;
             if (!m_opt.cornerBlend)
                 ++st.c0Unblended;
-            else if ((line && isPlunge(a, b)) || (g.tailLine && isPlunge(g.tailFirst, a)))
+            else if (plungeJoin(a, b, line, b0))
                 ++st.c0Plunges;
             else if (joinAngle(g.tail, b0) > kMaxBlendTurn)
                 ++st.c0Reversals;

@@ -686,7 +686,7 @@ namespace {
 using ExtraNodes = std::vector<std::pair<std::uint32_t, double>>;
 bool planChainOnce(const std::vector<PathPiece>& pieces, std::size_t first, std::size_t last,
                    const SpeedBounds& bounds, std::deque<ProfileArc>& arcs, double& clock,
-                   ExtraNodes& extra)
+                   ExtraNodes& extra, double v0sq = 0.0, double vesq = 0.0)
 {
     const Vec3& A = bounds.acceleration;
     bool followable = true;
@@ -707,11 +707,13 @@ bool planChainOnce(const std::vector<PathPiece>& pieces, std::size_t first, std:
             steps.add(static_cast<std::uint32_t>(pi), nodes[k + 1]);
     }
     const std::size_t ns = steps.size();
-    // v² caps at the step boundaries: both sides of a piece boundary (a knot) count; at rest at
-    // the start and at the end.
+    // v² caps at the step boundaries: both sides of a piece boundary (a knot) count; v0² at the
+    // start and ve² at the end (at rest for a whole chain).
     auto capV2 = [&](std::size_t k) {
-        if (k == 0 || k == ns)
-            return 0.0;
+        if (k == 0)
+            return v0sq;
+        if (k == ns)
+            return vesq;
         const Step a = steps[k - 1], b = steps[k];
         const PathPiece& pa = pieces[a.piece];
         const PathPiece& pb = pieces[b.piece];
@@ -723,7 +725,7 @@ bool planChainOnce(const std::vector<PathPiece>& pieces, std::size_t first, std:
     // where each step's backward curves start.
     std::vector<double> bwdStart(ns);
     std::vector<Curve> bwd, fwd;
-    double v2 = 0.0;
+    double v2 = kInf; // clipped to ve² at the last node
     for (std::size_t k = ns; k-- > 0;) {
         const Step s = steps[k];
         const PathPiece& p = pieces[s.piece];
@@ -740,7 +742,7 @@ bool planChainOnce(const std::vector<PathPiece>& pieces, std::size_t first, std:
     // node on the VLC is what the repair of step 5 computes; the envelope is taken per step.
     // Forward pass (step 2: maximum acceleration from v0 = 0, clipped at nodes) together with
     // the envelope, step by step.
-    v2 = 0.0;
+    v2 = kInf; // clipped to v0² at the first node
     for (std::size_t k = 0; k < ns; ++k) {
         const Step s = steps[k];
         const PathPiece& p = pieces[s.piece];
@@ -861,20 +863,129 @@ bool planChainOnce(const std::vector<PathPiece>& pieces, std::size_t first, std:
     return followable;
 }
 
+// v² at the start of an arc.
+double arcStartV2(const std::vector<PathPiece>& pieces, const SpeedBounds& bounds, const ProfileArc& arc)
+{
+    const PathPiece& p = pieces[arc.piece];
+    double x;
+    if (arc.axis < 0) {
+        x = capX(p, arc.u0, bounds);
+    } else {
+        Curve c;
+        c.axis = arc.axis;
+        c.sign = arc.sign;
+        c.accel = bounds.acceleration[arc.axis];
+        c.uRef = arc.uRef;
+        c.h2Ref = arc.h2Ref;
+        c.singular = arc.singular;
+        x = curveX(p, c, arc.u0);
+    }
+    return x * std::pow(sigmaAt(p, arc.u0), 2);
+}
+
 /// Plans pieces [first, last) that start and end at rest and join tangentially in between.
+///
+/// Where the first plan follows a cap it cannot follow (planChainOnce() returns false with the
+/// nodes to add), only a window of pieces around each such place is planned again, with the
+/// speeds the first plan has at the window's ends: nodes on the cap only lower the profile, so
+/// where the new window plan meets those speeds, nothing outside it changes. A window that does
+/// not meet them grows. A chain may be a whole program (every join blended): planning it all
+/// again for a few places would double the planning time.
 void planChain(const std::vector<PathPiece>& pieces, std::size_t first, std::size_t last,
                const SpeedBounds& bounds, std::deque<ProfileArc>& arcs, double& clock)
 {
-    constexpr int kRefinements = 1;
     ExtraNodes extra;
-    const std::size_t arcsBefore = arcs.size();
-    const double clockBefore = clock;
-    for (int round = 0;; ++round) {
-        if (planChainOnce(pieces, first, last, bounds, arcs, clock, extra) || round == kRefinements)
-            return;
-        arcs.resize(arcsBefore);
-        clock = clockBefore;
+    std::deque<ProfileArc> chain;
+    auto append = [&](std::deque<ProfileArc>& from, double shift) {
+        for (; !from.empty(); from.pop_front()) {
+            ProfileArc a = from.front();
+            a.t0 += shift;
+            arcs.push_back(a);
+        }
+    };
+    if (planChainOnce(pieces, first, last, bounds, chain, clock, extra)) {
+        append(chain, 0.0);
+        return;
     }
+    const double chainEnd = clock;
+    std::sort(extra.begin(), extra.end());
+    // Arcs of piece p start at index firstArc(p) of `chain` (pieces in order).
+    auto firstArc = [&](std::size_t piece) {
+        return static_cast<std::size_t>(
+            std::lower_bound(chain.begin(), chain.end(), piece,
+                             [](const ProfileArc& a, std::size_t pc) { return a.piece < pc; }) -
+            chain.begin());
+    };
+    struct Window {
+        std::size_t ws, we;
+        std::deque<ProfileArc> arcs;
+        double oldStart, oldEnd, newEnd;
+    };
+    std::vector<Window> windows;
+    constexpr std::size_t kInitialWindow = 4;
+    std::size_t e = 0;
+    while (e < extra.size()) {
+        std::size_t ws = extra[e].first, we = extra[e].first + 1;
+        std::size_t half = kInitialWindow;
+        for (;;) {
+            ws = std::max(first, ws >= half ? ws - half : first);
+            we = std::min(last, we + half);
+            if (!windows.empty() && ws < windows.back().we) { // overlaps the one before: merge
+                ws = windows.back().ws;
+                windows.pop_back();
+            }
+            ExtraNodes local;
+            std::size_t f = 0;
+            while (f < extra.size() && extra[f].first < ws)
+                ++f;
+            std::size_t g = f;
+            for (; g < extra.size() && extra[g].first < we; ++g)
+                local.push_back(extra[g]);
+            const std::size_t a0 = firstArc(ws), a1 = firstArc(we);
+            const double v0sq = ws == first ? 0.0 : arcStartV2(pieces, bounds, chain[a0]);
+            const double vesq = we == last ? 0.0 : arcStartV2(pieces, bounds, chain[a1]);
+            const double oldStart = chain[a0].t0;
+            const double oldEnd = a1 < chain.size() ? chain[a1].t0 : chainEnd;
+            Window w{ws, we, {}, oldStart, oldEnd, oldStart};
+            planChainOnce(pieces, ws, we, bounds, w.arcs, w.newEnd, local, v0sq, vesq);
+            // The window's plan meets the first plan's speeds at its ends (both are the
+            // clipped speeds at nodes; a mismatch means the change reaches beyond).
+            const double s0 = w.arcs.empty() ? v0sq : arcStartV2(pieces, bounds, w.arcs.front());
+            const double kMatch = 1e-9;
+            bool ok = std::abs(s0 - v0sq) <= kMatch * std::max(v0sq, 1.0);
+            if (ok && we < last) {
+                // The end: the last arc's end speed, as v².
+                const ProfileArc& lastArc = w.arcs.back();
+                ProfileArc endAt = lastArc;
+                endAt.u0 = lastArc.u1;
+                const double se = arcStartV2(pieces, bounds, endAt);
+                ok = std::abs(se - vesq) <= kMatch * std::max(vesq, 1.0);
+            }
+            if (ok || (ws == first && we == last)) {
+                windows.push_back(std::move(w));
+                e = g;
+                break;
+            }
+            half *= 4;
+        }
+    }
+    // Splice: the first plan's arcs outside the windows, shifted by the time the windows
+    // before them gained or lost, and the windows' arcs.
+    double shift = 0.0;
+    for (Window& w : windows) {
+        while (!chain.empty() && chain.front().piece < w.ws) {
+            ProfileArc a = chain.front();
+            a.t0 += shift;
+            arcs.push_back(a);
+            chain.pop_front();
+        }
+        while (!chain.empty() && chain.front().piece < w.we)
+            chain.pop_front();
+        append(w.arcs, shift);
+        shift += w.newEnd - w.oldEnd;
+    }
+    append(chain, shift);
+    clock = chainEnd + shift;
 }
 
 } // namespace
