@@ -186,3 +186,73 @@ TEST(Corpus, ExportsReadBackWithinToleranceAndNoLonger)
         }
     }
 }
+
+#include "core/planning/reachability.h"
+
+// On real data the closed-form planner is the time optimum: a stretch of the bear's fitted path
+// (blended, so no stops inside it) against the reachability oracle. The pieces are joined in one
+// parameter whose speed is continuous at the joins, as the oracle's state x = u̇² needs.
+TEST(Corpus, BearPlanMatchesTheOracle)
+{
+    const fs::path bear = testdataDir() / "gcode_camotics_bear" / "bear.nc";
+    if (!fs::exists(bear))
+        GTEST_SKIP() << "no bear program at " << bear;
+    sp::pipeline::PipelineOptions o;
+    o.machine.acceleration = {2000, 2000, 1000};
+    o.machine.maxFeed = 10000.0 / 60.0;
+    o.machine.chordError = 0.0;
+    o.machine.velocity = {1e4, 1e4, 1e4};
+    o.ignoreProgramFeed = true;
+    auto r = sp::pipeline::runPipeline(bear.string(), o);
+    ASSERT_TRUE(r.ok());
+    for (const auto [a, b] : {std::pair<std::size_t, std::size_t>{30, 60}, {60, 130}}) {
+        SCOPED_TRACE(a);
+        ASSERT_LT(b, r->plan.pieces.size());
+        std::vector<sp::planning::PathPiece> ps(r->plan.pieces.begin() + a, r->plan.pieces.begin() + b);
+        for (auto& p : ps)
+            EXPECT_FALSE(p.rapid);
+        for (std::size_t k = 1; k < ps.size(); ++k)
+            ASSERT_FALSE(ps[k].stopBefore);
+        ps[0].stopBefore = true;
+        auto plan = sp::planning::planPieces(ps, o.planOptions());
+        ASSERT_TRUE(plan.ok());
+        const std::size_t n = ps.size();
+        std::vector<double> h(n, 1.0), start(n + 1, 0.0);
+        for (std::size_t k = 0; k + 1 < n; ++k) {
+            sp::geometry::Vec3 a1, a2, b1, b2;
+            ps[k].derivatives(1.0, a1, a2);
+            ps[k + 1].derivatives(0.0, b1, b2);
+            h[k + 1] = h[k] * b1.norm() / a1.norm();
+        }
+        for (std::size_t k = 0; k < n; ++k)
+            start[k + 1] = start[k] + h[k];
+        sp::planning::ReachabilityProblem rp;
+        rp.sidedDerivatives = [&](double U, int side, sp::geometry::Vec3& d1, sp::geometry::Vec3& d2) {
+            std::size_t k = 0;
+            while (k + 1 < n && (side < 0 ? U > start[k + 1] : U >= start[k + 1]))
+                ++k;
+            const double u = std::clamp((U - start[k]) / h[k], 0.0, 1.0);
+            ps[k].derivatives(u, d1, d2);
+            d1 /= h[k];
+            d2 /= h[k] * h[k];
+        };
+        rp.derivatives = [&](double U, sp::geometry::Vec3& d1, sp::geometry::Vec3& d2) {
+            rp.sidedDerivatives(U, 1, d1, d2);
+        };
+        for (std::size_t k = 1; k < n; ++k)
+            rp.breaks.push_back(start[k]);
+        rp.u0 = 0.0;
+        rp.u1 = start[n];
+        rp.steps = 40000;
+        rp.acceleration = o.machine.acceleration;
+        rp.feed = o.machine.maxFeed;
+        auto oracle = sp::planning::planByReachability(rp);
+        ASSERT_TRUE(oracle.ok()) << oracle.error().message;
+        // The oracle converges from above: the planner may not be slower than it, nor faster
+        // by more than the oracle's own discretisation.
+        EXPECT_LE(plan->time, oracle->time * (1 + 1e-6));
+        EXPECT_GE(plan->time, oracle->time * (1 - 1e-3));
+        std::printf("[ ORACLE   ] bear pieces %zu-%zu: planner %.6f s, oracle %.6f s\n", a, b, plan->time,
+                    oracle->time);
+    }
+}
