@@ -1,86 +1,87 @@
-<?xml version='1.0' encoding='utf-8'?>
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
 <TS version="2.1" language="zh_CN">
 <context>
     <name>sp::ui::ExportDialog</name>
     <message>
-        <location filename="../ui/dialogs/export_dialog.cpp" line="+39" />
-        <location line="+35" />
-        <location line="+5" />
+        <location filename="../ui/dialogs/export_dialog.cpp" line="+39"/>
+        <location line="+33"/>
+        <location line="+5"/>
         <source>Export</source>
         <translation>导出</translation>
     </message>
     <message>
-        <location line="-35" />
+        <location line="-33"/>
         <source>Fanuc G06.2 NURBS</source>
         <translation>Fanuc G06.2 NURBS</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+1"/>
         <source>LinuxCNC G5.1</source>
         <translation>LinuxCNC G5.1</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+1"/>
         <source>G01 (normalised)</source>
         <translation>G01（规范化）</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+1"/>
         <source>Path JSON with the plan</source>
         <translation>含规划的路径 JSON</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+1"/>
         <source>Setpoint stream (CSV)</source>
         <translation>插补点序列（CSV）</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+1"/>
         <source>Format</source>
         <translation>格式</translation>
     </message>
     <message>
-        <location line="+5" />
+        <location line="+5"/>
         <source>default (4 in mm, 5 in inch)</source>
         <translation>默认（毫米 4 位，英寸 5 位）</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+1"/>
         <source>Decimals</source>
         <translation>小数位数</translation>
     </message>
     <message>
-        <location line="+8" />
+        <location line="+8"/>
         <source>Export…</source>
         <translation>导出…</translation>
     </message>
     <message>
-        <location line="+52" />
+        <location line="+50"/>
         <source>Computing what the export writes…</source>
         <translation>正在计算导出内容…</translation>
     </message>
     <message>
-        <location line="+33" />
+        <location line="+33"/>
         <source>%1 motion blocks (input %2): block ratio %3</source>
         <translation>%1 个运动程序段（输入 %2）：程序段比 %3</translation>
     </message>
     <message>
-        <location line="+5" />
+        <location line="+5"/>
         <source>%1 splines move in Z and keep their G1 blocks (G5.1 is XY only)</source>
         <translation>%1 条样条在 Z 向运动，保留其 G1 程序段（G5.1 仅支持 XY）</translation>
     </message>
     <message>
-        <location line="+2" />
+        <location line="+2"/>
         <source>%1 bytes (input %2)</source>
         <translation>%1 字节（输入 %2）</translation>
     </message>
     <message>
-        <location line="+2" />
+        <location line="+2"/>
         <source>cycle time %1 s</source>
         <translation>加工时间 %1 秒</translation>
     </message>
     <message>
-        <location line="+9" />
+        <location line="+9"/>
         <source>nothing to export</source>
         <translation>没有可导出的内容</translation>
     </message>
@@ -88,149 +89,169 @@
 <context>
     <name>sp::ui::FittingPanel</name>
     <message>
-        <location filename="../ui/panels/fitting_panel.cpp" line="+27" />
-        <location line="+121" />
+        <location filename="../ui/panels/fitting_panel.cpp" line="+28"/>
+        <location line="+128"/>
         <source>Fitting</source>
         <translation>拟合</translation>
     </message>
     <message>
-        <location line="-114" />
-        <location line="+14" />
+        <location line="-121"/>
+        <location line="+14"/>
         <source> mm</source>
         <translation> 毫米</translation>
     </message>
     <message>
-        <location line="-12" />
-        <source>Two-sided fitting tolerance: the fitted path stays this close to the program's polyline, and the polyline to it.</source>
+        <location line="-12"/>
+        <source>Two-sided fitting tolerance: the fitted path stays this close to the program&apos;s polyline, and the polyline to it.</source>
         <translation>双向拟合公差：拟合路径与程序折线之间的距离在两个方向上都不超过此值。</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+1"/>
         <source>Tolerance</source>
         <translation>公差</translation>
     </message>
     <message>
-        <location line="+5" />
+        <location line="+5"/>
         <source>Curvature breaking coefficient α of eq. (2): κ &gt; α·amax/F² breaks the path.</source>
         <translation>式 (2) 的曲率分割系数 α：κ &gt; α·amax/F² 处分割路径。</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+1"/>
         <source>α (curvature breaks)</source>
         <translation>α（曲率分割）</translation>
     </message>
     <message>
-        <location line="+6" />
+        <location line="+6"/>
         <source>G01 segments longer than this stay lines.</source>
         <translation>长于此值的 G01 线段保持为直线。</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+1"/>
         <source>Break length</source>
         <translation>分割长度</translation>
     </message>
     <message>
-        <location line="+3" />
+        <location line="+3"/>
         <source>Least-squares span chain</source>
         <translation>最小二乘曲线段链</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+1"/>
         <source>Paper (feature points, interpolation)</source>
         <translation>论文方法（特征点，插值）</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+1"/>
         <source>Method</source>
         <translation>方法</translation>
     </message>
     <message>
-        <location line="+4" />
+        <location line="+1"/>
+        <source>Blend corners</source>
+        <translation>拐角过渡</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Replace corners by blends within the tolerance, so the tool slows down there instead of stopping. Off: stop at every corner, as the paper does (shorter programs).</source>
+        <translation>在公差范围内用过渡曲线替换拐角，使刀具在拐角处减速而不停止。关闭：与论文一样在每个拐角停止（程序更短）。</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>Fit and plan</source>
         <translation>拟合并规划</translation>
     </message>
     <message>
-        <location line="+2" />
+        <location line="+2"/>
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
     <message>
-        <location line="+16" />
+        <location line="+16"/>
         <source>Statistics</source>
         <translation>统计</translation>
     </message>
     <message>
-        <location line="+2" />
+        <location line="+2"/>
         <source>G01 segments</source>
         <translation>G01 线段</translation>
     </message>
     <message>
-        <location line="+0" />
+        <location line="+0"/>
         <source>Splines</source>
         <translation>样条</translation>
     </message>
     <message>
-        <location line="+0" />
+        <location line="+0"/>
         <source>Pieces</source>
         <translation>曲线段</translation>
     </message>
     <message>
-        <location line="+0" />
+        <location line="+0"/>
         <source>Compression (G01/splines)</source>
         <translation>压缩比（G01/样条）</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+1"/>
         <source>Compression (G01/pieces)</source>
         <translation>压缩比（G01/曲线段）</translation>
     </message>
     <message>
-        <location line="+0" />
+        <location line="+0"/>
         <source>Max deviation</source>
         <translation>最大偏差</translation>
     </message>
     <message>
-        <location line="+0" />
+        <location line="+0"/>
         <source>Feature points</source>
         <translation>特征点</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+1"/>
         <source>Breaking points</source>
         <translation>分割点</translation>
     </message>
     <message>
-        <location line="+0" />
+        <location line="+0"/>
         <source>Cycle time</source>
         <translation>加工时间</translation>
     </message>
     <message>
-        <location line="+66" />
+        <location line="+0"/>
+        <source>Blended corners</source>
+        <translation>过渡拐角</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Stops</source>
+        <translation>停止次数</translation>
+    </message>
+    <message>
+        <location line="+68"/>
         <source>Reading</source>
         <translation>读取</translation>
     </message>
     <message>
-        <location line="+0" />
+        <location line="+0"/>
         <source>Drop-cutter toolpath</source>
         <translation>落刀法刀具路径</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+1"/>
         <source>Planning</source>
         <translation>规划</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+1"/>
         <source>Sampling for the views</source>
         <translation>为视图采样</translation>
     </message>
     <message>
-        <location line="+32" />
+        <location line="+32"/>
         <source>%1 mm</source>
         <translation>%1 毫米</translation>
     </message>
     <message>
-        <location line="+14" />
+        <location line="+16"/>
         <source>%1 s</source>
         <translation>%1 秒</translation>
     </message>
@@ -238,17 +259,17 @@
 <context>
     <name>sp::ui::InputErrorsDialog</name>
     <message>
-        <location filename="../ui/dialogs/input_errors_dialog.cpp" line="+14" />
+        <location filename="../ui/dialogs/input_errors_dialog.cpp" line="+14"/>
         <source>Input errors</source>
         <translation>输入错误</translation>
     </message>
     <message>
-        <location line="+2" />
+        <location line="+2"/>
         <source>%1 could not be read:</source>
         <translation>无法读取 %1：</translation>
     </message>
     <message>
-        <location line="+7" />
+        <location line="+7"/>
         <source>line %1, column %2: %3</source>
         <translation>第 %1 行，第 %2 列：%3</translation>
     </message>
@@ -256,117 +277,117 @@
 <context>
     <name>sp::ui::MachineProfileDialog</name>
     <message>
-        <location filename="../ui/dialogs/machine_profile_dialog.cpp" line="+58" />
-        <location line="+64" />
-        <location line="+7" />
+        <location filename="../ui/dialogs/machine_profile_dialog.cpp" line="+58"/>
+        <location line="+64"/>
+        <location line="+7"/>
         <source>Machine profile</source>
         <translation>机床参数</translation>
     </message>
     <message>
-        <location line="-66" />
+        <location line="-66"/>
         <source>(choose a preset)</source>
         <translation>（选择预设）</translation>
     </message>
     <message>
-        <location line="+3" />
+        <location line="+3"/>
         <source>Preset</source>
         <translation>预设</translation>
     </message>
     <message>
-        <location line="+3" />
+        <location line="+3"/>
         <source>Name</source>
         <translation>名称</translation>
     </message>
     <message>
-        <location line="+3" />
+        <location line="+3"/>
         <source> mm/s²</source>
         <translation> 毫米/秒²</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+1"/>
         <source>Acceleration %1</source>
         <translation>%1 轴加速度</translation>
     </message>
     <message>
-        <location line="+3" />
+        <location line="+3"/>
         <source> mm/s</source>
         <translation> 毫米/秒</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+1"/>
         <source>Velocity %1</source>
         <translation>%1 轴速度</translation>
     </message>
     <message>
-        <location line="+2" />
-        <location line="+2" />
+        <location line="+2"/>
+        <location line="+2"/>
         <source> mm/min</source>
         <translation> 毫米/分</translation>
     </message>
     <message>
-        <location line="-1" />
+        <location line="-1"/>
         <source>Maximum feed</source>
         <translation>最大进给</translation>
     </message>
     <message>
-        <location line="+2" />
+        <location line="+2"/>
         <source>Rapid feed</source>
         <translation>快速移动</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+1"/>
         <source> ms</source>
         <translation> 毫秒</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+1"/>
         <source>Sampling period</source>
         <translation>插补周期</translation>
     </message>
     <message>
-        <location line="+1" />
-        <location line="+4" />
+        <location line="+1"/>
+        <location line="+4"/>
         <source> mm</source>
         <translation> 毫米</translation>
     </message>
     <message>
-        <location line="-3" />
+        <location line="-3"/>
         <source>Interpolation chord tolerance</source>
         <translation>插补弦高误差</translation>
     </message>
     <message>
-        <location line="+2" />
+        <location line="+2"/>
         <source>α (curvature breaks)</source>
         <translation>α（曲率分割）</translation>
     </message>
     <message>
-        <location line="+2" />
+        <location line="+2"/>
         <source>Break length</source>
         <translation>分割长度</translation>
     </message>
     <message>
-        <location line="+9" />
+        <location line="+9"/>
         <source>Load…</source>
         <translation>载入…</translation>
     </message>
     <message>
-        <location line="+2" />
+        <location line="+2"/>
         <source>Save…</source>
         <translation>保存…</translation>
     </message>
     <message>
-        <location line="+17" />
+        <location line="+17"/>
         <source>Load machine profile</source>
         <translation>载入机床参数</translation>
     </message>
     <message>
-        <location line="+1" />
-        <location line="+7" />
+        <location line="+1"/>
+        <location line="+7"/>
         <source>Machine profiles (*.json)</source>
         <translation>机床参数文件 (*.json)</translation>
     </message>
     <message>
-        <location line="-1" />
+        <location line="-1"/>
         <source>Save machine profile</source>
         <translation>保存机床参数</translation>
     </message>
@@ -374,239 +395,239 @@
 <context>
     <name>sp::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="+47" />
-        <location line="+275" />
+        <location filename="../ui/main_window.cpp" line="+47"/>
+        <location line="+274"/>
         <source>SplinePost</source>
         <translation>SplinePost</translation>
     </message>
     <message>
-        <location line="-248" />
+        <location line="-247"/>
         <source>Fitting and planning</source>
         <translation>拟合与规划</translation>
     </message>
     <message>
-        <location line="+26" />
+        <location line="+26"/>
         <source>Cancelled</source>
         <translation>已取消</translation>
     </message>
     <message>
-        <location line="+34" />
+        <location line="+34"/>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+1"/>
         <source>Main</source>
         <translation>主工具栏</translation>
     </message>
     <message>
-        <location line="+2" />
+        <location line="+2"/>
         <source>&amp;Open…</source>
         <translation>打开(&amp;O)…</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+1"/>
         <source>Programs and meshes (*.ngc *.nc *.gcode *.tap *.cnc *.txt *.stl *.obj *.ply *.off);;All files (*)</source>
         <translation>程序和网格 (*.ngc *.nc *.gcode *.tap *.cnc *.txt *.stl *.obj *.ply *.off);;所有文件 (*)</translation>
     </message>
     <message>
-        <location line="+1" />
-        <location line="+129" />
+        <location line="+1"/>
+        <location line="+128"/>
         <source>Open</source>
         <translation>打开</translation>
     </message>
     <message>
-        <location line="-122" />
+        <location line="-121"/>
         <source>Open &amp;recent</source>
         <translation>最近打开(&amp;R)</translation>
     </message>
     <message>
-        <location line="+3" />
+        <location line="+3"/>
         <source>Open the &amp;sample</source>
         <translation>打开示例(&amp;S)</translation>
     </message>
     <message>
-        <location line="+2" />
+        <location line="+2"/>
         <source>&amp;Export…</source>
         <translation>导出(&amp;E)…</translation>
     </message>
     <message>
-        <location line="+2" />
+        <location line="+2"/>
         <source>Ctrl+E</source>
         <translation>Ctrl+E</translation>
     </message>
     <message>
-        <location line="+2" />
+        <location line="+2"/>
         <source>&amp;Machine profile…</source>
         <translation>机床参数(&amp;M)…</translation>
     </message>
     <message>
-        <location line="+2" />
+        <location line="+2"/>
         <source>Ctrl+M</source>
         <translation>Ctrl+M</translation>
     </message>
     <message>
-        <location line="+3" />
+        <location line="+3"/>
         <source>&amp;Quit</source>
         <translation>退出(&amp;Q)</translation>
     </message>
     <message>
-        <location line="+2" />
+        <location line="+2"/>
         <source>&amp;Run</source>
         <translation>运行(&amp;R)</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+1"/>
         <source>&amp;Fit and plan</source>
         <translation>拟合并规划(&amp;F)</translation>
     </message>
     <message>
-        <location line="+3" />
+        <location line="+3"/>
         <source>&amp;Cancel</source>
         <translation>取消(&amp;C)</translation>
     </message>
     <message>
-        <location line="+3" />
+        <location line="+3"/>
         <source>&amp;View</source>
         <translation>视图(&amp;V)</translation>
     </message>
     <message>
-        <location line="+7" />
+        <location line="+7"/>
         <source>Original G01 path</source>
         <translation>原始 G01 路径</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+1"/>
         <source>Fitted path</source>
         <translation>拟合路径</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+1"/>
         <source>Rapids</source>
         <translation>快速移动</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+1"/>
         <source>Breaking and feature points</source>
         <translation>分割点和特征点</translation>
     </message>
     <message>
-        <location line="+17" />
+        <location line="+17"/>
         <source>Top</source>
         <translation>俯视</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+1"/>
         <source>Front</source>
         <translation>前视</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+1"/>
         <source>Side</source>
         <translation>侧视</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+1"/>
         <source>Isometric</source>
         <translation>等轴测</translation>
     </message>
     <message>
-        <location line="+7" />
+        <location line="+7"/>
         <source>Fit to view</source>
         <translation>适合窗口</translation>
     </message>
     <message>
-        <location line="+5" />
+        <location line="+5"/>
         <source>&amp;Language</source>
         <translation>语言(&amp;L)</translation>
     </message>
     <message>
-        <location line="+2" />
+        <location line="+2"/>
         <source>System</source>
         <translation>跟随系统</translation>
     </message>
     <message>
-        <location line="+12" />
+        <location line="+12"/>
         <source>Language</source>
         <translation>语言</translation>
     </message>
     <message>
-        <location line="+0" />
+        <location line="+0"/>
         <source>The language changes when SplinePost is started again.</source>
         <translation>重新启动 SplinePost 后语言生效。</translation>
     </message>
     <message>
-        <location line="+4" />
+        <location line="+4"/>
         <source>&amp;Help</source>
         <translation>帮助(&amp;H)</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+1"/>
         <source>&amp;About SplinePost</source>
         <translation>关于 SplinePost(&amp;A)</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+1"/>
         <source>About SplinePost</source>
         <translation>关于 SplinePost</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+1"/>
         <source>&lt;b&gt;SplinePost %1&lt;/b&gt;&lt;p&gt;Quadratic B-spline fitting and time-optimal feedrate planning for CNC milling programs, after Zhang, Yan, Yuan, Wang and Gao, Sci China Inf Sci 2011.&lt;/p&gt;</source>
         <translation>&lt;b&gt;SplinePost %1&lt;/b&gt;&lt;p&gt;数控铣削程序的二次 B 样条拟合与时间最优进给速度规划，方法依据 Zhang、Yan、Yuan、Wang、Gao，Sci China Inf Sci 2011。&lt;/p&gt;</translation>
     </message>
     <message>
-        <location line="+36" />
+        <location line="+35"/>
         <source>%1 does not exist.</source>
         <translation>%1 不存在。</translation>
     </message>
     <message>
-        <location line="+7" />
+        <location line="+7"/>
         <source>%1 – SplinePost</source>
         <translation>%1 – SplinePost</translation>
     </message>
     <message>
-        <location line="+6" />
+        <location line="+6"/>
         <source>(making the toolpath from the mesh…)</source>
         <translation>（正在由网格生成刀具路径…）</translation>
     </message>
     <message>
-        <location line="+54" />
+        <location line="+54"/>
         <source>no program</source>
         <translation>无程序</translation>
     </message>
     <message>
-        <location line="+7" />
+        <location line="+7"/>
         <source>program in inch (shown in mm)</source>
         <translation>英寸程序（以毫米显示）</translation>
     </message>
     <message>
-        <location line="+0" />
+        <location line="+0"/>
         <source>mm</source>
         <translation>毫米</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+1"/>
         <source>%1 G01 segments</source>
         <translation>%1 条 G01 线段</translation>
     </message>
     <message>
-        <location line="+2" />
+        <location line="+2"/>
         <source>compression %1</source>
         <translation>压缩比 %1</translation>
     </message>
     <message>
-        <location line="+2" />
+        <location line="+2"/>
         <source>cycle time %1 s</source>
         <translation>加工时间 %1 秒</translation>
     </message>
     <message>
-        <location line="+6" />
+        <location line="+6"/>
         <source>Export</source>
         <translation>导出</translation>
     </message>
     <message>
-        <location line="+0" />
+        <location line="+0"/>
         <source>Open a program first.</source>
         <translation>请先打开一个程序。</translation>
     </message>
@@ -614,87 +635,87 @@
 <context>
     <name>sp::ui::PlotsPanel</name>
     <message>
-        <location filename="../ui/charts/plots_panel.cpp" line="+72" />
+        <location filename="../ui/charts/plots_panel.cpp" line="+72"/>
         <source>Velocity along the path</source>
         <translation>沿路径的速度</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+1"/>
         <source>VLC (axis accelerations)</source>
         <translation>速度极限曲线 VLC（轴加速度）</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+1"/>
         <source>Speed limit (VLC, feed, chord error)</source>
         <translation>速度上限（VLC、进给、弦高误差）</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+1"/>
         <source>Planned speed</source>
         <translation>规划速度</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+1"/>
         <source>At the interpolation points</source>
         <translation>插补点处</translation>
     </message>
     <message>
-        <location line="+2" />
+        <location line="+2"/>
         <source>arc length [mm]</source>
         <translation>弧长 [毫米]</translation>
     </message>
     <message>
-        <location line="+2" />
+        <location line="+2"/>
         <source>speed [mm/s]</source>
         <translation>速度 [毫米/秒]</translation>
     </message>
     <message>
-        <location line="+10" />
+        <location line="+10"/>
         <source>Velocity</source>
         <translation>速度</translation>
     </message>
     <message>
-        <location line="+3" />
+        <location line="+3"/>
         <source>Axis accelerations at the interpolation points</source>
         <translation>插补点处的各轴加速度</translation>
     </message>
     <message>
-        <location line="+3" />
+        <location line="+3"/>
         <source>X</source>
         <translation>X</translation>
     </message>
     <message>
-        <location line="+0" />
+        <location line="+0"/>
         <source>Y</source>
         <translation>Y</translation>
     </message>
     <message>
-        <location line="+0" />
+        <location line="+0"/>
         <source>Z</source>
         <translation>Z</translation>
     </message>
     <message>
-        <location line="+2" />
+        <location line="+2"/>
         <source>a%1</source>
         <translation>a%1</translation>
     </message>
     <message>
-        <location line="+4" />
+        <location line="+4"/>
         <source>±A%1</source>
         <translation>±A%1</translation>
     </message>
     <message>
-        <location line="+7" />
+        <location line="+7"/>
         <source>time [s]</source>
         <translation>时间 [秒]</translation>
     </message>
     <message>
-        <location line="+2" />
+        <location line="+2"/>
         <source>acceleration [mm/s²]</source>
         <translation>加速度 [毫米/秒²]</translation>
     </message>
     <message>
-        <location line="+17" />
+        <location line="+17"/>
         <source>Accelerations</source>
         <translation>加速度</translation>
     </message>
@@ -702,12 +723,12 @@
 <context>
     <name>sp::ui::ToolpathView</name>
     <message>
-        <location filename="../ui/views/toolpath_view.cpp" line="+87" />
+        <location filename="../ui/views/toolpath_view.cpp" line="+97"/>
         <source>%1 mm/min</source>
         <translation>%1 毫米/分</translation>
     </message>
     <message>
-        <location line="+3" />
+        <location line="+3"/>
         <source>planned feed</source>
         <translation>规划进给</translation>
     </message>

@@ -14,6 +14,7 @@
 #include "ui/views/program_view.h"
 #include "ui/views/toolpath_view.h"
 
+#include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QImage>
@@ -109,6 +110,27 @@ private slots:
         QVERIFY2(piecesAfter < piecesBefore, qPrintable(QStringLiteral("%1 -> %2").arg(piecesBefore).arg(piecesAfter)));
         QVERIFY(number(w.fittingPanel()->statText(QStringLiteral("maxDeviation"))) <= 0.05);
         QCOMPARE(w.outcome()->options.tolerance, 0.05);
+    }
+
+    void switchingCornerBlendsOffStopsAtTheCorners()
+    {
+        MainWindow w;
+        w.show();
+        QSignalSpy done(&w, &MainWindow::runFinished);
+        w.openFile(MainWindow::samplePath());
+        QVERIFY(waitFor(done));
+        const double stopsBefore = number(w.fittingPanel()->statText(QStringLiteral("stops")));
+        const double timeBefore = number(w.fittingPanel()->statText(QStringLiteral("cycleTime")));
+        QVERIFY(number(w.fittingPanel()->statText(QStringLiteral("blendedCorners"))) > 0);
+        done.clear();
+        auto* box = w.findChild<QCheckBox*>(QStringLiteral("cornerBlendCheck"));
+        QVERIFY(box && box->isChecked());
+        box->setChecked(false);
+        QVERIFY(waitFor(done));
+        QVERIFY(!w.outcome()->options.cornerBlend);
+        QCOMPARE(number(w.fittingPanel()->statText(QStringLiteral("blendedCorners"))), 0.0);
+        QVERIFY(number(w.fittingPanel()->statText(QStringLiteral("stops"))) > stopsBefore);
+        QVERIFY(number(w.fittingPanel()->statText(QStringLiteral("cycleTime"))) > timeBefore);
     }
 
     void aLongFitCanBeCancelled()

@@ -1,5 +1,6 @@
 #include "ui/panels/fitting_panel.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -16,7 +17,7 @@ namespace sp::ui {
 namespace {
 const char* const kStatKeys[] = {"g01",           "splines",        "pieces",  "compression",
                                  "pieceCompression", "maxDeviation", "featurePoints",
-                                 "breakingPoints", "cycleTime"};
+                                 "breakingPoints", "blendedCorners", "stops", "cycleTime"};
 }
 
 FittingPanel::FittingPanel(QWidget* parent) : QWidget(parent)
@@ -53,6 +54,11 @@ FittingPanel::FittingPanel(QWidget* parent) : QWidget(parent)
     m_method->addItem(tr("Least-squares span chain"), QStringLiteral("approximate"));
     m_method->addItem(tr("Paper (feature points, interpolation)"), QStringLiteral("paper"));
     form->addRow(tr("Method"), m_method);
+    m_cornerBlend = new QCheckBox(tr("Blend corners"), settings);
+    m_cornerBlend->setObjectName(QStringLiteral("cornerBlendCheck"));
+    m_cornerBlend->setChecked(true);
+    m_cornerBlend->setToolTip(tr("Replace corners by blends within the tolerance, so the tool slows down there instead of stopping. Off: stop at every corner, as the paper does (shorter programs)."));
+    form->addRow(QString(), m_cornerBlend);
     layout->addWidget(settings);
 
     auto* buttons = new QHBoxLayout;
@@ -78,8 +84,8 @@ FittingPanel::FittingPanel(QWidget* parent) : QWidget(parent)
     auto* statsForm = new QFormLayout(statsBox);
     const QString names[] = {tr("G01 segments"), tr("Splines"), tr("Pieces"), tr("Compression (G01/splines)"),
                              tr("Compression (G01/pieces)"), tr("Max deviation"), tr("Feature points"),
-                             tr("Breaking points"), tr("Cycle time")};
-    for (int i = 0; i < 9; ++i) {
+                             tr("Breaking points"), tr("Blended corners"), tr("Stops"), tr("Cycle time")};
+    for (int i = 0; i < 11; ++i) {
         auto* value = new QLabel(QStringLiteral("–"), statsBox);
         value->setObjectName(QStringLiteral("stat_") + QLatin1String(kStatKeys[i]));
         value->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -97,6 +103,7 @@ FittingPanel::FittingPanel(QWidget* parent) : QWidget(parent)
     connect(m_alpha, qOverload<double>(&QDoubleSpinBox::valueChanged), this, changed);
     connect(m_breakLength, qOverload<double>(&QDoubleSpinBox::valueChanged), this, changed);
     connect(m_method, qOverload<int>(&QComboBox::currentIndexChanged), this, changed);
+    connect(m_cornerBlend, &QCheckBox::toggled, this, changed);
     connect(m_run, &QPushButton::clicked, this, &FittingPanel::runRequested);
     connect(m_cancel, &QPushButton::clicked, this, &FittingPanel::cancelRequested);
 }
@@ -119,6 +126,7 @@ void FittingPanel::applyTo(pipeline::PipelineOptions& options) const
 {
     options.tolerance = tolerance();
     options.fitMethod = method();
+    options.cornerBlend = m_cornerBlend->isChecked();
     options.machine.alpha = alpha();
     options.machine.breakLength = breakLength();
 }
@@ -181,6 +189,7 @@ void FittingPanel::showLiveStats(const fitting::FitStats& s)
     stat(QStringLiteral("maxDeviation"))->setText(tr("%1 mm").arg(loc.toString(s.maxDeviation, 'f', 4)));
     stat(QStringLiteral("featurePoints"))->setText(loc.toString(static_cast<qulonglong>(s.featurePoints)));
     stat(QStringLiteral("breakingPoints"))->setText(loc.toString(static_cast<qulonglong>(s.breakingPoints)));
+    stat(QStringLiteral("blendedCorners"))->setText(loc.toString(static_cast<qulonglong>(s.blendedCorners)));
 }
 
 void FittingPanel::showResult(const pipeline::PipelineResult& r)
@@ -192,6 +201,7 @@ void FittingPanel::showResult(const pipeline::PipelineResult& r)
     stat(QStringLiteral("g01"))->setText(loc.toString(static_cast<qulonglong>(r.programStats.g01Segments)));
     stat(QStringLiteral("compression"))->setText(s.splines ? loc.toString(g01 / static_cast<double>(s.splines), 'f', 2) : QStringLiteral("–"));
     stat(QStringLiteral("pieceCompression"))->setText(s.pieces ? loc.toString(g01 / static_cast<double>(s.pieces), 'f', 2) : QStringLiteral("–"));
+    stat(QStringLiteral("stops"))->setText(loc.toString(static_cast<qulonglong>(r.plan.stops)));
     stat(QStringLiteral("cycleTime"))->setText(tr("%1 s").arg(loc.toString(pipeline::cycleTime(r), 'f', 2)));
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-/// @file Fitting settings (tolerance, α, break length, method), run and cancel, progress, and
+/// @file Fitting settings (tolerance, α, break length, method, corner blends), run and cancel, progress, and
 /// the statistics, live while the fit runs and final once planned.
 
 #include "core/fitting/fitted_path.h"
@@ -13,6 +13,7 @@ class QDoubleSpinBox;
 class QLabel;
 class QProgressBar;
 class QPushButton;
+class QCheckBox;
 
 namespace sp::ui {
 
@@ -37,7 +38,8 @@ public:
     void clearStats();
 
     /// The statistic labels by key (tests read them): "splines", "pieces", "compression",
-    /// "pieceCompression", "maxDeviation", "featurePoints", "breakingPoints", "cycleTime".
+    /// "pieceCompression", "maxDeviation", "featurePoints", "breakingPoints", "blendedCorners",
+    /// "stops", "cycleTime".
     QString statText(const QString& key) const;
 
 signals:
@@ -51,6 +53,7 @@ private:
     QDoubleSpinBox* m_alpha;
     QDoubleSpinBox* m_breakLength;
     QComboBox* m_method;
+    QCheckBox* m_cornerBlend;
     QPushButton* m_run;
     QPushButton* m_cancel;
     QProgressBar* m_progress;
