@@ -80,7 +80,14 @@ target_compile_definitions(splinepost_gui_tests PRIVATE SPLINEPOST_EXECUTABLE="$
 add_dependencies(splinepost_gui_tests splinepost)
 find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN)
-  add_test(NAME gui_tests COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:splinepost_gui_tests>)
+  # xvfb-run -a looks for a free display from its start number up, then starts Xvfb: two runs
+  # starting together (two build trees testing at once) can pick the same one and one fails.
+  # Each build tree starts its search at its own number.
+  string(MD5 _build_hash "${CMAKE_BINARY_DIR}")
+  string(SUBSTRING "${_build_hash}" 0 3 _build_hash)
+  math(EXPR _xvfb_start "100 + 0x${_build_hash} % 800" OUTPUT_FORMAT DECIMAL)
+  add_test(NAME gui_tests COMMAND ${XVFB_RUN} -a -n ${_xvfb_start} -s "-screen 0 1600x1000x24"
+           $<TARGET_FILE:splinepost_gui_tests>)
 else()
   add_test(NAME gui_tests COMMAND ${CMAKE_COMMAND} -E echo "xvfb-run not found: GUI tests skipped")
   set_tests_properties(gui_tests PROPERTIES SKIP_REGULAR_EXPRESSION "skipped")
