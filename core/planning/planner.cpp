@@ -405,36 +405,50 @@ double integrate(const PathPiece& p, double ua, double ub, double x, double dir,
     return exceeded ? reached : uEnd;
 }
 
-/// x = u̇² of the velocity caps only (feed, axis velocity, chord error), not the VLC.
-double velocityCapX(const PathPiece& p, double u, const SpeedBounds& bounds)
+/// x = u̇² of the velocity caps only (feed, axis velocity, chord error), not the VLC, from the
+/// derivatives at u: capX() without the acceleration term.
+double velocityCapX(const PathPiece& p, const Vec3& d1, const Vec3& d2, const SpeedBounds& bounds)
 {
-    SpeedBounds b = bounds;
-    b.feed = p.feedCap;
-    b.acceleration = Vec3::Constant(kInf);
-    Vec3 d1, d2;
-    p.derivatives(u, d1, d2);
-    const double v = speedLimit(d1, d2, b);
-    return v * v / d1.squaredNorm();
+    const double s2 = d1.squaredNorm();
+    if (!(s2 > 0.0))
+        return 0.0;
+    double x = p.feedCap * p.feedCap / s2;
+    for (int i = 0; i < 3; ++i)
+        if (d1[i] != 0.0)
+            x = std::min(x, bounds.velocity[i] * bounds.velocity[i] / (d1[i] * d1[i]));
+    if (bounds.chordError > 0.0) {
+        const double cross = d1.cross(d2).norm();
+        if (cross > 0.0) {
+            const double rho = s2 * std::sqrt(s2) / cross;
+            const double delta = std::min(bounds.chordError, rho);
+            x = std::min(x, 4.0 / (bounds.period * bounds.period) * (2.0 * rho * delta - delta * delta) / s2);
+        }
+    }
+    return x;
 }
 
-/// Whether the profile may follow the velocity cap at u: the cap is below the VLC and the ü it
-/// needs (half its slope) lies within the admissible interval. Points where the VLC is the
-/// binding cap count as followable (the passes handle the VLC itself).
+/// Whether the profile may follow the speed cap at u: the ü it needs (half the cap's slope in
+/// x) lies within the admissible interval at x = cap. Where a velocity cap binds (feed, axis
+/// velocity, chord error) the interval is open; on the VLC itself it closes to a point, so
+/// the VLC is followable only where its slope is that point (within kVlcFollowSlack).
 bool capFollowable(const PathPiece& p, double u, const SpeedBounds& bounds)
 {
     Vec3 d1, d2;
     p.derivatives(u, d1, d2);
-    const double xv = velocityCapX(p, u, bounds);
+    const double xv = velocityCapX(p, d1, d2, bounds);
     const double xa = accelerationLimitX(d1, d2, bounds.acceleration);
     const bool velocityBinds = xv < xa;
     const double h = 1e-6;
     const double ua = std::max(0.0, u - h), ub = std::min(1.0, u + h);
     auto capAt = [&](double v) {
-        if (velocityBinds)
-            return velocityCapX(p, v, bounds);
         Vec3 e1, e2;
-        p.derivatives(v, e1, e2);
-        return accelerationLimitX(e1, e2, bounds.acceleration);
+        if (p.kind == PathPiece::Kind::Quadratic) {
+            e1 = d1 + (v - u) * d2; // P' is linear, P'' constant on a quadratic
+            e2 = d2;
+        } else {
+            p.derivatives(v, e1, e2);
+        }
+        return velocityBinds ? velocityCapX(p, e1, e2, bounds) : accelerationLimitX(e1, e2, bounds.acceleration);
     };
     const double w = 0.5 * (capAt(ub) - capAt(ua)) / (ub - ua);
     const UddotBounds b = uddotBounds(d1, d2, velocityBinds ? xv : xa, bounds.acceleration);
