@@ -13,7 +13,11 @@ Vec3 PathPiece::point(double u) const
         return bz.point(u);
     const double th = theta0 + u * sweep;
     const double r = radius + u * radiusChange;
-    return center + r * (std::cos(th) * e1 + std::sin(th) * e2) + u * rise * normal;
+    Vec3 q = center;
+    q[a0] += r * std::cos(th);
+    q[a1] += r * std::sin(th);
+    q[an] += u * rise;
+    return q;
 }
 
 void PathPiece::derivatives(double u, Vec3& d1, Vec3& d2) const
@@ -26,8 +30,13 @@ void PathPiece::derivatives(double u, Vec3& d1, Vec3& d2) const
     const double th = theta0 + u * sweep;
     const double c = std::cos(th), s = std::sin(th);
     const double r = radius + u * radiusChange, dr = radiusChange;
-    const Vec3 radial = c * e1 + s * e2, tangential = -s * e1 + c * e2;
-    d1 = dr * radial + sweep * r * tangential + rise * normal;
+    Vec3 radial = Vec3::Zero(), tangential = Vec3::Zero();
+    radial[a0] = c;
+    radial[a1] = s;
+    tangential[a0] = -s;
+    tangential[a1] = c;
+    d1 = dr * radial + sweep * r * tangential;
+    d1[an] += rise;
     d2 = 2.0 * dr * sweep * tangential - sweep * sweep * r * radial;
 }
 
@@ -45,9 +54,9 @@ double PathPiece::coordinateDelta(int axis, double ua, double ub) const
     const double ds = 2.0 * std::cos(mid) * sm;  // sin tb − sin ta
     const double rb = radius + ub * radiusChange;
     // r_b cos θb − r_a cos θa = r_b (cos θb − cos θa) + (r_b − r_a) cos θa, likewise for sin.
-    return rb * (dc * e1[axis] + ds * e2[axis]) +
-           du * radiusChange * (std::cos(ta) * e1[axis] + std::sin(ta) * e2[axis]) +
-           du * rise * normal[axis];
+    const double e1 = axis == a0 ? 1.0 : 0.0, e2 = axis == a1 ? 1.0 : 0.0;
+    return rb * (dc * e1 + ds * e2) + du * radiusChange * (std::cos(ta) * e1 + std::sin(ta) * e2) +
+           (axis == an ? du * rise : 0.0);
 }
 
 double PathPiece::length() const
@@ -105,9 +114,9 @@ std::vector<PathPiece> buildPieces(const gcode::Program& program, const fitting:
             const gcode::ArcGeometry g = gcode::arcGeometry(arc, seg.start, seg.end, seg.clockwise);
             const int an = g.an;
             base.kind = PathPiece::Kind::Arc;
-            base.e1 = Vec3::Unit(g.a0);
-            base.e2 = Vec3::Unit(g.a1);
-            base.normal = Vec3::Unit(an);
+            base.a0 = static_cast<std::int8_t>(g.a0);
+            base.a1 = static_cast<std::int8_t>(g.a1);
+            base.an = static_cast<std::int8_t>(an);
             base.center = arc.center;
             base.radius = g.r0;
             base.radiusChange = g.r1 - g.r0;

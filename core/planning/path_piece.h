@@ -21,7 +21,10 @@ struct PathPiece {
     // r(u) = radius + u·radiusChange: the end radius of a G2/G3 may differ from the start's
     // within the reader's tolerance, and the radius is blended as LinuxCNC does, so that the
     // arc ends exactly at its programmed end point.
-    Vec3 center = Vec3::Zero(), e1 = Vec3::UnitX(), e2 = Vec3::UnitY(), normal = Vec3::UnitZ();
+    // The plane's axes e1, e2 and its normal are coordinate axes (G17/G18/G19), kept as indices:
+    // a million-line program has a hundred thousand pieces.
+    Vec3 center = Vec3::Zero();
+    std::int8_t a0 = 0, a1 = 1, an = 2; ///< e1 = Unit(a0), e2 = Unit(a1), normal = Unit(an)
     double radius = 0.0, radiusChange = 0.0, theta0 = 0.0, sweep = 0.0, rise = 0.0;
     double feedCap = 0.0;     ///< tangential speed bound of this piece [mm/s]
     bool rapid = false;
