@@ -645,51 +645,42 @@ double capX(const PathPiece& piece, double u, const SpeedBounds& bounds)
     // every sample of the envelope and of the interpolator, so avoid the square roots.
     Vec3 d1, d2;
     piece.derivatives(u, d1, d2);
-    const double s2 = d1.squaredNorm();
-    if (!(s2 > 0.0))
+    if (!(d1.squaredNorm() > 0.0))
         return 0.0;
-    double x = piece.feedCap * piece.feedCap / s2;
-    x = std::min(x, accelerationLimitX(d1, d2, bounds.acceleration));
-    for (int i = 0; i < 3; ++i)
-        if (d1[i] != 0.0)
-            x = std::min(x, bounds.velocity[i] * bounds.velocity[i] / (d1[i] * d1[i]));
-    if (bounds.chordError > 0.0) {
-        const double cross = d1.cross(d2).norm();
-        if (cross > 0.0) {
-            const double rho = s2 * std::sqrt(s2) / cross; // 1/κ
-            const double delta = std::min(bounds.chordError, rho);
-            const double v2 = 4.0 / (bounds.period * bounds.period) * (2.0 * rho * delta - delta * delta);
-            x = std::min(x, v2 / s2);
-        }
-    }
-    return x;
+    return std::min(velocityCapX(piece, d1, d2, bounds), accelerationLimitX(d1, d2, bounds.acceleration));
 }
 
 namespace {
-// The integration curve a profile arc stores.
-Curve curveOf(const Plan& plan, const ProfileArc& arc)
+// The integration curve a profile arc stores (its acceleration is the bound of its axis).
+Curve curveOf(const SpeedBounds& bounds, const ProfileArc& arc)
 {
     Curve c;
     c.axis = arc.axis;
     c.sign = arc.sign;
-    c.accel = plan.bounds.acceleration[arc.axis];
+    c.accel = bounds.acceleration[arc.axis];
     c.uRef = arc.uRef;
     c.h2Ref = arc.h2Ref;
     c.singular = arc.singular;
     return c;
 }
+
+// x = u̇² of an arc on its piece at u.
+double arcXOn(const std::vector<PathPiece>& pieces, const SpeedBounds& bounds, const ProfileArc& arc, double u)
+{
+    const PathPiece& p = pieces[arc.piece];
+    return arc.axis < 0 ? capX(p, u, bounds) : curveX(p, curveOf(bounds, arc), u);
+}
 } // namespace
 
 double arcX(const Plan& plan, const ProfileArc& arc, double u)
 {
-    const PathPiece& p = plan.pieces[arc.piece];
-    return arc.axis < 0 ? capX(p, u, plan.bounds) : curveX(p, curveOf(plan, arc), u);
+    return arcXOn(plan.pieces, plan.bounds, arc, u);
 }
 
 double arcTimeTo(const Plan& plan, const ProfileArc& arc, double u)
 {
     const PathPiece& p = plan.pieces[arc.piece];
-    return arc.axis < 0 ? capTime(p, plan.bounds, arc.u0, u) : curveTime(p, curveOf(plan, arc), arc.u0, u);
+    return arc.axis < 0 ? capTime(p, plan.bounds, arc.u0, u) : curveTime(p, curveOf(plan.bounds, arc), arc.u0, u);
 }
 
 namespace {
@@ -877,24 +868,10 @@ bool planChainOnce(const std::vector<PathPiece>& pieces, std::size_t first, std:
     return followable;
 }
 
-// v² at the start of an arc.
-double arcStartV2(const std::vector<PathPiece>& pieces, const SpeedBounds& bounds, const ProfileArc& arc)
+// v² of an arc at u.
+double arcV2(const std::vector<PathPiece>& pieces, const SpeedBounds& bounds, const ProfileArc& arc, double u)
 {
-    const PathPiece& p = pieces[arc.piece];
-    double x;
-    if (arc.axis < 0) {
-        x = capX(p, arc.u0, bounds);
-    } else {
-        Curve c;
-        c.axis = arc.axis;
-        c.sign = arc.sign;
-        c.accel = bounds.acceleration[arc.axis];
-        c.uRef = arc.uRef;
-        c.h2Ref = arc.h2Ref;
-        c.singular = arc.singular;
-        x = curveX(p, c, arc.u0);
-    }
-    return x * std::pow(sigmaAt(p, arc.u0), 2);
+    return arcXOn(pieces, bounds, arc, u) * std::pow(sigmaAt(pieces[arc.piece], u), 2);
 }
 
 /// Plans pieces [first, last) that start and end at rest and join tangentially in between.
@@ -910,8 +887,10 @@ void planChain(const std::vector<PathPiece>& pieces, std::size_t first, std::siz
 {
     ExtraNodes extra;
     std::deque<ProfileArc> chain;
-    auto append = [&](std::deque<ProfileArc>& from, double shift) {
-        for (; !from.empty(); from.pop_front()) {
+    // Moves the arcs of `from` on pieces below `below` to the plan, `shift` later.
+    auto append = [&](std::deque<ProfileArc>& from, double shift,
+                      std::size_t below = std::numeric_limits<std::size_t>::max()) {
+        for (; !from.empty() && from.front().piece < below; from.pop_front()) {
             ProfileArc a = from.front();
             a.t0 += shift;
             arcs.push_back(a);
@@ -956,23 +935,21 @@ void planChain(const std::vector<PathPiece>& pieces, std::size_t first, std::siz
             for (; g < extra.size() && extra[g].first < we; ++g)
                 local.push_back(extra[g]);
             const std::size_t a0 = firstArc(ws), a1 = firstArc(we);
-            const double v0sq = ws == first ? 0.0 : arcStartV2(pieces, bounds, chain[a0]);
-            const double vesq = we == last ? 0.0 : arcStartV2(pieces, bounds, chain[a1]);
+            const double v0sq = ws == first ? 0.0 : arcV2(pieces, bounds, chain[a0], chain[a0].u0);
+            const double vesq = we == last ? 0.0 : arcV2(pieces, bounds, chain[a1], chain[a1].u0);
             const double oldStart = chain[a0].t0;
             const double oldEnd = a1 < chain.size() ? chain[a1].t0 : chainEnd;
             Window w{ws, we, {}, oldStart, oldEnd, oldStart};
             planChainOnce(pieces, ws, we, bounds, w.arcs, w.newEnd, local, v0sq, vesq);
             // The window's plan meets the first plan's speeds at its ends (both are the
             // clipped speeds at nodes; a mismatch means the change reaches beyond).
-            const double s0 = w.arcs.empty() ? v0sq : arcStartV2(pieces, bounds, w.arcs.front());
+            const double s0 = w.arcs.empty() ? v0sq : arcV2(pieces, bounds, w.arcs.front(), w.arcs.front().u0);
             const double kMatch = 1e-9;
             bool ok = std::abs(s0 - v0sq) <= kMatch * std::max(v0sq, 1.0);
             if (ok && we < last) {
                 // The end: the last arc's end speed, as v².
                 const ProfileArc& lastArc = w.arcs.back();
-                ProfileArc endAt = lastArc;
-                endAt.u0 = lastArc.u1;
-                const double se = arcStartV2(pieces, bounds, endAt);
+                const double se = arcV2(pieces, bounds, lastArc, lastArc.u1);
                 ok = std::abs(se - vesq) <= kMatch * std::max(vesq, 1.0);
             }
             if (ok || (ws == first && we == last)) {
@@ -987,12 +964,7 @@ void planChain(const std::vector<PathPiece>& pieces, std::size_t first, std::siz
     // before them gained or lost, and the windows' arcs.
     double shift = 0.0;
     for (Window& w : windows) {
-        while (!chain.empty() && chain.front().piece < w.ws) {
-            ProfileArc a = chain.front();
-            a.t0 += shift;
-            arcs.push_back(a);
-            chain.pop_front();
-        }
+        append(chain, shift, w.ws);
         while (!chain.empty() && chain.front().piece < w.we)
             chain.pop_front();
         append(w.arcs, shift);
