@@ -53,10 +53,10 @@ struct FitStats {
     /// replaced by a blend, or left as a corner where the tool stops.
     std::size_t c1Joins = 0;
     std::size_t blendedCorners = 0;
-    std::size_t c0Joins = 0;
-    /// Why the c0 joins stay corners: blending off, a reversal (turn > 175°), a plunge or
+    /// The joins left as corners, by why: blending off, a reversal (turn > 175°), a plunge or
     /// retract (a line along Z only), or no blend within the corner tolerance.
     std::size_t c0Unblended = 0, c0Reversals = 0, c0Plunges = 0, c0NoBlend = 0;
+    std::size_t c0Joins() const { return c0Unblended + c0Reversals + c0Plunges + c0NoBlend; }
     double maxDeviation = 0.0;       ///< measured two-sided maximum [mm]
     /// Baseline: segments a 3D Douglas–Peucker simplification of the same runs keeps at the
     /// same tolerance (unfitted G1 blocks count one each, as in `lines`).

@@ -62,6 +62,8 @@ private:
     // cannot be joined ends the group, which is then written (writeLine, writeSpline). Every
     // written spline and line therefore starts and ends at a point of the polyline (a stop, or
     // the run's ends), which is what export fallbacks rely on.
+    // Spans either side of a corner that a blend's check may count as covering the polyline.
+    static constexpr std::size_t kNeighbourSpans = 3;
     struct Group {
         bool open = false;
         std::size_t first = 0, last = 0;
@@ -71,7 +73,7 @@ private:
         QuadraticBSpline spline;
         std::vector<Vec3> features;
         std::optional<TangentChainBuilder> chain; // the final spans so far
-        std::vector<QuadraticBezier> recent;      // the last few of them (for blending)
+        std::vector<QuadraticBezier> recent;      // the last kNeighbourSpans of them
         QuadraticBezier tail{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()}; // kept over [tailFrom, 1]
         double tailFrom = 0.0;
         std::size_t tailFirst = 0; // first polyline point of the tail's element
@@ -106,13 +108,12 @@ private:
     }
     void append(const QuadraticBezier& q)
     {
-        constexpr std::size_t kRecent = 3;
         Group& g = m_group;
         if (g.chain)
             g.chain->add(q);
         else
             g.chain.emplace(q);
-        if (g.recent.size() == kRecent)
+        if (g.recent.size() == kNeighbourSpans)
             g.recent.erase(g.recent.begin());
         g.recent.push_back(q);
     }
@@ -368,16 +369,16 @@ void RunFitter::offer(std::size_t a, std::size_t b, std::vector<QuadraticBezier>
                       QuadraticBSpline spline, std::vector<Vec3> featurePositions)
 {
     Group& g = m_group;
+    // A group of one element as offered: its spans, the last as the tail. They go into the
+    // group's chain only if the new element joins.
+    std::vector<QuadraticBezier> own;
     if (g.open && g.line && !g.joined) {
-        // The line before becomes a straight span once something joins it.
         const std::size_t f = g.first, l = g.last;
         g.tail = {m_p[f], 0.5 * (m_p[f] + m_p[l]), m_p[l]};
     } else if (g.open && !g.joined) {
-        std::vector<QuadraticBezier> own = g.spline.toBezier();
+        own = g.spline.toBezier();
         g.tail = own.back();
         own.pop_back();
-        for (const QuadraticBezier& q : own)
-            append(q);
     }
     bool joins = false;
     double bStart = 0.0;
@@ -389,8 +390,9 @@ void RunFitter::offer(std::size_t a, std::size_t b, std::vector<QuadraticBezier>
         if (joinsTangentially(g.tail, b0)) {
             joins = true;
             ++m_path.stats.c1Joins;
-        } else if (m_opt.cornerBlend && !plungeJoin(a, b, line, b0)) {
-            constexpr std::size_t kNeighbourSpans = 3;
+        }
+        const bool plunge = !joins && plungeJoin(a, b, line, b0);
+        if (!joins && m_opt.cornerBlend && !plunge) {
             CornerSite site;
             site.points = &m_p;
             site.corner = a;
@@ -398,7 +400,11 @@ void RunFitter::offer(std::size_t a, std::size_t b, std::vector<QuadraticBezier>
             site.last = b;
             site.a = g.tail;
             site.aStart = g.tailFrom;
-            site.aOthers = g.recent;
+            if (g.joined)
+                site.aOthers = g.recent;
+            else
+                site.aOthers.assign(own.end() - static_cast<std::ptrdiff_t>(std::min(own.size(), kNeighbourSpans)),
+                                    own.end());
             site.b = b0;
             const std::size_t nb = spans.size();
             site.bKeep = nb == 1 ? 1.0 - kMaxTrim : 1.0;
@@ -417,10 +423,9 @@ void RunFitter::offer(std::size_t a, std::size_t b, std::vector<QuadraticBezier>
         }
         if (!joins) {
             FitStats& st = m_path.stats;
-            ++st.c0Joins;
             if (!m_opt.cornerBlend)
                 ++st.c0Unblended;
-            else if (plungeJoin(a, b, line, b0))
+            else if (plunge)
                 ++st.c0Plunges;
             else if (joinAngle(g.tail, b0) > kMaxBlendTurn)
                 ++st.c0Reversals;
@@ -429,6 +434,8 @@ void RunFitter::offer(std::size_t a, std::size_t b, std::vector<QuadraticBezier>
         }
     }
     if (joins) {
+        for (const QuadraticBezier& q : own)
+            append(q);
         append(g.tailFrom > 0.0 ? g.tail.piece(g.tailFrom, 1.0) : g.tail);
         for (const QuadraticBezier& q : blend)
             append(q);

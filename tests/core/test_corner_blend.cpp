@@ -81,7 +81,7 @@ TEST(CornerBlend, NinetyDegreeCornerIsBlendedWithinToleranceAndPassedAtItsVlc)
     auto r = run(pts, true);
     ASSERT_TRUE(r.ok());
     EXPECT_EQ(r->path.stats.blendedCorners, 1u);
-    EXPECT_EQ(r->path.stats.c0Joins, 0u);
+    EXPECT_EQ(r->path.stats.c0Joins(), 0u);
     // Two-sided, by the independent brute-force checker, on the fitted run.
     fitting::FittedPath fp;
     fitting::FitOptions fo = machine(true).fitOptions();
@@ -178,7 +178,7 @@ TEST(CornerBlend, JoinsWithoutAStopAreTangentTo1e9Radians)
     for (std::size_t i = 1; i < P.size(); ++i)
         if (P[i].stopBefore && !P[i].rapid && !P[i - 1].rapid)
             ++insideRun;
-    EXPECT_EQ(insideRun, r->path.stats.c0Joins);
+    EXPECT_EQ(insideRun, r->path.stats.c0Joins());
 }
 
 TEST(CornerBlend, ReversalsAndPlungesStop)

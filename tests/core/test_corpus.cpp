@@ -92,8 +92,8 @@ TEST(Corpus, EveryProgramReadsAndFitsWithinTolerance)
             if (P[i].stopBefore && a.run >= 0 && a.run == b.run)
                 ++insideRuns;
         }
-        EXPECT_EQ(insideRuns, fs.c0Joins);
-        EXPECT_LE(fs.c0NoBlend, (fs.c1Joins + fs.blendedCorners + fs.c0Joins) / 100);
+        EXPECT_EQ(insideRuns, fs.c0Joins());
+        EXPECT_LE(fs.c0NoBlend, (fs.c1Joins + fs.blendedCorners + fs.c0Joins()) / 100);
         EXPECT_LE(r->plan.stops, u->plan.stops);
         EXPECT_LE(r->plan.feedTime, u->plan.feedTime * (1 + 1e-9));
         std::printf("%-24s %8zu %8zu %8zu %8zu %8zu %9.2f %9.2f %9.3f %10.2f %7zu %8zu %8.4f %10.2f %7zu\n",
@@ -205,7 +205,7 @@ TEST(Corpus, BearPlanMatchesTheOracle)
     o.ignoreProgramFeed = true;
     auto r = sp::pipeline::runPipeline(bear.string(), o);
     ASSERT_TRUE(r.ok());
-    for (const auto [a, b] : {std::pair<std::size_t, std::size_t>{30, 60}, {60, 130}}) {
+    for (const auto& [a, b] : {std::pair<std::size_t, std::size_t>{30, 60}, {60, 130}}) {
         SCOPED_TRACE(a);
         ASSERT_LT(b, r->plan.pieces.size());
         std::vector<sp::planning::PathPiece> ps(r->plan.pieces.begin() + a, r->plan.pieces.begin() + b);
