@@ -28,11 +28,16 @@ public:
     GcodeWriteResult run();
 
 private:
+    // Decimals written in the program's units, and what their last digit is worth [mm].
+    int decimals(bool inch) const { return m_opt.precision >= 0 ? m_opt.precision : (inch ? 5 : 4); }
+    double lastDigitMm(bool inch) const
+    {
+        return std::pow(10.0, -decimals(inch)) * (inch ? util::kMmPerInch : 1.0);
+    }
     // A coordinate in the program's units at block b, as written [units].
     std::string number(double mm, bool inch) const
     {
-        const int decimals = m_opt.precision >= 0 ? m_opt.precision : (inch ? 5 : 4);
-        return util::fixedDecimals(inch ? mm / util::kMmPerInch : mm, decimals, true);
+        return util::fixedDecimals(inch ? mm / util::kMmPerInch : mm, decimals(inch), true);
     }
     std::string axes(const Vec3& p, std::uint32_t block) const
     {
@@ -127,8 +132,7 @@ bool Writer::writeSpline(const fitting::PathSegment& seg, std::uint32_t block)
     const bool inch = m_program.blocks[block].flags & gcode::kInchUnits;
     if (m_opt.dialect == GcodeDialect::LinuxCnc) {
         // G5.1 has no Z: a spline that moves in Z keeps its original G1 blocks.
-        const double zTol = 0.5 * std::pow(10.0, -(m_opt.precision >= 0 ? m_opt.precision : (inch ? 5 : 4))) *
-                            (inch ? util::kMmPerInch : 1.0);
+        const double zTol = 0.5 * lastDigitMm(inch);
         for (const auto& q : sp.controlPoints)
             if (std::abs(q.z() - sp.controlPoints.front().z()) > zTol)
                 return false;
@@ -161,8 +165,7 @@ bool Writer::writeNurbs(const geometry::QuadraticBSpline& sp, double feed, std::
     // unit. A parameter change by a constant factor leaves the curve as it is, so where a
     // short span (a corner blend) would collapse at the written precision the knots are
     // stretched, up to five integer digits.
-    const int decimals = m_opt.precision >= 0 ? m_opt.precision : (inch ? 5 : 4);
-    const double unit = std::pow(10.0, -decimals) * (inch ? util::kMmPerInch : 1.0);
+    const double unit = lastDigitMm(inch);
     double shortest = std::numeric_limits<double>::infinity();
     for (std::size_t i = 1; i < sp.knots.size(); ++i)
         if (sp.knots[i] > sp.knots[i - 1])
