@@ -135,6 +135,11 @@ FileOutcome processFile(const FileJob& job, const pipeline::PipelineOptions& opt
         outSummary.blocks = rendered.blocks;
         outSummary.zFallbackSplines = rendered.zFallbackSplines;
         outSummary.knotFallbackSplines = rendered.knotFallbackSplines;
+        outSummary.splinesAsLines = rendered.splinesAsLines;
+        if (rendered.splinesAsLines > 0)
+            o.err += "splinepost: warning: " + std::to_string(rendered.splinesAsLines) +
+                     " splines read from the program are written as G1 blocks within half the "
+                     "tolerance (the format has no curve for them)\n";
         if (rendered.zFallbackSplines > 0)
             o.err += "splinepost: warning: " + std::to_string(rendered.zFallbackSplines) +
                      " splines move in Z; LinuxCNC's G5.1 is XY only, so they keep their G1 blocks\n";

@@ -8,6 +8,7 @@ add_library(splinepost_core STATIC
   geometry/polynomial.cpp
   geometry/quadratic_bezier.cpp
   geometry/quadratic_bspline.cpp
+  geometry/nurbs.cpp
   geometry/douglas_peucker.cpp
   gcode/line_parser.cpp
   gcode/reader.cpp

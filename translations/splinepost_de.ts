@@ -72,6 +72,11 @@
     </message>
     <message>
         <location line="+2"/>
+        <source>%1 splines of the program are written as G1 blocks (the format has no curve for them)</source>
+        <translation>%1 Splines des Programms werden als G1-Sätze geschrieben (das Format kennt für sie keine Kurve)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>%1 bytes (input %2)</source>
         <translation>%1 Bytes (Eingabe %2)</translation>
     </message>

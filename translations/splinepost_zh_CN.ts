@@ -72,6 +72,11 @@
     </message>
     <message>
         <location line="+2"/>
+        <source>%1 splines of the program are written as G1 blocks (the format has no curve for them)</source>
+        <translation>程序中的 %1 条样条以 G1 程序段写出（该格式没有对应的曲线）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>%1 bytes (input %2)</source>
         <translation>%1 字节（输入 %2）</translation>
     </message>

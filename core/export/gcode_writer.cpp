@@ -67,21 +67,45 @@ private:
         m_out.text += s;
         m_out.text += '\n';
     }
+    // A block of a G06.2 or G5.2 curve: all but the closing one carry no motion of their own.
+    bool curveBlock(const Block& blk) const
+    {
+        return blk.kind == BlockKind::Motion &&
+               (blk.motion < 0 ||
+                m_program.motions[static_cast<std::size_t>(blk.motion)].type == MotionType::Nurbs);
+    }
     void writeOriginal(std::size_t b)
     {
         const Block& blk = m_program.blocks[b];
-        if (m_modalLost && blk.kind == BlockKind::Motion && !(blk.flags & gcode::kExplicitMotion)) {
+        std::string prefix;
+        if (m_modalLost && blk.kind == BlockKind::Motion && !(blk.flags & gcode::kExplicitMotion) &&
+            !curveBlock(blk)) {
             // A spline block changed the modal motion: restore the program's own before a
-            // block that relies on it.
+            // block that relies on it (modal.motion: 1 G0, 2 G1, 3 G2, 4 G3; a modal G5.1
+            // line gets its code in front).
             static const char* kModes[] = {"", "G0", "G1", "G2", "G3"};
-            line(kModes[blk.modal.motion]);
+            if (blk.modal.motion >= 1 && blk.modal.motion <= 4)
+                line(kModes[blk.modal.motion]);
+            else if (m_program.motions[static_cast<std::size_t>(blk.motion)].type == MotionType::Quadratic)
+                prefix = "G5.1 ";
         }
         if (blk.kind == BlockKind::Motion || (blk.flags & gcode::kExplicitMotion))
             m_modalLost = false;
-        line(std::string(m_program.blockText(b)));
-        if (blk.kind == BlockKind::Motion && movesAtFeed(static_cast<std::size_t>(blk.motion)))
+        line(prefix + std::string(m_program.blockText(b)));
+        if (blk.kind == BlockKind::Motion &&
+            (blk.motion < 0 || movesAtFeed(static_cast<std::size_t>(blk.motion))))
             ++m_out.motionBlocks;
     }
+    // The blocks of a curve before its closing block wait here until it is known whether the
+    // curve is written anew (they are dropped, the comments among them kept) or as it was.
+    void flushPending(bool keepCurve)
+    {
+        for (std::size_t b : m_pending)
+            if (keepCurve || m_program.blocks[b].kind != BlockKind::Motion)
+                writeOriginal(b);
+        m_pending.clear();
+    }
+    void writeAsLines(const geometry::QuadraticBSpline& sp, double feed, std::uint32_t block);
     // A G1/G2/G3 that moves: what input.motion_blocks counts, so that the block ratio compares
     // like with like.
     bool movesAtFeed(std::size_t mi) const
@@ -124,7 +148,30 @@ private:
     GcodeWriteResult m_out;
     bool m_modalLost = false;
     std::string m_restore;
+    std::vector<std::size_t> m_pending;
 };
+
+// A read spline as G1 blocks: each span cut into n equal parameter steps, where the chord
+// error of a quadratic Bézier over a step of 1/n is |p0 − 2 p1 + p2| / (4 n²).
+void Writer::writeAsLines(const geometry::QuadraticBSpline& sp, double feed, std::uint32_t block)
+{
+    const double allow = 0.5 * m_opt.tolerance;
+    enterAbsolute(block, false);
+    bool first = true;
+    for (const auto& bz : sp.toBezier()) {
+        const double d = (bz.p0 - 2.0 * bz.p1 + bz.p2).norm();
+        const int n = std::max(1, static_cast<int>(std::ceil(std::sqrt(d / (4.0 * allow)))));
+        for (int k = 1; k <= n; ++k) {
+            line("G1 " + axes(bz.point(static_cast<double>(k) / n), block) +
+                 (first ? feedWord(feed, block) : std::string()));
+            first = false;
+            ++m_out.motionBlocks;
+        }
+    }
+    leaveAbsolute();
+    m_modalLost = true;
+    ++m_out.splinesAsLines;
+}
 
 bool Writer::writeSpline(const fitting::PathSegment& seg, std::uint32_t block)
 {
@@ -254,7 +301,10 @@ GcodeWriteResult Writer::run()
         const std::size_t motions = s.lastMotion - s.firstMotion + 1;
         const bool worthIt = !(m_opt.dialect == GcodeDialect::Fanuc && s.type == fitting::SegmentType::BSpline &&
                                m_path.splines[static_cast<std::size_t>(s.spline)].controlPoints.size() + 3 >= motions);
-        if (fitted && worthIt && m_opt.dialect != GcodeDialect::G01)
+        // A spline read from the program is written in the dialect asked for, whatever its
+        // length: as it is read, a G06.2 curve or G5.x block is another controller's code.
+        const bool readSpline = s.type == fitting::SegmentType::BSpline && s.run < 0;
+        if (readSpline || (fitted && worthIt && m_opt.dialect != GcodeDialect::G01))
             segmentAt[s.firstMotion] = static_cast<std::int32_t>(si);
     }
     // Fanuc: the first segment of each run, when one curve for the whole run costs fewer
@@ -310,14 +360,21 @@ GcodeWriteResult Writer::run()
                 header();
         }
         if (blk.kind == BlockKind::Motion) {
-            const std::size_t mi = static_cast<std::size_t>(blk.motion);
-            if (skipping && mi < skipUntilMotion)
+            if (blk.motion < 0) {
+                m_pending.push_back(b);
                 continue;
+            }
+            const std::size_t mi = static_cast<std::size_t>(blk.motion);
+            if (skipping && mi < skipUntilMotion) {
+                flushPending(false);
+                continue;
+            }
             skipping = false;
             if (runAt[mi] >= 0) {
                 const std::size_t r0 = static_cast<std::size_t>(runAt[mi]);
                 const std::size_t r1 = runLast[r0];
                 if (writeNurbs(runCurve(r0, r1), m_path.segments[r0].feed, static_cast<std::uint32_t>(b))) {
+                    flushPending(false);
                     skipping = true;
                     skipUntilMotion = m_path.segments[r1].lastMotion + 1;
                     continue;
@@ -328,7 +385,16 @@ GcodeWriteResult Writer::run()
             if (si >= 0) {
                 const auto& seg = m_path.segments[static_cast<std::size_t>(si)];
                 bool written = true;
-                if (seg.type == fitting::SegmentType::BSpline) {
+                if (seg.type == fitting::SegmentType::BSpline && seg.run < 0) {
+                    // Read from the program: G06.2 in Fanuc, G5.1 in LinuxCNC where it is flat,
+                    // G1 blocks otherwise.
+                    written = m_opt.dialect != GcodeDialect::G01 &&
+                              writeSpline(seg, static_cast<std::uint32_t>(b));
+                    if (!written)
+                        writeAsLines(m_path.splines[static_cast<std::size_t>(seg.spline)], seg.feed,
+                                     static_cast<std::uint32_t>(b));
+                    written = true;
+                } else if (seg.type == fitting::SegmentType::BSpline) {
                     // One G5.1 per span: where that is more blocks than the G1 it replaces
                     // (blended corners cost a span each), the G1 blocks stay.
                     const bool longer =
@@ -342,6 +408,7 @@ GcodeWriteResult Writer::run()
                     writeLine(seg, static_cast<std::uint32_t>(b));
                 }
                 if (written) {
+                    flushPending(false);
                     skipping = true;
                     skipUntilMotion = seg.lastMotion + 1;
                     continue;
@@ -357,11 +424,16 @@ GcodeWriteResult Writer::run()
                     ++m_out.motionBlocks;
                 continue;
             }
+        } else if (!m_pending.empty()) {
+            m_pending.push_back(b); // inside a curve
+            continue;
         } else if (skipping && blk.kind == BlockKind::Empty) {
             continue; // blank lines inside a fitted run carry nothing
         }
+        flushPending(true);
         writeOriginal(b);
     }
+    flushPending(true);
     header();
     return std::move(m_out);
 }

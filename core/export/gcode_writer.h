@@ -19,6 +19,9 @@ struct GcodeWriteOptions {
     GcodeDialect dialect = GcodeDialect::Fanuc;
     int precision = -1;        ///< decimals; −1: 4 in mm, 5 in inch programs
     std::string headerComment; ///< text of the comment recording version, tolerance, machine
+    /// A spline read from the program that the dialect cannot carry (a curve with Z in
+    /// LinuxCNC, any curve in G01) is written as G1 blocks within half of this [mm].
+    double tolerance = 0.01;
 };
 
 struct GcodeWriteResult {
@@ -26,6 +29,7 @@ struct GcodeWriteResult {
     std::size_t motionBlocks = 0;    ///< motion blocks written (every block of a G06.2 curve)
     std::size_t zFallbackSplines = 0; ///< LinuxCNC: splines with Z motion written as their G1s
     std::size_t knotFallbackSplines = 0; ///< Fanuc: splines whose knots collapse at the precision
+    std::size_t splinesAsLines = 0;      ///< splines read from the program written as G1 blocks
 };
 
 /// Rewrites `program` with the fitted `path` in `dialect`. Output units follow the input's

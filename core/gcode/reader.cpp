@@ -1,6 +1,7 @@
 #include "core/gcode/reader.h"
 
 #include "core/gcode/line_parser.h"
+#include "core/geometry/nurbs.h"
 #include "core/util/file_io.h"
 #include "core/util/tolerances.h"
 
@@ -105,14 +106,26 @@ private:
     bool arcMotion(Block& block, int code, const Vec3& target);
     bool quadraticBlock(Block& block, const Vec3& target);
     bool nurbsBlock(Block& block, bool first);
+    bool linuxNurbsBlock(Block& block, int code, std::uint32_t column);
+    bool addSplineCurve(Block& block, const geometry::NurbsCurve& curve, const char* code,
+                        std::uint32_t column);
     struct NurbsInProgress {
         bool active = false;
         int order = 0;
         std::vector<double> knots;
         std::vector<Vec3> cps;
+        std::vector<double> weights;
         std::uint32_t firstBlock = 0;
+        std::uint32_t startLine = 0;
         std::size_t closing = 0; ///< knot-only blocks seen
     } m_nurbs;
+    struct LinuxNurbsInProgress {
+        bool active = false;
+        int order = 3;
+        std::vector<Vec3> cps;
+        std::vector<double> weights;
+        std::uint32_t startLine = 0;
+    } m_g52;
     Vec3 axisTarget(bool absolute) const;
 
     Program& m_program;
@@ -127,7 +140,7 @@ private:
     bool m_cancelled = false;
     bool m_unitsSeen = false;
     bool m_warnedNoFeed = false, m_warnedHome = false, m_warnedMachine = false,
-         m_warnedExtraAxes = false, m_warnedComp = false;
+         m_warnedExtraAxes = false, m_warnedComp = false, m_warnedSplineApprox = false;
 };
 
 Vec3 Reader::axisTarget(bool absolute) const
@@ -273,9 +286,9 @@ bool Reader::quadraticBlock(Block& block, const Vec3& target)
 
 bool Reader::nurbsBlock(Block& block, bool first)
 {
-    // Fanuc G06.2: the first block carries P (order), a knot and the first control point, which
-    // must be the current position; each further block a knot and a control point; P knot-only
-    // blocks close the curve. Read here: quadratic (P3), non-rational (R1 or absent).
+    // Fanuc G06.2: the first block carries P (order, default 4), a knot and the first control
+    // point, which must be the current position; each further block a knot and a control
+    // point; P knot-only blocks close the curve. R is a control point's weight (default 1).
     const std::uint32_t col = m_words.gCount > 0 ? m_words.gColumns[0] : 1;
     if (first) {
         if (m_nurbs.active) {
@@ -285,21 +298,19 @@ bool Reader::nurbsBlock(Block& block, bool first)
         m_nurbs = NurbsInProgress{};
         m_nurbs.active = true;
         const double order = m_words.has('P') ? m_words.get('P') : 4.0;
-        m_nurbs.order = std::abs(order) < 100.0 ? static_cast<int>(std::lround(order)) : -1;
+        m_nurbs.order = std::abs(order) < 100.0 && std::abs(order - std::round(order)) < 1e-9
+                            ? static_cast<int>(std::lround(order))
+                            : -1;
         m_nurbs.firstBlock = static_cast<std::uint32_t>(m_program.blocks.size());
-        if (m_nurbs.order != 3) {
+        m_nurbs.startLine = m_line;
+        if (m_nurbs.order < 2 || m_nurbs.order > 10) {
             error(m_words.has('P') ? m_words.col('P') : col,
-                  "only quadratic G06.2 curves (P3) are read so far");
+                  "G06.2 order P must be an integer from 2 to 10");
             m_nurbs.active = false;
             return false;
         }
     } else if (!m_nurbs.active) {
         error(col, "G06.2 block outside a curve");
-        return false;
-    }
-    if (m_words.has('R') && std::abs(m_words.get('R') - 1.0) > 1e-12) {
-        error(m_words.col('R'), "rational G06.2 curves (weights other than 1) are not read yet");
-        m_nurbs.active = false;
         return false;
     }
     if (!m_words.has('K')) {
@@ -322,6 +333,12 @@ bool Reader::nurbsBlock(Block& block, bool first)
             m_nurbs.active = false;
             return false;
         }
+        const double w = m_words.has('R') ? m_words.get('R') : 1.0;
+        if (!(w > 0.0) || w > 1e6) {
+            error(m_words.col('R'), "G06.2 weight R must be positive (up to 1000000)");
+            m_nurbs.active = false;
+            return false;
+        }
         const Vec3 p = axisTarget(true);
         if (first && (p - m_state.position).norm() > 1e-3) {
             error(m_words.col(m_words.has('X') ? 'X' : m_words.has('Y') ? 'Y' : 'Z'),
@@ -330,29 +347,125 @@ bool Reader::nurbsBlock(Block& block, bool first)
             return false;
         }
         m_nurbs.cps.push_back(first ? m_state.position : p);
+        m_nurbs.weights.push_back(w);
         // Control points are not positions the tool passes through; the motion is recorded
         // when the curve closes.
         return true;
+    }
+    if (first) {
+        error(col, "the G06.2 block needs the first control point (the current position)");
+        m_nurbs.active = false;
+        return false;
     }
     ++m_nurbs.closing;
     if (m_nurbs.closing < static_cast<std::size_t>(m_nurbs.order))
         return true;
     // Closed: check and record.
     m_nurbs.active = false;
-    if (m_nurbs.cps.size() < 3 || m_nurbs.knots.size() != m_nurbs.cps.size() + 3) {
-        error(m_words.col('K'), "G06.2 curve needs at least 3 control points and 3 more knots");
+    geometry::NurbsCurve curve;
+    curve.order = m_nurbs.order;
+    curve.knots = std::move(m_nurbs.knots);
+    curve.controlPoints = std::move(m_nurbs.cps);
+    curve.weights = std::move(m_nurbs.weights);
+    return addSplineCurve(block, curve, "G06.2", m_words.col('K'));
+}
+
+bool Reader::linuxNurbsBlock(Block& block, int code, std::uint32_t column)
+{
+    // LinuxCNC G5.2 … G5.3: the current position is the first control point (weight 1, or the
+    // P of a G5.2 line without axes); each line adds a control point X Y with its weight P; L
+    // sets the order (default 3). The knots are LinuxCNC's own: uniform and clamped. What the
+    // interpreter of LinuxCNC 2.9 does and is followed here: L changes the order only above 3,
+    // every added control point needs P, the current position moves only at G5.3 (so G91
+    // control points are offsets from where the curve starts), and G5.3 ends the motion mode.
+    block.kind = BlockKind::Motion;
+    if (code == 53) {
+        if (!m_g52.active) {
+            error(column, "G5.3 without a G5.2 curve to close");
+            return false;
+        }
+        m_g52.active = false;
+        if (m_words.has('X') || m_words.has('Y') || m_words.has('Z')) {
+            error(m_words.col(m_words.has('X') ? 'X' : m_words.has('Y') ? 'Y' : 'Z'),
+                  "G5.3 takes no axis words");
+            return false;
+        }
+        geometry::NurbsCurve curve;
+        curve.order = m_g52.order;
+        curve.knots = geometry::uniformClampedKnots(m_g52.cps.size(), m_g52.order);
+        curve.controlPoints = std::move(m_g52.cps);
+        curve.weights = std::move(m_g52.weights);
+        return addSplineCurve(block, curve, "G5.2", column);
+    }
+    const std::uint32_t col = column > 0 ? column : 1;
+    if (code == 52) {
+        if (m_g52.active) {
+            error(column, "G5.2 inside an unfinished G5.2 curve (close it with G5.3 first)");
+            m_g52.active = false;
+            return false;
+        }
+        if (m_state.plane != Plane::XY) {
+            error(column, "G5.2 needs the XY plane (G17)");
+            return false;
+        }
+        m_g52 = LinuxNurbsInProgress{};
+        m_g52.active = true;
+        m_g52.startLine = m_line;
+        m_g52.cps.push_back(m_state.position);
+        m_g52.weights.push_back(1.0);
+    }
+    auto fail = [&](char word, const std::string& message) {
+        error(m_words.has(word) ? m_words.col(word) : col, message);
+        m_g52.active = false;
+        return false;
+    };
+    if (m_words.has('Z'))
+        return fail('Z', "G5.2 has no Z motion");
+    if (m_words.has('L')) {
+        const double l = m_words.get('L');
+        if (!(l >= 1.0 && l <= 10.0) || std::abs(l - std::round(l)) > 1e-9)
+            return fail('L', "G5.2 order L must be an integer from 1 to 10");
+        m_g52.order = std::max(3, static_cast<int>(std::lround(l)));
+    }
+    const bool hasP = m_words.has('P');
+    const double w = hasP ? m_words.get('P') : 1.0;
+    if (hasP && (!(w > 0.0) || w > 1e6))
+        return fail('P', "G5.2 weight P must be positive (up to 1000000)");
+    if (m_words.has('X') || m_words.has('Y')) {
+        if (!m_words.has('X') || !m_words.has('Y'))
+            return fail(m_words.has('X') ? 'X' : 'Y', "a G5.2 control point needs both X and Y");
+        if (code != 52 && !hasP)
+            return fail('X', "a G5.2 control point needs its weight P");
+        m_g52.cps.push_back(axisTarget(m_state.absolute));
+        m_g52.weights.push_back(w);
+    } else if (hasP) {
+        if (code != 52)
+            return fail('P', "G5.2 weight P without a control point");
+        m_g52.weights.front() = w;
+    }
+    return true;
+}
+
+bool Reader::addSplineCurve(Block& block, const geometry::NurbsCurve& curve, const char* code,
+                            std::uint32_t column)
+{
+    const std::string problem = curve.problem();
+    if (!problem.empty()) {
+        error(column, std::string(code) + " curve: " + problem);
         return false;
     }
-    SplineData sd;
-    sd.knots = m_nurbs.knots;
-    sd.controlPoints = m_nurbs.cps;
-    // Clamp the ends as the controller does (first and last P knots equal).
-    if (sd.knots[0] != sd.knots[2] || sd.knots[sd.knots.size() - 1] != sd.knots[sd.knots.size() - 3]) {
-        error(m_words.col('K'), "G06.2 curve is not clamped (first and last 3 knots must be equal)");
+    geometry::QuadraticApproximation q = geometry::toQuadratic(curve, util::kSplineReadApproxMm);
+    if (!q.complete) {
+        error(column, std::string(code) + " curve needs more than a million quadratic spans "
+                                          "within 0.00002 mm; not read");
         return false;
     }
-    const Vec3 end = sd.controlPoints.back();
-    m_program.splines.push_back(std::move(sd));
+    if (!q.exact)
+        warnOnce(m_warnedSplineApprox, column,
+                 std::string(code) + " curves of order other than 3 or with weights are read as "
+                 "quadratic B-splines within 0.00002 mm of the programmed curve");
+    const Vec3 end = curve.controlPoints.back();
+    m_program.splines.push_back(std::move(q.spline));
     m_state.motion = -1; // after the curve, axis words need a motion code again
     return addMotion(block, MotionType::Nurbs, end,
                      static_cast<std::int32_t>(m_program.splines.size() - 1));
@@ -376,7 +489,7 @@ bool Reader::executeLine(Block& block)
                            " (" + what + ") is not supported");
         };
         switch (g) {
-        case 0: case 10: case 20: case 30: case 51: case 62: // G0-G3, G5.1, G06.2
+        case 0: case 10: case 20: case 30: case 51: case 52: case 53: case 62: // G0-G3, G5.1-G5.3, G06.2
             if (motionCode >= 0) {
                 error(col, "two motion codes on one line");
                 break;
@@ -416,7 +529,7 @@ bool Reader::executeLine(Block& block)
         case 610: case 611: case 640: otherCodes = true; break;
         case 800: m_state.motion = -1; otherCodes = true; break;
         case 960: case 970: case 980: case 990: otherCodes = true; break;
-        case 50: case 52: case 53: unsupported("cubic or NURBS spline in the G5 family"); break;
+        case 50: unsupported("cubic spline G5"); break;
         case 330: case 331: case 760: unsupported("spindle-synchronised motion"); break;
         case 382: case 383: case 384: case 385: unsupported("probing"); break;
         case 730: case 810: case 820: case 830: case 840: case 850: case 860: case 870:
@@ -524,6 +637,20 @@ bool Reader::executeLine(Block& block)
         return true;
     }
 
+    if (m_nurbs.active && motionCode >= 0 && motionCode != 62) {
+        error(motionColumn, "motion code inside an unfinished G06.2 curve (it needs its closing knots)");
+        m_nurbs.active = false;
+        return false;
+    }
+    if (m_g52.active || motionCode == 52 || motionCode == 53) {
+        if (m_g52.active && motionCode >= 0 && motionCode != 53) {
+            error(motionColumn, "motion inside a G5.2 curve (close the curve with G5.3 first)");
+            m_g52.active = false;
+            return false;
+        }
+        if (motionCode >= 0 || hasAxes || m_words.has('P') || m_words.has('L'))
+            return linuxNurbsBlock(block, motionCode, motionColumn);
+    }
     if (motionCode >= 0)
         m_state.motion = motionCode;
     if (m_state.motion == 62 && (hasAxes || m_words.has('K')))
@@ -642,8 +769,15 @@ bool Reader::run(const util::ProgressSink* progress, const util::CancelToken* ca
         if (m_errors.size() >= m_options.maxErrors)
             return false;
     }
-    if (m_nurbs.active)
-        error(1, "the program ends inside a G06.2 curve (missing closing knots)");
+    // Reported at the line that opened the curve.
+    if (m_nurbs.active) {
+        m_line = m_nurbs.startLine;
+        error(1, "the program ends inside this G06.2 curve (missing closing knots)");
+    }
+    if (m_g52.active) {
+        m_line = m_g52.startLine;
+        error(1, "the program ends inside this G5.2 curve (missing G5.3)");
+    }
     throttle.report(1.0);
     return m_errors.empty();
 }
@@ -699,6 +833,12 @@ ProgramStats computeStats(const Program& program)
     s.lines = program.blocks.size();
     for (const Dwell& d : program.dwells)
         s.dwellSeconds += d.seconds;
+    // Every block of a G06.2 or G5.2 curve but the closing one: a motion block of no motion.
+    for (const Block& b : program.blocks)
+        if (b.kind == BlockKind::Motion && b.motion < 0) {
+            ++s.splineBlocks;
+            ++s.motionBlocks;
+        }
     for (std::size_t i = 0; i < program.motions.size(); ++i) {
         const Motion& m = program.motions[i];
         const bool moves = (m.end - program.motionStart(i)).norm() > util::kSamePointMm;
@@ -716,12 +856,10 @@ ProgramStats computeStats(const Program& program)
             ++s.splineBlocks;
             ++s.motionBlocks;
             break;
-        case MotionType::Nurbs: {
-            const auto& sd = program.splines[static_cast<std::size_t>(m.arc)];
-            s.splineBlocks += sd.knots.size(); // every block of the curve
-            s.motionBlocks += sd.knots.size();
+        case MotionType::Nurbs: // its closing block; the others below
+            ++s.splineBlocks;
+            ++s.motionBlocks;
             break;
-        }
         default:
             ++s.arcs;
             ++s.motionBlocks; // a full circle has start == end and still moves

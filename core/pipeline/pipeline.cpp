@@ -269,6 +269,7 @@ std::string makeReport(const PipelineResult& r, const PipelineOptions& options,
             j["output"]["blocks"] = output->blocks;
             j["output"]["z_fallback_splines"] = output->zFallbackSplines;
             j["output"]["knot_fallback_splines"] = output->knotFallbackSplines;
+            j["output"]["splines_as_lines"] = output->splinesAsLines;
             j["compression"] = {{"block_ratio", ratio(ps.motionBlocks, output->blocks)},
                                 {"byte_ratio", ratio(r.program.text.size(), output->bytes)}};
         }

@@ -105,6 +105,7 @@ struct OutputSummary {
     std::size_t blocks = 0; ///< motion blocks written (G-code formats)
     std::size_t zFallbackSplines = 0;
     std::size_t knotFallbackSplines = 0;
+    std::size_t splinesAsLines = 0;
     std::size_t peakRssBytes = 0; ///< the process's peak resident memory so far (0: not measured)
 };
 

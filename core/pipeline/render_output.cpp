@@ -80,6 +80,7 @@ RenderedOutput renderOutput(const PipelineResult& result, const PipelineOptions&
                  : format == OutputFormat::LinuxCnc ? exporting::GcodeDialect::LinuxCnc
                                                     : exporting::GcodeDialect::G01;
     go.precision = precision;
+    go.tolerance = options.tolerance;
     char header[256];
     std::snprintf(header, sizeof header,
                   "SplinePost %s, format %s, tolerance %g mm, machine: A %g %g %g mm/s2, F %g mm/min",
@@ -92,6 +93,7 @@ RenderedOutput renderOutput(const PipelineResult& result, const PipelineOptions&
     out.blocks = gw.motionBlocks;
     out.zFallbackSplines = gw.zFallbackSplines;
     out.knotFallbackSplines = gw.knotFallbackSplines;
+    out.splinesAsLines = gw.splinesAsLines;
     return out;
 }
 

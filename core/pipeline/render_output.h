@@ -30,6 +30,7 @@ struct RenderedOutput {
     std::size_t blocks = 0; ///< motion blocks (G-code formats)
     std::size_t zFallbackSplines = 0;
     std::size_t knotFallbackSplines = 0;
+    std::size_t splinesAsLines = 0; ///< splines read from the program written as G1 blocks
 };
 
 /// Renders the run in `format`; `precision` as for optionsForExport.

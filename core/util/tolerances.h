@@ -22,4 +22,10 @@ inline constexpr double kArcRadiusMismatchMm = 0.002;
 /// ... and by more than this fraction of the radius [1].
 inline constexpr double kArcRadiusMismatchRel = 0.001;
 
+/// A spline read from a program that is not a non-rational quadratic (a G06.2 curve of another
+/// order or with weights, a LinuxCNC G5.2 NURBS) is converted to quadratic spans within this
+/// of the programmed curve [mm]: a fifth of the last digit of a 4-decimal mm program, so the
+/// conversion is far below what the program itself resolves.
+inline constexpr double kSplineReadApproxMm = 2e-5;
+
 } // namespace sp::util

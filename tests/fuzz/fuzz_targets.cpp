@@ -2,6 +2,7 @@
 
 #include "core/export/path_json.h"
 #include "core/fitting/fitter.h"
+#include "core/export/gcode_writer.h"
 #include "core/gcode/reader.h"
 #include "core/planning/machine_profile.h"
 
@@ -43,8 +44,17 @@ int gcodeReader(const std::uint8_t* data, std::size_t size)
         fitting::FitOptions fo;
         fo.tolerance = 0.01;
         auto path = fitting::fitProgram(*program, fo);
-        if (path)
+        if (path) {
             check(!(path->stats.maxDeviation > fo.tolerance * (1 + 1e-9)));
+            // And the writers, for every dialect (read curves, kept blocks, modal restores).
+            for (auto d : {exporting::GcodeDialect::Fanuc, exporting::GcodeDialect::LinuxCnc,
+                           exporting::GcodeDialect::G01}) {
+                exporting::GcodeWriteOptions wo;
+                wo.dialect = d;
+                const auto out = exporting::writeGcode(*program, *path, wo);
+                check(!out.text.empty() || program->blocks.empty());
+            }
+        }
     }
     return 0;
 }

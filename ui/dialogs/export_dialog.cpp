@@ -149,6 +149,8 @@ void ExportDialog::showSummary()
         text += QLatin1Char('\n');
         if (o.zFallbackSplines > 0)
             text += tr("%1 splines move in Z and keep their G1 blocks (G5.1 is XY only)").arg(o.zFallbackSplines) + QLatin1Char('\n');
+        if (o.splinesAsLines > 0)
+            text += tr("%1 splines of the program are written as G1 blocks (the format has no curve for them)").arg(o.splinesAsLines) + QLatin1Char('\n');
     }
     text += tr("%1 bytes (input %2)").arg(loc.toString(static_cast<qulonglong>(o.text.size())))
                 .arg(loc.toString(static_cast<qulonglong>(m_rendered->inputBytes)));
