@@ -246,6 +246,11 @@ int runCli()
         QStringLiteral("Blend corners within the corner tolerance so the tool need not stop there "
                        "(on, default), or stop at every corner as the paper does (off)."),
         QStringLiteral("on|off"), QStringLiteral("on"));
+    const QCommandLineOption arcsOption(
+        QStringLiteral("arcs"),
+        QStringLiteral("Fit runs at constant Z by circular arcs and lines too, and keep them where "
+                       "they make fewer elements than splines (on, default), or splines only (off)."),
+        QStringLiteral("on|off"), QStringLiteral("on"));
     const QCommandLineOption cornerTolOption(
         QStringLiteral("corner-tolerance"),
         QStringLiteral("Largest deviation of a corner blend in mm, at most the tolerance. Default: "
@@ -328,7 +333,7 @@ int runCli()
         QStringLiteral("spindle"), QStringLiteral("Mesh input: spindle speed in rpm; 0 writes none. Default: 10000."),
         QStringLiteral("RPM"));
     parser.addOptions({cliOption, outputOption, formatOption, toleranceOption, reportOption,
-                       machineOption, accOption, feedOption, alphaOption, breakOption, methodOption, blendOption, cornerTolOption, periodOption, chordOption,
+                       machineOption, accOption, feedOption, alphaOption, breakOption, methodOption, blendOption, arcsOption, cornerTolOption, periodOption, chordOption,
                        ignoreFeedOption, precisionOption, verifyOption, quietOption, outputDirOption, toolOption,
                        stepoverOption, directionOption, patternOption, meshScaleOption, yUpOption,
                        marginOption, safeOption, meshTolOption, sampleStepOption, cutFeedOption,
@@ -432,6 +437,8 @@ int runCli()
     };
     if (!onOff(blendOption, options.cornerBlend))
         return usageError("--corner-blend needs on or off");
+    if (!onOff(arcsOption, options.arcs))
+        return usageError("--arcs needs on or off");
     if (parser.isSet(cornerTolOption) &&
         !parseNumber(parser.value(cornerTolOption), options.cornerTolerance))
         return usageError("--corner-tolerance needs a number of mm");

@@ -18,6 +18,7 @@ add_library(splinepost_core STATIC
   fitting/deviation.cpp
   fitting/feature_points.cpp
   fitting/span_chain.cpp
+  fitting/arc_chain.cpp
   fitting/corner_blend.cpp
   fitting/fitter.cpp
   planning/machine_profile.cpp

@@ -28,6 +28,7 @@ add_executable(splinepost_core_tests
   core/test_mesh.cpp
   core/test_corner_blend.cpp
   core/test_nurbs.cpp
+  core/test_arc_chain.cpp
 )
 target_link_libraries(splinepost_core_tests PRIVATE splinepost_core splinepost_testgen GTest::gtest
                       splinepost_warnings)

@@ -95,12 +95,12 @@
     <name>sp::ui::FittingPanel</name>
     <message>
         <location filename="../ui/panels/fitting_panel.cpp" line="+28"/>
-        <location line="+128"/>
+        <location line="+135"/>
         <source>Fitting</source>
         <translation>Approximation</translation>
     </message>
     <message>
-        <location line="-121"/>
+        <location line="-128"/>
         <location line="+14"/>
         <source> mm</source>
         <translation> mm</translation>
@@ -159,6 +159,16 @@
         <location line="+3"/>
         <source>Replace corners by blends within the tolerance, so the tool slows down there instead of stopping. Off: stop at every corner, as the paper does (shorter programs).</source>
         <translation>Ecken innerhalb der Toleranz durch Übergänge ersetzen, damit das Werkzeug dort nur verlangsamt statt anzuhalten. Aus: an jeder Ecke anhalten wie im Artikel (kürzere Programme).</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Arcs for flat contours</source>
+        <translation>Bögen für ebene Konturen</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Fit runs at constant Z by arcs and lines too (G2/G3), where they need fewer blocks than splines and their stops cost little time.</source>
+        <translation>Läufe in konstanter Z-Höhe auch mit Bögen und Geraden annähern (G2/G3), wo sie weniger Sätze als Splines brauchen und ihre Halte wenig Zeit kosten.</translation>
     </message>
     <message>
         <location line="+5"/>
@@ -231,7 +241,12 @@
         <translation>Halte</translation>
     </message>
     <message>
-        <location line="+68"/>
+        <location line="+0"/>
+        <source>Arcs</source>
+        <translation>Bögen</translation>
+    </message>
+    <message>
+        <location line="+70"/>
         <source>Reading</source>
         <translation>Lesen</translation>
     </message>
@@ -256,7 +271,7 @@
         <translation>%1 mm</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+17"/>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>

@@ -95,12 +95,12 @@
     <name>sp::ui::FittingPanel</name>
     <message>
         <location filename="../ui/panels/fitting_panel.cpp" line="+28"/>
-        <location line="+128"/>
+        <location line="+135"/>
         <source>Fitting</source>
         <translation>拟合</translation>
     </message>
     <message>
-        <location line="-121"/>
+        <location line="-128"/>
         <location line="+14"/>
         <source> mm</source>
         <translation> 毫米</translation>
@@ -159,6 +159,16 @@
         <location line="+3"/>
         <source>Replace corners by blends within the tolerance, so the tool slows down there instead of stopping. Off: stop at every corner, as the paper does (shorter programs).</source>
         <translation>在公差范围内用过渡曲线替换拐角，使刀具在拐角处减速而不停止。关闭：与论文一样在每个拐角停止（程序更短）。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Arcs for flat contours</source>
+        <translation>平面轮廓使用圆弧</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Fit runs at constant Z by arcs and lines too (G2/G3), where they need fewer blocks than splines and their stops cost little time.</source>
+        <translation>对 Z 恒定的路径段也用圆弧和直线拟合（G2/G3），在其程序段少于样条且停顿耗时很少时采用。</translation>
     </message>
     <message>
         <location line="+5"/>
@@ -231,7 +241,12 @@
         <translation>停止次数</translation>
     </message>
     <message>
-        <location line="+68"/>
+        <location line="+0"/>
+        <source>Arcs</source>
+        <translation>圆弧</translation>
+    </message>
+    <message>
+        <location line="+70"/>
         <source>Reading</source>
         <translation>读取</translation>
     </message>
@@ -256,7 +271,7 @@
         <translation>%1 毫米</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+17"/>
         <source>%1 s</source>
         <translation>%1 秒</translation>
     </message>

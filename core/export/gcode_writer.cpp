@@ -119,6 +119,31 @@ private:
     bool writeSpline(const fitting::PathSegment& seg, std::uint32_t block);
     bool writeNurbs(const geometry::QuadraticBSpline& sp, double feed, std::uint32_t block);
     geometry::QuadraticBSpline runCurve(std::size_t first, std::size_t last) const;
+    // A fitted arc (XY plane): I J from the start as written, so that the controller's centre
+    // has only the rounding of I J in it.
+    void writeArc(const fitting::PathSegment& seg, std::uint32_t block)
+    {
+        const auto& arc = m_path.arcs[static_cast<std::size_t>(seg.arc)];
+        const Block& b = m_program.blocks[block];
+        const bool inch = b.flags & gcode::kInchUnits;
+        enterAbsolute(block, true);
+        if (b.flags & gcode::kArcCentersAbsolute) {
+            line("G91.1");
+            m_restore += "G90.1\n";
+        }
+        const double unit = inch ? util::kMmPerInch : 1.0;
+        const double scale = std::pow(10.0, decimals(inch));
+        const Vec3 off = offsetAt(block);
+        Vec3 start = seg.start - off;
+        for (int a = 0; a < 3; ++a)
+            start[a] = std::round(start[a] / unit * scale) / scale * unit;
+        const Vec3 ij = arc.center - off - start;
+        line(std::string(seg.clockwise ? "G2 " : "G3 ") + axes(seg.end, block) + " I" + number(ij.x(), inch) +
+             " J" + number(ij.y(), inch) + feedWord(seg.feed, block));
+        ++m_out.motionBlocks;
+        leaveAbsolute();
+        m_modalLost = true;
+    }
     void writeLine(const fitting::PathSegment& seg, std::uint32_t block)
     {
         line("G1 " + axes(seg.end, block) + feedWord(seg.feed, block));
@@ -294,6 +319,7 @@ GcodeWriteResult Writer::run()
         const auto& s = m_path.segments[si];
         const auto& m = m_program.motions[s.firstMotion];
         const bool fitted = s.type == fitting::SegmentType::BSpline ||
+                            (s.type == fitting::SegmentType::Arc && s.run >= 0) ||
                             (s.type == fitting::SegmentType::Line && !s.rapid &&
                              m.type == MotionType::Linear && s.lastMotion > s.firstMotion);
         // A G06.2 curve costs its control points plus three closing blocks: where that is more
@@ -318,7 +344,10 @@ GcodeWriteResult Writer::run()
             while (s0.run >= 0 && sj + 1 < m_path.segments.size() &&
                    m_path.segments[sj + 1].run == s0.run)
                 ++sj;
-            if (s0.run >= 0) {
+            bool arcs = false; // a run with fitted arcs keeps them (one curve has no arcs)
+            for (std::size_t k = si; k <= sj; ++k)
+                arcs = arcs || m_path.segments[k].type == fitting::SegmentType::Arc;
+            if (s0.run >= 0 && !arcs) {
                 std::size_t single = 0, combined = 1 + 3; // start point, closing knots
                 for (std::size_t k = si; k <= sj; ++k) {
                     const auto& sg = m_path.segments[k];
@@ -404,6 +433,8 @@ GcodeWriteResult Writer::run()
                     written = !longer && writeSpline(seg, static_cast<std::uint32_t>(b));
                     if (!written && !longer && m_opt.dialect == GcodeDialect::LinuxCnc)
                         ++m_out.zFallbackSplines;
+                } else if (seg.type == fitting::SegmentType::Arc) {
+                    writeArc(seg, static_cast<std::uint32_t>(b));
                 } else {
                     writeLine(seg, static_cast<std::uint32_t>(b));
                 }

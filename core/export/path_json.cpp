@@ -75,7 +75,7 @@ std::string pathToJson(const gcode::Program& program, const fitting::FittedPath&
             break;
         }
         case fitting::SegmentType::Arc: {
-            const auto& arc = program.arcs[static_cast<std::size_t>(s.arc)];
+            const auto& arc = path.arcs[static_cast<std::size_t>(s.arc)];
             j["type"] = "arc";
             j["start"] = point(s.start);
             j["end"] = point(s.end);

@@ -34,6 +34,9 @@ struct FitOptions {
     /// Largest deviation a blend may add at a corner [mm]; 0 = the fitting tolerance. Never
     /// more than the fitting tolerance: the fitted path stays within it everywhere.
     double cornerTolerance = 0.0;
+    /// Runs at constant Z are also fitted by circular arcs and lines (arc_chain.h); the arcs
+    /// are kept where they make fewer elements than the splines (G2/G3 in the XY plane).
+    bool arcs = true;
     /// Also count what a Douglas–Peucker simplifier keeps (FitStats::douglasPeuckerSegments),
     /// the baseline the report compares with. Costs about a quarter of the fitting time.
     bool douglasPeuckerBaseline = true;

@@ -20,7 +20,7 @@ struct PathSegment {
     Vec3 start, end;               ///< [mm]
     double feed = 0.0;             ///< programmed feed [mm/s]; 0 = machine maximum
     std::int32_t spline = -1;      ///< index into FittedPath::splines for BSpline
-    std::int32_t arc = -1;         ///< index into Program::arcs for Arc
+    std::int32_t arc = -1;         ///< index into FittedPath::arcs for Arc
     bool clockwise = false;        ///< for Arc
     std::uint32_t firstMotion = 0; ///< motions covered, inclusive
     std::uint32_t lastMotion = 0;
@@ -56,7 +56,14 @@ struct FitStats {
     /// The joins left as corners, by why: blending off, a reversal (turn > 175°), a plunge or
     /// retract (a line along Z only), or no blend within the corner tolerance.
     std::size_t c0Unblended = 0, c0Reversals = 0, c0Plunges = 0, c0NoBlend = 0;
-    std::size_t c0Joins() const { return c0Unblended + c0Reversals + c0Plunges + c0NoBlend; }
+    /// Joins between arc-chain elements where the direction turns (arcs are not blended).
+    std::size_t c0ArcCorners = 0;
+    std::size_t c0Joins() const
+    {
+        return c0Unblended + c0Reversals + c0Plunges + c0NoBlend + c0ArcCorners;
+    }
+    std::size_t arcs = 0;      ///< circular arcs fitted to planar runs (arc_chain.h)
+    std::size_t arcRuns = 0;   ///< runs written as arcs and lines instead of splines
     double maxDeviation = 0.0;       ///< measured two-sided maximum [mm]
     /// Baseline: segments a 3D Douglas–Peucker simplification of the same runs keeps at the
     /// same tolerance (unfitted G1 blocks count one each, as in `lines`).
@@ -66,12 +73,30 @@ struct FitStats {
 struct FittedPath {
     std::vector<PathSegment> segments;
     std::vector<geometry::QuadraticBSpline> splines;
+    /// Arcs of the path: the program's G2/G3 passed through and the fitted ones.
+    std::vector<gcode::ArcData> arcs;
     std::vector<SplineInfo> splineInfo;
     /// Where the fit broke the runs (§3.1 distance and curvature breaks, tolerance splits) and
     /// the points its splines pass through, for inspection [mm]. One entry per counted point.
     std::vector<Vec3> breakingPoints;
     std::vector<Vec3> featurePoints;
     FitStats stats;
+
+    /// What a fit appended so far, to take a run's splines back (fitter.cpp: a run written as
+    /// arcs instead).
+    struct Mark {
+        std::size_t splines = 0, breakingPoints = 0, featurePoints = 0;
+        FitStats stats;
+    };
+    Mark mark() const { return {splines.size(), breakingPoints.size(), featurePoints.size(), stats}; }
+    void rollBack(const Mark& m)
+    {
+        splines.resize(m.splines);
+        splineInfo.resize(m.splines);
+        breakingPoints.resize(m.breakingPoints);
+        featurePoints.resize(m.featurePoints);
+        stats = m.stats;
+    }
 };
 
 } // namespace sp::fitting

@@ -1,5 +1,6 @@
 #include "core/fitting/fitter.h"
 
+#include "core/fitting/arc_chain.h"
 #include "core/fitting/bspline_interpolation.h"
 #include "core/fitting/corner_blend.h"
 #include "core/fitting/curvature.h"
@@ -606,6 +607,127 @@ std::vector<RunElement> fitPolylineLive(const std::vector<Vec3>& points, const F
 }
 } // namespace
 
+namespace {
+
+// The arcs of a stretch may make the tool stop where the splines would not (arcs are not
+// blended): they are kept only when those extra stops cost at most this fraction of the
+// stretch's machining time, estimated at its feed (a stop from speed v and back costs v/A more
+// than passing at v).
+constexpr double kArcStopBudget = 0.05;
+
+// One stretch of a run: splines, or for a stretch at constant Z arcs and lines where they make
+// fewer elements (each is one block in every dialect, as a span is at best) and their stops
+// stay within kArcStopBudget. Elements are appended with their point indices shifted by
+// `offset`. `feed`: the run's programmed feed [mm/s], 0 for the machine's maximum.
+void fitStretch(const std::vector<Vec3>& pts, std::size_t offset, bool flat, double feed,
+                const FitOptions& options, FittedPath& path, LivePublisher* live,
+                std::vector<RunElement>& elems, std::vector<std::optional<ChainArc>>& arcOf)
+{
+    const FittedPath::Mark mark = path.mark();
+    std::vector<RunElement> fitted = fitPolylineLive(pts, options, path, live);
+    if (flat && pts.size() >= 3) {
+        ArcChainResult ac = fitArcChain(pts, 0, pts.size() - 1, options.tolerance);
+        std::size_t splineCost = 0;
+        for (const RunElement& el : fitted)
+            splineCost += el.spline ? path.splines[static_cast<std::size_t>(el.splineIndex)].spanCount() : 1;
+        std::size_t arcStops = 0;
+        for (std::size_t k = 1; k < ac.elements.size(); ++k) {
+            const Vec3 in = endDirection(ac.elements[k - 1], pts);
+            const Vec3 out = startDirection(ac.elements[k], pts);
+            arcStops += std::atan2(in.cross(out).norm(), in.dot(out)) > util::kCornerAngleRad;
+        }
+        const std::size_t splineStops = path.stats.c0Joins() - mark.stats.c0Joins();
+        const double v = feed > 0.0 ? std::min(feed, options.maxFeed) : options.maxFeed;
+        const double a = std::min(options.acceleration.x(), options.acceleration.y());
+        double length = 0.0;
+        for (std::size_t k = 1; k < pts.size(); ++k)
+            length += (pts[k] - pts[k - 1]).norm();
+        const double extraStops = arcStops > splineStops ? static_cast<double>(arcStops - splineStops) : 0.0;
+        const bool stopsAffordable = extraStops * v / a <= kArcStopBudget * length / v;
+        if (ac.elements.size() < splineCost && stopsAffordable) {
+            path.rollBack(mark);
+            FitStats& st = path.stats;
+            ++st.arcRuns;
+            st.maxDeviation = std::max(st.maxDeviation, ac.maxDeviation);
+            for (std::size_t k = 0; k < ac.elements.size(); ++k) {
+                const ChainArc& ce = ac.elements[k];
+                RunElement el;
+                el.first = ce.first + offset;
+                el.last = ce.last + offset;
+                elems.push_back(el);
+                ChainArc shifted = ce;
+                shifted.first += offset;
+                shifted.last += offset;
+                arcOf.push_back(shifted);
+                if (ce.line)
+                    ++st.lines;
+                else
+                    ++st.arcs;
+                if (k == 0)
+                    continue;
+                // Arcs are not blended: the planner stops where the direction turns.
+                const Vec3 in = endDirection(ac.elements[k - 1], pts);
+                const Vec3 out = startDirection(ce, pts);
+                if (std::atan2(in.cross(out).norm(), in.dot(out)) > util::kCornerAngleRad)
+                    ++st.c0ArcCorners;
+                else
+                    ++st.c1Joins;
+            }
+            return;
+        }
+    }
+    for (RunElement el : fitted) {
+        el.first += offset;
+        el.last += offset;
+        elems.push_back(el);
+        arcOf.emplace_back();
+    }
+}
+
+// A run, as splines; or, with arcs on and a 2.5D run (every segment at constant Z or along Z
+// only, as engraving and contour programs are), stretch by stretch, so that each stretch at
+// constant Z can become arcs. The joins between stretches are plunges or retracts meeting a
+// cut, where the tool stops anyway (the plunge rule of the joiner, counted the same way).
+void fitRun(const std::vector<Vec3>& pts, double feed, const FitOptions& options, FittedPath& path,
+            LivePublisher* live, std::vector<RunElement>& elems,
+            std::vector<std::optional<ChainArc>>& arcOf)
+{
+    const std::size_t n = pts.size();
+    auto flatSeg = [&](std::size_t k) { return std::abs(pts[k + 1].z() - pts[k].z()) <= util::kSamePointMm; };
+    bool twoAndAHalf = options.arcs && n >= 3;
+    for (std::size_t k = 0; twoAndAHalf && k + 1 < n; ++k) {
+        const Vec3 d = pts[k + 1] - pts[k];
+        twoAndAHalf = flatSeg(k) || std::hypot(d.x(), d.y()) <= util::kSamePointMm;
+    }
+    auto whole = [&] {
+        elems = fitPolylineLive(pts, options, path, live);
+        arcOf.assign(elems.size(), std::nullopt);
+    };
+    if (!twoAndAHalf)
+        return whole();
+    const FittedPath::Mark mark = path.mark();
+    std::vector<Vec3> sub;
+    for (std::size_t s = 0; s + 1 < n;) {
+        const bool flat = flatSeg(s);
+        std::size_t e = s + 1;
+        while (e + 1 < n && flatSeg(e) == flat)
+            ++e;
+        if (s > 0)
+            ++path.stats.c0Plunges;
+        sub.assign(pts.begin() + static_cast<std::ptrdiff_t>(s), pts.begin() + static_cast<std::ptrdiff_t>(e) + 1);
+        fitStretch(sub, s, flat, feed, options, path, live, elems, arcOf);
+        s = e;
+    }
+    if (path.stats.arcRuns == mark.stats.arcRuns) {
+        // No stretch kept arcs: the run as one, as without arcs (the stretch-wise splines can
+        // differ slightly where the plunge rule would not have cut the run).
+        path.rollBack(mark);
+        whole();
+    }
+}
+
+} // namespace
+
 util::Expected<FittedPath> fitProgram(const gcode::Program& program, const FitOptions& options,
                                       const util::ProgressSink* progress,
                                       const util::CancelToken* cancel, const FitStatsSink* liveStats)
@@ -681,7 +803,8 @@ util::Expected<FittedPath> fitProgram(const gcode::Program& program, const FitOp
                 seg.firstLine = seg.lastLine = lineOf(i);
                 if (m.type == MotionType::ArcCW || m.type == MotionType::ArcCCW) {
                     seg.type = SegmentType::Arc;
-                    seg.arc = m.arc;
+                    seg.arc = static_cast<std::int32_t>(path.arcs.size());
+                    path.arcs.push_back(program.arcs[static_cast<std::size_t>(m.arc)]);
                     seg.clockwise = m.type == MotionType::ArcCW;
                 } else {
                     seg.rapid = m.type == MotionType::Rapid;
@@ -718,12 +841,23 @@ util::Expected<FittedPath> fitProgram(const gcode::Program& program, const FitOp
             if (options.douglasPeuckerBaseline)
                 path.stats.douglasPeuckerSegments +=
                     geometry::douglasPeucker(pts, options.tolerance).size() - 1;
-            const std::vector<RunElement> elems = fitPolylineLive(pts, options, path, &publish);
+            std::vector<RunElement> elems;
+            std::vector<std::optional<ChainArc>> arcOf;
+            fitRun(pts, m.feed, options, path, &publish, elems, arcOf);
             for (std::size_t e = 0; e < elems.size(); ++e) {
                 const RunElement& el = elems[e];
                 PathSegment seg;
                 seg.type = el.spline ? SegmentType::BSpline : SegmentType::Line;
                 seg.spline = el.splineIndex;
+                if (arcOf[e] && !arcOf[e]->line) {
+                    seg.type = SegmentType::Arc;
+                    seg.clockwise = arcOf[e]->clockwise;
+                    seg.arc = static_cast<std::int32_t>(path.arcs.size());
+                    gcode::ArcData ad;
+                    ad.center = arcOf[e]->center;
+                    ad.plane = gcode::Plane::XY;
+                    path.arcs.push_back(ad);
+                }
                 seg.start = pts[el.first];
                 seg.end = pts[el.last];
                 seg.feed = m.feed;

@@ -43,6 +43,7 @@ enum BlockFlag : std::uint8_t {
     kInchUnits = 1u << 3,   ///< G20 in force after this block
     kIncremental = 1u << 4, ///< G91 in force after this block
     kExplicitMotion = 1u << 5, ///< the block writes its motion G code (G0/G1/G2/G3) itself
+    kArcCentersAbsolute = 1u << 6, ///< G90.1 in force after this block (I J K absolute)
 };
 
 /// Modal state after a block, for writers that insert blocks of their own.

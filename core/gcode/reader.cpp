@@ -456,8 +456,8 @@ bool Reader::addSplineCurve(Block& block, const geometry::NurbsCurve& curve, con
     }
     geometry::QuadraticApproximation q = geometry::toQuadratic(curve, util::kSplineReadApproxMm);
     if (!q.complete) {
-        error(column, std::string(code) + " curve needs more than a million quadratic spans "
-                                          "within 0.00002 mm; not read");
+        error(column, std::string(code) + " curve needs more than 256 quadratic spans per "
+                                          "control point within 0.00002 mm; not read");
         return false;
     }
     if (!q.exact)
@@ -763,6 +763,8 @@ bool Reader::run(const util::ProgressSink* progress, const util::CancelToken* ca
             block.flags |= kInchUnits;
         if (!m_state.absolute)
             block.flags |= kIncremental;
+        if (m_state.arcAbsolute)
+            block.flags |= kArcCentersAbsolute;
         block.modal.plane = static_cast<std::uint8_t>(m_state.plane);
         block.modal.motion = static_cast<std::uint8_t>(m_state.motion < 0 ? 0 : m_state.motion / 10 + 1);
         m_program.blocks.push_back(block);

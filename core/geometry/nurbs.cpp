@@ -13,9 +13,12 @@ constexpr int kMaxOrder = 10;
 // Checks per Hermite pair, and how often a piece may be halved.
 constexpr int kChecks = 32;
 constexpr int kMaxDepth = 30;
-// A curve that needs more quadratic spans than this is refused (a bound on time and memory
-// for any input; a real curve needs a few per control point).
-constexpr std::size_t kMaxPieces = std::size_t{1} << 20;
+// A curve that needs more quadratic spans than this many per control point is refused (a
+// bound on time and memory for any input; a real curve needs a few per control point).
+constexpr std::size_t kMaxPiecesPerControlPoint = 256;
+// Below this fraction of the curve's size, double precision cannot tell points apart: the
+// conversion's tolerance is at least that.
+constexpr double kRelativeFloor = 1e-9;
 // Where a knot repeated `order` times lets the curve jump, the two sides must meet [mm].
 constexpr double kJumpMm = 1e-6;
 
@@ -233,6 +236,14 @@ QuadraticApproximation toQuadratic(const NurbsCurve& c, double maxErrorMm)
         return out;
     }
 
+    // Positive weights keep the curve in the hull of its control points.
+    Vec3 lo = c.controlPoints.front(), hi = lo;
+    for (const Vec3& q : c.controlPoints) {
+        lo = lo.cwiseMin(q);
+        hi = hi.cwiseMax(q);
+    }
+    maxErrorMm = std::max(maxErrorMm, kRelativeFloor * (hi - lo).norm());
+    const std::size_t maxPieces = kMaxPiecesPerControlPoint * n;
     std::vector<Piece> pieces;
     double length = 0.0;
     for (std::size_t s = p; s < n; ++s) {
@@ -245,7 +256,7 @@ QuadraticApproximation toQuadratic(const NurbsCurve& c, double maxErrorMm)
         };
         std::vector<Todo> stack{{U[s], U[s + 1], 0}};
         while (!stack.empty()) {
-            if (pieces.size() >= kMaxPieces) {
+            if (pieces.size() >= maxPieces) {
                 out.complete = false;
                 return out;
             }

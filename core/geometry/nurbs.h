@@ -36,14 +36,15 @@ struct QuadraticApproximation {
     QuadraticBSpline spline; ///< the parameter in mm of approximate path length
     bool exact = false;      ///< a non-rational quadratic: the same curve, knots rescaled
     double maxError = 0.0;   ///< the largest parametric distance measured at the checks [mm]
-    bool complete = true;    ///< false: the curve needs more than 2^20 spans (spline unset)
+    bool complete = true;    ///< false: it needs more than 256 spans per control point (spline unset)
 };
 
 /// The curve as a clamped quadratic B-spline. A non-rational quadratic is carried over exactly
 /// (only the knots are shifted and scaled to mm of path length). Any other curve is cut at its
 /// knots into polynomial pieces, and each piece is replaced by two quadratic spans that share
 /// its end points and end tangents (a quadratic Hermite pair), halving the piece until 32
-/// checks along it are within `maxErrorMm` of the curve at the same parameter. Joins where the
+/// checks along it are within `maxErrorMm` (at least 1e-9 of the curve's size, what double
+/// precision resolves) of the curve at the same parameter. Joins where the
 /// curve is C1 (an interior knot repeated fewer than order − 1 times, and every join inside a
 /// piece) are single knots, so the result is C1 there too; at the curve's own corners
 /// (multiplicity ≥ order − 1) it has a double knot.

@@ -25,6 +25,7 @@ fitting::FitOptions PipelineOptions::fitOptions() const
     f.tolerance = tolerance;
     f.method = fitMethod;
     f.cornerBlend = cornerBlend;
+    f.arcs = arcs;
     f.cornerTolerance = cornerTolerance;
     f.alpha = machine.alpha;
     f.acceleration = machine.acceleration;
@@ -223,8 +224,10 @@ std::string makeReport(const PipelineResult& r, const PipelineOptions& options,
         {"splines", fs.splines},
         {"pieces", fs.pieces},
         {"lines", fs.lines},
+        {"arcs", fs.arcs},
+        {"arc_runs", fs.arcRuns},
         {"unfitted_g01", fs.unfittedG01},
-        {"elements", fs.pieces + fs.lines},
+        {"elements", fs.pieces + fs.lines + fs.arcs},
         {"breaking_points", fs.breakingPoints},
         {"breaking_points_by",
          {{"distance", fs.distanceBreaks},
@@ -232,6 +235,7 @@ std::string makeReport(const PipelineResult& r, const PipelineOptions& options,
           {"tolerance_guarantee", fs.guaranteeBreaks}}},
         {"feature_points", fs.featurePoints},
         {"corner_blend", options.cornerBlend},
+        {"arc_fitting", options.arcs},
         {"corner_tolerance_mm", options.cornerTolerance > 0.0 ? options.cornerTolerance : options.tolerance},
         {"c1_joins", fs.c1Joins},
         {"blended_corners", fs.blendedCorners},
@@ -240,13 +244,14 @@ std::string makeReport(const PipelineResult& r, const PipelineOptions& options,
          {{"blending_off", fs.c0Unblended},
           {"reversal", fs.c0Reversals},
           {"plunge", fs.c0Plunges},
-          {"no_blend_within_tolerance", fs.c0NoBlend}}},
+          {"no_blend_within_tolerance", fs.c0NoBlend},
+          {"arc_corner", fs.c0ArcCorners}}},
         {"compression_ratio", ratio(ps.g01Segments, fs.splines)},
         {"piece_compression_ratio", ratio(ps.g01Segments, fs.pieces)},
-        {"element_compression_ratio", ratio(ps.g01Segments, fs.pieces + fs.lines)},
+        {"element_compression_ratio", ratio(ps.g01Segments, fs.pieces + fs.lines + fs.arcs)},
         {"max_deviation_mm", fs.maxDeviation},
         {"douglas_peucker_segments", fs.douglasPeuckerSegments},
-        {"elements_vs_douglas_peucker", ratio(fs.pieces + fs.lines, fs.douglasPeuckerSegments)},
+        {"elements_vs_douglas_peucker", ratio(fs.pieces + fs.lines + fs.arcs, fs.douglasPeuckerSegments)},
         {"seconds", r.fitSeconds},
     };
     j["plan"] = {

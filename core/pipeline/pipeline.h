@@ -24,6 +24,7 @@ struct PipelineOptions {
     double tolerance = 0.01; ///< fitting tolerance [mm]
     fitting::FitMethod fitMethod = fitting::FitMethod::Approximate;
     bool cornerBlend = true;      ///< fitting::FitOptions::cornerBlend
+    bool arcs = true;             ///< fitting::FitOptions::arcs
     double cornerTolerance = 0.0; ///< [mm]; 0 = the tolerance (fitting::FitOptions)
     /// Plan every cutting move at the machine's maximum feed (programs whose F words are
     /// placeholders); otherwise a lower programmed feed bounds the speed of its block.

@@ -78,7 +78,7 @@ double PathPiece::length() const
     return 0.5 * sum;
 }
 
-std::vector<PathPiece> buildPieces(const gcode::Program& program, const fitting::FittedPath& path,
+std::vector<PathPiece> buildPieces(const fitting::FittedPath& path,
                                    const PieceOptions& options)
 {
     std::vector<PathPiece> pieces;
@@ -110,7 +110,7 @@ std::vector<PathPiece> buildPieces(const gcode::Program& program, const fitting:
             }
             break;
         case fitting::SegmentType::Arc: {
-            const gcode::ArcData& arc = program.arcs[static_cast<std::size_t>(seg.arc)];
+            const gcode::ArcData& arc = path.arcs[static_cast<std::size_t>(seg.arc)];
             const gcode::ArcGeometry g = gcode::arcGeometry(arc, seg.start, seg.end, seg.clockwise);
             const int an = g.an;
             base.kind = PathPiece::Kind::Arc;

@@ -5,6 +5,7 @@
 #include "core/fitting/fitted_path.h"
 #include "core/gcode/program.h"
 #include "core/geometry/quadratic_bezier.h"
+#include "core/util/tolerances.h"
 
 #include <vector>
 
@@ -40,7 +41,7 @@ struct PathPiece {
 
 /// Junctions whose tangent directions differ by more than this are corners: the speed must be
 /// zero there under finite acceleration [rad].
-inline constexpr double kCornerAngle = 1e-6;
+inline constexpr double kCornerAngle = util::kCornerAngleRad;
 
 struct PieceOptions {
     double maxFeed = 100.0;   ///< [mm/s]
@@ -49,7 +50,7 @@ struct PieceOptions {
 };
 
 /// The pieces of a fitted path, in order, with their feed caps and the stops between them.
-std::vector<PathPiece> buildPieces(const gcode::Program& program, const fitting::FittedPath& path,
+std::vector<PathPiece> buildPieces(const fitting::FittedPath& path,
                                    const PieceOptions& options);
 
 } // namespace sp::planning

@@ -1004,11 +1004,11 @@ util::Expected<Plan> planPieces(std::vector<PathPiece> pieces, const PlanOptions
     return plan;
 }
 
-util::Expected<Plan> planPath(const gcode::Program& program, const fitting::FittedPath& path,
+util::Expected<Plan> planPath(const gcode::Program& /*program: the path carries all it needs*/, const fitting::FittedPath& path,
                               const PlanOptions& options, const util::ProgressSink* progress,
                               const util::CancelToken* cancel)
 {
-    return planPieces(buildPieces(program, path, options.pieces), options, progress, cancel);
+    return planPieces(buildPieces(path, options.pieces), options, progress, cancel);
 }
 
 } // namespace sp::planning

@@ -22,6 +22,11 @@ inline constexpr double kArcRadiusMismatchMm = 0.002;
 /// ... and by more than this fraction of the radius [1].
 inline constexpr double kArcRadiusMismatchRel = 0.001;
 
+/// Where the direction of the path turns by more than this between two pieces, the planner
+/// stops the tool there (a tangent discontinuity needs an infinite acceleration at any speed);
+/// the fitter counts such joins as corners with the same threshold [rad].
+inline constexpr double kCornerAngleRad = 1e-6;
+
 /// A spline read from a program that is not a non-rational quadratic (a G06.2 curve of another
 /// order or with weights, a LinuxCNC G5.2 NURBS) is converted to quadratic spans within this
 /// of the programmed curve [mm]: a fifth of the last digit of a 4-decimal mm program, so the

@@ -54,11 +54,13 @@ TEST(Corpus, EveryProgramReadsAndFitsWithinTolerance)
                      << " (set SPLINEPOST_TESTDATA to the shared testdata folder)";
     sp::pipeline::PipelineOptions o;
     o.tolerance = 0.01;
-    sp::pipeline::PipelineOptions paper = o; // stops at every corner, as the paper does
+    sp::pipeline::PipelineOptions noArcs = o; // splines only
+    noArcs.arcs = false;
+    sp::pipeline::PipelineOptions paper = noArcs; // and stops at every corner, as the paper does
     paper.cornerBlend = false;
-    std::printf("%-24s %8s %8s %8s %8s %8s %9s %9s %9s %10s %7s %8s %8s %10s %7s\n", "program", "G01",
-                "splines", "pieces", "lines", "DP", "ratio", "piece", "vs DP", "cycle [s]", "stops",
-                "blended", "acc", "unblended", "stops");
+    std::printf("%-24s %8s %8s %8s %8s %6s %8s %9s %9s %9s %10s %7s %8s %8s %10s %7s %10s %7s\n", "program",
+                "G01", "splines", "pieces", "lines", "arcs", "DP", "ratio", "piece", "vs DP", "cycle [s]",
+                "stops", "blended", "acc", "unblended", "stops", "no arcs", "stops");
     for (const auto& path : programs) {
         SCOPED_TRACE(path.string());
         auto r = sp::pipeline::runPipeline(path.string(), o);
@@ -66,6 +68,8 @@ TEST(Corpus, EveryProgramReadsAndFitsWithinTolerance)
                             << (r.error().diagnostics.empty() ? "" : "\n" + r.error().diagnostics[0].format());
         auto u = sp::pipeline::runPipeline(path.string(), paper);
         ASSERT_TRUE(u.ok());
+        auto s = sp::pipeline::runPipeline(path.string(), noArcs);
+        ASSERT_TRUE(s.ok());
         const auto& ps = r->programStats;
         const auto& fs = r->path.stats;
         EXPECT_LE(fs.maxDeviation, o.tolerance);
@@ -94,16 +98,21 @@ TEST(Corpus, EveryProgramReadsAndFitsWithinTolerance)
         }
         EXPECT_EQ(insideRuns, fs.c0Joins());
         EXPECT_LE(fs.c0NoBlend, (fs.c1Joins + fs.blendedCorners + fs.c0Joins()) / 100);
-        EXPECT_LE(r->plan.stops, u->plan.stops);
-        EXPECT_LE(r->plan.feedTime, u->plan.feedTime * (1 + 1e-9));
-        std::printf("%-24s %8zu %8zu %8zu %8zu %8zu %9.2f %9.2f %9.3f %10.2f %7zu %8zu %8.4f %10.2f %7zu\n",
+        // Blends never add a stop or time (splines only, with and without them) ...
+        EXPECT_LE(s->plan.stops, u->plan.stops);
+        EXPECT_LE(s->plan.feedTime, u->plan.feedTime * (1 + 1e-9));
+        // ... and arcs, which are not blended, are kept only where their stops cost at most 5%
+        // of a stretch's time (estimated; fitter.cpp): the whole program within that too.
+        EXPECT_LE(r->plan.feedTime, s->plan.feedTime * 1.05);
+        EXPECT_LE(fs.pieces + fs.lines + fs.arcs, s->path.stats.pieces + s->path.stats.lines);
+        std::printf("%-24s %8zu %8zu %8zu %8zu %6zu %8zu %9.2f %9.2f %9.3f %10.2f %7zu %8zu %8.4f %10.2f %7zu %10.2f %7zu\n",
                     path.filename().string().c_str(), ps.g01Segments, fs.splines, fs.pieces, fs.lines,
-                    fs.douglasPeuckerSegments,
+                    fs.arcs, fs.douglasPeuckerSegments,
                     fs.splines ? double(ps.g01Segments) / double(fs.splines) : 0.0,
                     fs.pieces ? double(ps.g01Segments) / double(fs.pieces) : 0.0,
-                    fs.douglasPeuckerSegments ? double(fs.pieces + fs.lines) / double(fs.douglasPeuckerSegments) : 0.0,
+                    fs.douglasPeuckerSegments ? double(fs.pieces + fs.lines + fs.arcs) / double(fs.douglasPeuckerSegments) : 0.0,
                     r->plan.time, r->plan.stops, fs.blendedCorners, r->interpolation.maxAxisAccRatio,
-                    u->plan.time, u->plan.stops);
+                    u->plan.time, u->plan.stops, s->plan.time, s->plan.stops);
     }
 }
 

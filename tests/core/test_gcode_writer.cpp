@@ -46,6 +46,7 @@ Exported exportProgram(const std::string& text, GcodeDialect dialect)
     e.program = std::move(p).value();
     fitting::FitOptions fo;
     fo.tolerance = 0.0099; // room for the 4-decimal rounding of the output, as the pipeline leaves
+    fo.arcs = false;       // the spline writers' tests; arcs have theirs in test_arc_chain.cpp
     e.path = std::move(fitting::fitProgram(e.program, fo).value());
     exporting::GcodeWriteOptions go;
     go.dialect = dialect;

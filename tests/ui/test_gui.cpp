@@ -14,6 +14,7 @@
 #include "ui/views/program_view.h"
 #include "ui/views/toolpath_view.h"
 
+#include <cmath>
 #include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QFile>
@@ -131,6 +132,34 @@ private slots:
         QCOMPARE(number(w.fittingPanel()->statText(QStringLiteral("blendedCorners"))), 0.0);
         QVERIFY(number(w.fittingPanel()->statText(QStringLiteral("stops"))) > stopsBefore);
         QVERIFY(number(w.fittingPanel()->statText(QStringLiteral("cycleTime"))) > timeBefore);
+    }
+
+    void flatContoursBecomeArcsUnlessSwitchedOff()
+    {
+        // An engraved circle at constant Z (300 G1 segments, F300): arcs; switched off: splines.
+        QByteArray text = "G21 G90 G17\nG0 X8 Y0 Z1\nG1 Z-0.5 F300\n";
+        for (int i = 1; i <= 300; ++i) {
+            const double a = i * 3.14159265358979 / 180.0;
+            text += QByteArray("X") + QByteArray::number(8 * std::cos(a), 'f', 4) + " Y" +
+                    QByteArray::number(8 * std::sin(a), 'f', 4) + "\n";
+        }
+        text += "G0 Z1\nM2\n";
+        QTemporaryDir dir;
+        MainWindow w;
+        w.show();
+        QSignalSpy done(&w, &MainWindow::runFinished);
+        w.openFile(writeFile(dir, QStringLiteral("circle.ngc"), text));
+        QVERIFY(waitFor(done));
+        QVERIFY(number(w.fittingPanel()->statText(QStringLiteral("arcs"))) >= 1);
+        QCOMPARE(number(w.fittingPanel()->statText(QStringLiteral("splines"))), 0.0);
+        done.clear();
+        auto* box = w.findChild<QCheckBox*>(QStringLiteral("arcsCheck"));
+        QVERIFY(box && box->isChecked());
+        box->setChecked(false);
+        QVERIFY(waitFor(done));
+        QVERIFY(!w.outcome()->options.arcs);
+        QCOMPARE(number(w.fittingPanel()->statText(QStringLiteral("arcs"))), 0.0);
+        QVERIFY(number(w.fittingPanel()->statText(QStringLiteral("splines"))) >= 1);
     }
 
     void aLongFitCanBeCancelled()

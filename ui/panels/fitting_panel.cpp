@@ -17,7 +17,7 @@ namespace sp::ui {
 namespace {
 const char* const kStatKeys[] = {"g01",           "splines",        "pieces",  "compression",
                                  "pieceCompression", "maxDeviation", "featurePoints",
-                                 "breakingPoints", "blendedCorners", "stops", "cycleTime"};
+                                 "breakingPoints", "blendedCorners", "arcs", "stops", "cycleTime"};
 }
 
 FittingPanel::FittingPanel(QWidget* parent) : QWidget(parent)
@@ -59,6 +59,11 @@ FittingPanel::FittingPanel(QWidget* parent) : QWidget(parent)
     m_cornerBlend->setChecked(true);
     m_cornerBlend->setToolTip(tr("Replace corners by blends within the tolerance, so the tool slows down there instead of stopping. Off: stop at every corner, as the paper does (shorter programs)."));
     form->addRow(QString(), m_cornerBlend);
+    m_arcs = new QCheckBox(tr("Arcs for flat contours"), settings);
+    m_arcs->setObjectName(QStringLiteral("arcsCheck"));
+    m_arcs->setChecked(true);
+    m_arcs->setToolTip(tr("Fit runs at constant Z by arcs and lines too (G2/G3), where they need fewer blocks than splines and their stops cost little time."));
+    form->addRow(QString(), m_arcs);
     layout->addWidget(settings);
 
     auto* buttons = new QHBoxLayout;
@@ -84,8 +89,8 @@ FittingPanel::FittingPanel(QWidget* parent) : QWidget(parent)
     auto* statsForm = new QFormLayout(statsBox);
     const QString names[] = {tr("G01 segments"), tr("Splines"), tr("Pieces"), tr("Compression (G01/splines)"),
                              tr("Compression (G01/pieces)"), tr("Max deviation"), tr("Feature points"),
-                             tr("Breaking points"), tr("Blended corners"), tr("Stops"), tr("Cycle time")};
-    for (int i = 0; i < 11; ++i) {
+                             tr("Breaking points"), tr("Blended corners"), tr("Arcs"), tr("Stops"), tr("Cycle time")};
+    for (int i = 0; i < 12; ++i) {
         auto* value = new QLabel(QStringLiteral("–"), statsBox);
         value->setObjectName(QStringLiteral("stat_") + QLatin1String(kStatKeys[i]));
         value->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -104,6 +109,7 @@ FittingPanel::FittingPanel(QWidget* parent) : QWidget(parent)
     connect(m_breakLength, qOverload<double>(&QDoubleSpinBox::valueChanged), this, changed);
     connect(m_method, qOverload<int>(&QComboBox::currentIndexChanged), this, changed);
     connect(m_cornerBlend, &QCheckBox::toggled, this, changed);
+    connect(m_arcs, &QCheckBox::toggled, this, changed);
     connect(m_run, &QPushButton::clicked, this, &FittingPanel::runRequested);
     connect(m_cancel, &QPushButton::clicked, this, &FittingPanel::cancelRequested);
 }
@@ -127,6 +133,7 @@ void FittingPanel::applyTo(pipeline::PipelineOptions& options) const
     options.tolerance = tolerance();
     options.fitMethod = method();
     options.cornerBlend = m_cornerBlend->isChecked();
+    options.arcs = m_arcs->isChecked();
     options.machine.alpha = alpha();
     options.machine.breakLength = breakLength();
 }
@@ -190,6 +197,7 @@ void FittingPanel::showLiveStats(const fitting::FitStats& s)
     stat(QStringLiteral("featurePoints"))->setText(loc.toString(static_cast<qulonglong>(s.featurePoints)));
     stat(QStringLiteral("breakingPoints"))->setText(loc.toString(static_cast<qulonglong>(s.breakingPoints)));
     stat(QStringLiteral("blendedCorners"))->setText(loc.toString(static_cast<qulonglong>(s.blendedCorners)));
+    stat(QStringLiteral("arcs"))->setText(loc.toString(static_cast<qulonglong>(s.arcs)));
 }
 
 void FittingPanel::showResult(const pipeline::PipelineResult& r)

@@ -54,6 +54,7 @@ private:
     QDoubleSpinBox* m_breakLength;
     QComboBox* m_method;
     QCheckBox* m_cornerBlend;
+    QCheckBox* m_arcs;
     QPushButton* m_run;
     QPushButton* m_cancel;
     QProgressBar* m_progress;

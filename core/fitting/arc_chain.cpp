@@ -1,0 +1,444 @@
+#include "core/fitting/arc_chain.h"
+
+#include "core/util/tolerances.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+namespace sp::fitting {
+
+namespace {
+
+// Arcs larger than this are written as lines (a G2 with centre words of six integer digits is
+// beyond what controllers read, and over a few mm such an arc is a line anyway) [mm].
+constexpr double kMaxRadiusMm = 1e5;
+// The sweep of one arc stays below this, far from a full circle (where the end is the start
+// and a controller reads a full turn) [rad].
+constexpr double kMaxSweep = 1.5 * M_PI;
+// Between neighbouring points an arc turns at most this much, so that the order of the points
+// along it is clear and the bound of arcError() holds [rad].
+constexpr double kMaxStepTurn = 0.5 * M_PI;
+// An element that may turn at its start is taken when it covers more points than the one that
+// continues the previous direction (the span chain asks for 25% more; for arcs that cost 0.7%
+// more elements on the locket outline, which is what arcs are for, and saved stops only at
+// engraving feeds, where a stop costs little).
+constexpr double kFreeGain = 1.0;
+// How many points before the longest element's end the chain tries ending it instead.
+constexpr std::size_t kLookBack = 8;
+// Ends past a failing one that the search for the longest element still tries.
+constexpr std::size_t kProbe = 6;
+
+struct V2 {
+    double x, y;
+};
+V2 xy(const Vec3& p) { return {p.x(), p.y()}; }
+V2 operator-(V2 a, V2 b) { return {a.x - b.x, a.y - b.y}; }
+V2 operator+(V2 a, V2 b) { return {a.x + b.x, a.y + b.y}; }
+V2 operator*(double s, V2 a) { return {s * a.x, s * a.y}; }
+double dot(V2 a, V2 b) { return a.x * b.x + a.y * b.y; }
+double cross(V2 a, V2 b) { return a.x * b.y - a.y * b.x; }
+double norm(V2 a) { return std::hypot(a.x, a.y); }
+V2 left(V2 a) { return {-a.y, a.x}; }
+
+struct Candidate {
+    bool ok = false;
+    ChainArc e;
+    double deviation = 0.0;
+};
+
+class ArcFitter {
+public:
+    ArcFitter(const std::vector<Vec3>& p, double tol) : m_p(p), m_tol(tol)
+    {
+        m_q.reserve(p.size());
+        for (const Vec3& q : p)
+            m_q.push_back(xy(q));
+        m_invLen.resize(p.size(), 0.0);
+        for (std::size_t k = 0; k + 1 < p.size(); ++k) {
+            const double l = norm(m_q[k + 1] - m_q[k]);
+            m_invLen[k] = l > 0.0 ? 1.0 / l : 0.0;
+        }
+    }
+
+    // A line from a to e: every point within the tolerance of it, their projections in order
+    // (then each polyline segment is within the larger distance of its ends from the line's
+    // part between their projections, and that part is covered: both sides hold).
+    Candidate line(std::size_t a, std::size_t e) const
+    {
+        Candidate c;
+        const V2 A = xy(m_p[a]);
+        const V2 d = xy(m_p[e]) - A;
+        const double len = norm(d);
+        if (!(len > util::kSamePointMm))
+            return c;
+        const V2 u = (1.0 / len) * d;
+        double prev = 0.0;
+        for (std::size_t k = a + 1; k < e; ++k) {
+            const V2 r = xy(m_p[k]) - A;
+            const double t = dot(r, u);
+            const double dev = std::abs(cross(u, r));
+            if (dev > m_tol || t < prev || t > len)
+                return c;
+            prev = t;
+            c.deviation = std::max(c.deviation, dev);
+        }
+        c.ok = true;
+        c.e.line = true;
+        c.e.first = a;
+        c.e.last = e;
+        return c;
+    }
+
+    double arcError(std::size_t a, std::size_t e, V2 center, bool clockwise) const
+    {
+        constexpr double kFail = std::numeric_limits<double>::infinity();
+        const double R = norm(m_q[a] - center);
+        if (!(R > 2.0 * m_tol) || R > kMaxRadiusMm)
+            return kFail;
+        const double dir = clockwise ? -1.0 : 1.0;
+        // The sweep is summed from an upper bound of each step's angle, atan(x) ≤ min(x, π/2)
+        // with x = cross/dot, which keeps the sum on the safe side of kMaxSweep.
+        double sweep = 0.0, worst = 0.0;
+        V2 prevR = m_q[a] - center;
+        double prevDev = 0.0;
+        for (std::size_t k = a + 1; k <= e; ++k) {
+            const V2 r = m_q[k] - center;
+            const double cr = dir * cross(prevR, r), dt = dot(prevR, r);
+            if (cr < 0.0 || dt < 0.0) // backwards, or more than a quarter turn
+                return kFail;
+            sweep += cr < dt * (0.5 * M_PI) ? cr / dt : 0.5 * M_PI;
+            if (sweep > kMaxSweep)
+                return kFail;
+            // Radial distance of the vertex, and how far the arc between the two vertices'
+            // angles bulges past their chord's line (R less the centre's distance from it).
+            const double dev = std::abs(std::sqrt(dot(r, r)) - R);
+            const double dLine = std::abs(cross(m_q[k] - m_q[k - 1], center - m_q[k - 1])) * m_invLen[k - 1];
+            worst = std::max({worst, dev, prevDev, std::abs(R - dLine)});
+            if (worst > 3.0 * m_tol)
+                return worst; // enough to know it fails, and by how much roughly
+            prevR = r;
+            prevDev = dev;
+        }
+        return sweep > 0.0 ? worst : kFail;
+    }
+
+    // The arc from a to e about `center`: every point within the tolerance of the circle, the
+    // points in order along the sweep (each step below a quarter turn), and for each pair of
+    // neighbours the arc between their angles within the tolerance of their chord and the chord
+    // of the arc. Both one-sided distances are bounded by the larger of the two vertices'
+    // radial distances and |R − d|, d the centre's distance from the chord's line: along a
+    // chord the distance to the centre is convex (largest at its ends, smallest at most d
+    // away), and the arc between the angles lies between the circle's chord and its tangent
+    // parallel to the polyline chord.
+    Candidate arc(std::size_t a, std::size_t e, V2 center, bool clockwise) const
+    {
+        Candidate c;
+        const double err = arcError(a, e, center, clockwise);
+        if (!(err <= m_tol))
+            return c;
+        c.ok = true;
+        c.deviation = err;
+        c.e.line = false;
+        c.e.center = Vec3(center.x, center.y, m_p[a].z());
+        c.e.clockwise = clockwise;
+        c.e.first = a;
+        c.e.last = e;
+        return c;
+    }
+
+    // Free to turn at a: a line if one fits, else the circle through both ends with its centre
+    // on their bisector placed by least squares on the (linearised) circle equation of the
+    // points between.
+    Candidate free(std::size_t a, std::size_t e) const
+    {
+        Candidate l = line(a, e);
+        if (l.ok || e == a + 1)
+            return l;
+        const V2 A = xy(m_p[a]), E = xy(m_p[e]);
+        const V2 M = 0.5 * (A + E);
+        const double chord = norm(E - A);
+        if (!(chord > util::kSamePointMm))
+            return {};
+        const V2 N = (1.0 / chord) * left(E - A);
+        const double h2 = 0.25 * chord * chord;
+        double sdd = 0.0, sdg = 0.0, far = 0.0;
+        std::size_t farK = a + 1;
+        // The vertices and the chords' middles: the two-sided distance is about both, so the
+        // circle should pass between them, not through the vertices.
+        auto add = [&](V2 q) {
+            const V2 r = q - M;
+            const double d = dot(r, N);
+            const double g = dot(r, r) - h2;
+            sdd += d * d;
+            sdg += d * g;
+        };
+        for (std::size_t k = a; k < e; ++k) {
+            if (k > a) {
+                add(xy(m_p[k]));
+                const double d = std::abs(dot(xy(m_p[k]) - M, N));
+                if (d > far) {
+                    far = d;
+                    farK = k;
+                }
+            }
+            add(0.5 * (xy(m_p[k]) + xy(m_p[k + 1])));
+        }
+        if (!(sdd > 0.0))
+            return {};
+        // The least-squares circle, described by its bulge b: the signed distance of the arc's
+        // middle from the chord's along N (the arc bends to the right, clockwise, for b > 0).
+        const double t = sdg / (2.0 * sdd);
+        const double side = dot(xy(m_p[farK]) - M, N) >= 0.0 ? 1.0 : -1.0;
+        const double b0 = t + side * std::sqrt(h2 + t * t);
+        auto centerOf = [&](double b) {
+            const double R = (h2 + b * b) / (2.0 * std::abs(b));
+            return M + (b - (b > 0.0 ? R : -R)) * N;
+        };
+        auto error = [&](double b) {
+            if (!(std::abs(b) > 1e-12 * chord) || b * side <= 0.0)
+                return std::numeric_limits<double>::infinity();
+            return arcError(a, e, centerOf(b), b > 0.0);
+        };
+        double bestB = b0, bestErr = error(b0);
+        // Searched only where the least-squares circle nearly fits (most ends the longest-
+        // element search tries are far beyond what fits, and cost the search nothing then).
+        if (!(bestErr <= m_tol) && bestErr <= 3.0 * m_tol) {
+            // The points' offsets from the chord change about linearly with b: the circle of
+            // least two-sided error is looked for within twice the tolerance of the
+            // least-squares one (golden-section search).
+            constexpr double kGolden = 0.6180339887498949;
+            double lo = b0 - 2.0 * m_tol, hi = b0 + 2.0 * m_tol;
+            double x1 = hi - kGolden * (hi - lo), x2 = lo + kGolden * (hi - lo);
+            double f1 = error(x1), f2 = error(x2);
+            for (int it = 0; it < 24; ++it) {
+                if (f1 <= f2) {
+                    hi = x2;
+                    x2 = x1;
+                    f2 = f1;
+                    x1 = hi - kGolden * (hi - lo);
+                    f1 = error(x1);
+                } else {
+                    lo = x1;
+                    x1 = x2;
+                    f1 = f2;
+                    x2 = lo + kGolden * (hi - lo);
+                    f2 = error(x2);
+                }
+            }
+            for (auto [x, f] : {std::pair{x1, f1}, std::pair{x2, f2}})
+                if (f < bestErr) {
+                    bestErr = f;
+                    bestB = x;
+                }
+        }
+        return arc(a, e, centerOf(bestB), bestB > 0.0);
+    }
+
+    // Continuing the direction T at a: the circle through a and e tangent to T there (a line
+    // where that circle is too large).
+    Candidate tangent(std::size_t a, std::size_t e, V2 T) const
+    {
+        const V2 A = xy(m_p[a]);
+        const V2 d = xy(m_p[e]) - A;
+        const double dd = dot(d, d);
+        if (!(dd > util::kSamePointMm * util::kSamePointMm) || dot(d, T) <= 0.0)
+            return {};
+        const V2 N = left(T);
+        const double kappa = 2.0 * dot(d, N) / dd; // signed curvature, > 0 turning left
+        if (std::abs(kappa) * kMaxRadiusMm < 1.0) {
+            Candidate l = line(a, e);
+            // Its direction differs from T by at most half the chord over the radius.
+            l.e.tangentToPrevious = l.ok;
+            return l;
+        }
+        Candidate c = arc(a, e, A + (1.0 / kappa) * N, kappa < 0.0);
+        c.e.tangentToPrevious = c.ok;
+        return c;
+    }
+
+    // The longest candidate from a (at most to b): galloping from `guess` points, then
+    // bisection, as the span chain does (feasibility is not monotone in the end point; this
+    // finds a long one, not always the longest).
+    template <class Fit>
+    Candidate longest(std::size_t a, std::size_t b, std::size_t guess, Fit fit) const
+    {
+        Candidate best;
+        std::size_t good = a, bad = b + 1;
+        std::size_t e = std::min(a + std::max<std::size_t>(guess, 1), b);
+        Candidate c = fit(a, e);
+        if (c.ok) {
+            good = e;
+            best = c;
+            for (std::size_t step = std::max<std::size_t>(guess / 4, 1); good < b; step *= 2) {
+                e = std::min(good + step, b);
+                c = fit(a, e);
+                if (!c.ok) {
+                    bad = e;
+                    break;
+                }
+                good = e;
+                best = c;
+            }
+        } else {
+            bad = e;
+            for (std::size_t len = (e - a) / 2; len >= 1; len /= 2) {
+                c = fit(a, a + len);
+                if (c.ok) {
+                    good = a + len;
+                    best = c;
+                    break;
+                }
+                bad = a + len;
+            }
+            if (good == a)
+                return best;
+        }
+        for (;;) {
+            while (bad - good > 1 && bad <= b) {
+                const std::size_t mid = good + (bad - good) / 2;
+                c = fit(a, mid);
+                if (c.ok) {
+                    good = mid;
+                    best = c;
+                } else {
+                    bad = mid;
+                }
+            }
+            // A failure can be local (one point a little off): a few ends past it may fit again.
+            bool more = false;
+            for (std::size_t e2 = bad + 1; e2 <= std::min(b, bad + kProbe) && !more; ++e2) {
+                c = fit(a, e2);
+                if (c.ok) {
+                    good = e2;
+                    best = c;
+                    bad = b + 1;
+                    for (std::size_t step = 1; good < b; step *= 2) {
+                        const std::size_t e3 = std::min(good + step, b);
+                        c = fit(a, e3);
+                        if (!c.ok) {
+                            bad = e3;
+                            break;
+                        }
+                        good = e3;
+                        best = c;
+                    }
+                    more = bad <= b;
+                }
+            }
+            if (!more)
+                return best;
+        }
+    }
+
+private:
+    const std::vector<Vec3>& m_p;
+    const double m_tol;
+    std::vector<V2> m_q;          // the points in XY
+    std::vector<double> m_invLen; // 1 / length of segment k
+};
+
+} // namespace
+
+bool planarRun(const std::vector<Vec3>& p, std::size_t a, std::size_t b)
+{
+    for (std::size_t k = a + 1; k <= b; ++k)
+        if (std::abs(p[k].z() - p[a].z()) > util::kSamePointMm)
+            return false;
+    return true;
+}
+
+namespace {
+Vec3 directionAt(const ChainArc& e, const std::vector<Vec3>& p, const Vec3& at)
+{
+    Vec3 d;
+    if (e.line) {
+        d = p[e.last] - p[e.first];
+    } else {
+        const Vec3 r = at - e.center;
+        d = e.clockwise ? Vec3(r.y(), -r.x(), 0.0) : Vec3(-r.y(), r.x(), 0.0);
+    }
+    d.z() = 0.0;
+    return d.normalized();
+}
+} // namespace
+
+Vec3 startDirection(const ChainArc& e, const std::vector<Vec3>& p) { return directionAt(e, p, p[e.first]); }
+Vec3 endDirection(const ChainArc& e, const std::vector<Vec3>& p) { return directionAt(e, p, p[e.last]); }
+
+ArcChainResult fitArcChain(const std::vector<Vec3>& p, std::size_t a, std::size_t b, double tolerance)
+{
+    ArcChainResult out;
+    ArcFitter fitter(p, tolerance);
+    // The element from `cur` (to at most `to`) as the chain takes it: the tangent one unless
+    // the free one is markedly longer.
+    auto step = [&](std::size_t cur, std::size_t to, bool haveDir, V2 dir, std::size_t guess) {
+        Candidate t;
+        if (haveDir)
+            t = fitter.longest(cur, to, guess, [&](std::size_t s, std::size_t e) {
+                return fitter.tangent(s, e, dir);
+            });
+        const std::size_t tLen = t.ok ? t.e.last - cur : 0;
+        Candidate f = fitter.longest(cur, to, std::max(guess, tLen + 1),
+                                     [&](std::size_t s, std::size_t e) { return fitter.free(s, e); });
+        const std::size_t fLen = f.ok ? f.e.last - cur : 0;
+        Candidate pick = t.ok && static_cast<double>(fLen) <= kFreeGain * static_cast<double>(tLen) ? t : f;
+        if (!pick.ok) {
+            // A single segment is always a line (it moves: duplicates are removed).
+            pick.ok = true;
+            pick.e = ChainArc{};
+            pick.e.line = true;
+            pick.e.first = cur;
+            pick.e.last = cur + 1;
+        }
+        return pick;
+    };
+    auto direction = [&](const ChainArc& e, V2& dir) {
+        const Vec3 d = endDirection(e, p);
+        dir = {d.x(), d.y()};
+        return std::isfinite(dir.x) && std::isfinite(dir.y);
+    };
+    std::size_t cur = a;
+    std::size_t guess = 8;
+    bool haveDir = false;
+    V2 dir{1.0, 0.0};
+    while (cur < b) {
+        Candidate pick = step(cur, b, haveDir, dir, guess);
+        // Ending an element a few points early can let the next reach much further (where a
+        // line meets an arc, the longest first element overshoots the tangent point): of the
+        // last kLookBack ends, the one whose next element reaches furthest.
+        const std::size_t end = pick.e.last;
+        if (end < b) {
+            std::size_t bestReach = 0;
+            Candidate best = pick;
+            for (std::size_t j = end; j + kLookBack >= end && j > cur; --j) {
+                Candidate c = pick;
+                if (j != end) {
+                    c = haveDir ? fitter.tangent(cur, j, dir) : Candidate{};
+                    if (!c.ok)
+                        c = fitter.free(cur, j);
+                }
+                if (!c.ok)
+                    continue;
+                // How far the next element reaches (free to turn: cheaper to find, and what
+                // the choice is about).
+                const std::size_t reach =
+                    fitter.longest(j, b, guess, [&](std::size_t s, std::size_t e) { return fitter.free(s, e); }).e.last;
+                if (reach > bestReach) {
+                    bestReach = reach;
+                    best = c;
+                }
+            }
+            pick = best;
+        }
+        out.elements.push_back(pick.e);
+        out.maxDeviation = std::max(out.maxDeviation, pick.deviation);
+        haveDir = direction(pick.e, dir);
+        guess = pick.e.last - cur;
+        cur = pick.e.last;
+    }
+    return out;
+}
+
+} // namespace sp::fitting
