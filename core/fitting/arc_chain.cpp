@@ -26,7 +26,7 @@ constexpr double kMaxStepTurn = 0.5 * M_PI;
 // engraving feeds, where a stop costs little).
 constexpr double kFreeGain = 1.0;
 // How many points before the longest element's end the chain tries ending it instead.
-constexpr std::size_t kLookBack = 8;
+constexpr std::size_t kLookBack = 4;
 // Ends past a failing one that the search for the longest element still tries.
 constexpr std::size_t kProbe = 6;
 
@@ -212,7 +212,7 @@ public:
             double lo = b0 - 2.0 * m_tol, hi = b0 + 2.0 * m_tol;
             double x1 = hi - kGolden * (hi - lo), x2 = lo + kGolden * (hi - lo);
             double f1 = error(x1), f2 = error(x2);
-            for (int it = 0; it < 24; ++it) {
+            for (int it = 0; it < 12; ++it) {
                 if (f1 <= f2) {
                     hi = x2;
                     x2 = x1;

@@ -456,7 +456,7 @@ bool Reader::addSplineCurve(Block& block, const geometry::NurbsCurve& curve, con
     }
     geometry::QuadraticApproximation q = geometry::toQuadratic(curve, util::kSplineReadApproxMm);
     if (!q.complete) {
-        error(column, std::string(code) + " curve needs more than 256 quadratic spans per "
+        error(column, std::string(code) + " curve needs more than 256 quadratic spans (128 pairs) per "
                                           "control point within 0.00002 mm; not read");
         return false;
     }

@@ -15,7 +15,7 @@ constexpr int kChecks = 32;
 constexpr int kMaxDepth = 30;
 // A curve that needs more quadratic spans than this many per control point is refused (a
 // bound on time and memory for any input; a real curve needs a few per control point).
-constexpr std::size_t kMaxPiecesPerControlPoint = 256;
+constexpr std::size_t kMaxPiecesPerControlPoint = 128;
 // Below this fraction of the curve's size, double precision cannot tell points apart: the
 // conversion's tolerance is at least that.
 constexpr double kRelativeFloor = 1e-9;
@@ -84,6 +84,18 @@ PointAndTangent evalInSpan(const NurbsCurve& c, std::size_t s, double u)
     const Vec3 pt = a.head<3>() / w;
     const Vec3 d = (da.head<3>() - da[3] * pt) / w;
     return {pt, d};
+}
+
+// The curve alone at u with the polynomials of span s (the checks need no derivative).
+Vec3 pointInSpan(const NurbsCurve& c, std::size_t s, double u)
+{
+    const int p = c.order - 1;
+    double N[kMaxOrder + 1];
+    basis(c.knots, s, p, u, N);
+    V4 a = V4::Zero();
+    for (int r = 0; r <= p; ++r)
+        a += N[r] * homogeneous(c, s - static_cast<std::size_t>(p) + static_cast<std::size_t>(r));
+    return a.head<3>() / a[3];
 }
 
 // The non-empty span holding u (the last one at the end).
@@ -193,7 +205,7 @@ std::string NurbsCurve::problem() const
 Vec3 NurbsCurve::point(double u) const
 {
     u = std::clamp(u, knots.front(), knots.back());
-    return evalInSpan(*this, spanOf(*this, u), u).p;
+    return pointInSpan(*this, spanOf(*this, u), u);
 }
 
 std::vector<double> uniformClampedKnots(std::size_t controlPoints, int order)
@@ -223,7 +235,7 @@ QuadraticApproximation toQuadratic(const NurbsCurve& c, double maxErrorMm)
                 continue;
             for (int k = 1; k <= kChecks; ++k) {
                 const double u = U[s] + (U[s + 1] - U[s]) * k / kChecks;
-                const Vec3 q = evalInSpan(c, s, u).p;
+                const Vec3 q = pointInSpan(c, s, u);
                 length += (q - prev).norm();
                 prev = q;
             }
@@ -271,7 +283,7 @@ QuadraticApproximation toQuadratic(const NurbsCurve& c, double maxErrorMm)
                 const double f = static_cast<double>(k) / kChecks;
                 const Vec3 q = h.at(f);
                 if (k < kChecks)
-                    err = std::max(err, (q - evalInSpan(c, s, t.a + (t.b - t.a) * f).p).norm());
+                    err = std::max(err, (q - pointInSpan(c, s, t.a + (t.b - t.a) * f)).norm());
                 chord += (q - prev).norm();
                 prev = q;
             }

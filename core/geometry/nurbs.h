@@ -36,7 +36,7 @@ struct QuadraticApproximation {
     QuadraticBSpline spline; ///< the parameter in mm of approximate path length
     bool exact = false;      ///< a non-rational quadratic: the same curve, knots rescaled
     double maxError = 0.0;   ///< the largest parametric distance measured at the checks [mm]
-    bool complete = true;    ///< false: it needs more than 256 spans per control point (spline unset)
+    bool complete = true;    ///< false: it needs more than 128 pieces per control point (spline unset)
 };
 
 /// The curve as a clamped quadratic B-spline. A non-rational quadratic is carried over exactly

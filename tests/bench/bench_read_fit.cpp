@@ -62,6 +62,26 @@ void BM_Fit(benchmark::State& state)
     state.counters["elements"] = static_cast<double>(elements);
 }
 
+// Fitting a 2D engraving of 200,000 segments with arcs (argument 1) and splines only (0).
+void BM_FitEngraving(benchmark::State& state)
+{
+    static const std::string text = sp::testgen::makeEngravingProgram(200000);
+    auto p = sp::gcode::readProgram(text, {});
+    sp::fitting::FitOptions o;
+    o.douglasPeuckerBaseline = false;
+    o.arcs = state.range(0) != 0;
+    std::size_t points = 0, elements = 0;
+    for (auto _ : state) {
+        auto f = sp::fitting::fitProgram(*p, o);
+        points = f->stats.points;
+        elements = f->stats.pieces + f->stats.lines + f->stats.arcs;
+        benchmark::DoNotOptimize(f->segments.data());
+    }
+    state.counters["points/s"] =
+        benchmark::Counter(static_cast<double>(points), benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["elements"] = static_cast<double>(elements);
+}
+
 // Peak resident memory of one read + fit of the program file, in a fresh child process.
 void BM_PeakMemory(benchmark::State& state)
 {
@@ -99,6 +119,7 @@ void BM_PeakMemory(benchmark::State& state)
 
 BENCHMARK(BM_Read)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_Fit)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_FitEngraving)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_PeakMemory)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 BENCHMARK_MAIN();

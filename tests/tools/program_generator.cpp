@@ -1,7 +1,10 @@
 #include "tests/tools/program_generator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
+#include <vector>
 
 namespace sp::testgen {
 
@@ -80,6 +83,60 @@ std::string makeRasterProgram(std::size_t segments)
         }
     }
     out += "G0 Z10.\nM30\n";
+    return out;
+}
+
+std::string makeEngravingProgram(std::size_t segments)
+{
+    // Contours at constant Z, as a 2D engraving writes them: plunge, contour, retract. Each
+    // contour is a rounded rectangle (lines and quarter circles) or a wavy closed curve,
+    // sampled every 0.2 mm, on a grid of 30 mm cells.
+    std::string out;
+    out.reserve(segments * 28 + 256);
+    out += "(SplinePost benchmark engraving)\nG21 G90 G17\nG0 Z5.\n";
+    constexpr double kStep = 0.2, kPi = 3.14159265358979;
+    std::size_t written = 0;
+    for (std::size_t c = 0; written < segments; ++c) {
+        const double cx = 30.0 * static_cast<double>(c % 20), cy = 30.0 * static_cast<double>(c / 20);
+        std::vector<std::pair<double, double>> pts;
+        if (c % 2 == 0) {
+            const double w = 8.0 + static_cast<double>(c % 5), h = 6.0, r = 2.0 + static_cast<double>(c % 3);
+            auto edge = [&](double x0, double y0, double x1, double y1) {
+                const double len = std::hypot(x1 - x0, y1 - y0);
+                const int n = std::max(1, static_cast<int>(len / kStep));
+                for (int k = 0; k < n; ++k)
+                    pts.emplace_back(x0 + (x1 - x0) * k / n, y0 + (y1 - y0) * k / n);
+            };
+            auto corner = [&](double ox, double oy, double a0) {
+                const int n = std::max(2, static_cast<int>(0.5 * kPi * r / kStep));
+                for (int k = 0; k < n; ++k) {
+                    const double a = a0 + 0.5 * kPi * k / n;
+                    pts.emplace_back(ox + r * std::cos(a), oy + r * std::sin(a));
+                }
+            };
+            edge(-w + r, -h, w - r, -h);
+            corner(w - r, -h + r, -0.5 * kPi);
+            edge(w, -h + r, w, h - r);
+            corner(w - r, h - r, 0.0);
+            edge(w - r, h, -w + r, h);
+            corner(-w + r, h - r, 0.5 * kPi);
+            edge(-w, h - r, -w, -h + r);
+            corner(-w + r, -h + r, kPi);
+        } else {
+            const int n = static_cast<int>(2.0 * kPi * 10.0 / kStep);
+            for (int k = 0; k < n; ++k) {
+                const double a = 2.0 * kPi * k / n;
+                const double r = 9.0 + 1.5 * std::sin(3.0 * a + static_cast<double>(c));
+                pts.emplace_back(r * std::cos(a), r * std::sin(a));
+            }
+        }
+        pts.push_back(pts.front());
+        appendf(out, "G0 X%.4f Y%.4f Z5.\nG1 Z%.1f F400.\n", cx + pts[0].first, cy + pts[0].second, -0.2);
+        for (std::size_t k = 1; k < pts.size() && written < segments; ++k, ++written)
+            appendf(out, "G1 X%.4f Y%.4f Z%.1f\n", cx + pts[k].first, cy + pts[k].second, -0.2);
+        out += "G0 Z5.\n";
+    }
+    out += "M30\n";
     return out;
 }
 

@@ -16,4 +16,8 @@ std::string makeVaseProgram();
 /// 0.5 mm step-over, zig-zag passes of 2000 segments), for throughput benchmarks.
 std::string makeRasterProgram(std::size_t segments);
 
+/// A 2D engraving of `segments` G1 moves: rounded rectangles and wavy closed curves at
+/// constant Z, each plunged into, followed and retracted from (what arcs are for).
+std::string makeEngravingProgram(std::size_t segments);
+
 } // namespace sp::testgen
