@@ -34,6 +34,15 @@ void AppSettings::setMachineProfileJson(const QString& json) { store().setValue(
 
 double AppSettings::tolerance() const { return store().value(QStringLiteral("fit/tolerance"), 0.01).toDouble(); }
 void AppSettings::setTolerance(double mm) { store().setValue(QStringLiteral("fit/tolerance"), mm); }
+QString AppSettings::fitMethod() const
+{
+    return store().value(QStringLiteral("fit/method"), QStringLiteral("approximate")).toString();
+}
+void AppSettings::setFitMethod(const QString& method) { store().setValue(QStringLiteral("fit/method"), method); }
+bool AppSettings::cornerBlend() const { return store().value(QStringLiteral("fit/cornerBlend"), true).toBool(); }
+void AppSettings::setCornerBlend(bool on) { store().setValue(QStringLiteral("fit/cornerBlend"), on); }
+bool AppSettings::arcs() const { return store().value(QStringLiteral("fit/arcs"), true).toBool(); }
+void AppSettings::setArcs(bool on) { store().setValue(QStringLiteral("fit/arcs"), on); }
 
 QString AppSettings::language() const { return store().value(QStringLiteral("ui/language")).toString(); }
 void AppSettings::setLanguage(const QString& code) { store().setValue(QStringLiteral("ui/language"), code); }

@@ -29,6 +29,13 @@ public:
 
     double tolerance() const; ///< [mm]
     void setTolerance(double mm);
+    /// The fitting choices of the fitting panel: "approximate" or "paper", blends, arcs.
+    QString fitMethod() const;
+    void setFitMethod(const QString& method);
+    bool cornerBlend() const;
+    void setCornerBlend(bool on);
+    bool arcs() const;
+    void setArcs(bool on);
 
     /// UI language: "" follows the system locale, else "en", "de", "zh_CN".
     QString language() const;

@@ -59,6 +59,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     m_fitting = new FittingPanel(this);
     m_fitting->setFromProfile(m_profile);
     m_fitting->setTolerance(m_settings.tolerance());
+    m_fitting->setChoices(m_settings.fitMethod(), m_settings.cornerBlend(), m_settings.arcs());
 
     auto* right = new QSplitter(Qt::Vertical, this);
     right->addWidget(m_view);
@@ -291,6 +292,9 @@ void MainWindow::rerun()
     if (m_path.isEmpty())
         return;
     m_settings.setTolerance(m_fitting->tolerance());
+    m_settings.setFitMethod(m_fitting->methodName());
+    m_settings.setCornerBlend(m_fitting->cornerBlend());
+    m_settings.setArcs(m_fitting->arcs());
     m_fitting->setRunning(true);
     m_runner->start(m_path, currentOptions());
 }

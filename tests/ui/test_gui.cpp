@@ -160,6 +160,10 @@ private slots:
         QVERIFY(!w.outcome()->options.arcs);
         QCOMPARE(number(w.fittingPanel()->statText(QStringLiteral("arcs"))), 0.0);
         QVERIFY(number(w.fittingPanel()->statText(QStringLiteral("splines"))) >= 1);
+        // The choice is kept for the next session, as the tolerance is.
+        MainWindow next;
+        QVERIFY(!next.findChild<QCheckBox*>(QStringLiteral("arcsCheck"))->isChecked());
+        QVERIFY(next.findChild<QCheckBox*>(QStringLiteral("cornerBlendCheck"))->isChecked());
     }
 
     void aLongFitCanBeCancelled()

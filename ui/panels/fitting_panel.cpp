@@ -120,6 +120,17 @@ void FittingPanel::setTolerance(double mm)
     const QSignalBlocker block(m_tolerance);
     m_tolerance->setValue(mm);
 }
+QString FittingPanel::methodName() const { return m_method->currentData().toString(); }
+bool FittingPanel::cornerBlend() const { return m_cornerBlend->isChecked(); }
+bool FittingPanel::arcs() const { return m_arcs->isChecked(); }
+void FittingPanel::setChoices(const QString& method, bool cornerBlend, bool arcs)
+{
+    const QSignalBlocker a(m_method), b(m_cornerBlend), c(m_arcs);
+    const int i = m_method->findData(method);
+    m_method->setCurrentIndex(i >= 0 ? i : 0);
+    m_cornerBlend->setChecked(cornerBlend);
+    m_arcs->setChecked(arcs);
+}
 double FittingPanel::alpha() const { return m_alpha->value(); }
 double FittingPanel::breakLength() const { return m_breakLength->value(); }
 fitting::FitMethod FittingPanel::method() const

@@ -24,6 +24,11 @@ public:
 
     double tolerance() const;
     void setTolerance(double mm);
+    /// The method ("approximate" or "paper"), blends and arcs, as the settings keep them.
+    QString methodName() const;
+    bool cornerBlend() const;
+    bool arcs() const;
+    void setChoices(const QString& method, bool cornerBlend, bool arcs);
     double alpha() const;
     double breakLength() const;
     fitting::FitMethod method() const;
