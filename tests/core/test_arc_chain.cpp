@@ -6,7 +6,8 @@
 #include "core/gcode/reader.h"
 #include "core/pipeline/pipeline.h"
 #include "core/pipeline/verify.h"
-#include "fit_checker.h"
+#include "tests/core/fit_checker.h"
+#include "tests/core/plan_checks.h"
 
 #include <gtest/gtest.h>
 
@@ -249,13 +250,5 @@ TEST(ArcFitting, ArcRunsArePlannedWithinTheBounds)
     EXPECT_GT(r->path.stats.arcs, 0u);
     EXPECT_LE(r->interpolation.maxAxisAccRatio, 1.005);
     EXPECT_LE(r->interpolation.maxFeedRatio, 1.0 + 1e-6);
-    std::size_t insideRuns = 0;
-    const auto& P = r->plan.pieces;
-    for (std::size_t i = 1; i < P.size(); ++i) {
-        const auto& a = r->path.segments[P[i - 1].segment];
-        const auto& b = r->path.segments[P[i].segment];
-        if (P[i].stopBefore && a.run >= 0 && a.run == b.run)
-            ++insideRuns;
-    }
-    EXPECT_EQ(insideRuns, r->path.stats.c0Joins());
+    EXPECT_EQ(sp::testing::stopsInsideRuns(*r), r->path.stats.c0Joins());
 }

@@ -6,6 +6,7 @@
 #include "core/pipeline/pipeline.h"
 
 #include "tests/core/fit_checker.h"
+#include "tests/core/plan_checks.h"
 
 #include <gtest/gtest.h>
 
@@ -88,15 +89,7 @@ TEST(Corpus, EveryProgramReadsAndFitsWithinTolerance)
         }
         // The planner stops inside a fitted run only at the joins the fit left as corners, and
         // those are true corners: reversals and plunges, hardly ever a blend that does not fit.
-        std::size_t insideRuns = 0;
-        const auto& P = r->plan.pieces;
-        for (std::size_t i = 1; i < P.size(); ++i) {
-            const auto& a = r->path.segments[P[i - 1].segment];
-            const auto& b = r->path.segments[P[i].segment];
-            if (P[i].stopBefore && a.run >= 0 && a.run == b.run)
-                ++insideRuns;
-        }
-        EXPECT_EQ(insideRuns, fs.c0Joins());
+        EXPECT_EQ(sp::testing::stopsInsideRuns(*r), fs.c0Joins());
         EXPECT_LE(fs.c0NoBlend, (fs.c1Joins + fs.blendedCorners + fs.c0Joins()) / 100);
         // Blends never add a stop or time (splines only, with and without them) ...
         EXPECT_LE(s->plan.stops, u->plan.stops);
