@@ -1,5 +1,6 @@
 #include "core/fitting/arc_chain.h"
 
+#include "core/fitting/longest_search.h"
 #include "core/util/tolerances.h"
 
 #include <algorithm>
@@ -258,78 +259,11 @@ public:
         return c;
     }
 
-    // The longest candidate from a (at most to b): galloping from `guess` points, then
-    // bisection, as the span chain does (feasibility is not monotone in the end point; this
-    // finds a long one, not always the longest).
+    // The longest candidate from a (at most to b), longest_search.h.
     template <class Fit>
     Candidate longest(std::size_t a, std::size_t b, std::size_t guess, Fit fit) const
     {
-        Candidate best;
-        std::size_t good = a, bad = b + 1;
-        std::size_t e = std::min(a + std::max<std::size_t>(guess, 1), b);
-        Candidate c = fit(a, e);
-        if (c.ok) {
-            good = e;
-            best = c;
-            for (std::size_t step = std::max<std::size_t>(guess / 4, 1); good < b; step *= 2) {
-                e = std::min(good + step, b);
-                c = fit(a, e);
-                if (!c.ok) {
-                    bad = e;
-                    break;
-                }
-                good = e;
-                best = c;
-            }
-        } else {
-            bad = e;
-            for (std::size_t len = (e - a) / 2; len >= 1; len /= 2) {
-                c = fit(a, a + len);
-                if (c.ok) {
-                    good = a + len;
-                    best = c;
-                    break;
-                }
-                bad = a + len;
-            }
-            if (good == a)
-                return best;
-        }
-        for (;;) {
-            while (bad - good > 1 && bad <= b) {
-                const std::size_t mid = good + (bad - good) / 2;
-                c = fit(a, mid);
-                if (c.ok) {
-                    good = mid;
-                    best = c;
-                } else {
-                    bad = mid;
-                }
-            }
-            // A failure can be local (one point a little off): a few ends past it may fit again.
-            bool more = false;
-            for (std::size_t e2 = bad + 1; e2 <= std::min(b, bad + kProbe) && !more; ++e2) {
-                c = fit(a, e2);
-                if (c.ok) {
-                    good = e2;
-                    best = c;
-                    bad = b + 1;
-                    for (std::size_t step = 1; good < b; step *= 2) {
-                        const std::size_t e3 = std::min(good + step, b);
-                        c = fit(a, e3);
-                        if (!c.ok) {
-                            bad = e3;
-                            break;
-                        }
-                        good = e3;
-                        best = c;
-                    }
-                    more = bad <= b;
-                }
-            }
-            if (!more)
-                return best;
-        }
+        return longestFeasible(a, b, guess, kProbe, fit);
     }
 
 private:

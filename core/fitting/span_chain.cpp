@@ -2,6 +2,7 @@
 
 #include "core/fitting/corner_blend.h"
 #include "core/fitting/deviation.h"
+#include "core/fitting/longest_search.h"
 
 #include <algorithm>
 #include <cmath>
@@ -140,53 +141,24 @@ public:
         return f;
     }
 
-    // The longest span from a (at most to b) that passes: galloping up from `guess` points
-    // (the previous span's length, since neighbouring spans are alike), or down from it when it
-    // fails, then bisection.
+    // The longest span from a (at most to b) that passes (longest_search.h; no probes, which
+    // cost the span chain fits more than they gain).
     bool longest(std::size_t a, std::size_t b, const Vec3* tangent, std::size_t guess,
                  std::size_t& bestEnd, SpanFit& best)
     {
-        std::size_t good = a, bad = b + 1;
-        std::size_t e = std::min(a + std::max<std::size_t>(guess, 1), b);
-        SpanFit f = fit(a, e, tangent);
-        if (f.ok) {
-            good = e;
-            best = f;
-            for (std::size_t step = std::max<std::size_t>(guess / 4, 1); good < b; step *= 2) {
-                e = std::min(good + step, b);
-                f = fit(a, e, tangent);
-                if (!f.ok) {
-                    bad = e;
-                    break;
-                }
-                good = e;
-                best = f;
-            }
-        } else {
-            bad = e;
-            for (std::size_t len = (e - a) / 2; len >= 1; len /= 2) {
-                f = fit(a, a + len, tangent);
-                if (f.ok) {
-                    good = a + len;
-                    best = f;
-                    break;
-                }
-                bad = a + len;
-            }
-            if (good == a)
-                return false;
-        }
-        while (bad - good > 1 && bad <= b) {
-            const std::size_t mid = good + (bad - good) / 2;
-            f = fit(a, mid, tangent);
-            if (f.ok) {
-                good = mid;
-                best = f;
-            } else {
-                bad = mid;
-            }
-        }
-        bestEnd = good;
+        struct Found {
+            bool ok = false;
+            SpanFit fit;
+            std::size_t end = 0;
+        };
+        const Found f = longestFeasible(a, b, guess, 0, [&](std::size_t s, std::size_t e) {
+            const SpanFit sf = fit(s, e, tangent);
+            return Found{sf.ok, sf, e};
+        });
+        if (!f.ok)
+            return false;
+        bestEnd = f.end;
+        best = f.fit;
         return true;
     }
 
