@@ -174,11 +174,12 @@ FileOutcome processFile(const FileJob& job, const pipeline::PipelineOptions& opt
             o.out += line;
         }
         std::snprintf(line, sizeof line,
-                      "%s: %s G01 segments -> %s splines (%s pieces) + %s lines; "
+                      "%s: %s G01 segments -> %s splines (%s pieces) + %s arcs + %s lines; "
                       "compression %.2f (pieces %.2f); max deviation %.4f mm <= %.4g mm; "
                       "cycle time %.2f s; %.3f s\n",
                       name.c_str(), withThousands(ps.g01Segments).c_str(), withThousands(fs.splines).c_str(),
-                      withThousands(fs.pieces).c_str(), withThousands(fs.lines).c_str(),
+                      withThousands(fs.pieces).c_str(), withThousands(fs.arcs).c_str(),
+                      withThousands(fs.lines).c_str(),
                       fs.splines ? static_cast<double>(ps.g01Segments) / fs.splines : 0.0,
                       fs.pieces ? static_cast<double>(ps.g01Segments) / fs.pieces : 0.0, fs.maxDeviation,
                       options.tolerance, pipeline::cycleTime(*result),
