@@ -63,7 +63,7 @@ struct FitStats {
         return c0Unblended + c0Reversals + c0Plunges + c0NoBlend + c0ArcCorners;
     }
     std::size_t arcs = 0;      ///< circular arcs fitted to planar runs (arc_chain.h)
-    std::size_t arcRuns = 0;   ///< runs written as arcs and lines instead of splines
+    std::size_t arcRuns = 0;   ///< runs, or constant-Z stretches of 2.5D runs, written as arcs and lines
     double maxDeviation = 0.0;       ///< measured two-sided maximum [mm]
     /// Baseline: segments a 3D Douglas–Peucker simplification of the same runs keeps at the
     /// same tolerance (unfitted G1 blocks count one each, as in `lines`).
