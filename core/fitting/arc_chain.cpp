@@ -103,7 +103,7 @@ public:
         // with x = cross/dot, which keeps the sum on the safe side of kMaxSweep.
         double sweep = 0.0, worst = 0.0;
         V2 prevR = m_q[a] - center;
-        double prevDev = 0.0;
+        double prevNorm = R;
         for (std::size_t k = a + 1; k <= e; ++k) {
             const V2 r = m_q[k] - center;
             const double cr = dir * cross(prevR, r), dt = dot(prevR, r);
@@ -112,27 +112,36 @@ public:
             sweep += cr < dt * (0.5 * M_PI) ? cr / dt : 0.5 * M_PI;
             if (sweep > kMaxSweep)
                 return kFail;
-            // Radial distance of the vertex, and how far the arc between the two vertices'
-            // angles bulges past their chord's line (R less the centre's distance from it).
-            const double dev = std::abs(std::sqrt(dot(r, r)) - R);
-            const double dLine = std::abs(cross(m_q[k] - m_q[k - 1], center - m_q[k - 1])) * m_invLen[k - 1];
-            worst = std::max({worst, dev, prevDev, std::abs(R - dLine)});
+            // Radial distances of the two vertices, and how far the arc between their angles
+            // bulges past their chord's line (R less the centre's distance from it).
+            const double rn = std::sqrt(dot(r, r));
+            const V2 u = m_invLen[k - 1] * (m_q[k] - m_q[k - 1]);
+            const double dLine = std::abs(cross(u, center - m_q[k - 1]));
+            const double bound = std::max({std::abs(rn - R), std::abs(prevNorm - R), std::abs(R - dLine)});
+            // Near a vertex off the circle the arc can pass its end of the chord (the arc's
+            // point at the vertex's angle projects beyond it): there the distance to the
+            // chord is at most the root of bound² and that overshoot squared.
+            const double before = std::max(0.0, -(R - prevNorm) * dot(u, prevR) / prevNorm);
+            const double beyond = std::max(0.0, (R - rn) * dot(u, r) / rn);
+            const double over = std::max(before, beyond);
+            worst = std::max(worst, std::sqrt(bound * bound + over * over));
             if (worst > 3.0 * m_tol)
                 return worst; // enough to know it fails, and by how much roughly
             prevR = r;
-            prevDev = dev;
+            prevNorm = rn;
         }
         return sweep > 0.0 ? worst : kFail;
     }
 
-    // The arc from a to e about `center`: every point within the tolerance of the circle, the
-    // points in order along the sweep (each step below a quarter turn), and for each pair of
-    // neighbours the arc between their angles within the tolerance of their chord and the chord
-    // of the arc. Both one-sided distances are bounded by the larger of the two vertices'
-    // radial distances and |R − d|, d the centre's distance from the chord's line: along a
-    // chord the distance to the centre is convex (largest at its ends, smallest at most d
-    // away), and the arc between the angles lies between the circle's chord and its tangent
-    // parallel to the polyline chord.
+    // The arc from a to e about `center`: the points in order along the sweep (each step below
+    // a quarter turn, so each chord lies in the sector between its vertices' rays), and per
+    // chord a bound B on both one-sided distances between the chord and the arc between its
+    // vertices' angles. Chord to arc: along the chord the distance to the centre is convex, so
+    // it differs from R by at most the vertices' radial distances or R − d (d: the centre's
+    // distance from the chord's line, below the distance to any of its points). Arc to chord:
+    // the arc's signed distance from the chord's line is R·cos(θ − φ) − d, at most R − d, and
+    // at least its value at an end, which is within that vertex's radial distance; where the
+    // arc's point projects past an end of the chord, the root of B² and that overshoot squared.
     Candidate arc(std::size_t a, std::size_t e, V2 center, bool clockwise) const
     {
         Candidate c;

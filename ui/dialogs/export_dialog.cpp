@@ -4,6 +4,7 @@
 
 #include <QComboBox>
 #include <QDialogButtonBox>
+#include <QElapsedTimer>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
@@ -16,6 +17,11 @@
 #include <QtConcurrent>
 
 namespace sp::ui {
+
+namespace {
+// How long waitForSummary() waits for a finished render to be delivered [ms].
+constexpr qint64 kSummaryWaitMs = 30000;
+} // namespace
 
 ExportDialog::Rendered ExportDialog::render(const RunOutcome& outcome, pipeline::OutputFormat format, int precision)
 {
@@ -119,10 +125,15 @@ void ExportDialog::recompute()
 
 bool ExportDialog::waitForSummary()
 {
+    // The watcher's finished signal arrives through the event loop some time after the render
+    // has finished (on a loaded machine, after more than one round of events): wait for it,
+    // not just for the render.
+    QElapsedTimer waited;
+    waited.start();
     while (m_watcher.isRunning() || m_pending || !m_rendered) {
         m_watcher.waitForFinished();
-        QCoreApplication::processEvents();
-        if (!m_watcher.isRunning() && !m_pending && !m_rendered)
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 50);
+        if (!m_watcher.isRunning() && !m_pending && !m_rendered && waited.elapsed() > kSummaryWaitMs)
             return false;
     }
     return m_rendered && m_rendered->error.isEmpty();
