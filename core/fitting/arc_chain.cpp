@@ -257,15 +257,9 @@ public:
             return {};
         const V2 N = left(T);
         const double kappa = 2.0 * dot(d, N) / dd; // signed curvature, > 0 turning left
-        if (std::abs(kappa) * kMaxRadiusMm < 1.0) {
-            Candidate l = line(a, e);
-            // Its direction differs from T by at most half the chord over the radius.
-            l.e.tangentToPrevious = l.ok;
-            return l;
-        }
-        Candidate c = arc(a, e, A + (1.0 / kappa) * N, kappa < 0.0);
-        c.e.tangentToPrevious = c.ok;
-        return c;
+        if (std::abs(kappa) * kMaxRadiusMm < 1.0)
+            return line(a, e);
+        return arc(a, e, A + (1.0 / kappa) * N, kappa < 0.0);
     }
 
     // The longest candidate from a (at most to b), longest_search.h.
@@ -380,6 +374,13 @@ ArcChainResult fitArcChain(const std::vector<Vec3>& p, std::size_t a, std::size_
         haveDir = direction(pick.e, dir);
         guess = pick.e.last - cur;
         cur = pick.e.last;
+    }
+    // Whether each element starts in the direction the one before ends in, as the planner sees
+    // it: it stops where the direction turns by more than kCornerAngleRad.
+    for (std::size_t k = 1; k < out.elements.size(); ++k) {
+        const Vec3 in = endDirection(out.elements[k - 1], p);
+        const Vec3 on = startDirection(out.elements[k], p);
+        out.elements[k].tangentToPrevious = std::atan2(in.cross(on).norm(), in.dot(on)) <= util::kCornerAngleRad;
     }
     return out;
 }

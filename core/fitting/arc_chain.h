@@ -21,7 +21,9 @@ struct ChainArc {
     Vec3 center = Vec3::Zero(); ///< arcs: [mm], at the run's Z
     bool clockwise = false; ///< arcs: seen from +Z (G2)
     std::size_t first = 0, last = 0; ///< polyline points covered (inclusive)
-    bool tangentToPrevious = false;  ///< starts in the end direction of the element before
+    /// Starts in the end direction of the element before (to util::kCornerAngleRad, where the
+    /// planner would stop otherwise); false for the first element.
+    bool tangentToPrevious = false;
 };
 
 struct ArcChainResult {

@@ -631,11 +631,8 @@ void fitStretch(const std::vector<Vec3>& pts, std::size_t offset, bool flat, dou
         for (const RunElement& el : fitted)
             splineCost += el.spline ? path.splines[static_cast<std::size_t>(el.splineIndex)].spanCount() : 1;
         std::size_t arcStops = 0;
-        for (std::size_t k = 1; k < ac.elements.size(); ++k) {
-            const Vec3 in = endDirection(ac.elements[k - 1], pts);
-            const Vec3 out = startDirection(ac.elements[k], pts);
-            arcStops += std::atan2(in.cross(out).norm(), in.dot(out)) > util::kCornerAngleRad;
-        }
+        for (std::size_t k = 1; k < ac.elements.size(); ++k)
+            arcStops += !ac.elements[k].tangentToPrevious;
         const std::size_t splineStops = path.stats.c0Joins() - mark.stats.c0Joins();
         const double v = feed > 0.0 ? std::min(feed, options.maxFeed) : options.maxFeed;
         const double a = std::min(options.acceleration.x(), options.acceleration.y());
@@ -663,15 +660,9 @@ void fitStretch(const std::vector<Vec3>& pts, std::size_t offset, bool flat, dou
                     ++st.lines;
                 else
                     ++st.arcs;
-                if (k == 0)
-                    continue;
                 // Arcs are not blended: the planner stops where the direction turns.
-                const Vec3 in = endDirection(ac.elements[k - 1], pts);
-                const Vec3 out = startDirection(ce, pts);
-                if (std::atan2(in.cross(out).norm(), in.dot(out)) > util::kCornerAngleRad)
-                    ++st.c0ArcCorners;
-                else
-                    ++st.c1Joins;
+                if (k > 0)
+                    ++(ce.tangentToPrevious ? st.c1Joins : st.c0ArcCorners);
             }
             return;
         }
