@@ -70,6 +70,7 @@ InterpolationStats interpolate(const Plan& plan, double period,
     std::size_t baseArc = static_cast<std::size_t>(-1);
     double uBase = 0.0, tBase = 0.0;
     Setpoint prev2, prev1;
+    double prevCap = plan.pieces[plan.arcs.front().piece].feedCap;
     std::size_t count = 0;
     auto emit = [&](const Setpoint& s) {
         // Second differences need the neighbours: emit the previous setpoint now.
@@ -91,6 +92,7 @@ InterpolationStats interpolate(const Plan& plan, double period,
         const double t = static_cast<double>(k) * period;
         Setpoint s;
         s.t = t;
+        double cap = prevCap;
         if (t >= plan.time || k == last) {
             const ProfileArc& end = plan.arcs.back();
             s.position = plan.pieces[end.piece].point(end.u1);
@@ -118,7 +120,12 @@ InterpolationStats interpolate(const Plan& plan, double period,
             s.position = piece.point(u);
             s.speed = d1.norm() * std::sqrt(std::max(0.0, planning::arcX(plan, arc, u)));
             stats.maxFeedRatio = std::max(stats.maxFeedRatio, s.speed / piece.feedCap);
+            cap = piece.feedCap;
         }
+        if (count >= 1)
+            stats.maxStepRatio = std::max(stats.maxStepRatio, (s.position - prev1.position).norm() /
+                                                                  (period * std::max(cap, prevCap)));
+        prevCap = cap;
         emit(s);
     }
     // The last setpoint: the end point, held from then on.

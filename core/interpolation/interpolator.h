@@ -21,6 +21,9 @@ struct InterpolationStats {
     double duration = 0.0;          ///< time of the last setpoint [s]
     double maxAxisAccRatio = 0.0;   ///< max over setpoints and axes of |a_i| / A_i
     double maxFeedRatio = 0.0;      ///< max over setpoints of speed / the piece's feed cap
+    /// max over consecutive setpoints of the distance between them / (period × the larger feed
+    /// cap of their pieces): what the machine is asked to move in one period against the feed.
+    double maxStepRatio = 0.0;
 };
 
 /// Samples the planned motion every `period` seconds from t = 0; the last setpoint is the end

@@ -32,6 +32,13 @@ constexpr double kVlcFollowSlack = 1e-3;
 constexpr double kNudge = 1e-9;
 // Transitions allowed in one step before it is subdivided.
 constexpr int kMaxTransitions = 64;
+// Relative distance in x below which a curve on a quadratic is its axis's singular curve.
+constexpr double kSnapSingular = 1e-9;
+// Curves of no length in a row after which an integration is taken to have met the VLC.
+constexpr int kMaxStalls = 3;
+// An event closer than this to the start of its curve [parameter] makes the other candidate
+// axes worth trying.
+constexpr double kTinyProgress = 1e-9;
 
 /// A closed-form curve of eq. (6) on [u0, u1] of one piece: x(u) = (n + 2 s A H(u)) / H'(u)².
 struct Curve {
@@ -93,6 +100,14 @@ Curve curveThrough(const PathPiece& p, int axis, double sign, double accel, doub
     c.uRef = u;
     c.h2Ref = d1[axis] * d1[axis] * x;
     c.u0 = c.u1 = u;
+    // On a quadratic the curve with x = sA/H'' is the singular one (ḣ = 0 where H' = 0), on
+    // which x is constant. A curve through a point that close to it is that curve: formed from
+    // n it would be the ratio of two vanishing numbers near the zero of H'.
+    if (p.kind == PathPiece::Kind::Quadratic && d2[axis] != 0.0) {
+        const double xs = sign * accel / d2[axis];
+        if (xs > 0.0 && std::abs(x - xs) <= kSnapSingular * xs)
+            c.singular = true;
+    }
     return c;
 }
 
@@ -298,7 +313,11 @@ double integrate(const PathPiece& p, double ua, double ub, double x, double dir,
     bool exceeded = false;
     Curve prev;
     bool havePrev = false;
+    int stalled = 0;
     for (int it = 0; it <= kMaxTransitions; ++it) {
+        // Where this curve takes over; u itself may be stepped off a zero of an axis velocity
+        // below, but the curve covers the step from here (no gap the envelope could fall into).
+        const double uFrom = u;
         Vec3 d1, d2;
         p.derivatives(u, d1, d2);
         const UddotBounds b = uddotBounds(d1, d2, x, A);
@@ -374,6 +393,17 @@ double integrate(const PathPiece& p, double ua, double ub, double x, double dir,
             }
             if (immediate)
                 continue;
+            // At a tie between axes (a transition) rounding can rank the axis being left first;
+            // its curve then meets the other axis's bound at once and the integration would
+            // crawl. The curve that goes further is the one that stays within every bound.
+            if (std::abs(ev - u) <= kTinyProgress && !found) {
+                c = cand;
+                e = ev;
+                found = true;
+                continue;
+            }
+            if (found && std::abs(ev - u) <= std::abs(e - u))
+                continue;
             c = cand;
             e = ev;
             found = true;
@@ -384,8 +414,17 @@ double integrate(const PathPiece& p, double ua, double ub, double x, double dir,
             reached = u;
             break;
         }
-        c.u0 = std::min(u, e);
-        c.u1 = std::max(u, e);
+        // A curve that ends where it starts moves the integration nowhere. A few in a row mean
+        // that every extremal curve leaves the bounds at once: the point is on the VLC, and the
+        // curve ends there as it does above it.
+        stalled = std::abs(e - u) <= kParamEps ? stalled + 1 : 0;
+        if (stalled > kMaxStalls) {
+            exceeded = true;
+            reached = u;
+            break;
+        }
+        c.u0 = std::min(uFrom, e);
+        c.u1 = std::max(uFrom, e);
         out.push_back(c);
         prev = c;
         havePrev = true;
@@ -398,6 +437,12 @@ double integrate(const PathPiece& p, double ua, double ub, double x, double dir,
         }
         if (u == uEnd)
             break;
+    }
+    // The transitions ran out before the step's end (each is an event of the curves, so this
+    // takes a pathological step): the curves end where they got to.
+    if (!exceeded && u != uEnd) {
+        exceeded = true;
+        reached = u;
     }
     if (dir < 0)
         std::reverse(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
@@ -450,11 +495,24 @@ bool capFollowable(const PathPiece& p, double u, const SpeedBounds& bounds)
         }
         return velocityBinds ? velocityCapX(p, e1, e2, bounds) : accelerationLimitX(e1, e2, bounds.acceleration);
     };
-    const double w = 0.5 * (capAt(ub) - capAt(ua)) / (ub - ua);
-    const UddotBounds b = uddotBounds(d1, d2, velocityBinds ? xv : xa, bounds.acceleration);
-    // On the VLC the interval of ü closes to a point: allow for its rounding.
-    const double slack = (velocityBinds ? 1e-9 : kVlcFollowSlack) * (std::abs(b.lo) + std::abs(b.hi));
-    return w >= b.lo - slack && w <= b.hi + slack;
+    // Followable where every axis acceleration P_i''x + P_i'ü with ü = w (half the cap's slope
+    // in x) stays within its bound. On the VLC the admissible interval of ü closes to a point:
+    // allow for its rounding, measured on the axes' accelerations (a slack on ü itself would
+    // grow without bound near a zero of some P_i', where that axis's ü bounds ±A_i/P_i' are
+    // huge). The slope is taken on each side: the cap has kinks (they are nodes), and a
+    // difference across one is the slope of neither side; the cap is followable at u where it
+    // is from one side.
+    const double x = velocityBinds ? xv : xa;
+    const double slack = velocityBinds ? 1e-9 : kVlcFollowSlack;
+    const double c = capAt(u);
+    auto admissible = [&](double w) {
+        for (int i = 0; i < 3; ++i)
+            if (std::abs(d2[i] * x + d1[i] * w) > bounds.acceleration[i] * (1.0 + slack))
+                return false;
+        return true;
+    };
+    return (ub > u && admissible(0.5 * (capAt(ub) - c) / (ub - u))) ||
+           (ua < u && admissible(0.5 * (c - capAt(ua)) / (u - ua)));
 }
 
 /// Parameters of the nodes of a piece: its ends, the switching points of §4.1 and a few more
@@ -629,7 +687,8 @@ private:
 // x of a list of curves at u (the curves cover [front.u0, back.u1] in order); inf outside.
 double curvesX(const PathPiece& p, const std::vector<Curve>& cs, double u, double lo, double hi)
 {
-    if (cs.empty() || u < lo - 1e-15 || u > hi + 1e-15)
+    // Only where the curves are: the envelope must choose from what the plan can be made of.
+    if (cs.empty() || u < std::max(lo, cs.front().u0) - 1e-15 || u > std::min(hi, cs.back().u1) + 1e-15)
         return kInf;
     for (const Curve& c : cs)
         if (u <= c.u1 + 1e-15)

@@ -109,6 +109,61 @@ TEST(Corpus, EveryProgramReadsAndFitsWithinTolerance)
     }
 }
 
+#include "core/interpolation/interpolator.h"
+
+// The setpoint stream is what a machine executes. On a fast machine (every feed raised to
+// F10000, arcs and blends on) every program's plan is one continuous motion, and every second
+// difference of the stream and every step between setpoints is within the bounds: the largest,
+// not a percentile (a jump where two elements meet shows in a handful of setpoints only).
+TEST(Corpus, SetpointStreamWithinTheBoundsAtHighFeed)
+{
+    const auto programs = corpusPrograms();
+    if (programs.empty())
+        GTEST_SKIP() << "no G-code corpus at " << testdataDir();
+    sp::pipeline::PipelineOptions o;
+    o.machine.acceleration = {2000, 2000, 1000};
+    o.machine.maxFeed = 10000.0 / 60.0;
+    o.machine.period = 0.001;
+    o.machine.chordError = 0.0;
+    o.ignoreProgramFeed = true;
+    for (const auto& path : programs) {
+        SCOPED_TRACE(path.string());
+        auto r = sp::pipeline::runPipeline(path.string(), o);
+        ASSERT_TRUE(r.ok());
+        const auto c = sp::testing::planContinuity(r->plan);
+        EXPECT_LE(c.maxGap, 1e-9) << "at arc " << c.worstArc << ", t = " << r->plan.arcs[c.worstArc].t0;
+        EXPECT_LE(c.maxSpeedJump, 1e-4) << "at arc " << c.worstArc << ", t = " << r->plan.arcs[c.worstArc].t0;
+        double worstAcc = 0.0, worstAt = 0.0;
+        sp::geometry::Vec3 p1 = sp::geometry::Vec3::Zero(), p2 = p1;
+        std::size_t n = 0;
+        const auto stats = sp::interpolation::interpolate(r->plan, o.machine.period, [&](const auto& s) {
+            // Second differences recomputed here from the positions, not taken from the stream.
+            if (n >= 2)
+                for (int i = 0; i < 3; ++i) {
+                    const double a = std::abs(s.position[i] - 2.0 * p1[i] + p2[i]) /
+                                     (o.machine.period * o.machine.period) / o.machine.acceleration[i];
+                    if (a > worstAcc) {
+                        worstAcc = a;
+                        worstAt = s.t;
+                    }
+                }
+            p2 = p1;
+            p1 = s.position;
+            ++n;
+        });
+        // The planner may follow the VLC where the axes exceed their bounds by rounding, at most
+        // by a thousandth (kVlcFollowSlack in planner.cpp).
+        EXPECT_LE(worstAcc, 1.0 + 1e-3) << "at t = " << worstAt;
+        EXPECT_LE(stats.maxAxisAccRatio, 1.0 + 1e-3);
+        EXPECT_LE(stats.maxStepRatio, 1.0 + 1e-9);
+        EXPECT_LE(stats.maxFeedRatio, 1.0 + 1e-9);
+        EXPECT_NEAR(stats.duration, r->plan.time, o.machine.period);
+        std::printf("%-24s setpoints %8zu  max |a|/A %.6f (t = %.3f s)  max step/feed %.6f  gap %.1e  jump %.1e\n",
+                    path.filename().string().c_str(), stats.points, worstAcc, worstAt, stats.maxStepRatio,
+                    c.maxGap, c.maxSpeedJump);
+    }
+}
+
 // The fitter's own bookkeeping, checked by the independent brute-force distance on the first
 // runs of each program (the checker is quadratic, so only a bounded number of points).
 TEST(Corpus, IndependentTwoSidedCheckOnRealRuns)

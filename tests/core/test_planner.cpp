@@ -1,5 +1,7 @@
 #include "core/planning/planner.h"
 #include "core/planning/reachability.h"
+#include "core/interpolation/interpolator.h"
+#include "tests/core/plan_checks.h"
 
 #include <gtest/gtest.h>
 
@@ -53,8 +55,15 @@ double worstAccelRatio(const Plan& plan)
             continue;
         for (int k = 0; k <= 20; ++k) {
             const double u = arc.u0 + (arc.u1 - arc.u0) * k / 20.0;
-            const double h = 1e-7 * std::max(1e-3, arc.u1 - arc.u0);
-            const double ul = std::max(arc.u0, u - h), ur = std::min(arc.u1, u + h);
+            // x' by central differences. An integration curve is one analytic function on its
+            // piece, so its difference may reach past the arc's ends: on arcs much shorter than
+            // the step (at a zero of the control axis's velocity, where x is a ratio of two
+            // small numbers) a step scaled to the arc would only amplify rounding. The cap has
+            // kinks at nodes, which are arc ends: its differences stay inside the arc.
+            const bool curve = arc.axis >= 0;
+            const double h = curve ? 1e-7 : 1e-7 * std::max(1e-3, arc.u1 - arc.u0);
+            const double ul = curve ? std::max(0.0, u - h) : std::max(arc.u0, u - h);
+            const double ur = curve ? std::min(1.0, u + h) : std::min(arc.u1, u + h);
             if (ur <= ul)
                 continue;
             const double x = arcX(plan, arc, u);
@@ -184,6 +193,35 @@ TEST(Planner, TangentJunctionsDoNotStopAndMatchTheUnsplitSpan)
         ASSERT_TRUE(stopped.ok());
         EXPECT_GT(stopped->time, split->time * 1.05) << "round " << round;
     }
+}
+
+// An arc of a fitted contour (the cat outline at A = 2000, 2000, 1000 and F10000): the backward
+// pass meets the VLC inside a step, where every extremal curve leaves the bounds at once. The
+// plan used to stop integrating there without saying so, leave a gap in the path, and the
+// stream jumped 0.25 mm in one period (72x the X bound). It must be one continuous motion.
+TEST(Planner, ArcWhereTheBackwardPassMeetsTheVlcIsContinuous)
+{
+    PathPiece p;
+    p.kind = PathPiece::Kind::Arc;
+    p.center = {56.423647359388063, 12.234238595322079, -1.5};
+    p.radius = 8.3356998364303543;
+    p.theta0 = -2.2536101675198377;
+    p.sweep = 0.68664707842418027;
+    p.feedCap = 10000.0 / 60.0;
+    p.stopBefore = true;
+    PlanOptions o = options({2000, 2000, 1000});
+    auto plan = planPieces({p}, o);
+    ASSERT_TRUE(plan.ok());
+    const auto c = sp::testing::planContinuity(*plan);
+    EXPECT_LE(c.maxGap, 1e-12);
+    EXPECT_LE(c.maxSpeedJump, 1e-6);
+    EXPECT_NEAR(plan->arcs.front().u0, 0.0, 1e-15);
+    EXPECT_NEAR(plan->arcs.back().u1, 1.0, 1e-15);
+    EXPECT_LE(worstAccelRatio(*plan), 1.0 + 1e-3);
+    const auto stats = sp::interpolation::interpolate(*plan, 0.001, [](const auto&) {});
+    EXPECT_LE(stats.maxAxisAccRatio, 1.0 + 1e-3);
+    EXPECT_LE(stats.maxStepRatio, 1.0 + 1e-9);
+    EXPECT_NEAR(oracleTime(p, o, 20000), plan->time, 2e-3 * plan->time);
 }
 
 TEST(Interpolator, StreamFollowsThePlanWithinTheBounds)
