@@ -17,6 +17,11 @@ using gcode::MotionType;
 
 namespace {
 
+// The least turn [rad] between the end tangents of a G5.1 as written for which LinuxCNC's biarc
+// is well conditioned (its quadratic's leading coefficient is 2(cos θ − 1) ≈ −θ²; spans turning
+// 1e-5 rad ran on LinuxCNC 2.9, parallel tangents did not).
+constexpr double kMinG51Turn = 1e-4;
+
 class Writer {
 public:
     Writer(const gcode::Program& program, const fitting::FittedPath& path,
@@ -117,6 +122,14 @@ private:
                (m.end - m_program.motionStart(mi)).norm() > util::kSamePointMm;
     }
     bool writeSpline(const fitting::PathSegment& seg, std::uint32_t block);
+    // A coordinate as the controller reads it back: rounded to the written decimals [mm].
+    double asWritten(double mm, bool inch) const
+    {
+        const double unit = inch ? util::kMmPerInch : 1.0;
+        const double scale = std::pow(10.0, decimals(inch));
+        return std::round(mm / unit * scale) / scale * unit;
+    }
+    int g51Chords(const geometry::QuadraticBezier& bz, bool inch, const Vec3& off) const;
     bool writeNurbs(const geometry::QuadraticBSpline& sp, double feed, std::uint32_t block);
     geometry::QuadraticBSpline runCurve(std::size_t first, std::size_t last) const;
     // A fitted arc (XY plane): I J from the start as written, so that the controller's centre
@@ -198,6 +211,44 @@ void Writer::writeAsLines(const geometry::QuadraticBSpline& sp, double feed, std
     ++m_out.splinesAsLines;
 }
 
+// How many G1 chords a span is written as instead of a G5.1 (0: a G5.1). LinuxCNC runs a G5.1
+// as two arcs (a biarc) between the span's end tangents; where the tangents as written are
+// parallel the biarc's equation has no solution (0/0): LinuxCNC then drops the move, or stops
+// with "Circular move would exceed ... limit", or its planner stalls. So:
+// - a span whose control point is within half a last digit of its chord is straight: one G1,
+//   which deviates from it by at most a quarter of a last digit (kept free in the fit, see
+//   pipeline::exportAllowance);
+// - a span whose written tangents turn by less than kMinG51Turn is written as chords, as many
+//   as keep each within a quarter of a last digit of it.
+int Writer::g51Chords(const geometry::QuadraticBezier& bz, bool inch, const Vec3& off) const
+{
+    const double digit = lastDigitMm(inch);
+    const Vec3 chord = bz.p2 - bz.p0;
+    const double len = std::hypot(chord.x(), chord.y());
+    const Vec3 lever = bz.p1 - bz.p0;
+    const double h = len > 0.0 ? std::abs(chord.x() * lever.y() - chord.y() * lever.x()) / len
+                               : std::hypot(lever.x(), lever.y());
+    if (h <= 0.5 * digit)
+        return 1;
+    // The tangents LinuxCNC computes from the words: I J, and the end minus the control point.
+    double ws[2], we[2], ij[2];
+    for (int a = 0; a < 2; ++a) {
+        ws[a] = asWritten(bz.p0[a] - off[a], inch);
+        we[a] = asWritten(bz.p2[a] - off[a], inch);
+        ij[a] = asWritten(bz.p1[a] - bz.p0[a], inch);
+    }
+    const double t0x = ij[0], t0y = ij[1];
+    const double t1x = we[0] - ws[0] - ij[0], t1y = we[1] - ws[1] - ij[1];
+    const double n0 = std::hypot(t0x, t0y), n1 = std::hypot(t1x, t1y);
+    const bool turns = n0 > 0.0 && n1 > 0.0 && t0x * t1x + t0y * t1y > 0.0 &&
+                       std::abs(t0x * t1y - t0y * t1x) >= kMinG51Turn * n0 * n1;
+    if (turns)
+        return 0;
+    // A chord over 1/n of a quadratic's parameter deviates |p0 − 2p1 + p2| / (4n²) from it.
+    const double bend = (bz.p0 - 2.0 * bz.p1 + bz.p2).norm();
+    return std::max(1, static_cast<int>(std::ceil(std::sqrt(bend / digit))));
+}
+
 bool Writer::writeSpline(const fitting::PathSegment& seg, std::uint32_t block)
 {
     const auto& sp = m_path.splines[static_cast<std::size_t>(seg.spline)];
@@ -210,14 +261,26 @@ bool Writer::writeSpline(const fitting::PathSegment& seg, std::uint32_t block)
                 return false;
         enterAbsolute(block, true);
         bool first = true;
+        const Vec3 off = offsetAt(block);
         for (const auto& bz : sp.toBezier()) {
-            const Vec3 off = offsetAt(block);
+            auto feed = [&]() {
+                const std::string f = first ? feedWord(seg.feed, block) : std::string();
+                first = false;
+                return f;
+            };
+            const int chords = g51Chords(bz, inch, off);
+            if (chords > 0) {
+                for (int k = 1; k <= chords; ++k) {
+                    line("G1 " + axes(bz.point(static_cast<double>(k) / chords), block) + feed());
+                    ++m_out.motionBlocks;
+                    ++m_out.g51AsLines;
+                }
+                continue;
+            }
             const Vec3 ij = bz.p1 - bz.p0;
             const Vec3 e = bz.p2 - off;
             line("G5.1 X" + number(e.x(), inch) + " Y" + number(e.y(), inch) + " I" +
-                 number(ij.x(), inch) + " J" + number(ij.y(), inch) +
-                 (first ? feedWord(seg.feed, block) : std::string()));
-            first = false;
+                 number(ij.x(), inch) + " J" + number(ij.y(), inch) + feed());
             ++m_out.motionBlocks;
         }
         leaveAbsolute();

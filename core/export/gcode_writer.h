@@ -30,6 +30,9 @@ struct GcodeWriteResult {
     std::size_t zFallbackSplines = 0; ///< LinuxCNC: splines with Z motion written as their G1s
     std::size_t knotFallbackSplines = 0; ///< Fanuc: splines whose knots collapse at the precision
     std::size_t splinesAsLines = 0;      ///< splines read from the program written as G1 blocks
+    /// LinuxCNC: spans written as G1 chords because they are (nearly) straight; a G5.1 there is
+    /// a degenerate biarc on the controller.
+    std::size_t g51AsLines = 0;
 };
 
 /// Rewrites `program` with the fitted `path` in `dialect`. Output units follow the input's

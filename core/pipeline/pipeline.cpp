@@ -19,6 +19,12 @@ double secondsSince(std::chrono::steady_clock::time_point t0)
 }
 } // namespace
 
+double exportAllowance(int decimals, bool inch)
+{
+    const double digit = std::pow(10.0, -decimals) * (inch ? util::kMmPerInch : 1.0);
+    return (0.5 * std::sqrt(3.0) + 0.25) * digit;
+}
+
 fitting::FitOptions PipelineOptions::fitOptions() const
 {
     fitting::FitOptions f;
@@ -73,8 +79,7 @@ util::Expected<PipelineResult> runPipelineOnProgram(gcode::Program program,
     if (options.exportDecimals >= 0 || options.exportDefaultDecimals) {
         const bool inch = result.program.units == gcode::Units::Inch;
         const int d = options.exportDecimals >= 0 ? options.exportDecimals : (inch ? 5 : 4);
-        const double unitMm = inch ? util::kMmPerInch : 1.0;
-        const double allowance = 0.5 * std::pow(10.0, -d) * unitMm * std::sqrt(3.0);
+        const double allowance = exportAllowance(d, inch);
         if (!(allowance < 0.5 * fo.tolerance))
             return util::makeError(util::ErrorCode::InvalidOptions,
                                    "the output precision is too coarse for the tolerance");

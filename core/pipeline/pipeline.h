@@ -31,7 +31,7 @@ struct PipelineOptions {
     bool ignoreProgramFeed = false;
     /// Decimals the output will be written with (G-code formats), or −1 when the output keeps
     /// full precision. The fit then leaves room for that rounding inside the tolerance, so the
-    /// written program still meets it: 0.5·10^−d in each axis, √3 times that in space.
+    /// written program still meets it (exportAllowance()).
     int exportDecimals = -1;
     bool exportDefaultDecimals = false; ///< 4 in mm programs, 5 in inch, decided once read
 
@@ -49,6 +49,12 @@ struct PipelineOptions {
     fitting::FitOptions fitOptions() const;
     std::string validate() const;
 };
+
+/// What a G-code output written with `decimals` decimals may add to the fit's deviation [mm],
+/// which the fit leaves free: the rounding of every written point (half a last digit in each
+/// axis, √3 times that in space) and a quarter of a last digit for spans written as lines
+/// where they are straight to within half a digit (gcode_writer.cpp).
+double exportAllowance(int decimals, bool inch);
 
 /// What the mesh stage did, for meshes.
 struct MeshRun {

@@ -261,3 +261,49 @@ TEST(GcodeReader, SplineBlocksAndTheirErrors)
             << c.text << " -> " << r.error().diagnostics.front().format();
     }
 }
+
+#include "core/pipeline/verify.h"
+
+// LinuxCNC runs a G5.1 as a biarc between the end tangents the words give; where they are
+// parallel (a straight span: lines joined to a spline by corner blends) the biarc is 0/0 and
+// LinuxCNC's motion controller drops the move or stops with a limit error. Such spans are lines.
+TEST(GcodeWriter, LinuxCncWritesNoG51WithParallelTangents)
+{
+    // A zig-zag of long, densely sampled straight passes: the fit joins them through blends
+    // into splines with straight spans between the blends.
+    std::string t = "G21 G90 G17\nG0 X54.0163 Y63.9325 Z0\nG1 F10000\n";
+    for (int pass = 0; pass < 6; ++pass) {
+        const double y = 63.9325 + 2.0 * pass;
+        for (int i = 1; i <= 40; ++i) {
+            const double x = pass % 2 == 0 ? 54.0163 + 0.5 * i : 74.0163 - 0.5 * i;
+            char buf[64];
+            std::snprintf(buf, sizeof buf, "X%.4f Y%.4f\n", x, y + (i == 40 ? 1.0 : 0.0) - 0.0282 * i / 40.0);
+            t += buf;
+        }
+    }
+    t += "M2\n";
+    const Exported e = exportProgram(t, GcodeDialect::LinuxCnc);
+    std::size_t g51 = 0;
+    double x0 = 0, y0 = 0;
+    for (const auto& l : e.lines) {
+        if (l.rfind("G0 ", 0) != 0 && l.rfind("G1 ", 0) != 0 && l.rfind("G5.1 ", 0) != 0)
+            continue;
+        auto w = wordsOf(l.substr(l.find(' ')));
+        if (l.rfind("G5.1 ", 0) == 0) {
+            ++g51;
+            const double t0x = w['I'], t0y = w['J'];
+            const double t1x = w['X'] - x0 - w['I'], t1y = w['Y'] - y0 - w['J'];
+            const double turn = std::abs(t0x * t1y - t0y * t1x) / (std::hypot(t0x, t0y) * std::hypot(t1x, t1y));
+            EXPECT_GE(turn, 1e-4) << l << " from X" << x0 << " Y" << y0;
+        }
+        if (w.count('X'))
+            x0 = w['X'];
+        if (w.count('Y'))
+            y0 = w['Y'];
+    }
+    EXPECT_GT(g51, 0u) << "the blends stay curves";
+    EXPECT_GT(e.out.g51AsLines, 0u) << "the straight spans became lines";
+    auto back = gcode::readProgram(e.out.text, {});
+    ASSERT_TRUE(back.ok());
+    EXPECT_LE(pipeline::comparePaths(e.program, *back, 0.01).maxDistance(), 0.01);
+}
