@@ -4,6 +4,7 @@
 #include "core/pipeline/pipeline.h"
 #include "core/pipeline/render_output.h"
 #include "core/pipeline/verify.h"
+#include "core/export/setpoints_csv.h"
 
 #include "core/util/file_io.h"
 #include "core/util/parallel.h"
@@ -17,6 +18,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -124,7 +126,35 @@ FileOutcome processFile(const FileJob& job, const pipeline::PipelineOptions& opt
         return written.ok();
     };
     pipeline::OutputSummary outSummary;
-    if (!job.output.empty()) {
+    if (!job.output.empty() && fmt == pipeline::OutputFormat::Setpoints) {
+        // Streamed to the file as it is computed: a long program's stream is never held whole.
+        util::AtomicFileWriter file;
+        auto opened = file.open(job.output, job.input);
+        if (!opened) {
+            o.err += opened.error().message + "\n";
+            o.error = opened.error().message;
+            o.exitCode = kExitCantCreate;
+            return o;
+        }
+        const auto t0 = std::chrono::steady_clock::now();
+        const auto written = exporting::writeSetpointsCsv(result->plan, options.machine.period,
+                                                          [&](std::string_view piece) { return file.write(piece); });
+        auto committed = file.commit();
+        if (!written.complete || !committed) {
+            const std::string why = committed ? job.output + ": error: write failed" : committed.error().message;
+            o.err += why + "\n";
+            o.error = why;
+            o.exitCode = kExitCantCreate;
+            return o;
+        }
+        // The stream was run: its measure comes with it.
+        result->setpointCheck = written.stats;
+        result->checkSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        outSummary.written = true;
+        outSummary.path = job.output;
+        outSummary.format = pipeline::outputFormatName(fmt);
+        outSummary.bytes = file.bytes();
+    } else if (!job.output.empty()) {
         if (pipeline::isGcodeFormat(fmt)) {
             // The plan is summarised already (time, stops); a G-code export needs only the path,
             // so its pieces and arcs (about 70 bytes per input line) go before the text is made.
@@ -268,6 +298,10 @@ int runCli()
         QStringLiteral("ignore-program-feed"),
         QStringLiteral("Plan every cutting move at the machine's maximum feed (for programs whose "
                        "F words are placeholders)."));
+    const QCommandLineOption checkSetpointsOption(
+        QStringLiteral("check-setpoints"),
+        QStringLiteral("Run the setpoint stream and measure it against the bounds (the report's "
+                       "plan.setpoint_check). The cycle time comes from the plan either way."));
     const QCommandLineOption precisionOption(
         QStringLiteral("precision"),
         QStringLiteral("Decimals of G-code output. Default: 4 in mm programs, 5 in inch."),
@@ -335,7 +369,7 @@ int runCli()
         QStringLiteral("RPM"));
     parser.addOptions({cliOption, outputOption, formatOption, toleranceOption, reportOption,
                        machineOption, accOption, feedOption, alphaOption, breakOption, methodOption, blendOption, arcsOption, cornerTolOption, periodOption, chordOption,
-                       ignoreFeedOption, precisionOption, verifyOption, quietOption, outputDirOption, toolOption,
+                       ignoreFeedOption, checkSetpointsOption, precisionOption, verifyOption, quietOption, outputDirOption, toolOption,
                        stepoverOption, directionOption, patternOption, meshScaleOption, yUpOption,
                        marginOption, safeOption, meshTolOption, sampleStepOption, cutFeedOption,
                        plungeOption, spindleOption});
@@ -467,6 +501,7 @@ int runCli()
         !parseNumber(parser.value(chordOption), options.machine.chordError))
         return usageError("--chord-error needs a number of mm");
     options.ignoreProgramFeed = parser.isSet(ignoreFeedOption);
+    options.checkSetpoints = parser.isSet(checkSetpointsOption);
     if (parser.isSet(alphaOption) && !parseNumber(parser.value(alphaOption), options.machine.alpha))
         return usageError("--alpha needs a number");
     if (parser.isSet(breakOption) &&

@@ -5,34 +5,55 @@
 
 namespace sp::interpolation {
 
+using planning::PathPiece;
 using planning::Plan;
 using planning::ProfileArc;
 
 namespace {
 
-// Time from ua to ub on a stretch that follows the speed cap: 3-point Gauss–Legendre, accurate
-// over the short intervals of one period (the cap is smooth and positive there).
+// 3-point Gauss–Legendre on [−1, 1]: exact for polynomials of degree 5, and accurate to
+// rounding over the parameter one period covers (the integrands are smooth there).
+constexpr double kGaussX[3] = {-0.7745966692414834, 0.0, 0.7745966692414834};
+constexpr double kGaussW[3] = {0.5555555555555556, 0.8888888888888888, 0.5555555555555556};
+
+double sigmaAt(const PathPiece& p, double u)
+{
+    if (p.kind == PathPiece::Kind::Quadratic)
+        return p.bz.derivative(u).norm();
+    Vec3 d1, d2;
+    p.derivatives(u, d1, d2);
+    return d1.norm();
+}
+
+// Time from ua to ub on a stretch that follows the speed cap.
 double capTimeBetween(const Plan& plan, const ProfileArc& arc, double ua, double ub)
 {
-    static const double xg[3] = {-0.7745966692414834, 0.0, 0.7745966692414834};
-    static const double wg[3] = {0.5555555555555556, 0.8888888888888888, 0.5555555555555556};
     const double m = 0.5 * (ua + ub), h = 0.5 * (ub - ua);
     double sum = 0.0;
     for (int i = 0; i < 3; ++i)
-        sum += wg[i] / std::sqrt(planning::arcX(plan, arc, m + h * xg[i]));
+        sum += kGaussW[i] / std::sqrt(planning::arcX(plan, arc, m + h * kGaussX[i]));
     return h * sum;
 }
 
-// The parameter on `arc` reached at time t (arc.t0 <= t <= its end). On integration curves the
-// time law is closed form (from the arc's start); on cap stretches it is integrated from
-// (uBase, tBase), the previous setpoint on the same stretch, or the stretch's start.
-double solveParameter(const Plan& plan, const ProfileArc& arc, double t, double guess,
-                      double uBase, double tBase)
+// Arc length from ua to ub on a piece.
+double lengthBetween(const PathPiece& p, double ua, double ub)
+{
+    const double m = 0.5 * (ua + ub), h = 0.5 * (ub - ua);
+    double sum = 0.0;
+    for (int i = 0; i < 3; ++i)
+        sum += kGaussW[i] * sigmaAt(p, m + h * kGaussX[i]);
+    return h * sum;
+}
+
+// The parameter on `arc` reached at time t by Newton–Raphson on the planned time law
+// (dt/du = 1/√x), safeguarded by bisection: on integration curves from the arc's start (closed
+// form), on cap stretches from (uBase, tBase), a point of the same stretch already reached.
+double solveParameter(const Plan& plan, const ProfileArc& arc, double t, double guess, double uBase,
+                      double tBase)
 {
     const bool cap = arc.axis < 0;
     auto timeAt = [&](double u) {
-        return cap ? tBase + capTimeBetween(plan, arc, uBase, u)
-                   : arc.t0 + planning::arcTimeTo(plan, arc, u);
+        return cap ? tBase + capTimeBetween(plan, arc, uBase, u) : arc.t0 + planning::arcTimeTo(plan, arc, u);
     };
     double lo = cap ? uBase : arc.u0, hi = arc.u1;
     double u = std::clamp(guess, lo, hi);
@@ -55,87 +76,246 @@ double solveParameter(const Plan& plan, const ProfileArc& arc, double t, double 
     return u;
 }
 
+// Whether the programmed feed is the speed cap that binds at u (x = F²/σ² there).
+bool feedBinds(const Plan& plan, const PathPiece& p, double u)
+{
+    Vec3 d1, d2;
+    p.derivatives(u, d1, d2);
+    const double xf = p.feedCap * p.feedCap / d1.squaredNorm();
+    return planning::capXAt(p, d1, d2, plan.bounds) >= xf * (1.0 - 1e-12);
+}
+
+// Whether the programmed feed binds on the whole of [u0, u1] of a spline span, decided in
+// closed form (a sufficient condition; false sends the stream to the check at every setpoint).
+// Between two nodes of the plan the acceleration VLC in x is one linear function of u (eq. (7):
+// the pair bounds are linear on a span, and their kinks and crossings are nodes), so its least
+// value is at an end; the feed's x = F²/σ² is largest where σ is least; the chord-error cap is
+// least where the curvature is largest, which on a span is also where σ is least (|P' × P''| is
+// constant); axis velocity bounds at or above the feed never bind.
+bool feedBindsOnWholeStretch(const Plan& plan, const PathPiece& p, double u0, double u1)
+{
+    if (p.kind != PathPiece::Kind::Quadratic)
+        return false;
+    const planning::SpeedBounds& b = plan.bounds;
+    const double F = p.feedCap;
+    for (int i = 0; i < 3; ++i)
+        if (b.velocity[i] < F)
+            return false;
+    const Vec3 a = p.bz.p0 - 2.0 * p.bz.p1 + p.bz.p2; // P' = bv + 2a·u
+    const Vec3 bv = 2.0 * (p.bz.p1 - p.bz.p0);
+    const double aa = a.squaredNorm();
+    const double um = aa > 0.0 ? std::clamp(-a.dot(bv) / (2.0 * aa), u0, u1) : u0;
+    const Vec3 dm = bv + 2.0 * um * a;
+    const double s2min = dm.squaredNorm();
+    if (!(s2min > 0.0))
+        return false;
+    const double xfMax = F * F / s2min;
+    for (double u : {u0, u1}) {
+        const Vec3 d1 = bv + 2.0 * u * a;
+        if (planning::accelerationLimitX(d1, 2.0 * a, b.acceleration) < xfMax)
+            return false;
+    }
+    if (b.chordError > 0.0) {
+        const double cross = dm.cross(2.0 * a).norm();
+        if (cross > 0.0) {
+            const double rho = s2min * std::sqrt(s2min) / cross;
+            const double delta = std::min(b.chordError, rho);
+            if (4.0 / (b.period * b.period) * (2.0 * rho * delta - delta * delta) < F * F)
+                return false;
+        }
+    }
+    return true;
+}
+
+// On a stretch at the feed: the parameter that lies `ds` of arc length past u [mm], by Newton's
+// method on the arc length from the guess u + ds/σ(u). Returns a negative value where it does
+// not converge or leaves the stretch.
+double advanceByLength(const PathPiece& p, double u, double ds, double u1)
+{
+    Vec3 d1, d2;
+    p.derivatives(u, d1, d2);
+    const double s0 = d1.norm();
+    if (!(s0 > 0.0))
+        return -1.0;
+    // Second-order guess from s(u + w) ≈ σw + σ'w²/2 with σ' = P'·P''/σ; a Newton step then
+    // leaves an error of the order of rounding over one period's parameter.
+    const double w1 = ds / s0;
+    double w = w1 - 0.5 * d1.dot(d2) / (s0 * s0) * w1 * w1;
+    for (int it = 0; it < 4; ++it) {
+        const double err = ds - lengthBetween(p, u, u + w);
+        const double step = err / sigmaAt(p, u + w);
+        w += step;
+        if (std::abs(step) <= 1e-8 * std::abs(w)) // the error left is of the order of step²
+            break;
+    }
+    const double v = u + w;
+    return v >= u && v <= u1 + 1e-12 ? std::min(v, u1) : -1.0;
+}
+
 } // namespace
+
+std::size_t setpointCount(const Plan& plan, double period)
+{
+    if (plan.arcs.empty() || !(period > 0.0))
+        return 0;
+    return static_cast<std::size_t>(std::ceil(plan.time / period - 1e-9)) + 1;
+}
+
+SetpointStream::SetpointStream(const Plan& plan, double period, bool closedForm)
+    : m_plan(plan), m_period(period), m_closedForm(closedForm)
+{
+    const std::size_t n = setpointCount(plan, period);
+    if (n == 0) {
+        m_emitted = 1; // nothing to give
+        m_last = 0;
+        return;
+    }
+    m_last = n - 1;
+    m_u = plan.arcs.front().u0;
+    m_t = plan.arcs.front().t0;
+    m_prevCap = plan.pieces[plan.arcs.front().piece].feedCap;
+}
+
+// The parameter on the current arc at time t (t never decreases between calls).
+double SetpointStream::parameterAt(double t)
+{
+    const auto& arcs = m_plan.arcs;
+    while (m_ai + 1 < arcs.size() && planning::arcEndTime(m_plan, m_ai) < t) {
+        ++m_ai;
+        m_u = arcs[m_ai].u0;
+        m_t = arcs[m_ai].t0;
+        m_feedAtU = -1;
+    }
+    const ProfileArc& arc = arcs[m_ai];
+    const PathPiece& p = m_plan.pieces[arc.piece];
+    if (!(m_u >= arc.u0 && m_u <= arc.u1)) {
+        m_u = arc.u0;
+        m_t = arc.t0;
+        m_feedAtU = -1;
+    }
+    const double tau = t - arc.t0;
+    double u = -1.0;
+    if (!m_closedForm) {
+        // the general law, below
+    } else if (arc.axis >= 0 && p.kind == PathPiece::Kind::Quadratic) {
+        const int H = arc.axis;
+        if (arc.singular) {
+            // x = sA/H'' on the whole curve: u grows linearly in time.
+            u = arc.u0 + std::sqrt(planning::arcX(m_plan, arc, arc.u0)) * tau;
+        } else {
+            // Eq. (6): ḧ = sA, so H moves by ḣ₀τ + sAτ²/2; on the span H(u0 + w) − H(u0) =
+            // a w² + H'(u0) w with a = (P0 − 2P1 + P2)_H, solved in the form that does not cancel.
+            Vec3 d1, d2;
+            p.derivatives(arc.u0, d1, d2);
+            const double hp = d1[H];
+            const double hdot = hp * std::sqrt(std::max(0.0, planning::arcX(m_plan, arc, arc.u0)));
+            const double sA = arc.sign * m_plan.bounds.acceleration[H];
+            const double dH = hdot * tau + 0.5 * sA * tau * tau;
+            const double a = p.bz.p0[H] - 2.0 * p.bz.p1[H] + p.bz.p2[H];
+            const double disc = std::max(0.0, hp * hp + 4.0 * a * dH);
+            const double den = hp + std::copysign(std::sqrt(disc), hp);
+            if (den != 0.0)
+                u = arc.u0 + 2.0 * dH / den;
+        }
+    } else if (arc.axis < 0) {
+        if (m_feedAtU < 0) {
+            m_feedWhole = feedBindsOnWholeStretch(m_plan, p, arc.u0, arc.u1);
+            m_feedAtU = m_feedWhole || feedBinds(m_plan, p, m_u) ? 1 : 0;
+        }
+        if (m_feedAtU > 0) {
+            // At the programmed feed: the arc length grows as F·t.
+            const double v = advanceByLength(p, m_u, p.feedCap * (t - m_t), arc.u1);
+            if (v >= 0.0 && (m_feedWhole || feedBinds(m_plan, p, v)))
+                u = v;
+        }
+    }
+    m_feedAtU = u >= 0.0 && arc.axis < 0 ? 1 : 0;
+    m_speedKnown = m_feedAtU > 0;
+    if (!(u >= m_u - 1e-12 && u <= arc.u1 + 1e-12)) {
+        // The general law: Newton on the planned t(u) from the first-order guess.
+        Vec3 d1, d2;
+        p.derivatives(m_u, d1, d2);
+        const double v = d1.norm() * std::sqrt(std::max(0.0, planning::arcX(m_plan, arc, m_u)));
+        const double guess = m_u + v * (t - m_t) / std::max(d1.norm(), 1e-300);
+        u = solveParameter(m_plan, arc, t, guess, m_u, m_t);
+        m_feedAtU = 0;
+        m_speedKnown = false;
+    }
+    u = std::clamp(u, m_u, arc.u1);
+    m_u = u;
+    m_t = t;
+    return u;
+}
+
+Setpoint SetpointStream::sample(std::size_t k)
+{
+    Setpoint s;
+    s.t = static_cast<double>(k) * m_period;
+    double cap = m_prevCap;
+    if (s.t >= m_plan.time || k == m_last) {
+        const ProfileArc& end = m_plan.arcs.back();
+        s.position = m_plan.pieces[end.piece].point(end.u1);
+        s.speed = 0.0;
+    } else {
+        const double u = parameterAt(s.t);
+        const ProfileArc& arc = m_plan.arcs[m_ai];
+        const PathPiece& piece = m_plan.pieces[arc.piece];
+        s.position = piece.point(u);
+        if (m_speedKnown) {
+            s.speed = piece.feedCap; // the feed binds there (parameterAt)
+        } else {
+            Vec3 d1, d2;
+            piece.derivatives(u, d1, d2);
+            s.speed = d1.norm() * std::sqrt(std::max(0.0, planning::arcX(m_plan, arc, u)));
+        }
+        m_stats.maxFeedRatio = std::max(m_stats.maxFeedRatio, s.speed / piece.feedCap);
+        cap = piece.feedCap;
+    }
+    if (k >= 1)
+        m_stats.maxStepRatio = std::max(m_stats.maxStepRatio, (s.position - m_ahead.position).norm() /
+                                                                  (m_period * std::max(cap, m_prevCap)));
+    m_prevCap = cap;
+    return s;
+}
+
+bool SetpointStream::next(Setpoint& out)
+{
+    if (m_emitted > m_last)
+        return false;
+    if (!m_haveAhead) {
+        m_ahead = sample(0);
+        m_k = 1;
+        m_haveAhead = true;
+    }
+    Setpoint cur = m_ahead;
+    const double T2 = m_period * m_period;
+    if (m_emitted < m_last) {
+        m_ahead = sample(m_k++);
+        cur.acceleration = m_emitted >= 1 ? Vec3((m_ahead.position - 2.0 * cur.position + m_prev2.position) / T2)
+                                          : Vec3::Zero();
+    } else {
+        // The last setpoint: the end point, held from then on.
+        cur.acceleration = m_emitted >= 1 ? Vec3((m_prev2.position - cur.position) / T2) : Vec3::Zero();
+    }
+    const Vec3& A = m_plan.bounds.acceleration;
+    for (int i = 0; i < 3; ++i)
+        m_stats.maxAxisAccRatio = std::max(m_stats.maxAxisAccRatio, std::abs(cur.acceleration[i]) / A[i]);
+    m_prev2 = cur;
+    ++m_emitted;
+    m_stats.points = m_emitted;
+    m_stats.duration = cur.t;
+    out = cur;
+    return true;
+}
 
 InterpolationStats interpolate(const Plan& plan, double period,
                                const std::function<void(const Setpoint&)>& sink)
 {
-    InterpolationStats stats;
-    if (plan.arcs.empty() || !(period > 0.0))
-        return stats;
-    const Vec3 A = plan.bounds.acceleration;
-    const std::size_t last = static_cast<std::size_t>(std::ceil(plan.time / period - 1e-9));
-    std::size_t ai = 0;
-    double u = plan.arcs.front().u0;
-    std::size_t baseArc = static_cast<std::size_t>(-1);
-    double uBase = 0.0, tBase = 0.0;
-    Setpoint prev2, prev1;
-    double prevCap = plan.pieces[plan.arcs.front().piece].feedCap;
-    std::size_t count = 0;
-    auto emit = [&](const Setpoint& s) {
-        // Second differences need the neighbours: emit the previous setpoint now.
-        if (count >= 2) {
-            prev1.acceleration = (s.position - 2.0 * prev1.position + prev2.position) / (period * period);
-        } else {
-            prev1.acceleration.setZero();
-        }
-        if (count >= 1) {
-            for (int i = 0; i < 3; ++i)
-                stats.maxAxisAccRatio = std::max(stats.maxAxisAccRatio, std::abs(prev1.acceleration[i]) / A[i]);
-            sink(prev1);
-        }
-        prev2 = prev1;
-        prev1 = s;
-        ++count;
-    };
-    for (std::size_t k = 0; k <= last; ++k) {
-        const double t = static_cast<double>(k) * period;
-        Setpoint s;
-        s.t = t;
-        double cap = prevCap;
-        if (t >= plan.time || k == last) {
-            const ProfileArc& end = plan.arcs.back();
-            s.position = plan.pieces[end.piece].point(end.u1);
-            s.speed = 0.0;
-        } else {
-            while (ai + 1 < plan.arcs.size() && planning::arcEndTime(plan, ai) < t)
-                ++ai;
-            const ProfileArc& arc = plan.arcs[ai];
-            const planning::PathPiece& piece = plan.pieces[arc.piece];
-            if (u < arc.u0 || u > arc.u1 || (ai > 0 && plan.arcs[ai - 1].piece != arc.piece))
-                u = arc.u0;
-            // First-order guess: u + v·T/σ from the previous setpoint's speed.
-            Vec3 d1, d2;
-            piece.derivatives(u, d1, d2);
-            const double guess = u + prev1.speed * period / std::max(d1.norm(), 1e-300);
-            if (baseArc != ai) {
-                baseArc = ai;
-                uBase = arc.u0;
-                tBase = arc.t0;
-            }
-            u = solveParameter(plan, arc, t, guess, uBase, tBase);
-            uBase = u;
-            tBase = t;
-            piece.derivatives(u, d1, d2);
-            s.position = piece.point(u);
-            s.speed = d1.norm() * std::sqrt(std::max(0.0, planning::arcX(plan, arc, u)));
-            stats.maxFeedRatio = std::max(stats.maxFeedRatio, s.speed / piece.feedCap);
-            cap = piece.feedCap;
-        }
-        if (count >= 1)
-            stats.maxStepRatio = std::max(stats.maxStepRatio, (s.position - prev1.position).norm() /
-                                                                  (period * std::max(cap, prevCap)));
-        prevCap = cap;
-        emit(s);
-    }
-    // The last setpoint: the end point, held from then on.
-    prev1.acceleration = count >= 2 ? Vec3((prev2.position - prev1.position) / (period * period)) : Vec3::Zero();
-    for (int i = 0; i < 3; ++i)
-        stats.maxAxisAccRatio = std::max(stats.maxAxisAccRatio, std::abs(prev1.acceleration[i]) / A[i]);
-    sink(prev1);
-    stats.points = count;
-    stats.duration = prev1.t;
-    return stats;
+    SetpointStream stream(plan, period);
+    Setpoint s;
+    while (stream.next(s))
+        sink(s);
+    return stream.stats();
 }
 
 } // namespace sp::interpolation

@@ -125,7 +125,7 @@ Inspection inspect(const PipelineResult& r, const PipelineOptions& options, cons
     auto& sp = out.setpoints;
     sp.period = options.machine.period;
     sp.bounds = options.machine.acceleration;
-    const std::size_t total = r.interpolation.points;
+    const std::size_t total = interpolation::setpointCount(plan, options.machine.period);
     sp.stride = total > kMaxSetpointRows ? (2 * total + kMaxSetpointRows - 1) / kMaxSetpointRows : 1;
     double travelled = 0.0;
     Vec3 prev = Vec3::Zero();

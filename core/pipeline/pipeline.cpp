@@ -98,9 +98,17 @@ util::Expected<PipelineResult> runPipelineOnProgram(gcode::Program program,
     if (!plan)
         return plan.takeError();
     result.plan = std::move(plan).value();
-    result.interpolation =
-        interpolation::interpolate(result.plan, options.machine.period, [](const interpolation::Setpoint&) {});
     result.planSeconds = secondsSince(t1);
+    if (options.checkSetpoints) {
+        const auto t2 = std::chrono::steady_clock::now();
+        interpolation::SetpointStream stream(result.plan, options.machine.period);
+        interpolation::Setpoint s;
+        for (std::size_t n = 0; stream.next(s); ++n)
+            if ((n & 0xfffff) == 0 && cancel != nullptr && cancel->cancelled())
+                return util::makeError(util::ErrorCode::Cancelled, "setpoint check cancelled");
+        result.setpointCheck = stream.stats();
+        result.checkSeconds = secondsSince(t2);
+    }
     return result;
 }
 
@@ -265,13 +273,22 @@ std::string makeReport(const PipelineResult& r, const PipelineOptions& options,
         {"dwell_s", ps.dwellSeconds},
         {"feed_time_s", r.plan.feedTime},
         {"stops", r.plan.stops},
-        {"interpolation_points", r.interpolation.points},
-        {"max_axis_acc_ratio", r.interpolation.maxAxisAccRatio},
-        {"max_feed_ratio", r.interpolation.maxFeedRatio},
+        {"interpolation_points", interpolation::setpointCount(r.plan, options.machine.period)},
         {"ignore_program_feed", options.ignoreProgramFeed},
         {"seconds", r.planSeconds},
         {"machine", json::parse(planning::machineProfileToJson(options.machine))},
     };
+    if (r.setpointCheck) {
+        const auto& c = *r.setpointCheck;
+        j["plan"]["setpoint_check"] = {
+            {"points", c.points},
+            {"duration_s", c.duration},
+            {"max_axis_acc_ratio", c.maxAxisAccRatio},
+            {"max_feed_ratio", c.maxFeedRatio},
+            {"max_step_ratio", c.maxStepRatio},
+            {"seconds", r.checkSeconds},
+        };
+    }
     if (output != nullptr && output->written) {
         j["output"] = {{"path", output->path}, {"format", output->format}, {"bytes", output->bytes}};
         const bool gcode = output->format == "fanuc" || output->format == "linuxcnc" || output->format == "g01";

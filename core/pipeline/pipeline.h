@@ -39,6 +39,11 @@ struct PipelineOptions {
     mesh::ImportOptions meshImport;
     mesh::RasterOptions raster;
 
+    /// Run the setpoint stream after planning to measure it against the bounds (the report's
+    /// plan.setpoint_check). Off by default: the plan alone gives the cycle time, and the
+    /// stream costs in proportion to the machining time, not to the program.
+    bool checkSetpoints = false;
+
     /// Receives the fitting statistics while the fit runs (GUI live statistics); may be empty.
     fitting::FitStatsSink liveFitStats;
 
@@ -73,10 +78,12 @@ struct PipelineResult {
     gcode::ProgramStats programStats;
     fitting::FittedPath path;
     planning::Plan plan;
-    interpolation::InterpolationStats interpolation;
+    /// The setpoint stream measured (PipelineOptions::checkSetpoints, or the setpoints export).
+    std::optional<interpolation::InterpolationStats> setpointCheck;
     double readSeconds = 0.0;
     double fitSeconds = 0.0;
-    double planSeconds = 0.0; ///< planning and interpolation
+    double planSeconds = 0.0;
+    double checkSeconds = 0.0; ///< the setpoint check, when made
 };
 
 /// The program's cycle time [s]: the planned motion plus its G4 dwells.
@@ -85,7 +92,7 @@ inline double cycleTime(const PipelineResult& r) { return r.plan.time + r.progra
 /// Computing time of the run [s]: mesh import and toolpath (for meshes), read, fit, plan.
 inline double runSeconds(const PipelineResult& r)
 {
-    return r.readSeconds + r.fitSeconds + r.planSeconds +
+    return r.readSeconds + r.fitSeconds + r.planSeconds + r.checkSeconds +
            (r.meshRun ? r.meshRun->importSeconds + r.meshRun->toolpathSeconds : 0.0);
 }
 

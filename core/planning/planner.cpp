@@ -654,6 +654,71 @@ double capTime(const PathPiece& p, const SpeedBounds& b, double ua, double ub)
     return h * sum;
 }
 
+// Whether only the feed can cap the speed on a spline span, and constant speed at the feed keeps
+// every axis within its bound (closed form, sufficient): the feed's x = F²/σ² is largest where σ
+// is least; the acceleration VLC is piecewise linear in x between the zeros of the P_i' (eq. (7):
+// the pair bounds are linear on a span), so its least value is at an end or at such a zero, and
+// it must stay above the feed there; the chord-error cap is least where the curvature is
+// largest, which on a span is where σ is least (|P' × P''| is constant); axis velocity bounds at
+// or above the feed never bind; and at constant speed F each axis's acceleration is at most
+// F²κ_max.
+bool feedOnly(const PathPiece& p, const SpeedBounds& b)
+{
+    if (p.kind != PathPiece::Kind::Quadratic)
+        return false;
+    const double F = p.feedCap;
+    for (int i = 0; i < 3; ++i)
+        if (b.velocity[i] < F)
+            return false;
+    const Vec3 a = p.bz.p0 - 2.0 * p.bz.p1 + p.bz.p2; // P' = bv + 2a·u, P'' = 2a
+    const Vec3 bv = 2.0 * (p.bz.p1 - p.bz.p0);
+    const double aa = a.squaredNorm();
+    const double um = aa > 0.0 ? std::clamp(-a.dot(bv) / (2.0 * aa), 0.0, 1.0) : 0.0;
+    const Vec3 dm = bv + 2.0 * um * a;
+    const double s2min = dm.squaredNorm();
+    if (!(s2min > 0.0))
+        return false;
+    const double xfMax = F * F / s2min * (1.0 + 1e-9);
+    auto vlcAbove = [&](double u) {
+        return accelerationLimitX(bv + 2.0 * u * a, 2.0 * a, b.acceleration) > xfMax;
+    };
+    if (!vlcAbove(0.0) || !vlcAbove(1.0))
+        return false;
+    for (int i = 0; i < 3; ++i)
+        if (a[i] != 0.0) {
+            const double r = -bv[i] / (2.0 * a[i]);
+            if (r > 0.0 && r < 1.0 && !vlcAbove(r))
+                return false;
+        }
+    const double cross = dm.cross(2.0 * a).norm();
+    if (cross > 0.0) {
+        const double rho = s2min * std::sqrt(s2min) / cross;
+        if (b.chordError > 0.0) {
+            const double delta = std::min(b.chordError, rho);
+            if (!(4.0 / (b.period * b.period) * (2.0 * rho * delta - delta * delta) > F * F * (1.0 + 1e-9)))
+                return false;
+        }
+        if (F * F / rho > b.acceleration.minCoeff())
+            return false;
+    }
+    return true;
+}
+
+// Time at the feed from ua to ub: the arc length over F, by 8-point Gauss–Legendre on |P'| (the
+// same quadrature capTime() makes of 1/√x there).
+double feedTime(const PathPiece& p, double ua, double ub)
+{
+    static const double xg[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267,
+                                 0.9602898564975363};
+    static const double wg[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745,
+                                 0.1012285362903763};
+    const double m = 0.5 * (ua + ub), h = 0.5 * (ub - ua);
+    double sum = 0.0;
+    for (int i = 0; i < 4; ++i)
+        sum += wg[i] * (sigmaAt(p, m + h * xg[i]) + sigmaAt(p, m - h * xg[i]));
+    return h * sum / p.feedCap;
+}
+
 // One step between consecutive nodes of a chain. A chain can be a whole program (every
 // join blended), so a step holds no curves: the backward pass keeps only the x it starts from
 // at the step's end, and the forward sweep integrates both families again, one step at a
@@ -700,10 +765,15 @@ double curvesX(const PathPiece& p, const std::vector<Curve>& cs, double u, doubl
 
 double capX(const PathPiece& piece, double u, const SpeedBounds& bounds)
 {
-    // speedLimit() squared and divided by σ², formed directly in x = u̇²: it is evaluated for
-    // every sample of the envelope and of the interpolator, so avoid the square roots.
     Vec3 d1, d2;
     piece.derivatives(u, d1, d2);
+    return capXAt(piece, d1, d2, bounds);
+}
+
+double capXAt(const PathPiece& piece, const Vec3& d1, const Vec3& d2, const SpeedBounds& bounds)
+{
+    // speedLimit() squared and divided by σ², formed directly in x = u̇²: it is evaluated for
+    // every sample of the envelope and of the interpolator, so avoid the square roots.
     if (!(d1.squaredNorm() > 0.0))
         return 0.0;
     return std::min(velocityCapX(piece, d1, d2, bounds), accelerationLimitX(d1, d2, bounds.acceleration));
@@ -757,8 +827,13 @@ bool planChainOnce(const std::vector<PathPiece>& pieces, std::size_t first, std:
     StepList steps;
     std::sort(extra.begin(), extra.end());
     std::size_t next = 0; // into extra
+    // Pieces where only the feed can bind (feedOnly()): no switching point of the VLC can be
+    // reached there, so they need no nodes inside.
+    std::vector<char> feedOnlyPiece(last - first);
     for (std::size_t pi = first; pi < last; ++pi) {
-        std::vector<double> nodes = pieceNodes(pieces[pi], bounds);
+        const bool simple = feedOnly(pieces[pi], bounds);
+        feedOnlyPiece[pi - first] = simple;
+        std::vector<double> nodes = simple ? std::vector<double>{0.0, 1.0} : pieceNodes(pieces[pi], bounds);
         if (next < extra.size() && extra[next].first == pi) {
             for (; next < extra.size() && extra[next].first == pi; ++next)
                 nodes.push_back(extra[next].second);
@@ -790,11 +865,19 @@ bool planChainOnce(const std::vector<PathPiece>& pieces, std::size_t first, std:
     std::vector<double> bwdStart(ns);
     std::vector<Curve> bwd, fwd;
     double v2 = kInf; // clipped to ve² at the last node
+    // On a feed-only piece a state at the feed stays at or above it in both directions (the feed
+    // is followable there: the extremal curves cannot cross it from above): a step entered at
+    // the feed from both sides is travelled at the feed, and its passes need no integration.
+    auto atFeed = [&](const PathPiece& p, double v2sq) { return v2sq >= p.feedCap * p.feedCap * (1.0 - 1e-12); };
     for (std::size_t k = ns; k-- > 0;) {
         const Step s = steps[k];
         const PathPiece& p = pieces[s.piece];
         v2 = std::min(v2, capV2(k + 1));
         bwdStart[k] = v2;
+        if (feedOnlyPiece[s.piece - first] && atFeed(p, v2)) {
+            v2 = kInf; // at or above the feed at the step's start: clipped there to the cap
+            continue;
+        }
         double xFar = 0.0;
         bwd.clear();
         integrate(p, s.ua, s.ub, v2 / std::pow(sigmaAt(p, s.ub), 2), -1.0, A, bwd, xFar);
@@ -811,6 +894,18 @@ bool planChainOnce(const std::vector<PathPiece>& pieces, std::size_t first, std:
         const Step s = steps[k];
         const PathPiece& p = pieces[s.piece];
         v2 = std::min(v2, capV2(k));
+        if (feedOnlyPiece[s.piece - first] && atFeed(p, v2) && atFeed(p, bwdStart[k])) {
+            ProfileArc arc;
+            arc.piece = s.piece;
+            arc.u0 = s.ua;
+            arc.u1 = s.ub;
+            arc.axis = -1;
+            arc.t0 = clock;
+            clock += feedTime(p, s.ua, s.ub);
+            arcs.push_back(arc);
+            v2 = kInf;
+            continue;
+        }
         double xFar = 0.0;
         fwd.clear();
         const double fwdReach = integrate(p, s.ua, s.ub, v2 / std::pow(sigmaAt(p, s.ua), 2), 1.0, A, fwd, xFar);

@@ -43,8 +43,8 @@ Expected<std::string> readFile(const std::string& path)
     return text;
 }
 
-Expected<bool> writeFileAtomically(const std::string& path, const std::string& content,
-                                   const std::string& protectedPath)
+namespace {
+Expected<fs::path> temporaryBeside(const std::string& path, const std::string& protectedPath)
 {
     std::error_code ec;
     if (!protectedPath.empty() && fs::exists(path, ec) && fs::equivalent(path, protectedPath, ec))
@@ -53,28 +53,72 @@ Expected<bool> writeFileAtomically(const std::string& path, const std::string& c
     const fs::path target(path);
     const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
     std::random_device rd;
-    const fs::path tmp = dir / ("." + target.filename().string() + ".tmp" + std::to_string(rd()));
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out)
-            return makeError(ErrorCode::OutputNotWritable,
-                             path + ": error: cannot write: " + std::strerror(errno));
-        out.write(content.data(), static_cast<std::streamsize>(content.size()));
-        out.flush();
-        if (!out) {
-            out.close();
-            fs::remove(tmp, ec);
-            return makeError(ErrorCode::OutputNotWritable, path + ": error: write failed");
-        }
+    return dir / ("." + target.filename().string() + ".tmp" + std::to_string(rd()));
+}
+} // namespace
+
+AtomicFileWriter::~AtomicFileWriter()
+{
+    if (m_file != nullptr) {
+        std::fclose(m_file);
+        std::error_code ec;
+        fs::remove(m_tmp, ec);
     }
-    fs::rename(tmp, target, ec);
+}
+
+Expected<bool> AtomicFileWriter::open(const std::string& path, const std::string& protectedPath)
+{
+    auto tmp = temporaryBeside(path, protectedPath);
+    if (!tmp)
+        return tmp.takeError();
+    m_path = path;
+    m_tmp = tmp->string();
+    m_file = std::fopen(m_tmp.c_str(), "wb");
+    if (m_file == nullptr)
+        return makeError(ErrorCode::OutputNotWritable, path + ": error: cannot write: " + std::strerror(errno));
+    return true;
+}
+
+bool AtomicFileWriter::write(std::string_view data)
+{
+    if (m_file == nullptr || m_failed)
+        return false;
+    if (std::fwrite(data.data(), 1, data.size(), m_file) != data.size())
+        m_failed = true;
+    m_bytes += data.size();
+    return !m_failed;
+}
+
+Expected<bool> AtomicFileWriter::commit()
+{
+    if (m_file == nullptr)
+        return makeError(ErrorCode::OutputNotWritable, m_path + ": error: not open");
+    const bool flushed = std::fflush(m_file) == 0;
+    const bool closed = std::fclose(m_file) == 0;
+    m_file = nullptr;
+    std::error_code ec;
+    if (m_failed || !flushed || !closed) {
+        fs::remove(m_tmp, ec);
+        return makeError(ErrorCode::OutputNotWritable, m_path + ": error: write failed");
+    }
+    fs::rename(m_tmp, m_path, ec);
     if (ec) {
         std::error_code ignored;
-        fs::remove(tmp, ignored);
+        fs::remove(m_tmp, ignored);
         return makeError(ErrorCode::OutputNotWritable,
-                         path + ": error: cannot rename temporary file: " + ec.message());
+                         m_path + ": error: cannot rename temporary file: " + ec.message());
     }
     return true;
+}
+
+Expected<bool> writeFileAtomically(const std::string& path, const std::string& content,
+                                   const std::string& protectedPath)
+{
+    AtomicFileWriter out;
+    if (auto opened = out.open(path, protectedPath); !opened)
+        return opened.takeError();
+    out.write(content);
+    return out.commit();
 }
 
 } // namespace sp::util

@@ -245,10 +245,11 @@ TEST(ArcFitting, ArcRunsArePlannedWithinTheBounds)
         std::fclose(f);
     }
     pipeline::PipelineOptions o;
+    o.checkSetpoints = true;
     auto r = pipeline::runPipeline(file, o);
-    ASSERT_TRUE(r.ok());
+    ASSERT_TRUE(r.ok() && r->setpointCheck);
     EXPECT_GT(r->path.stats.arcs, 0u);
-    EXPECT_LE(r->interpolation.maxAxisAccRatio, 1.005);
-    EXPECT_LE(r->interpolation.maxFeedRatio, 1.0 + 1e-6);
+    EXPECT_LE(r->setpointCheck->maxAxisAccRatio, 1.005);
+    EXPECT_LE(r->setpointCheck->maxFeedRatio, 1.0 + 1e-6);
     EXPECT_EQ(sp::testing::stopsInsideRuns(*r), r->path.stats.c0Joins());
 }

@@ -44,6 +44,7 @@ pipeline::PipelineOptions machine(bool blend)
     o.machine.acceleration = {2000, 2000, 1000};
     o.machine.maxFeed = 10000.0 / 60.0;
     o.ignoreProgramFeed = true;
+    o.checkSetpoints = true;
     return o;
 }
 
@@ -117,7 +118,7 @@ TEST(CornerBlend, NinetyDegreeCornerIsBlendedWithinToleranceAndPassedAtItsVlc)
             planned = d1.norm() * std::sqrt(planning::arcX(plan, arc, u));
     EXPECT_GT(planned, 1.0);
     EXPECT_NEAR(planned, vlc, 1e-6 * vlc);
-    EXPECT_LE(r->interpolation.maxAxisAccRatio, 1.005);
+    EXPECT_LE(r->setpointCheck->maxAxisAccRatio, 1.005);
 }
 
 TEST(CornerBlend, ZigZagRasterAndPolygonArePlannedFasterWithBlendsAndWithinBounds)
@@ -138,8 +139,8 @@ TEST(CornerBlend, ZigZagRasterAndPolygonArePlannedFasterWithBlendsAndWithinBound
         ASSERT_TRUE(with.ok() && without.ok());
         EXPECT_LT(with->plan.feedTime, without->plan.feedTime);
         EXPECT_LT(with->plan.stops, without->plan.stops);
-        EXPECT_LE(with->interpolation.maxAxisAccRatio, 1.005);
-        EXPECT_LE(with->interpolation.maxFeedRatio, 1.0 + 1e-6);
+        EXPECT_LE(with->setpointCheck->maxAxisAccRatio, 1.005);
+        EXPECT_LE(with->setpointCheck->maxFeedRatio, 1.0 + 1e-6);
         EXPECT_LE(with->path.stats.maxDeviation, 0.01);
         std::printf("[ BLEND    ] %s: %.3f s with blends (%zu stops), %.3f s without (%zu stops)\n",
                     pts == &raster ? "zig-zag" : "72-gon", with->plan.feedTime, with->plan.stops,

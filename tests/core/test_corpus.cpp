@@ -55,6 +55,7 @@ TEST(Corpus, EveryProgramReadsAndFitsWithinTolerance)
                      << " (set SPLINEPOST_TESTDATA to the shared testdata folder)";
     sp::pipeline::PipelineOptions o;
     o.tolerance = 0.01;
+    o.checkSetpoints = true;
     sp::pipeline::PipelineOptions noArcs = o; // splines only
     noArcs.arcs = false;
     sp::pipeline::PipelineOptions paper = noArcs; // and stops at every corner, as the paper does
@@ -81,7 +82,7 @@ TEST(Corpus, EveryProgramReadsAndFitsWithinTolerance)
         EXPECT_LE(us.pieces + us.lines, us.douglasPeuckerSegments);
         // Planned and interpolated within the bounds (issue: axis bound by at most 0.5%).
         for (const auto* res : {&*r, &*u}) {
-            const auto& ip = res->interpolation;
+            const auto& ip = *res->setpointCheck;
             EXPECT_GT(res->plan.time, 0.0);
             EXPECT_LE(ip.maxAxisAccRatio, 1.005);
             EXPECT_LE(ip.maxFeedRatio, 1.0 + 1e-6);
@@ -104,7 +105,7 @@ TEST(Corpus, EveryProgramReadsAndFitsWithinTolerance)
                     fs.splines ? double(ps.g01Segments) / double(fs.splines) : 0.0,
                     fs.pieces ? double(ps.g01Segments) / double(fs.pieces) : 0.0,
                     fs.douglasPeuckerSegments ? double(fs.pieces + fs.lines + fs.arcs) / double(fs.douglasPeuckerSegments) : 0.0,
-                    r->plan.time, r->plan.stops, fs.blendedCorners, r->interpolation.maxAxisAccRatio,
+                    r->plan.time, r->plan.stops, fs.blendedCorners, r->setpointCheck->maxAxisAccRatio,
                     u->plan.time, u->plan.stops, s->plan.time, s->plan.stops);
     }
 }
@@ -155,7 +156,9 @@ TEST(Corpus, SetpointStreamWithinTheBoundsAtHighFeed)
         // by a thousandth (kVlcFollowSlack in planner.cpp).
         EXPECT_LE(worstAcc, 1.0 + 1e-3) << "at t = " << worstAt;
         EXPECT_LE(stats.maxAxisAccRatio, 1.0 + 1e-3);
-        EXPECT_LE(stats.maxStepRatio, 1.0 + 1e-9);
+        // A stretch at the feed lasts what the plan's quadrature of its length says; the stream
+        // steps along the length itself: they agree to about a millionth.
+        EXPECT_LE(stats.maxStepRatio, 1.0 + 1e-6);
         EXPECT_LE(stats.maxFeedRatio, 1.0 + 1e-9);
         EXPECT_NEAR(stats.duration, r->plan.time, o.machine.period);
         std::printf("%-24s setpoints %8zu  max |a|/A %.6f (t = %.3f s)  max step/feed %.6f  gap %.1e  jump %.1e\n",
@@ -311,5 +314,49 @@ TEST(Corpus, BearPlanMatchesTheOracle)
         EXPECT_GE(plan->time, oracle->time * (1 - 1e-3));
         std::printf("[ ORACLE   ] bear pieces %zu-%zu: planner %.6f s, oracle %.6f s\n", a, b, plan->time,
                     oracle->time);
+    }
+}
+
+// The stream's closed forms (a parabola in time for the control axis of an integration curve,
+// arc length at the feed) put every setpoint where Newton's method on the planned t(u) puts
+// it: compared on every corpus program's plan at two machines.
+TEST(Corpus, ClosedFormStreamEqualsTheGeneralTimeLaw)
+{
+    const auto programs = corpusPrograms();
+    if (programs.empty())
+        GTEST_SKIP() << "no G-code corpus at " << testdataDir();
+    for (int machine = 0; machine < 2; ++machine) {
+        sp::pipeline::PipelineOptions o;
+        if (machine == 1) {
+            o.machine.acceleration = {2000, 2000, 1000};
+            o.machine.maxFeed = 10000.0 / 60.0;
+            o.machine.chordError = 0.0;
+            o.ignoreProgramFeed = true;
+        }
+        for (const auto& path : programs) {
+            SCOPED_TRACE(path.string() + (machine ? " at F10000" : ""));
+            auto r = sp::pipeline::runPipeline(path.string(), o);
+            ASSERT_TRUE(r.ok());
+            sp::interpolation::SetpointStream fast(r->plan, o.machine.period);
+            sp::interpolation::SetpointStream general(r->plan, o.machine.period, false);
+            sp::interpolation::Setpoint a, b;
+            double worst = 0.0, worstT = 0.0;
+            std::size_t n = 0;
+            while (fast.next(a)) {
+                ASSERT_TRUE(general.next(b));
+                const double d = (a.position - b.position).norm();
+                if (d > worst) {
+                    worst = d;
+                    worstT = a.t;
+                }
+                ++n;
+            }
+            EXPECT_FALSE(general.next(b));
+            EXPECT_EQ(n, fast.count());
+            // A hundredth of the last digit a G-code output writes; the closed form is worst
+            // next to a zero of the control axis's velocity, where H(u) has a double root.
+            EXPECT_LE(worst, 1e-6) << "at t = " << worstT;
+            std::printf("%-24s %s setpoints %8zu  largest difference %.2e mm (t = %.3f s)\n", path.filename().string().c_str(), machine ? "F10000" : "own F ", n, worst, worstT);
+        }
     }
 }

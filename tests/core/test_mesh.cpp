@@ -484,12 +484,13 @@ TEST(MeshCorpus, EveryMeshGivesAGougeFreePathThatFits)
         o.meshImport.yUp = c.yUp;
         o.raster.cutter = ball(1.5);
         o.raster.stepOver = 1.0;
+        o.checkSetpoints = true;
         auto r = sp::pipeline::runPipeline(file.string(), o);
         ASSERT_TRUE(r.ok()) << file << ": " << r.error().message;
         const auto& run = *r->meshRun;
         EXPECT_GT(run.points, 100u) << file;
         EXPECT_LE(r->path.stats.maxDeviation, o.tolerance) << file;
-        EXPECT_LE(r->interpolation.maxAxisAccRatio, 1.005) << file;
+        EXPECT_LE(r->setpointCheck->maxAxisAccRatio, 1.005) << file;
         // No gouge: every written tool position (program, as read) against every triangle.
         auto model = importMesh(file.string(), o.meshImport);
         ASSERT_TRUE(model.ok());

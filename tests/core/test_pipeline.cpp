@@ -37,10 +37,11 @@ TEST(Pipeline, SampleFitsWithinToleranceAndCompresses)
         EXPECT_TRUE(report["fit"].contains(key)) << key;
     for (const char* key : {"path", "lines", "motion_blocks", "g01_segments", "points"})
         EXPECT_TRUE(report["input"].contains(key)) << key;
-    for (const char* key : {"cycle_time_s", "feed_time_s", "interpolation_points", "max_axis_acc_ratio",
-                            "max_feed_ratio", "seconds", "machine"})
+    for (const char* key : {"cycle_time_s", "feed_time_s", "interpolation_points", "seconds", "machine"})
         EXPECT_TRUE(report["plan"].contains(key)) << key;
-    EXPECT_LE(report["plan"]["max_axis_acc_ratio"].get<double>(), 1.005);
+    // The stream is run only when asked for.
+    EXPECT_FALSE(r->setpointCheck.has_value());
+    EXPECT_FALSE(report["plan"].contains("setpoint_check"));
     EXPECT_GT(report["plan"]["cycle_time_s"].get<double>(), report["plan"]["feed_time_s"].get<double>() * 0.999);
     // Every setpoint is a period apart, so the count follows from the cycle time.
     EXPECT_NEAR(report["plan"]["interpolation_points"].get<double>(),
@@ -124,8 +125,16 @@ TEST(Inspection, SamplesFollowThePlanAndTheSetpointStream)
     PipelineOptions o;
     std::vector<std::size_t> live;
     o.liveFitStats = [&](const sp::fitting::FitStats& s) { live.push_back(s.splines); };
+    o.checkSetpoints = true;
     auto r = runPipeline(samplePath(), o);
-    ASSERT_TRUE(r.ok());
+    ASSERT_TRUE(r.ok() && r->setpointCheck);
+    // The report carries what the check measured.
+    const json report = json::parse(makeReport(*r, o));
+    EXPECT_EQ(report["plan"]["setpoint_check"]["points"], r->setpointCheck->points);
+    EXPECT_EQ(report["plan"]["interpolation_points"], r->setpointCheck->points)
+        << "the count from the plan alone is the stream's";
+    EXPECT_LE(report["plan"]["setpoint_check"]["max_axis_acc_ratio"].get<double>(), 1.005);
+    EXPECT_NEAR(r->setpointCheck->duration, r->plan.time, o.machine.period);
     // Live statistics arrive while fitting and only grow.
     ASSERT_GE(live.size(), 10u);
     EXPECT_TRUE(std::is_sorted(live.begin(), live.end()));
@@ -152,13 +161,13 @@ TEST(Inspection, SamplesFollowThePlanAndTheSetpointStream)
     // The stream: one row per setpoint, within the axis bounds, ending where the path ends.
     const auto& sp = in.setpoints;
     EXPECT_EQ(sp.stride, 1u);
-    EXPECT_EQ(sp.count, r->interpolation.points);
-    EXPECT_EQ(sp.t.size(), r->interpolation.points);
+    EXPECT_EQ(sp.count, r->setpointCheck->points);
+    EXPECT_EQ(sp.t.size(), r->setpointCheck->points);
     double worst = 0;
     for (std::size_t i = 0; i < sp.t.size(); ++i)
         worst = std::max({worst, std::abs(sp.ax[i]) / sp.bounds.x(), std::abs(sp.ay[i]) / sp.bounds.y(),
                           std::abs(sp.az[i]) / sp.bounds.z()});
-    EXPECT_NEAR(worst, r->interpolation.maxAxisAccRatio, 1e-12);
+    EXPECT_NEAR(worst, r->setpointCheck->maxAxisAccRatio, 1e-12);
     EXPECT_NEAR(sp.s.back(), f.s.back(), 0.01 * f.s.back());
     EXPECT_EQ(nearestByArcLength(f, f.s.back() + 1), f.s.size() - 1);
     EXPECT_EQ(nearestByArcLength(f, -1), 0u);
@@ -168,20 +177,21 @@ TEST(Inspection, ALongStreamIsGroupedAndKeepsItsPeaks)
 {
     PipelineOptions o;
     o.machine.period = 1e-5; // 100 kHz: millions of setpoints on the sample
+    o.checkSetpoints = true;
     auto r = runPipeline(samplePath(), o);
-    ASSERT_TRUE(r.ok());
-    ASSERT_GT(r->interpolation.points, kMaxSetpointRows);
+    ASSERT_TRUE(r.ok() && r->setpointCheck);
+    ASSERT_GT(r->setpointCheck->points, kMaxSetpointRows);
     const Inspection in = inspect(*r, o);
     const auto& sp = in.setpoints;
     EXPECT_GT(sp.stride, 1u);
-    EXPECT_EQ(sp.count, r->interpolation.points);
+    EXPECT_EQ(sp.count, r->setpointCheck->points);
     EXPECT_LE(sp.t.size(), kMaxSetpointRows + 2);
     EXPECT_TRUE(std::is_sorted(sp.t.begin(), sp.t.end()));
     double worst = 0;
     for (std::size_t i = 0; i < sp.t.size(); ++i)
         worst = std::max({worst, std::abs(sp.ax[i]) / sp.bounds.x(), std::abs(sp.ay[i]) / sp.bounds.y(),
                           std::abs(sp.az[i]) / sp.bounds.z()});
-    EXPECT_NEAR(worst, r->interpolation.maxAxisAccRatio, 1e-12);
+    EXPECT_NEAR(worst, r->setpointCheck->maxAxisAccRatio, 1e-12);
 }
 
 TEST(PathJson, ReadsBackWhatItWrites)
