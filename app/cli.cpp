@@ -166,6 +166,7 @@ FileOutcome processFile(const FileJob& job, const pipeline::PipelineOptions& opt
         outSummary.zFallbackSplines = rendered.zFallbackSplines;
         outSummary.knotFallbackSplines = rendered.knotFallbackSplines;
         outSummary.splinesAsLines = rendered.splinesAsLines;
+        outSummary.blocksBy = rendered.blocksBy;
         if (rendered.splinesAsLines > 0)
             o.err += "splinepost: warning: " + std::to_string(rendered.splinesAsLines) +
                      " splines read from the program are written as G1 blocks within half the "
@@ -298,6 +299,12 @@ int runCli()
         QStringLiteral("ignore-program-feed"),
         QStringLiteral("Plan every cutting move at the machine's maximum feed (for programs whose "
                        "F words are placeholders)."));
+    const QCommandLineOption optimizeOption(
+        QStringLiteral("optimize"),
+        QStringLiteral("G-code output: blocks (default) writes each fitted run as the fit or as its "
+                       "Douglas-Peucker polyline, whichever has fewer blocks; time writes the fit "
+                       "everywhere (its blended curves plan fastest)."),
+        QStringLiteral("blocks|time"), QStringLiteral("blocks"));
     const QCommandLineOption checkSetpointsOption(
         QStringLiteral("check-setpoints"),
         QStringLiteral("Run the setpoint stream and measure it against the bounds (the report's "
@@ -369,7 +376,7 @@ int runCli()
         QStringLiteral("RPM"));
     parser.addOptions({cliOption, outputOption, formatOption, toleranceOption, reportOption,
                        machineOption, accOption, feedOption, alphaOption, breakOption, methodOption, blendOption, arcsOption, cornerTolOption, periodOption, chordOption,
-                       ignoreFeedOption, checkSetpointsOption, precisionOption, verifyOption, quietOption, outputDirOption, toolOption,
+                       ignoreFeedOption, optimizeOption, checkSetpointsOption, precisionOption, verifyOption, quietOption, outputDirOption, toolOption,
                        stepoverOption, directionOption, patternOption, meshScaleOption, yUpOption,
                        marginOption, safeOption, meshTolOption, sampleStepOption, cutFeedOption,
                        plungeOption, spindleOption});
@@ -502,6 +509,13 @@ int runCli()
         return usageError("--chord-error needs a number of mm");
     options.ignoreProgramFeed = parser.isSet(ignoreFeedOption);
     options.checkSetpoints = parser.isSet(checkSetpointsOption);
+    {
+        const QString o = parser.value(optimizeOption);
+        if (o == QLatin1String("time"))
+            options.optimize = pipeline::Optimize::Time;
+        else if (o != QLatin1String("blocks"))
+            return usageError("unknown --optimize '" + o.toStdString() + "' (blocks or time)");
+    }
     if (parser.isSet(alphaOption) && !parseNumber(parser.value(alphaOption), options.machine.alpha))
         return usageError("--alpha needs a number");
     if (parser.isSet(breakOption) &&

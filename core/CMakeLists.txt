@@ -38,6 +38,7 @@ add_library(splinepost_core STATIC
   pipeline/verify.cpp
   pipeline/inspection.cpp
   pipeline/render_output.cpp
+  pipeline/representation.cpp
 )
 target_include_directories(splinepost_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(splinepost_core

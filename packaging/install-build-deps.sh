@@ -2,7 +2,8 @@
 # Installs the Debian 12 packages SplinePost builds and tests with, when any is missing.
 # Runs apt-get as root (directly, or through sudo when not root). Safe to run repeatedly.
 # linuxcnc-uspace brings rs274, LinuxCNC's standalone interpreter, which the tests use as a real
-# client of the linuxcnc export (installed without its recommends). Xvfb with Mesa's software
+# client of the linuxcnc export (installed without its recommends), and LinuxCNC itself, which
+# a test runs our exports on (with python3-numpy for the harness in ../shared/tools/linuxcnc). Xvfb with Mesa's software
 # OpenGL runs the GUI tests and the screenshot without a display or GPU; the WenQuanYi font
 # shows the Chinese translation. The packaging checks use desktop-file-validate, appstreamcli,
 # lintian and rsvg-convert (icons); clang with its runtime builds the fuzzers and sanitizers.
@@ -13,7 +14,7 @@ packages=(
   qtbase5-dev libqt5charts5-dev qttools5-dev qttools5-dev-tools
   libeigen3-dev libassimp-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  linuxcnc-uspace
+  linuxcnc-uspace python3-numpy
   xvfb xauth libgl1-mesa-dri fonts-wqy-microhei
   desktop-file-utils appstream lintian librsvg2-bin dpkg-dev file
   clang libclang-rt-14-dev

@@ -10,6 +10,9 @@ add_executable(splinepost_json_compare tools/json_compare.cpp)
 target_link_libraries(splinepost_json_compare PRIVATE nlohmann_json::nlohmann_json splinepost_warnings)
 
 add_executable(splinepost_make_sample tools/make_sample.cpp)
+
+add_executable(splinepost_prepare_program tools/prepare_program.cpp)
+target_link_libraries(splinepost_prepare_program PRIVATE splinepost_warnings)
 target_link_libraries(splinepost_make_sample PRIVATE splinepost_testgen splinepost_warnings)
 
 add_executable(splinepost_core_tests
@@ -68,6 +71,19 @@ add_test(NAME rs274_reads_linuxcnc_exports
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/rs274
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/rs274_check.cmake)
 set_tests_properties(rs274_reads_linuxcnc_exports PROPERTIES LABELS cli SKIP_RETURN_CODE 77 TIMEOUT 900)
+
+# LinuxCNC's own planner and motion controller run our linuxcnc exports of the corpus at F10000
+# (../shared/tools/linuxcnc, in real time, one at a time; skipped without LinuxCNC or corpus).
+# Not in the sanitizer build: it tests the output, which does not change there.
+add_test(NAME lcnc_runs_linuxcnc_exports
+  COMMAND ${CMAKE_COMMAND} -DSPLINEPOST=$<TARGET_FILE:splinepost>
+          -DPREPARE=$<TARGET_FILE:splinepost_prepare_program>
+          -DTESTDATA=${PROJECT_SOURCE_DIR}/../shared/testdata
+          -DHARNESS=${PROJECT_SOURCE_DIR}/../shared/tools/linuxcnc/lcnc_cycle_time.sh
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/lcnc
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/lcnc_check.cmake)
+set_tests_properties(lcnc_runs_linuxcnc_exports PROPERTIES LABELS lcnc SKIP_RETURN_CODE 77 TIMEOUT 900
+  RUN_SERIAL TRUE)
 
 if(SPLINEPOST_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -3,7 +3,9 @@
 #include "core/util/number_text.h"
 #include "core/util/tolerances.h"
 
+#include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <cstdio>
 #include <vector>
@@ -51,11 +53,16 @@ private:
         const Vec3 q = p - offsetAt(block);
         return "X" + number(q.x(), inch) + " Y" + number(q.y(), inch) + " Z" + number(q.z(), inch);
     }
-    std::string feedWord(double mmPerSecond, std::uint32_t block) const
+    // The F word of an inserted motion, or nothing where that feed is in force already.
+    std::string feedWord(double mmPerSecond, std::uint32_t block)
     {
         if (!(mmPerSecond > 0.0))
             return {};
         const bool inch = m_program.blocks[block].flags & gcode::kInchUnits;
+        if (m_modalFeed == mmPerSecond && m_modalFeedInch == inch)
+            return {};
+        m_modalFeed = mmPerSecond;
+        m_modalFeedInch = inch;
         const double perMin = mmPerSecond * util::kSecondsPerMinute / (inch ? util::kMmPerInch : 1.0);
         return " F" + util::fixedDecimals(perMin, 3, false);
     }
@@ -67,6 +74,27 @@ private:
                 off = c.offset;
         return off;
     }
+    // LinuxCNC output sets its own path control (GcodeWriteOptions::cornerTolerance).
+    bool controlsPath() const
+    {
+        return m_opt.dialect == GcodeDialect::LinuxCnc && (m_opt.cornerTolerance > 0.0 || m_opt.exactStop);
+    }
+    // Before the first motion, in the units in force there: G64 P<corner tolerance> Q0.
+    void pathControl(std::size_t b)
+    {
+        if (m_pathControlDone || !controlsPath() || m_program.blocks[b].kind != BlockKind::Motion)
+            return;
+        m_pathControlDone = true;
+        const bool inch = m_program.blocks[b].flags & gcode::kInchUnits;
+        if (m_opt.exactStop) {
+            line("G61");
+            return;
+        }
+        line("G64 P" + util::fixedDecimals(m_opt.cornerTolerance / (inch ? util::kMmPerInch : 1.0),
+                                           decimals(inch) + 1, false) +
+             " Q0");
+    }
+    static std::string withoutPathControl(std::string_view text);
     void line(const std::string& s)
     {
         m_out.text += s;
@@ -82,6 +110,7 @@ private:
     void writeOriginal(std::size_t b)
     {
         const Block& blk = m_program.blocks[b];
+        pathControl(b);
         std::string prefix;
         if (m_modalLost && blk.kind == BlockKind::Motion && !(blk.flags & gcode::kExplicitMotion) &&
             !curveBlock(blk)) {
@@ -96,10 +125,27 @@ private:
         }
         if (blk.kind == BlockKind::Motion || (blk.flags & gcode::kExplicitMotion))
             m_modalLost = false;
-        line(prefix + std::string(m_program.blockText(b)));
+        // The feed in force after a block of the program: its motion's, or not known (a block
+        // without motion may set F, G20 or G21).
+        if (blk.kind == BlockKind::Motion && blk.motion >= 0) {
+            m_modalFeed = m_program.motions[static_cast<std::size_t>(blk.motion)].feed;
+            m_modalFeedInch = blk.flags & gcode::kInchUnits;
+        } else if (blk.kind != BlockKind::Empty && blk.kind != BlockKind::Comment) {
+            m_modalFeed = -1.0;
+        }
+        if (controlsPath() && (blk.flags & gcode::kPathControl)) {
+            const std::string kept = withoutPathControl(m_program.blockText(b));
+            if (kept.find_first_not_of(" \t") != std::string::npos)
+                line(prefix + kept);
+        } else {
+            line(prefix + std::string(m_program.blockText(b)));
+        }
         if (blk.kind == BlockKind::Motion &&
-            (blk.motion < 0 || movesAtFeed(static_cast<std::size_t>(blk.motion))))
-            ++m_out.motionBlocks;
+            (blk.motion < 0 || movesAtFeed(static_cast<std::size_t>(blk.motion)))) {
+            if (blk.motion >= 0)
+                m_run = m_runOfMotion[static_cast<std::size_t>(blk.motion)];
+            counted(m_out.blocksBy.passthrough);
+        }
     }
     // The blocks of a curve before its closing block wait here until it is known whether the
     // curve is written anew (they are dropped, the comments among them kept) or as it was.
@@ -153,14 +199,14 @@ private:
         const Vec3 ij = arc.center - off - start;
         line(std::string(seg.clockwise ? "G2 " : "G3 ") + axes(seg.end, block) + " I" + number(ij.x(), inch) +
              " J" + number(ij.y(), inch) + feedWord(seg.feed, block));
-        ++m_out.motionBlocks;
+        counted(m_out.blocksBy.arc);
         leaveAbsolute();
         m_modalLost = true;
     }
     void writeLine(const fitting::PathSegment& seg, std::uint32_t block)
     {
         line("G1 " + axes(seg.end, block) + feedWord(seg.feed, block));
-        ++m_out.motionBlocks;
+        counted(m_out.blocksBy.line);
         m_modalLost = false;
     }
     // Wrap an inserted block so it is read in absolute G17 coordinates, as written.
@@ -184,7 +230,21 @@ private:
     const fitting::FittedPath& m_path;
     const GcodeWriteOptions& m_opt;
     GcodeWriteResult m_out;
+    // A motion block written, of `kind`, for the run being written (m_run).
+    void counted(std::size_t& kind, std::size_t n = 1)
+    {
+        m_out.motionBlocks += n;
+        kind += n;
+        if (m_run >= 0)
+            m_out.blocksOfRun[static_cast<std::size_t>(m_run)] += n;
+    }
+
     bool m_modalLost = false;
+    double m_modalFeed = -1.0; ///< the feed in force in the output [mm/s], −1: not known
+    bool m_modalFeedInch = false;
+    bool m_pathControlDone = false;
+    std::int32_t m_run = -1;                // run being written (PathSegment::run), −1: none
+    std::vector<std::int32_t> m_runOfMotion; // per motion: the run fitted from it, or −1
     std::string m_restore;
     std::vector<std::size_t> m_pending;
 };
@@ -203,12 +263,80 @@ void Writer::writeAsLines(const geometry::QuadraticBSpline& sp, double feed, std
             line("G1 " + axes(bz.point(static_cast<double>(k) / n), block) +
                  (first ? feedWord(feed, block) : std::string()));
             first = false;
-            ++m_out.motionBlocks;
+            counted(m_out.blocksBy.line);
         }
     }
     leaveAbsolute();
     m_modalLost = true;
     ++m_out.splinesAsLines;
+}
+
+// The block's text without its G61, G61.1 and G64 words (and G64's P and Q), outside comments.
+std::string Writer::withoutPathControl(std::string_view text)
+{
+    std::string out;
+    bool dropPQ = false;
+    std::size_t i = 0;
+    auto upper = [](char c) { return static_cast<char>(c >= 'a' && c <= 'z' ? c - 'a' + 'A' : c); };
+    auto skipSpaces = [&](std::size_t k) {
+        while (k < text.size() && (text[k] == ' ' || text[k] == '\t'))
+            ++k;
+        return k;
+    };
+    // The end of a word's value: a number, or a bracketed expression.
+    auto valueEnd = [&](std::size_t k) {
+        k = skipSpaces(k);
+        if (k < text.size() && text[k] == '[') {
+            int depth = 0;
+            for (; k < text.size(); ++k) {
+                depth += text[k] == '[' ? 1 : text[k] == ']' ? -1 : 0;
+                if (depth == 0)
+                    return k + 1;
+            }
+            return k;
+        }
+        while (k < text.size() && (std::isdigit(static_cast<unsigned char>(text[k])) || text[k] == '.' ||
+                                   text[k] == '-' || text[k] == '+' || text[k] == ' '))
+            ++k;
+        return k;
+    };
+    while (i < text.size()) {
+        const char c = upper(text[i]);
+        if (c == '(') {
+            const std::size_t e = text.find(')', i);
+            const std::size_t end = e == std::string_view::npos ? text.size() : e + 1;
+            out.append(text.substr(i, end - i));
+            i = end;
+            continue;
+        }
+        if (c == ';') {
+            out.append(text.substr(i));
+            break;
+        }
+        if (c == 'G') {
+            const std::size_t e = valueEnd(i + 1);
+            std::string v;
+            for (std::size_t k = i + 1; k < e; ++k)
+                if (text[k] != ' ')
+                    v += text[k];
+            const double g = std::atof(v.c_str());
+            const int code = static_cast<int>(std::lround(g * 10.0));
+            if (code == 610 || code == 611 || code == 640) {
+                dropPQ = dropPQ || code == 640;
+                i = e;
+                continue;
+            }
+            out.append(text.substr(i, e - i));
+            i = e;
+            continue;
+        }
+        if (dropPQ && (c == 'P' || c == 'Q')) {
+            i = valueEnd(i + 1);
+            continue;
+        }
+        out += text[i++];
+    }
+    return out;
 }
 
 // How many G1 chords a span is written as instead of a G5.1 (0: a G5.1). LinuxCNC runs a G5.1
@@ -272,7 +400,7 @@ bool Writer::writeSpline(const fitting::PathSegment& seg, std::uint32_t block)
             if (chords > 0) {
                 for (int k = 1; k <= chords; ++k) {
                     line("G1 " + axes(bz.point(static_cast<double>(k) / chords), block) + feed());
-                    ++m_out.motionBlocks;
+                    counted(m_out.blocksBy.line);
                     ++m_out.g51AsLines;
                 }
                 continue;
@@ -281,7 +409,7 @@ bool Writer::writeSpline(const fitting::PathSegment& seg, std::uint32_t block)
             const Vec3 e = bz.p2 - off;
             line("G5.1 X" + number(e.x(), inch) + " Y" + number(e.y(), inch) + " I" +
                  number(ij.x(), inch) + " J" + number(ij.y(), inch) + feed());
-            ++m_out.motionBlocks;
+            counted(m_out.blocksBy.spline);
         }
         leaveAbsolute();
         m_modalLost = true;
@@ -335,7 +463,7 @@ bool Writer::writeNurbs(const geometry::QuadraticBSpline& sp, double feed, std::
         line("K" + knots[i] + " " + axes(cps[i], block));
     for (std::size_t i = cps.size(); i < knots.size(); ++i)
         line("K" + knots[i]);
-    m_out.motionBlocks += knots.size(); // control-point blocks and knot-only blocks
+    counted(m_out.blocksBy.spline, knots.size()); // control-point blocks and knot-only blocks
     leaveAbsolute();
     m_modalLost = true;
     return true;
@@ -376,6 +504,15 @@ geometry::QuadraticBSpline Writer::runCurve(std::size_t first, std::size_t last)
 GcodeWriteResult Writer::run()
 {
     const auto& blocks = m_program.blocks;
+    m_runOfMotion.assign(m_program.motions.size(), -1);
+    std::size_t runs = 0;
+    for (const auto& s : m_path.segments)
+        if (s.run >= 0) {
+            for (std::uint32_t mi = s.firstMotion; mi <= s.lastMotion && mi < m_runOfMotion.size(); ++mi)
+                m_runOfMotion[mi] = s.run;
+            runs = std::max(runs, static_cast<std::size_t>(s.run) + 1);
+        }
+    m_out.blocksOfRun.assign(runs, 0);
     // Which motions start a fitted segment (a spline or a merged line of a G1 run).
     std::vector<std::int32_t> segmentAt(m_program.motions.size(), -1);
     for (std::size_t si = 0; si < m_path.segments.size(); ++si) {
@@ -452,6 +589,7 @@ GcodeWriteResult Writer::run()
                 header();
         }
         if (blk.kind == BlockKind::Motion) {
+            pathControl(b);
             if (blk.motion < 0) {
                 m_pending.push_back(b);
                 continue;
@@ -465,6 +603,7 @@ GcodeWriteResult Writer::run()
             if (runAt[mi] >= 0) {
                 const std::size_t r0 = static_cast<std::size_t>(runAt[mi]);
                 const std::size_t r1 = runLast[r0];
+                m_run = m_path.segments[r0].run;
                 if (writeNurbs(runCurve(r0, r1), m_path.segments[r0].feed, static_cast<std::uint32_t>(b))) {
                     flushPending(false);
                     skipping = true;
@@ -476,6 +615,7 @@ GcodeWriteResult Writer::run()
             const std::int32_t si = segmentAt[mi];
             if (si >= 0) {
                 const auto& seg = m_path.segments[static_cast<std::size_t>(si)];
+                m_run = seg.run;
                 bool written = true;
                 if (seg.type == fitting::SegmentType::BSpline && seg.run < 0) {
                     // Read from the program: G06.2 in Fanuc, G5.1 in LinuxCNC where it is flat,
@@ -514,8 +654,9 @@ GcodeWriteResult Writer::run()
                 const auto& m = m_program.motions[mi];
                 line("G1 " + axes(m.end, static_cast<std::uint32_t>(b)) +
                      feedWord(m.feed, static_cast<std::uint32_t>(b)));
+                m_run = m_runOfMotion[mi];
                 if (movesAtFeed(mi))
-                    ++m_out.motionBlocks;
+                    counted(m_out.blocksBy.passthrough);
                 continue;
             }
         } else if (!m_pending.empty()) {

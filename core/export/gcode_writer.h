@@ -22,11 +22,30 @@ struct GcodeWriteOptions {
     /// A spline read from the program that the dialect cannot carry (a curve with Z in
     /// LinuxCNC, any curve in G01) is written as G1 blocks within half of this [mm].
     double tolerance = 0.01;
+    /// The deviation the plan lets the controller take at a corner it blends [mm]. LinuxCNC
+    /// output asks for it with `G64 P<this> Q0` before the first motion (Q0: LinuxCNC merges no
+    /// segments on its own), and the program's own G61/G61.1/G64 words are dropped; 0 writes
+    /// no path control.
+    double cornerTolerance = 0.0;
+    /// The plan stops at every corner (no blends): LinuxCNC output asks for G61 instead.
+    bool exactStop = false;
+};
+
+/// Motion blocks written, by what they are.
+struct BlocksBy {
+    std::size_t spline = 0;      ///< G06.2 blocks (every block of a curve), G5.1
+    std::size_t arc = 0;         ///< G2/G3 of the fit
+    std::size_t line = 0;        ///< G1 of the fit (lines, straight spans, polylines)
+    std::size_t passthrough = 0; ///< blocks of the program written as they were
 };
 
 struct GcodeWriteResult {
     std::string text;
     std::size_t motionBlocks = 0;    ///< motion blocks written (every block of a G06.2 curve)
+    BlocksBy blocksBy;
+    /// Motion blocks written for each G1 run of the fit (PathSegment::run), in run order: what
+    /// a run costs as it is represented.
+    std::vector<std::size_t> blocksOfRun;
     std::size_t zFallbackSplines = 0; ///< LinuxCNC: splines with Z motion written as their G1s
     std::size_t knotFallbackSplines = 0; ///< Fanuc: splines whose knots collapse at the precision
     std::size_t splinesAsLines = 0;      ///< splines read from the program written as G1 blocks

@@ -27,6 +27,10 @@ struct PathSegment {
     std::uint32_t firstLine = 0;   ///< source lines covered, inclusive
     std::uint32_t lastLine = 0;
     std::int32_t run = -1;         ///< the G1 run (§3.1 group) it was fitted from; −1: not fitted
+    /// A line whose join with the line before it the controller blends (G64 P: a run written as
+    /// its polyline, pipeline/representation.h): written as the corner, planned as a blend
+    /// within the corner tolerance (planning::PieceOptions::controllerBlend).
+    bool blendIn = false;
 };
 
 /// Per spline: how many G01 points it stands for and its feature points.

@@ -44,6 +44,7 @@ enum BlockFlag : std::uint8_t {
     kIncremental = 1u << 4, ///< G91 in force after this block
     kExplicitMotion = 1u << 5, ///< the block writes its motion G code (G0/G1/G2/G3) itself
     kArcCentersAbsolute = 1u << 6, ///< G90.1 in force after this block (I J K absolute)
+    kPathControl = 1u << 7,  ///< the block sets the path control mode (G61, G61.1, G64)
 };
 
 /// Modal state after a block, for writers that insert blocks of their own.

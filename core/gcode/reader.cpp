@@ -526,7 +526,10 @@ bool Reader::executeLine(Block& block)
         case 430: case 431: case 432: case 490: otherCodes = true; break;
         case 540: case 550: case 560: case 570: case 580: case 590: case 591: case 592:
         case 593: otherCodes = true; break;
-        case 610: case 611: case 640: otherCodes = true; break;
+        case 610: case 611: case 640:
+            otherCodes = true;
+            block.flags |= kPathControl;
+            break;
         case 800: m_state.motion = -1; otherCodes = true; break;
         case 960: case 970: case 980: case 990: otherCodes = true; break;
         case 50: unsupported("cubic spline G5"); break;

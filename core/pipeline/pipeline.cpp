@@ -50,6 +50,8 @@ planning::PlanOptions PipelineOptions::planOptions() const
     p.pieces.maxFeed = machine.maxFeed;
     p.pieces.rapidFeed = machine.rapidFeed;
     p.pieces.ignoreProgramFeed = ignoreProgramFeed;
+    if (cornerBlend)
+        p.pieces.controllerBlend = cornerTolerance > 0.0 ? cornerTolerance : tolerance;
     return p;
 }
 
@@ -92,6 +94,14 @@ util::Expected<PipelineResult> runPipelineOnProgram(gcode::Program program,
     if (!fitted)
         return fitted.takeError();
     result.path = std::move(fitted).value();
+    if (options.representFor) {
+        RepresentationOptions ro;
+        ro.dialect = *options.representFor;
+        ro.precision = options.exportDecimals;
+        ro.tolerance = fo.tolerance;
+        ro.optimize = options.optimize;
+        result.representation = chooseRepresentation(result.program, result.path, ro);
+    }
     result.fitSeconds = secondsSince(t0);
     const auto t1 = std::chrono::steady_clock::now();
     auto plan = planning::planPath(result.program, result.path, options.planOptions(), progress, cancel);
@@ -275,6 +285,8 @@ std::string makeReport(const PipelineResult& r, const PipelineOptions& options,
         {"stops", r.plan.stops},
         {"interpolation_points", interpolation::setpointCount(r.plan, options.machine.period)},
         {"ignore_program_feed", options.ignoreProgramFeed},
+        {"corner_model", options.cornerBlend ? "blend" : "stop"},
+        {"corner_tolerance_mm", options.cornerBlend ? options.planOptions().pieces.controllerBlend : 0.0},
         {"seconds", r.planSeconds},
         {"machine", json::parse(planning::machineProfileToJson(options.machine))},
     };
@@ -297,9 +309,27 @@ std::string makeReport(const PipelineResult& r, const PipelineOptions& options,
             j["output"]["z_fallback_splines"] = output->zFallbackSplines;
             j["output"]["knot_fallback_splines"] = output->knotFallbackSplines;
             j["output"]["splines_as_lines"] = output->splinesAsLines;
+            j["output"]["blocks_by"] = {{"spline", output->blocksBy.spline},
+                                        {"arc", output->blocksBy.arc},
+                                        {"line", output->blocksBy.line},
+                                        {"passthrough", output->blocksBy.passthrough}};
+            // Douglas–Peucker's program: its polyline of every fitted run, the other motion
+            // blocks as they are.
+            const std::size_t dpBlocks = fs.douglasPeuckerSegments + (ps.motionBlocks - ps.g01Segments);
             j["compression"] = {{"block_ratio", ratio(ps.motionBlocks, output->blocks)},
+                                {"douglas_peucker_blocks", dpBlocks},
+                                {"block_ratio_vs_dp", ratio(dpBlocks, output->blocks)},
                                 {"byte_ratio", ratio(r.program.text.size(), output->bytes)}};
         }
+    }
+    if (r.representation) {
+        const auto& rs = *r.representation;
+        j["representation"] = {{"optimize", options.optimize == Optimize::Blocks ? "blocks" : "time"},
+                               {"runs", rs.runs},
+                               {"runs_as_polyline", rs.runsAsPolyline},
+                               {"fit_blocks", rs.fitBlocks},
+                               {"polyline_blocks", rs.polylineBlocks},
+                               {"chosen_blocks", rs.chosenBlocks}};
     }
     if (output != nullptr && output->peakRssBytes > 0) {
         j["run"] = {{"peak_rss_bytes", output->peakRssBytes},

@@ -11,6 +11,7 @@
 #include "core/mesh/raster.h"
 #include "core/planning/planner.h"
 #include "core/planning/machine_profile.h"
+#include "core/pipeline/representation.h"
 #include "core/util/cancel.h"
 #include "core/util/expected.h"
 
@@ -34,6 +35,10 @@ struct PipelineOptions {
     /// written program still meets it (exportAllowance()).
     int exportDecimals = -1;
     bool exportDefaultDecimals = false; ///< 4 in mm programs, 5 in inch, decided once read
+    /// For a G-code export: what each fitted run is written as (representation.h), decided
+    /// before planning so that the plan is of what is written. Empty: the fit as it is.
+    std::optional<exporting::GcodeDialect> representFor;
+    Optimize optimize = Optimize::Blocks;
 
     /// For mesh inputs (mesh::isMeshFile): how the model is read and the toolpath made.
     mesh::ImportOptions meshImport;
@@ -78,6 +83,8 @@ struct PipelineResult {
     gcode::ProgramStats programStats;
     fitting::FittedPath path;
     planning::Plan plan;
+    /// What the export writes for the fitted runs (set where PipelineOptions::representFor is).
+    std::optional<RepresentationStats> representation;
     /// The setpoint stream measured (PipelineOptions::checkSetpoints, or the setpoints export).
     std::optional<interpolation::InterpolationStats> setpointCheck;
     double readSeconds = 0.0;
@@ -117,6 +124,7 @@ struct OutputSummary {
     std::string path, format;
     std::size_t bytes = 0;
     std::size_t blocks = 0; ///< motion blocks written (G-code formats)
+    exporting::BlocksBy blocksBy;
     std::size_t zFallbackSplines = 0;
     std::size_t knotFallbackSplines = 0;
     std::size_t splinesAsLines = 0;

@@ -56,7 +56,14 @@ PipelineOptions optionsForExport(PipelineOptions options, OutputFormat format, i
     if (isGcodeFormat(format)) {
         options.exportDecimals = precision;
         options.exportDefaultDecimals = precision < 0;
+        if (format == OutputFormat::Fanuc)
+            options.representFor = exporting::GcodeDialect::Fanuc;
+        else if (format == OutputFormat::LinuxCnc)
+            options.representFor = exporting::GcodeDialect::LinuxCnc;
+        else
+            options.representFor.reset();
     } else {
+        options.representFor.reset();
         options.exportDecimals = -1;
         options.exportDefaultDecimals = false;
     }
@@ -81,19 +88,35 @@ RenderedOutput renderOutput(const PipelineResult& result, const PipelineOptions&
                                                     : exporting::GcodeDialect::G01;
     go.precision = precision;
     go.tolerance = options.tolerance;
-    char header[256];
+    const double cornerTol = options.cornerTolerance > 0.0 ? options.cornerTolerance : options.tolerance;
+    if (options.cornerBlend)
+        go.cornerTolerance = cornerTol;
+    else
+        go.exactStop = true;
+    char header[512];
     std::snprintf(header, sizeof header,
                   "SplinePost %s, format %s, tolerance %g mm, machine: A %g %g %g mm/s2, F %g mm/min",
                   SPLINEPOST_VERSION, outputFormatName(format), options.tolerance,
                   options.machine.acceleration.x(), options.machine.acceleration.y(),
                   options.machine.acceleration.z(), options.machine.maxFeed * util::kSecondsPerMinute);
     go.headerComment = header;
+    if (format == OutputFormat::Fanuc) {
+        // Fanuc has no word for a blend tolerance: say what the cycle time assumed.
+        char assumption[160];
+        if (options.cornerBlend)
+            std::snprintf(assumption, sizeof assumption,
+                          "; planned with corners blended within %g mm: the control's smoothing assumed", cornerTol);
+        else
+            std::snprintf(assumption, sizeof assumption, "; planned with a stop at every corner");
+        go.headerComment += assumption;
+    }
     const exporting::GcodeWriteResult gw = exporting::writeGcode(result.program, result.path, go);
     out.text = gw.text;
     out.blocks = gw.motionBlocks;
     out.zFallbackSplines = gw.zFallbackSplines;
     out.knotFallbackSplines = gw.knotFallbackSplines;
     out.splinesAsLines = gw.splinesAsLines;
+    out.blocksBy = gw.blocksBy;
     return out;
 }
 

@@ -31,6 +31,7 @@ struct RenderedOutput {
     std::size_t zFallbackSplines = 0;
     std::size_t knotFallbackSplines = 0;
     std::size_t splinesAsLines = 0; ///< splines read from the program written as G1 blocks
+    exporting::BlocksBy blocksBy;
 };
 
 /// Renders the run in `format`; `precision` as for optionsForExport.

@@ -7,7 +7,7 @@
 #include <array>
 #include <cmath>
 #include <functional>
-#include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace sp::pipeline {
@@ -74,13 +74,13 @@ std::vector<Element> elementsOf(const gcode::Program& p, double chord)
 // Elements in a uniform grid, for nearest-distance queries within a radius.
 class ElementGrid {
 public:
-    ElementGrid(const std::vector<Element>& elems, double radius) : m_radius(radius)
+    ElementGrid(const std::vector<Element>& elems, double radius) : m_radius(radius), m_cell(kCellsPerRadius * radius)
     {
         // Long elements are cut into pieces no longer than a cell, so that each one covers a
         // few cells rather than its whole bounding box.
         for (const Element& e : elems) {
             const double len = (e.bz.p1 - e.bz.p0).norm() + (e.bz.p2 - e.bz.p1).norm();
-            const std::size_t n = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(len / radius)));
+            const std::size_t n = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(len / m_cell)));
             for (std::size_t k = 0; k < n; ++k) {
                 const double s0 = static_cast<double>(k) / n, s1 = static_cast<double>(k + 1) / n;
                 const Vec3 mid = (1 - s0) * (1 - s1) * e.bz.p0 + ((1 - s0) * s1 + s0 * (1 - s1)) * e.bz.p1 +
@@ -88,6 +88,8 @@ public:
                 m_elems.push_back({{e.bz.point(s0), mid, e.bz.point(s1)}, e.straight});
             }
         }
+        // Cells as one sorted array of (cell key, element): a long program has millions of
+        // entries, and a map of vectors spent most of the check's time allocating them.
         for (std::uint32_t id = 0; id < m_elems.size(); ++id) {
             const auto& b = m_elems[id].bz;
             const Vec3 lo = b.p0.cwiseMin(b.p1).cwiseMin(b.p2) - Vec3::Constant(radius);
@@ -96,28 +98,28 @@ public:
             for (long x = c0[0]; x <= c1[0]; ++x)
                 for (long y = c0[1]; y <= c1[1]; ++y)
                     for (long z = c0[2]; z <= c1[2]; ++z)
-                        m_cells[key(x, y, z)].push_back(id);
+                        m_cells.push_back({key(x, y, z), id});
         }
+        std::sort(m_cells.begin(), m_cells.end());
     }
 
     /// Distance to the nearest element, or the radius when none is within it.
     double distance(const Vec3& p) const
     {
         const auto c = cellOf(p);
-        const auto it = m_cells.find(key(c[0], c[1], c[2]));
+        const std::int64_t k = key(c[0], c[1], c[2]);
         double best = m_radius;
-        if (it == m_cells.end())
-            return best;
-        for (std::uint32_t id : it->second)
-            best = std::min(best, m_elems[id].distanceTo(p));
+        auto it = std::lower_bound(m_cells.begin(), m_cells.end(), std::pair<std::int64_t, std::uint32_t>{k, 0});
+        for (; it != m_cells.end() && it->first == k; ++it)
+            best = std::min(best, m_elems[it->second].distanceTo(p));
         return best;
     }
 
 private:
     std::array<long, 3> cellOf(const Vec3& p) const
     {
-        return {static_cast<long>(std::floor(p.x() / m_radius)), static_cast<long>(std::floor(p.y() / m_radius)),
-                static_cast<long>(std::floor(p.z() / m_radius))};
+        return {static_cast<long>(std::floor(p.x() / m_cell)), static_cast<long>(std::floor(p.y() / m_cell)),
+                static_cast<long>(std::floor(p.z() / m_cell))};
     }
     static std::int64_t key(long x, long y, long z)
     {
@@ -125,8 +127,12 @@ private:
                (static_cast<std::int64_t>(z) * 83492791);
     }
     std::vector<Element> m_elems;
+    // Cells (and pieces) a few radii wide: fewer entries to sort for a long program, a few more
+    // candidates per query.
+    static constexpr double kCellsPerRadius = 4.0;
     double m_radius;
-    std::unordered_map<std::int64_t, std::vector<std::uint32_t>> m_cells;
+    double m_cell;
+    std::vector<std::pair<std::int64_t, std::uint32_t>> m_cells; ///< sorted by cell key
 };
 
 // The largest distance from the elements of `from` to those of `to`. Along each element the

@@ -1,5 +1,6 @@
 #include "core/planning/path_piece.h"
 
+#include "core/fitting/corner_blend.h"
 #include "core/util/tolerances.h"
 
 #include <algorithm>
@@ -78,6 +79,41 @@ double PathPiece::length() const
     return 0.5 * sum;
 }
 
+namespace {
+
+// The controller's blend of the corner where line `a` (the last piece so far) meets line `b`
+// (`next`, about to be added): a quadratic span from a point ℓ before the corner to one ℓ after
+// it, its control point at the corner. It deviates ℓ·sin(θ/2)/2 from the corner (θ the turn),
+// so ℓ = 2P/sin(θ/2), at most 45% of either line so that neighbouring blends never meet (and
+// the line between them keeps a length).
+// Straight joins and reversals (where the tool stops anyway) are left as they are.
+void blendLines(const fitting::PathSegment& a, const fitting::PathSegment& b, double tolerance,
+                std::vector<PathPiece>& pieces, PathPiece& next)
+{
+    PathPiece& prev = pieces.back();
+    if (a.type != fitting::SegmentType::Line || prev.kind != PathPiece::Kind::Quadratic || prev.rapid != next.rapid)
+        return;
+    const Vec3 corner = b.start;
+    const Vec3 la = a.end - a.start, lb = b.end - b.start;
+    const double na = la.norm(), nb = lb.norm();
+    if (!(na > 0.0 && nb > 0.0) || (prev.bz.p2 - corner).norm() > util::kSamePointMm)
+        return;
+    const Vec3 d1 = la / na, d2 = lb / nb;
+    const double turn = std::atan2(d1.cross(d2).norm(), d1.dot(d2));
+    if (!(turn > kCornerAngle) || turn > fitting::kMaxBlendTurn)
+        return;
+    const double len = std::min({2.0 * tolerance / std::sin(0.5 * turn), fitting::kMaxTrim * na, fitting::kMaxTrim * nb});
+    const Vec3 p0 = corner - len * d1, p2 = corner + len * d2;
+    prev.bz = {prev.bz.p0, 0.5 * (prev.bz.p0 + p0), p0};
+    PathPiece blend = next;
+    blend.bz = {p0, corner, p2};
+    blend.feedCap = std::min(prev.feedCap, next.feedCap);
+    pieces.push_back(blend);
+    next.bz = {p2, 0.5 * (p2 + next.bz.p2), next.bz.p2};
+}
+
+} // namespace
+
 std::vector<PathPiece> buildPieces(const fitting::FittedPath& path,
                                    const PieceOptions& options)
 {
@@ -85,9 +121,10 @@ std::vector<PathPiece> buildPieces(const fitting::FittedPath& path,
     // Sized up front: a piece is ~230 bytes, and growing by doubling would hold two copies.
     std::size_t count = 0;
     for (const fitting::PathSegment& seg : path.segments)
-        count += seg.type == fitting::SegmentType::BSpline && seg.spline >= 0
-                     ? path.splines[static_cast<std::size_t>(seg.spline)].spanCount()
-                     : 1;
+        count += (seg.type == fitting::SegmentType::BSpline && seg.spline >= 0
+                      ? path.splines[static_cast<std::size_t>(seg.spline)].spanCount()
+                      : 1) +
+                 (seg.blendIn ? 1 : 0);
     pieces.reserve(count);
     for (std::size_t si = 0; si < path.segments.size(); ++si) {
         const fitting::PathSegment& seg = path.segments[si];
@@ -101,6 +138,8 @@ std::vector<PathPiece> buildPieces(const fitting::FittedPath& path,
         switch (seg.type) {
         case fitting::SegmentType::Line:
             base.bz = {seg.start, 0.5 * (seg.start + seg.end), seg.end};
+            if (seg.blendIn && options.controllerBlend > 0.0 && si > 0 && !pieces.empty())
+                blendLines(path.segments[si - 1], seg, options.controllerBlend, pieces, base);
             pieces.push_back(base);
             break;
         case fitting::SegmentType::BSpline:

@@ -47,6 +47,10 @@ struct PieceOptions {
     double maxFeed = 100.0;   ///< [mm/s]
     double rapidFeed = 250.0; ///< [mm/s]
     bool ignoreProgramFeed = false;
+    /// The deviation the controller may take where it blends the corner between two lines
+    /// (fitting::PathSegment::blendIn) [mm]: planned as one quadratic span tangent to both,
+    /// with its control point at the corner, cut at most half of either line. 0: no such blends.
+    double controllerBlend = 0.0;
 };
 
 /// The pieces of a fitted path, in order, with their feed caps and the stops between them.

@@ -213,38 +213,51 @@ TEST(Corpus, IndependentTwoSidedCheckOnRealRuns)
 }
 
 #include "core/export/gcode_writer.h"
+#include "core/pipeline/render_output.h"
 #include "core/pipeline/verify.h"
 
-// Every program exported as Fanuc and LinuxCNC code is no longer than its input and, read back,
-// within the tolerance of the original, two-sided (what `--verify` checks).
-TEST(Corpus, ExportsReadBackWithinToleranceAndNoLonger)
+// Every program exported as Fanuc and LinuxCNC code, as the CLI exports it, has no more blocks
+// than Douglas–Peucker's polyline program at the same tolerance (so never more than its input)
+// and, read back, is within the tolerance of the original, two-sided (what `--verify` checks).
+// Machines: the default, and A = 2000, 2000, 1000 at F10000.
+TEST(Corpus, ExportsReadBackWithinToleranceAndNoLongerThanDouglasPeucker)
 {
     const auto programs = corpusPrograms();
     if (programs.empty())
         GTEST_SKIP() << "no G-code corpus at " << testdataDir();
-    for (const auto& path : programs) {
-        SCOPED_TRACE(path.string());
-        for (auto dialect : {sp::exporting::GcodeDialect::Fanuc, sp::exporting::GcodeDialect::LinuxCnc}) {
-            sp::pipeline::PipelineOptions o;
-            o.exportDefaultDecimals = true;
-            auto r = sp::pipeline::runPipeline(path.string(), o);
-            ASSERT_TRUE(r.ok());
-            sp::exporting::GcodeWriteOptions go;
-            go.dialect = dialect;
-            const auto out = sp::exporting::writeGcode(r->program, r->path, go);
-            EXPECT_LE(out.motionBlocks, r->programStats.motionBlocks);
-            auto back = sp::gcode::readProgram(out.text, {});
-            ASSERT_TRUE(back.ok()) << back.error().diagnostics.front().format();
-            const auto v = sp::pipeline::comparePaths(r->program, *back, o.tolerance);
-            EXPECT_LE(v.maxDistance(), o.tolerance);
-            std::printf("%-24s %-8s blocks %6zu -> %6zu (%.2f), deviation %.5f mm\n",
-                        path.filename().string().c_str(),
-                        dialect == sp::exporting::GcodeDialect::Fanuc ? "fanuc" : "linuxcnc",
-                        r->programStats.motionBlocks, out.motionBlocks,
-                        double(r->programStats.motionBlocks) / double(std::max<std::size_t>(1, out.motionBlocks)),
-                        v.maxDistance());
+    for (int machine = 0; machine < 2; ++machine)
+        for (const auto& path : programs) {
+            SCOPED_TRACE(path.string() + (machine ? " at F10000" : ""));
+            for (auto format : {sp::pipeline::OutputFormat::Fanuc, sp::pipeline::OutputFormat::LinuxCnc}) {
+                sp::pipeline::PipelineOptions base;
+                if (machine == 1) {
+                    base.machine.acceleration = {2000, 2000, 1000};
+                    base.machine.maxFeed = 10000.0 / 60.0;
+                    base.ignoreProgramFeed = true;
+                }
+                const auto o = sp::pipeline::optionsForExport(base, format, -1);
+                auto r = sp::pipeline::runPipeline(path.string(), o);
+                ASSERT_TRUE(r.ok());
+                const auto out = sp::pipeline::renderOutput(*r, o, format, -1);
+                const auto& ps = r->programStats;
+                const std::size_t dpBlocks = r->path.stats.douglasPeuckerSegments + (ps.motionBlocks - ps.g01Segments);
+                EXPECT_LE(out.blocks, dpBlocks);
+                EXPECT_LE(out.blocks, ps.motionBlocks);
+                auto back = sp::gcode::readProgram(out.text, {});
+                ASSERT_TRUE(back.ok()) << back.error().diagnostics.front().format();
+                const auto v = sp::pipeline::comparePaths(r->program, *back, o.tolerance);
+                EXPECT_LE(v.maxDistance(), o.tolerance);
+                std::printf("%-24s %-8s %s blocks %6zu -> %6zu (%.2f; DP %.2f, %.3fx DP), runs as polylines "
+                            "%zu/%zu, feed time %.2f s, deviation %.5f mm\n",
+                            path.filename().string().c_str(), sp::pipeline::outputFormatName(format),
+                            machine ? "F10000" : "own F ", ps.motionBlocks, out.blocks,
+                            double(ps.motionBlocks) / double(std::max<std::size_t>(1, out.blocks)),
+                            double(ps.motionBlocks) / double(std::max<std::size_t>(1, dpBlocks)),
+                            double(dpBlocks) / double(std::max<std::size_t>(1, out.blocks)),
+                            r->representation->runsAsPolyline, r->representation->runs, r->plan.feedTime,
+                            v.maxDistance());
+            }
         }
-    }
 }
 
 #include "core/planning/reachability.h"

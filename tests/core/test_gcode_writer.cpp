@@ -307,3 +307,43 @@ TEST(GcodeWriter, LinuxCncWritesNoG51WithParallelTangents)
     ASSERT_TRUE(back.ok());
     EXPECT_LE(pipeline::comparePaths(e.program, *back, 0.01).maxDistance(), 0.01);
 }
+
+// LinuxCNC output asks for the blending the plan assumed: G64 P<corner tolerance> Q0 before the
+// first motion, in the program's units; the program's own G61/G64 words go (a G61 would make
+// LinuxCNC stop where the plan does not). Without blends it asks for G61.
+TEST(GcodeWriter, LinuxCncAsksForThePlannedPathControl)
+{
+    for (bool inch : {false, true}) {
+        std::string t = inch ? "G20 G90 G17\n" : "G21 G90 G17\n";
+        t += "G61 (exact path mode)\nG0 X0 Y0 Z0\nG64 P0.05 Q0.02 M3 S1000\nG1 X1 F100\nG61.1\nG1 X2 Y1\nM2\n";
+        auto p = gcode::readProgram(t, {});
+        ASSERT_TRUE(p.ok());
+        fitting::FitOptions fo;
+        auto path = fitting::fitProgram(*p, fo);
+        ASSERT_TRUE(path.ok());
+        exporting::GcodeWriteOptions go;
+        go.dialect = GcodeDialect::LinuxCnc;
+        go.cornerTolerance = 0.01;
+        const std::string out = exporting::writeGcode(*p, *path, go).text;
+        const std::string want = inch ? "G64 P0.000394 Q0\nG0 X0 Y0 Z0\n" : "G64 P0.01 Q0\nG0 X0 Y0 Z0\n";
+        EXPECT_NE(out.find(want), std::string::npos) << out;
+        EXPECT_NE(out.find("(exact path mode)"), std::string::npos) << "comments stay";
+        EXPECT_NE(out.find("\nM3 S1000\n"), std::string::npos) << "other words stay: " << out;
+        EXPECT_EQ(out.find("G61"), std::string::npos) << out;
+        EXPECT_EQ(out.find("P0.05"), std::string::npos) << out;
+        EXPECT_EQ(out.find("Q0.02"), std::string::npos) << out;
+        go.cornerTolerance = 0.0;
+        go.exactStop = true;
+        const std::string stop = exporting::writeGcode(*p, *path, go).text;
+        EXPECT_NE(stop.find("G61\nG0 X0 Y0 Z0\n"), std::string::npos) << stop;
+        go.dialect = GcodeDialect::Fanuc;
+        go.exactStop = false;
+        go.cornerTolerance = 0.01;
+        const std::string fanuc = exporting::writeGcode(*p, *path, go).text;
+        EXPECT_NE(fanuc.find("G61 (exact path mode)"), std::string::npos) << "Fanuc keeps the program's words";
+        // What LinuxCNC reads back is the same path.
+        auto back = gcode::readProgram(out, {});
+        ASSERT_TRUE(back.ok()) << back.error().message;
+        EXPECT_LE(pipeline::comparePaths(*p, *back, 0.01).maxDistance(), 0.01);
+    }
+}

@@ -1,0 +1,45 @@
+#pragma once
+/// @file What a G-code export writes for each fitted G1 run: the fit (splines, arcs, lines), or
+/// the Douglas–Peucker polyline of the run's points within the same tolerance where that costs
+/// fewer blocks. The plan is then made of what is written, so the cycle time, the report and
+/// the window describe the program the controller runs.
+
+#include "core/export/gcode_writer.h"
+#include "core/fitting/fitted_path.h"
+#include "core/gcode/program.h"
+
+namespace sp::pipeline {
+
+/// What the representation is chosen for.
+enum class Optimize : std::uint8_t {
+    Blocks, ///< per run the fewest blocks of the dialect (ties: the fit, which is smoother)
+    Time,   ///< the fit everywhere: the blended curves plan fastest, whatever they cost
+};
+
+struct RepresentationOptions {
+    exporting::GcodeDialect dialect = exporting::GcodeDialect::Fanuc;
+    int precision = -1;     ///< decimals written (as exporting::GcodeWriteOptions::precision)
+    double tolerance = 0.01; ///< the fit's tolerance, rounding allowance taken off [mm]
+    Optimize optimize = Optimize::Blocks;
+};
+
+struct RepresentationStats {
+    std::size_t runs = 0;             ///< fitted G1 runs
+    std::size_t runsAsPolyline = 0;   ///< of them written as their Douglas–Peucker polyline
+    std::size_t fitBlocks = 0;        ///< motion blocks the fit of every run would cost
+    std::size_t polylineBlocks = 0;   ///< the same, every run as its polyline
+    std::size_t chosenBlocks = 0;     ///< the same, as chosen
+};
+
+/// The Douglas–Peucker polyline of a run's points [mm] (the run's start and the end of each
+/// motion that moves), two-sided within `tolerance`: indices of the points kept.
+std::vector<std::size_t> runPolyline(const std::vector<geometry::Vec3>& points, double tolerance);
+
+/// Replaces, in `path`, every fitted run whose export would cost more motion blocks than its
+/// polyline by that polyline: one line per polyline segment, each join after the first marked
+/// PathSegment::blendIn (the controller blends it, LinuxCNC asked by G64 P; the planner plans
+/// it as a blend within the corner tolerance).
+RepresentationStats chooseRepresentation(const gcode::Program& program, fitting::FittedPath& path,
+                                         const RepresentationOptions& options);
+
+} // namespace sp::pipeline
