@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace sp::gcode {
@@ -192,17 +193,21 @@ bool Reader::arcMotion(Block& block, int code, const Vec3& target)
             error(m_words.col('R'), "arc with both R and center offsets");
             return false;
         }
+        // LinuxCNC's arc_data_r: the centre on the perpendicular bisector of start and end;
+        // a half chord longer than |R| by less than the reach tolerance is taken as |R| (a
+        // semicircle); negative R is the longer arc.
         const double r = m_words.get('R') * u;
         const double d0 = e0 - s0, d1 = e1 - s1;
         const double chord = std::hypot(d0, d1);
-        if (chord < util::kSamePointMm) {
-            error(m_words.col('R'), "R-format arc with end point equal to start point");
+        if (chord == 0.0) {
+            error(m_words.col('R'), "R-format arc with end point equal to start point (a full circle needs I, J or K)");
             return false;
         }
         const double half = chord / 2.0;
         const double absR = std::abs(r);
-        if (absR < half - util::kArcRadiusMismatchMm) {
-            error(m_words.col('R'), "arc radius R is smaller than half the distance to the end");
+        const double reach = (m_state.inch ? util::kArcReachToleranceInch : util::kArcReachToleranceMm) * u;
+        if (half - absR > reach) {
+            error(m_words.col('R'), "arc radius R is too small to reach the end point");
             return false;
         }
         const double h = std::sqrt(std::max(0.0, absR * absR - half * half));
@@ -228,15 +233,22 @@ bool Reader::arcMotion(Block& block, int code, const Vec3& target)
         }
         const double r0 = std::hypot(s0 - center[a0], s1 - center[a1]);
         const double r1 = std::hypot(e0 - center[a0], e1 - center[a1]);
-        if (r0 < util::kSamePointMm) {
-            error(m_words.col(m_words.has(l0) ? l0 : l1), "arc radius is zero");
+        const std::uint32_t at = m_words.col(m_words.has(l0) ? l0 : l1);
+        if (r0 < util::kArcZeroRadiusMm || r1 < util::kArcZeroRadiusMm) {
+            error(at, "zero-radius arc");
             return false;
         }
+        // LinuxCNC's arc_data_ijk: a difference within its tolerances makes the arc a spiral
+        // (read so: the radius changes linearly with the angle, arcGeometry()).
+        const double spiral = (m_state.inch ? m_options.arcSpiralToleranceInch : m_options.arcSpiralToleranceMm) * u;
         const double diff = std::abs(r1 - r0);
-        if (diff > util::kArcRadiusMismatchMm && diff > util::kArcRadiusMismatchRel * r0) {
-            error(m_words.col(m_words.has(l0) ? l0 : l1),
-                  "radius to end of arc differs from radius to start by " + std::to_string(diff) +
-                      " mm");
+        if (diff > 100.0 * spiral || (diff > util::kArcSpiralRelative * std::max(r0, r1) && diff > spiral)) {
+            char msg[200];
+            std::snprintf(msg, sizeof msg,
+                          "radius to end of arc differs from radius to start: r1=%.4f r2=%.4f, by %.4g %s "
+                          "(LinuxCNC's spiral tolerance %.4g %s)",
+                          r0 / u, r1 / u, diff / u, m_state.inch ? "in" : "mm", spiral / u, m_state.inch ? "in" : "mm");
+            error(at, msg);
             return false;
         }
     }
@@ -660,6 +672,14 @@ bool Reader::executeLine(Block& block)
         return nurbsBlock(block, motionCode == 62);
 
     if (!hasAxes) {
+        // A centre-format arc without axis words ends where it starts: a full circle (P turns),
+        // as LinuxCNC reads `G2 I.5 J.5`. With R there is no centre to find.
+        if ((motionCode == 20 || motionCode == 30) && !m_words.has('R') &&
+            (m_words.has('I') || m_words.has('J') || m_words.has('K'))) {
+            if (extraWords)
+                block.flags |= kExtraWords;
+            return arcMotion(block, motionCode, m_state.position);
+        }
         if (motionCode >= 20) {
             error(motionColumn, "arc without end point (X, Y or Z)");
             return false;

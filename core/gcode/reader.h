@@ -4,6 +4,7 @@
 #include "core/gcode/program.h"
 #include "core/util/cancel.h"
 #include "core/util/expected.h"
+#include "core/util/tolerances.h"
 
 #include <string>
 
@@ -14,6 +15,10 @@ struct ReadOptions {
     std::size_t maxErrors = 20;   ///< stop after this many errors
     std::size_t maxWarnings = 50; ///< keep at most this many warnings (all are counted)
     Vec3 initialPosition = Vec3::Zero(); ///< tool position before the first move [mm]
+    /// The spiral tolerances of centre-format arcs, as LinuxCNC's
+    /// [RS274NGC]CENTER_ARC_RADIUS_TOLERANCE_INCH and _MM (in program units: inch, mm).
+    double arcSpiralToleranceInch = util::kArcSpiralToleranceInch;
+    double arcSpiralToleranceMm = util::kArcSpiralToleranceMm;
 };
 
 /// Reads a program from its text. Inch programs are converted to mm here, once; feeds to mm/s.

@@ -40,6 +40,14 @@ fitting::FitOptions PipelineOptions::fitOptions() const
     return f;
 }
 
+gcode::ReadOptions PipelineOptions::readOptions() const
+{
+    gcode::ReadOptions r;
+    r.arcSpiralToleranceMm = machine.arcSpiralToleranceMm;
+    r.arcSpiralToleranceInch = machine.arcSpiralToleranceInch;
+    return r;
+}
+
 planning::PlanOptions PipelineOptions::planOptions() const
 {
     planning::PlanOptions p;
@@ -165,10 +173,15 @@ util::Expected<PipelineResult> runPipeline(const std::string& inputPath,
         meshText = std::move(text).value();
     }
     const auto t0 = std::chrono::steady_clock::now();
-    gcode::ReadOptions ro;
-    ro.fileName = inputPath + " (generated toolpath)";
-    auto program = isMesh ? gcode::readProgram(std::move(meshText), ro, progress, cancel)
-                          : gcode::readProgramFile(inputPath, {}, progress, cancel);
+    gcode::ReadOptions ro = options.readOptions();
+    auto program = isMesh ? gcode::readProgram(std::move(meshText),
+                                               [&] {
+                                                   gcode::ReadOptions m = ro;
+                                                   m.fileName = inputPath + " (generated toolpath)";
+                                                   return m;
+                                               }(),
+                                               progress, cancel)
+                          : gcode::readProgramFile(inputPath, ro, progress, cancel);
     if (!program) {
         if (isMesh && program.error().code != util::ErrorCode::Cancelled)
             return util::makeError(util::ErrorCode::Internal, "the generated toolpath does not read: " +

@@ -6,6 +6,7 @@
 #include "core/fitting/fitter.h"
 #include "core/fitting/fitted_path.h"
 #include "core/gcode/program.h"
+#include "core/gcode/reader.h"
 #include "core/interpolation/interpolator.h"
 #include "core/mesh/mesh_import.h"
 #include "core/mesh/raster.h"
@@ -51,6 +52,9 @@ struct PipelineOptions {
 
     /// Receives the fitting statistics while the fit runs (GUI live statistics); may be empty.
     fitting::FitStatsSink liveFitStats;
+
+    /// How programs are read under this profile (the arc tolerances).
+    gcode::ReadOptions readOptions() const;
 
     /// The planner's options this profile implies.
     planning::PlanOptions planOptions() const;

@@ -46,6 +46,10 @@ std::string MachineProfile::validate() const
         bad("alpha must be positive");
     if (!positive(breakLength))
         bad("break length must be positive");
+    if (!positive(arcSpiralToleranceMm) || arcSpiralToleranceMm > 10.0)
+        bad("arc spiral tolerance (mm) must be positive, at most 10 mm");
+    if (!positive(arcSpiralToleranceInch) || arcSpiralToleranceInch > 0.4)
+        bad("arc spiral tolerance (inch) must be positive, at most 0.4 in");
     return out;
 }
 
@@ -106,6 +110,10 @@ util::Expected<MachineProfile> parseMachineProfile(const std::string& text,
                 num(p.alpha, 1.0);
             } else if (key == "break_length_mm") {
                 num(p.breakLength, 1.0);
+            } else if (key == "arc_spiral_tolerance_mm") {
+                num(p.arcSpiralToleranceMm, 1.0);
+            } else if (key == "arc_spiral_tolerance_inch") {
+                num(p.arcSpiralToleranceInch, 1.0);
             } else {
                 throw std::runtime_error("unknown field '" + key + "'");
             }
@@ -142,6 +150,8 @@ std::string machineProfileToJson(const MachineProfile& p)
     j["chord_error_mm"] = p.chordError;
     j["alpha"] = p.alpha;
     j["break_length_mm"] = p.breakLength;
+    j["arc_spiral_tolerance_mm"] = p.arcSpiralToleranceMm;
+    j["arc_spiral_tolerance_inch"] = p.arcSpiralToleranceInch;
     return j.dump(2);
 }
 

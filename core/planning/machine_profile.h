@@ -4,6 +4,7 @@
 
 #include "core/geometry/vec3.h"
 #include "core/util/expected.h"
+#include "core/util/tolerances.h"
 
 #include <string>
 
@@ -21,6 +22,11 @@ struct MachineProfile {
     double chordError = 0.001; ///< interpolator chord tolerance δ [mm]; 0 turns the bound off
     double alpha = 4.0;        ///< eq. (2) coefficient [1]
     double breakLength = 5.0;  ///< segments longer than this stay lines [mm]
+    /// How far the end radius of a centre-format G2/G3 may differ from its start radius (the
+    /// arc is then read as a spiral), as LinuxCNC's [RS274NGC]CENTER_ARC_RADIUS_TOLERANCE_MM and
+    /// _INCH, each in its program unit [mm] and [in].
+    double arcSpiralToleranceMm = util::kArcSpiralToleranceMm;
+    double arcSpiralToleranceInch = util::kArcSpiralToleranceInch;
 
     /// Empty when valid, else "; "-separated messages naming each field.
     std::string validate() const;

@@ -16,11 +16,22 @@ inline constexpr double kMmPerInch = 25.4;
 /// Seconds per minute, for feeds written per minute [s/min].
 inline constexpr double kSecondsPerMinute = 60.0;
 
-/// A G2/G3 whose start and end radius differ by more than this is an error [mm]; LinuxCNC's
-/// interpreter uses the same absolute limit (together with a relative one, below).
-inline constexpr double kArcRadiusMismatchMm = 0.002;
-/// ... and by more than this fraction of the radius [1].
-inline constexpr double kArcRadiusMismatchRel = 0.001;
+/// LinuxCNC's rule for a centre-format G2/G3 whose start and end radius differ (the arc is then
+/// a spiral, its radius changing linearly with the angle): it is refused where the difference
+/// exceeds 100 times the spiral tolerance, or both the spiral tolerance and this fraction of
+/// the larger radius [1].
+inline constexpr double kArcSpiralRelative = 0.001;
+/// LinuxCNC's default spiral tolerances ([RS274NGC]CENTER_ARC_RADIUS_TOLERANCE_INCH / _MM):
+/// any arc whose end or centre was rounded to 0.001 in (0.01 mm) reads. In program units.
+inline constexpr double kArcSpiralToleranceInch = 2.0 * 0.001 * 1.4142135623730951;
+inline constexpr double kArcSpiralToleranceMm = 2.0 * 0.01 * 1.4142135623730951;
+/// A centre-format arc with a radius below this is a zero-radius arc (LinuxCNC's
+/// RADIUS_TOLERANCE_INCH, 0.00005 in) [mm].
+inline constexpr double kArcZeroRadiusMm = 0.00005 * kMmPerInch;
+/// An R-format arc whose half chord exceeds |R| by more than this cannot reach its end
+/// (LinuxCNC's TOLERANCE_INCH / TOLERANCE_MM), in program units.
+inline constexpr double kArcReachToleranceInch = 0.0005;
+inline constexpr double kArcReachToleranceMm = 0.005;
 
 /// Where the direction of the path turns by more than this between two pieces, the planner
 /// stops the tool there (a tangent discontinuity needs an infinite acceleration at any speed);

@@ -253,7 +253,11 @@ INSTANTIATE_TEST_SUITE_P(
         ErrorCase{"G81 X1 Y1 Z-1 R1\n", 1, 1, "canned cycle"},
         ErrorCase{"G7.5 X1\n", 1, 1, "unknown G code G7.5"},
         ErrorCase{"G1 X0 Y0 F100\nG2 X10 Y0 I3 J0\n", 2, 11, "radius to end of arc"},
-        ErrorCase{"G1 X0 Y0 F100\nG2 X10 Y0 R2\n", 2, 11, "smaller than half"},
+        ErrorCase{"G1 X0 Y0 F100\nG2 X10 Y0 R2\n", 2, 11, "too small to reach the end point"},
+        ErrorCase{"G1 X0 Y0 F100\nG2 X20 Y2 I10 J0\n", 2, 11, "radius to end of arc"},
+        ErrorCase{"G1 X0 Y0 F100\nG2 X20003 Y0 I10000 J0\n", 2, 14, "radius to end of arc"},
+        ErrorCase{"G1 X0 Y0 F100\nG2 R5\n", 2, 1, "arc without end point"},
+        ErrorCase{"G1 X0 Y0 F100\nG2 X0 Y0 R5\n", 2, 10, "end point equal to start point"},
         ErrorCase{"O100 sub\n", 1, 1, "O-word"},
         ErrorCase{"G1 X1 F-5\n", 1, 7, "negative feed"},
         ErrorCase{"G1 X1 F100\nG93 X2\n", 2, 1, "inverse-time"},
@@ -343,4 +347,47 @@ TEST(Reader, DwellsAreReadInSeconds)
     EXPECT_DOUBLE_EQ(sp::gcode::computeStats(*p).dwellSeconds, 3.75);
     EXPECT_EQ(p->motions.size(), 2u) << "G04 X is a time, not a move";
     EXPECT_FALSE(sp::gcode::readProgram("G4 P-1\n", {}).ok());
+}
+
+// Arcs as LinuxCNC's interpreter reads them (interp_arc.cc): a centre-format arc whose end radius
+// differs from its start radius is a spiral unless the difference exceeds 100 times the spiral
+// tolerance (2·0.01·√2 mm, 2·0.001·√2 in by default), or both that tolerance and 0.1 % of the
+// radius; without axis words it is a full circle, P turns.
+TEST(GcodeReader, ArcsFollowLinuxCncsRules)
+{
+    struct Case {
+        const char* text;
+        double r0, r1; // [mm]
+        double sweep;  // [rad]
+    };
+    constexpr double kPi = 3.14159265358979323846;
+    const Case cases[] = {
+        // A real inch program's arc, refused before: 0.002286 mm apart (0.00009 in).
+        {"G20 G90 G18\nG1 X0 Z0 F10\nG3 X1 Z0.00009 I0.5 K0\n", 0.5 * 25.4, std::hypot(0.5, 0.00009) * 25.4, 0.0},
+        // 0.05 mm on a 100 mm radius: more than the tolerance but 0.05 % of the radius.
+        {"G21 G90 G17\nG1 X0 Y0 F100\nG2 X200.05 Y0 I100 J0\n", 100.0, 100.05, 0.0},
+        {"G21 G90 G17\nG1 X0 Y0 F100\nG2 I5 J0\n", 5.0, 5.0, -2.0 * kPi},
+        {"G21 G90 G17\nG1 X0 Y0 F100\nG3 I0 J-5 P3\n", 5.0, 5.0, 6.0 * kPi},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.text);
+        auto r = readProgram(c.text, {});
+        ASSERT_TRUE(r.ok()) << r.error().diagnostics.front().format();
+        const auto& m = r->motions.back();
+        ASSERT_TRUE(m.type == MotionType::ArcCW || m.type == MotionType::ArcCCW);
+        const auto g = arcGeometry(r->arcs[static_cast<std::size_t>(m.arc)], r->motionStart(r->motions.size() - 1),
+                                   m.end, m.type == MotionType::ArcCW);
+        EXPECT_NEAR(g.r0, c.r0, 1e-9);
+        EXPECT_NEAR(g.r1, c.r1, 1e-9);
+        if (c.sweep != 0.0) {
+            EXPECT_NEAR(g.sweep, c.sweep, 1e-12);
+        }
+        // The spiral ends exactly where it was programmed.
+        const auto& arc = r->arcs[static_cast<std::size_t>(m.arc)];
+        EXPECT_LT((arcPoint(arc, g, r->motionStart(r->motions.size() - 1), m.end, 1.0) - m.end).norm(), 1e-9);
+    }
+    // The tolerance comes from the machine (ReadOptions): tighter, the 0.05 mm spiral is refused.
+    ReadOptions tight;
+    tight.arcSpiralToleranceMm = 0.0004; // 100 times that is below 0.05 mm
+    EXPECT_FALSE(readProgram("G21 G90 G17\nG1 X0 Y0 F100\nG2 X200.05 Y0 I100 J0\n", tight).ok());
 }
