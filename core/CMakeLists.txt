@@ -11,6 +11,7 @@ add_library(splinepost_core STATIC
   geometry/nurbs.cpp
   geometry/douglas_peucker.cpp
   gcode/line_parser.cpp
+  gcode/control_flow.cpp
   gcode/reader.cpp
   fitting/fit_options.cpp
   fitting/curvature.cpp

@@ -1,7 +1,8 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(splinepost_testgen STATIC tools/program_generator.cpp tools/mesh_generator.cpp)
+add_library(splinepost_testgen STATIC tools/program_generator.cpp tools/control_flow_generator.cpp
+            tools/mesh_generator.cpp)
 target_include_directories(splinepost_testgen PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(splinepost_testgen PUBLIC Eigen3::Eigen)
 target_link_libraries(splinepost_testgen PRIVATE splinepost_warnings)
@@ -32,6 +33,7 @@ add_executable(splinepost_core_tests
   core/test_corner_blend.cpp
   core/test_nurbs.cpp
   core/test_arc_chain.cpp
+  core/gcode/test_control_flow.cpp
 )
 target_link_libraries(splinepost_core_tests PRIVATE splinepost_core splinepost_testgen GTest::gtest
                       splinepost_warnings)
@@ -40,6 +42,17 @@ target_compile_definitions(splinepost_core_tests PRIVATE
   SPLINEPOST_TESTDATA_DIR="${PROJECT_SOURCE_DIR}/../shared/testdata"
   SPLINEPOST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(splinepost_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core TIMEOUT 600)
+
+# The reader against LinuxCNC's interpreter, program by program. rs274 keeps its tool table in a
+# file every rs274 process maps (LinuxCNC 2.9's tooldata mmap), so two at once spoil each other's
+# tools ("tool 2 not found", bus errors): every test that runs rs274 holds the lock `rs274`.
+add_executable(splinepost_conformance_tests core/test_main.cpp core/gcode/test_conformance.cpp)
+target_link_libraries(splinepost_conformance_tests PRIVATE splinepost_core splinepost_testgen GTest::gtest
+                      splinepost_warnings)
+target_compile_definitions(splinepost_conformance_tests PRIVATE
+  SPLINEPOST_TESTDATA_DIR="${PROJECT_SOURCE_DIR}/../shared/testdata")
+gtest_discover_tests(splinepost_conformance_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS core TIMEOUT 600 RESOURCE_LOCK rs274)
 
 # The bundled sample is generated: regenerating it must give the committed file.
 add_test(NAME sample_is_generated
@@ -70,7 +83,8 @@ add_test(NAME rs274_reads_linuxcnc_exports
           -DTESTDATA=${PROJECT_SOURCE_DIR}/../shared/testdata
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/rs274
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/rs274_check.cmake)
-set_tests_properties(rs274_reads_linuxcnc_exports PROPERTIES LABELS cli SKIP_RETURN_CODE 77 TIMEOUT 900)
+set_tests_properties(rs274_reads_linuxcnc_exports PROPERTIES LABELS cli SKIP_RETURN_CODE 77 TIMEOUT 900
+                     RESOURCE_LOCK rs274)
 
 # LinuxCNC's own planner and motion controller run our linuxcnc exports of the corpus at F10000
 # (../shared/tools/linuxcnc, in real time, one at a time; skipped without LinuxCNC or corpus).

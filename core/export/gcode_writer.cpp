@@ -107,9 +107,24 @@ private:
                (blk.motion < 0 ||
                 m_program.motions[static_cast<std::size_t>(blk.motion)].type == MotionType::Nurbs);
     }
+    // A block of the program as it is written: its text, or in a flattened program (O-word
+    // control flow) the words it ran with; statements are not written.
+    std::string_view originalText(std::size_t b)
+    {
+        if (!m_program.flattened)
+            return m_program.blockText(b);
+        const auto& ev = m_program.evaluatedBlocks;
+        while (m_nextEvaluated < ev.size() && ev[m_nextEvaluated].first < b)
+            ++m_nextEvaluated;
+        if (m_nextEvaluated < ev.size() && ev[m_nextEvaluated].first == b)
+            return ev[m_nextEvaluated].second;
+        return m_program.blockText(b);
+    }
     void writeOriginal(std::size_t b)
     {
         const Block& blk = m_program.blocks[b];
+        if (blk.kind == BlockKind::Control)
+            return;
         pathControl(b);
         std::string prefix;
         if (m_modalLost && blk.kind == BlockKind::Motion && !(blk.flags & gcode::kExplicitMotion) &&
@@ -133,12 +148,15 @@ private:
         } else if (blk.kind != BlockKind::Empty && blk.kind != BlockKind::Comment) {
             m_modalFeed = -1.0;
         }
+        const std::string_view text = originalText(b);
+        if (m_program.flattened && text.empty())
+            return; // a line of parameter assignments only: its values are in the words after it
         if (controlsPath() && (blk.flags & gcode::kPathControl)) {
-            const std::string kept = withoutPathControl(m_program.blockText(b));
+            const std::string kept = withoutPathControl(text);
             if (kept.find_first_not_of(" \t") != std::string::npos)
                 line(prefix + kept);
         } else {
-            line(prefix + std::string(m_program.blockText(b)));
+            line(prefix + std::string(text));
         }
         if (blk.kind == BlockKind::Motion &&
             (blk.motion < 0 || movesAtFeed(static_cast<std::size_t>(blk.motion)))) {
@@ -240,6 +258,7 @@ private:
     }
 
     bool m_modalLost = false;
+    std::size_t m_nextEvaluated = 0; ///< into Program::evaluatedBlocks
     double m_modalFeed = -1.0; ///< the feed in force in the output [mm/s], −1: not known
     bool m_modalFeedInch = false;
     bool m_pathControlDone = false;

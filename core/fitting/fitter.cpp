@@ -747,8 +747,9 @@ util::Expected<FittedPath> fitProgram(const gcode::Program& program, const FitOp
         const gcode::Motion& m1 = motions[mi + 1];
         if (std::abs(m0.feed - m1.feed) > util::kRelativeEps * std::max(m0.feed, m1.feed))
             return false;
+        // (O-word statements are not written: they do not end a run either.)
         for (std::uint32_t b = m0.block + 1; b < m1.block; ++b)
-            if (program.blocks[b].kind != BlockKind::Empty)
+            if (program.blocks[b].kind != BlockKind::Empty && program.blocks[b].kind != BlockKind::Control)
                 return false;
         return m1.block != m0.block;
     };

@@ -71,6 +71,17 @@ bool LineParser::evaluate(const NormalizedLine& line, double& out)
     return true;
 }
 
+bool LineParser::evaluateAt(const NormalizedLine& line, std::size_t& pos, double& out)
+{
+    m_line = &line;
+    m_pos = pos;
+    m_depth = 0;
+    if (!parseRealValue(out))
+        return false;
+    pos = m_pos;
+    return true;
+}
+
 bool LineParser::parse(const NormalizedLine& line, std::size_t startIndex, Words& words,
                        bool flagWords)
 {
@@ -102,6 +113,25 @@ bool LineParser::parse(const NormalizedLine& line, std::size_t startIndex, Words
                 return fail(at, "parameter number out of range (1 to 5602)");
             continue;
         }
+        if (c == '@' || c == '^') {
+            // Polar coordinates (LinuxCNC): @ distance, ^ angle in degrees.
+            const std::size_t at = m_pos++;
+            bool& has = c == '@' ? words.hasPolarDistance : words.hasPolarAngle;
+            if (has)
+                return fail(at, std::string("word '") + c + "' appears twice on one line");
+            double v = 0.0;
+            if (m_pos >= n)
+                return fail(at, std::string("missing value after '") + c + "'");
+            if (!parseRealValue(v))
+                return false;
+            if (!std::isfinite(v))
+                return fail(at, std::string("value of '") + c + "' is not finite");
+            has = true;
+            (c == '@' ? words.polarDistance : words.polarAngle) = v;
+            if (!(words.hasPolarDistance && words.hasPolarAngle))
+                words.polarColumn = line.columnAt(at); // the first polar word of the line
+            continue;
+        }
         if (!isLetter(c)) {
             std::string msg = "unexpected character '";
             msg += c;
@@ -112,7 +142,8 @@ bool LineParser::parse(const NormalizedLine& line, std::size_t startIndex, Words
         ++m_pos;
         if (c == 'O') {
             // Program number (Fanuc `O1000`, or `O0001` before a program). O-word control flow
-            // (sub, call, if, while, ...) is LinuxCNC subroutine syntax we do not execute.
+            // (sub, call, if, while, ...) is taken by the reader before a line gets here
+            // (control_flow.h); an O-word left is one it does not know.
             if (letterAt == startIndex && isDigit(peek())) {
                 double number = 0.0;
                 if (!parseNumber(number))

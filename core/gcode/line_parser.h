@@ -42,6 +42,10 @@ struct Words {
     std::array<std::uint32_t, kMaxCodes> mColumns{};
     int mCount = 0;
     bool programNumber = false; ///< the line is an `O` program number
+    /// LinuxCNC's polar coordinates in the XY plane: `@` distance, `^` angle [degrees].
+    bool hasPolarDistance = false, hasPolarAngle = false;
+    double polarDistance = 0.0, polarAngle = 0.0;
+    std::uint32_t polarColumn = 0; ///< column of the first polar word
 
     bool has(char letter) const { return (present >> (letter - 'A')) & 1u; }
     double get(char letter) const { return value[static_cast<std::size_t>(letter - 'A')]; }
@@ -52,6 +56,7 @@ struct Words {
         gCount = 0;
         mCount = 0;
         programNumber = false;
+        hasPolarDistance = hasPolarAngle = false;
     }
 };
 
@@ -72,6 +77,9 @@ public:
 
     /// Evaluates a standalone value (number, [expression], #parameter, function) for tests.
     bool evaluate(const NormalizedLine& line, double& out);
+    /// Evaluates the value starting at `pos` of the line and moves `pos` past it (the arguments
+    /// and conditions of O-word statements).
+    bool evaluateAt(const NormalizedLine& line, std::size_t& pos, double& out);
 
 private:
     bool fail(std::size_t at, std::string message);

@@ -1,5 +1,6 @@
 #pragma once
-/// @file LinuxCNC numbered (#1..#5602) and named (#<name>, #<_global>) parameters.
+/// @file LinuxCNC numbered (#1..#5602) and named (#<name>, #<_global>) parameters, with the
+/// scopes of O-word subroutine calls.
 
 #include <array>
 #include <string>
@@ -11,19 +12,23 @@ namespace sp::gcode {
 class ParameterStore {
 public:
     static constexpr int kMaxNumbered = 5602;
+    /// #1 … #30 are a subroutine's own: its arguments, saved and restored around the call.
+    static constexpr int kSubroutineParameters = 30;
 
     bool validNumber(int n) const { return n >= 1 && n <= kMaxNumbered; }
     double numbered(int n) const { return m_numbered[static_cast<std::size_t>(n)]; }
-    /// Returns false when the name is not defined.
+    /// Returns false when the name is not defined. A name starting with `_` is global; any
+    /// other is local to the subroutine call (or the main program) that assigned it.
     bool named(const std::string& name, double& value) const
     {
-        const auto it = m_named.find(name);
-        if (it == m_named.end())
+        const auto& scope = scopeOf(name);
+        const auto it = scope.find(name);
+        if (it == scope.end())
             return false;
         value = it->second;
         return true;
     }
-    bool exists(const std::string& name) const { return m_named.count(name) != 0; }
+    bool exists(const std::string& name) const { return scopeOf(name).count(name) != 0; }
 
     /// Assignments on a line take effect after the line has been read (RS274/NGC rule).
     void queueNumbered(int n, double v) { m_pendingNumbered.push_back({n, v}); }
@@ -33,7 +38,7 @@ public:
         for (const auto& [n, v] : m_pendingNumbered)
             m_numbered[static_cast<std::size_t>(n)] = v;
         for (auto& [name, v] : m_pendingNamed)
-            m_named[std::move(name)] = v;
+            scopeOf(name)[std::move(name)] = v;
         m_pendingNumbered.clear();
         m_pendingNamed.clear();
     }
@@ -42,10 +47,47 @@ public:
         m_pendingNumbered.clear();
         m_pendingNamed.clear();
     }
+    /// Sets a value at once (what a call or a return does, outside any line's assignments).
+    void setNumbered(int n, double v) { m_numbered[static_cast<std::size_t>(n)] = v; }
+    void setNamed(const std::string& name, double v) { scopeOf(name)[name] = v; }
+
+    /// A subroutine call: #1 … #30 saved and set to the arguments (0 beyond them), a new scope
+    /// for local named parameters.
+    void enterCall(const std::vector<double>& arguments)
+    {
+        Frame f;
+        for (int i = 0; i < kSubroutineParameters; ++i) {
+            f.saved[static_cast<std::size_t>(i)] = m_numbered[static_cast<std::size_t>(i + 1)];
+            m_numbered[static_cast<std::size_t>(i + 1)] =
+                static_cast<std::size_t>(i) < arguments.size() ? arguments[static_cast<std::size_t>(i)] : 0.0;
+        }
+        m_frames.push_back(std::move(f));
+    }
+    /// The return: #1 … #30 and the caller's scope back.
+    void leaveCall()
+    {
+        if (m_frames.size() <= 1)
+            return;
+        const Frame& f = m_frames.back();
+        for (int i = 0; i < kSubroutineParameters; ++i)
+            m_numbered[static_cast<std::size_t>(i + 1)] = f.saved[static_cast<std::size_t>(i)];
+        m_frames.pop_back();
+    }
+    std::size_t callDepth() const { return m_frames.size() - 1; }
 
 private:
+    using Scope = std::unordered_map<std::string, double>;
+    struct Frame {
+        std::array<double, kSubroutineParameters> saved{};
+        Scope locals;
+    };
+    static bool global(const std::string& name) { return !name.empty() && name[0] == '_'; }
+    const Scope& scopeOf(const std::string& name) const { return global(name) ? m_global : m_frames.back().locals; }
+    Scope& scopeOf(const std::string& name) { return global(name) ? m_global : m_frames.back().locals; }
+
     std::vector<double> m_numbered = std::vector<double>(kMaxNumbered + 1, 0.0);
-    std::unordered_map<std::string, double> m_named;
+    Scope m_global;
+    std::vector<Frame> m_frames = std::vector<Frame>(1);
     std::vector<std::pair<int, double>> m_pendingNumbered;
     std::vector<std::pair<std::string, double>> m_pendingNamed;
 };

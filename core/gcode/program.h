@@ -33,6 +33,7 @@ enum class BlockKind : std::uint8_t {
     Comment, ///< comments only
     Motion,  ///< a block that moves the tool (see Program::motions)
     Other,   ///< anything else (modal codes, M/S/T words, dwell, %, O number, ...): passthrough
+    Control, ///< an O-word statement (sub, call, if, while, ...): what ran is in the blocks
 };
 
 /// Block flags.
@@ -107,6 +108,13 @@ struct Program {
     Vec3 start = Vec3::Zero();        ///< position before the first motion [mm]
     Units units = Units::Millimetre;  ///< units of the first G20/G21 (or mm)
     bool unitsChanged = false;        ///< both G20 and G21 occur
+    /// The program has O-word subroutines or control flow: `blocks` are the lines in the order
+    /// they ran (a loop's body once per pass), not the text's lines. An export writes them so,
+    /// flattened, without the statements.
+    bool flattened = false;
+    /// In a flattened program, the blocks whose words depend on parameters, as they ran: their
+    /// G, M and letter words with the values they had, and their comments (ascending index).
+    std::vector<std::pair<std::uint32_t, std::string>> evaluatedBlocks;
 
     std::string_view blockText(std::size_t i) const
     {

@@ -1,14 +1,17 @@
 #include "core/gcode/reader.h"
 
+#include "core/gcode/control_flow.h"
 #include "core/gcode/line_parser.h"
 #include "core/geometry/nurbs.h"
 #include "core/util/file_io.h"
+#include "core/util/number_text.h"
 #include "core/util/tolerances.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <unordered_map>
 
 namespace sp::gcode {
 
@@ -31,6 +34,17 @@ constexpr std::uint32_t kExtraAxisLetters = letterBit('A') | letterBit('B') | le
 // 3D-printer firmware M codes (Marlin, RepRap, Prusa: M17, M18, M84 and M100 up, e.g.
 // `M201 X500 Y500`, `M84 X Y E`) take axis letters as their own parameters, some without a
 // value. A line that starts with one (after an optional N) is read that way and passed through.
+constexpr double kMaxSpindleRpm = 1e6;
+
+/// The canned cycles the reader expands (motion codes ×10: G81 is 810).
+bool isCannedCycle(int motion)
+{
+    switch (motion) {
+    case 730: case 740: case 810: case 820: case 830: case 840: case 850: case 860: case 890: return true;
+    default: return false;
+    }
+}
+
 bool isFirmwareMCode(const std::string& chars, std::size_t i)
 {
     auto digit = [&](std::size_t k) { return k < chars.size() && chars[k] >= '0' && chars[k] <= '9'; };
@@ -53,8 +67,16 @@ struct ModalState {
     bool inch = false;
     bool absolute = true;
     bool arcAbsolute = false; ///< G90.1
+    bool inverseTime = false; ///< G93: F is the inverse of each move's duration [1/min]
+    // Canned cycles (G73, G74, G81–G86, G89), as LinuxCNC keeps them between blocks.
+    bool retractToR = true;   ///< G99 (LinuxCNC's rs274 starts so), else G98: back to the start level
+    double cycleZ = 0.0, cycleR = 0.0, cycleP = 0.0, cycleQ = 0.0; ///< the last given [program units]
+    bool cycleLevelSet = false;
+    double cycleLevel = 0.0;  ///< Z where the cycles began [mm, start frame]
     double feedRaw = 0.0;     ///< F as written, in units per minute
     bool feedSet = false;
+    double spindleRpm = 0.0;  ///< S as written [rev/min]
+    bool spindleTurning = false; ///< M3 or M4 in effect (not M5)
     Vec3 position = Vec3::Zero(); ///< [mm], start frame
     Vec3 offset = Vec3::Zero();   ///< G92 offset [mm]: program coordinate = position − offset
 };
@@ -75,7 +97,7 @@ public:
 private:
     void error(std::uint32_t column, std::string message)
     {
-        m_errors.push_back(Diagnostic{Diagnostic::Severity::Error, m_options.fileName, m_line,
+        m_errors.push_back(Diagnostic{Diagnostic::Severity::Error, *m_fileName, m_line,
                                       column, std::move(message)});
     }
     void warning(std::uint32_t column, std::string message)
@@ -83,7 +105,7 @@ private:
         ++m_program.warningCount;
         if (m_program.warnings.size() < m_options.maxWarnings)
             m_program.warnings.push_back(Diagnostic{Diagnostic::Severity::Warning,
-                                                    m_options.fileName, m_line, column,
+                                                    *m_fileName, m_line, column,
                                                     std::move(message)});
     }
     void warnOnce(bool& flag, std::uint32_t column, std::string message)
@@ -103,8 +125,21 @@ private:
         m_state.inch = inch;
     }
     bool executeLine(Block& block);
+    void readLine(std::uint64_t offset, std::uint32_t length);
+    std::string evaluatedText(std::string_view line) const;
+    void finishBlock(Block& block);
+    static bool mayHaveControlFlow(std::string_view text);
+    bool indexLines(std::uint64_t from, std::uint32_t file);
+    void setLine(std::uint32_t li);
+    std::size_t fileOf(std::uint32_t li) const;
+    bool statementValues(const OStatement& st, std::vector<double>& values, bool one);
+    std::int32_t findSub(const std::string& label);
+    std::int64_t runStatement(std::uint32_t li, std::int32_t k);
     bool addMotion(Block& block, MotionType type, const Vec3& end, std::int32_t arc);
     bool arcMotion(Block& block, int code, const Vec3& target);
+    bool cycleMotion(Block& block, int code, bool explicitCode);
+    bool syncedMotion(Block& block, int code, const Vec3& target);
+    bool threadingCycle(Block& block, const Vec3& target);
     bool quadraticBlock(Block& block, const Vec3& target);
     bool nurbsBlock(Block& block, bool first);
     bool linuxNurbsBlock(Block& block, int code, std::uint32_t column);
@@ -139,9 +174,36 @@ private:
     std::vector<Diagnostic> m_errors;
     std::uint32_t m_line = 0;
     bool m_cancelled = false;
+    double m_syncPitch = 0.0; ///< > 0 while a spindle-synchronised move is added [mm/rev]
     bool m_unitsSeen = false;
     bool m_warnedNoFeed = false, m_warnedHome = false, m_warnedMachine = false,
          m_warnedExtraAxes = false, m_warnedComp = false, m_warnedSplineApprox = false;
+
+    // O-word control flow (only where the program has statements; control_flow.h).
+    struct SourceFile {
+        std::string name;
+        std::uint32_t firstLine = 0, endLine = 0; ///< into m_lines
+    };
+    static constexpr std::size_t kMaxCallDepth = 10; ///< LinuxCNC's INTERP_SUB_ROUTINE_LEVELS
+    static constexpr std::uint32_t kNoLine = 0xffffffffu;
+    bool m_controlFlow = false;
+    bool m_programEnd = false; ///< M2 or M30 ran (control flow: nothing after it runs)
+    const std::string* m_fileName = nullptr; ///< for diagnostics: the file of the line running
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> m_lines; ///< offset and length of every line
+    std::vector<SourceFile> m_files; ///< the program, then subroutine files as they are called
+    std::vector<std::int32_t> m_controlAt; ///< per line: its statement, or −1
+    std::vector<OStatement> m_statements;
+    std::unordered_map<std::string, std::int32_t> m_subs; ///< label → Sub statement
+    std::vector<std::uint32_t> m_calls; ///< lines of the calls in progress
+    std::unordered_map<std::int32_t, long> m_repeats; ///< repeat statement → passes left
+    bool m_loopBack = false;             ///< the next repeat is reached from its endrepeat
+    // LinuxCNC's doing_break and doing_continue (interp_o_word.cc): set by break and continue,
+    // and cleared only where its interpreter clears them, so that they outlive their loop as
+    // there: after a break out of a while, the next do-while ends without looping back once;
+    // after a continue in a do-while, the next break out of a while loops back to its test.
+    bool m_doingBreak = false;
+    bool m_doingContinue = false;
+    std::uint32_t m_conditionAt = kNoLine; ///< an elseif reached by the false branch before it
 };
 
 Vec3 Reader::axisTarget(bool absolute) const
@@ -154,6 +216,25 @@ Vec3 Reader::axisTarget(bool absolute) const
             continue;
         const double v = m_words.get(axes[a]) * u;
         target[a] = absolute ? v + m_state.offset[a] : m_state.position[a] + v;
+    }
+    if (m_words.hasPolarDistance || m_words.hasPolarAngle) {
+        // LinuxCNC's polar coordinates, about the origin of the XY plane: absolute, the
+        // distance and angle given replace the current point's; incremental, they add to them.
+        constexpr double kDeg = 3.14159265358979323846 / 180.0;
+        const double px = m_state.position.x() - m_state.offset.x(), py = m_state.position.y() - m_state.offset.y();
+        double r = std::hypot(px, py), th = std::atan2(py, px);
+        const double dr = m_words.polarDistance * u, dth = m_words.polarAngle * kDeg;
+        if (absolute) {
+            if (m_words.hasPolarDistance)
+                r = dr;
+            if (m_words.hasPolarAngle)
+                th = dth;
+        } else {
+            r += m_words.hasPolarDistance ? dr : 0.0;
+            th += m_words.hasPolarAngle ? dth : 0.0;
+        }
+        target.x() = r * std::cos(th) + m_state.offset.x();
+        target.y() = r * std::sin(th) + m_state.offset.y();
     }
     return target;
 }
@@ -171,9 +252,305 @@ bool Reader::addMotion(Block& block, MotionType type, const Vec3& end, std::int3
     m.arc = arc;
     m.block = static_cast<std::uint32_t>(m_program.blocks.size());
     m.feed = m_state.feedSet ? m_state.feedRaw * unit() / util::kSecondsPerMinute : 0.0;
+    if (m_syncPitch > 0.0 && type != MotionType::Rapid) {
+        // Spindle-synchronised: one pitch per revolution, whatever F and G93 say.
+        m.feed = m_syncPitch * m_state.spindleRpm / util::kSecondsPerMinute;
+    } else if (m_state.inverseTime && type != MotionType::Rapid) {
+        // G93: the move lasts 1/F minutes, so its feed is its length times F.
+        if (!m_words.has('F')) {
+            error(m_words.gCount > 0 ? m_words.gColumns[0] : 1,
+                  "inverse-time feed (G93): every feed move needs its own F word");
+            return false;
+        }
+        double length = (end - m_state.position).norm();
+        if (arc >= 0 && (type == MotionType::ArcCW || type == MotionType::ArcCCW)) {
+            const ArcData& a = m_program.arcs[static_cast<std::size_t>(arc)];
+            const ArcGeometry g = arcGeometry(a, m_state.position, end, type == MotionType::ArcCW);
+            length = std::hypot(0.5 * (g.r0 + g.r1) * std::abs(g.sweep), end[g.an] - m_state.position[g.an]);
+        }
+        m.feed = m_words.get('F') * length / util::kSecondsPerMinute;
+    }
     m_program.motions.push_back(m);
     m_state.position = end;
     return true;
+}
+
+// A canned cycle at the position the block gives, as LinuxCNC's interpreter runs it
+// (interp_cycles.cc): from below the R level, up to it first; then for each of the L repeats
+// (incremental X, Y and polar words add up), across (the first time at the tool's height if that
+// is above R, else at the clearance height), down to R, the cycle's own moves, and back to the
+// clearance height: R (G99) or where the cycles began (G98). In G91, R is from
+// that start level and Z from R. The moves are the block's; the export writes the block as it is.
+bool Reader::cycleMotion(Block& block, int code, bool explicitCode)
+{
+    ModalState& s = m_state;
+    const double u = unit();
+    const std::uint32_t col = m_words.gCount > 0 ? m_words.gColumns[0] : 1;
+    if (s.plane != Plane::XY) {
+        error(col, "canned cycles in the XZ or YZ plane are not supported");
+        return false;
+    }
+    if (explicitCode && !m_words.has('Z')) {
+        error(col, "a canned cycle needs Z the first time");
+        return false;
+    }
+    if (explicitCode && !m_words.has('R')) {
+        error(col, "a canned cycle needs R the first time");
+        return false;
+    }
+    if (m_words.has('Z'))
+        s.cycleZ = m_words.get('Z');
+    if (m_words.has('R'))
+        s.cycleR = m_words.get('R');
+    if (m_words.has('P'))
+        s.cycleP = m_words.get('P');
+    if (m_words.has('Q'))
+        s.cycleQ = m_words.get('Q');
+    if ((code == 820 || code == 860 || code == 890) && explicitCode && !m_words.has('P')) {
+        error(col, "this canned cycle needs its dwell P");
+        return false;
+    }
+    if ((code == 730 || code == 830) && explicitCode && !m_words.has('Q')) {
+        error(col, "a peck-drilling cycle needs its peck depth Q");
+        return false;
+    }
+    int repeats = 1;
+    if (m_words.has('L')) {
+        const double l = m_words.get('L');
+        if (!(l >= 1.0 && l <= 100000.0) || std::abs(l - std::round(l)) > 1e-9) {
+            error(m_words.col('L'), "canned cycle repeat L must be a whole number from 1 to 100000");
+            return false;
+        }
+        repeats = static_cast<int>(std::lround(l));
+    }
+    block.flags |= kExtraWords;
+    const double oz = s.offset.z();
+    if (!s.cycleLevelSet) {
+        s.cycleLevel = s.position.z();
+        s.cycleLevelSet = true;
+    }
+    double oldZ = s.cycleLevel;
+    double r = 0.0, bottom = 0.0;
+    double x = s.position.x(), y = s.position.y(), dx = 0.0, dy = 0.0, dr = 0.0, dth = 0.0;
+    constexpr double kDeg = 3.14159265358979323846 / 180.0;
+    if (s.absolute) {
+        r = s.cycleR * u + oz;
+        bottom = s.cycleZ * u + oz;
+        const Vec3 t = axisTarget(true);
+        x = t.x();
+        y = t.y();
+    } else {
+        dx = m_words.has('X') ? m_words.get('X') * u : 0.0;
+        dy = m_words.has('Y') ? m_words.get('Y') * u : 0.0;
+        dr = m_words.hasPolarDistance ? m_words.polarDistance * u : 0.0;
+        dth = m_words.hasPolarAngle ? m_words.polarAngle * kDeg : 0.0;
+        r = s.cycleR * u + oldZ;
+        bottom = r + s.cycleZ * u;
+    }
+    if (r < bottom) {
+        error(m_words.has('R') ? m_words.col('R') : col, "canned cycle with R below Z");
+        return false;
+    }
+    auto traverse = [&](double z) { return addMotion(block, MotionType::Rapid, Vec3(x, y, z), -1); };
+    auto feed = [&](double z) { return addMotion(block, MotionType::Linear, Vec3(x, y, z), -1); };
+    auto dwell = [&](double seconds) {
+        if (seconds > 0.0)
+            m_program.dwells.push_back({static_cast<std::uint32_t>(m_program.blocks.size()), seconds});
+    };
+    double currentZ = s.position.z();
+    if (oldZ < r) {
+        if (!addMotion(block, MotionType::Rapid, Vec3(s.position.x(), s.position.y(), r), -1))
+            return false;
+        oldZ = r;
+        currentZ = r;
+    }
+    const double clear = s.retractToR ? r : oldZ;
+    const double q = s.cycleQ * u;
+    const double peckClearance = 0.010 * util::kMmPerInch; // LinuxCNC's, in either unit [mm]
+    if ((code == 730 || code == 830) && !(q > 0.0)) {
+        error(m_words.has('Q') ? m_words.col('Q') : col, "peck depth Q must be positive");
+        return false;
+    }
+    const double clearance = m_words.has('P') && (code == 730 || code == 830) ? m_words.get('P') * u : peckClearance;
+    for (int k = 0; k < repeats; ++k) {
+        if (!s.absolute) {
+            x += dx;
+            y += dy;
+            if (dr != 0.0 || dth != 0.0) {
+                const double px = x - s.offset.x(), py = y - s.offset.y();
+                const double rad = std::hypot(px, py) + dr, th = std::atan2(py, px) + dth;
+                x = rad * std::cos(th) + s.offset.x();
+                y = rad * std::sin(th) + s.offset.y();
+            }
+        }
+        // The first repeat goes across at the height the tool is at when that is above R, the
+        // others (and the first from at or below R) at the clearance height.
+        const double across = k == 0 && currentZ > r ? currentZ : clear;
+        if (!traverse(across) || (across > r && !traverse(r)))
+            return false;
+        bool ok = true;
+        switch (code) {
+        case 810: ok = feed(bottom) && traverse(clear); break;
+        case 820: ok = feed(bottom); dwell(s.cycleP); ok = ok && traverse(clear); break;
+        case 730: case 830:
+            for (double depth = r - q; ok && depth > bottom; depth -= q) {
+                ok = feed(depth) && (code == 730 || traverse(r)) && traverse(depth + clearance);
+            }
+            ok = ok && feed(bottom) && traverse(clear);
+            break;
+        case 740: case 840: ok = feed(bottom); dwell(s.cycleP); ok = ok && feed(clear); break;
+        case 850: ok = feed(bottom) && feed(r) && traverse(clear); break;
+        case 860: ok = feed(bottom); dwell(s.cycleP); ok = ok && traverse(clear); break;
+        default: ok = feed(bottom); dwell(s.cycleP); ok = ok && feed(clear); break; // 890
+        }
+        if (!ok)
+            return false;
+    }
+    return true;
+}
+
+// G33 (a straight move at one pitch K per spindle revolution) and G33.1 (rigid tapping: down to
+// the target and back out, the spindle reversing at the bottom), as LinuxCNC's interpreter
+// makes them (convert_straight: STRAIGHT_FEED or RIGID_TAP under START_SPEED_FEED_SYNCH). The
+// feed is K·S; the blocks are kept as they are, never fitted.
+bool Reader::syncedMotion(Block& block, int code, const Vec3& target)
+{
+    const std::uint32_t col = m_words.gCount > 0 ? m_words.gColumns[0] : 1;
+    const char* name = code == 330 ? "G33" : "G33.1";
+    if (!m_state.spindleTurning) {
+        error(col, std::string("spindle not turning in ") + name + " (it needs M3 or M4)");
+        return false;
+    }
+    if (!m_words.has('K') || !(m_words.get('K') > 0.0)) {
+        error(m_words.has('K') ? m_words.col('K') : col, std::string(name) + " needs a positive pitch K");
+        return false;
+    }
+    if (!(m_state.spindleRpm > 0.0)) {
+        error(col, std::string(name) + " needs a spindle speed S: its feed is K per revolution");
+        return false;
+    }
+    block.flags |= kExtraWords;
+    const Vec3 start = m_state.position;
+    m_syncPitch = m_words.get('K') * unit();
+    bool ok = addMotion(block, MotionType::Linear, target, -1);
+    if (ok && code == 331)
+        ok = addMotion(block, MotionType::Linear, start, -1);
+    m_syncPitch = 0.0;
+    return ok;
+}
+
+// LinuxCNC's G76 threading cycle in the XZ plane (interp_convert.cc, convert_threading_cycle
+// and threading_pass), pass by pass: the drive line is the start X; I is the thread's crest from
+// it (negative outside, positive boring), J the first cut's depth, K the full depth; the n-th
+// cut is at |I| + J·n^(1/R) until |I| + K, then H spring passes at full depth. Q is the compound
+// slide angle (each pass starts that far along Z), E and L taper the entry and exit at
+// P·√(E²+K²)/E per revolution. Each cutting move runs at P per revolution, the others rapid.
+bool Reader::threadingCycle(Block& block, const Vec3& target)
+{
+    const std::uint32_t col = m_words.gCount > 0 ? m_words.gColumns[0] : 1;
+    const double u = unit();
+    if (m_state.plane != Plane::ZX) {
+        error(col, "G76 threads along Z in the XZ plane (G18)");
+        return false;
+    }
+    if (!m_state.spindleTurning) {
+        error(col, "spindle not turning in G76 (it needs M3 or M4)");
+        return false;
+    }
+    for (char w : {'P', 'I', 'J', 'K'})
+        if (!m_words.has(w)) {
+            error(col, std::string("G76 needs its ") + w + " word");
+            return false;
+        }
+    const double i = m_words.get('I') * u, j = m_words.get('J') * u, k = m_words.get('K') * u;
+    const double pitch = m_words.get('P') * u;
+    if (i == 0.0) {
+        error(m_words.col('I'), "in G76, I must not be 0");
+        return false;
+    }
+    if (!(j > 0.0)) {
+        error(m_words.col('J'), "in G76, J must be greater than 0");
+        return false;
+    }
+    if (!(k > j)) {
+        error(m_words.col('K'), "in G76, K must be greater than J");
+        return false;
+    }
+    if (!(pitch > 0.0)) {
+        error(m_words.col('P'), "in G76, the pitch P must be positive");
+        return false;
+    }
+    if (!(m_state.spindleRpm > 0.0)) {
+        error(col, "G76 needs a spindle speed S: its feed is P per revolution");
+        return false;
+    }
+    int springs = 0;
+    if (m_words.has('H')) {
+        const double h = m_words.get('H');
+        if (!(h >= 0.0 && h <= 1000.0)) {
+            error(m_words.col('H'), "in G76, the spring passes H must be from 0 to 1000");
+            return false;
+        }
+        springs = static_cast<int>(h);
+    }
+    block.flags |= kExtraWords;
+    const Vec3 start = m_state.position;
+    const bool boring = i > 0.0;
+    const double crest = std::abs(i), firstCut = j, full = k, endDepth = full + crest;
+    constexpr double kDeg = 3.14159265358979323846 / 180.0;
+    double angle = m_words.has('Q') ? m_words.get('Q') * kDeg : 0.0;
+    const bool towardsPlus = target.z() > start.z();
+    if (towardsPlus)
+        angle = -angle;
+    double degression = m_words.has('R') ? m_words.get('R') : 1.0;
+    if (!(degression >= 1.0))
+        degression = 1.0;
+    double taper = m_words.has('E') ? std::max(0.0, m_words.get('E') * u) : 0.0;
+    const double taperPitch = taper > 0.0 ? pitch * std::hypot(taper, full) / taper : pitch;
+    if (towardsPlus)
+        taper = -taper;
+    const int taperEnds = m_words.has('L') ? std::max(0, static_cast<int>(m_words.get('L'))) : 0;
+    const bool entryTaper = taper != 0.0 && (taperEnds & 1), exitTaper = taper != 0.0 && (taperEnds & 2);
+    const double endZ = target.z() + full * std::tan(angle);
+    auto xAt = [&](double depth) { return boring ? start.x() + depth : start.x() - depth; };
+    auto at = [&](double x, double z) { return Vec3(x, start.y(), z); };
+    auto rapid = [&](const Vec3& p) { return addMotion(block, MotionType::Rapid, p, -1); };
+    auto cut = [&](const Vec3& p, double perRev) {
+        m_syncPitch = perRev;
+        const bool ok = addMotion(block, MotionType::Linear, p, -1);
+        m_syncPitch = 0.0;
+        return ok;
+    };
+    auto pass = [&](double depth) {
+        const double zoff = (depth - crest) * std::tan(angle);
+        bool ok = rapid(at(xAt(depth - endDepth), start.z() - zoff)); // back
+        if (entryTaper)
+            ok = ok && cut(at(xAt(depth - full), start.z() - zoff), taperPitch) &&
+                 cut(at(xAt(depth), start.z() - zoff - taper), taperPitch);
+        else
+            ok = ok && rapid(at(xAt(depth), start.z() - zoff)); // in
+        if (exitTaper)
+            ok = ok && cut(at(xAt(depth), endZ - zoff + taper), pitch) &&
+                 cut(at(xAt(depth - full), endZ - zoff), taperPitch);
+        else
+            ok = ok && cut(at(xAt(depth), endZ - zoff), pitch); // over
+        return ok && rapid(at(xAt(depth - endDepth), endZ - zoff)); // out
+    };
+    constexpr int kMaxPasses = 100000;
+    int n = 1;
+    for (double depth = crest + firstCut; depth < endDepth;
+         depth = crest + firstCut * std::pow(static_cast<double>(++n), 1.0 / degression)) {
+        if (n > kMaxPasses) {
+            error(col, "G76 would make more than 100000 passes");
+            return false;
+        }
+        if (!pass(depth))
+            return false;
+    }
+    for (int s = 0; s <= springs; ++s)
+        if (!pass(endDepth))
+            return false;
+    return rapid(target);
 }
 
 bool Reader::arcMotion(Block& block, int code, const Vec3& target)
@@ -502,6 +879,10 @@ bool Reader::executeLine(Block& block)
         };
         switch (g) {
         case 0: case 10: case 20: case 30: case 51: case 52: case 53: case 62: // G0-G3, G5.1-G5.3, G06.2
+        // Spindle-synchronised motion (the feed is the pitch per revolution at S) and the
+        // canned cycles, expanded into their moves: motion codes too (group 1).
+        case 330: case 331: case 760:
+        case 730: case 740: case 810: case 820: case 830: case 840: case 850: case 860: case 890:
             if (motionCode >= 0) {
                 error(col, "two motion codes on one line");
                 break;
@@ -527,8 +908,8 @@ bool Reader::executeLine(Block& block)
         case 910: m_state.absolute = false; otherCodes = true; break;
         case 901: m_state.arcAbsolute = true; otherCodes = true; break;
         case 911: m_state.arcAbsolute = false; otherCodes = true; break;
-        case 940: otherCodes = true; break;
-        case 930: unsupported("inverse-time feed"); break;
+        case 940: m_state.inverseTime = false; otherCodes = true; break;
+        case 930: m_state.inverseTime = true; otherCodes = true; break;
         case 950: unsupported("feed per revolution"); break;
         case 400: otherCodes = true; break;
         case 410: case 411: case 420: case 421:
@@ -543,15 +924,19 @@ bool Reader::executeLine(Block& block)
             block.flags |= kPathControl;
             break;
         case 800: m_state.motion = -1; otherCodes = true; break;
-        case 960: case 970: case 980: case 990: otherCodes = true; break;
+        case 960: case 970: otherCodes = true; break;
         case 50: unsupported("cubic spline G5"); break;
-        case 330: case 331: case 760: unsupported("spindle-synchronised motion"); break;
         case 382: case 383: case 384: case 385: unsupported("probing"); break;
-        case 730: case 810: case 820: case 830: case 840: case 850: case 860: case 870:
-        case 880: case 890:
-            unsupported("canned cycle");
+        case 870: unsupported("back-boring cycle G87"); break;
+        case 880: unsupported("manual-retract boring cycle G88: the operator moves the tool"); break;
+        case 980: m_state.retractToR = false; otherCodes = true; break;
+        case 990: m_state.retractToR = true; otherCodes = true; break;
+        case 70: unsupported("lathe diameter mode: X words would be diameters"); break;
+        case 80: otherCodes = true; break; // lathe radius mode: how X is read anyway
+        case 150: case 160: case 680: case 690: unsupported("mode"); break;
+        case 700: case 710: case 711: case 712: case 720: case 721: case 722:
+            unsupported("lathe canned cycle");
             break;
-        case 70: case 80: case 150: case 160: case 680: case 690: unsupported("mode"); break;
         default:
             error(col, "unknown G code G" + std::to_string(g / 10) +
                            (g % 10 ? "." + std::to_string(g % 10) : ""));
@@ -565,7 +950,7 @@ bool Reader::executeLine(Block& block)
                  "cutter radius compensation: positions are read as programmed (the "
                  "compensated path is the controller's)");
 
-    if (m_words.has('F')) {
+    if (m_words.has('F') && !m_state.inverseTime) {
         const double f = m_words.get('F');
         if (f < 0.0) {
             error(m_words.col('F'), "negative feed rate");
@@ -574,9 +959,35 @@ bool Reader::executeLine(Block& block)
         m_state.feedRaw = f;
         m_state.feedSet = f > 0.0;
     }
+    if (m_words.has('S')) {
+        const double rpm = m_words.get('S');
+        if (!(rpm >= 0.0) || rpm > kMaxSpindleRpm) {
+            error(m_words.col('S'), "spindle speed S must be from 0 to 1000000 rev/min");
+            return false;
+        }
+        m_state.spindleRpm = rpm;
+    }
+    // The spindle starts and stops before the motion of its line (RS274/NGC's order of execution).
+    for (int i = 0; i < m_words.mCount; ++i) {
+        const int mc = m_words.mCodes[static_cast<std::size_t>(i)];
+        if (mc == 3 || mc == 4)
+            m_state.spindleTurning = true;
+        else if (mc == 5 || mc == 2 || mc == 30)
+            m_state.spindleTurning = false;
+    }
 
-    const bool hasAxes = m_words.has('X') || m_words.has('Y') || m_words.has('Z');
     const bool extraAxes = (m_words.present & kExtraAxisLetters) != 0;
+    const bool polar = m_words.hasPolarDistance || m_words.hasPolarAngle;
+    if (polar && (m_words.has('X') || m_words.has('Y'))) {
+        error(m_words.polarColumn, "polar coordinates and X or Y on one line");
+        return false;
+    }
+    if (polar && m_state.plane != Plane::XY) {
+        error(m_words.polarColumn, "polar coordinates need the XY plane (G17)");
+        return false;
+    }
+    // A rotary or extra axis moves too (its XYZ stay); so does a polar word.
+    const bool hasAxes = m_words.has('X') || m_words.has('Y') || m_words.has('Z') || extraAxes || polar;
     const bool extraWords = (m_words.present & ~kPlainMotionLetters) != 0 || m_words.mCount > 0 ||
                             otherCodes || (block.flags & kBlockDelete);
     if (extraAxes)
@@ -649,7 +1060,11 @@ bool Reader::executeLine(Block& block)
             break;
         default: break; // G10, G92.3: passthrough
         }
-        return true;
+        // A G4 P dwell takes no axis words: a motion on its line runs after it (LinuxCNC). In
+        // Fanuc's G04 X form the X is the time.
+        if (!(nonModal == 40 && m_words.has('P') && (hasAxes || motionCode >= 0)))
+            return true;
+        block.flags |= kExtraWords;
     }
 
     if (m_nurbs.active && motionCode >= 0 && motionCode != 62) {
@@ -668,6 +1083,10 @@ bool Reader::executeLine(Block& block)
     }
     if (motionCode >= 0)
         m_state.motion = motionCode;
+    // The initial level of canned cycles (LinuxCNC's cycle_il) holds from the first cycle until a
+    // motion mode that is not a cycle (G0–G3, G80, ...) is set: a G81 after a G83 keeps it.
+    if (!isCannedCycle(m_state.motion))
+        m_state.cycleLevelSet = false;
     if (m_state.motion == 62 && (hasAxes || m_words.has('K')))
         return nurbsBlock(block, motionCode == 62);
 
@@ -680,9 +1099,18 @@ bool Reader::executeLine(Block& block)
                 block.flags |= kExtraWords;
             return arcMotion(block, motionCode, m_state.position);
         }
-        if (motionCode >= 20) {
+        if (motionCode == 20 || motionCode == 30) {
             error(motionColumn, "arc without end point (X, Y or Z)");
             return false;
+        }
+        if (isCannedCycle(motionCode))
+            return cycleMotion(block, motionCode, true); // which names the missing Z
+        // `G0` or `G1` alone (as in `G1 F100`) is a move to where the tool is: LinuxCNC makes
+        // it one (of no length), and so does the reading.
+        if (motionCode == 0 || motionCode == 10) {
+            if (extraWords)
+                block.flags |= kExtraWords;
+            return addMotion(block, motionCode == 0 ? MotionType::Rapid : MotionType::Linear, m_state.position, -1);
         }
         block.kind = BlockKind::Other;
         if (m_words.has('I') || m_words.has('J') || m_words.has('K') || m_words.has('R')) {
@@ -701,6 +1129,10 @@ bool Reader::executeLine(Block& block)
         block.flags |= kExtraWords;
     const Vec3 target = axisTarget(m_state.absolute);
     switch (m_state.motion) {
+    case 730: case 740: case 810: case 820: case 830: case 840: case 850: case 860: case 890:
+        return cycleMotion(block, m_state.motion, motionCode >= 0);
+    case 330: case 331: return syncedMotion(block, m_state.motion, target);
+    case 760: return threadingCycle(block, target);
     case 51: return quadraticBlock(block, target);
     case 0: return addMotion(block, MotionType::Rapid, target, -1);
     case 10:
@@ -716,83 +1148,501 @@ bool Reader::executeLine(Block& block)
     }
 }
 
+// One source line read and executed as one block (appended to the program).
+void Reader::readLine(std::uint64_t offset, std::uint32_t length)
+{
+    const std::string& text = m_program.text;
+    Block block;
+    block.textOffset = offset;
+    block.textLength = length;
+    block.line = m_line;
+    const std::string_view line(text.data() + offset, length);
+    m_normalized.normalize(line);
+    if (m_normalized.hasComment)
+        block.flags |= kHasComment;
+    if (m_normalized.unclosedCommentColumn != 0) {
+        error(m_normalized.unclosedCommentColumn, "comment '(' is not closed on this line");
+    } else if (m_normalized.chars.empty()) {
+        block.kind = m_normalized.hasComment ? BlockKind::Comment : BlockKind::Empty;
+    } else if (m_normalized.chars == "%") {
+        block.kind = BlockKind::Other;
+    } else {
+        std::size_t start = 0;
+        if (m_normalized.chars[0] == '/') {
+            block.flags |= kBlockDelete;
+            start = 1;
+        }
+        const bool firmware = isFirmwareMCode(m_normalized.chars, start);
+        if (!m_parser.parse(m_normalized, start, m_words, firmware)) {
+            error(m_parser.errorColumn(), m_parser.errorMessage());
+            m_params.discardPending();
+        } else {
+            if (m_words.programNumber || (firmware && m_words.gCount == 0))
+                block.kind = BlockKind::Other; // its words are the M code's parameters
+            else if (!executeLine(block))
+                m_params.discardPending();
+            m_params.commit();
+            for (int m = 0; m < m_words.mCount; ++m)
+                if (m_words.mCodes[static_cast<std::size_t>(m)] == 2 || m_words.mCodes[static_cast<std::size_t>(m)] == 30)
+                    m_programEnd = m_controlFlow;
+            for (int g = 0; g < m_words.gCount; ++g) {
+                const int code = m_words.gCodes[static_cast<std::size_t>(g)];
+                if (code == 0 || code == 10 || code == 20 || code == 30 || code == 51 || code == 62)
+                    block.flags |= kExplicitMotion;
+            }
+            // In a program with subroutines or loops the export writes the lines that ran, in
+            // the order they ran: a line whose words depend on parameters is written with the
+            // values it had then (a parameter's value differs from one call or pass to the next).
+            if (m_controlFlow && block.kind != BlockKind::Empty && line.find_first_of("#[") != std::string_view::npos)
+                m_program.evaluatedBlocks.push_back(
+                    {static_cast<std::uint32_t>(m_program.blocks.size()), evaluatedText(line)});
+        }
+    }
+    finishBlock(block);
+}
+
+// The words of the line just parsed, with their values, and its comments: what the line does,
+// without the parameters and expressions it was written with.
+std::string Reader::evaluatedText(std::string_view line) const
+{
+    std::string out;
+    auto number = [](double v) { return util::fixedDecimals(v, 6, false); };
+    auto code = [&](char letter, int c) {
+        out += letter;
+        out += std::to_string(c / 10);
+        if (c % 10)
+            out += "." + std::to_string(c % 10);
+        out += ' ';
+    };
+    if (m_words.has('N'))
+        out += "N" + number(m_words.get('N')) + " ";
+    for (int g = 0; g < m_words.gCount; ++g)
+        code('G', m_words.gCodes[static_cast<std::size_t>(g)]);
+    static const char kOrder[] = "XYZABCUVWIJKRPQLDHETSF";
+    for (const char* c = kOrder; *c; ++c)
+        if (m_words.has(*c))
+            out += std::string(1, *c) + number(m_words.get(*c)) + " ";
+    for (int m = 0; m < m_words.mCount; ++m)
+        code('M', m_words.mCodes[static_cast<std::size_t>(m)] * 10);
+    // The comments, as written.
+    for (std::size_t i = 0; i < line.size(); ++i) {
+        if (line[i] == '(') {
+            const std::size_t e = line.find(')', i);
+            if (e == std::string_view::npos)
+                break;
+            out += std::string(line.substr(i, e - i + 1)) + " ";
+            i = e;
+        } else if (line[i] == ';') {
+            out += std::string(line.substr(i));
+            break;
+        }
+    }
+    while (!out.empty() && out.back() == ' ')
+        out.pop_back();
+    return out;
+}
+
+void Reader::finishBlock(Block& block)
+{
+    if (m_state.inch)
+        block.flags |= kInchUnits;
+    if (!m_state.absolute)
+        block.flags |= kIncremental;
+    if (m_state.arcAbsolute)
+        block.flags |= kArcCentersAbsolute;
+    block.modal.plane = static_cast<std::uint8_t>(m_state.plane);
+    block.modal.motion = static_cast<std::uint8_t>(m_state.motion < 0 ? 0 : m_state.motion / 10 + 1);
+    m_program.blocks.push_back(block);
+}
+
+// Whether the text has a line that may be an O-word statement (its first word, after an
+// optional N number or block delete, is an O followed by a label that is not alone on the line).
+bool Reader::mayHaveControlFlow(std::string_view text)
+{
+    std::size_t pos = 0;
+    while (pos < text.size()) {
+        std::size_t i = pos;
+        auto skipBlank = [&] {
+            while (i < text.size() && (text[i] == ' ' || text[i] == '\t'))
+                ++i;
+        };
+        skipBlank();
+        if (i < text.size() && text[i] == '/') {
+            ++i;
+            skipBlank();
+        }
+        if (i < text.size() && (text[i] == 'N' || text[i] == 'n')) {
+            ++i;
+            while (i < text.size() && ((text[i] >= '0' && text[i] <= '9') || text[i] == ' ' || text[i] == '\t'))
+                ++i;
+        }
+        if (i < text.size() && (text[i] == 'O' || text[i] == 'o'))
+            return true; // the pre-scan decides (a program number is no statement)
+        const std::size_t eol = text.find('\n', pos);
+        if (eol == std::string_view::npos)
+            break;
+        pos = eol + 1;
+    }
+    return false;
+}
+
+// The lines of text [from, end) appended to the line table, as file `file`; their O-word
+// statements appended to the control structure, matched. Returns false with an error where the
+// structure is broken.
+bool Reader::indexLines(std::uint64_t from, std::uint32_t file)
+{
+    const std::string& text = m_program.text;
+    const std::uint32_t firstLine = static_cast<std::uint32_t>(m_lines.size());
+    m_files[file].firstLine = firstLine;
+    std::uint64_t pos = from;
+    while (pos < text.size()) {
+        std::size_t eol = text.find('\n', pos);
+        if (eol == std::string::npos)
+            eol = text.size();
+        std::uint32_t len = static_cast<std::uint32_t>(eol - pos);
+        if (len > 0 && text[pos + len - 1] == '\r')
+            --len;
+        m_lines.push_back({pos, len});
+        pos = eol + 1;
+    }
+    m_files[file].endLine = static_cast<std::uint32_t>(m_lines.size());
+    m_controlAt.resize(m_lines.size(), -1);
+    ControlStructure cs;
+    NormalizedLine nl;
+    for (std::uint32_t li = firstLine; li < m_lines.size(); ++li) {
+        const auto [off, len] = m_lines[li];
+        const std::string_view line(text.data() + off, len);
+        const std::size_t first = line.find_first_not_of(" \t/");
+        if (first == std::string_view::npos)
+            continue;
+        const char c = line[first];
+        if (c != 'O' && c != 'o' && c != 'N' && c != 'n')
+            continue;
+        nl.normalize(line);
+        OStatement st;
+        if (!parseOStatement(nl, st))
+            continue;
+        st.line = li;
+        cs.statements.push_back(std::move(st));
+    }
+    matchControlFlow(cs);
+    const std::int32_t base = static_cast<std::int32_t>(m_statements.size());
+    for (OStatement& st : cs.statements) {
+        if (st.partner >= 0)
+            st.partner += base;
+        if (st.end >= 0)
+            st.end += base;
+        m_controlAt[st.line] = static_cast<std::int32_t>(m_statements.size());
+        m_statements.push_back(std::move(st));
+    }
+    for (const auto& [label, k] : cs.subs)
+        if (!m_subs.count(label))
+            m_subs[label] = k + base;
+    if (!cs.problem.empty()) {
+        const OStatement& at = m_statements[static_cast<std::size_t>(cs.problemAt + base)];
+        setLine(at.line);
+        error(at.column, cs.problem);
+        return false;
+    }
+    return true;
+}
+
+// Diagnostics from here on name line `li` of the line table (its file, its line number there).
+void Reader::setLine(std::uint32_t li)
+{
+    for (std::size_t f = m_files.size(); f-- > 0;)
+        if (li >= m_files[f].firstLine && li < m_files[f].endLine) {
+            m_fileName = f == 0 ? &m_options.fileName : &m_files[f].name;
+            m_line = li - m_files[f].firstLine + 1;
+            return;
+        }
+}
+
+// Evaluates the bracketed values of a statement from `pos` (call arguments: as many as there
+// are; a condition or a count: exactly one).
+bool Reader::statementValues(const OStatement& st, std::vector<double>& values, bool one)
+{
+    std::size_t pos = st.argsAt;
+    values.clear();
+    while (pos < m_normalized.chars.size()) {
+        if (m_normalized.chars[pos] != '[') {
+            error(m_normalized.columnAt(pos), "o" + st.label + ": values are written in [ ]");
+            return false;
+        }
+        double v = 0.0;
+        if (!m_parser.evaluateAt(m_normalized, pos, v)) {
+            error(m_parser.errorColumn(), m_parser.errorMessage());
+            return false;
+        }
+        values.push_back(v);
+    }
+    if (one && values.size() != 1) {
+        error(st.column, "o" + st.label + " needs one value in [ ]");
+        return false;
+    }
+    return true;
+}
+
+// Finds subroutine `label` where LinuxCNC would: in the program, else in a file of its name
+// next to the program (o<name> call → name.ngc; o123 call → 123.ngc). −1 when there is none.
+std::int32_t Reader::findSub(const std::string& label)
+{
+    if (const auto it = m_subs.find(label); it != m_subs.end())
+        return it->second;
+    if (m_options.subroutineDir.empty())
+        return -1;
+    const std::string base = label[0] == '<' ? label.substr(1, label.size() - 2) : label;
+    const std::string path = m_options.subroutineDir + "/" + base + ".ngc";
+    auto text = util::readFile(path);
+    if (!text)
+        return -1;
+    const std::uint64_t from = m_program.text.size() + 1;
+    m_program.text += '\n';
+    m_program.text += *text;
+    m_files.push_back({path, 0, 0});
+    if (!indexLines(from, static_cast<std::uint32_t>(m_files.size() - 1)))
+        return -2;
+    const auto it = m_subs.find(label);
+    return it == m_subs.end() ? -1 : it->second;
+}
+
+// Executes the O-word statement on line table entry `li` (a block of its own, which the export
+// leaves out); returns the line to run next, or −1 to stop (an error was reported).
+std::int64_t Reader::runStatement(std::uint32_t li, std::int32_t k)
+{
+    const OStatement st = m_statements[static_cast<std::size_t>(k)]; // copy: findSub may grow the table
+    const auto [off, len] = m_lines[li];
+    const std::string_view line(m_program.text.data() + off, len);
+    m_normalized.normalize(line);
+    Block block;
+    block.textOffset = off;
+    block.textLength = len;
+    block.line = m_line;
+    block.kind = BlockKind::Control;
+    if (m_normalized.hasComment)
+        block.flags |= kHasComment;
+    finishBlock(block);
+    auto stmt = [&](std::int32_t i) -> const OStatement& { return m_statements[static_cast<std::size_t>(i)]; };
+    std::vector<double> v;
+    switch (st.kind) {
+    case OKind::Sub:
+        // A definition met in the flow is skipped; calls enter below it.
+        return stmt(st.partner).line + 1;
+    case OKind::EndSub: case OKind::Return: {
+        if (m_calls.empty()) {
+            error(st.column, "o" + st.label + (st.kind == OKind::Return ? " return" : " endsub") +
+                                 " outside a subroutine call");
+            return -1;
+        }
+        if (st.argsAt < m_normalized.chars.size()) { // `return [v]` or `endsub [v]`
+            if (!statementValues(st, v, true))
+                return -1;
+        }
+        const std::uint32_t back = m_calls.back();
+        m_calls.pop_back();
+        m_params.leaveCall();
+        m_params.setNamed("_VALUE", v.empty() ? 0.0 : v[0]);
+        m_params.setNamed("_VALUE_RETURNED", v.empty() ? 0.0 : 1.0);
+        return back + 1;
+    }
+    case OKind::Call: {
+        if (!statementValues(st, v, false))
+            return -1;
+        if (v.size() > static_cast<std::size_t>(ParameterStore::kSubroutineParameters)) {
+            error(st.column, "o" + st.label + " call: more than 30 arguments");
+            return -1;
+        }
+        const std::int32_t sub = findSub(st.label);
+        if (sub == -2)
+            return -1;
+        if (sub < 0) {
+            error(st.column, "subroutine o" + st.label + " is not defined" +
+                                 (m_options.subroutineDir.empty() ? std::string() : " (nor found as a file next to the program)"));
+            return -1;
+        }
+        if (m_calls.size() >= kMaxCallDepth) {
+            error(st.column, "subroutines nested deeper than " + std::to_string(kMaxCallDepth) + " calls");
+            return -1;
+        }
+        m_params.enterCall(v);
+        m_calls.push_back(li);
+        return stmt(sub).line + 1;
+    }
+    case OKind::If: case OKind::ElseIf: {
+        // An elseif reached from the branch before it (not by that branch's false condition):
+        // that branch ran.
+        if (st.kind == OKind::ElseIf && m_conditionAt != li)
+            return stmt(st.end).line + 1;
+        m_conditionAt = kNoLine;
+        if (!statementValues(st, v, true))
+            return -1;
+        if (v[0] != 0.0)
+            return li + 1;
+        const OStatement& next = stmt(st.partner);
+        if (next.kind == OKind::ElseIf) {
+            m_conditionAt = next.line; // its condition decides
+            return next.line;
+        }
+        return next.line + 1; // into the else branch, or past the endif
+    }
+    case OKind::Else:
+        // Reached from the branch before it: that branch ran.
+        return stmt(st.end).line + 1;
+    case OKind::EndIf:
+        return li + 1;
+    case OKind::While: {
+        if (!statementValues(st, v, true))
+            return -1;
+        if (v[0] != 0.0)
+            return li + 1;
+        m_doingContinue = false; // the endwhile reached by skipping clears it (the test is false again)
+        return stmt(st.partner).line + 1;
+    }
+    case OKind::EndWhile:
+        return stmt(st.partner).line;
+    case OKind::Do:
+        return li + 1;
+    case OKind::DoWhile: {
+        if (!statementValues(st, v, true))
+            return -1;
+        if (v[0] != 0.0 && !m_doingBreak)
+            return stmt(st.partner).line + 1;
+        m_doingBreak = false;
+        return li + 1;
+    }
+    case OKind::Repeat: {
+        auto& count = m_repeats[k];
+        if (!m_loopBack) {
+            if (!statementValues(st, v, true))
+                return -1;
+            count = static_cast<long>(std::lround(v[0]));
+        }
+        m_loopBack = false;
+        if (count > 0) {
+            --count;
+            return li + 1;
+        }
+        return stmt(st.partner).line + 1;
+    }
+    case OKind::EndRepeat:
+        m_loopBack = true;
+        return stmt(st.partner).line;
+    case OKind::Break: case OKind::Continue: {
+        const OStatement& loop = stmt(st.partner);
+        if (loop.kind == OKind::Repeat) {
+            error(st.column, "o" + st.label + (st.kind == OKind::Break ? " break" : " continue") +
+                                 " needs a while or do loop (LinuxCNC has none for repeat)");
+            return -1;
+        }
+        if (st.kind == OKind::Continue) {
+            if (loop.kind == OKind::While)
+                return loop.line; // its condition again
+            m_doingContinue = true; // a do loop: its closing while tests, and the flag stays
+            return stmt(loop.partner).line;
+        }
+        if (loop.kind == OKind::Do)
+            return stmt(loop.partner).line + 1; // its closing while, reached by skipping, clears it
+        m_doingBreak = true;
+        if (m_doingContinue) { // LinuxCNC's endwhile, reached by skipping, loops back instead
+            m_doingContinue = false;
+            return loop.line;
+        }
+        return stmt(loop.partner).line + 1;
+    }
+    }
+    return li + 1;
+}
+
+std::size_t Reader::fileOf(std::uint32_t li) const
+{
+    for (std::size_t f = m_files.size(); f-- > 0;)
+        if (li >= m_files[f].firstLine && li < m_files[f].endLine)
+            return f;
+    return 0;
+}
+
 bool Reader::run(const util::ProgressSink* progress, const util::CancelToken* cancel)
 {
     const std::string& text = m_program.text;
     const std::size_t n = text.size();
     util::ProgressThrottle throttle(progress, "read");
-    std::size_t pos = 0;
     // Reserve once from the line count instead of growing (a regrowth copies and doubles the
     // peak memory of the largest arrays). Motions are at most one per line (two for G28 via).
     const std::size_t lineCount =
         static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1;
-    m_program.blocks.reserve(lineCount);
-    m_program.motions.reserve(lineCount);
-    while (pos < n) {
-        std::size_t eol = text.find('\n', pos);
-        if (eol == std::string::npos)
-            eol = n;
-        std::size_t len = eol - pos;
-        if (len > 0 && text[pos + len - 1] == '\r')
-            --len;
-        ++m_line;
-        if ((m_line & 0x3fffu) == 0) {
-            if (cancel != nullptr && cancel->cancelled()) {
-                m_cancelled = true;
+    m_files.push_back({m_options.fileName, 0, 0});
+    m_fileName = &m_options.fileName;
+    if (mayHaveControlFlow(text)) {
+        if (!indexLines(0, 0))
+            return false;
+        m_controlFlow = !m_statements.empty();
+    }
+    if (!m_controlFlow) {
+        // A program without O-word statements: each line once, in order (no line table).
+        m_program.blocks.reserve(lineCount);
+        m_program.motions.reserve(lineCount);
+        std::size_t pos = 0;
+        while (pos < n) {
+            std::size_t eol = text.find('\n', pos);
+            if (eol == std::string::npos)
+                eol = n;
+            std::size_t len = eol - pos;
+            if (len > 0 && text[pos + len - 1] == '\r')
+                --len;
+            ++m_line;
+            if ((m_line & 0x3fffu) == 0) {
+                if (cancel != nullptr && cancel->cancelled()) {
+                    m_cancelled = true;
+                    return false;
+                }
+                throttle.report(static_cast<double>(pos) / static_cast<double>(n));
+            }
+            readLine(pos, static_cast<std::uint32_t>(len));
+            pos = eol + 1;
+            if (m_errors.size() >= m_options.maxErrors)
+                return false;
+        }
+    } else {
+        // Subroutines and control flow: the lines run in the order the statements say, each
+        // run a block of its own (a loop's body as often as it runs), up to a budget.
+        m_program.flattened = true;
+        std::int64_t li = 0;
+        std::size_t executed = 0;
+        while (li >= 0 && static_cast<std::size_t>(li) < m_lines.size()) {
+            const std::uint32_t l = static_cast<std::uint32_t>(li);
+            const std::size_t file = fileOf(l);
+            setLine(l);
+            if (++executed > m_options.maxExecutedLines) {
+                error(1, "more than " + std::to_string(m_options.maxExecutedLines) +
+                             " lines run: an endless loop? (the budget is ReadOptions::maxExecutedLines)");
                 return false;
             }
-            throttle.report(static_cast<double>(pos) / static_cast<double>(n));
-        }
-        Block block;
-        block.textOffset = pos;
-        block.textLength = static_cast<std::uint32_t>(len);
-        block.line = m_line;
-        const std::string_view line(text.data() + pos, len);
-        pos = eol + 1;
-
-        m_normalized.normalize(line);
-        if (m_normalized.hasComment)
-            block.flags |= kHasComment;
-        if (m_normalized.unclosedCommentColumn != 0) {
-            error(m_normalized.unclosedCommentColumn, "comment '(' is not closed on this line");
-        } else if (m_normalized.chars.empty()) {
-            block.kind = m_normalized.hasComment ? BlockKind::Comment : BlockKind::Empty;
-        } else if (m_normalized.chars == "%") {
-            block.kind = BlockKind::Other;
-        } else {
-            std::size_t start = 0;
-            if (m_normalized.chars[0] == '/') {
-                block.flags |= kBlockDelete;
-                start = 1;
-            }
-            const bool firmware = isFirmwareMCode(m_normalized.chars, start);
-            if (!m_parser.parse(m_normalized, start, m_words, firmware)) {
-                error(m_parser.errorColumn(), m_parser.errorMessage());
-                m_params.discardPending();
-            } else {
-                if (m_words.programNumber || (firmware && m_words.gCount == 0))
-                    block.kind = BlockKind::Other; // its words are the M code's parameters
-                else if (!executeLine(block))
-                    m_params.discardPending();
-                m_params.commit();
-                for (int g = 0; g < m_words.gCount; ++g) {
-                    const int code = m_words.gCodes[static_cast<std::size_t>(g)];
-                    if (code == 0 || code == 10 || code == 20 || code == 30 || code == 51 || code == 62)
-                        block.flags |= kExplicitMotion;
+            if ((executed & 0x3fffu) == 0) {
+                if (cancel != nullptr && cancel->cancelled()) {
+                    m_cancelled = true;
+                    return false;
                 }
+                throttle.report(std::min(0.99, static_cast<double>(l) / static_cast<double>(m_files[0].endLine)));
             }
+            if (m_controlAt[l] >= 0) {
+                li = runStatement(l, m_controlAt[l]);
+            } else {
+                readLine(m_lines[l].first, m_lines[l].second);
+                li = l + 1;
+                if (m_programEnd)
+                    break; // M2, M30: LinuxCNC runs nothing after them
+            }
+            if (m_errors.size() >= m_options.maxErrors)
+                return false;
+            // Running off the end of the file the flow is in ends the program (in a subroutine
+            // file without endsub it leaves the call unfinished: reported below).
+            if (li == static_cast<std::int64_t>(m_files[file].endLine))
+                break;
         }
-        if (m_state.inch)
-            block.flags |= kInchUnits;
-        if (!m_state.absolute)
-            block.flags |= kIncremental;
-        if (m_state.arcAbsolute)
-            block.flags |= kArcCentersAbsolute;
-        block.modal.plane = static_cast<std::uint8_t>(m_state.plane);
-        block.modal.motion = static_cast<std::uint8_t>(m_state.motion < 0 ? 0 : m_state.motion / 10 + 1);
-        m_program.blocks.push_back(block);
-        if (m_errors.size() >= m_options.maxErrors)
-            return false;
+        if (!m_calls.empty() && m_errors.empty()) {
+            setLine(m_calls.back());
+            error(1, "the program ends inside this subroutine call");
+        }
     }
     // Reported at the line that opened the curve.
     if (m_nurbs.active) {
@@ -941,6 +1791,10 @@ util::Expected<Program> readProgramFile(const std::string& path, ReadOptions opt
         return text.takeError();
     if (options.fileName.empty())
         options.fileName = path;
+    if (options.subroutineDir.empty()) {
+        const std::size_t slash = path.find_last_of('/');
+        options.subroutineDir = slash == std::string::npos ? std::string(".") : path.substr(0, slash);
+    }
     return readProgram(std::move(text).value(), options, progress, cancel);
 }
 

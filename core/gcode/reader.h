@@ -19,6 +19,13 @@ struct ReadOptions {
     /// [RS274NGC]CENTER_ARC_RADIUS_TOLERANCE_INCH and _MM (in program units: inch, mm).
     double arcSpiralToleranceInch = util::kArcSpiralToleranceInch;
     double arcSpiralToleranceMm = util::kArcSpiralToleranceMm;
+    /// Where a subroutine the program calls but does not define is looked for, as LinuxCNC
+    /// looks next to the program (`o<name> call` → DIR/name.ngc). Empty: nowhere.
+    /// readProgramFile() sets it to the program's folder.
+    std::string subroutineDir;
+    /// Lines a program with O-word control flow may run (each pass of a loop counts): beyond,
+    /// it is an error (an endless loop), not a hang.
+    std::size_t maxExecutedLines = 10000000;
 };
 
 /// Reads a program from its text. Inch programs are converted to mm here, once; feeds to mm/s.

@@ -20,4 +20,16 @@ std::string makeRasterProgram(std::size_t segments);
 /// constant Z, each plunged into, followed and retracted from (what arcs are for).
 std::string makeEngravingProgram(std::size_t segments);
 
+/// A random LinuxCNC program from `seed` (the same seed, the same program): nested
+/// subroutines with arguments, local and global named parameters and return values; if,
+/// while, do-while, repeat, break and continue; G0/G1 moves with expressions, absolute and
+/// incremental; semicircles and full circles (helical too) in G17–G19; canned cycles G73,
+/// G81–G83 and G85 with G98/G99, L repeats and G91; inch or mm. Every program ends with M2 and
+/// is one LinuxCNC's interpreter accepts.
+std::string makeControlFlowProgram(unsigned seed);
+
+/// A program that runs `passes` passes of a loop of 10 moves (a subroutine call inside a while
+/// loop): what the reader's executed-blocks speed is measured on.
+std::string makeLoopProgram(std::size_t passes);
+
 } // namespace sp::testgen
