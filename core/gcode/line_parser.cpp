@@ -1,7 +1,11 @@
 #include "core/gcode/line_parser.h"
 
+#include "core/util/tolerances.h"
+
 #include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 
 namespace sp::gcode {
 
@@ -13,6 +17,19 @@ constexpr int kMaxExpressionDepth = 64; // bounds recursion on hostile input
 
 bool isDigit(char c) { return c >= '0' && c <= '9'; }
 bool isLetter(char c) { return c >= 'A' && c <= 'Z'; }
+
+/// The largest magnitude a word may have (util::kMaxCoordinate, kMaxFeed); +inf where the
+/// reader checks the word itself (G and M codes, P, L, S and the like).
+double wordLimit(char c)
+{
+    switch (c) {
+    case 'X': case 'Y': case 'Z': case 'A': case 'B': case 'C': case 'U': case 'V': case 'W':
+    case 'I': case 'J': case 'K': case 'R': case 'Q':
+        return util::kMaxCoordinate;
+    case 'F': return util::kMaxFeed;
+    default: return std::numeric_limits<double>::infinity();
+    }
+}
 
 // Exact powers of ten: a decimal with at most 15 significant digits divided by one of these is
 // correctly rounded (both operands are exact doubles), so it equals strtod's result.
@@ -105,6 +122,8 @@ bool LineParser::parse(const NormalizedLine& line, std::size_t startIndex, Words
             double v = 0.0;
             if (!parseRealValue(v))
                 return false;
+            if (!name.empty() && m_params.readOnly(name))
+                return fail(at, "#<" + name + "> is read-only: it tells the interpreter's state");
             if (!name.empty())
                 m_params.queueNamed(std::move(name), v);
             else if (m_params.validNumber(number))
@@ -126,6 +145,8 @@ bool LineParser::parse(const NormalizedLine& line, std::size_t startIndex, Words
                 return false;
             if (!std::isfinite(v))
                 return fail(at, std::string("value of '") + c + "' is not finite");
+            if (c == '@' && std::abs(v) > util::kMaxCoordinate)
+                return fail(at, "polar distance beyond any machine's range (at most 1e+06)");
             has = true;
             (c == '@' ? words.polarDistance : words.polarAngle) = v;
             if (!(words.hasPolarDistance && words.hasPolarAngle))
@@ -140,6 +161,13 @@ bool LineParser::parse(const NormalizedLine& line, std::size_t startIndex, Words
         }
         const std::size_t letterAt = m_pos;
         ++m_pos;
+        if (c == 'E' && letterAt > 0 && (isDigit(line.chars[letterAt - 1]) || line.chars[letterAt - 1] == '.') &&
+            line.columnAt(letterAt) == line.columnAt(letterAt - 1) + 1 &&
+            (isDigit(peek()) || ((peek() == '+' || peek() == '-') && m_pos + 1 < n && isDigit(line.chars[m_pos + 1])))) {
+            // `X1e300` would read as X1 and an E word: G-code writes no exponents.
+            return fail(letterAt, "a number with an exponent (as in 1e300) is not G-code: write it out in full "
+                                  "(an E word needs a space before it)");
+        }
         if (c == 'O') {
             // Program number (Fanuc `O1000`, or `O0001` before a program). O-word control flow
             // (sub, call, if, while, ...) is taken by the reader before a line gets here
@@ -165,6 +193,11 @@ bool LineParser::parse(const NormalizedLine& line, std::size_t startIndex, Words
         }
         if (!std::isfinite(v))
             return fail(letterAt, std::string("value of '") + c + "' is not finite");
+        if (const double limit = wordLimit(c); std::abs(v) > limit) {
+            char buf[160];
+            std::snprintf(buf, sizeof buf, "%c%g is beyond any machine's range (at most %g)", c, v, limit);
+            return fail(letterAt, buf);
+        }
         if (c == 'G' || c == 'M') {
             const double scaled = v * 10.0;
             const double rounded = std::round(scaled);

@@ -9,6 +9,18 @@
 
 namespace sp::gcode {
 
+/// What LinuxCNC's read-only parameters tell of the interpreter's state as a line is read:
+/// #<_x> #<_y> #<_z> (also #5420-#5422) and the modes (#<_metric>, #<_absolute>, ...). The
+/// reader answers; names are upper case, as the line parser writes them.
+class LiveParameters {
+public:
+    virtual ~LiveParameters() = default;
+    /// False when `name` (starting with `_`) is not one of them.
+    virtual bool value(const std::string& name, double& out) const = 0;
+    /// X, Y or Z (axis 0–2) where the tool is, in program coordinates and units.
+    virtual double position(int axis) const = 0;
+};
+
 class ParameterStore {
 public:
     static constexpr int kMaxNumbered = 5602;
@@ -16,11 +28,26 @@ public:
     static constexpr int kSubroutineParameters = 30;
 
     bool validNumber(int n) const { return n >= 1 && n <= kMaxNumbered; }
-    double numbered(int n) const { return m_numbered[static_cast<std::size_t>(n)]; }
+    double numbered(int n) const
+    {
+        if (n >= kCurrentX && n <= kCurrentX + 2 && m_live)
+            return m_live->position(n - kCurrentX);
+        return m_numbered[static_cast<std::size_t>(n)];
+    }
+    /// Where the read-only state parameters come from (none: they are not defined).
+    void setLive(const LiveParameters* live) { m_live = live; }
+    /// LinuxCNC's state parameters are read-only: #<_x> and the like cannot be assigned.
+    bool readOnly(const std::string& name) const
+    {
+        double v = 0.0;
+        return m_live && global(name) && m_live->value(name, v);
+    }
     /// Returns false when the name is not defined. A name starting with `_` is global; any
     /// other is local to the subroutine call (or the main program) that assigned it.
     bool named(const std::string& name, double& value) const
     {
+        if (m_live && global(name) && m_live->value(name, value))
+            return true;
         const auto& scope = scopeOf(name);
         const auto it = scope.find(name);
         if (it == scope.end())
@@ -28,7 +55,7 @@ public:
         value = it->second;
         return true;
     }
-    bool exists(const std::string& name) const { return scopeOf(name).count(name) != 0; }
+    bool exists(const std::string& name) const { return readOnly(name) || scopeOf(name).count(name) != 0; }
 
     /// Assignments on a line take effect after the line has been read (RS274/NGC rule).
     void queueNumbered(int n, double v) { m_pendingNumbered.push_back({n, v}); }
@@ -76,6 +103,7 @@ public:
     std::size_t callDepth() const { return m_frames.size() - 1; }
 
 private:
+    static constexpr int kCurrentX = 5420; ///< #5420-#5422: the current X, Y, Z
     using Scope = std::unordered_map<std::string, double>;
     struct Frame {
         std::array<double, kSubroutineParameters> saved{};
@@ -90,6 +118,7 @@ private:
     std::vector<Frame> m_frames = std::vector<Frame>(1);
     std::vector<std::pair<int, double>> m_pendingNumbered;
     std::vector<std::pair<std::string, double>> m_pendingNamed;
+    const LiveParameters* m_live = nullptr;
 };
 
 } // namespace sp::gcode

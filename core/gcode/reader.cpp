@@ -81,13 +81,35 @@ struct ModalState {
     Vec3 offset = Vec3::Zero();   ///< G92 offset [mm]: program coordinate = position − offset
 };
 
-class Reader {
+/// LinuxCNC's read-only named parameters the reader answers (interp_namedparams.cc), by name.
+enum class LiveName { X, Y, Z, Metric, Imperial, Absolute, Incremental, InverseTime, UnitsPerMinute,
+                      UnitsPerRev, Feed, Rpm, SpindleOn, CallLevel, Plane, MotionMode, RetractRPlane,
+                      RetractOldZ, IjkAbsolute, LatheRadius, LatheDiameter };
+
+const std::unordered_map<std::string, LiveName>& liveNames()
+{
+    static const std::unordered_map<std::string, LiveName> names = {
+        {"_X", LiveName::X}, {"_Y", LiveName::Y}, {"_Z", LiveName::Z}, {"_METRIC", LiveName::Metric},
+        {"_IMPERIAL", LiveName::Imperial}, {"_ABSOLUTE", LiveName::Absolute},
+        {"_INCREMENTAL", LiveName::Incremental}, {"_INVERSE_TIME", LiveName::InverseTime},
+        {"_UNITS_PER_MINUTE", LiveName::UnitsPerMinute}, {"_UNITS_PER_REV", LiveName::UnitsPerRev},
+        {"_FEED", LiveName::Feed}, {"_RPM", LiveName::Rpm}, {"_SPINDLE_ON", LiveName::SpindleOn},
+        {"_CALL_LEVEL", LiveName::CallLevel}, {"_PLANE", LiveName::Plane},
+        {"_MOTION_MODE", LiveName::MotionMode}, {"_RETRACT_R_PLANE", LiveName::RetractRPlane},
+        {"_RETRACT_OLD_Z", LiveName::RetractOldZ}, {"_IJK_ABSOLUTE_MODE", LiveName::IjkAbsolute},
+        {"_LATHE_RADIUS_MODE", LiveName::LatheRadius}, {"_LATHE_DIAMETER_MODE", LiveName::LatheDiameter},
+    };
+    return names;
+}
+
+class Reader : private LiveParameters {
 public:
     Reader(Program& program, const ReadOptions& options)
         : m_program(program), m_options(options), m_parser(m_params)
     {
         m_state.position = options.initialPosition;
         m_program.start = options.initialPosition;
+        m_params.setLive(this);
     }
 
     bool run(const util::ProgressSink* progress, const util::CancelToken* cancel);
@@ -95,6 +117,42 @@ public:
     bool cancelled() const { return m_cancelled; }
 
 private:
+    double position(int axis) const override
+    {
+        return (m_state.position[axis] - m_state.offset[axis]) / unit();
+    }
+    bool value(const std::string& name, double& out) const override
+    {
+        const auto& names = liveNames();
+        const auto it = names.find(name);
+        if (it == names.end())
+            return false;
+        const ModalState& s = m_state;
+        switch (it->second) {
+        case LiveName::X: out = position(0); break;
+        case LiveName::Y: out = position(1); break;
+        case LiveName::Z: out = position(2); break;
+        case LiveName::Metric: out = s.inch ? 0.0 : 1.0; break;
+        case LiveName::Imperial: out = s.inch ? 1.0 : 0.0; break;
+        case LiveName::Absolute: out = s.absolute ? 1.0 : 0.0; break;
+        case LiveName::Incremental: out = s.absolute ? 0.0 : 1.0; break;
+        case LiveName::InverseTime: out = s.inverseTime ? 1.0 : 0.0; break;
+        case LiveName::UnitsPerMinute: out = s.inverseTime ? 0.0 : 1.0; break;
+        case LiveName::UnitsPerRev: out = 0.0; break; // G95 is refused
+        case LiveName::Feed: out = s.feedRaw; break;
+        case LiveName::Rpm: out = s.spindleRpm; break;
+        case LiveName::SpindleOn: out = s.spindleTurning ? 1.0 : 0.0; break;
+        case LiveName::CallLevel: out = static_cast<double>(m_params.callDepth()); break;
+        case LiveName::Plane: out = s.plane == Plane::XY ? 170.0 : s.plane == Plane::ZX ? 180.0 : 190.0; break;
+        case LiveName::MotionMode: out = s.motion < 0 ? 800.0 : s.motion; break;
+        case LiveName::RetractRPlane: out = s.retractToR ? 1.0 : 0.0; break;
+        case LiveName::RetractOldZ: out = s.retractToR ? 0.0 : 1.0; break;
+        case LiveName::IjkAbsolute: out = s.arcAbsolute ? 1.0 : 0.0; break;
+        case LiveName::LatheRadius: out = 1.0; break; // G7 is refused
+        case LiveName::LatheDiameter: out = 0.0; break;
+        }
+        return true;
+    }
     void error(std::uint32_t column, std::string message)
     {
         m_errors.push_back(Diagnostic{Diagnostic::Severity::Error, *m_fileName, m_line,

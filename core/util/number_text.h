@@ -14,10 +14,40 @@ namespace sp::util {
 inline std::string fixedDecimals(double v, int decimals, bool keepPoint)
 {
     const double scale = std::pow(10.0, decimals);
-    double r = std::round(v * scale) / scale;
+    const double scaled = std::round(v * scale);
+    if (decimals >= 0 && decimals <= 9 && std::abs(scaled) < 1e15) {
+        // The digits of the rounded value as a whole number of 10^-decimals: what printf of
+        // scaled / scale with `decimals` decimals writes, without its cost.
+        long long q = static_cast<long long>(scaled);
+        char buf[32];
+        char* end = buf + sizeof buf;
+        char* p = end;
+        const bool negative = q < 0;
+        if (negative)
+            q = -q;
+        int d = decimals;
+        bool digitsAfterPoint = false;
+        for (; d > 0; --d, q /= 10) { // the decimals, trailing zeros dropped
+            const char c = static_cast<char>('0' + q % 10);
+            if (c != '0' || digitsAfterPoint) {
+                *--p = c;
+                digitsAfterPoint = true;
+            }
+        }
+        if (digitsAfterPoint || (keepPoint && decimals > 0)) // as printf: no point for 0 decimals
+            *--p = '.';
+        do {
+            *--p = static_cast<char>('0' + q % 10);
+            q /= 10;
+        } while (q > 0);
+        if (negative && !(p[0] == '0' && (p + 1 == end || (p[1] == '.' && p + 2 == end))))
+            *--p = '-'; // never "-0"
+        return std::string(p, end);
+    }
+    double r = scaled / scale;
     if (r == 0.0)
         r = 0.0; // no "-0"
-    char buf[64];
+    char buf[400];
     std::snprintf(buf, sizeof buf, "%.*f", decimals, r);
     std::string s(buf);
     if (s.find('.') != std::string::npos) {

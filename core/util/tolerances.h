@@ -44,4 +44,10 @@ inline constexpr double kCornerAngleRad = 1e-6;
 /// conversion is far below what the program itself resolves.
 inline constexpr double kSplineReadApproxMm = 2e-5;
 
+/// The largest coordinate (X Y Z, arc centres and radii, the extra axes, polar distances) and
+/// the largest feed a program may write, in its units: a metre of travel is 1000 mm, so no
+/// machine's numbers come near; beyond, a length or a time would lose its digits, or overflow.
+inline constexpr double kMaxCoordinate = 1e6;
+inline constexpr double kMaxFeed = 1e7; ///< per minute (or moves per minute under G93)
+
 } // namespace sp::util

@@ -1,4 +1,5 @@
-// Throughput of reading and fitting a generated 1,000,000-segment program, one thread.
+// Throughput of reading and fitting a generated 1,000,000-segment program, and of reading a
+// program with loops and calls, one thread.
 //   build/bin/splinepost_bench
 // prints lines/s (reader), points/s (fitter) and the peak memory of a read+fit run, measured
 // in a child process so the benchmark's own buffers do not count.
@@ -43,6 +44,28 @@ void BM_Read(benchmark::State& state)
         benchmark::Counter(static_cast<double>(lines), benchmark::Counter::kIsIterationInvariantRate);
     state.counters["MB/s"] = benchmark::Counter(static_cast<double>(text.size()) / 1e6,
                                                 benchmark::Counter::kIsIterationInvariantRate);
+}
+
+// A program with O-word control flow: a while loop of 100,000 passes, each calling a subroutine
+// twice and evaluating parameters (1.4 million executed blocks, statements included).
+void BM_ReadLoops(benchmark::State& state)
+{
+    const std::string text = sp::testgen::makeLoopProgram(100000);
+    std::size_t executed = 0, motions = 0;
+    for (auto _ : state) {
+        auto p = sp::gcode::readProgram(text, {});
+        if (!p.ok()) {
+            state.SkipWithError("read failed");
+            break;
+        }
+        executed = p->blocks.size();
+        motions = p->motions.size();
+        benchmark::DoNotOptimize(p->motions.data());
+    }
+    state.counters["executed blocks/s"] =
+        benchmark::Counter(static_cast<double>(executed), benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["moves/s"] =
+        benchmark::Counter(static_cast<double>(motions), benchmark::Counter::kIsIterationInvariantRate);
 }
 
 void BM_Fit(benchmark::State& state)
@@ -118,6 +141,7 @@ void BM_PeakMemory(benchmark::State& state)
 } // namespace
 
 BENCHMARK(BM_Read)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_ReadLoops)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_Fit)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_FitEngraving)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_PeakMemory)->Unit(benchmark::kMillisecond)->Iterations(1);

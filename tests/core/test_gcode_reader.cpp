@@ -266,7 +266,14 @@ INSTANTIATE_TEST_SUITE_P(
         ErrorCase{"G1 X1 F100\nG7\n", 2, 1, "lathe diameter"},
         ErrorCase{"G1 X1 F-5\n", 1, 7, "negative feed"},
         ErrorCase{"G1 X1 F100\nG93 X2\n", 2, 1, "inverse-time"},
-        ErrorCase{"G1 X SQRT[-1] F1\n", 1, 6, "SQRT of a negative"}),
+        ErrorCase{"G1 X SQRT[-1] F1\n", 1, 6, "SQRT of a negative"},
+        // Numbers out of any machine's range, where they are written (they overflowed lengths).
+        ErrorCase{"G1 X1e300 F100\nG1 X0\n", 1, 6, "exponent"},
+        ErrorCase{"G21\nG1 X[10**300] F100\n", 2, 4, "beyond any machine's range"},
+        ErrorCase{"G1 X1 Y2000000 F100\n", 1, 7, "Y2e+06 is beyond"},
+        ErrorCase{"G1 X1 F1e9\n", 1, 9, "exponent"},
+        ErrorCase{"G1 X1 F100000000\n", 1, 7, "F1e+08 is beyond"},
+        ErrorCase{"G2 X1 Y0 I0 J0 R1e7\n", 1, 18, "exponent"}),
     [](const ::testing::TestParamInfo<ErrorCase>& info) { return "Case" + std::to_string(info.index); });
 
 TEST(GcodeReader, CollectsSeveralErrorsBeforeGivingUp)
@@ -323,7 +330,7 @@ TEST(GcodeReader, ExactDecimalParsing)
 {
     // The fast path must round like strtod.
     const char* numbers[] = {"0.1", "123.456", "-17.336", "0.000001", "99999.9999", "1.", ".5",
-                             "12345678901234567890.5"};
+                             "123456.78901234567890125", "0.000000000000000000001234567"};
     for (const char* n : numbers) {
         const Program p = readOk(std::string("G1 X") + n + " F1\n");
         ASSERT_EQ(p.motions.size(), 1u);

@@ -30,6 +30,9 @@ int gcodeReader(const std::uint8_t* data, std::size_t size)
 {
     gcode::ReadOptions options;
     options.fileName = "fuzz.ngc";
+    // Loops and calls run under a budget of executed lines: an endless loop must end as an
+    // error, quickly (the default budget is 10 million lines).
+    options.maxExecutedLines = 20000;
     auto program = gcode::readProgram(text(data, size), options);
     if (!program) {
         // A failed read always says where.

@@ -78,6 +78,9 @@ private:
         if (coin(0.2)) { // incremental
             line(std::string("G91 ") + code + " X" + num(real(-5, 5)) + " Y" + num(real(-5, 5)) + " Z" + num(real(-1, 1)));
             line("G90");
+        } else if (coin(0.1)) { // from where the tool is, through LinuxCNC's state parameters
+            line(std::string(code) + " X[#<_x> + " + num(real(-3, 3)) + "] Y[#5421 * 0.5] Z[#<_z> + " +
+                 num(real(-0.5, 0.5)) + "]");
         } else if (coin(0.1)) { // polar, absolute
             line(std::string(code) + " @" + num(real(5, 30)) + " ^" + std::to_string(pick(-180, 180)));
         } else {
@@ -255,11 +258,11 @@ std::string makeLoopProgram(std::size_t passes)
                       "o<step> sub\nG1 X[#1] Y[#2 * 0.5]\nG1 X[#1 + 1] Y[#2]\no<step> endsub\n"
                       "#<_i> = 0\n"
                       "o1 while [#<_i> LT " + std::to_string(passes) + "]\n"
-                      "#<_x> = [#<_i> MOD 100]\n"
-                      "G1 X#<_x> Y0 Z-1\n"
-                      "G1 X[#<_x> + 0.5] Y1\n"
-                      "o<step> call [#<_x>] [2]\n"
-                      "o<step> call [#<_x>] [3]\n"
+                      "#<_px> = [#<_i> MOD 100]\n"
+                      "G1 X#<_px> Y0 Z-1\n"
+                      "G1 X[#<_px> + 0.5] Y1\n"
+                      "o<step> call [#<_px>] [2]\n"
+                      "o<step> call [#<_px>] [3]\n"
                       "G91 G1 X0.1 Y0.1\nG90 G1 Y4\nG1 Z0\nG1 Z-1\n"
                       "#<_i> = [#<_i> + 1]\n"
                       "o1 endwhile\nM2\n";

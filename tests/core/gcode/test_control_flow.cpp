@@ -87,6 +87,24 @@ TEST(ControlFlow, ParametersAreLocalToTheCallAndReturnValuesReachTheCaller)
     EXPECT_NE(d.message.find("#<LOCAL> is not defined"), std::string::npos) << d.format();
 }
 
+TEST(ControlFlow, StateParametersTellWhereTheToolIsAndAreReadOnly)
+{
+    // #<_x> and #5420-#5422 are the position in program coordinates and units; the modes too.
+    const Program p = readOk("G20 G90 G0 X1 Y2 Z3\nG1 X[#<_x> + 1] Y#5421 Z[#<_z> * #<_imperial>] F10\n"
+                             "G21 G1 X[#<_x>] Y[#<_metric> + #<_absolute> + #<_feed>]\n");
+    ASSERT_EQ(p.motions.size(), 3u);
+    EXPECT_NEAR(p.motions[1].end.x(), 2 * 25.4, 1e-9);
+    EXPECT_NEAR(p.motions[1].end.y(), 2 * 25.4, 1e-9);
+    EXPECT_NEAR(p.motions[1].end.z(), 3 * 25.4, 1e-9);
+    // The line's expressions are read before its G21 acts (rs274 agrees): #<_x> is still 2 (in),
+    // #<_metric> still 0, and the 2 is then in mm.
+    EXPECT_NEAR(p.motions[2].end.x(), 2.0, 1e-9);
+    EXPECT_NEAR(p.motions[2].end.y(), 0 + 1 + 10, 1e-9);
+    const auto d = readError("G0 X1\n#<_x> = 5\n");
+    EXPECT_EQ(d.line, 2u);
+    EXPECT_NE(d.message.find("read-only"), std::string::npos) << d.format();
+}
+
 TEST(ControlFlow, BranchesAndLoops)
 {
     // if / elseif / else picks one branch; while with break and continue; do-while runs its body
