@@ -112,6 +112,9 @@ struct Program {
     /// they ran (a loop's body once per pass), not the text's lines. An export writes them so,
     /// flattened, without the statements.
     bool flattened = false;
+    /// Moves read while cutter radius compensation (G41/G42, G41.1/G42.1) was on: kept as
+    /// written, never fitted; their path is the programmed one (the offset is the controller's).
+    std::size_t compensatedMoves = 0;
     /// In a flattened program, the blocks whose words depend on parameters, as they ran: their
     /// G, M and letter words with the values they had, and their comments (ascending index).
     std::vector<std::pair<std::uint32_t, std::string>> evaluatedBlocks;
@@ -150,6 +153,7 @@ struct ProgramStats {
     std::size_t arcs = 0;           ///< G2/G3 blocks
     std::size_t splineBlocks = 0;   ///< G5.1 blocks and every block of a G06.2 curve
     double dwellSeconds = 0.0;      ///< sum of the G4 dwells
+    std::size_t compensatedMoves = 0; ///< Program::compensatedMoves
 };
 ProgramStats computeStats(const Program& program);
 

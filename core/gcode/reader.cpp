@@ -77,6 +77,7 @@ struct ModalState {
     bool feedSet = false;
     double spindleRpm = 0.0;  ///< S as written [rev/min]
     bool spindleTurning = false; ///< M3 or M4 in effect (not M5)
+    bool cutterComp = false;  ///< G41/G42 (or .1) in effect, until G40
     Vec3 position = Vec3::Zero(); ///< [mm], start frame
     Vec3 offset = Vec3::Zero();   ///< G92 offset [mm]: program coordinate = position − offset
 };
@@ -327,6 +328,11 @@ bool Reader::addMotion(Block& block, MotionType type, const Vec3& end, std::int3
             length = std::hypot(0.5 * (g.r0 + g.r1) * std::abs(g.sweep), end[g.an] - m_state.position[g.an]);
         }
         m.feed = m_words.get('F') * length / util::kSecondsPerMinute;
+    }
+    if (m_state.cutterComp) {
+        // The controller offsets these moves by the tool radius: they are written as they came.
+        block.flags |= kExtraWords;
+        ++m_program.compensatedMoves;
     }
     m_program.motions.push_back(m);
     m_state.position = end;
@@ -969,9 +975,10 @@ bool Reader::executeLine(Block& block)
         case 940: m_state.inverseTime = false; otherCodes = true; break;
         case 930: m_state.inverseTime = true; otherCodes = true; break;
         case 950: unsupported("feed per revolution"); break;
-        case 400: otherCodes = true; break;
+        case 400: m_state.cutterComp = false; otherCodes = true; break;
         case 410: case 411: case 420: case 421:
             compActive = true;
+            m_state.cutterComp = true;
             otherCodes = true;
             break;
         case 430: case 431: case 432: case 490: otherCodes = true; break;
@@ -1764,6 +1771,7 @@ ProgramStats computeStats(const Program& program)
 {
     ProgramStats s;
     s.lines = program.blocks.size();
+    s.compensatedMoves = program.compensatedMoves;
     for (const Dwell& d : program.dwells)
         s.dwellSeconds += d.seconds;
     // Every block of a G06.2 or G5.2 curve but the closing one: a motion block of no motion.

@@ -311,6 +311,19 @@ TEST(SynchronisedMotion, G76CutsDeeperEachPassUntilTheFullDepth)
               std::string::npos);
 }
 
+TEST(ReaderModes, MovesUnderCutterCompensationAreKeptAsWritten)
+{
+    // From the G41 line to the G40 line the controller offsets the path: those moves are kept as
+    // they are (never fitted), at the programmed positions, and counted for the report.
+    const Program p = readOk("G21 G90 G0 X0 Y0\nG41 D1 G1 X10 F100\nG1 X20 Y5\nG40 G1 X30\nG1 X40\n");
+    ASSERT_EQ(p.motions.size(), 5u);
+    EXPECT_EQ(p.compensatedMoves, 2u);
+    EXPECT_EQ(gcode::computeStats(p).compensatedMoves, 2u);
+    EXPECT_TRUE(p.blocks[p.motions[2].block].flags & gcode::kExtraWords);
+    EXPECT_FALSE(p.blocks[p.motions[4].block].flags & gcode::kExtraWords);
+    EXPECT_DOUBLE_EQ(p.motions[2].end.y(), 5.0);
+}
+
 TEST(ReaderModes, LatheRadiusModeIsHowXIsReadAndDiameterModeIsRefused)
 {
     const Program p = readOk("G8 G21 G1 X2 F100\n");
