@@ -40,7 +40,8 @@ constexpr double kMaxSpindleRpm = 1e6;
 bool isCannedCycle(int motion)
 {
     switch (motion) {
-    case 730: case 740: case 810: case 820: case 830: case 840: case 850: case 860: case 890: return true;
+    case 730: case 740: case 810: case 820: case 830: case 840: case 850: case 860: case 870: case 890:
+        return true;
     default: return false;
     }
 }
@@ -68,9 +69,11 @@ struct ModalState {
     bool absolute = true;
     bool arcAbsolute = false; ///< G90.1
     bool inverseTime = false; ///< G93: F is the inverse of each move's duration [1/min]
+    bool feedPerRev = false;  ///< G95: F is per revolution of the spindle
     // Canned cycles (G73, G74, G81–G86, G89), as LinuxCNC keeps them between blocks.
     bool retractToR = true;   ///< G99 (LinuxCNC's rs274 starts so), else G98: back to the start level
     double cycleZ = 0.0, cycleR = 0.0, cycleP = 0.0, cycleQ = 0.0; ///< the last given [program units]
+    double cycleI = 0.0, cycleJ = 0.0, cycleK = 0.0; ///< G87's offsets and top, the last given
     bool cycleLevelSet = false;
     double cycleLevel = 0.0;  ///< Z where the cycles began [mm, start frame]
     double feedRaw = 0.0;     ///< F as written, in units per minute
@@ -138,8 +141,8 @@ private:
         case LiveName::Absolute: out = s.absolute ? 1.0 : 0.0; break;
         case LiveName::Incremental: out = s.absolute ? 0.0 : 1.0; break;
         case LiveName::InverseTime: out = s.inverseTime ? 1.0 : 0.0; break;
-        case LiveName::UnitsPerMinute: out = s.inverseTime ? 0.0 : 1.0; break;
-        case LiveName::UnitsPerRev: out = 0.0; break; // G95 is refused
+        case LiveName::UnitsPerMinute: out = s.inverseTime || s.feedPerRev ? 0.0 : 1.0; break;
+        case LiveName::UnitsPerRev: out = s.feedPerRev ? 1.0 : 0.0; break;
         case LiveName::Feed: out = s.feedRaw; break;
         case LiveName::Rpm: out = s.spindleRpm; break;
         case LiveName::SpindleOn: out = s.spindleTurning ? 1.0 : 0.0; break;
@@ -196,7 +199,7 @@ private:
     std::int64_t runStatement(std::uint32_t li, std::int32_t k);
     bool addMotion(Block& block, MotionType type, const Vec3& end, std::int32_t arc);
     bool arcMotion(Block& block, int code, const Vec3& target);
-    bool cycleMotion(Block& block, int code, bool explicitCode);
+    bool cycleMotion(Block& block, int code, bool modeChanged);
     bool syncedMotion(Block& block, int code, const Vec3& target);
     bool threadingCycle(Block& block, const Vec3& target);
     bool quadraticBlock(Block& block, const Vec3& target);
@@ -314,6 +317,14 @@ bool Reader::addMotion(Block& block, MotionType type, const Vec3& end, std::int3
     if (m_syncPitch > 0.0 && type != MotionType::Rapid) {
         // Spindle-synchronised: one pitch per revolution, whatever F and G93 say.
         m.feed = m_syncPitch * m_state.spindleRpm / util::kSecondsPerMinute;
+    } else if (m_state.feedPerRev && type != MotionType::Rapid) {
+        // G95: F per revolution at S revolutions per minute.
+        if (!(m_state.spindleRpm > 0.0)) {
+            error(m_words.gCount > 0 ? m_words.gColumns[0] : 1,
+                  "feed per revolution (G95) needs a spindle speed S");
+            return false;
+        }
+        m.feed = m_state.feedRaw * unit() * m_state.spindleRpm / util::kSecondsPerMinute;
     } else if (m_state.inverseTime && type != MotionType::Rapid) {
         // G93: the move lasts 1/F minutes, so its feed is its length times F.
         if (!m_words.has('F')) {
@@ -345,7 +356,9 @@ bool Reader::addMotion(Block& block, MotionType type, const Vec3& end, std::int3
 // is above R, else at the clearance height), down to R, the cycle's own moves, and back to the
 // clearance height: R (G99) or where the cycles began (G98). In G91, R is from
 // that start level and Z from R. The moves are the block's; the export writes the block as it is.
-bool Reader::cycleMotion(Block& block, int code, bool explicitCode)
+// Z, R and the cycle's own words (P, Q; G87's I J K) are needed where the cycle starts (the
+// motion mode was another); after that each may be left out and keeps its last value.
+bool Reader::cycleMotion(Block& block, int code, bool modeChanged)
 {
     ModalState& s = m_state;
     const double u = unit();
@@ -354,13 +367,29 @@ bool Reader::cycleMotion(Block& block, int code, bool explicitCode)
         error(col, "canned cycles in the XZ or YZ plane are not supported");
         return false;
     }
-    if (explicitCode && !m_words.has('Z')) {
+    if (modeChanged && !m_words.has('Z')) {
         error(col, "a canned cycle needs Z the first time");
         return false;
     }
-    if (explicitCode && !m_words.has('R')) {
+    if (modeChanged && !m_words.has('R')) {
         error(col, "a canned cycle needs R the first time");
         return false;
+    }
+    if (code == 870) {
+        if (modeChanged && !(m_words.has('I') && m_words.has('J') && m_words.has('K'))) {
+            error(col, "the back-boring cycle G87 needs I, J and K the first time");
+            return false;
+        }
+        if (!s.spindleTurning) {
+            error(col, "spindle not turning in G87 (it needs M3 or M4)");
+            return false;
+        }
+        if (m_words.has('I'))
+            s.cycleI = m_words.get('I');
+        if (m_words.has('J'))
+            s.cycleJ = m_words.get('J');
+        if (m_words.has('K'))
+            s.cycleK = m_words.get('K');
     }
     if (m_words.has('Z'))
         s.cycleZ = m_words.get('Z');
@@ -370,11 +399,11 @@ bool Reader::cycleMotion(Block& block, int code, bool explicitCode)
         s.cycleP = m_words.get('P');
     if (m_words.has('Q'))
         s.cycleQ = m_words.get('Q');
-    if ((code == 820 || code == 860 || code == 890) && explicitCode && !m_words.has('P')) {
+    if ((code == 820 || code == 860 || code == 890) && modeChanged && !m_words.has('P')) {
         error(col, "this canned cycle needs its dwell P");
         return false;
     }
-    if ((code == 730 || code == 830) && explicitCode && !m_words.has('Q')) {
+    if ((code == 730 || code == 830) && modeChanged && !m_words.has('Q')) {
         error(col, "a peck-drilling cycle needs its peck depth Q");
         return false;
     }
@@ -416,6 +445,12 @@ bool Reader::cycleMotion(Block& block, int code, bool explicitCode)
         return false;
     }
     auto traverse = [&](double z) { return addMotion(block, MotionType::Rapid, Vec3(x, y, z), -1); };
+    // G87: I and J are always offsets from the hole; K is the top of the counterbore, absolute,
+    // or from the bottom in G91.
+    const double middle = s.absolute ? s.cycleK * u + oz : bottom + s.cycleK * u;
+    auto offsetTraverse = [&](double z) {
+        return addMotion(block, MotionType::Rapid, Vec3(x + s.cycleI * u, y + s.cycleJ * u, z), -1);
+    };
     auto feed = [&](double z) { return addMotion(block, MotionType::Linear, Vec3(x, y, z), -1); };
     auto dwell = [&](double seconds) {
         if (seconds > 0.0)
@@ -465,6 +500,10 @@ bool Reader::cycleMotion(Block& block, int code, bool explicitCode)
         case 740: case 840: ok = feed(bottom); dwell(s.cycleP); ok = ok && feed(clear); break;
         case 850: ok = feed(bottom) && feed(r) && traverse(clear); break;
         case 860: ok = feed(bottom); dwell(s.cycleP); ok = ok && traverse(clear); break;
+        case 870: // back boring: in beside the hole, under it, up to K and back, out the same way
+            ok = offsetTraverse(r) && offsetTraverse(bottom) && traverse(bottom) && feed(middle) &&
+                 feed(bottom) && offsetTraverse(bottom) && offsetTraverse(clear) && traverse(clear);
+            break;
         default: ok = feed(bottom); dwell(s.cycleP); ok = ok && feed(clear); break; // 890
         }
         if (!ok)
@@ -946,7 +985,7 @@ bool Reader::executeLine(Block& block)
         // Spindle-synchronised motion (the feed is the pitch per revolution at S) and the
         // canned cycles, expanded into their moves: motion codes too (group 1).
         case 330: case 331: case 760:
-        case 730: case 740: case 810: case 820: case 830: case 840: case 850: case 860: case 890:
+        case 730: case 740: case 810: case 820: case 830: case 840: case 850: case 860: case 870: case 890:
             if (motionCode >= 0) {
                 error(col, "two motion codes on one line");
                 break;
@@ -972,9 +1011,16 @@ bool Reader::executeLine(Block& block)
         case 910: m_state.absolute = false; otherCodes = true; break;
         case 901: m_state.arcAbsolute = true; otherCodes = true; break;
         case 911: m_state.arcAbsolute = false; otherCodes = true; break;
-        case 940: m_state.inverseTime = false; otherCodes = true; break;
-        case 930: m_state.inverseTime = true; otherCodes = true; break;
-        case 950: unsupported("feed per revolution"); break;
+        case 940: case 930: case 950:
+            // The feed mode; a change of it clears F, as in LinuxCNC (the next feed move needs one).
+            if (m_state.inverseTime != (g == 930) || m_state.feedPerRev != (g == 950)) {
+                m_state.feedRaw = 0.0;
+                m_state.feedSet = false;
+            }
+            m_state.inverseTime = g == 930;
+            m_state.feedPerRev = g == 950;
+            otherCodes = true;
+            break;
         case 400: m_state.cutterComp = false; otherCodes = true; break;
         case 410: case 411: case 420: case 421:
             compActive = true;
@@ -992,7 +1038,6 @@ bool Reader::executeLine(Block& block)
         case 960: case 970: otherCodes = true; break;
         case 50: unsupported("cubic spline G5"); break;
         case 382: case 383: case 384: case 385: unsupported("probing"); break;
-        case 870: unsupported("back-boring cycle G87"); break;
         case 880: unsupported("manual-retract boring cycle G88: the operator moves the tool"); break;
         case 980: m_state.retractToR = false; otherCodes = true; break;
         case 990: m_state.retractToR = true; otherCodes = true; break;
@@ -1146,8 +1191,10 @@ bool Reader::executeLine(Block& block)
         if (motionCode >= 0 || hasAxes || m_words.has('P') || m_words.has('L'))
             return linuxNurbsBlock(block, motionCode, motionColumn);
     }
+    const int previousMotion = m_state.motion;
     if (motionCode >= 0)
         m_state.motion = motionCode;
+    const bool modeChanged = m_state.motion != previousMotion;
     // The initial level of canned cycles (LinuxCNC's cycle_il) holds from the first cycle until a
     // motion mode that is not a cycle (G0–G3, G80, ...) is set: a G81 after a G83 keeps it.
     if (!isCannedCycle(m_state.motion))
@@ -1169,7 +1216,7 @@ bool Reader::executeLine(Block& block)
             return false;
         }
         if (isCannedCycle(motionCode))
-            return cycleMotion(block, motionCode, true); // which names the missing Z
+            return cycleMotion(block, motionCode, modeChanged); // at the current position
         // `G0` or `G1` alone (as in `G1 F100`) is a move to where the tool is: LinuxCNC makes
         // it one (of no length), and so does the reading.
         if (motionCode == 0 || motionCode == 10) {
@@ -1194,8 +1241,8 @@ bool Reader::executeLine(Block& block)
         block.flags |= kExtraWords;
     const Vec3 target = axisTarget(m_state.absolute);
     switch (m_state.motion) {
-    case 730: case 740: case 810: case 820: case 830: case 840: case 850: case 860: case 890:
-        return cycleMotion(block, m_state.motion, motionCode >= 0);
+    case 730: case 740: case 810: case 820: case 830: case 840: case 850: case 860: case 870: case 890:
+        return cycleMotion(block, m_state.motion, modeChanged);
     case 330: case 331: return syncedMotion(block, m_state.motion, target);
     case 760: return threadingCycle(block, target);
     case 51: return quadraticBlock(block, target);

@@ -77,6 +77,7 @@ inline Rs274Result runRs274(const std::string& path, const std::string& toolTabl
     int plane = 0;
     double feed = 0.0;
     double spindle = 0.0, syncPitch = 0.0; // rev/min; units per revolution while synchronised
+    bool perRevolution = false;            // G95: the feed rate is per revolution
     std::array<double, 3> at{0.0, 0.0, 0.0};
     auto args = [](const std::string& l) {
         std::vector<double> v;
@@ -101,6 +102,8 @@ inline Rs274Result runRs274(const std::string& path, const std::string& toolTabl
             plane = line.find("XZ") != std::string::npos ? 1 : line.find("YZ") != std::string::npos ? 2 : 0;
         } else if (name == "SET_FEED_RATE") {
             feed = args(line).at(0);
+        } else if (name == "SET_FEED_MODE") {
+            perRevolution = args(line).at(1) == 1.0; // (spindle, mode): 1 is units per revolution
         } else if (name == "SET_SPINDLE_SPEED") {
             spindle = args(line).at(1);
         } else if (name == "START_SPEED_FEED_SYNC" || name == "START_SPEED_FEED_SYNCH") {
@@ -113,7 +116,7 @@ inline Rs274Result runRs274(const std::string& path, const std::string& toolTabl
             m.kind = name == "STRAIGHT_TRAVERSE" ? CanonMove::Traverse : CanonMove::Feed;
             m.end = {v.at(0), v.at(1), v.at(2)};
             // A synchronised move runs at one pitch per revolution of the spindle.
-            m.feed = syncPitch > 0.0 ? syncPitch * spindle : feed;
+            m.feed = syncPitch > 0.0 ? syncPitch * spindle : perRevolution ? feed * spindle : feed;
             m.feedTolerance = syncPitch > 0.0 ? 0.5e-6 * spindle + 0.5e-4 : 0.5e-4;
             m.inch = inch;
             r.moves.push_back(m);
@@ -136,7 +139,7 @@ inline Rs274Result runRs274(const std::string& path, const std::string& toolTabl
             m.end[static_cast<std::size_t>(an)] = v.at(5);
             m.center = {v.at(2), v.at(3)};
             m.rotation = static_cast<int>(std::lround(v.at(4)));
-            m.feed = feed;
+            m.feed = perRevolution ? feed * spindle : feed;
             m.inch = inch;
             r.moves.push_back(m);
             at = m.end;

@@ -251,7 +251,7 @@ INSTANTIATE_TEST_SUITE_P(
         ErrorCase{"G1 X[1/0] F100\n", 1, 7, "division by zero"},
         ErrorCase{"G1 X#<nope> F100\n", 1, 5, "#<NOPE> is not defined"},
         ErrorCase{"G1 X1.2.3\n", 1, 8, "two decimal points"},
-        ErrorCase{"G87 X1 Y1 Z-1 R1\n", 1, 1, "back-boring cycle G87"},
+        ErrorCase{"G88 X1 Y1 Z-1 R1 P1\n", 1, 1, "G88"},
         ErrorCase{"G7.5 X1\n", 1, 1, "unknown G code G7.5"},
         ErrorCase{"G1 X0 Y0 F100\nG2 X10 Y0 I3 J0\n", 2, 11, "radius to end of arc"},
         ErrorCase{"G1 X0 Y0 F100\nG2 X10 Y0 R2\n", 2, 11, "too small to reach the end point"},

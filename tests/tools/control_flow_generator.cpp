@@ -25,6 +25,7 @@ public:
         line(m_inch ? "G20 G17 G90 G94" : "G21 G17 G90 G94");
         line("G0 X0 Y0 Z" + num(10.0));
         line("F" + num(m_inch ? 40.0 : 1000.0));
+        line("S1000 M3"); // for the feed per revolution (G95) some moves use
         const int subs = pick(0, 3);
         for (int k = 0; k < subs; ++k)
             subroutine(k);
@@ -81,6 +82,9 @@ private:
         } else if (coin(0.1)) { // from where the tool is, through LinuxCNC's state parameters
             line(std::string(code) + " X[#<_x> + " + num(real(-3, 3)) + "] Y[#5421 * 0.5] Z[#<_z> + " +
                  num(real(-0.5, 0.5)) + "]");
+        } else if (coin(0.05)) { // per revolution, then per minute again (each change clears F)
+            line(std::string("G95 ") + code + " X" + num(real(-40, 40)) + " F" + num(real(0.05, 0.3)));
+            line("G94 F" + num(m_inch ? 40.0 : 1000.0));
         } else if (coin(0.1)) { // polar, absolute
             line(std::string(code) + " @" + num(real(5, 30)) + " ^" + std::to_string(pick(-180, 180)));
         } else {
@@ -117,16 +121,20 @@ private:
 
     void cycle()
     {
-        static const char* kCycles[] = {"G81", "G82", "G83", "G73", "G85"};
-        const char* c = kCycles[pick(0, 4)];
+        static const char* kCycles[] = {"G81", "G82", "G83", "G73", "G85", "G87"};
+        const char* c = kCycles[pick(0, 5)];
+        const bool incremental = coin(0.3);
         std::string extra;
         if (c[2] == '2')
             extra = " P" + std::to_string(pick(0, 2)) + ".5";
         if (c[2] == '3')
             extra = " Q" + num(real(0.3, 1.5));
+        if (c[2] == '7') // back boring: beside the hole by I J, up to K (from the bottom in G91)
+            extra = " I" + num(real(-1, 1)) + " J" + num(real(-1, 1)) + " K" +
+                    num(incremental ? real(0.2, 0.5) : real(-3, -1));
         const std::string retract = coin(0.5) ? "G98" : "G99";
         const std::string repeats = coin(0.3) ? " L" + std::to_string(pick(2, 4)) : "";
-        if (coin(0.3)) { // incremental: R from the start level, Z from R, X and Y steps
+        if (incremental) { // R from the start level, Z from R, X and Y steps
             line(retract + " G91 " + c + " X" + num(real(-5, 5)) + " Y" + num(real(-5, 5)) + " R" + num(real(-1, 1)) +
                  " Z" + num(real(-4, -0.5)) + extra + repeats);
             line("G90");

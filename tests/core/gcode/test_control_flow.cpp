@@ -276,6 +276,26 @@ TEST(CannedCycles, IncrementalRepeatsAndPecks)
     EXPECT_NE(readError("G0 Z5\nG81 X1 R1 Z-1 L0 F100\n").message.find("from 1"), std::string::npos);
 }
 
+TEST(CannedCycles, BackBoringGoesInBesideTheHoleAndCutsUpToK)
+{
+    // G87 at X10 from Z5 with R2, Z-4, I1 J0 K-2 (G98): across at 5, down to R, over by I J,
+    // down to the bottom beside the hole, under the hole, feed up to K and back down, out by I J,
+    // up to the start level, and back over the hole.
+    const Program p = readOk("G21 G90 G0 X0 Y0 Z5\nS500 M3\nG98 G87 X10 Y0 R2 Z-4 I1 J0 K-2 F100\nG80\n");
+    const std::vector<std::array<double, 3>> want = {
+        {0, 0, 5}, {10, 0, 5}, {10, 0, 2}, {11, 0, 2}, {11, 0, -4}, {10, 0, -4}, {10, 0, -2},
+        {10, 0, -4}, {11, 0, -4}, {11, 0, 5}, {10, 0, 5}};
+    ASSERT_EQ(p.motions.size(), want.size());
+    for (std::size_t i = 0; i < want.size(); ++i)
+        for (int a = 0; a < 3; ++a)
+            EXPECT_NEAR(p.motions[i].end[a], want[i][static_cast<std::size_t>(a)], 1e-12) << i << " axis " << a;
+    EXPECT_EQ(p.motions[6].type, MotionType::Linear) << "the cut up to K is at the feed";
+    EXPECT_NE(readError("G21 G0 Z5\nG87 X1 R2 Z-4 I1 J0 K-2 F100\n").message.find("spindle not turning"),
+              std::string::npos);
+    EXPECT_NE(readError("G21 G0 Z5\nS500 M3\nG87 X1 R2 Z-4 F100\n").message.find("I, J and K"),
+              std::string::npos);
+}
+
 TEST(SynchronisedMotion, FeedIsThePitchPerSpindleRevolution)
 {
     // G33 K0.5 at S600: 300 mm/min. G33.1 taps down and comes back out at the same rate.
@@ -309,6 +329,15 @@ TEST(SynchronisedMotion, G76CutsDeeperEachPassUntilTheFullDepth)
     EXPECT_NEAR(p.motions.back().end.z(), -20.0, 1e-12);
     EXPECT_NE(readError("G21 G17 G0 X10 Z1\nS500 M3\nG76 P1.5 Z-20 I-1 J0.2 K0.6\n").message.find("G18"),
               std::string::npos);
+}
+
+TEST(ReaderModes, FeedPerRevolutionIsFTimesTheSpindleSpeed)
+{
+    const Program p = readOk("G21 G90 G0 X0 Y0\nS1000 M3\nG95 G1 X10 F0.1\nG94 G1 X20 F500\n");
+    ASSERT_EQ(p.motions.size(), 3u);
+    EXPECT_NEAR(p.motions[1].feed * 60.0, 100.0, 1e-9) << "0.1 mm per revolution at 1000/min";
+    EXPECT_NEAR(p.motions[2].feed * 60.0, 500.0, 1e-9);
+    EXPECT_NE(readError("G21 G95 G1 X10 F0.1\n").message.find("spindle speed"), std::string::npos);
 }
 
 TEST(ReaderModes, MovesUnderCutterCompensationAreKeptAsWritten)
