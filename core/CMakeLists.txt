@@ -36,6 +36,7 @@ add_library(splinepost_core STATIC
   mesh/drop_cutter.cpp
   mesh/raster.cpp
   pipeline/pipeline.cpp
+  pipeline/option_table.cpp
   pipeline/verify.cpp
   pipeline/inspection.cpp
   pipeline/render_output.cpp

@@ -17,11 +17,18 @@ foreach(size 48 64 128 256)
   install(FILES ${png} DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/${size}x${size}/apps)
 endforeach()
 
+# The man page: its option list is written from the option table (core/pipeline/option_table.h).
+add_executable(splinepost_make_manpage make_manpage.cpp)
+target_link_libraries(splinepost_make_manpage PRIVATE splinepost_core splinepost_warnings)
+add_custom_command(OUTPUT ${gen}/splinepost.1
+  COMMAND splinepost_make_manpage ${CMAKE_CURRENT_SOURCE_DIR}/splinepost.1.in ${gen}/splinepost.1
+  DEPENDS splinepost_make_manpage ${CMAKE_CURRENT_SOURCE_DIR}/splinepost.1.in VERBATIM)
+
 # Compressed man page and changelog, as Debian wants them (gzip -9n: reproducible).
 find_program(GZIP gzip REQUIRED)
 add_custom_command(OUTPUT ${gen}/splinepost.1.gz
-  COMMAND ${GZIP} -9n -c ${CMAKE_CURRENT_SOURCE_DIR}/splinepost.1 > ${gen}/splinepost.1.gz
-  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/splinepost.1)
+  COMMAND ${GZIP} -9n -c ${gen}/splinepost.1 > ${gen}/splinepost.1.gz
+  DEPENDS ${gen}/splinepost.1)
 add_custom_command(OUTPUT ${gen}/changelog.gz
   COMMAND ${GZIP} -9n -c ${CMAKE_CURRENT_SOURCE_DIR}/changelog > ${gen}/changelog.gz
   DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/changelog)

@@ -34,6 +34,7 @@ add_executable(splinepost_core_tests
   core/test_nurbs.cpp
   core/test_arc_chain.cpp
   core/gcode/test_control_flow.cpp
+  core/pipeline/test_option_table.cpp
 )
 target_link_libraries(splinepost_core_tests PRIVATE splinepost_core splinepost_testgen GTest::gtest
                       splinepost_warnings)
@@ -61,6 +62,13 @@ add_test(NAME sample_is_generated
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/vase.regenerated.ngc
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_sample.cmake)
 set_tests_properties(sample_is_generated PROPERTIES LABELS cli)
+
+# The man page's option list and --help name the same options.
+add_test(NAME man_page_lists_the_help_options
+  COMMAND ${CMAKE_COMMAND} -DSPLINEPOST=$<TARGET_FILE:splinepost>
+          -DMAN_PAGE=${PROJECT_BINARY_DIR}/packaging/splinepost.1
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/man_options_check.cmake)
+set_tests_properties(man_page_lists_the_help_options PROPERTIES LABELS cli)
 
 # CLI golden tests: tests/cli/<case>/{args, input..., expected_exit, expected_stdout?,
 # expected_stderr?, expected_output?}.

@@ -18,7 +18,7 @@ std::string FitOptions::validate() const
         if (!(acceleration[i] > 0.0) || !std::isfinite(acceleration[i]))
             bad(std::string("acceleration of axis ") + "XYZ"[i] + " must be positive");
     if (!(maxFeed > 0.0) || !std::isfinite(maxFeed))
-        bad("feed must be positive");
+        bad("max feed must be positive");
     if (!(breakLength > 0.0) || !std::isfinite(breakLength))
         bad("break length must be positive");
     if (curvatureWindow < 0.0 || !std::isfinite(curvatureWindow))

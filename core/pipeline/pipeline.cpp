@@ -65,12 +65,12 @@ planning::PlanOptions PipelineOptions::planOptions() const
 
 std::string PipelineOptions::validate() const
 {
-    std::string out = machine.validate();
-    if (const std::string r = raster.validate(); !r.empty())
-        out += (out.empty() ? "" : "; ") + r;
-    const std::string fit = fitOptions().validate();
-    if (!fit.empty())
-        out += (out.empty() ? "" : "; ") + fit;
+    // The fitting options repeat the machine's bounds (acceleration, feed, alpha, break
+    // length): each problem is named once.
+    std::string out;
+    util::appendProblems(out, machine.validate());
+    util::appendProblems(out, raster.validate());
+    util::appendProblems(out, fitOptions().validate());
     return out;
 }
 

@@ -1,5 +1,7 @@
 #include "core/util/error.h"
 
+#include <algorithm>
+
 namespace sp::util {
 
 std::string Diagnostic::format() const
@@ -13,6 +15,17 @@ std::string Diagnostic::format() const
     out += severity == Severity::Error ? ": error: " : ": warning: ";
     out += message;
     return out;
+}
+
+void appendProblems(std::string& all, const std::string& more)
+{
+    for (std::size_t at = 0; at < more.size();) {
+        const std::size_t end = std::min(more.find("; ", at), more.size());
+        const std::string one = more.substr(at, end - at);
+        if (!one.empty() && ("; " + all + "; ").find("; " + one + "; ") == std::string::npos)
+            all += (all.empty() ? "" : "; ") + one;
+        at = end + 2;
+    }
 }
 
 void locateOffset(const std::string& text, std::size_t at, std::uint32_t& line, std::uint32_t& column)

@@ -34,6 +34,10 @@ struct Diagnostic {
 /// offsets (JSON).
 void locateOffset(const std::string& text, std::size_t at, std::uint32_t& line, std::uint32_t& column);
 
+/// Appends to `all` each of the "; "-separated problems of `more` that it does not hold yet, so
+/// that a problem found by two checks is named once.
+void appendProblems(std::string& all, const std::string& more);
+
 /// The failure half of Expected<T>.
 struct Error {
     ErrorCode code = ErrorCode::Internal;

@@ -1,5 +1,7 @@
 #include "ui/dialogs/machine_profile_dialog.h"
 
+#include "ui/option_ranges.h"
+
 #include "core/util/file_io.h"
 #include "core/util/tolerances.h"
 
@@ -69,24 +71,30 @@ MachineProfileDialog::MachineProfileDialog(const planning::MachineProfile& profi
     form->addRow(tr("Name"), m_name);
     const char* axes[3] = {"X", "Y", "Z"};
     for (int i = 0; i < 3; ++i) {
-        m_acc[i] = spin(QStringLiteral("acc%1").arg(QLatin1String(axes[i])), 1.0, 1e6, 1, tr(" mm/s²"));
+        m_acc[i] = spin(QStringLiteral("acc%1").arg(QLatin1String(axes[i])), 0.0, 0.0, 1, tr(" mm/s²"));
+        setOptionRange(m_acc[i], "acc");
         form->addRow(tr("Acceleration %1").arg(QLatin1String(axes[i])), m_acc[i]);
     }
     for (int i = 0; i < 3; ++i) {
         m_vel[i] = spin(QStringLiteral("vel%1").arg(QLatin1String(axes[i])), 0.1, 1e6, 1, tr(" mm/s"));
         form->addRow(tr("Velocity %1").arg(QLatin1String(axes[i])), m_vel[i]);
     }
-    m_feed = spin(QStringLiteral("feed"), 1.0, 1e7, 0, tr(" mm/min"));
+    m_feed = spin(QStringLiteral("feed"), 0.0, 0.0, 0, tr(" mm/min"));
+    setOptionRange(m_feed, "feed");
     form->addRow(tr("Maximum feed"), m_feed);
     m_rapid = spin(QStringLiteral("rapid"), 1.0, 1e7, 0, tr(" mm/min"));
     form->addRow(tr("Rapid feed"), m_rapid);
-    m_period = spin(QStringLiteral("period"), 0.01, 1000.0, 3, tr(" ms"));
+    m_period = spin(QStringLiteral("period"), 0.0, 0.0, 3, tr(" ms"));
+    setOptionRange(m_period, "period");
     form->addRow(tr("Sampling period"), m_period);
-    m_chord = spin(QStringLiteral("chord"), 0.0, 10.0, 4, tr(" mm"));
+    m_chord = spin(QStringLiteral("chord"), 0.0, 0.0, 4, tr(" mm"));
+    setOptionRange(m_chord, "chord-error");
     form->addRow(tr("Interpolation chord tolerance"), m_chord);
-    m_alpha = spin(QStringLiteral("alpha"), 0.1, 100.0, 2, QString());
+    m_alpha = spin(QStringLiteral("alpha"), 0.0, 0.0, 2, QString());
+    setOptionRange(m_alpha, "alpha");
     form->addRow(tr("α (curvature breaks)"), m_alpha);
-    m_break = spin(QStringLiteral("breakLength"), 0.01, 1e4, 2, tr(" mm"));
+    m_break = spin(QStringLiteral("breakLength"), 0.0, 0.0, 2, tr(" mm"));
+    setOptionRange(m_break, "break-length");
     form->addRow(tr("Break length"), m_break);
     layout->addLayout(form);
     m_problem = new QLabel(this);

@@ -1,5 +1,7 @@
 #include "ui/panels/fitting_panel.h"
 
+#include "ui/option_ranges.h"
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -30,7 +32,7 @@ FittingPanel::FittingPanel(QWidget* parent) : QWidget(parent)
     m_tolerance = new QDoubleSpinBox(settings);
     m_tolerance->setObjectName(QStringLiteral("toleranceSpin"));
     m_tolerance->setDecimals(4);
-    m_tolerance->setRange(0.0005, 1.0);
+    setOptionRange(m_tolerance, "tolerance");
     m_tolerance->setSingleStep(0.001);
     m_tolerance->setSuffix(tr(" mm"));
     m_tolerance->setValue(0.01);
@@ -38,13 +40,13 @@ FittingPanel::FittingPanel(QWidget* parent) : QWidget(parent)
     form->addRow(tr("Tolerance"), m_tolerance);
     m_alpha = new QDoubleSpinBox(settings);
     m_alpha->setObjectName(QStringLiteral("alphaSpin"));
-    m_alpha->setRange(0.1, 100.0);
+    setOptionRange(m_alpha, "alpha");
     m_alpha->setValue(4.0);
     m_alpha->setToolTip(tr("Curvature breaking coefficient α of eq. (2): κ > α·amax/F² breaks the path."));
     form->addRow(tr("α (curvature breaks)"), m_alpha);
     m_breakLength = new QDoubleSpinBox(settings);
     m_breakLength->setObjectName(QStringLiteral("breakLengthSpin"));
-    m_breakLength->setRange(0.01, 10000.0);
+    setOptionRange(m_breakLength, "break-length");
     m_breakLength->setValue(5.0);
     m_breakLength->setSuffix(tr(" mm"));
     m_breakLength->setToolTip(tr("G01 segments longer than this stay lines."));

@@ -1,0 +1,339 @@
+#include "core/pipeline/option_table.h"
+
+#include "core/util/tolerances.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+namespace sp::pipeline {
+
+namespace {
+
+constexpr double kNone = 0.0;
+constexpr double kPerMinute = 1.0 / util::kSecondsPerMinute; // mm/min → mm/s
+constexpr double kMilli = 1e-3;                              // ms → s
+
+std::string onOff(bool& target, const std::string& value, const char* name)
+{
+    if (value != "on" && value != "off")
+        return std::string("--") + name + " needs on or off";
+    target = value == "on";
+    return {};
+}
+
+std::string formatNumber(double v)
+{
+    char text[32];
+    // Whole numbers in full (10000000, not 1e+07), others in the shortest form.
+    std::snprintf(text, sizeof text, v == std::floor(v) && std::abs(v) < 1e15 ? "%.0f" : "%g", v);
+    return text;
+}
+
+// The table's rows. A number's field is reached through a captureless lambda, so that the
+// table is plain data built once; `scale` turns the option's unit into the field's.
+using T = OptionType;
+using P = PipelineOptions;
+
+void app(std::vector<OptionSpec>& t, const char* name, char shortName, T type, const char* valueName,
+         const char* help, const char* defaultText = "")
+{
+    t.push_back({name, shortName, type, valueName, kNone, kNone, "", help, defaultText, nullptr, 1.0, nullptr});
+}
+
+void number(std::vector<OptionSpec>& t, const char* name, const char* valueName, double min, double max,
+            const char* unit, const char* help, double* (*field)(P&), double scale = 1.0,
+            const char* defaultText = "")
+{
+    t.push_back({name, 0, T::Number, valueName, min, max, unit, help, defaultText, field, scale, nullptr});
+}
+
+void word(std::vector<OptionSpec>& t, const char* name, const char* valueName, const char* help,
+          const char* defaultText, std::string (*parse)(P&, const std::string&))
+{
+    t.push_back({name, 0, T::Word, valueName, kNone, kNone, "", help, defaultText, nullptr, 1.0, parse});
+}
+
+void flag(std::vector<OptionSpec>& t, const char* name, const char* help, std::string (*parse)(P&, const std::string&))
+{
+    t.push_back({name, 0, T::Flag, "", kNone, kNone, "", help, "", nullptr, 1.0, parse});
+}
+
+/// What to run and where the results go: handled by the application.
+void addFileOptions(std::vector<OptionSpec>& t)
+{
+    app(t, "help", 'h', T::Flag, "", "Show this help and exit.");
+    app(t, "version", 'v', T::Flag, "", "Show the version and exit.");
+    app(t, "cli", 0, T::Flag, "", "Run headless (batch).");
+    app(t, "output", 'o', T::Word, "FILE",
+        "Write the result to FILE (a temporary file, then renamed; never over the input).");
+    app(t, "output-dir", 'O', T::Word, "DIR",
+        "Batch: write each INPUT's output into DIR (INPUT may be several files, run on every core; "
+        "--report then lists every file).");
+    app(t, "format", 0, T::Word, "FORMAT",
+        "Output format: fanuc (G06.2 NURBS), linuxcnc (G5.1), g01 (normalised G01), json (path JSON "
+        "with the planned speed) or setpoints (CSV t,x,y,z,speed,ax,ay,az, one row per period).",
+        "json");
+    app(t, "report", 0, T::Word, "FILE", "Write a JSON run report to FILE.");
+    app(t, "machine", 0, T::Word, "FILE",
+        "Machine profile JSON (format splinepost-machine, see README); the options below override it.");
+    app(t, "precision", 0, T::Number, "N", "Decimals of G-code output, from 0 to 9.",
+        "4 in mm programs, 5 in inch");
+    t.back().min = 0;
+    t.back().max = 9;
+    app(t, "verify", 0, T::Flag, "",
+        "splinepost --cli --verify ORIGINAL EXPORTED [--tolerance MM]: measure the two-sided distance "
+        "between the two programs' tool paths; exit 0 when within the tolerance, 1 when not.");
+    app(t, "quiet", 'q', T::Flag, "", "No summary line, no progress.");
+}
+
+/// The machine, the fit and the plan.
+void addFitPlanOptions(std::vector<OptionSpec>& t)
+{
+
+    number(t, "tolerance", "MM", 0.0001, 10.0, "mm", "Two-sided fitting tolerance.",
+           [](P& o) { return &o.tolerance; });
+    t.push_back({"acc", 0, T::Triple, "AX,AY,AZ", 1.0, 1e6, "mm/s^2", "Axis acceleration bounds.", "",
+                 [](P& o) { return o.machine.acceleration.data(); }, 1.0, nullptr});
+    number(t, "feed", "F", 1.0, util::kMaxFeed, "mm/min", "Maximum feed.",
+           [](P& o) { return &o.machine.maxFeed; }, kPerMinute);
+    number(t, "alpha", "A", 0.1, 100.0, "", "Curvature breaking coefficient (eq. 2).",
+           [](P& o) { return &o.machine.alpha; });
+    number(t, "break-length", "MM", 0.01, 1e4, "mm", "G01 segments longer than this stay lines.",
+           [](P& o) { return &o.machine.breakLength; });
+    word(t, "method", "METHOD",
+         "Fitting method: approximate (least-squares span chain) or paper (Algorithm 1 feature points "
+         "and B-spline interpolation).",
+         "approximate", [](P& o, const std::string& v) -> std::string {
+             if (v != "approximate" && v != "paper")
+                 return "unknown --method '" + v + "' (approximate or paper)";
+             o.fitMethod = v == "paper" ? fitting::FitMethod::Paper : fitting::FitMethod::Approximate;
+             return {};
+         });
+    word(t, "corner-blend", "on|off",
+         "Blend corners within the corner tolerance so the tool need not stop there (on), or stop at "
+         "every corner as the paper does (off).",
+         "on", [](P& o, const std::string& v) { return onOff(o.cornerBlend, v, "corner-blend"); });
+    word(t, "arcs", "on|off",
+         "Fit runs at constant Z by circular arcs and lines too, and keep them where they make fewer "
+         "elements than splines (on), or splines only (off).",
+         "on", [](P& o, const std::string& v) { return onOff(o.arcs, v, "arcs"); });
+    number(t, "corner-tolerance", "MM", 0.0, 10.0, "mm",
+           "Largest deviation of a corner blend in mm, at most the tolerance.",
+           [](P& o) { return &o.cornerTolerance; }, 1.0, "the tolerance");
+    number(t, "period", "MS", 0.01, 1000.0, "ms", "Interpolation sampling period.",
+           [](P& o) { return &o.machine.period; }, kMilli);
+    number(t, "chord-error", "MM", 0.0, 10.0, "mm", "Interpolation chord tolerance; 0 turns that bound off.",
+           [](P& o) { return &o.machine.chordError; });
+    flag(t, "ignore-program-feed",
+         "Plan every cutting move at the machine's maximum feed (for programs whose F words are placeholders).",
+         [](P& o, const std::string&) -> std::string {
+             o.ignoreProgramFeed = true;
+             return {};
+         });
+    word(t, "optimize", "blocks|time",
+         "G-code output: blocks writes each fitted run as the fit or as its Douglas-Peucker polyline, "
+         "whichever has fewer blocks; time writes the fit everywhere (its blended curves plan fastest).",
+         "blocks", [](P& o, const std::string& v) -> std::string {
+             if (v != "blocks" && v != "time")
+                 return "unknown --optimize '" + v + "' (blocks or time)";
+             o.optimize = v == "time" ? Optimize::Time : Optimize::Blocks;
+             return {};
+         });
+    flag(t, "check-setpoints",
+         "Run the setpoint stream and measure it against the bounds (the report's plan.setpoint_check). The "
+         "cycle time comes from the plan either way; without this and without --format setpoints no setpoint "
+         "is computed.",
+         [](P& o, const std::string&) -> std::string {
+             o.checkSetpoints = true;
+             return {};
+         });
+
+}
+
+/// Mesh inputs (STL, OBJ, PLY, OFF, ...): the raster finishing toolpath.
+void addMeshOptions(std::vector<OptionSpec>& t)
+{
+    word(t, "tool", "SHAPE:R", "Mesh input: cutter ball:R or flat:R, R the radius in mm.", "ball:3",
+         [](P& o, const std::string& v) -> std::string {
+             const std::string why = mesh::Cutter::parse(v, o.raster.cutter);
+             return why.empty() ? why : "--tool: " + why;
+         });
+    number(t, "stepover", "MM", 0.001, 1e4, "mm", "Mesh input: distance between passes.",
+           [](P& o) { return &o.raster.stepOver; });
+    word(t, "direction", "x|y|DEG", "Mesh input: passes along x, y or at an angle in degrees from X.", "x",
+         [](P& o, const std::string& v) -> std::string {
+             if (v == "x" || v == "X") {
+                 o.raster.angleDeg = 0.0;
+             } else if (v == "y" || v == "Y") {
+                 o.raster.angleDeg = 90.0;
+             } else {
+                 char* end = nullptr;
+                 const double deg = std::strtod(v.c_str(), &end);
+                 if (v.empty() || *end != '\0' || !std::isfinite(deg) || std::abs(deg) > 360.0)
+                     return "--direction needs x, y or an angle in degrees from -360 to 360";
+                 o.raster.angleDeg = deg;
+             }
+             return {};
+         });
+    word(t, "pattern", "PATTERN", "Mesh input: zigzag (linked passes) or oneway (retract between passes).",
+         "zigzag", [](P& o, const std::string& v) -> std::string {
+             if (v != "zigzag" && v != "oneway")
+                 return "unknown --pattern '" + v + "' (zigzag or oneway)";
+             o.raster.pattern = v == "oneway" ? mesh::RasterPattern::OneWay : mesh::RasterPattern::ZigZag;
+             return {};
+         });
+    number(t, "mesh-scale", "S", 1e-6, 1e6, "", "Mesh input: model units to mm.",
+           [](P& o) { return &o.meshImport.scale; });
+    flag(t, "y-up", "Mesh input: the model is Y-up; turn it Z-up.", [](P& o, const std::string&) -> std::string {
+        o.meshImport.yUp = true;
+        return {};
+    });
+    number(t, "margin", "MM", 0.0, 1e4, "mm", "Mesh input: passes extend this far beyond the part, in mm.",
+           [](P& o) { return &o.raster.margin; }, 1.0, "the tool radius");
+    number(t, "safe-height", "MM", 0.0, 1e4, "mm", "Mesh input: retract height above the part's top, in mm.",
+           [](P& o) { return &o.raster.safeHeight; }, 1.0, "5");
+    number(t, "toolpath-tolerance", "MM", 0.0001, 10.0, "mm",
+           "Mesh input: chord tolerance of the G01 toolpath.", [](P& o) { return &o.raster.chordTolerance; });
+    number(t, "sample-step", "MM", 0.001, 1e3, "mm", "Mesh input: initial drop-cutter step along a pass.",
+           [](P& o) { return &o.raster.sampleStep; });
+    number(t, "cut-feed", "F", 1.0, util::kMaxFeed, "mm/min", "Mesh input: programmed cutting feed in mm/min.",
+           [](P& o) { return &o.raster.feed; }, 1.0, "the machine's maximum feed");
+    number(t, "plunge-feed", "F", 1.0, util::kMaxFeed, "mm/min", "Mesh input: plunge feed in mm/min.",
+           [](P& o) { return &o.raster.plungeFeed; }, 1.0, "a third of the cutting feed");
+    number(t, "spindle", "RPM", 0.0, 1e6, "rpm", "Mesh input: spindle speed; 0 writes none.",
+           [](P& o) { return &o.raster.spindle; });
+}
+
+std::vector<OptionSpec> makeTable()
+{
+    std::vector<OptionSpec> t;
+    addFileOptions(t);
+    addFitPlanOptions(t);
+    addMeshOptions(t);
+    return t;
+}
+
+} // namespace
+
+const std::vector<OptionSpec>& optionTable()
+{
+    static const std::vector<OptionSpec> table = makeTable();
+    return table;
+}
+
+const OptionSpec* findOption(std::string_view name)
+{
+    for (const OptionSpec& s : optionTable())
+        if (name == s.name)
+            return &s;
+    return nullptr;
+}
+
+std::string parseOptionNumber(const OptionSpec& spec, const std::string& text, double& out)
+{
+    const std::string unit = *spec.unit ? std::string(" of ") + spec.unit : std::string();
+    const std::string want = std::string("--") + spec.name + " needs a number" + unit + " from " +
+                             formatNumber(spec.min) + " to " + formatNumber(spec.max);
+    char* end = nullptr;
+    errno = 0;
+    const double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v) || v < spec.min || v > spec.max)
+        return want + " (not '" + text + "')";
+    out = v;
+    return {};
+}
+
+std::string applyOption(const OptionSpec& spec, const std::string& value, PipelineOptions& options)
+{
+    if (spec.parse)
+        return spec.parse(options, value);
+    if (!spec.field)
+        return {};
+    double* target = spec.field(options);
+    if (spec.type == OptionType::Number) {
+        double v = 0.0;
+        std::string why = parseOptionNumber(spec, value, v);
+        if (why.empty())
+            *target = v * spec.scale;
+        return why;
+    }
+    // A triple: three numbers, each in the range; the options change only when all three are.
+    double v[3];
+    std::size_t begin = 0;
+    for (int i = 0; i < 3; ++i) {
+        const std::size_t comma = value.find(',', begin);
+        const bool last = i == 2;
+        if (last != (comma == std::string::npos))
+            return std::string("--") + spec.name + " needs three numbers " + spec.valueName + " in " + spec.unit;
+        const std::string part = value.substr(begin, last ? std::string::npos : comma - begin);
+        if (std::string why = parseOptionNumber(spec, part, v[i]); !why.empty())
+            return why;
+        begin = comma + 1;
+    }
+    for (int i = 0; i < 3; ++i)
+        target[i] = v[i] * spec.scale;
+    return {};
+}
+
+std::string optionDefault(const OptionSpec& spec)
+{
+    if (*spec.defaultText || !spec.field)
+        return spec.defaultText;
+    PipelineOptions defaults;
+    const double* v = spec.field(defaults);
+    if (spec.type == OptionType::Triple)
+        return formatNumber(v[0] / spec.scale) + "," + formatNumber(v[1] / spec.scale) + "," +
+               formatNumber(v[2] / spec.scale);
+    return formatNumber(*v / spec.scale);
+}
+
+std::string optionHelp(const OptionSpec& spec)
+{
+    std::string text = spec.help;
+    const std::string d = optionDefault(spec);
+    if (!d.empty()) {
+        text += " Default: " + d;
+        if (*spec.unit && !*spec.defaultText) // a number: in the option's unit
+            text += std::string(" ") + spec.unit;
+        text += ".";
+    }
+    return text;
+}
+
+std::string manPageOptions()
+{
+    // troff: a leading '.' or '\'' would start a request, '-' is written '\-', '\' '\e'.
+    auto escape = [](const std::string& s) {
+        std::string out;
+        for (char c : s) {
+            if (c == '-')
+                out += "\\-";
+            else if (c == '\\')
+                out += "\\e";
+            else
+                out += c;
+        }
+        return out;
+    };
+    std::string out;
+    for (const OptionSpec& s : optionTable()) {
+        std::string head;
+        if (s.shortName)
+            head += std::string("\\-") + s.shortName + ", ";
+        head += "\\-\\-" + escape(s.name);
+        out += ".TP\n";
+        if (*s.valueName)
+            out += ".BI \"" + head + " \" " + escape(s.valueName) + "\n";
+        else
+            out += ".B " + head + "\n";
+        std::string help = escape(optionHelp(s));
+        if (!help.empty() && (help[0] == '.' || help[0] == '\''))
+            help = "\\&" + help;
+        out += help + "\n";
+    }
+    return out;
+}
+
+} // namespace sp::pipeline

@@ -1,0 +1,123 @@
+#include "core/pipeline/option_table.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+using namespace sp;
+using pipeline::OptionSpec;
+using pipeline::OptionType;
+
+namespace {
+
+const OptionSpec& option(const char* name)
+{
+    const OptionSpec* o = pipeline::findOption(name);
+    EXPECT_NE(o, nullptr) << name;
+    static const OptionSpec none{};
+    return o ? *o : none;
+}
+
+} // namespace
+
+TEST(OptionTable, NamesAreUniqueAndEveryOptionHasHelp)
+{
+    std::set<std::string> names;
+    std::set<char> shortNames;
+    for (const OptionSpec& o : pipeline::optionTable()) {
+        EXPECT_TRUE(names.insert(o.name).second) << o.name;
+        if (o.shortName) {
+            EXPECT_TRUE(shortNames.insert(o.shortName).second) << o.shortName;
+        }
+        EXPECT_GT(std::string(o.help).size(), 10u) << o.name;
+        EXPECT_EQ(o.type == OptionType::Flag, std::string(o.valueName).empty()) << o.name;
+    }
+    EXPECT_GE(names.size(), 30u);
+}
+
+TEST(OptionTable, EveryNumberDefaultLiesInItsRange)
+{
+    // The defaults come from PipelineOptions{}: a range that refuses them would be a table error.
+    pipeline::PipelineOptions defaults;
+    for (const OptionSpec& o : pipeline::optionTable()) {
+        if (!o.field || *o.defaultText)
+            continue;
+        const double* v = o.field(defaults);
+        for (int i = 0; i < (o.type == OptionType::Triple ? 3 : 1); ++i) {
+            EXPECT_GE(v[i] / o.scale, o.min) << o.name;
+            EXPECT_LE(v[i] / o.scale, o.max) << o.name;
+        }
+    }
+    EXPECT_EQ(pipeline::optionDefault(option("acc")), "3000,3000,1000");
+    EXPECT_EQ(pipeline::optionDefault(option("feed")), "6000");
+    EXPECT_EQ(pipeline::optionDefault(option("period")), "1");
+    EXPECT_NE(pipeline::optionHelp(option("feed")).find("Default: 6000 mm/min."), std::string::npos);
+}
+
+TEST(OptionTable, NumbersAreReadInTheirUnitWithinTheirRange)
+{
+    pipeline::PipelineOptions o;
+    EXPECT_EQ(pipeline::applyOption(option("feed"), "3000", o), "");
+    EXPECT_DOUBLE_EQ(o.machine.maxFeed, 50.0) << "mm/min to mm/s";
+    EXPECT_EQ(pipeline::applyOption(option("period"), "0.5", o), "");
+    EXPECT_DOUBLE_EQ(o.machine.period, 0.0005) << "ms to s";
+    for (const char* bad : {"0", "-3", "abc", "1e400", "nan", "12x", ""}) {
+        const std::string why = pipeline::applyOption(option("feed"), bad, o);
+        EXPECT_NE(why.find("--feed needs a number of mm/min from 1 to"), std::string::npos) << bad << ": " << why;
+    }
+    EXPECT_DOUBLE_EQ(o.machine.maxFeed, 50.0) << "a refused value changes nothing";
+}
+
+TEST(OptionTable, ATripleNeedsThreeNumbersEachInRange)
+{
+    pipeline::PipelineOptions o;
+    EXPECT_EQ(pipeline::applyOption(option("acc"), "2000,1500,800", o), "");
+    EXPECT_DOUBLE_EQ(o.machine.acceleration.y(), 1500.0);
+    EXPECT_NE(pipeline::applyOption(option("acc"), "1,2", o).find("three numbers"), std::string::npos);
+    EXPECT_NE(pipeline::applyOption(option("acc"), "1,2,3,4", o).find("three numbers"), std::string::npos);
+    const std::string zero = pipeline::applyOption(option("acc"), "0,0,0", o);
+    EXPECT_NE(zero.find("(not '0')"), std::string::npos) << zero;
+    EXPECT_EQ(zero.find(';'), std::string::npos) << "one problem, named once: " << zero;
+    EXPECT_DOUBLE_EQ(o.machine.acceleration.x(), 2000.0) << "unchanged unless all three are valid";
+}
+
+TEST(OptionTable, WordsAndFlagsSetTheirOptions)
+{
+    pipeline::PipelineOptions o;
+    EXPECT_EQ(pipeline::applyOption(option("arcs"), "off", o), "");
+    EXPECT_FALSE(o.arcs);
+    EXPECT_NE(pipeline::applyOption(option("arcs"), "maybe", o).find("on or off"), std::string::npos);
+    EXPECT_EQ(pipeline::applyOption(option("optimize"), "time", o), "");
+    EXPECT_EQ(o.optimize, pipeline::Optimize::Time);
+    EXPECT_EQ(pipeline::applyOption(option("direction"), "30", o), "");
+    EXPECT_DOUBLE_EQ(o.raster.angleDeg, 30.0);
+    EXPECT_NE(pipeline::applyOption(option("direction"), "z", o), "");
+    EXPECT_EQ(pipeline::applyOption(option("check-setpoints"), "", o), "");
+    EXPECT_TRUE(o.checkSetpoints);
+}
+
+TEST(OptionTable, TheManPageListsEveryOptionOnce)
+{
+    const std::string man = pipeline::manPageOptions();
+    for (const OptionSpec& o : pipeline::optionTable()) {
+        std::string name;
+        for (const char* c = o.name; *c; ++c)
+            name += *c == '-' ? std::string("\\-") : std::string(1, *c);
+        const std::string head = "\\-\\-" + name + (*o.valueName ? " \"" : "\n");
+        const std::size_t at = man.find(head);
+        EXPECT_NE(at, std::string::npos) << o.name;
+        EXPECT_EQ(man.find(head, at + 1), std::string::npos) << o.name;
+    }
+}
+
+TEST(PipelineOptions, EachProblemIsNamedOnce)
+{
+    // The fitting options repeat the machine's bounds; their problems are not named twice.
+    pipeline::PipelineOptions o;
+    o.machine.acceleration = {0.0, 0.0, 0.0};
+    const std::string why = o.validate();
+    std::size_t n = 0;
+    for (std::size_t at = why.find("axis X"); at != std::string::npos; at = why.find("axis X", at + 1))
+        ++n;
+    EXPECT_EQ(n, 1u) << why;
+}
