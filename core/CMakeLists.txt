@@ -12,6 +12,7 @@ add_library(splinepost_core STATIC
   geometry/douglas_peucker.cpp
   gcode/line_parser.cpp
   gcode/control_flow.cpp
+  gcode/code_table.cpp
   gcode/reader.cpp
   fitting/fit_options.cpp
   fitting/curvature.cpp

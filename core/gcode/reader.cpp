@@ -1,5 +1,7 @@
 #include "core/gcode/reader.h"
 
+#include "core/gcode/code_table.h"
+
 #include "core/gcode/control_flow.h"
 #include "core/gcode/line_parser.h"
 #include "core/geometry/nurbs.h"
@@ -186,7 +188,23 @@ private:
         m_unitsSeen = true;
         m_state.inch = inch;
     }
+    /// The codes of one line, as classifyCodes() found them.
+    struct LineCodes {
+        int motion = -1; ///< the motion code (group 1), or −1
+        std::uint32_t motionColumn = 0;
+        int nonModal = -1; ///< the non-modal code (group 0), or −1
+        std::uint32_t nonModalColumn = 0;
+        bool otherCodes = false; ///< modal settings besides the motion (the block is kept as written)
+        bool compActive = false; ///< cutter compensation starts here
+    };
     bool executeLine(Block& block);
+    bool classifyCodes(Block& block, LineCodes& codes);
+    void applySetting(Block& block, int g, LineCodes& codes);
+    bool feedAndSpindle();
+    bool nonModalBlock(Block& block, const LineCodes& codes, bool hasAxes, bool& ok);
+    void offsetBlock(int code);
+    bool motionWithoutAxes(Block& block, const LineCodes& codes, bool extraWords, bool modeChanged);
+    bool motionToTarget(Block& block, bool modeChanged);
     void readLine(std::uint64_t offset, std::uint32_t length);
     std::string evaluatedText(std::string_view line) const;
     void finishBlock(Block& block);
@@ -199,7 +217,16 @@ private:
     std::int64_t runStatement(std::uint32_t li, std::int32_t k);
     bool addMotion(Block& block, MotionType type, const Vec3& end, std::int32_t arc);
     bool arcMotion(Block& block, int code, const Vec3& target);
+    /// The levels of a canned cycle's holes [mm, start frame].
+    struct CycleLevels {
+        double r = 0.0, bottom = 0.0, clear = 0.0; ///< R, Z, and where each hole ends
+        double middle = 0.0;                       ///< G87: the top of the counterbore (K)
+        double offsetX = 0.0, offsetY = 0.0;       ///< G87: I, J
+        double peck = 0.0, peckClearance = 0.0;    ///< G73/G83: Q, and how far above the last depth
+    };
     bool cycleMotion(Block& block, int code, bool modeChanged);
+    bool cycleWords(int code, bool modeChanged, int& repeats);
+    bool cycleHole(Block& block, int code, double x, double y, const CycleLevels& h);
     bool syncedMotion(Block& block, int code, const Vec3& target);
     bool threadingCycle(Block& block, const Vec3& target);
     bool quadraticBlock(Block& block, const Vec3& target);
@@ -350,6 +377,83 @@ bool Reader::addMotion(Block& block, MotionType type, const Vec3& end, std::int3
     return true;
 }
 
+// The cycle's words: the plane, those needed where the cycle starts, the sticky values, and
+// the repeats L. False after an error.
+bool Reader::cycleWords(int code, bool modeChanged, int& repeats)
+{
+    ModalState& s = m_state;
+    const std::uint32_t col = m_words.gCount > 0 ? m_words.gColumns[0] : 1;
+    auto fail = [&](const char* message) {
+        error(col, message);
+        return false;
+    };
+    if (s.plane != Plane::XY)
+        return fail("canned cycles in the XZ or YZ plane are not supported");
+    if (modeChanged && !m_words.has('Z'))
+        return fail("a canned cycle needs Z the first time");
+    if (modeChanged && !m_words.has('R'))
+        return fail("a canned cycle needs R the first time");
+    if (code == 870) {
+        if (modeChanged && !(m_words.has('I') && m_words.has('J') && m_words.has('K')))
+            return fail("the back-boring cycle G87 needs I, J and K the first time");
+        if (!s.spindleTurning)
+            return fail("spindle not turning in G87 (it needs M3 or M4)");
+    }
+    if ((code == 820 || code == 860 || code == 890) && modeChanged && !m_words.has('P'))
+        return fail("this canned cycle needs its dwell P");
+    if ((code == 730 || code == 830) && modeChanged && !m_words.has('Q'))
+        return fail("a peck-drilling cycle needs its peck depth Q");
+    const std::pair<char, double*> sticky[] = {{'Z', &s.cycleZ}, {'R', &s.cycleR}, {'P', &s.cycleP},
+                                               {'Q', &s.cycleQ}, {'I', &s.cycleI}, {'J', &s.cycleJ},
+                                               {'K', &s.cycleK}};
+    for (const auto& [letter, value] : sticky)
+        if (m_words.has(letter) && (code == 870 || (letter != 'I' && letter != 'J' && letter != 'K')))
+            *value = m_words.get(letter);
+    repeats = 1;
+    if (m_words.has('L')) {
+        const double l = m_words.get('L');
+        if (!(l >= 1.0 && l <= 100000.0) || std::abs(l - std::round(l)) > 1e-9) {
+            error(m_words.col('L'), "canned cycle repeat L must be a whole number from 1 to 100000");
+            return false;
+        }
+        repeats = static_cast<int>(std::lround(l));
+    }
+    return true;
+}
+
+// One hole of a cycle at (x, y), from R down and back to the clearance height.
+bool Reader::cycleHole(Block& block, int code, double x, double y, const CycleLevels& h)
+{
+    auto traverse = [&](double z) { return addMotion(block, MotionType::Rapid, Vec3(x, y, z), -1); };
+    auto offsetTraverse = [&](double z) {
+        return addMotion(block, MotionType::Rapid, Vec3(x + h.offsetX, y + h.offsetY, z), -1);
+    };
+    auto feed = [&](double z) { return addMotion(block, MotionType::Linear, Vec3(x, y, z), -1); };
+    auto dwell = [&](double seconds) {
+        if (seconds > 0.0)
+            m_program.dwells.push_back({static_cast<std::uint32_t>(m_program.blocks.size()), seconds});
+        return true;
+    };
+    const double p = m_state.cycleP;
+    switch (code) {
+    case 810: return feed(h.bottom) && traverse(h.clear);
+    case 820: return feed(h.bottom) && dwell(p) && traverse(h.clear);
+    case 730: case 830: {
+        bool ok = true;
+        for (double depth = h.r - h.peck; ok && depth > h.bottom; depth -= h.peck)
+            ok = feed(depth) && (code == 730 || traverse(h.r)) && traverse(depth + h.peckClearance);
+        return ok && feed(h.bottom) && traverse(h.clear);
+    }
+    case 740: case 840: return feed(h.bottom) && dwell(p) && feed(h.clear);
+    case 850: return feed(h.bottom) && feed(h.r) && traverse(h.clear);
+    case 860: return feed(h.bottom) && dwell(p) && traverse(h.clear);
+    case 870: // back boring: in beside the hole, under it, up to K and back, out the same way
+        return offsetTraverse(h.r) && offsetTraverse(h.bottom) && traverse(h.bottom) && feed(h.middle) &&
+               feed(h.bottom) && offsetTraverse(h.bottom) && offsetTraverse(h.clear) && traverse(h.clear);
+    default: return feed(h.bottom) && dwell(p) && feed(h.clear); // 890
+    }
+}
+
 // A canned cycle at the position the block gives, as LinuxCNC's interpreter runs it
 // (interp_cycles.cc): from below the R level, up to it first; then for each of the L repeats
 // (incremental X, Y and polar words add up), across (the first time at the tool's height if that
@@ -360,62 +464,12 @@ bool Reader::addMotion(Block& block, MotionType type, const Vec3& end, std::int3
 // motion mode was another); after that each may be left out and keeps its last value.
 bool Reader::cycleMotion(Block& block, int code, bool modeChanged)
 {
+    int repeats = 1;
+    if (!cycleWords(code, modeChanged, repeats))
+        return false;
     ModalState& s = m_state;
     const double u = unit();
     const std::uint32_t col = m_words.gCount > 0 ? m_words.gColumns[0] : 1;
-    if (s.plane != Plane::XY) {
-        error(col, "canned cycles in the XZ or YZ plane are not supported");
-        return false;
-    }
-    if (modeChanged && !m_words.has('Z')) {
-        error(col, "a canned cycle needs Z the first time");
-        return false;
-    }
-    if (modeChanged && !m_words.has('R')) {
-        error(col, "a canned cycle needs R the first time");
-        return false;
-    }
-    if (code == 870) {
-        if (modeChanged && !(m_words.has('I') && m_words.has('J') && m_words.has('K'))) {
-            error(col, "the back-boring cycle G87 needs I, J and K the first time");
-            return false;
-        }
-        if (!s.spindleTurning) {
-            error(col, "spindle not turning in G87 (it needs M3 or M4)");
-            return false;
-        }
-        if (m_words.has('I'))
-            s.cycleI = m_words.get('I');
-        if (m_words.has('J'))
-            s.cycleJ = m_words.get('J');
-        if (m_words.has('K'))
-            s.cycleK = m_words.get('K');
-    }
-    if (m_words.has('Z'))
-        s.cycleZ = m_words.get('Z');
-    if (m_words.has('R'))
-        s.cycleR = m_words.get('R');
-    if (m_words.has('P'))
-        s.cycleP = m_words.get('P');
-    if (m_words.has('Q'))
-        s.cycleQ = m_words.get('Q');
-    if ((code == 820 || code == 860 || code == 890) && modeChanged && !m_words.has('P')) {
-        error(col, "this canned cycle needs its dwell P");
-        return false;
-    }
-    if ((code == 730 || code == 830) && modeChanged && !m_words.has('Q')) {
-        error(col, "a peck-drilling cycle needs its peck depth Q");
-        return false;
-    }
-    int repeats = 1;
-    if (m_words.has('L')) {
-        const double l = m_words.get('L');
-        if (!(l >= 1.0 && l <= 100000.0) || std::abs(l - std::round(l)) > 1e-9) {
-            error(m_words.col('L'), "canned cycle repeat L must be a whole number from 1 to 100000");
-            return false;
-        }
-        repeats = static_cast<int>(std::lround(l));
-    }
     block.flags |= kExtraWords;
     const double oz = s.offset.z();
     if (!s.cycleLevelSet) {
@@ -423,12 +477,12 @@ bool Reader::cycleMotion(Block& block, int code, bool modeChanged)
         s.cycleLevelSet = true;
     }
     double oldZ = s.cycleLevel;
-    double r = 0.0, bottom = 0.0;
+    CycleLevels h;
     double x = s.position.x(), y = s.position.y(), dx = 0.0, dy = 0.0, dr = 0.0, dth = 0.0;
     constexpr double kDeg = 3.14159265358979323846 / 180.0;
     if (s.absolute) {
-        r = s.cycleR * u + oz;
-        bottom = s.cycleZ * u + oz;
+        h.r = s.cycleR * u + oz;
+        h.bottom = s.cycleZ * u + oz;
         const Vec3 t = axisTarget(true);
         x = t.x();
         y = t.y();
@@ -437,40 +491,33 @@ bool Reader::cycleMotion(Block& block, int code, bool modeChanged)
         dy = m_words.has('Y') ? m_words.get('Y') * u : 0.0;
         dr = m_words.hasPolarDistance ? m_words.polarDistance * u : 0.0;
         dth = m_words.hasPolarAngle ? m_words.polarAngle * kDeg : 0.0;
-        r = s.cycleR * u + oldZ;
-        bottom = r + s.cycleZ * u;
+        h.r = s.cycleR * u + oldZ;
+        h.bottom = h.r + s.cycleZ * u;
     }
-    if (r < bottom) {
+    if (h.r < h.bottom) {
         error(m_words.has('R') ? m_words.col('R') : col, "canned cycle with R below Z");
         return false;
     }
-    auto traverse = [&](double z) { return addMotion(block, MotionType::Rapid, Vec3(x, y, z), -1); };
     // G87: I and J are always offsets from the hole; K is the top of the counterbore, absolute,
     // or from the bottom in G91.
-    const double middle = s.absolute ? s.cycleK * u + oz : bottom + s.cycleK * u;
-    auto offsetTraverse = [&](double z) {
-        return addMotion(block, MotionType::Rapid, Vec3(x + s.cycleI * u, y + s.cycleJ * u, z), -1);
-    };
-    auto feed = [&](double z) { return addMotion(block, MotionType::Linear, Vec3(x, y, z), -1); };
-    auto dwell = [&](double seconds) {
-        if (seconds > 0.0)
-            m_program.dwells.push_back({static_cast<std::uint32_t>(m_program.blocks.size()), seconds});
-    };
+    h.middle = s.absolute ? s.cycleK * u + oz : h.bottom + s.cycleK * u;
+    h.offsetX = s.cycleI * u;
+    h.offsetY = s.cycleJ * u;
     double currentZ = s.position.z();
-    if (oldZ < r) {
-        if (!addMotion(block, MotionType::Rapid, Vec3(s.position.x(), s.position.y(), r), -1))
+    if (oldZ < h.r) {
+        if (!addMotion(block, MotionType::Rapid, Vec3(s.position.x(), s.position.y(), h.r), -1))
             return false;
-        oldZ = r;
-        currentZ = r;
+        oldZ = h.r;
+        currentZ = h.r;
     }
-    const double clear = s.retractToR ? r : oldZ;
-    const double q = s.cycleQ * u;
-    const double peckClearance = 0.010 * util::kMmPerInch; // LinuxCNC's, in either unit [mm]
-    if ((code == 730 || code == 830) && !(q > 0.0)) {
+    h.clear = s.retractToR ? h.r : oldZ;
+    h.peck = s.cycleQ * u;
+    if ((code == 730 || code == 830) && !(h.peck > 0.0)) {
         error(m_words.has('Q') ? m_words.col('Q') : col, "peck depth Q must be positive");
         return false;
     }
-    const double clearance = m_words.has('P') && (code == 730 || code == 830) ? m_words.get('P') * u : peckClearance;
+    const double peckClearance = 0.010 * util::kMmPerInch; // LinuxCNC's, in either unit [mm]
+    h.peckClearance = m_words.has('P') && (code == 730 || code == 830) ? m_words.get('P') * u : peckClearance;
     for (int k = 0; k < repeats; ++k) {
         if (!s.absolute) {
             x += dx;
@@ -484,29 +531,11 @@ bool Reader::cycleMotion(Block& block, int code, bool modeChanged)
         }
         // The first repeat goes across at the height the tool is at when that is above R, the
         // others (and the first from at or below R) at the clearance height.
-        const double across = k == 0 && currentZ > r ? currentZ : clear;
-        if (!traverse(across) || (across > r && !traverse(r)))
+        const double across = k == 0 && currentZ > h.r ? currentZ : h.clear;
+        if (!addMotion(block, MotionType::Rapid, Vec3(x, y, across), -1) ||
+            (across > h.r && !addMotion(block, MotionType::Rapid, Vec3(x, y, h.r), -1)))
             return false;
-        bool ok = true;
-        switch (code) {
-        case 810: ok = feed(bottom) && traverse(clear); break;
-        case 820: ok = feed(bottom); dwell(s.cycleP); ok = ok && traverse(clear); break;
-        case 730: case 830:
-            for (double depth = r - q; ok && depth > bottom; depth -= q) {
-                ok = feed(depth) && (code == 730 || traverse(r)) && traverse(depth + clearance);
-            }
-            ok = ok && feed(bottom) && traverse(clear);
-            break;
-        case 740: case 840: ok = feed(bottom); dwell(s.cycleP); ok = ok && feed(clear); break;
-        case 850: ok = feed(bottom) && feed(r) && traverse(clear); break;
-        case 860: ok = feed(bottom); dwell(s.cycleP); ok = ok && traverse(clear); break;
-        case 870: // back boring: in beside the hole, under it, up to K and back, out the same way
-            ok = offsetTraverse(r) && offsetTraverse(bottom) && traverse(bottom) && feed(middle) &&
-                 feed(bottom) && offsetTraverse(bottom) && offsetTraverse(clear) && traverse(clear);
-            break;
-        default: ok = feed(bottom); dwell(s.cycleP); ok = ok && feed(clear); break; // 890
-        }
-        if (!ok)
+        if (!cycleHole(block, code, x, y, h))
             return false;
     }
     return true;
@@ -963,103 +992,91 @@ bool Reader::addSplineCurve(Block& block, const geometry::NurbsCurve& curve, con
                      static_cast<std::int32_t>(m_program.splines.size() - 1));
 }
 
-bool Reader::executeLine(Block& block)
+// The G codes of the line, from the code table: unknown and refused codes and two codes of
+// one modal group are errors (G80 beside a motion code is ignored, as LinuxCNC does); modal
+// settings take effect here; the motion and the non-modal code are kept for later.
+bool Reader::classifyCodes(Block& block, LineCodes& codes)
 {
     const std::size_t errorsBefore = m_errors.size();
-    int motionCode = -1;
-    std::uint32_t motionColumn = 0;
-    int nonModal = -1; // group 0: G4 G10 G28 G30 G53 G92 ...
-    std::uint32_t nonModalColumn = 0;
-    bool otherCodes = false; // G codes besides the motion code (modal settings and the like)
-    bool compActive = false;
-
+    int groupCode[16];
+    std::fill(std::begin(groupCode), std::end(groupCode), -1);
     for (int i = 0; i < m_words.gCount; ++i) {
         const int g = m_words.gCodes[static_cast<std::size_t>(i)];
         const std::uint32_t col = m_words.gColumns[static_cast<std::size_t>(i)];
-        auto unsupported = [&](const char* what) {
-            error(col, "G" + std::to_string(g / 10) + (g % 10 ? "." + std::to_string(g % 10) : "") +
-                           " (" + what + ") is not supported");
-        };
-        switch (g) {
-        case 0: case 10: case 20: case 30: case 51: case 52: case 53: case 62: // G0-G3, G5.1-G5.3, G06.2
-        // Spindle-synchronised motion (the feed is the pitch per revolution at S) and the
-        // canned cycles, expanded into their moves: motion codes too (group 1).
-        case 330: case 331: case 760:
-        case 730: case 740: case 810: case 820: case 830: case 840: case 850: case 860: case 870: case 890:
-            if (motionCode >= 0) {
-                error(col, "two motion codes on one line");
-                break;
+        const GCodeInfo* info = findGCode(g);
+        if (!info) {
+            error(col, "unknown G code " + gCodeName(g));
+            continue;
+        }
+        if (info->role == GRole::Refused) {
+            error(col, gCodeName(g) + " (" + info->what + ") is not supported");
+            continue;
+        }
+        if (info->group >= 0) {
+            int& seen = groupCode[info->group];
+            const bool cancelBeside = info->group == 1 && (g == 800 || seen == 800);
+            if (seen >= 0 && !cancelBeside) {
+                error(col, info->group == 1 ? "two motion codes on one line (" + gCodeName(seen) + " and " +
+                                                  gCodeName(g) + ")"
+                                            : "two G codes of modal group " + std::to_string(info->group) +
+                                                  " on one line (" + gCodeName(seen) + " and " + gCodeName(g) + ")");
+                continue;
             }
-            motionCode = g;
-            motionColumn = col;
-            break;
-        case 40: case 100: case 280: case 281: case 300: case 301: case 530: case 920:
-        case 921: case 922: case 923:
-            if (nonModal >= 0) {
-                error(col, "two non-modal codes (group 0) on one line");
-                break;
-            }
-            nonModal = g;
-            nonModalColumn = col;
-            break;
-        case 170: m_state.plane = Plane::XY; otherCodes = true; break;
-        case 180: m_state.plane = Plane::ZX; otherCodes = true; break;
-        case 190: m_state.plane = Plane::YZ; otherCodes = true; break;
-        case 200: setUnits(true); otherCodes = true; break;
-        case 210: setUnits(false); otherCodes = true; break;
-        case 900: m_state.absolute = true; otherCodes = true; break;
-        case 910: m_state.absolute = false; otherCodes = true; break;
-        case 901: m_state.arcAbsolute = true; otherCodes = true; break;
-        case 911: m_state.arcAbsolute = false; otherCodes = true; break;
-        case 940: case 930: case 950:
-            // The feed mode; a change of it clears F, as in LinuxCNC (the next feed move needs one).
-            if (m_state.inverseTime != (g == 930) || m_state.feedPerRev != (g == 950)) {
-                m_state.feedRaw = 0.0;
-                m_state.feedSet = false;
-            }
-            m_state.inverseTime = g == 930;
-            m_state.feedPerRev = g == 950;
-            otherCodes = true;
-            break;
-        case 400: m_state.cutterComp = false; otherCodes = true; break;
-        case 410: case 411: case 420: case 421:
-            compActive = true;
-            m_state.cutterComp = true;
-            otherCodes = true;
-            break;
-        case 430: case 431: case 432: case 490: otherCodes = true; break;
-        case 540: case 550: case 560: case 570: case 580: case 590: case 591: case 592:
-        case 593: otherCodes = true; break;
-        case 610: case 611: case 640:
-            otherCodes = true;
-            block.flags |= kPathControl;
-            break;
-        case 800: m_state.motion = -1; otherCodes = true; break;
-        case 960: case 970: otherCodes = true; break;
-        case 50: unsupported("cubic spline G5"); break;
-        case 382: case 383: case 384: case 385: unsupported("probing"); break;
-        case 880: unsupported("manual-retract boring cycle G88: the operator moves the tool"); break;
-        case 980: m_state.retractToR = false; otherCodes = true; break;
-        case 990: m_state.retractToR = true; otherCodes = true; break;
-        case 70: unsupported("lathe diameter mode: X words would be diameters"); break;
-        case 80: otherCodes = true; break; // lathe radius mode: how X is read anyway
-        case 150: case 160: case 680: case 690: unsupported("mode"); break;
-        case 700: case 710: case 711: case 712: case 720: case 721: case 722:
-            unsupported("lathe canned cycle");
-            break;
-        default:
-            error(col, "unknown G code G" + std::to_string(g / 10) +
-                           (g % 10 ? "." + std::to_string(g % 10) : ""));
-            break;
+            if (seen < 0 || seen == 800)
+                seen = g; // G80 gives way to the motion code beside it
+        }
+        if (info->role == GRole::Motion) {
+            codes.motion = g;
+            codes.motionColumn = col;
+        } else if (info->role == GRole::NonModal) {
+            codes.nonModal = g;
+            codes.nonModalColumn = col;
+        } else {
+            applySetting(block, g, codes);
         }
     }
-    if (m_errors.size() != errorsBefore)
-        return false;
-    if (compActive)
-        warnOnce(m_warnedComp, m_words.gColumns[0],
-                 "cutter radius compensation: positions are read as programmed (the "
-                 "compensated path is the controller's)");
+    return m_errors.size() == errorsBefore;
+}
 
+// A modal setting of the line (GRole::Setting).
+void Reader::applySetting(Block& block, int g, LineCodes& codes)
+{
+    codes.otherCodes = true;
+    switch (g) {
+    case 170: m_state.plane = Plane::XY; break;
+    case 180: m_state.plane = Plane::ZX; break;
+    case 190: m_state.plane = Plane::YZ; break;
+    case 200: setUnits(true); break;
+    case 210: setUnits(false); break;
+    case 900: m_state.absolute = true; break;
+    case 910: m_state.absolute = false; break;
+    case 901: m_state.arcAbsolute = true; break;
+    case 911: m_state.arcAbsolute = false; break;
+    case 940: case 930: case 950:
+        // The feed mode; a change of it clears F, as in LinuxCNC (the next feed move needs one).
+        if (m_state.inverseTime != (g == 930) || m_state.feedPerRev != (g == 950)) {
+            m_state.feedRaw = 0.0;
+            m_state.feedSet = false;
+        }
+        m_state.inverseTime = g == 930;
+        m_state.feedPerRev = g == 950;
+        break;
+    case 400: m_state.cutterComp = false; break;
+    case 410: case 411: case 420: case 421:
+        codes.compActive = true;
+        m_state.cutterComp = true;
+        break;
+    case 610: case 611: case 640: block.flags |= kPathControl; break;
+    case 800: m_state.motion = -1; break;
+    case 980: m_state.retractToR = false; break;
+    case 990: m_state.retractToR = true; break;
+    default: break; // tool length, coordinate systems, spindle mode, G8: passed through
+    }
+}
+
+// F, S and the M codes of the line: the feed and spindle state its motion runs with.
+bool Reader::feedAndSpindle()
+{
     if (m_words.has('F') && !m_state.inverseTime) {
         const double f = m_words.get('F');
         if (f < 0.0) {
@@ -1077,14 +1094,173 @@ bool Reader::executeLine(Block& block)
         }
         m_state.spindleRpm = rpm;
     }
+    int groupCode[11];
+    std::fill(std::begin(groupCode), std::end(groupCode), -1);
     // The spindle starts and stops before the motion of its line (RS274/NGC's order of execution).
     for (int i = 0; i < m_words.mCount; ++i) {
         const int mc = m_words.mCodes[static_cast<std::size_t>(i)];
+        if (const int group = mCodeGroup(mc); group >= 0) {
+            if (groupCode[group] >= 0) {
+                error(m_words.mColumns[static_cast<std::size_t>(i)],
+                      "two M codes of one modal group on one line (M" + std::to_string(groupCode[group]) +
+                          " and M" + std::to_string(mc) + ")");
+                return false;
+            }
+            groupCode[group] = mc;
+        }
         if (mc == 3 || mc == 4)
             m_state.spindleTurning = true;
         else if (mc == 5 || mc == 2 || mc == 30)
             m_state.spindleTurning = false;
     }
+    return true;
+}
+
+// A non-modal code (group 0) takes the line's axis words for itself. Returns whether the line
+// is done; `ok` is false after an error.
+bool Reader::nonModalBlock(Block& block, const LineCodes& codes, bool hasAxes, bool& ok)
+{
+    block.kind = BlockKind::Other;
+    const std::uint32_t column = codes.nonModalColumn;
+    switch (codes.nonModal) {
+    case 40: {
+        // RS274/NGC and LinuxCNC: P in seconds; Fanuc's G04 X and printer firmware's S are
+        // seconds too. (Fanuc's G04 P counts milliseconds: such programs should use X.)
+        const char word = m_words.has('P') ? 'P' : m_words.has('X') ? 'X' : m_words.has('S') ? 'S' : 0;
+        if (word == 0) {
+            warning(column, "G4 dwell without P");
+        } else {
+            const double s = m_words.get(word);
+            if (!(s >= 0.0) || s > 1e6)
+                error(m_words.col(word), "dwell time must be from 0 to 1000000 s");
+            else
+                m_program.dwells.push_back({static_cast<std::uint32_t>(m_program.blocks.size()), s});
+        }
+        break;
+    }
+    case 280: case 300:
+        warnOnce(m_warnedHome, column, "G28/G30: the home position is taken as the program origin");
+        if (hasAxes)
+            addMotion(block, MotionType::Rapid, axisTarget(m_state.absolute), -1);
+        addMotion(block, MotionType::Rapid, Vec3::Zero(), -1);
+        block.flags |= kExtraWords;
+        break;
+    case 530:
+        warnOnce(m_warnedMachine, column, "G53: machine coordinates are read as program coordinates");
+        if (hasAxes) {
+            const int mode = codes.motion >= 0 ? codes.motion : m_state.motion;
+            if (mode != 0 && mode != 10) {
+                error(column, "G53 needs G0 or G1");
+                ok = false;
+                return true;
+            }
+            addMotion(block, mode == 0 ? MotionType::Rapid : MotionType::Linear, axisTarget(true), -1);
+            block.flags |= kExtraWords;
+        }
+        if (codes.motion >= 0)
+            m_state.motion = codes.motion;
+        break;
+    case 920: case 921: case 922: offsetBlock(codes.nonModal); break;
+    default: break; // G10, G92.3: passthrough
+    }
+    // A G4 P dwell takes no axis words: a motion on its line runs after it (LinuxCNC). In
+    // Fanuc's G04 X form the X is the time.
+    if (!(codes.nonModal == 40 && m_words.has('P') && (hasAxes || codes.motion >= 0)))
+        return true;
+    block.flags |= kExtraWords;
+    return false;
+}
+
+// G92 sets the offset so that the tool is where the axis words say; G92.1 and G92.2 clear it.
+void Reader::offsetBlock(int code)
+{
+    if (code == 920) {
+        const double u = unit();
+        const char axes[3] = {'X', 'Y', 'Z'};
+        bool any = false;
+        for (int a = 0; a < 3; ++a)
+            if (m_words.has(axes[a])) {
+                m_state.offset[a] = m_state.position[a] - m_words.get(axes[a]) * u;
+                any = true;
+            }
+        if (!any)
+            return;
+    } else {
+        m_state.offset.setZero();
+    }
+    m_program.offsetChanges.push_back({static_cast<std::uint32_t>(m_program.blocks.size()), m_state.offset});
+}
+
+// A line with a motion code but no axis words: a full circle, a cycle where the tool is, a
+// move of no length, or nothing but words passed through.
+bool Reader::motionWithoutAxes(Block& block, const LineCodes& codes, bool extraWords, bool modeChanged)
+{
+    const int code = codes.motion;
+    // A centre-format arc without axis words ends where it starts: a full circle (P turns),
+    // as LinuxCNC reads `G2 I.5 J.5`. With R there is no centre to find.
+    if ((code == 20 || code == 30) && !m_words.has('R') &&
+        (m_words.has('I') || m_words.has('J') || m_words.has('K'))) {
+        if (extraWords)
+            block.flags |= kExtraWords;
+        return arcMotion(block, code, m_state.position);
+    }
+    if (code == 20 || code == 30) {
+        error(codes.motionColumn, "arc without end point (X, Y or Z)");
+        return false;
+    }
+    if (isCannedCycle(code))
+        return cycleMotion(block, code, modeChanged); // at the current position
+    // `G0` or `G1` alone (as in `G1 F100`) is a move to where the tool is: LinuxCNC makes
+    // it one (of no length), and so does the reading.
+    if (code == 0 || code == 10) {
+        if (extraWords)
+            block.flags |= kExtraWords;
+        return addMotion(block, code == 0 ? MotionType::Rapid : MotionType::Linear, m_state.position, -1);
+    }
+    block.kind = BlockKind::Other;
+    if ((m_words.has('I') || m_words.has('J') || m_words.has('K') || m_words.has('R')) && m_state.motion < 20)
+        warning(m_words.col(m_words.has('I') ? 'I' : m_words.has('J') ? 'J' : m_words.has('K') ? 'K' : 'R'),
+                "arc word without an arc: passed through");
+    return true;
+}
+
+// The motion of the line in the motion mode now in force, to the axis words' target.
+bool Reader::motionToTarget(Block& block, bool modeChanged)
+{
+    const Vec3 target = axisTarget(m_state.absolute);
+    const char axis = m_words.has('X') ? 'X' : m_words.has('Y') ? 'Y' : 'Z';
+    const int mode = m_state.motion;
+    if (isCannedCycle(mode))
+        return cycleMotion(block, mode, modeChanged);
+    switch (mode) {
+    case 330: case 331: return syncedMotion(block, mode, target);
+    case 760: return threadingCycle(block, target);
+    case 51: return quadraticBlock(block, target);
+    case 0: return addMotion(block, MotionType::Rapid, target, -1);
+    case 10:
+        if (!m_state.feedSet)
+            warnOnce(m_warnedNoFeed, m_words.col(axis), "G1 without a feed rate: the machine's maximum feed applies");
+        return addMotion(block, MotionType::Linear, target, -1);
+    default:
+        if (!m_state.feedSet)
+            warnOnce(m_warnedNoFeed, m_words.col(axis), "arc without a feed rate: the machine's maximum feed applies");
+        return arcMotion(block, mode, target);
+    }
+}
+
+// One line, in RS274/NGC's order: codes and modal settings, feed and spindle, the non-modal
+// code, then the motion.
+bool Reader::executeLine(Block& block)
+{
+    LineCodes codes;
+    if (!classifyCodes(block, codes))
+        return false;
+    if (codes.compActive)
+        warnOnce(m_warnedComp, m_words.gColumns[0],
+                 "cutter radius compensation: positions are read as programmed (the "
+                 "compensated path is the controller's)");
+    if (!feedAndSpindle())
+        return false;
 
     const bool extraAxes = (m_words.present & kExtraAxisLetters) != 0;
     const bool polar = m_words.hasPolarDistance || m_words.hasPolarAngle;
@@ -1099,97 +1275,31 @@ bool Reader::executeLine(Block& block)
     // A rotary or extra axis moves too (its XYZ stay); so does a polar word.
     const bool hasAxes = m_words.has('X') || m_words.has('Y') || m_words.has('Z') || extraAxes || polar;
     const bool extraWords = (m_words.present & ~kPlainMotionLetters) != 0 || m_words.mCount > 0 ||
-                            otherCodes || (block.flags & kBlockDelete);
+                            codes.otherCodes || (block.flags & kBlockDelete);
     if (extraAxes)
         warnOnce(m_warnedExtraAxes, m_words.col(m_words.has('A') ? 'A' : m_words.has('B') ? 'B' : 'C'),
                  "rotary or extra axis words (A B C U V W) are passed through; such blocks are "
                  "kept as they are and their XYZ motion is read as linear");
-
-    // Non-modal commands take the axis words for themselves.
-    if (nonModal >= 0) {
-        block.kind = BlockKind::Other;
-        switch (nonModal) {
-        case 40: {
-            // RS274/NGC and LinuxCNC: P in seconds; Fanuc's G04 X and printer firmware's S are
-            // seconds too. (Fanuc's G04 P counts milliseconds: such programs should use X.)
-            const char word = m_words.has('P') ? 'P' : m_words.has('X') ? 'X' : m_words.has('S') ? 'S' : 0;
-            if (word == 0) {
-                warning(nonModalColumn, "G4 dwell without P");
-            } else {
-                const double s = m_words.get(word);
-                if (!(s >= 0.0) || s > 1e6)
-                    error(m_words.col(word), "dwell time must be from 0 to 1000000 s");
-                else
-                    m_program.dwells.push_back({static_cast<std::uint32_t>(m_program.blocks.size()), s});
-            }
-            break;
-        }
-        case 280: case 300: {
-            warnOnce(m_warnedHome, nonModalColumn,
-                     "G28/G30: the home position is taken as the program origin");
-            if (hasAxes)
-                addMotion(block, MotionType::Rapid, axisTarget(m_state.absolute), -1);
-            addMotion(block, MotionType::Rapid, Vec3::Zero(), -1);
-            block.flags |= kExtraWords;
-            break;
-        }
-        case 530:
-            warnOnce(m_warnedMachine, nonModalColumn,
-                     "G53: machine coordinates are read as program coordinates");
-            if (hasAxes) {
-                const int mode = motionCode >= 0 ? motionCode : m_state.motion;
-                if (mode != 0 && mode != 10) {
-                    error(nonModalColumn, "G53 needs G0 or G1");
-                    return false;
-                }
-                addMotion(block, mode == 0 ? MotionType::Rapid : MotionType::Linear,
-                          axisTarget(true), -1);
-                block.flags |= kExtraWords;
-            }
-            if (motionCode >= 0)
-                m_state.motion = motionCode;
-            break;
-        case 920: {
-            const double u = unit();
-            const char axes[3] = {'X', 'Y', 'Z'};
-            bool any = false;
-            for (int a = 0; a < 3; ++a)
-                if (m_words.has(axes[a])) {
-                    m_state.offset[a] = m_state.position[a] - m_words.get(axes[a]) * u;
-                    any = true;
-                }
-            if (any)
-                m_program.offsetChanges.push_back(
-                    {static_cast<std::uint32_t>(m_program.blocks.size()), m_state.offset});
-            break;
-        }
-        case 921: case 922:
-            m_state.offset.setZero();
-            m_program.offsetChanges.push_back(
-                {static_cast<std::uint32_t>(m_program.blocks.size()), m_state.offset});
-            break;
-        default: break; // G10, G92.3: passthrough
-        }
-        // A G4 P dwell takes no axis words: a motion on its line runs after it (LinuxCNC). In
-        // Fanuc's G04 X form the X is the time.
-        if (!(nonModal == 40 && m_words.has('P') && (hasAxes || motionCode >= 0)))
-            return true;
-        block.flags |= kExtraWords;
+    if (codes.nonModal >= 0) {
+        bool ok = true;
+        if (nonModalBlock(block, codes, hasAxes, ok))
+            return ok;
     }
 
+    const int motionCode = codes.motion;
     if (m_nurbs.active && motionCode >= 0 && motionCode != 62) {
-        error(motionColumn, "motion code inside an unfinished G06.2 curve (it needs its closing knots)");
+        error(codes.motionColumn, "motion code inside an unfinished G06.2 curve (it needs its closing knots)");
         m_nurbs.active = false;
         return false;
     }
     if (m_g52.active || motionCode == 52 || motionCode == 53) {
         if (m_g52.active && motionCode >= 0 && motionCode != 53) {
-            error(motionColumn, "motion inside a G5.2 curve (close the curve with G5.3 first)");
+            error(codes.motionColumn, "motion inside a G5.2 curve (close the curve with G5.3 first)");
             m_g52.active = false;
             return false;
         }
         if (motionCode >= 0 || hasAxes || m_words.has('P') || m_words.has('L'))
-            return linuxNurbsBlock(block, motionCode, motionColumn);
+            return linuxNurbsBlock(block, motionCode, codes.motionColumn);
     }
     const int previousMotion = m_state.motion;
     if (motionCode >= 0)
@@ -1201,37 +1311,8 @@ bool Reader::executeLine(Block& block)
         m_state.cycleLevelSet = false;
     if (m_state.motion == 62 && (hasAxes || m_words.has('K')))
         return nurbsBlock(block, motionCode == 62);
-
-    if (!hasAxes) {
-        // A centre-format arc without axis words ends where it starts: a full circle (P turns),
-        // as LinuxCNC reads `G2 I.5 J.5`. With R there is no centre to find.
-        if ((motionCode == 20 || motionCode == 30) && !m_words.has('R') &&
-            (m_words.has('I') || m_words.has('J') || m_words.has('K'))) {
-            if (extraWords)
-                block.flags |= kExtraWords;
-            return arcMotion(block, motionCode, m_state.position);
-        }
-        if (motionCode == 20 || motionCode == 30) {
-            error(motionColumn, "arc without end point (X, Y or Z)");
-            return false;
-        }
-        if (isCannedCycle(motionCode))
-            return cycleMotion(block, motionCode, modeChanged); // at the current position
-        // `G0` or `G1` alone (as in `G1 F100`) is a move to where the tool is: LinuxCNC makes
-        // it one (of no length), and so does the reading.
-        if (motionCode == 0 || motionCode == 10) {
-            if (extraWords)
-                block.flags |= kExtraWords;
-            return addMotion(block, motionCode == 0 ? MotionType::Rapid : MotionType::Linear, m_state.position, -1);
-        }
-        block.kind = BlockKind::Other;
-        if (m_words.has('I') || m_words.has('J') || m_words.has('K') || m_words.has('R')) {
-            if (m_state.motion < 20)
-                warning(m_words.col(m_words.has('I') ? 'I' : m_words.has('J') ? 'J' : m_words.has('K') ? 'K' : 'R'),
-                        "arc word without an arc: passed through");
-        }
-        return true;
-    }
+    if (!hasAxes)
+        return motionWithoutAxes(block, codes, extraWords, modeChanged);
     if (m_state.motion < 0) {
         error(m_words.col(m_words.has('X') ? 'X' : m_words.has('Y') ? 'Y' : 'Z'),
               "axis words without a motion mode (G0, G1, G2 or G3)");
@@ -1239,25 +1320,7 @@ bool Reader::executeLine(Block& block)
     }
     if (extraWords)
         block.flags |= kExtraWords;
-    const Vec3 target = axisTarget(m_state.absolute);
-    switch (m_state.motion) {
-    case 730: case 740: case 810: case 820: case 830: case 840: case 850: case 860: case 870: case 890:
-        return cycleMotion(block, m_state.motion, modeChanged);
-    case 330: case 331: return syncedMotion(block, m_state.motion, target);
-    case 760: return threadingCycle(block, target);
-    case 51: return quadraticBlock(block, target);
-    case 0: return addMotion(block, MotionType::Rapid, target, -1);
-    case 10:
-        if (!m_state.feedSet)
-            warnOnce(m_warnedNoFeed, m_words.col(m_words.has('X') ? 'X' : m_words.has('Y') ? 'Y' : 'Z'),
-                     "G1 without a feed rate: the machine's maximum feed applies");
-        return addMotion(block, MotionType::Linear, target, -1);
-    default:
-        if (!m_state.feedSet)
-            warnOnce(m_warnedNoFeed, m_words.col(m_words.has('X') ? 'X' : m_words.has('Y') ? 'Y' : 'Z'),
-                     "arc without a feed rate: the machine's maximum feed applies");
-        return arcMotion(block, m_state.motion, target);
-    }
+    return motionToTarget(block, modeChanged);
 }
 
 // One source line read and executed as one block (appended to the program).

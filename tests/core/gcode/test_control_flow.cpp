@@ -361,3 +361,14 @@ TEST(ReaderModes, LatheRadiusModeIsHowXIsReadAndDiameterModeIsRefused)
     EXPECT_EQ(d.column, 1u);
     EXPECT_NE(d.message.find("diameter"), std::string::npos) << d.format();
 }
+
+TEST(ReaderModes, G80BesideAMotionCodeGivesWayAndOtherGroupsMix)
+{
+    // As LinuxCNC: G80 on a line with another motion code is ignored, whichever comes first;
+    // codes of different groups (and M codes of different groups) share a line.
+    const Program p = readOk("G1 F100 X0\nG0 G80 X1\nG80 G1 X2\nG17 G90 G21 G40 G49 G54 G64 G94 G98 X3 M3 M8\n");
+    ASSERT_EQ(p.motions.size(), 4u);
+    EXPECT_EQ(p.motions[1].type, MotionType::Rapid);
+    EXPECT_EQ(p.motions[2].type, MotionType::Linear);
+    EXPECT_DOUBLE_EQ(p.motions[3].end.x(), 3.0);
+}
