@@ -18,23 +18,26 @@ target_link_libraries(splinepost_make_sample PRIVATE splinepost_testgen splinepo
 
 add_executable(splinepost_core_tests
   core/test_main.cpp
-  core/test_util.cpp
-  core/test_geometry.cpp
-  core/test_gcode_reader.cpp
-  core/test_fitting.cpp
-  core/test_machine_profile.cpp
-  core/test_pipeline.cpp
-  core/test_corpus.cpp
-  core/test_planning_oracle.cpp
-  core/test_vlc.cpp
-  core/test_planner.cpp
-  core/test_gcode_writer.cpp
-  core/test_mesh.cpp
-  core/test_corner_blend.cpp
-  core/test_nurbs.cpp
-  core/test_arc_chain.cpp
+  core/util/test_util.cpp
+  core/geometry/test_geometry.cpp
+  core/geometry/test_nurbs.cpp
+  core/gcode/test_reader.cpp
   core/gcode/test_control_flow.cpp
+  core/fitting/test_fitter.cpp
+  core/fitting/test_arc_chain.cpp
+  core/fitting/test_corner_blend.cpp
+  core/fitting/test_span_chain.cpp
+  core/planning/test_machine_profile.cpp
+  core/planning/test_reachability.cpp
+  core/planning/test_vlc.cpp
+  core/planning/test_integration_curve.cpp
+  core/planning/test_planner.cpp
+  core/interpolation/test_interpolator.cpp
+  core/export/test_gcode_writer.cpp
+  core/mesh/test_mesh.cpp
+  core/pipeline/test_pipeline.cpp
   core/pipeline/test_option_table.cpp
+  core/test_corpus.cpp
 )
 target_link_libraries(splinepost_core_tests PRIVATE splinepost_core splinepost_testgen GTest::gtest
                       splinepost_warnings)

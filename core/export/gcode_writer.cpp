@@ -32,9 +32,26 @@ public:
     {
     }
 
+    /// Writes the program: a planning pass (planSegments: what each fitted run becomes) and an
+    /// emit pass over the program's blocks.
     GcodeWriteResult run();
 
 private:
+    /// The blocks a fitted segment costs written as a curve in the dialect (Fanuc G06.2: its
+    /// control points and three closing knots; LinuxCNC G5.1: one per span; an arc or a line:
+    /// one), the G1 blocks it replaces, and whether the curve is written: in Fanuc only when it
+    /// is shorter, in LinuxCNC when it is not longer. The one rule both passes use.
+    struct SegmentCost {
+        std::size_t curve = 0, lines = 0;
+        bool curveWins = false;
+    };
+    SegmentCost segmentCost(const fitting::PathSegment& s) const;
+    void planSegments();
+    void planWholeRunCurves();
+    bool writeFitted(std::size_t mi, std::uint32_t b);
+    bool writeSegment(const fitting::PathSegment& seg, std::uint32_t b);
+    static constexpr std::size_t kEnd = static_cast<std::size_t>(-1);
+    void header(std::size_t b); ///< the header comment, before block b (kEnd: at the end)
     // Decimals written in the program's units, and what their last digit is worth [mm].
     int decimals(bool inch) const { return m_opt.precision >= 0 ? m_opt.precision : (inch ? 5 : 4); }
     double lastDigitMm(bool inch) const
@@ -264,6 +281,11 @@ private:
     bool m_pathControlDone = false;
     std::int32_t m_run = -1;                // run being written (PathSegment::run), −1: none
     std::vector<std::int32_t> m_runOfMotion; // per motion: the run fitted from it, or −1
+    std::vector<std::int32_t> m_segmentAt;   // per motion: the fitted segment it starts, or −1
+    std::vector<std::int32_t> m_runAt;       // per motion: the run's first segment (one Fanuc curve), or −1
+    std::vector<std::size_t> m_runLast;      // per first segment of such a run: its last
+    std::size_t m_skipUntilMotion = 0;       // motions below this were written by a curve
+    bool m_headerDone = false;
     std::string m_restore;
     std::vector<std::size_t> m_pending;
 };
@@ -520,9 +542,28 @@ geometry::QuadraticBSpline Writer::runCurve(std::size_t first, std::size_t last)
     return out;
 }
 
-GcodeWriteResult Writer::run()
+Writer::SegmentCost Writer::segmentCost(const fitting::PathSegment& s) const
 {
-    const auto& blocks = m_program.blocks;
+    SegmentCost c;
+    c.lines = s.lastMotion - s.firstMotion + 1;
+    if (s.type != fitting::SegmentType::BSpline) {
+        c.curve = 1;
+        c.curveWins = true;
+        return c;
+    }
+    const auto& spline = m_path.splines[static_cast<std::size_t>(s.spline)];
+    if (m_opt.dialect == GcodeDialect::Fanuc) {
+        c.curve = spline.controlPoints.size() + 3; // control points, three closing knots
+        c.curveWins = c.curve < c.lines;
+    } else {
+        c.curve = spline.spanCount(); // one G5.1 per span
+        c.curveWins = c.curve <= c.lines;
+    }
+    return c;
+}
+
+void Writer::planSegments()
+{
     m_runOfMotion.assign(m_program.motions.size(), -1);
     std::size_t runs = 0;
     for (const auto& s : m_path.segments)
@@ -533,7 +574,7 @@ GcodeWriteResult Writer::run()
         }
     m_out.blocksOfRun.assign(runs, 0);
     // Which motions start a fitted segment (a spline or a merged line of a G1 run).
-    std::vector<std::int32_t> segmentAt(m_program.motions.size(), -1);
+    m_segmentAt.assign(m_program.motions.size(), -1);
     for (std::size_t si = 0; si < m_path.segments.size(); ++si) {
         const auto& s = m_path.segments[si];
         const auto& m = m_program.motions[s.firstMotion];
@@ -541,72 +582,124 @@ GcodeWriteResult Writer::run()
                             (s.type == fitting::SegmentType::Arc && s.run >= 0) ||
                             (s.type == fitting::SegmentType::Line && !s.rapid &&
                              m.type == MotionType::Linear && s.lastMotion > s.firstMotion);
-        // A G06.2 curve costs its control points plus three closing blocks: where that is more
-        // than the G1 blocks it replaces, the G1 blocks stay (the output is never longer).
-        const std::size_t motions = s.lastMotion - s.firstMotion + 1;
-        const bool worthIt = !(m_opt.dialect == GcodeDialect::Fanuc && s.type == fitting::SegmentType::BSpline &&
-                               m_path.splines[static_cast<std::size_t>(s.spline)].controlPoints.size() + 3 >= motions);
+        // Where a Fanuc curve costs more than the G1 blocks it replaces, the G1 blocks stay (the
+        // output is never longer). LinuxCNC's spans are weighed where they are written.
+        const bool worthIt = m_opt.dialect != GcodeDialect::Fanuc || segmentCost(s).curveWins;
         // A spline read from the program is written in the dialect asked for, whatever its
         // length: as it is read, a G06.2 curve or G5.x block is another controller's code.
         const bool readSpline = s.type == fitting::SegmentType::BSpline && s.run < 0;
         if (readSpline || (fitted && worthIt && m_opt.dialect != GcodeDialect::G01))
-            segmentAt[s.firstMotion] = static_cast<std::int32_t>(si);
+            m_segmentAt[s.firstMotion] = static_cast<std::int32_t>(si);
     }
-    // Fanuc: the first segment of each run, when one curve for the whole run costs fewer
-    // blocks than its elements written one by one.
-    std::vector<std::int32_t> runAt(m_program.motions.size(), -1);
-    std::vector<std::size_t> runLast(m_path.segments.size(), 0);
-    if (m_opt.dialect == GcodeDialect::Fanuc) {
-        for (std::size_t si = 0; si < m_path.segments.size();) {
-            const auto& s0 = m_path.segments[si];
-            std::size_t sj = si;
-            while (s0.run >= 0 && sj + 1 < m_path.segments.size() &&
-                   m_path.segments[sj + 1].run == s0.run)
-                ++sj;
-            bool arcs = false; // a run with fitted arcs keeps them (one curve has no arcs)
-            for (std::size_t k = si; k <= sj; ++k)
-                arcs = arcs || m_path.segments[k].type == fitting::SegmentType::Arc;
-            if (s0.run >= 0 && !arcs) {
-                std::size_t single = 0, combined = 1 + 3; // start point, closing knots
-                for (std::size_t k = si; k <= sj; ++k) {
-                    const auto& sg = m_path.segments[k];
-                    const std::size_t motions = sg.lastMotion - sg.firstMotion + 1;
-                    if (sg.type == fitting::SegmentType::BSpline) {
-                        const std::size_t cps = m_path.splines[static_cast<std::size_t>(sg.spline)].controlPoints.size();
-                        single += std::min(cps + 3, motions);
-                        combined += cps - 1;
-                    } else {
-                        single += 1;
-                        combined += 2;
-                    }
-                }
-                if (combined < single) {
-                    runAt[s0.firstMotion] = static_cast<std::int32_t>(si);
-                    runLast[si] = sj;
-                }
+    m_runAt.assign(m_program.motions.size(), -1);
+    m_runLast.assign(m_path.segments.size(), 0);
+    if (m_opt.dialect == GcodeDialect::Fanuc)
+        planWholeRunCurves();
+}
+
+// Fanuc: the first segment of each run, when one curve for the whole run costs fewer blocks
+// than its elements written one by one.
+void Writer::planWholeRunCurves()
+{
+    for (std::size_t si = 0; si < m_path.segments.size();) {
+        const auto& s0 = m_path.segments[si];
+        std::size_t sj = si;
+        while (s0.run >= 0 && sj + 1 < m_path.segments.size() && m_path.segments[sj + 1].run == s0.run)
+            ++sj;
+        bool arcs = false; // a run with fitted arcs keeps them (one curve has no arcs)
+        for (std::size_t k = si; k <= sj; ++k)
+            arcs = arcs || m_path.segments[k].type == fitting::SegmentType::Arc;
+        if (s0.run >= 0 && !arcs) {
+            std::size_t single = 0, combined = 1 + 3; // start point, closing knots
+            for (std::size_t k = si; k <= sj; ++k) {
+                const auto& sg = m_path.segments[k];
+                const SegmentCost c = segmentCost(sg);
+                single += std::min(c.curve, c.lines);
+                // In one curve a spline adds its control points but the first, a line two.
+                combined += sg.type == fitting::SegmentType::BSpline ? c.curve - 3 - 1 : 2;
             }
-            si = sj + 1;
+            if (combined < single) {
+                m_runAt[s0.firstMotion] = static_cast<std::int32_t>(si);
+                m_runLast[si] = sj;
+            }
         }
+        si = sj + 1;
     }
-    bool headerDone = m_opt.headerComment.empty();
-    auto header = [&]() {
-        if (!headerDone)
-            line("(" + m_opt.headerComment + ")");
-        headerDone = true;
-    };
-    std::size_t skipUntilMotion = 0; // motions below this index were written by a segment
-    bool skipping = false;
+}
+
+bool Writer::writeSegment(const fitting::PathSegment& seg, std::uint32_t b)
+{
+    m_run = seg.run;
+    if (seg.type == fitting::SegmentType::BSpline && seg.run < 0) {
+        // Read from the program: G06.2 in Fanuc, G5.1 in LinuxCNC where it is flat, G1 blocks
+        // otherwise.
+        if (m_opt.dialect == GcodeDialect::G01 || !writeSpline(seg, b))
+            writeAsLines(m_path.splines[static_cast<std::size_t>(seg.spline)], seg.feed, b);
+        return true;
+    }
+    if (seg.type == fitting::SegmentType::BSpline) {
+        // One G5.1 per span: where that is more blocks than the G1 it replaces (blended corners
+        // cost a span each), the G1 blocks stay.
+        const bool longer = m_opt.dialect == GcodeDialect::LinuxCnc && !segmentCost(seg).curveWins;
+        const bool written = !longer && writeSpline(seg, b);
+        if (!written && !longer && m_opt.dialect == GcodeDialect::LinuxCnc)
+            ++m_out.zFallbackSplines;
+        return written;
+    }
+    if (seg.type == fitting::SegmentType::Arc)
+        writeArc(seg, b);
+    else
+        writeLine(seg, b);
+    return true;
+}
+
+bool Writer::writeFitted(std::size_t mi, std::uint32_t b)
+{
+    if (m_runAt[mi] >= 0) {
+        const std::size_t r0 = static_cast<std::size_t>(m_runAt[mi]);
+        const std::size_t r1 = m_runLast[r0];
+        m_run = m_path.segments[r0].run;
+        if (writeNurbs(runCurve(r0, r1), m_path.segments[r0].feed, b)) {
+            m_skipUntilMotion = m_path.segments[r1].lastMotion + 1;
+            return true;
+        }
+        // Knots collapsed at the precision: the elements one by one, below.
+    }
+    const std::int32_t si = m_segmentAt[mi];
+    if (si < 0)
+        return false;
+    const auto& seg = m_path.segments[static_cast<std::size_t>(si)];
+    if (!writeSegment(seg, b))
+        return false;
+    m_skipUntilMotion = seg.lastMotion + 1;
+    return true;
+}
+
+void Writer::header(std::size_t b)
+{
+    if (m_headerDone)
+        return;
+    // The header comment goes after a leading % and O number, before anything else.
+    if (b != kEnd) {
+        const std::string_view t = m_program.blockText(b);
+        const bool lead = m_program.blocks[b].kind == BlockKind::Other && b < 2 &&
+                          (t.find('%') != std::string_view::npos || (!t.empty() && (t[0] == 'O' || t[0] == 'o')));
+        if (lead)
+            return;
+    }
+    line("(" + m_opt.headerComment + ")");
+    m_headerDone = true;
+}
+
+GcodeWriteResult Writer::run()
+{
+    planSegments();
+    const auto& blocks = m_program.blocks;
+    m_headerDone = m_opt.headerComment.empty();
+    bool skipping = false; // inside what a fitted curve wrote (motions below m_skipUntilMotion)
     for (std::size_t b = 0; b < blocks.size(); ++b) {
         const Block& blk = blocks[b];
-        // The header comment goes after a leading % and O number, before anything else.
-        if (!headerDone) {
-            const std::string_view t = m_program.blockText(b);
-            const bool lead = blk.kind == BlockKind::Other && b < 2 &&
-                              (t.find('%') != std::string_view::npos ||
-                               (!t.empty() && (t[0] == 'O' || t[0] == 'o')));
-            if (!lead)
-                header();
-        }
+        header(b);
         if (blk.kind == BlockKind::Motion) {
             pathControl(b);
             if (blk.motion < 0) {
@@ -614,61 +707,17 @@ GcodeWriteResult Writer::run()
                 continue;
             }
             const std::size_t mi = static_cast<std::size_t>(blk.motion);
-            if (skipping && mi < skipUntilMotion) {
+            if (skipping && mi < m_skipUntilMotion) {
                 flushPending(false);
                 continue;
             }
             skipping = false;
-            if (runAt[mi] >= 0) {
-                const std::size_t r0 = static_cast<std::size_t>(runAt[mi]);
-                const std::size_t r1 = runLast[r0];
-                m_run = m_path.segments[r0].run;
-                if (writeNurbs(runCurve(r0, r1), m_path.segments[r0].feed, static_cast<std::uint32_t>(b))) {
-                    flushPending(false);
-                    skipping = true;
-                    skipUntilMotion = m_path.segments[r1].lastMotion + 1;
-                    continue;
-                }
-                // Knots collapsed at the precision: the elements one by one, below.
+            if (writeFitted(mi, static_cast<std::uint32_t>(b))) {
+                flushPending(false);
+                skipping = true;
+                continue;
             }
-            const std::int32_t si = segmentAt[mi];
-            if (si >= 0) {
-                const auto& seg = m_path.segments[static_cast<std::size_t>(si)];
-                m_run = seg.run;
-                bool written = true;
-                if (seg.type == fitting::SegmentType::BSpline && seg.run < 0) {
-                    // Read from the program: G06.2 in Fanuc, G5.1 in LinuxCNC where it is flat,
-                    // G1 blocks otherwise.
-                    written = m_opt.dialect != GcodeDialect::G01 &&
-                              writeSpline(seg, static_cast<std::uint32_t>(b));
-                    if (!written)
-                        writeAsLines(m_path.splines[static_cast<std::size_t>(seg.spline)], seg.feed,
-                                     static_cast<std::uint32_t>(b));
-                    written = true;
-                } else if (seg.type == fitting::SegmentType::BSpline) {
-                    // One G5.1 per span: where that is more blocks than the G1 it replaces
-                    // (blended corners cost a span each), the G1 blocks stay.
-                    const bool longer =
-                        m_opt.dialect == GcodeDialect::LinuxCnc &&
-                        m_path.splines[static_cast<std::size_t>(seg.spline)].spanCount() >
-                            seg.lastMotion - seg.firstMotion + 1;
-                    written = !longer && writeSpline(seg, static_cast<std::uint32_t>(b));
-                    if (!written && !longer && m_opt.dialect == GcodeDialect::LinuxCnc)
-                        ++m_out.zFallbackSplines;
-                } else if (seg.type == fitting::SegmentType::Arc) {
-                    writeArc(seg, static_cast<std::uint32_t>(b));
-                } else {
-                    writeLine(seg, static_cast<std::uint32_t>(b));
-                }
-                if (written) {
-                    flushPending(false);
-                    skipping = true;
-                    skipUntilMotion = seg.lastMotion + 1;
-                    continue;
-                }
-            }
-            if (m_opt.dialect == GcodeDialect::G01 &&
-                m_program.motions[mi].type == MotionType::Linear &&
+            if (m_opt.dialect == GcodeDialect::G01 && m_program.motions[mi].type == MotionType::Linear &&
                 !(blk.flags & gcode::kExtraWords)) {
                 const auto& m = m_program.motions[mi];
                 line("G1 " + axes(m.end, static_cast<std::uint32_t>(b)) +
@@ -688,7 +737,7 @@ GcodeWriteResult Writer::run()
         writeOriginal(b);
     }
     flushPending(true);
-    header();
+    header(kEnd);
     return std::move(m_out);
 }
 

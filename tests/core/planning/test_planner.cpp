@@ -1,7 +1,7 @@
 #include "core/planning/planner.h"
 #include "core/planning/reachability.h"
-#include "core/interpolation/interpolator.h"
 #include "tests/core/plan_checks.h"
+#include "tests/core/planning/pieces.h"
 
 #include <gtest/gtest.h>
 
@@ -9,27 +9,14 @@
 #include <random>
 
 using namespace sp::planning;
+using sp::testing::options;
+using sp::testing::quadratic;
+using sp::testing::splitSpan;
 using sp::geometry::QuadraticBezier;
 
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-PathPiece quadratic(const Vec3& a, const Vec3& b, const Vec3& c, double feed = 1e6)
-{
-    PathPiece p;
-    p.bz = {a, b, c};
-    p.feedCap = feed;
-    return p;
-}
-
-PlanOptions options(const Vec3& A = {3000, 3000, 1000})
-{
-    PlanOptions o;
-    o.bounds.acceleration = A;
-    o.bounds.chordError = 0.0;
-    return o;
-}
 
 // The oracle's time for one piece from rest to rest.
 double oracleTime(const PathPiece& p, const PlanOptions& o, std::size_t steps)
@@ -149,28 +136,6 @@ TEST(Planner, ArcMatchesTheOracle)
     EXPECT_LE(worstAccelRatio(*plan), 1.0 + 2e-3);
 }
 
-#include "core/interpolation/interpolator.h"
-
-namespace {
-// Splits a span at its parameter midpoint (de Casteljau): the two halves join with C1.
-std::vector<PathPiece> splitSpan(const PathPiece& p, int levels)
-{
-    std::vector<PathPiece> out{p};
-    for (int l = 0; l < levels; ++l) {
-        std::vector<PathPiece> next;
-        for (const PathPiece& q : out) {
-            const Vec3 a = 0.5 * (q.bz.p0 + q.bz.p1), c = 0.5 * (q.bz.p1 + q.bz.p2), m = 0.5 * (a + c);
-            PathPiece left = q, right = q;
-            left.bz = {q.bz.p0, a, m};
-            right.bz = {m, c, q.bz.p2};
-            next.push_back(left);
-            next.push_back(right);
-        }
-        out.swap(next);
-    }
-    return out;
-}
-} // namespace
 
 TEST(Planner, TangentJunctionsDoNotStopAndMatchTheUnsplitSpan)
 {
@@ -222,36 +187,6 @@ TEST(Planner, ArcWhereTheBackwardPassMeetsTheVlcIsContinuous)
     EXPECT_LE(stats.maxAxisAccRatio, 1.0 + 1e-3);
     EXPECT_LE(stats.maxStepRatio, 1.0 + 1e-9);
     EXPECT_NEAR(oracleTime(p, o, 20000), plan->time, 2e-3 * plan->time);
-}
-
-TEST(Interpolator, StreamFollowsThePlanWithinTheBounds)
-{
-    std::mt19937 rng(21);
-    std::uniform_real_distribution<double> U(-30, 30);
-    for (int round = 0; round < 10; ++round) {
-        PlanOptions o = options();
-        std::vector<PathPiece> pieces = splitSpan(
-            quadratic({0, 0, 0}, {U(rng), U(rng), 0.2 * U(rng)}, {U(rng), U(rng), 0.2 * U(rng)}, 120.0), 2);
-        pieces.push_back(quadratic(pieces.back().bz.p2, pieces.back().bz.p2 + Vec3(5, 0, 0),
-                                   pieces.back().bz.p2 + Vec3(10, 0, 0), 120.0));
-        pieces.back().stopBefore = true;
-        auto plan = planPieces(pieces, o);
-        ASSERT_TRUE(plan.ok());
-        const double T = 0.001;
-        std::vector<sp::interpolation::Setpoint> pts;
-        const auto stats = sp::interpolation::interpolate(*plan, T, [&](const auto& s) { pts.push_back(s); });
-        ASSERT_GE(pts.size(), 3u);
-        EXPECT_EQ(pts.size(), stats.points);
-        EXPECT_NEAR(pts.front().t, 0.0, 1e-15);
-        EXPECT_LT((pts.front().position - pieces.front().bz.p0).norm(), 1e-12);
-        EXPECT_LT((pts.back().position - pieces.back().bz.p2).norm(), 1e-12) << "the last lands on the end";
-        EXPECT_GE(pts.back().t, plan->time - 1e-12);
-        EXPECT_LT(pts.back().t, plan->time + T);
-        for (std::size_t i = 1; i < pts.size(); ++i)
-            EXPECT_NEAR(pts[i].t - pts[i - 1].t, T, 1e-12);
-        EXPECT_LE(stats.maxAxisAccRatio, 1.005) << "round " << round;
-        EXPECT_LE(stats.maxFeedRatio, 1.0 + 1e-9) << "round " << round;
-    }
 }
 
 #include "core/fitting/fitter.h"

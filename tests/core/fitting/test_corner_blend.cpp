@@ -224,36 +224,3 @@ TEST(CornerBlend, BlendCornerRefusesC1JoinsAndReversals)
     EXPECT_LE((aKept.p2 - cb->spans.front().p0).norm(), 1e-12);
     EXPECT_LE((cb->spans.back().p2 - bKept.p0).norm(), 1e-12);
 }
-
-TEST(TangentChain, LongChainsKeepTheirSpansAndSaneKnots)
-{
-    // Spans whose legs alternate in length by a factor of 50: simple knots alone would drift
-    // by 50 per join.
-    std::vector<QuadraticBezier> spans;
-    Vec3 start = Vec3::Zero(), dir(1, 0, 0);
-    for (int i = 0; i < 200; ++i) {
-        const double l0 = i % 2 ? 0.02 : 1.0, l1 = i % 2 ? 1.0 : 0.02;
-        const Vec3 m = start + l0 * dir;
-        const Vec3 ndir = Eigen::AngleAxisd(0.3 * (i % 3 - 1), Vec3::UnitZ()) * dir;
-        const Vec3 end = m + l1 * ndir;
-        spans.push_back({start, m, end});
-        start = end;
-        dir = ndir;
-    }
-    const auto sp = fitting::splineFromTangentChain(spans);
-    ASSERT_TRUE(sp.valid());
-    const auto back = sp.toBezier();
-    ASSERT_EQ(back.size(), spans.size());
-    for (std::size_t i = 0; i < spans.size(); ++i) {
-        EXPECT_LE((back[i].p0 - spans[i].p0).norm(), 1e-9);
-        EXPECT_LE((back[i].p1 - spans[i].p1).norm(), 1e-9);
-        EXPECT_LE((back[i].p2 - spans[i].p2).norm(), 1e-9);
-    }
-    // Every knot interval within a factor of 4·4 of its span's length scale.
-    for (std::size_t i = 0; i < spans.size(); ++i) {
-        const double h = sp.spanEnd(i) - sp.spanStart(i);
-        const double len = (spans[i].p1 - spans[i].p0).norm() + (spans[i].p2 - spans[i].p1).norm();
-        EXPECT_GT(h, len / 16) << i;
-        EXPECT_LT(h, len * 16) << i;
-    }
-}
