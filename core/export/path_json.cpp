@@ -104,6 +104,111 @@ std::string pathToJson(const gcode::Program& program, const fitting::FittedPath&
     return doc.dump() + "\n";
 }
 
+namespace {
+
+// The readers of the document's parts throw std::runtime_error with what is wrong;
+// readPathJson() turns that into a diagnostic naming the segment.
+const json& need(const json& j, const char* key)
+{
+    if (!j.is_object() || !j.contains(key))
+        throw std::runtime_error(std::string("missing '") + key + "'");
+    return j.at(key);
+}
+
+double number(const json& v, const char* what)
+{
+    if (!v.is_number())
+        throw std::runtime_error(std::string("'") + what + "' must be a number");
+    const double d = v.get<double>();
+    if (!std::isfinite(d))
+        throw std::runtime_error(std::string("'") + what + "' is not finite");
+    return d;
+}
+
+Vec3 vec(const json& v, const char* what)
+{
+    if (!v.is_array() || v.size() != 3)
+        throw std::runtime_error(std::string("'") + what + "' must be [x, y, z]");
+    return Vec3(number(v[0], what), number(v[1], what), number(v[2], what));
+}
+
+void readBspline(const json& j, PathDocument::Segment& s)
+{
+    s.type = fitting::SegmentType::BSpline;
+    if (need(j, "degree") != 2)
+        throw std::runtime_error("only 'degree' 2 is supported");
+    const json& knots = need(j, "knots");
+    const json& cps = need(j, "control_points");
+    if (!knots.is_array() || !cps.is_array())
+        throw std::runtime_error("'knots' and 'control_points' must be arrays");
+    for (const json& k : knots)
+        s.spline.knots.push_back(number(k, "knots"));
+    for (const json& q : cps)
+        s.spline.controlPoints.push_back(vec(q, "control_points"));
+    if (!s.spline.valid())
+        throw std::runtime_error("not a clamped quadratic B-spline (knots must be control "
+                                 "points + 3, non-decreasing, clamped; at least 3 control points)");
+    s.start = s.spline.controlPoints.front();
+    s.end = s.spline.controlPoints.back();
+}
+
+void readArc(const json& j, PathDocument::Segment& s)
+{
+    s.type = fitting::SegmentType::Arc;
+    s.start = vec(need(j, "start"), "start");
+    s.end = vec(need(j, "end"), "end");
+    s.arc.center = vec(need(j, "center"), "center");
+    const json& plane = need(j, "plane");
+    if (plane == "XY")
+        s.arc.plane = gcode::Plane::XY;
+    else if (plane == "ZX")
+        s.arc.plane = gcode::Plane::ZX;
+    else if (plane == "YZ")
+        s.arc.plane = gcode::Plane::YZ;
+    else
+        throw std::runtime_error("'plane' must be XY, ZX or YZ");
+    const json& dir = need(j, "direction");
+    if (dir != "cw" && dir != "ccw")
+        throw std::runtime_error("'direction' must be cw or ccw");
+    s.clockwise = dir == "cw";
+    if (j.contains("turns")) {
+        const double t = number(j["turns"], "turns");
+        if (!(t >= 1.0 && t <= 1e6) || std::floor(t) != t)
+            throw std::runtime_error("'turns' must be a whole number from 1");
+        s.arc.extraTurns = static_cast<std::uint32_t>(t) - 1;
+    }
+}
+
+PathDocument::Segment readSegment(const json& j)
+{
+    PathDocument::Segment s;
+    const json& type = need(j, "type");
+    if (type == "line") {
+        s.type = fitting::SegmentType::Line;
+        s.start = vec(need(j, "start"), "start");
+        s.end = vec(need(j, "end"), "end");
+        s.rapid = j.contains("rapid") && j["rapid"] == true;
+    } else if (type == "bspline") {
+        readBspline(j, s);
+    } else if (type == "arc") {
+        readArc(j, s);
+    } else {
+        throw std::runtime_error("unknown 'type' (line, bspline or arc)");
+    }
+    if (j.contains("feed"))
+        s.feed = number(j["feed"], "feed");
+    if (j.contains("source_lines")) {
+        const json& l = j["source_lines"];
+        if (!l.is_array() || l.size() != 2 || !l[0].is_number_unsigned() || !l[1].is_number_unsigned())
+            throw std::runtime_error("'source_lines' must be [first, last]");
+        s.firstLine = l[0].get<std::uint32_t>();
+        s.lastLine = l[1].get<std::uint32_t>();
+    }
+    return s;
+}
+
+} // namespace
+
 util::Expected<PathDocument> readPathJson(const std::string& text, const std::string& fileName)
 {
     using util::Diagnostic;
@@ -113,34 +218,15 @@ util::Expected<PathDocument> readPathJson(const std::string& text, const std::st
             util::locateOffset(text, at, d.line, d.column);
         return util::makeError(util::ErrorCode::BadInput, d.format(), {d});
     };
-    json doc;
     auto parsed = util::parseJsonText(text, fileName);
     if (!parsed)
         return parsed.takeError();
-    doc = std::move(parsed).value();
+    const json doc = std::move(parsed).value();
     if (!doc.is_object())
         return fail(std::string::npos, "path JSON is an object");
     PathDocument out;
     std::size_t index = 0;
     try {
-        auto need = [](const json& j, const char* key) -> const json& {
-            if (!j.is_object() || !j.contains(key))
-                throw std::runtime_error(std::string("missing '") + key + "'");
-            return j.at(key);
-        };
-        auto number = [](const json& v, const char* what) {
-            if (!v.is_number())
-                throw std::runtime_error(std::string("'") + what + "' must be a number");
-            const double d = v.get<double>();
-            if (!std::isfinite(d))
-                throw std::runtime_error(std::string("'") + what + "' is not finite");
-            return d;
-        };
-        auto vec = [&](const json& v, const char* what) {
-            if (!v.is_array() || v.size() != 3)
-                throw std::runtime_error(std::string("'") + what + "' must be [x, y, z]");
-            return Vec3(number(v[0], what), number(v[1], what), number(v[2], what));
-        };
         if (need(doc, "format") != "splinepost-path")
             throw std::runtime_error("'format' must be \"splinepost-path\"");
         if (need(doc, "version") != 1)
@@ -156,66 +242,7 @@ util::Expected<PathDocument> readPathJson(const std::string& text, const std::st
             throw std::runtime_error("'segments' must be an array");
         for (const json& j : segs) {
             ++index;
-            PathDocument::Segment s;
-            const json& type = need(j, "type");
-            if (type == "line") {
-                s.type = fitting::SegmentType::Line;
-                s.start = vec(need(j, "start"), "start");
-                s.end = vec(need(j, "end"), "end");
-                s.rapid = j.contains("rapid") && j["rapid"] == true;
-            } else if (type == "bspline") {
-                s.type = fitting::SegmentType::BSpline;
-                if (need(j, "degree") != 2)
-                    throw std::runtime_error("only 'degree' 2 is supported");
-                const json& knots = need(j, "knots");
-                const json& cps = need(j, "control_points");
-                if (!knots.is_array() || !cps.is_array())
-                    throw std::runtime_error("'knots' and 'control_points' must be arrays");
-                for (const json& k : knots)
-                    s.spline.knots.push_back(number(k, "knots"));
-                for (const json& q : cps)
-                    s.spline.controlPoints.push_back(vec(q, "control_points"));
-                if (!s.spline.valid())
-                    throw std::runtime_error("not a clamped quadratic B-spline (knots must be control "
-                                             "points + 3, non-decreasing, clamped; at least 3 control points)");
-                s.start = s.spline.controlPoints.front();
-                s.end = s.spline.controlPoints.back();
-            } else if (type == "arc") {
-                s.type = fitting::SegmentType::Arc;
-                s.start = vec(need(j, "start"), "start");
-                s.end = vec(need(j, "end"), "end");
-                s.arc.center = vec(need(j, "center"), "center");
-                const json& plane = need(j, "plane");
-                if (plane == "XY")
-                    s.arc.plane = gcode::Plane::XY;
-                else if (plane == "ZX")
-                    s.arc.plane = gcode::Plane::ZX;
-                else if (plane == "YZ")
-                    s.arc.plane = gcode::Plane::YZ;
-                else
-                    throw std::runtime_error("'plane' must be XY, ZX or YZ");
-                const json& dir = need(j, "direction");
-                if (dir != "cw" && dir != "ccw")
-                    throw std::runtime_error("'direction' must be cw or ccw");
-                s.clockwise = dir == "cw";
-                if (j.contains("turns")) {
-                    const double t = number(j["turns"], "turns");
-                    if (!(t >= 1.0 && t <= 1e6) || std::floor(t) != t)
-                        throw std::runtime_error("'turns' must be a whole number from 1");
-                    s.arc.extraTurns = static_cast<std::uint32_t>(t) - 1;
-                }
-            } else {
-                throw std::runtime_error("unknown 'type' (line, bspline or arc)");
-            }
-            if (j.contains("feed"))
-                s.feed = number(j["feed"], "feed");
-            if (j.contains("source_lines")) {
-                const json& l = j["source_lines"];
-                if (!l.is_array() || l.size() != 2 || !l[0].is_number_unsigned() || !l[1].is_number_unsigned())
-                    throw std::runtime_error("'source_lines' must be [first, last]");
-                s.firstLine = l[0].get<std::uint32_t>();
-                s.lastLine = l[1].get<std::uint32_t>();
-            }
+            PathDocument::Segment s = readSegment(j);
             if (!out.segments.empty()) {
                 const Vec3& prev = out.segments.back().end;
                 if ((s.start - prev).norm() > 1e-6 * (1.0 + prev.norm()))

@@ -67,108 +67,138 @@ bool parseOStatement(const NormalizedLine& line, OStatement& out)
     return false;
 }
 
-void matchControlFlow(ControlStructure& cs)
-{
-    auto& st = cs.statements;
-    std::vector<std::int32_t> open; // If/ElseIf/Else chains, loops and subs not yet closed
-    auto fail = [&](std::int32_t at, std::string message) {
-        if (cs.problem.empty()) {
-            cs.problem = std::move(message);
-            cs.problemAt = at;
+namespace {
+
+// Pairs the statements of a ControlStructure: each opening statement with its closing one,
+// the branches of an if chain with its end, break and continue with their loop.
+class FlowMatcher {
+public:
+    explicit FlowMatcher(ControlStructure& cs) : m_cs(cs), m_st(cs.statements) {}
+
+    void run()
+    {
+        for (std::int32_t k = 0; k < static_cast<std::int32_t>(m_st.size()); ++k)
+            statement(k);
+        if (!m_open.empty())
+            fail(m_open.back(), name(m_open.back()) + " is not closed");
+    }
+
+private:
+    OStatement& at(std::int32_t k) { return m_st[static_cast<std::size_t>(k)]; }
+    void fail(std::int32_t k, std::string message)
+    {
+        if (m_cs.problem.empty()) {
+            m_cs.problem = std::move(message);
+            m_cs.problemAt = k;
         }
-    };
-    auto name = [&](std::int32_t k) { return "o" + st[static_cast<std::size_t>(k)].label; };
-    // The innermost open statement of `kinds` with the same label.
-    auto findOpen = [&](const std::string& label, std::initializer_list<OKind> kinds) -> std::int32_t {
-        for (std::size_t d = open.size(); d-- > 0;) {
-            const OStatement& o = st[static_cast<std::size_t>(open[d])];
-            for (OKind k : kinds)
-                if (o.kind == k && o.label == label)
-                    return open[d];
+    }
+    std::string name(std::int32_t k) { return "o" + at(k).label; }
+    // The innermost open statement of `kinds` with the same label, or −1.
+    std::int32_t findOpen(const std::string& label, std::initializer_list<OKind> kinds)
+    {
+        for (std::size_t d = m_open.size(); d-- > 0;) {
+            const OStatement& o = at(m_open[d]);
+            for (OKind kind : kinds)
+                if (o.kind == kind && o.label == label)
+                    return m_open[d];
         }
         return -1;
-    };
-    for (std::int32_t k = 0; k < static_cast<std::int32_t>(st.size()); ++k) {
-        OStatement& s = st[static_cast<std::size_t>(k)];
+    }
+
+    void statement(std::int32_t k)
+    {
+        OStatement& s = at(k);
         switch (s.kind) {
         case OKind::Sub:
-            if (cs.subs.count(s.label))
+            if (m_cs.subs.count(s.label))
                 fail(k, "subroutine " + name(k) + " is defined twice");
-            cs.subs[s.label] = k;
-            open.push_back(k);
+            m_cs.subs[s.label] = k;
+            m_open.push_back(k);
             break;
-        case OKind::If: case OKind::Do: case OKind::Repeat:
-            open.push_back(k);
-            break;
+        case OKind::If: case OKind::Do: case OKind::Repeat: m_open.push_back(k); break;
         case OKind::While: {
             // After an open `do` of the same label this closes the do loop.
             const std::int32_t d = findOpen(s.label, {OKind::Do});
-            if (d >= 0 && open.back() == d) {
+            if (d >= 0 && m_open.back() == d) {
                 s.kind = OKind::DoWhile;
                 s.partner = d;
-                st[static_cast<std::size_t>(d)].partner = k;
-                open.pop_back();
+                at(d).partner = k;
+                m_open.pop_back();
             } else {
-                open.push_back(k);
+                m_open.push_back(k);
             }
             break;
         }
-        case OKind::ElseIf: case OKind::Else: {
-            const std::int32_t o = open.empty() ? -1 : open.back();
-            const OStatement* top = o >= 0 ? &st[static_cast<std::size_t>(o)] : nullptr;
-            if (top == nullptr || top->label != s.label ||
-                (top->kind != OKind::If && top->kind != OKind::ElseIf)) {
-                fail(k, name(k) + (s.kind == OKind::Else ? " else" : " elseif") + " without its if");
-                break;
-            }
-            st[static_cast<std::size_t>(o)].partner = k;
-            open.back() = k;
-            break;
-        }
-        case OKind::EndIf: case OKind::EndWhile: case OKind::EndRepeat: case OKind::EndSub: {
-            const OKind want = s.kind == OKind::EndWhile ? OKind::While
-                               : s.kind == OKind::EndRepeat ? OKind::Repeat
-                               : s.kind == OKind::EndSub    ? OKind::Sub
-                                                            : OKind::If;
-            const std::int32_t o = open.empty() ? -1 : open.back();
-            const OStatement* top = o >= 0 ? &st[static_cast<std::size_t>(o)] : nullptr;
-            const bool ok = top != nullptr && top->label == s.label &&
-                            (top->kind == want ||
-                             (want == OKind::If && (top->kind == OKind::ElseIf || top->kind == OKind::Else)));
-            if (!ok) {
-                fail(k, name(k) + " closes nothing open (an unmatched or misnested label)");
-                break;
-            }
-            open.pop_back();
-            if (want == OKind::If) {
-                // Every branch of the chain learns its end.
-                st[static_cast<std::size_t>(o)].partner = k;
-                for (std::int32_t b = k - 1; b >= 0; --b) {
-                    OStatement& c = st[static_cast<std::size_t>(b)];
-                    if (c.label == s.label && (c.kind == OKind::If || c.kind == OKind::ElseIf || c.kind == OKind::Else) &&
-                        c.end < 0) {
-                        c.end = k;
-                        if (c.kind == OKind::If)
-                            break;
-                    }
-                }
-            } else {
-                st[static_cast<std::size_t>(o)].partner = k;
-                s.partner = o;
-            }
-            break;
-        }
+        case OKind::ElseIf: case OKind::Else: branch(k); break;
+        case OKind::EndIf: case OKind::EndWhile: case OKind::EndRepeat: case OKind::EndSub: close(k); break;
         case OKind::Break: case OKind::Continue:
             s.partner = findOpen(s.label, {OKind::While, OKind::Do, OKind::Repeat});
             if (s.partner < 0)
                 fail(k, name(k) + (s.kind == OKind::Break ? " break" : " continue") + " outside its loop");
             break;
-        case OKind::Call: case OKind::Return: case OKind::DoWhile:
-            break;
+        case OKind::Call: case OKind::Return: case OKind::DoWhile: break;
         }
     }
-    if (!open.empty())
-        fail(open.back(), name(open.back()) + " is not closed");
+
+    // `elseif` or `else`: the next branch of the open if chain.
+    void branch(std::int32_t k)
+    {
+        const OStatement& s = at(k);
+        const std::int32_t o = m_open.empty() ? -1 : m_open.back();
+        const OStatement* top = o >= 0 ? &at(o) : nullptr;
+        if (top == nullptr || top->label != s.label || (top->kind != OKind::If && top->kind != OKind::ElseIf)) {
+            fail(k, name(k) + (s.kind == OKind::Else ? " else" : " elseif") + " without its if");
+            return;
+        }
+        at(o).partner = k;
+        m_open.back() = k;
+    }
+
+    // `endif`, `endwhile`, `endrepeat`, `endsub`: closes the innermost open statement.
+    void close(std::int32_t k)
+    {
+        OStatement& s = at(k);
+        const OKind want = s.kind == OKind::EndWhile    ? OKind::While
+                           : s.kind == OKind::EndRepeat ? OKind::Repeat
+                           : s.kind == OKind::EndSub    ? OKind::Sub
+                                                        : OKind::If;
+        const std::int32_t o = m_open.empty() ? -1 : m_open.back();
+        const OStatement* top = o >= 0 ? &at(o) : nullptr;
+        const bool ok = top != nullptr && top->label == s.label &&
+                        (top->kind == want ||
+                         (want == OKind::If && (top->kind == OKind::ElseIf || top->kind == OKind::Else)));
+        if (!ok) {
+            fail(k, name(k) + " closes nothing open (an unmatched or misnested label)");
+            return;
+        }
+        m_open.pop_back();
+        at(o).partner = k;
+        if (want != OKind::If) {
+            s.partner = o;
+            return;
+        }
+        // Every branch of the chain learns its end.
+        for (std::int32_t b = k - 1; b >= 0; --b) {
+            OStatement& c = at(b);
+            if (c.label == s.label && (c.kind == OKind::If || c.kind == OKind::ElseIf || c.kind == OKind::Else) &&
+                c.end < 0) {
+                c.end = k;
+                if (c.kind == OKind::If)
+                    break;
+            }
+        }
+    }
+
+    ControlStructure& m_cs;
+    std::vector<OStatement>& m_st;
+    std::vector<std::int32_t> m_open; // if/elseif/else chains, loops and subs not yet closed
+};
+
+} // namespace
+
+void matchControlFlow(ControlStructure& cs)
+{
+    FlowMatcher(cs).run();
 }
 
 } // namespace sp::gcode

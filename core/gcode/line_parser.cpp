@@ -99,6 +99,80 @@ bool LineParser::evaluateAt(const NormalizedLine& line, std::size_t& pos, double
     return true;
 }
 
+// `#n = value` or `#<name> = value`: queued, to take effect after the line (RS274/NGC).
+bool LineParser::parseAssignment()
+{
+    const std::size_t at = m_pos;
+    ++m_pos;
+    int number = 0;
+    std::string name;
+    if (!parseParameterTarget(number, name))
+        return false;
+    if (peek() != '=')
+        return fail(m_pos, "expected '=' after parameter in assignment");
+    ++m_pos;
+    double v = 0.0;
+    if (!parseRealValue(v))
+        return false;
+    if (!name.empty() && m_params.readOnly(name))
+        return fail(at, "#<" + name + "> is read-only: it tells the interpreter's state");
+    if (!name.empty())
+        m_params.queueNamed(std::move(name), v);
+    else if (m_params.validNumber(number))
+        m_params.queueNumbered(number, v);
+    else
+        return fail(at, "parameter number out of range (1 to 5602)");
+    return true;
+}
+
+// Polar coordinates (LinuxCNC): @ distance, ^ angle in degrees.
+bool LineParser::parsePolarWord(Words& words)
+{
+    const char c = m_line->chars[m_pos];
+    const std::size_t at = m_pos++;
+    bool& has = c == '@' ? words.hasPolarDistance : words.hasPolarAngle;
+    if (has)
+        return fail(at, std::string("word '") + c + "' appears twice on one line");
+    double v = 0.0;
+    if (m_pos >= m_line->chars.size())
+        return fail(at, std::string("missing value after '") + c + "'");
+    if (!parseRealValue(v))
+        return false;
+    if (!std::isfinite(v))
+        return fail(at, std::string("value of '") + c + "' is not finite");
+    if (c == '@' && std::abs(v) > util::kMaxCoordinate)
+        return fail(at, "polar distance beyond any machine's range (at most 1e+06)");
+    has = true;
+    (c == '@' ? words.polarDistance : words.polarAngle) = v;
+    if (!(words.hasPolarDistance && words.hasPolarAngle))
+        words.polarColumn = m_line->columnAt(at); // the first polar word of the line
+    return true;
+}
+
+// A G or M code of value v, at letterAt.
+bool LineParser::addCode(Words& words, char c, double v, std::size_t letterAt)
+{
+    const double scaled = v * 10.0;
+    const double rounded = std::round(scaled);
+    if (std::abs(scaled - rounded) > 1e-6 || rounded < 0.0 || rounded > 1e6)
+        return fail(letterAt, std::string("bad ") + c + " code");
+    const int code = static_cast<int>(rounded);
+    if (c == 'G') {
+        if (words.gCount == Words::kMaxCodes)
+            return fail(letterAt, "too many G codes on one line");
+        words.gCodes[static_cast<std::size_t>(words.gCount)] = code;
+        words.gColumns[static_cast<std::size_t>(words.gCount++)] = m_line->columnAt(letterAt);
+        return true;
+    }
+    if (code % 10 != 0)
+        return fail(letterAt, "M codes have no decimal part");
+    if (words.mCount == Words::kMaxCodes)
+        return fail(letterAt, "too many M codes on one line");
+    words.mCodes[static_cast<std::size_t>(words.mCount)] = code / 10;
+    words.mColumns[static_cast<std::size_t>(words.mCount++)] = m_line->columnAt(letterAt);
+    return true;
+}
+
 bool LineParser::parse(const NormalizedLine& line, std::size_t startIndex, Words& words,
                        bool flagWords)
 {
@@ -110,47 +184,13 @@ bool LineParser::parse(const NormalizedLine& line, std::size_t startIndex, Words
     while (m_pos < n) {
         const char c = line.chars[m_pos];
         if (c == '#') {
-            const std::size_t at = m_pos;
-            ++m_pos;
-            int number = 0;
-            std::string name;
-            if (!parseParameterTarget(number, name))
+            if (!parseAssignment())
                 return false;
-            if (peek() != '=')
-                return fail(m_pos, "expected '=' after parameter in assignment");
-            ++m_pos;
-            double v = 0.0;
-            if (!parseRealValue(v))
-                return false;
-            if (!name.empty() && m_params.readOnly(name))
-                return fail(at, "#<" + name + "> is read-only: it tells the interpreter's state");
-            if (!name.empty())
-                m_params.queueNamed(std::move(name), v);
-            else if (m_params.validNumber(number))
-                m_params.queueNumbered(number, v);
-            else
-                return fail(at, "parameter number out of range (1 to 5602)");
             continue;
         }
         if (c == '@' || c == '^') {
-            // Polar coordinates (LinuxCNC): @ distance, ^ angle in degrees.
-            const std::size_t at = m_pos++;
-            bool& has = c == '@' ? words.hasPolarDistance : words.hasPolarAngle;
-            if (has)
-                return fail(at, std::string("word '") + c + "' appears twice on one line");
-            double v = 0.0;
-            if (m_pos >= n)
-                return fail(at, std::string("missing value after '") + c + "'");
-            if (!parseRealValue(v))
+            if (!parsePolarWord(words))
                 return false;
-            if (!std::isfinite(v))
-                return fail(at, std::string("value of '") + c + "' is not finite");
-            if (c == '@' && std::abs(v) > util::kMaxCoordinate)
-                return fail(at, "polar distance beyond any machine's range (at most 1e+06)");
-            has = true;
-            (c == '@' ? words.polarDistance : words.polarAngle) = v;
-            if (!(words.hasPolarDistance && words.hasPolarAngle))
-                words.polarColumn = line.columnAt(at); // the first polar word of the line
             continue;
         }
         if (!isLetter(c)) {
@@ -199,24 +239,8 @@ bool LineParser::parse(const NormalizedLine& line, std::size_t startIndex, Words
             return fail(letterAt, buf);
         }
         if (c == 'G' || c == 'M') {
-            const double scaled = v * 10.0;
-            const double rounded = std::round(scaled);
-            if (std::abs(scaled - rounded) > 1e-6 || rounded < 0.0 || rounded > 1e6)
-                return fail(letterAt, std::string("bad ") + c + " code");
-            const int code = static_cast<int>(rounded);
-            if (c == 'G') {
-                if (words.gCount == Words::kMaxCodes)
-                    return fail(letterAt, "too many G codes on one line");
-                words.gCodes[static_cast<std::size_t>(words.gCount)] = code;
-                words.gColumns[static_cast<std::size_t>(words.gCount++)] = line.columnAt(letterAt);
-            } else {
-                if (code % 10 != 0)
-                    return fail(letterAt, "M codes have no decimal part");
-                if (words.mCount == Words::kMaxCodes)
-                    return fail(letterAt, "too many M codes on one line");
-                words.mCodes[static_cast<std::size_t>(words.mCount)] = code / 10;
-                words.mColumns[static_cast<std::size_t>(words.mCount++)] = line.columnAt(letterAt);
-            }
+            if (!addCode(words, c, v, letterAt))
+                return false;
             continue;
         }
         const auto bit = 1u << (c - 'A');

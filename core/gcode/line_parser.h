@@ -83,6 +83,9 @@ public:
 
 private:
     bool fail(std::size_t at, std::string message);
+    bool parseAssignment();
+    bool parsePolarWord(Words& words);
+    bool addCode(Words& words, char c, double v, std::size_t letterAt);
     bool parseRealValue(double& out);
     bool parseNumber(double& out);
     bool parseBracketExpression(double& out);

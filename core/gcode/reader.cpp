@@ -215,6 +215,8 @@ private:
     bool statementValues(const OStatement& st, std::vector<double>& values, bool one);
     std::int32_t findSub(const std::string& label);
     std::int64_t runStatement(std::uint32_t li, std::int32_t k);
+    std::int64_t subroutineStatement(const OStatement& st, std::uint32_t li);
+    std::int64_t loopStatement(const OStatement& st, std::uint32_t li, std::int32_t k);
     bool addMotion(Block& block, MotionType type, const Vec3& end, std::int32_t arc);
     bool arcMotion(Block& block, int code, const Vec3& target);
     /// The levels of a canned cycle's holes [mm, start frame].
@@ -229,6 +231,11 @@ private:
     bool cycleHole(Block& block, int code, double x, double y, const CycleLevels& h);
     bool syncedMotion(Block& block, int code, const Vec3& target);
     bool threadingCycle(Block& block, const Vec3& target);
+    struct ThreadWords {
+        double i = 0.0, j = 0.0, k = 0.0, pitch = 0.0; ///< [mm]
+        int springs = 0;
+    };
+    bool threadingWords(ThreadWords& t);
     bool quadraticBlock(Block& block, const Vec3& target);
     bool nurbsBlock(Block& block, bool first);
     bool linuxNurbsBlock(Block& block, int code, std::uint32_t column);
@@ -571,13 +578,8 @@ bool Reader::syncedMotion(Block& block, int code, const Vec3& target)
     return ok;
 }
 
-// LinuxCNC's G76 threading cycle in the XZ plane (interp_convert.cc, convert_threading_cycle
-// and threading_pass), pass by pass: the drive line is the start X; I is the thread's crest from
-// it (negative outside, positive boring), J the first cut's depth, K the full depth; the n-th
-// cut is at |I| + J·n^(1/R) until |I| + K, then H spring passes at full depth. Q is the compound
-// slide angle (each pass starts that far along Z), E and L taper the entry and exit at
-// P·√(E²+K²)/E per revolution. Each cutting move runs at P per revolution, the others rapid.
-bool Reader::threadingCycle(Block& block, const Vec3& target)
+// G76's words, checked: I, J, K and the pitch P in mm, the spring passes H.
+bool Reader::threadingWords(ThreadWords& t)
 {
     const std::uint32_t col = m_words.gCount > 0 ? m_words.gColumns[0] : 1;
     const double u = unit();
@@ -594,37 +596,52 @@ bool Reader::threadingCycle(Block& block, const Vec3& target)
             error(col, std::string("G76 needs its ") + w + " word");
             return false;
         }
-    const double i = m_words.get('I') * u, j = m_words.get('J') * u, k = m_words.get('K') * u;
-    const double pitch = m_words.get('P') * u;
-    if (i == 0.0) {
-        error(m_words.col('I'), "in G76, I must not be 0");
-        return false;
-    }
-    if (!(j > 0.0)) {
-        error(m_words.col('J'), "in G76, J must be greater than 0");
-        return false;
-    }
-    if (!(k > j)) {
-        error(m_words.col('K'), "in G76, K must be greater than J");
-        return false;
-    }
-    if (!(pitch > 0.0)) {
-        error(m_words.col('P'), "in G76, the pitch P must be positive");
-        return false;
-    }
+    t.i = m_words.get('I') * u;
+    t.j = m_words.get('J') * u;
+    t.k = m_words.get('K') * u;
+    t.pitch = m_words.get('P') * u;
+    const std::pair<char, const char*> problems[] = {
+        {'I', t.i == 0.0 ? "in G76, I must not be 0" : nullptr},
+        {'J', !(t.j > 0.0) ? "in G76, J must be greater than 0" : nullptr},
+        {'K', !(t.k > t.j) ? "in G76, K must be greater than J" : nullptr},
+        {'P', !(t.pitch > 0.0) ? "in G76, the pitch P must be positive" : nullptr},
+    };
+    for (const auto& [word, problem] : problems)
+        if (problem) {
+            error(m_words.col(word), problem);
+            return false;
+        }
     if (!(m_state.spindleRpm > 0.0)) {
         error(col, "G76 needs a spindle speed S: its feed is P per revolution");
         return false;
     }
-    int springs = 0;
+    t.springs = 0;
     if (m_words.has('H')) {
         const double h = m_words.get('H');
         if (!(h >= 0.0 && h <= 1000.0)) {
             error(m_words.col('H'), "in G76, the spring passes H must be from 0 to 1000");
             return false;
         }
-        springs = static_cast<int>(h);
+        t.springs = static_cast<int>(h);
     }
+    return true;
+}
+
+// LinuxCNC's G76 threading cycle in the XZ plane (interp_convert.cc, convert_threading_cycle
+// and threading_pass), pass by pass: the drive line is the start X; I is the thread's crest from
+// it (negative outside, positive boring), J the first cut's depth, K the full depth; the n-th
+// cut is at |I| + J·n^(1/R) until |I| + K, then H spring passes at full depth. Q is the compound
+// slide angle (each pass starts that far along Z), E and L taper the entry and exit at
+// P·√(E²+K²)/E per revolution. Each cutting move runs at P per revolution, the others rapid.
+bool Reader::threadingCycle(Block& block, const Vec3& target)
+{
+    ThreadWords t;
+    if (!threadingWords(t))
+        return false;
+    const std::uint32_t col = m_words.gCount > 0 ? m_words.gColumns[0] : 1;
+    const double u = unit();
+    const double i = t.i, j = t.j, k = t.k, pitch = t.pitch;
+    const int springs = t.springs;
     block.flags |= kExtraWords;
     const Vec3 start = m_state.position;
     const bool boring = i > 0.0;
@@ -1583,26 +1600,12 @@ std::int32_t Reader::findSub(const std::string& label)
 
 // Executes the O-word statement on line table entry `li` (a block of its own, which the export
 // leaves out); returns the line to run next, or −1 to stop (an error was reported).
-std::int64_t Reader::runStatement(std::uint32_t li, std::int32_t k)
+// `endsub`, `return` and `call`: into and out of a subroutine.
+std::int64_t Reader::subroutineStatement(const OStatement& st, std::uint32_t li)
 {
-    const OStatement st = m_statements[static_cast<std::size_t>(k)]; // copy: findSub may grow the table
-    const auto [off, len] = m_lines[li];
-    const std::string_view line(m_program.text.data() + off, len);
-    m_normalized.normalize(line);
-    Block block;
-    block.textOffset = off;
-    block.textLength = len;
-    block.line = m_line;
-    block.kind = BlockKind::Control;
-    if (m_normalized.hasComment)
-        block.flags |= kHasComment;
-    finishBlock(block);
     auto stmt = [&](std::int32_t i) -> const OStatement& { return m_statements[static_cast<std::size_t>(i)]; };
     std::vector<double> v;
     switch (st.kind) {
-    case OKind::Sub:
-        // A definition met in the flow is skipped; calls enter below it.
-        return stmt(st.partner).line + 1;
     case OKind::EndSub: case OKind::Return: {
         if (m_calls.empty()) {
             error(st.column, "o" + st.label + (st.kind == OKind::Return ? " return" : " endsub") +
@@ -1643,6 +1646,83 @@ std::int64_t Reader::runStatement(std::uint32_t li, std::int32_t k)
         m_calls.push_back(li);
         return stmt(sub).line + 1;
     }
+    default: return li + 1;
+    }
+}
+
+// `repeat`, `endrepeat`, `break` and `continue`, with LinuxCNC's flags for the last two.
+std::int64_t Reader::loopStatement(const OStatement& st, std::uint32_t li, std::int32_t k)
+{
+    auto stmt = [&](std::int32_t i) -> const OStatement& { return m_statements[static_cast<std::size_t>(i)]; };
+    std::vector<double> v;
+    switch (st.kind) {
+    case OKind::Repeat: {
+        auto& count = m_repeats[k];
+        if (!m_loopBack) {
+            if (!statementValues(st, v, true))
+                return -1;
+            count = static_cast<long>(std::lround(v[0]));
+        }
+        m_loopBack = false;
+        if (count > 0) {
+            --count;
+            return li + 1;
+        }
+        return stmt(st.partner).line + 1;
+    }
+    case OKind::EndRepeat:
+        m_loopBack = true;
+        return stmt(st.partner).line;
+    case OKind::Break: case OKind::Continue: {
+        const OStatement& loop = stmt(st.partner);
+        if (loop.kind == OKind::Repeat) {
+            error(st.column, "o" + st.label + (st.kind == OKind::Break ? " break" : " continue") +
+                                 " needs a while or do loop (LinuxCNC has none for repeat)");
+            return -1;
+        }
+        if (st.kind == OKind::Continue) {
+            if (loop.kind == OKind::While)
+                return loop.line; // its condition again
+            m_doingContinue = true; // a do loop: its closing while tests, and the flag stays
+            return stmt(loop.partner).line;
+        }
+        if (loop.kind == OKind::Do)
+            return stmt(loop.partner).line + 1; // its closing while, reached by skipping, clears it
+        m_doingBreak = true;
+        if (m_doingContinue) { // LinuxCNC's endwhile, reached by skipping, loops back instead
+            m_doingContinue = false;
+            return loop.line;
+        }
+        return stmt(loop.partner).line + 1;
+    }
+    default: return li + 1;
+    }
+}
+
+std::int64_t Reader::runStatement(std::uint32_t li, std::int32_t k)
+{
+    const OStatement st = m_statements[static_cast<std::size_t>(k)]; // copy: findSub may grow the table
+    const auto [off, len] = m_lines[li];
+    const std::string_view line(m_program.text.data() + off, len);
+    m_normalized.normalize(line);
+    Block block;
+    block.textOffset = off;
+    block.textLength = len;
+    block.line = m_line;
+    block.kind = BlockKind::Control;
+    if (m_normalized.hasComment)
+        block.flags |= kHasComment;
+    finishBlock(block);
+    auto stmt = [&](std::int32_t i) -> const OStatement& { return m_statements[static_cast<std::size_t>(i)]; };
+    std::vector<double> v;
+    switch (st.kind) {
+    case OKind::EndSub: case OKind::Return: case OKind::Call:
+        return subroutineStatement(st, li);
+    case OKind::Repeat: case OKind::EndRepeat: case OKind::Break: case OKind::Continue:
+        return loopStatement(st, li, k);
+    case OKind::Sub:
+        // A definition met in the flow is skipped; calls enter below it.
+        return stmt(st.partner).line + 1;
     case OKind::If: case OKind::ElseIf: {
         // An elseif reached from the branch before it (not by that branch's false condition):
         // that branch ran.
@@ -1684,45 +1764,6 @@ std::int64_t Reader::runStatement(std::uint32_t li, std::int32_t k)
             return stmt(st.partner).line + 1;
         m_doingBreak = false;
         return li + 1;
-    }
-    case OKind::Repeat: {
-        auto& count = m_repeats[k];
-        if (!m_loopBack) {
-            if (!statementValues(st, v, true))
-                return -1;
-            count = static_cast<long>(std::lround(v[0]));
-        }
-        m_loopBack = false;
-        if (count > 0) {
-            --count;
-            return li + 1;
-        }
-        return stmt(st.partner).line + 1;
-    }
-    case OKind::EndRepeat:
-        m_loopBack = true;
-        return stmt(st.partner).line;
-    case OKind::Break: case OKind::Continue: {
-        const OStatement& loop = stmt(st.partner);
-        if (loop.kind == OKind::Repeat) {
-            error(st.column, "o" + st.label + (st.kind == OKind::Break ? " break" : " continue") +
-                                 " needs a while or do loop (LinuxCNC has none for repeat)");
-            return -1;
-        }
-        if (st.kind == OKind::Continue) {
-            if (loop.kind == OKind::While)
-                return loop.line; // its condition again
-            m_doingContinue = true; // a do loop: its closing while tests, and the flag stays
-            return stmt(loop.partner).line;
-        }
-        if (loop.kind == OKind::Do)
-            return stmt(loop.partner).line + 1; // its closing while, reached by skipping, clears it
-        m_doingBreak = true;
-        if (m_doingContinue) { // LinuxCNC's endwhile, reached by skipping, loops back instead
-            m_doingContinue = false;
-            return loop.line;
-        }
-        return stmt(loop.partner).line + 1;
     }
     }
     return li + 1;

@@ -65,15 +65,13 @@ void addOriginalProgram(const gcode::Program& program, ToolpathSamples& out)
 
 } // namespace
 
-Inspection inspect(const PipelineResult& r, const PipelineOptions& options, const util::CancelToken* cancel)
-{
-    Inspection out;
-    addOriginalProgram(r.program, out.original);
-    if (cancel != nullptr && cancel->cancelled())
-        return {};
+namespace {
 
-    // Fitted path and velocity profile: the plan's pieces, sampled, with the profile arcs
-    // walked alongside (they are in time order, so in piece and parameter order).
+// The fitted path and the velocity profile: the plan's pieces, sampled, with the profile arcs
+// walked alongside (they are in time order, so in piece and parameter order). False when
+// cancelled.
+bool samplePlan(const PipelineResult& r, Inspection& out, const util::CancelToken* cancel)
+{
     const planning::Plan& plan = r.plan;
     auto& f = out.fitted;
     auto& prof = out.profile;
@@ -82,7 +80,7 @@ Inspection inspect(const PipelineResult& r, const PipelineOptions& options, cons
     Vec3 last = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
     for (std::size_t pi = 0; pi < plan.pieces.size(); ++pi) {
         if (cancel != nullptr && (pi & 4095) == 0 && cancel->cancelled())
-            return {};
+            return false;
         const PathPiece& p = plan.pieces[pi];
         const auto& seg = r.path.segments[p.segment];
         planning::SpeedBounds b = plan.bounds;
@@ -105,7 +103,6 @@ Inspection inspect(const PipelineResult& r, const PipelineOptions& options, cons
             const double vlcX = planning::accelerationLimitX(d1, d2, b.acceleration);
             const double vlc = std::isfinite(vlcX) ? std::sqrt(vlcX) * d1.norm()
                                                    : std::numeric_limits<double>::infinity();
-            const double cap = planning::speedLimit(d1, d2, b);
             f.points.push_back(q);
             f.kind.push_back(start ? ToolpathSamples::StripStart
                                    : (p.rapid ? ToolpathSamples::Rapid : ToolpathSamples::Feed));
@@ -115,14 +112,66 @@ Inspection inspect(const PipelineResult& r, const PipelineOptions& options, cons
             out.maxSpeed = std::max(out.maxSpeed, static_cast<float>(v));
             prof.s.push_back(s);
             prof.vlc.push_back(vlc);
-            prof.cap.push_back(cap);
+            prof.cap.push_back(planning::speedLimit(d1, d2, b));
             prof.v.push_back(v);
             last = q;
         }
     }
+    return true;
+}
 
-    // Setpoints, realised speed and accelerations (grouped when the stream is long).
-    auto& sp = out.setpoints;
+// Setpoint rows of a long stream: `stride` setpoints become two rows, their minima and maxima.
+class SetpointGroups {
+public:
+    explicit SetpointGroups(SetpointSeries& out) : m_out(out) {}
+    void add(double t, double s, const Vec3& position, const double (&row)[4])
+    {
+        if (m_n == 0) {
+            m_t = t;
+            m_s = s;
+            m_position = position;
+            for (int k = 0; k < 4; ++k)
+                m_lo[k] = m_hi[k] = row[k];
+        }
+        for (int k = 0; k < 4; ++k) {
+            m_lo[k] = std::min(m_lo[k], row[k]);
+            m_hi[k] = std::max(m_hi[k], row[k]);
+        }
+        if (++m_n == m_out.stride)
+            flush();
+    }
+    void flush()
+    {
+        if (m_n == 0)
+            return;
+        for (const double* row : {m_lo, m_hi})
+            push(m_out, m_t, m_s, m_position, row);
+        m_n = 0;
+    }
+    static void push(SetpointSeries& out, double t, double s, const Vec3& position, const double* row)
+    {
+        out.t.push_back(t);
+        out.s.push_back(s);
+        out.v.push_back(row[0]);
+        out.ax.push_back(row[1]);
+        out.ay.push_back(row[2]);
+        out.az.push_back(row[3]);
+        out.position.push_back(position);
+    }
+
+private:
+    SetpointSeries& m_out;
+    double m_t = 0.0, m_s = 0.0;
+    Vec3 m_position = Vec3::Zero();
+    double m_lo[4] = {}, m_hi[4] = {};
+    std::size_t m_n = 0;
+};
+
+// Setpoints, realised speed and accelerations (grouped when the stream is long). False when
+// cancelled.
+bool sampleSetpoints(const planning::Plan& plan, const PipelineOptions& options, SetpointSeries& sp,
+                     const util::CancelToken* cancel)
+{
     sp.period = options.machine.period;
     sp.bounds = options.machine.acceleration;
     const std::size_t total = interpolation::setpointCount(plan, options.machine.period);
@@ -131,26 +180,7 @@ Inspection inspect(const PipelineResult& r, const PipelineOptions& options, cons
     Vec3 prev = Vec3::Zero();
     bool first = true;
     bool stopped = false;
-    struct Group {
-        double t = 0, s = 0;
-        Vec3 position = Vec3::Zero();
-        double lo[4], hi[4];
-        std::size_t n = 0;
-    } g;
-    auto flush = [&]() {
-        if (g.n == 0)
-            return;
-        for (const double* row : {g.lo, g.hi}) {
-            sp.t.push_back(g.t);
-            sp.s.push_back(g.s);
-            sp.v.push_back(row[0]);
-            sp.ax.push_back(row[1]);
-            sp.ay.push_back(row[2]);
-            sp.az.push_back(row[3]);
-            sp.position.push_back(g.position);
-        }
-        g.n = 0;
-    };
+    SetpointGroups groups(sp);
     interpolation::interpolate(plan, options.machine.period, [&](const interpolation::Setpoint& p) {
         if (stopped)
             return;
@@ -161,36 +191,28 @@ Inspection inspect(const PipelineResult& r, const PipelineOptions& options, cons
         ++sp.count;
         const double chord = first ? 0.0 : (p.position - prev).norm();
         travelled += chord;
-        const double v = first ? 0.0 : chord / options.machine.period;
+        const double row[4] = {first ? 0.0 : chord / options.machine.period, p.acceleration.x(),
+                               p.acceleration.y(), p.acceleration.z()};
         prev = p.position;
         first = false;
-        if (sp.stride == 1) {
-            sp.t.push_back(p.t);
-            sp.s.push_back(travelled);
-            sp.v.push_back(v);
-            sp.ax.push_back(p.acceleration.x());
-            sp.ay.push_back(p.acceleration.y());
-            sp.az.push_back(p.acceleration.z());
-            sp.position.push_back(p.position);
-            return;
-        }
-        const double row[4] = {v, p.acceleration.x(), p.acceleration.y(), p.acceleration.z()};
-        if (g.n == 0) {
-            g.t = p.t;
-            g.s = travelled;
-            g.position = p.position;
-            for (int k = 0; k < 4; ++k)
-                g.lo[k] = g.hi[k] = row[k];
-        }
-        for (int k = 0; k < 4; ++k) {
-            g.lo[k] = std::min(g.lo[k], row[k]);
-            g.hi[k] = std::max(g.hi[k], row[k]);
-        }
-        if (++g.n == sp.stride)
-            flush();
+        if (sp.stride == 1)
+            SetpointGroups::push(sp, p.t, travelled, p.position, row);
+        else
+            groups.add(p.t, travelled, p.position, row);
     });
-    flush();
-    if (stopped)
+    groups.flush();
+    return !stopped;
+}
+
+} // namespace
+
+Inspection inspect(const PipelineResult& r, const PipelineOptions& options, const util::CancelToken* cancel)
+{
+    Inspection out;
+    addOriginalProgram(r.program, out.original);
+    if (cancel != nullptr && cancel->cancelled())
+        return {};
+    if (!samplePlan(r, out, cancel) || !sampleSetpoints(r.plan, options, out.setpoints, cancel))
         return {};
     return out;
 }

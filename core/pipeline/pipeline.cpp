@@ -1,5 +1,7 @@
 #include "core/pipeline/pipeline.h"
 
+#include "core/pipeline/render_output.h"
+
 #include "core/fitting/fitter.h"
 #include "core/gcode/reader.h"
 #include "core/util/tolerances.h"
@@ -200,18 +202,19 @@ util::Expected<PipelineResult> runPipeline(const std::string& inputPath,
     return result;
 }
 
-std::string makeReport(const PipelineResult& r, const PipelineOptions& options,
-                       const OutputSummary* output)
+namespace {
+
+using nlohmann::json;
+
+json ratio(std::size_t num, std::size_t den)
 {
-    using nlohmann::json;
+    return den == 0 ? json(nullptr) : json(static_cast<double>(num) / static_cast<double>(den));
+}
+
+json reportInput(const PipelineResult& r)
+{
     const auto& ps = r.programStats;
-    const auto& fs = r.path.stats;
-    auto ratio = [](std::size_t num, std::size_t den) {
-        return den == 0 ? json(nullptr) : json(static_cast<double>(num) / static_cast<double>(den));
-    };
-    json j;
-    j["splinepost_version"] = SPLINEPOST_VERSION;
-    j["input"] = {
+    return {
         {"path", r.program.path},
         {"lines", ps.lines},
         {"motion_blocks", ps.motionBlocks},
@@ -220,38 +223,45 @@ std::string makeReport(const PipelineResult& r, const PipelineOptions& options,
         {"cutter_compensated_moves", ps.compensatedMoves},
         {"rapids", ps.rapids},
         {"arcs", ps.arcs},
-        {"points", fs.points},
+        {"points", r.path.stats.points},
         {"units", r.program.units == gcode::Units::Inch ? "inch" : "mm"},
         {"warnings", r.program.warningCount},
         {"seconds", r.readSeconds},
     };
-    if (r.meshRun) {
-        const auto& m = *r.meshRun;
-        const auto& bb = m.mesh.bounds;
-        j["mesh"] = {
-            {"meshes", m.mesh.meshes},
-            {"triangles", m.mesh.triangles},
-            {"degenerate_skipped", m.mesh.degenerateSkipped},
-            {"non_triangle_faces", m.mesh.nonTriangleFaces},
-            {"bounds", {{"min", {bb.min.x(), bb.min.y(), bb.min.z()}},
-                        {"max", {bb.max.x(), bb.max.y(), bb.max.z()}}}},
-            {"scale", options.meshImport.scale},
-            {"y_up", options.meshImport.yUp},
-            {"seconds", m.importSeconds},
-        };
-        j["toolpath"] = {
-            {"cutter", m.cutter},
-            {"stepover_mm", options.raster.stepOver},
-            {"angle_deg", options.raster.angleDeg},
-            {"pattern", options.raster.pattern == mesh::RasterPattern::ZigZag ? "zigzag" : "oneway"},
-            {"tolerance_mm", options.raster.chordTolerance},
-            {"passes", m.passes},
-            {"points", m.points},
-            {"drop_cutter_queries", m.queries},
-            {"seconds", m.toolpathSeconds},
-        };
-    }
-    j["fit"] = {
+}
+
+/// The mesh and toolpath sections, for a mesh input.
+void reportMesh(json& j, const MeshRun& m, const PipelineOptions& options)
+{
+    const auto& bb = m.mesh.bounds;
+    j["mesh"] = {
+        {"meshes", m.mesh.meshes},
+        {"triangles", m.mesh.triangles},
+        {"degenerate_skipped", m.mesh.degenerateSkipped},
+        {"non_triangle_faces", m.mesh.nonTriangleFaces},
+        {"bounds", {{"min", {bb.min.x(), bb.min.y(), bb.min.z()}}, {"max", {bb.max.x(), bb.max.y(), bb.max.z()}}}},
+        {"scale", options.meshImport.scale},
+        {"y_up", options.meshImport.yUp},
+        {"seconds", m.importSeconds},
+    };
+    j["toolpath"] = {
+        {"cutter", m.cutter},
+        {"stepover_mm", options.raster.stepOver},
+        {"angle_deg", options.raster.angleDeg},
+        {"pattern", options.raster.pattern == mesh::RasterPattern::ZigZag ? "zigzag" : "oneway"},
+        {"tolerance_mm", options.raster.chordTolerance},
+        {"passes", m.passes},
+        {"points", m.points},
+        {"drop_cutter_queries", m.queries},
+        {"seconds", m.toolpathSeconds},
+    };
+}
+
+json reportFit(const PipelineResult& r, const PipelineOptions& options)
+{
+    const auto& ps = r.programStats;
+    const auto& fs = r.path.stats;
+    return {
         {"tolerance_mm", options.tolerance},
         {"method", options.fitMethod == fitting::FitMethod::Paper ? "paper" : "approximate"},
         {"alpha", options.machine.alpha},
@@ -267,9 +277,7 @@ std::string makeReport(const PipelineResult& r, const PipelineOptions& options,
         {"elements", fs.pieces + fs.lines + fs.arcs},
         {"breaking_points", fs.breakingPoints},
         {"breaking_points_by",
-         {{"distance", fs.distanceBreaks},
-          {"curvature", fs.curvatureBreaks},
-          {"tolerance_guarantee", fs.guaranteeBreaks}}},
+         {{"distance", fs.distanceBreaks}, {"curvature", fs.curvatureBreaks}, {"tolerance_guarantee", fs.guaranteeBreaks}}},
         {"feature_points", fs.featurePoints},
         {"corner_blend", options.cornerBlend},
         {"arc_fitting", options.arcs},
@@ -291,10 +299,14 @@ std::string makeReport(const PipelineResult& r, const PipelineOptions& options,
         {"elements_vs_douglas_peucker", ratio(fs.pieces + fs.lines + fs.arcs, fs.douglasPeuckerSegments)},
         {"seconds", r.fitSeconds},
     };
-    j["plan"] = {
+}
+
+json reportPlan(const PipelineResult& r, const PipelineOptions& options)
+{
+    json plan = {
         {"cycle_time_s", cycleTime(r)},
         {"motion_time_s", r.plan.time},
-        {"dwell_s", ps.dwellSeconds},
+        {"dwell_s", r.programStats.dwellSeconds},
         {"feed_time_s", r.plan.feedTime},
         {"stops", r.plan.stops},
         {"interpolation_points", interpolation::setpointCount(r.plan, options.machine.period)},
@@ -306,7 +318,7 @@ std::string makeReport(const PipelineResult& r, const PipelineOptions& options,
     };
     if (r.setpointCheck) {
         const auto& c = *r.setpointCheck;
-        j["plan"]["setpoint_check"] = {
+        plan["setpoint_check"] = {
             {"points", c.points},
             {"duration_s", c.duration},
             {"max_axis_acc_ratio", c.maxAxisAccRatio},
@@ -315,27 +327,48 @@ std::string makeReport(const PipelineResult& r, const PipelineOptions& options,
             {"seconds", r.checkSeconds},
         };
     }
-    if (output != nullptr && output->written) {
-        j["output"] = {{"path", output->path}, {"format", output->format}, {"bytes", output->bytes}};
-        const bool gcode = output->format == "fanuc" || output->format == "linuxcnc" || output->format == "g01";
-        if (gcode) {
-            j["output"]["blocks"] = output->blocks;
-            j["output"]["z_fallback_splines"] = output->zFallbackSplines;
-            j["output"]["knot_fallback_splines"] = output->knotFallbackSplines;
-            j["output"]["splines_as_lines"] = output->splinesAsLines;
-            j["output"]["blocks_by"] = {{"spline", output->blocksBy.spline},
-                                        {"arc", output->blocksBy.arc},
-                                        {"line", output->blocksBy.line},
-                                        {"passthrough", output->blocksBy.passthrough}};
-            // Douglas–Peucker's program: its polyline of every fitted run, the other motion
-            // blocks as they are.
-            const std::size_t dpBlocks = fs.douglasPeuckerSegments + (ps.motionBlocks - ps.g01Segments);
-            j["compression"] = {{"block_ratio", ratio(ps.motionBlocks, output->blocks)},
-                                {"douglas_peucker_blocks", dpBlocks},
-                                {"block_ratio_vs_dp", ratio(dpBlocks, output->blocks)},
-                                {"byte_ratio", ratio(r.program.text.size(), output->bytes)}};
-        }
-    }
+    return plan;
+}
+
+/// The output section, and for G-code the compression against the input and against
+/// Douglas–Peucker's program.
+void reportOutput(json& j, const PipelineResult& r, const OutputSummary& output)
+{
+    j["output"] = {{"path", output.path}, {"format", output.format}, {"bytes", output.bytes}};
+    OutputFormat format = OutputFormat::Json;
+    if (!parseOutputFormat(output.format, format) || !isGcodeFormat(format))
+        return;
+    const auto& ps = r.programStats;
+    j["output"]["blocks"] = output.blocks;
+    j["output"]["z_fallback_splines"] = output.zFallbackSplines;
+    j["output"]["knot_fallback_splines"] = output.knotFallbackSplines;
+    j["output"]["splines_as_lines"] = output.splinesAsLines;
+    j["output"]["blocks_by"] = {{"spline", output.blocksBy.spline},
+                                {"arc", output.blocksBy.arc},
+                                {"line", output.blocksBy.line},
+                                {"passthrough", output.blocksBy.passthrough}};
+    // Douglas–Peucker's program: its polyline of every fitted run, the other motion blocks as
+    // they are.
+    const std::size_t dpBlocks = r.path.stats.douglasPeuckerSegments + (ps.motionBlocks - ps.g01Segments);
+    j["compression"] = {{"block_ratio", ratio(ps.motionBlocks, output.blocks)},
+                        {"douglas_peucker_blocks", dpBlocks},
+                        {"block_ratio_vs_dp", ratio(dpBlocks, output.blocks)},
+                        {"byte_ratio", ratio(r.program.text.size(), output.bytes)}};
+}
+
+} // namespace
+
+std::string makeReport(const PipelineResult& r, const PipelineOptions& options, const OutputSummary* output)
+{
+    json j;
+    j["splinepost_version"] = SPLINEPOST_VERSION;
+    j["input"] = reportInput(r);
+    if (r.meshRun)
+        reportMesh(j, *r.meshRun, options);
+    j["fit"] = reportFit(r, options);
+    j["plan"] = reportPlan(r, options);
+    if (output != nullptr && output->written)
+        reportOutput(j, r, *output);
     if (r.representation) {
         const auto& rs = *r.representation;
         j["representation"] = {{"optimize", options.optimize == Optimize::Blocks ? "blocks" : "time"},
@@ -346,9 +379,10 @@ std::string makeReport(const PipelineResult& r, const PipelineOptions& options,
                                {"chosen_blocks", rs.chosenBlocks}};
     }
     if (output != nullptr && output->peakRssBytes > 0) {
+        const std::size_t lines = r.programStats.lines;
         j["run"] = {{"peak_rss_bytes", output->peakRssBytes},
                     {"peak_rss_bytes_per_input_line",
-                     ps.lines ? static_cast<double>(output->peakRssBytes) / static_cast<double>(ps.lines) : 0.0},
+                     lines ? static_cast<double>(output->peakRssBytes) / static_cast<double>(lines) : 0.0},
                     {"seconds", runSeconds(r)}};
     }
     return j.dump(2) + "\n";
