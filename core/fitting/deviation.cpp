@@ -22,6 +22,47 @@ void split(const QuadraticBezier& b, QuadraticBezier& left, QuadraticBezier& rig
     left = {b.p0, a, m};
     right = {m, c, b.p2};
 }
+
+// The segment of points[seg0 .. seg1] nearest to p, and its distance in d: searched near
+// `hint` first (pieces come in curve order), and over the whole window only when that finds
+// none within the tolerance (a local search only overestimates).
+inline std::size_t nearestSegment(const Vec3& p, const std::vector<Vec3>& points, std::size_t hint, std::size_t seg0,
+                                  std::size_t seg1, double tolerance, double& d)
+{
+    std::size_t near = hint;
+    auto search = [&](std::size_t from, std::size_t to) {
+        for (std::size_t i = from; i < to; ++i) {
+            const double di = geometry::distanceToSegment(p, points[i], points[i + 1]);
+            if (di < d) {
+                d = di;
+                near = i;
+            }
+        }
+    };
+    constexpr std::size_t kLocal = 3;
+    search(hint > seg0 + kLocal ? hint - kLocal : seg0, std::min(hint + kLocal + 1, seg1));
+    if (d > tolerance)
+        search(seg0, seg1);
+    return near;
+}
+
+// Whether the piece lies within the tolerance of one of the segments beside segment `near`:
+// all three control points in one segment's tube, or in the ball around its end vertex (both
+// convex, and the piece is in the hull of its control points).
+inline bool certified(const QuadraticBezier& bz, const std::vector<Vec3>& points, std::size_t near, std::size_t seg0,
+                      std::size_t seg1, double tolerance)
+{
+    auto within = [&](const Vec3& a, const Vec3& b) {
+        return geometry::distanceToSegment(bz.p0, a, b) <= tolerance &&
+               geometry::distanceToSegment(bz.p1, a, b) <= tolerance &&
+               geometry::distanceToSegment(bz.p2, a, b) <= tolerance;
+    };
+    const std::size_t lo = near > seg0 ? near - 1 : seg0;
+    for (std::size_t i = lo; i <= near + 1 && i < seg1; ++i)
+        if (within(points[i], points[i + 1]) || within(points[i + 1], points[i + 1]))
+            return true;
+    return false;
+}
 } // namespace
 
 SpanCheck checkSpanAgainstPolyline(const QuadraticBezier& span, const std::vector<Vec3>& points,
@@ -75,22 +116,8 @@ SpanCheck checkSpanAgainstPolyline(const QuadraticBezier& span, const std::vecto
         // The nearest segment to the piece's middle point: pieces come left to right, so
         // search near the previous piece's segment first, and the whole window only when that
         // finds nothing within the tolerance (a local search only overestimates).
-        const Vec3 mid = pc.bz.point(0.5);
         double dMid = std::numeric_limits<double>::infinity();
-        std::size_t near = pc.hint;
-        auto search = [&](std::size_t from, std::size_t to) {
-            for (std::size_t i = from; i < to; ++i) {
-                const double d = geometry::distanceToSegment(mid, points[i], points[i + 1]);
-                if (d < dMid) {
-                    dMid = d;
-                    near = i;
-                }
-            }
-        };
-        constexpr std::size_t kLocal = 3;
-        search(pc.hint > seg0 + kLocal ? pc.hint - kLocal : seg0, std::min(pc.hint + kLocal + 1, seg1));
-        if (dMid > tolerance)
-            search(seg0, seg1);
+        const std::size_t near = nearestSegment(pc.bz.point(0.5), points, pc.hint, seg0, seg1, tolerance, dMid);
         if (dMid > result.measured) {
             result.measured = dMid;
             result.uWorst = 0.5 * (pc.u0 + pc.u1);
@@ -99,18 +126,7 @@ SpanCheck checkSpanAgainstPolyline(const QuadraticBezier& span, const std::vecto
             result.ok = false;
             return result;
         }
-        auto within = [&](const Vec3& a, const Vec3& b) {
-            return geometry::distanceToSegment(pc.bz.p0, a, b) <= tolerance &&
-                   geometry::distanceToSegment(pc.bz.p1, a, b) <= tolerance &&
-                   geometry::distanceToSegment(pc.bz.p2, a, b) <= tolerance;
-        };
-        bool certified = false;
-        const std::size_t lo = near > seg0 ? near - 1 : seg0;
-        for (std::size_t i = lo; i <= near + 1 && i < seg1 && !certified; ++i) {
-            // One segment's tube, or the ball around its end vertex (both convex).
-            certified = within(points[i], points[i + 1]) || within(points[i + 1], points[i + 1]);
-        }
-        if (certified)
+        if (certified(pc.bz, points, near, seg0, seg1, tolerance))
             continue;
         const double size = (pc.bz.p1 - pc.bz.p0).norm() + (pc.bz.p2 - pc.bz.p1).norm();
         if (size < minSize)

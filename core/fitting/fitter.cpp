@@ -56,6 +56,10 @@ private:
         std::size_t a, b;
     };
     void fitRange(std::size_t a, std::size_t b, std::vector<Range>& work);
+    std::size_t paperSpanAddition(const QuadraticBSpline& spline, const std::vector<QuadraticBezier>& spans,
+                                  std::size_t j, const std::vector<std::size_t>& features, std::size_t a,
+                                  std::size_t b, const std::vector<char>& isFeature, double& worstSeen,
+                                  std::size_t& splitAt) const;
     void fitRangeByApproximation(std::size_t a, std::size_t b);
     // Elements arrive in path order (offerLine, offerSpline) and are joined as they come: a
     // line that fits one chord with the line before extends it; an element that meets the one
@@ -232,6 +236,67 @@ void RunFitter::fitRangeByApproximation(std::size_t a, std::size_t b)
     flush(b);
 }
 
+// Span j of the paper's interpolating spline against the polyline: the free point to make a
+// feature point where the span leaves the tolerance (0: it is within), or, in splitAt, where
+// to split the range when every point near the span is a feature point already.
+std::size_t RunFitter::paperSpanAddition(const QuadraticBSpline& spline, const std::vector<QuadraticBezier>& spans,
+                                         std::size_t j, const std::vector<std::size_t>& features, std::size_t a,
+                                         std::size_t b, const std::vector<char>& isFeature, double& worstSeen,
+                                         std::size_t& splitAt) const
+{
+    const std::size_t m = features.size() - 1; // spans: m − 1; span j holds feature j + 1
+    // Span j covers spline parameters [s_j, s_{j+1}] ⊂ [t_j, t_{j+2}] (midpoint knots), so its
+    // original polyline lies between features j and j + 2.
+    const std::size_t fa = features[j];
+    const std::size_t fb = features[std::min(j + 2, m)];
+    const double u0 = spline.knots[j + 2], u1 = spline.knots[j + 3];
+    // (a) original points whose parameter falls in this span, against spans j−1..j+1.
+    double dPoint = 0.0;
+    std::size_t worstPoint = 0;
+    for (std::size_t k = fa; k <= fb; ++k) {
+        if (m_s[k] < u0 || m_s[k] > u1 || isFeature[k - a])
+            continue;
+        double d = spans[j].distanceTo(m_p[k]);
+        if (j > 0)
+            d = std::min(d, spans[j - 1].distanceTo(m_p[k]));
+        if (j + 1 < spans.size())
+            d = std::min(d, spans[j + 1].distanceTo(m_p[k]));
+        if (d > dPoint) {
+            dPoint = d;
+            worstPoint = k;
+        }
+    }
+    // (b) the span against the polyline between features j and j+2, one segment of margin on
+    // each side.
+    const std::size_t seg0 = fa > a ? fa - 1 : a;
+    const std::size_t seg1 = std::min(fb + 1, b);
+    const SpanCheck sc = checkSpanAgainstPolyline(spans[j], m_p, seg0, seg1, m_tol);
+    worstSeen = std::max({worstSeen, dPoint, sc.measured});
+    if (dPoint <= m_tol && sc.ok)
+        return 0;
+    if (dPoint > m_tol)
+        return worstPoint;
+    // The span bulges between points: add the free point nearest in parameter to the worst
+    // sample.
+    const double uw = u0 + sc.uWorst * (u1 - u0);
+    double best = std::numeric_limits<double>::infinity();
+    std::size_t add = 0;
+    for (std::size_t k = fa + 1; k < fb; ++k) {
+        if (isFeature[k - a])
+            continue;
+        const double dd = std::abs(m_s[k] - uw);
+        if (dd < best) {
+            best = dd;
+            add = k;
+        }
+    }
+    // Every point near this span is already a feature point and the spline still leaves the
+    // tolerance: split the range at the span's own feature point.
+    if (add == 0)
+        splitAt = features[std::min(j + 1, m - 1)];
+    return add;
+}
+
 void RunFitter::fitRange(std::size_t a, std::size_t b, std::vector<Range>& work)
 {
     if (b == a + 1 || chordFits(a, b)) {
@@ -260,66 +325,12 @@ void RunFitter::fitRange(std::size_t a, std::size_t b, std::vector<Range>& work)
         }
         QuadraticBSpline spline = interpolateQuadratic(fp, fs);
         const std::vector<QuadraticBezier> spans = spline.toBezier();
-        const std::size_t m = features.size() - 1; // spans: m − 1; span j holds feature j + 1
         std::vector<std::size_t> additions;
         std::size_t splitAt = 0;
         double worstSeen = 0.0;
-        // Span j covers spline parameters [s_j, s_{j+1}] ⊂ [t_j, t_{j+2}] (midpoint knots), so
-        // its original polyline lies between features j and j + 2.
-        for (std::size_t j = 0; j < spans.size(); ++j) {
-            const std::size_t fa = features[j];
-            const std::size_t fb = features[std::min(j + 2, m)];
-            const double u0 = spline.knots[j + 2], u1 = spline.knots[j + 3];
-            // (a) original points whose parameter falls in this span, against spans j−1..j+1.
-            double dPoint = 0.0;
-            std::size_t worstPoint = 0;
-            for (std::size_t k = fa; k <= fb; ++k) {
-                if (m_s[k] < u0 || m_s[k] > u1 || isFeature[k - a])
-                    continue;
-                double d = spans[j].distanceTo(m_p[k]);
-                if (j > 0)
-                    d = std::min(d, spans[j - 1].distanceTo(m_p[k]));
-                if (j + 1 < spans.size())
-                    d = std::min(d, spans[j + 1].distanceTo(m_p[k]));
-                if (d > dPoint) {
-                    dPoint = d;
-                    worstPoint = k;
-                }
-            }
-            // (b) the span against the polyline between features j and j+2, one segment of
-            // margin on each side.
-            const std::size_t seg0 = fa > a ? fa - 1 : a;
-            const std::size_t seg1 = std::min(fb + 1, b);
-            const SpanCheck sc = checkSpanAgainstPolyline(spans[j], m_p, seg0, seg1, m_tol);
-            worstSeen = std::max({worstSeen, dPoint, sc.measured});
-            if (dPoint <= m_tol && sc.ok)
-                continue;
-            std::size_t add = 0;
-            if (dPoint > m_tol) {
-                add = worstPoint;
-            } else {
-                // The span bulges between points: add the free point nearest in parameter to
-                // the worst sample.
-                const double uw = u0 + sc.uWorst * (u1 - u0);
-                double best = std::numeric_limits<double>::infinity();
-                for (std::size_t k = fa + 1; k < fb; ++k) {
-                    if (isFeature[k - a])
-                        continue;
-                    const double dd = std::abs(m_s[k] - uw);
-                    if (dd < best) {
-                        best = dd;
-                        add = k;
-                    }
-                }
-            }
-            if (add == 0) {
-                // Every point near this span is already a feature point and the spline still
-                // leaves the tolerance: split the range at the span's own feature point.
-                splitAt = features[std::min(j + 1, m - 1)];
-                break;
-            }
-            additions.push_back(add);
-        }
+        for (std::size_t j = 0; j < spans.size() && splitAt == 0; ++j)
+            if (const std::size_t add = paperSpanAddition(spline, spans, j, features, a, b, isFeature, worstSeen, splitAt))
+                additions.push_back(add);
         if (splitAt != 0 && splitAt > a && splitAt < b) {
             ++m_path.stats.guaranteeBreaks;
             m_path.breakingPoints.push_back(m_p[splitAt]);
@@ -717,6 +728,81 @@ void fitRun(const std::vector<Vec3>& pts, double feed, const FitOptions& options
     }
 }
 
+// A motion that is not fitted, as its own segment: a spline read from the program, an arc, a
+// rapid, a G1 that carries other words. A G1 or rapid of no length adds nothing.
+void addUnfitted(const gcode::Program& program, std::size_t i, FittedPath& path)
+{
+    using gcode::MotionType;
+    const gcode::Motion& m = program.motions[i];
+    const Vec3& start = program.motionStart(i);
+    const bool arc = m.type == MotionType::ArcCW || m.type == MotionType::ArcCCW;
+    const bool spline = m.type == MotionType::Quadratic || m.type == MotionType::Nurbs;
+    if (!spline && !arc && !((m.end - start).norm() > util::kSamePointMm))
+        return;
+    PathSegment seg;
+    seg.start = start;
+    seg.end = m.end;
+    seg.feed = m.feed;
+    seg.firstMotion = seg.lastMotion = static_cast<std::uint32_t>(i);
+    seg.firstLine = seg.lastLine = program.motionLine(i);
+    if (spline) {
+        // A spline read back from a spline program: carried over as it is.
+        seg.type = SegmentType::BSpline;
+        seg.spline = static_cast<std::int32_t>(path.splines.size());
+        path.splines.push_back(program.splines[static_cast<std::size_t>(m.arc)]);
+        path.splineInfo.push_back({0});
+    } else if (arc) {
+        seg.type = SegmentType::Arc;
+        seg.arc = static_cast<std::int32_t>(path.arcs.size());
+        path.arcs.push_back(program.arcs[static_cast<std::size_t>(m.arc)]);
+        seg.clockwise = m.type == MotionType::ArcCW;
+    } else {
+        seg.rapid = m.type == MotionType::Rapid;
+        if (m.type == MotionType::Linear) {
+            ++path.stats.unfittedG01;
+            ++path.stats.lines;
+            ++path.stats.douglasPeuckerSegments;
+        }
+    }
+    path.segments.push_back(seg);
+}
+
+// The segments of a fitted run of motions i … j: its points `pts` (ptMotion: the motion
+// ending at each) became `elems`, some of them arcs.
+void addRunSegments(const gcode::Program& program, std::size_t i, std::size_t j, const std::vector<Vec3>& pts,
+                    const std::vector<std::uint32_t>& ptMotion, const std::vector<RunElement>& elems,
+                    const std::vector<std::optional<ChainArc>>& arcOf, FittedPath& path)
+{
+    const double feed = program.motions[i].feed;
+    for (std::size_t e = 0; e < elems.size(); ++e) {
+        const RunElement& el = elems[e];
+        PathSegment seg;
+        seg.type = el.spline ? SegmentType::BSpline : SegmentType::Line;
+        seg.spline = el.splineIndex;
+        if (arcOf[e] && !arcOf[e]->line) {
+            seg.type = SegmentType::Arc;
+            seg.clockwise = arcOf[e]->clockwise;
+            seg.arc = static_cast<std::int32_t>(path.arcs.size());
+            gcode::ArcData ad;
+            ad.center = arcOf[e]->center;
+            ad.plane = gcode::Plane::XY;
+            path.arcs.push_back(ad);
+        }
+        seg.start = pts[el.first];
+        seg.end = pts[el.last];
+        seg.feed = feed;
+        // Motions: from the one after the element's first point (the run's first for the first
+        // element) to the one ending at its last point (the run's last for the last element, so
+        // trailing zero-length moves are covered too).
+        seg.firstMotion = e == 0 ? static_cast<std::uint32_t>(i) : ptMotion[el.first] + 1;
+        seg.lastMotion = e + 1 == elems.size() ? static_cast<std::uint32_t>(j) : ptMotion[el.last];
+        seg.firstLine = program.motionLine(seg.firstMotion);
+        seg.lastLine = program.motionLine(seg.lastMotion);
+        seg.run = static_cast<std::int32_t>(path.stats.runs - 1);
+        path.segments.push_back(seg);
+    }
+}
+
 } // namespace
 
 util::Expected<FittedPath> fitProgram(const gcode::Program& program, const FitOptions& options,
@@ -734,7 +820,6 @@ util::Expected<FittedPath> fitProgram(const gcode::Program& program, const FitOp
     util::ProgressThrottle throttle(progress, "fit");
     LivePublisher publish(liveStats);
 
-    auto lineOf = [&](std::size_t mi) { return program.motionLine(mi); };
     auto fittable = [&](std::size_t mi) {
         const gcode::Motion& m = motions[mi];
         return m.type == MotionType::Linear &&
@@ -766,51 +851,13 @@ util::Expected<FittedPath> fitProgram(const gcode::Program& program, const FitOp
             publish(path.stats);
             nextLive = i + std::max<std::size_t>(1, nm / 100);
         }
-        const gcode::Motion& m = motions[i];
-        const Vec3& start = program.motionStart(i);
         if (!fittable(i)) {
-            const bool moves = (m.end - start).norm() > util::kSamePointMm;
-            if (m.type == MotionType::Quadratic || m.type == MotionType::Nurbs) {
-                // A spline read back from a spline program: carried over as it is.
-                PathSegment seg;
-                seg.type = SegmentType::BSpline;
-                seg.start = start;
-                seg.end = m.end;
-                seg.feed = m.feed;
-                seg.firstMotion = seg.lastMotion = static_cast<std::uint32_t>(i);
-                seg.firstLine = seg.lastLine = lineOf(i);
-                seg.spline = static_cast<std::int32_t>(path.splines.size());
-                path.splines.push_back(program.splines[static_cast<std::size_t>(m.arc)]);
-                path.splineInfo.push_back({0});
-                path.segments.push_back(seg);
-                ++i;
-                continue;
-            }
-            if (moves || m.type == MotionType::ArcCW || m.type == MotionType::ArcCCW) {
-                PathSegment seg;
-                seg.start = start;
-                seg.end = m.end;
-                seg.feed = m.feed;
-                seg.firstMotion = seg.lastMotion = static_cast<std::uint32_t>(i);
-                seg.firstLine = seg.lastLine = lineOf(i);
-                if (m.type == MotionType::ArcCW || m.type == MotionType::ArcCCW) {
-                    seg.type = SegmentType::Arc;
-                    seg.arc = static_cast<std::int32_t>(path.arcs.size());
-                    path.arcs.push_back(program.arcs[static_cast<std::size_t>(m.arc)]);
-                    seg.clockwise = m.type == MotionType::ArcCW;
-                } else {
-                    seg.rapid = m.type == MotionType::Rapid;
-                    if (m.type == MotionType::Linear) {
-                        ++path.stats.unfittedG01;
-                        ++path.stats.lines;
-                        ++path.stats.douglasPeuckerSegments;
-                    }
-                }
-                path.segments.push_back(seg);
-            }
+            addUnfitted(program, i, path);
             ++i;
             continue;
         }
+        const gcode::Motion& m = motions[i];
+        const Vec3& start = program.motionStart(i);
         // A G1 run: i … j.
         std::size_t j = i;
         while (j + 1 < nm && fittable(j + 1) && continues(j))
@@ -836,34 +883,7 @@ util::Expected<FittedPath> fitProgram(const gcode::Program& program, const FitOp
             std::vector<RunElement> elems;
             std::vector<std::optional<ChainArc>> arcOf;
             fitRun(pts, m.feed, options, path, &publish, elems, arcOf);
-            for (std::size_t e = 0; e < elems.size(); ++e) {
-                const RunElement& el = elems[e];
-                PathSegment seg;
-                seg.type = el.spline ? SegmentType::BSpline : SegmentType::Line;
-                seg.spline = el.splineIndex;
-                if (arcOf[e] && !arcOf[e]->line) {
-                    seg.type = SegmentType::Arc;
-                    seg.clockwise = arcOf[e]->clockwise;
-                    seg.arc = static_cast<std::int32_t>(path.arcs.size());
-                    gcode::ArcData ad;
-                    ad.center = arcOf[e]->center;
-                    ad.plane = gcode::Plane::XY;
-                    path.arcs.push_back(ad);
-                }
-                seg.start = pts[el.first];
-                seg.end = pts[el.last];
-                seg.feed = m.feed;
-                // Motions: from the one after the element's first point (the run's first for
-                // the first element) to the one ending at its last point (the run's last for
-                // the last element, so trailing zero-length moves are covered too).
-                seg.firstMotion = e == 0 ? static_cast<std::uint32_t>(i) : ptMotion[el.first] + 1;
-                seg.lastMotion = e + 1 == elems.size() ? static_cast<std::uint32_t>(j)
-                                                       : ptMotion[el.last];
-                seg.firstLine = lineOf(seg.firstMotion);
-                seg.lastLine = lineOf(seg.lastMotion);
-                seg.run = static_cast<std::int32_t>(path.stats.runs - 1);
-                path.segments.push_back(seg);
-            }
+            addRunSegments(program, i, j, pts, ptMotion, elems, arcOf, path);
         }
         i = j + 1;
     }

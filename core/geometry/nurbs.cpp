@@ -218,96 +218,80 @@ std::vector<double> uniformClampedKnots(std::size_t controlPoints, int order)
     return out;
 }
 
-QuadraticApproximation toQuadratic(const NurbsCurve& c, double maxErrorMm)
+namespace {
+
+// A non-rational quadratic: the same curve, only its parameter rescaled to mm of path length.
+QuadraticApproximation rescaledQuadratic(const NurbsCurve& c)
 {
     QuadraticApproximation out;
     const std::size_t n = c.controlPoints.size();
-    const std::size_t p = static_cast<std::size_t>(c.order - 1);
     const auto& U = c.knots;
-    const double u0 = U.front();
-
-    if (c.order == 3 && !c.rational()) {
-        // The same curve: only the parameter is rescaled to mm of path length.
-        double length = 0.0;
-        Vec3 prev = c.controlPoints.front();
-        for (std::size_t s = p; s < n; ++s) {
-            if (!(U[s + 1] > U[s]))
-                continue;
-            for (int k = 1; k <= kChecks; ++k) {
-                const double u = U[s] + (U[s + 1] - U[s]) * k / kChecks;
-                const Vec3 q = pointInSpan(c, s, u);
-                length += (q - prev).norm();
-                prev = q;
-            }
-        }
-        const double scale = length > 0.0 ? length / (U.back() - u0) : 1.0;
-        out.spline.controlPoints = c.controlPoints;
-        for (double k : U)
-            out.spline.knots.push_back((k - u0) * scale);
-        out.exact = true;
-        return out;
-    }
-
-    // Positive weights keep the curve in the hull of its control points.
-    Vec3 lo = c.controlPoints.front(), hi = lo;
-    for (const Vec3& q : c.controlPoints) {
-        lo = lo.cwiseMin(q);
-        hi = hi.cwiseMax(q);
-    }
-    maxErrorMm = std::max(maxErrorMm, kRelativeFloor * (hi - lo).norm());
-    const std::size_t maxPieces = kMaxPiecesPerControlPoint * n;
-    std::vector<Piece> pieces;
     double length = 0.0;
-    for (std::size_t s = p; s < n; ++s) {
+    Vec3 prev = c.controlPoints.front();
+    for (std::size_t s = 2; s < n; ++s) {
         if (!(U[s + 1] > U[s]))
             continue;
-        // Halve [a, b] until the pair is within the tolerance; pieces come out in order.
-        struct Todo {
-            double a, b;
-            int depth;
-        };
-        std::vector<Todo> stack{{U[s], U[s + 1], 0}};
-        while (!stack.empty()) {
-            if (pieces.size() >= maxPieces) {
-                out.complete = false;
-                return out;
-            }
-            const Todo t = stack.back();
-            stack.pop_back();
-            const PointAndTangent pa = evalInSpan(c, s, t.a);
-            const PointAndTangent pb = evalInSpan(c, s, t.b);
-            const HermitePair h = hermite(pa, pb, t.b - t.a);
-            double err = 0.0, chord = 0.0;
-            Vec3 prev = h.p0;
-            for (int k = 1; k <= kChecks; ++k) {
-                const double f = static_cast<double>(k) / kChecks;
-                const Vec3 q = h.at(f);
-                if (k < kChecks)
-                    err = std::max(err, (q - pointInSpan(c, s, t.a + (t.b - t.a) * f)).norm());
-                chord += (q - prev).norm();
-                prev = q;
-            }
-            if (err > maxErrorMm && t.depth < kMaxDepth) {
-                const double m = 0.5 * (t.a + t.b);
-                stack.push_back({m, t.b, t.depth + 1});
-                stack.push_back({t.a, m, t.depth + 1});
-                continue;
-            }
-            out.maxError = std::max(out.maxError, err);
-            length += chord;
-            pieces.push_back({t.a, t.b, h, false});
-        }
-        // A knot repeated order − 1 times or more is a corner of the curve (C0 at best).
-        if (s + 1 < n) {
-            std::size_t m = 1;
-            while (s + 1 + m < U.size() && U[s + 1 + m] == U[s + 1])
-                ++m;
-            pieces.back().cornerAfter = m + 1 >= static_cast<std::size_t>(c.order);
+        for (int k = 1; k <= kChecks; ++k) {
+            const double u = U[s] + (U[s + 1] - U[s]) * k / kChecks;
+            const Vec3 q = pointInSpan(c, s, u);
+            length += (q - prev).norm();
+            prev = q;
         }
     }
-    const double scale = length > 0.0 ? length / (U.back() - u0) : 1.0;
+    const double scale = length > 0.0 ? length / (U.back() - U.front()) : 1.0;
+    out.spline.controlPoints = c.controlPoints;
+    for (double k : U)
+        out.spline.knots.push_back((k - U.front()) * scale);
+    out.exact = true;
+    return out;
+}
+
+// Knot span s of the curve as Hermite pairs within maxErrorMm, appended to `pieces` in order:
+// [a, b] is halved until its pair is within. False when that takes more than maxPieces.
+bool spanPieces(const NurbsCurve& c, std::size_t s, double maxErrorMm, std::size_t maxPieces,
+                std::vector<Piece>& pieces, double& length, QuadraticApproximation& out)
+{
+    const auto& U = c.knots;
+    struct Todo {
+        double a, b;
+        int depth;
+    };
+    std::vector<Todo> stack{{U[s], U[s + 1], 0}};
+    while (!stack.empty()) {
+        if (pieces.size() >= maxPieces)
+            return false;
+        const Todo t = stack.back();
+        stack.pop_back();
+        const PointAndTangent pa = evalInSpan(c, s, t.a);
+        const PointAndTangent pb = evalInSpan(c, s, t.b);
+        const HermitePair h = hermite(pa, pb, t.b - t.a);
+        double err = 0.0, chord = 0.0;
+        Vec3 prev = h.p0;
+        for (int k = 1; k <= kChecks; ++k) {
+            const double f = static_cast<double>(k) / kChecks;
+            const Vec3 q = h.at(f);
+            if (k < kChecks)
+                err = std::max(err, (q - pointInSpan(c, s, t.a + (t.b - t.a) * f)).norm());
+            chord += (q - prev).norm();
+            prev = q;
+        }
+        if (err > maxErrorMm && t.depth < kMaxDepth) {
+            const double m = 0.5 * (t.a + t.b);
+            stack.push_back({m, t.b, t.depth + 1});
+            stack.push_back({t.a, m, t.depth + 1});
+            continue;
+        }
+        out.maxError = std::max(out.maxError, err);
+        length += chord;
+        pieces.push_back({t.a, t.b, h, false});
+    }
+    return true;
+}
+
+// The Hermite pairs as one quadratic B-spline, its parameter in mm of path length.
+void splineFromPieces(const std::vector<Piece>& pieces, double u0, double scale, QuadraticBSpline& sp)
+{
     auto knot = [&](double u) { return (u - u0) * scale; };
-    auto& sp = out.spline;
     sp.knots.assign(3, 0.0);
     sp.controlPoints.push_back(pieces.front().h.p0);
     for (std::size_t i = 0; i < pieces.size(); ++i) {
@@ -325,6 +309,45 @@ QuadraticApproximation toQuadratic(const NurbsCurve& c, double maxErrorMm)
         if (multiplicity > 1)
             sp.controlPoints.push_back(pc.h.p4);
     }
+}
+
+} // namespace
+
+QuadraticApproximation toQuadratic(const NurbsCurve& c, double maxErrorMm)
+{
+    if (c.order == 3 && !c.rational())
+        return rescaledQuadratic(c);
+    QuadraticApproximation out;
+    const std::size_t n = c.controlPoints.size();
+    const std::size_t p = static_cast<std::size_t>(c.order - 1);
+    const auto& U = c.knots;
+    // Positive weights keep the curve in the hull of its control points.
+    Vec3 lo = c.controlPoints.front(), hi = lo;
+    for (const Vec3& q : c.controlPoints) {
+        lo = lo.cwiseMin(q);
+        hi = hi.cwiseMax(q);
+    }
+    maxErrorMm = std::max(maxErrorMm, kRelativeFloor * (hi - lo).norm());
+    const std::size_t maxPieces = kMaxPiecesPerControlPoint * n;
+    std::vector<Piece> pieces;
+    double length = 0.0;
+    for (std::size_t s = p; s < n; ++s) {
+        if (!(U[s + 1] > U[s]))
+            continue;
+        if (!spanPieces(c, s, maxErrorMm, maxPieces, pieces, length, out)) {
+            out.complete = false;
+            return out;
+        }
+        // A knot repeated order − 1 times or more is a corner of the curve (C0 at best).
+        if (s + 1 < n) {
+            std::size_t m = 1;
+            while (s + 1 + m < U.size() && U[s + 1 + m] == U[s + 1])
+                ++m;
+            pieces.back().cornerAfter = m + 1 >= static_cast<std::size_t>(c.order);
+        }
+    }
+    const double scale = length > 0.0 ? length / (U.back() - U.front()) : 1.0;
+    splineFromPieces(pieces, U.front(), scale, out.spline);
     return out;
 }
 

@@ -109,23 +109,14 @@ Pass sampleLine(const DropCutter& dc, const Line& line, double floor, const Rast
 
 } // namespace
 
-util::Expected<Toolpath> rasterToolpath(const TriangleMesh& mesh, const RasterOptions& options,
-                                        const util::ProgressSink* progress,
-                                        const util::CancelToken* cancel)
+namespace {
+
+// The lines to sample over bounds b (plus margin) in the pass frame (direction d at the
+// options' angle, step direction w): the passes, then (zig-zag) the links between their ends.
+// `passes` is how many passes there are; false when more than a million.
+bool rasterLines(const Bounds& b, double margin, const RasterOptions& options, std::vector<Line>& lines,
+                 std::size_t& passes)
 {
-    using util::ErrorCode;
-    if (const std::string why = options.validate(); !why.empty())
-        return util::makeError(ErrorCode::InvalidOptions, why);
-    if (mesh.triangles.empty())
-        return util::makeError(ErrorCode::BadInput, "the mesh holds no triangle");
-    const auto t0 = std::chrono::steady_clock::now();
-
-    const Bounds& b = mesh.stats.bounds;
-    const double margin = options.margin >= 0.0 ? options.margin : options.cutter.radius;
-    Toolpath path;
-    path.floorZ = b.min.z();
-    path.safeZ = b.max.z() + (options.safeHeight >= 0.0 ? options.safeHeight : 5.0);
-
     // Pass frame: direction d, step direction w; passes cover the bounds (plus margin) as seen
     // in that frame.
     const double th = options.angleDeg * M_PI / 180.0;
@@ -144,14 +135,11 @@ util::Expected<Toolpath> rasterToolpath(const TriangleMesh& mesh, const RasterOp
     for (double w = w0; w < w1 - 1e-9 * (1.0 + std::abs(w1)); w += options.stepOver)
         offsets.push_back(w);
     offsets.push_back(w1);
-    const std::size_t passes = offsets.size();
+    passes = offsets.size();
     constexpr std::size_t kMaxPasses = 1000000;
     if (passes > kMaxPasses)
-        return util::makeError(ErrorCode::InvalidOptions,
-                               "step-over gives more than 1,000,000 passes over the part");
+        return false;
 
-    // Lines to sample: passes, then (zig-zag) the links between their ends.
-    std::vector<Line> lines;
     for (std::size_t k = 0; k < passes; ++k) {
         const bool reverse = options.pattern == RasterPattern::ZigZag && (k % 2 == 1);
         const double sa = reverse ? s1 : s0, sb = reverse ? s0 : s1;
@@ -162,6 +150,54 @@ util::Expected<Toolpath> rasterToolpath(const TriangleMesh& mesh, const RasterOp
         for (std::size_t k = 0; k + 1 < passes; ++k)
             lines.push_back({lines[k].bx, lines[k].by, lines[k + 1].ax, lines[k + 1].ay});
 
+    return true;
+}
+
+// The sampled lines as the toolpath's passes: zig-zag as one continuous cut (pass, link,
+// pass, ...; the links' ends are the passes' ends), one-way as the passes.
+void joinPasses(std::vector<Pass>& sampled, std::size_t passes, RasterPattern pattern, Toolpath& path)
+{
+    if (pattern == RasterPattern::ZigZag) {
+        // One continuous cut: pass, link, pass, ... (the link's ends are the passes' ends).
+        Pass all;
+        for (std::size_t k = 0; k < passes; ++k) {
+            const Pass& p = sampled[k];
+            all.insert(all.end(), p.begin() + (k == 0 ? 0 : 1), p.end());
+            if (k + 1 < passes) {
+                const Pass& link = sampled[passes + k];
+                all.insert(all.end(), link.begin() + 1, link.end());
+            }
+        }
+        path.passes.push_back(std::move(all));
+    } else {
+        sampled.resize(passes);
+        path.passes = std::move(sampled);
+    }
+}
+
+} // namespace
+
+util::Expected<Toolpath> rasterToolpath(const TriangleMesh& mesh, const RasterOptions& options,
+                                        const util::ProgressSink* progress,
+                                        const util::CancelToken* cancel)
+{
+    using util::ErrorCode;
+    if (const std::string why = options.validate(); !why.empty())
+        return util::makeError(ErrorCode::InvalidOptions, why);
+    if (mesh.triangles.empty())
+        return util::makeError(ErrorCode::BadInput, "the mesh holds no triangle");
+    const auto t0 = std::chrono::steady_clock::now();
+
+    const Bounds& b = mesh.stats.bounds;
+    const double margin = options.margin >= 0.0 ? options.margin : options.cutter.radius;
+    Toolpath path;
+    path.floorZ = b.min.z();
+    path.safeZ = b.max.z() + (options.safeHeight >= 0.0 ? options.safeHeight : 5.0);
+
+    std::vector<Line> lines;
+    std::size_t passes = 0;
+    if (!rasterLines(b, margin, options, lines, passes))
+        return util::makeError(ErrorCode::InvalidOptions, "step-over gives more than 1,000,000 passes over the part");
     const DropCutter dc(mesh, options.cutter);
     std::vector<Pass> sampled(lines.size());
     std::atomic<std::size_t> next{0}, done{0}, queries{0};
@@ -193,22 +229,7 @@ util::Expected<Toolpath> rasterToolpath(const TriangleMesh& mesh, const RasterOp
     if (stop.load() || (cancel != nullptr && cancel->cancelled()))
         return util::makeError(ErrorCode::Cancelled, "cancelled");
 
-    if (options.pattern == RasterPattern::ZigZag) {
-        // One continuous cut: pass, link, pass, ... (the link's ends are the passes' ends).
-        Pass all;
-        for (std::size_t k = 0; k < passes; ++k) {
-            const Pass& p = sampled[k];
-            all.insert(all.end(), p.begin() + (k == 0 ? 0 : 1), p.end());
-            if (k + 1 < passes) {
-                const Pass& link = sampled[passes + k];
-                all.insert(all.end(), link.begin() + 1, link.end());
-            }
-        }
-        path.passes.push_back(std::move(all));
-    } else {
-        sampled.resize(passes);
-        path.passes = std::move(sampled);
-    }
+    joinPasses(sampled, passes, options.pattern, path);
     path.rasterPasses = passes;
     for (const Pass& p : path.passes)
         path.points += p.size();

@@ -299,6 +299,97 @@ double nextEvent(const PathPiece& p, const Curve& c, double u, double dir, doubl
     return uEnd;
 }
 
+/// The extremal curves that may continue the integration at u (x = u̇² there), for
+/// integrate(). At a zero of some P_K' (a switching point of §4.1) on K's own bound
+/// x = A_K/|P_K''|, the extremal curve is K's with ḣ_K = 0 there: n = −2sA_K K(u). Elsewhere the
+/// axis is stepped off by a negligible amount (u moves), where its curve is well conditioned.
+std::vector<Curve> continuations(const PathPiece& p, double& u, double x, double dir, double uEnd, const Vec3& A,
+                                 const Curve* singularBefore)
+{
+    std::vector<Curve> cands;
+    Vec3 e1, e2;
+    p.derivatives(u, e1, e2);
+    for (int i = 0; i < 3; ++i) {
+        if (!(std::abs(e1[i]) <= kSingular * e1.norm() && e2[i] != 0.0))
+            continue;
+        const double xk = A[i] / std::abs(e2[i]);
+        if (std::abs(x - xk) <= 1e-6 * xk) {
+            Curve sc;
+            sc.axis = i;
+            sc.sign = e2[i] > 0 ? 1.0 : -1.0;
+            sc.accel = A[i];
+            sc.uRef = u;
+            sc.h2Ref = 0.0;
+            sc.singular = true;
+            cands.push_back(sc);
+        } else {
+            const double nudged = u + dir * kNudge;
+            if (dir > 0 ? nudged < uEnd : nudged > uEnd)
+                u = nudged;
+        }
+    }
+    for (const Curve& c2 : candidateAxes(p, u, x, dir, uEnd, A)) {
+        // Continuing on the same singular curve after an event: keep it exact.
+        if (singularBefore && c2.axis == singularBefore->axis && c2.sign == singularBefore->sign)
+            cands.push_back(*singularBefore);
+        else
+            cands.push_back(c2);
+    }
+    return cands;
+}
+
+/// The first candidate whose curve stays within every axis bound just ahead of u, and where
+/// its arc ends: at its next event, or where a sampled check finds it leaving the bounds (a
+/// bound that was tight at the start and tightens further has no root to find). False when
+/// none continues. `last`: the final transition allowed, which runs to uEnd.
+bool chooseContinuation(const PathPiece& p, const std::vector<Curve>& cands, double u, double dir, double uEnd,
+                        const Vec3& A, bool last, Curve& c, double& e)
+{
+    e = uEnd;
+    bool found = false;
+    for (const Curve& cand : cands) {
+        double ev = last ? uEnd : nextEvent(p, cand, u, dir, uEnd, A);
+        constexpr int kChecks = 8;
+        double prev = u;
+        bool immediate = false;
+        for (int k = 1; k <= kChecks; ++k) {
+            const double v = u + (ev - u) * k / kChecks;
+            if (violation(p, cand, v, A) > kVlcSlack * 10) {
+                double lo = prev, hi = v;
+                for (int b2 = 0; b2 < 45; ++b2) {
+                    const double mid = 0.5 * (lo + hi);
+                    if (violation(p, cand, mid, A) > kVlcSlack * 10)
+                        hi = mid;
+                    else
+                        lo = mid;
+                }
+                if (std::abs(lo - u) <= kParamEps * 10)
+                    immediate = true;
+                ev = lo;
+                break;
+            }
+            prev = v;
+        }
+        if (immediate)
+            continue;
+        // At a tie between axes (a transition) rounding can rank the axis being left first;
+        // its curve then meets the other axis's bound at once and the integration would
+        // crawl. The curve that goes further is the one that stays within every bound.
+        if (std::abs(ev - u) <= kTinyProgress && !found) {
+            c = cand;
+            e = ev;
+            found = true;
+            continue;
+        }
+        if (found && std::abs(ev - u) <= std::abs(e - u))
+            continue;
+        c = cand;
+        e = ev;
+        return true;
+    }
+    return found;
+}
+
 /// Integrates the extremal curve (maximum acceleration forward, maximum deceleration backward)
 /// over [ua, ub] from x at the start (forward: ua; backward: ub). The curves are appended in
 /// increasing u. Returns the parameter where the curve first leaves the admissible region
@@ -328,87 +419,12 @@ double integrate(const PathPiece& p, double ua, double ub, double x, double dir,
             reached = u;
             break;
         }
-        // The first candidate whose curve stays within every axis bound just ahead; then
-        // the arc ends at its next event, or where a sampled check finds it leaving the bounds
-        // (a bound that was tight at the start and tightens further has no root to find).
-        // At a zero of some P_K' (a switching point of §4.1) on K's own bound x = A_K/|P_K''|,
-        // the extremal curve is K's with ḣ_K = 0 there: n = −2sA_K K(u). Elsewhere the axis
-        // is stepped off by a negligible amount, where its curve is well conditioned.
-        std::vector<Curve> cands;
-        {
-            Vec3 e1, e2;
-            p.derivatives(u, e1, e2);
-            for (int i = 0; i < 3; ++i) {
-                if (!(std::abs(e1[i]) <= kSingular * e1.norm() && e2[i] != 0.0))
-                    continue;
-                const double xk = A[i] / std::abs(e2[i]);
-                if (std::abs(x - xk) <= 1e-6 * xk) {
-                    Curve sc;
-                    sc.axis = i;
-                    sc.sign = e2[i] > 0 ? 1.0 : -1.0;
-                    sc.accel = A[i];
-                    sc.uRef = u;
-                    sc.h2Ref = 0.0;
-                    sc.singular = true;
-                    cands.push_back(sc);
-                } else {
-                    const double nudged = u + dir * kNudge;
-                    if (dir > 0 ? nudged < uEnd : nudged > uEnd)
-                        u = nudged;
-                }
-            }
-        }
-        for (const Curve& c2 : candidateAxes(p, u, x, dir, uEnd, A)) {
-            // Continuing on the same singular curve after an event: keep it exact.
-            if (havePrev && prev.singular && c2.axis == prev.axis && c2.sign == prev.sign)
-                cands.push_back(prev);
-            else
-                cands.push_back(c2);
-        }
+        // The extremal curves that may continue here, and the first that stays in the bounds.
+        const std::vector<Curve> cands =
+            continuations(p, u, x, dir, uEnd, A, havePrev && prev.singular ? &prev : nullptr);
         Curve c;
         double e = uEnd;
-        bool found = false;
-        for (const Curve& cand : cands) {
-            double ev = it == kMaxTransitions ? uEnd : nextEvent(p, cand, u, dir, uEnd, A);
-            constexpr int kChecks = 8;
-            double prev = u;
-            bool immediate = false;
-            for (int k = 1; k <= kChecks; ++k) {
-                const double v = u + (ev - u) * k / kChecks;
-                if (violation(p, cand, v, A) > kVlcSlack * 10) {
-                    double lo = prev, hi = v;
-                    for (int b2 = 0; b2 < 45; ++b2) {
-                        const double mid = 0.5 * (lo + hi);
-                        if (violation(p, cand, mid, A) > kVlcSlack * 10)
-                            hi = mid;
-                        else
-                            lo = mid;
-                    }
-                    if (std::abs(lo - u) <= kParamEps * 10)
-                        immediate = true;
-                    ev = lo;
-                    break;
-                }
-                prev = v;
-            }
-            if (immediate)
-                continue;
-            // At a tie between axes (a transition) rounding can rank the axis being left first;
-            // its curve then meets the other axis's bound at once and the integration would
-            // crawl. The curve that goes further is the one that stays within every bound.
-            if (std::abs(ev - u) <= kTinyProgress && !found) {
-                c = cand;
-                e = ev;
-                found = true;
-                continue;
-            }
-            if (found && std::abs(ev - u) <= std::abs(e - u))
-                continue;
-            c = cand;
-            e = ev;
-            found = true;
-            break;
-        }
+        const bool found = chooseContinuation(p, cands, u, dir, uEnd, A, it == kMaxTransitions, c, e);
         if (!found) {
             exceeded = true; // no extremal curve continues: above the VLC (Remark 4.1)
             reached = u;
@@ -818,208 +834,261 @@ namespace {
 // Returns false when a stretch following the cap was found not followable; `extra` then holds
 // the nodes to add (piece, parameter) before planning the chain again.
 using ExtraNodes = std::vector<std::pair<std::uint32_t, double>>;
-bool planChainOnce(const std::vector<PathPiece>& pieces, std::size_t first, std::size_t last,
-                   const SpeedBounds& bounds, std::deque<ProfileArc>& arcs, double& clock,
-                   ExtraNodes& extra, double v0sq = 0.0, double vesq = 0.0)
-{
-    const Vec3& A = bounds.acceleration;
-    bool followable = true;
-    StepList steps;
-    std::sort(extra.begin(), extra.end());
-    std::size_t next = 0; // into extra
-    // Pieces where only the feed can bind (feedOnly()): no switching point of the VLC can be
-    // reached there, so they need no nodes inside.
-    std::vector<char> feedOnlyPiece(last - first);
-    for (std::size_t pi = first; pi < last; ++pi) {
-        const bool simple = feedOnly(pieces[pi], bounds);
-        feedOnlyPiece[pi - first] = simple;
-        std::vector<double> nodes = simple ? std::vector<double>{0.0, 1.0} : pieceNodes(pieces[pi], bounds);
-        if (next < extra.size() && extra[next].first == pi) {
-            for (; next < extra.size() && extra[next].first == pi; ++next)
-                nodes.push_back(extra[next].second);
-            std::sort(nodes.begin(), nodes.end());
-            nodes.erase(std::unique(nodes.begin(), nodes.end(),
-                                    [](double a, double b) { return std::abs(a - b) < 1e-12; }),
-                        nodes.end());
-        }
-        for (std::size_t k = 0; k + 1 < nodes.size(); ++k)
-            steps.add(static_cast<std::uint32_t>(pi), nodes[k + 1]);
+class ChainPlan {
+public:
+    ChainPlan(const std::vector<PathPiece>& pieces, std::size_t first, std::size_t last, const SpeedBounds& bounds,
+              std::deque<ProfileArc>& arcs, double& clock, ExtraNodes& extra, double v0sq, double vesq)
+        : m_pieces(pieces), m_first(first), m_last(last), m_bounds(bounds), m_arcs(arcs), m_clock(clock),
+          m_extra(extra), m_v0sq(v0sq), m_vesq(vesq)
+    {
     }
-    const std::size_t ns = steps.size();
+
+    bool run()
+    {
+        makeSteps();
+        backwardPass();
+        // Steps 3-5: the planned curve is the lower envelope of the forward curves, the
+        // backward curves and the cap. With a node at every switching point, the backward curve
+        // from a node on the VLC is what the repair of step 5 computes; the envelope is taken
+        // per step. Forward pass (step 2: maximum acceleration from v0 = 0, clipped at nodes)
+        // together with the envelope, step by step.
+        double v2 = kInf; // clipped to v0² at the first node
+        for (std::size_t k = 0; k < m_steps.size(); ++k)
+            v2 = forwardStep(k, std::min(v2, capV2(k)));
+        return m_followable;
+    }
+
+private:
+    // The steps: each piece's nodes (none inside where only the feed can bind), with the extra
+    // nodes of an earlier attempt.
+    void makeSteps()
+    {
+        std::sort(m_extra.begin(), m_extra.end());
+        std::size_t next = 0; // into extra
+        m_feedOnly.assign(m_last - m_first, 0);
+        for (std::size_t pi = m_first; pi < m_last; ++pi) {
+            const bool simple = feedOnly(m_pieces[pi], m_bounds);
+            m_feedOnly[pi - m_first] = simple;
+            std::vector<double> nodes = simple ? std::vector<double>{0.0, 1.0} : pieceNodes(m_pieces[pi], m_bounds);
+            if (next < m_extra.size() && m_extra[next].first == pi) {
+                for (; next < m_extra.size() && m_extra[next].first == pi; ++next)
+                    nodes.push_back(m_extra[next].second);
+                std::sort(nodes.begin(), nodes.end());
+                nodes.erase(std::unique(nodes.begin(), nodes.end(),
+                                        [](double a, double b) { return std::abs(a - b) < 1e-12; }),
+                            nodes.end());
+            }
+            for (std::size_t k = 0; k + 1 < nodes.size(); ++k)
+                m_steps.add(static_cast<std::uint32_t>(pi), nodes[k + 1]);
+        }
+    }
+
     // v² caps at the step boundaries: both sides of a piece boundary (a knot) count; v0² at the
     // start and ve² at the end (at rest for a whole chain).
-    auto capV2 = [&](std::size_t k) {
+    double capV2(std::size_t k) const
+    {
         if (k == 0)
-            return v0sq;
-        if (k == ns)
-            return vesq;
-        const Step a = steps[k - 1], b = steps[k];
-        const PathPiece& pa = pieces[a.piece];
-        const PathPiece& pb = pieces[b.piece];
-        return std::min(capX(pa, a.ub, bounds) * std::pow(sigmaAt(pa, a.ub), 2),
-                        capX(pb, b.ua, bounds) * std::pow(sigmaAt(pb, b.ua), 2));
-    };
+            return m_v0sq;
+        if (k == m_steps.size())
+            return m_vesq;
+        const Step a = m_steps[k - 1], b = m_steps[k];
+        const PathPiece& pa = m_pieces[a.piece];
+        const PathPiece& pb = m_pieces[b.piece];
+        return std::min(capX(pa, a.ub, m_bounds) * std::pow(sigmaAt(pa, a.ub), 2),
+                        capX(pb, b.ua, m_bounds) * std::pow(sigmaAt(pb, b.ua), 2));
+    }
+
+    // On a feed-only piece a state at the feed stays at or above it in both directions (the
+    // feed is followable there: the extremal curves cannot cross it from above): a step entered
+    // at the feed from both sides is travelled at the feed, and its passes need no integration.
+    static bool atFeed(const PathPiece& p, double v2sq) { return v2sq >= p.feedCap * p.feedCap * (1.0 - 1e-12); }
+    bool feedOnlyStep(const Step& s) const { return m_feedOnly[s.piece - m_first] != 0; }
 
     // Backward pass (Algorithm 3): maximum deceleration from ve = 0, clipped at nodes; kept is
     // where each step's backward curves start.
-    std::vector<double> bwdStart(ns);
-    std::vector<Curve> bwd, fwd;
-    double v2 = kInf; // clipped to ve² at the last node
-    // On a feed-only piece a state at the feed stays at or above it in both directions (the feed
-    // is followable there: the extremal curves cannot cross it from above): a step entered at
-    // the feed from both sides is travelled at the feed, and its passes need no integration.
-    auto atFeed = [&](const PathPiece& p, double v2sq) { return v2sq >= p.feedCap * p.feedCap * (1.0 - 1e-12); };
-    for (std::size_t k = ns; k-- > 0;) {
-        const Step s = steps[k];
-        const PathPiece& p = pieces[s.piece];
-        v2 = std::min(v2, capV2(k + 1));
-        bwdStart[k] = v2;
-        if (feedOnlyPiece[s.piece - first] && atFeed(p, v2)) {
-            v2 = kInf; // at or above the feed at the step's start: clipped there to the cap
-            continue;
+    void backwardPass()
+    {
+        const std::size_t ns = m_steps.size();
+        m_bwdStart.assign(ns, 0.0);
+        double v2 = kInf; // clipped to ve² at the last node
+        for (std::size_t k = ns; k-- > 0;) {
+            const Step s = m_steps[k];
+            const PathPiece& p = m_pieces[s.piece];
+            v2 = std::min(v2, capV2(k + 1));
+            m_bwdStart[k] = v2;
+            if (feedOnlyStep(s) && atFeed(p, v2)) {
+                v2 = kInf; // at or above the feed at the step's start: clipped there to the cap
+                continue;
+            }
+            double xFar = 0.0;
+            m_bwd.clear();
+            integrate(p, s.ua, s.ub, v2 / std::pow(sigmaAt(p, s.ub), 2), -1.0, m_bounds.acceleration, m_bwd, xFar);
+            v2 = std::isfinite(xFar) ? xFar * std::pow(sigmaAt(p, s.ua), 2) : kInf;
         }
-        double xFar = 0.0;
-        bwd.clear();
-        integrate(p, s.ua, s.ub, v2 / std::pow(sigmaAt(p, s.ub), 2), -1.0, A, bwd, xFar);
-        v2 = std::isfinite(xFar) ? xFar * std::pow(sigmaAt(p, s.ua), 2) : kInf;
     }
 
-    // Steps 3-5: the planned curve is the lower envelope of the forward curves, the backward
-    // curves and the cap. With a node at every switching point, the backward curve from a
-    // node on the VLC is what the repair of step 5 computes; the envelope is taken per step.
-    // Forward pass (step 2: maximum acceleration from v0 = 0, clipped at nodes) together with
-    // the envelope, step by step.
-    v2 = kInf; // clipped to v0² at the first node
-    for (std::size_t k = 0; k < ns; ++k) {
-        const Step s = steps[k];
-        const PathPiece& p = pieces[s.piece];
-        v2 = std::min(v2, capV2(k));
-        if (feedOnlyPiece[s.piece - first] && atFeed(p, v2) && atFeed(p, bwdStart[k])) {
-            ProfileArc arc;
-            arc.piece = s.piece;
-            arc.u0 = s.ua;
-            arc.u1 = s.ub;
-            arc.axis = -1;
-            arc.t0 = clock;
-            clock += feedTime(p, s.ua, s.ub);
-            arcs.push_back(arc);
-            v2 = kInf;
-            continue;
+    // Step k from v² = v2 at its start: its forward and backward curves, their envelope with
+    // the cap as profile arcs. Returns v² at its end on the forward curve.
+    double forwardStep(std::size_t k, double v2)
+    {
+        const Step s = m_steps[k];
+        const PathPiece& p = m_pieces[s.piece];
+        if (feedOnlyStep(s) && atFeed(p, v2) && atFeed(p, m_bwdStart[k])) {
+            pushCapArc(s.piece, s.ua, s.ub, feedTime(p, s.ua, s.ub));
+            return kInf;
         }
         double xFar = 0.0;
-        fwd.clear();
-        const double fwdReach = integrate(p, s.ua, s.ub, v2 / std::pow(sigmaAt(p, s.ua), 2), 1.0, A, fwd, xFar);
-        v2 = std::isfinite(xFar) ? xFar * std::pow(sigmaAt(p, s.ub), 2) : kInf;
-        bwd.clear();
-        const double bwdReach = integrate(p, s.ua, s.ub, bwdStart[k] / std::pow(sigmaAt(p, s.ub), 2), -1.0, A, bwd, xFar);
-        auto which = [&](double u, double& x) {
-            const double f = curvesX(p, fwd, u, s.ua, fwdReach);
-            const double b = curvesX(p, bwd, u, bwdReach, s.ub);
-            const double c = capX(p, u, bounds);
-            if (f <= b && f <= c) {
-                x = f;
-                return 0;
-            }
-            if (b <= c) {
-                x = b;
-                return 1;
-            }
-            x = c;
-            return 2;
-        };
-        // Sample, then bisect every change of the minimum.
+        m_fwd.clear();
+        const Vec3& A = m_bounds.acceleration;
+        m_fwdReach = integrate(p, s.ua, s.ub, v2 / std::pow(sigmaAt(p, s.ua), 2), 1.0, A, m_fwd, xFar);
+        const double next = std::isfinite(xFar) ? xFar * std::pow(sigmaAt(p, s.ub), 2) : kInf;
+        m_bwd.clear();
+        m_bwdReach = integrate(p, s.ua, s.ub, m_bwdStart[k] / std::pow(sigmaAt(p, s.ub), 2), -1.0, A, m_bwd, xFar);
+        const std::vector<std::pair<double, int>> runs = envelope(s);
+        for (std::size_t r = 0; r < runs.size(); ++r) {
+            const double ra = runs[r].first;
+            const double rb = r + 1 < runs.size() ? runs[r + 1].first : s.ub;
+            if (rb - ra <= kParamEps)
+                continue;
+            if (runs[r].second == 2)
+                followCap(s.piece, ra, rb);
+            else
+                pushCurveArcs(s.piece, runs[r].second == 0 ? m_fwd : m_bwd, ra, rb);
+        }
+        return next;
+    }
+
+    // Which of the forward curves (0), the backward curves (1) and the cap (2) is lowest at u.
+    int lowest(const PathPiece& p, const Step& s, double u) const
+    {
+        const double f = curvesX(p, m_fwd, u, s.ua, m_fwdReach);
+        const double b = curvesX(p, m_bwd, u, m_bwdReach, s.ub);
+        const double c = capX(p, u, m_bounds);
+        if (f <= b && f <= c)
+            return 0;
+        return b <= c ? 1 : 2;
+    }
+
+    // The lower envelope on a step as runs (start u, source): sampled, then every change of
+    // the minimum bisected.
+    std::vector<std::pair<double, int>> envelope(const Step& s) const
+    {
+        const PathPiece& p = m_pieces[s.piece];
         constexpr int kSamples = 16;
-        std::vector<std::pair<double, int>> runs; // (start u, source)
-        double xs = 0.0;
-        int prevSrc = which(s.ua, xs);
+        std::vector<std::pair<double, int>> runs;
+        int prevSrc = lowest(p, s, s.ua);
         runs.push_back({s.ua, prevSrc});
         double prevU = s.ua;
         for (int k = 1; k <= kSamples; ++k) {
             const double u = s.ua + (s.ub - s.ua) * k / kSamples;
             // Several changes may lie between two samples: find them one after the other, each
             // new source read just past its boundary.
-            for (int guard = 0; guard < 8 && which(u, xs) != prevSrc; ++guard) {
+            for (int guard = 0; guard < 8 && lowest(p, s, u) != prevSrc; ++guard) {
                 double lo = prevU, hi = u;
                 for (int it = 0; it < 36; ++it) { // 2^-36 of a step
                     const double mid = 0.5 * (lo + hi);
-                    if (which(mid, xs) == prevSrc)
+                    if (lowest(p, s, mid) == prevSrc)
                         lo = mid;
                     else
                         hi = mid;
                 }
-                prevSrc = which(hi, xs);
+                prevSrc = lowest(p, s, hi);
                 runs.push_back({hi, prevSrc});
                 prevU = hi;
             }
             prevU = u;
         }
-        for (std::size_t r = 0; r < runs.size(); ++r) {
-            const double ra = runs[r].first;
-            const double rb = r + 1 < runs.size() ? runs[r + 1].first : s.ub;
-            if (rb - ra <= kParamEps)
-                continue;
-            const int src = runs[r].second;
-            if (src == 2) {
-                // Follow the cap exactly (the paper's min(vsd, vlim) of §4.2); its time by
-                // quadrature, the cap being smooth and positive there. Where the cap varies on
-                // a finer scale than the node scan saw (near-cusp spans), a stretch may turn out
-                // not followable: then its boundaries become nodes and the chain is planned
-                // again.
-                constexpr int kFollowChecks = 16;
-                // A stretch traversed in less than this is left as it is: whatever it exceeds
-                // lasts too short to show in any setpoint (and replanning a chain that may be
-                // the whole program for it would double the planning time).
-                constexpr double kNegligibleSeconds = 1e-7;
-                const double stretchTime = capTime(p, bounds, ra, rb);
-                bool prevOk = stretchTime < kNegligibleSeconds || capFollowable(p, ra, bounds);
-                double prevU = ra;
-                for (int q = 1; q <= kFollowChecks && stretchTime >= kNegligibleSeconds; ++q) {
-                    const double uq = ra + (rb - ra) * q / kFollowChecks;
-                    const bool ok = capFollowable(p, uq, bounds);
-                    if (ok != prevOk || !ok) {
-                        followable = false;
-                        double lo = prevU, hi = uq;
-                        for (int it = 0; it < 40 && ok != prevOk; ++it) {
-                            const double mid = 0.5 * (lo + hi);
-                            (capFollowable(p, mid, bounds) == prevOk ? lo : hi) = mid;
-                        }
-                        extra.push_back({s.piece, lo});
-                        extra.push_back({s.piece, hi});
-                    }
-                    prevOk = ok;
-                    prevU = uq;
+        return runs;
+    }
+
+    // Follow the cap exactly on [ra, rb] (the paper's min(vsd, vlim) of §4.2); its time by
+    // quadrature, the cap being smooth and positive there. Where the cap varies on a finer scale
+    // than the node scan saw (near-cusp spans), a stretch may turn out not followable: then its
+    // boundaries become nodes and the chain is planned again.
+    void followCap(std::uint32_t piece, double ra, double rb)
+    {
+        const PathPiece& p = m_pieces[piece];
+        constexpr int kFollowChecks = 16;
+        // A stretch traversed in less than this is left as it is: whatever it exceeds lasts too
+        // short to show in any setpoint (and replanning a chain that may be the whole program
+        // for it would double the planning time).
+        constexpr double kNegligibleSeconds = 1e-7;
+        const double stretchTime = capTime(p, m_bounds, ra, rb);
+        bool prevOk = stretchTime < kNegligibleSeconds || capFollowable(p, ra, m_bounds);
+        double prevU = ra;
+        for (int q = 1; q <= kFollowChecks && stretchTime >= kNegligibleSeconds; ++q) {
+            const double uq = ra + (rb - ra) * q / kFollowChecks;
+            const bool ok = capFollowable(p, uq, m_bounds);
+            if (ok != prevOk || !ok) {
+                m_followable = false;
+                double lo = prevU, hi = uq;
+                for (int it = 0; it < 40 && ok != prevOk; ++it) {
+                    const double mid = 0.5 * (lo + hi);
+                    (capFollowable(p, mid, m_bounds) == prevOk ? lo : hi) = mid;
                 }
-                ProfileArc arc;
-                arc.piece = s.piece;
-                arc.u0 = ra;
-                arc.u1 = rb;
-                arc.axis = -1;
-                arc.t0 = clock;
-                clock += stretchTime;
-                arcs.push_back(arc);
+                m_extra.push_back({piece, lo});
+                m_extra.push_back({piece, hi});
+            }
+            prevOk = ok;
+            prevU = uq;
+        }
+        pushCapArc(piece, ra, rb, stretchTime);
+    }
+
+    void pushCapArc(std::uint32_t piece, double u0, double u1, double seconds)
+    {
+        ProfileArc arc;
+        arc.piece = piece;
+        arc.u0 = u0;
+        arc.u1 = u1;
+        arc.axis = -1;
+        arc.t0 = m_clock;
+        m_clock += seconds;
+        m_arcs.push_back(arc);
+    }
+
+    void pushCurveArcs(std::uint32_t piece, const std::vector<Curve>& curves, double ra, double rb)
+    {
+        const PathPiece& p = m_pieces[piece];
+        for (const Curve& c : curves) {
+            const double a = std::max(ra, c.u0), b = std::min(rb, c.u1);
+            if (b - a <= kParamEps)
                 continue;
-            }
-            const std::vector<Curve>& cs = src == 0 ? fwd : bwd;
-            for (const Curve& c : cs) {
-                const double a = std::max(ra, c.u0), b = std::min(rb, c.u1);
-                if (b - a <= kParamEps)
-                    continue;
-                ProfileArc arc;
-                arc.piece = s.piece;
-                arc.u0 = a;
-                arc.u1 = b;
-                arc.axis = static_cast<std::int8_t>(c.axis);
-                arc.sign = static_cast<std::int8_t>(c.sign > 0.0 ? 1 : -1);
-                arc.uRef = c.uRef;
-                arc.h2Ref = c.h2Ref;
-                arc.singular = c.singular;
-                arc.t0 = clock;
-                clock += curveTime(p, c, a, b);
-                arcs.push_back(arc);
-            }
+            ProfileArc arc;
+            arc.piece = piece;
+            arc.u0 = a;
+            arc.u1 = b;
+            arc.axis = static_cast<std::int8_t>(c.axis);
+            arc.sign = static_cast<std::int8_t>(c.sign > 0.0 ? 1 : -1);
+            arc.uRef = c.uRef;
+            arc.h2Ref = c.h2Ref;
+            arc.singular = c.singular;
+            arc.t0 = m_clock;
+            m_clock += curveTime(p, c, a, b);
+            m_arcs.push_back(arc);
         }
     }
-    return followable;
+
+    const std::vector<PathPiece>& m_pieces;
+    const std::size_t m_first, m_last;
+    const SpeedBounds& m_bounds;
+    std::deque<ProfileArc>& m_arcs;
+    double& m_clock;
+    ExtraNodes& m_extra;
+    const double m_v0sq, m_vesq;
+    bool m_followable = true;
+    StepList m_steps;
+    std::vector<char> m_feedOnly;  // per piece of the chain: only the feed can bind (feedOnly())
+    std::vector<double> m_bwdStart; // per step: v² where its backward curves start
+    std::vector<Curve> m_fwd, m_bwd; // the current step's curves
+    double m_fwdReach = 0.0, m_bwdReach = 0.0;
+};
+
+bool planChainOnce(const std::vector<PathPiece>& pieces, std::size_t first, std::size_t last,
+                   const SpeedBounds& bounds, std::deque<ProfileArc>& arcs, double& clock,
+                   ExtraNodes& extra, double v0sq = 0.0, double vesq = 0.0)
+{
+    return ChainPlan(pieces, first, last, bounds, arcs, clock, extra, v0sq, vesq).run();
 }
 
 // v² of an arc at u.

@@ -49,58 +49,50 @@ bool rangeOfX(const std::vector<Halfplane>& hs, double& lo, double& hi)
 
 } // namespace
 
-util::Expected<ReachabilityProfile> planByReachability(const ReachabilityProblem& p)
-{
-    if (!p.derivatives || !(p.u1 > p.u0) || p.steps < 1)
-        return util::makeError(util::ErrorCode::InvalidOptions, "bad reachability problem");
-    // Grid: uniform between breaks, steps shared in proportion to the intervals' lengths.
-    std::vector<double> cuts{p.u0};
-    for (double b : p.breaks)
-        if (b > cuts.back() && b < p.u1)
-            cuts.push_back(b);
-    cuts.push_back(p.u1);
-    ReachabilityProfile prof;
-    prof.u.push_back(p.u0);
-    for (std::size_t c = 0; c + 1 < cuts.size(); ++c) {
-        const double share = (cuts[c + 1] - cuts[c]) / (p.u1 - p.u0);
-        const std::size_t k = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(share * static_cast<double>(p.steps))));
-        for (std::size_t j = 1; j <= k; ++j)
-            prof.u.push_back(cuts[c] + (cuts[c + 1] - cuts[c]) * static_cast<double>(j) / static_cast<double>(k));
-    }
-    const std::size_t n = prof.u.size() - 1;
-    // Derivatives at each grid point from the right (for the step starting there) and from the
-    // left (for the step ending there).
-    std::vector<Vec3> d1(n + 1), d2(n + 1), d1L(n + 1), d2L(n + 1);
-    std::vector<double> xcap(n + 1);
-    auto eval = [&](double u, int side, Vec3& a, Vec3& b) {
-        if (p.sidedDerivatives)
-            p.sidedDerivatives(u, side, a, b);
-        else
-            p.derivatives(u, a, b);
-    };
-    for (std::size_t i = 0; i <= n; ++i) {
-        eval(prof.u[i], +1, d1[i], d2[i]);
-        eval(prof.u[i], -1, d1L[i], d2L[i]);
-        double cap = std::numeric_limits<double>::infinity();
-        for (const auto* side : {&d1[i], &d1L[i]}) {
-            const double s2 = side->squaredNorm();
-            if (s2 > 0.0)
-                cap = std::min(cap, p.feed * p.feed / s2);
-            for (int a = 0; a < 3; ++a)
-                if ((*side)[a] != 0.0)
-                    cap = std::min(cap, p.velocity[a] * p.velocity[a] / ((*side)[a] * (*side)[a]));
+namespace {
+
+// The problem on its grid: the parameters, the derivatives from either side at each, the
+// velocity caps, and the constraints of each step on (x_i, w).
+class ReachabilityGrid {
+public:
+    explicit ReachabilityGrid(const ReachabilityProblem& p) : m_p(p)
+    {
+        // Uniform between breaks, steps shared in proportion to the intervals' lengths.
+        std::vector<double> cuts{p.u0};
+        for (double b : p.breaks)
+            if (b > cuts.back() && b < p.u1)
+                cuts.push_back(b);
+        cuts.push_back(p.u1);
+        u.push_back(p.u0);
+        for (std::size_t c = 0; c + 1 < cuts.size(); ++c) {
+            const double share = (cuts[c + 1] - cuts[c]) / (p.u1 - p.u0);
+            const std::size_t k =
+                std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(share * static_cast<double>(p.steps))));
+            for (std::size_t j = 1; j <= k; ++j)
+                u.push_back(cuts[c] + (cuts[c + 1] - cuts[c]) * static_cast<double>(j) / static_cast<double>(k));
         }
-        xcap[i] = cap;
+        n = u.size() - 1;
+        // Derivatives at each grid point from the right (for the step starting there) and from
+        // the left (for the step ending there).
+        d1.resize(n + 1);
+        d2.resize(n + 1);
+        d1L.resize(n + 1);
+        d2L.resize(n + 1);
+        xcap.resize(n + 1);
+        for (std::size_t i = 0; i <= n; ++i) {
+            eval(u[i], +1, d1[i], d2[i]);
+            eval(u[i], -1, d1L[i], d2L[i]);
+            xcap[i] = capAt(i);
+        }
     }
-    auto speedToX = [&](double v, std::size_t i) { return v * v / d1[i].squaredNorm(); };
-    const double x0 = speedToX(p.v0, 0), xe = p.ve * p.ve / d1L[n].squaredNorm();
 
     // Constraints of step i on (x_i, w): accelerations at both ends, x within its cap.
-    auto stepConstraints = [&](std::size_t i, std::vector<Halfplane>& hs) {
-        const double du = prof.u[i + 1] - prof.u[i];
+    void stepConstraints(std::size_t i, std::vector<Halfplane>& hs) const
+    {
+        const double du = u[i + 1] - u[i];
         hs.clear();
         for (int a = 0; a < 3; ++a) {
-            const double A = p.acceleration[a];
+            const double A = m_p.acceleration[a];
             // at u_i: d2 x + d1 w
             hs.push_back({d2[i][a], d1[i][a], A});
             hs.push_back({-d2[i][a], -d1[i][a], A});
@@ -111,32 +103,69 @@ util::Expected<ReachabilityProfile> planByReachability(const ReachabilityProblem
         }
         hs.push_back({-1.0, 0.0, 0.0});
         hs.push_back({1.0, 0.0, xcap[i]});
-    };
+    }
 
-    // Backward pass: [lo_i, hi_i] from which the end state is reachable.
-    std::vector<double> lo(n + 1), hi(n + 1);
+    std::vector<double> u;
+    std::size_t n = 0;
+    std::vector<Vec3> d1, d2, d1L, d2L;
+    std::vector<double> xcap;
+
+private:
+    void eval(double at, int side, Vec3& a, Vec3& b) const
+    {
+        if (m_p.sidedDerivatives)
+            m_p.sidedDerivatives(at, side, a, b);
+        else
+            m_p.derivatives(at, a, b);
+    }
+    // x = u̇² allowed at grid point i by the feed and the axis velocities, from either side.
+    double capAt(std::size_t i) const
+    {
+        double cap = std::numeric_limits<double>::infinity();
+        for (const auto* side : {&d1[i], &d1L[i]}) {
+            const double s2 = side->squaredNorm();
+            if (s2 > 0.0)
+                cap = std::min(cap, m_p.feed * m_p.feed / s2);
+            for (int a = 0; a < 3; ++a)
+                if ((*side)[a] != 0.0)
+                    cap = std::min(cap, m_p.velocity[a] * m_p.velocity[a] / ((*side)[a] * (*side)[a]));
+        }
+        return cap;
+    }
+
+    const ReachabilityProblem& m_p;
+};
+
+// Backward pass: [lo_i, hi_i] from which the end state xe is reachable. False when none is.
+bool reachableSets(const ReachabilityGrid& g, double xe, std::vector<double>& lo, std::vector<double>& hi)
+{
+    const std::size_t n = g.n;
+    lo.assign(n + 1, 0.0);
+    hi.assign(n + 1, 0.0);
     lo[n] = hi[n] = xe;
-    if (xe > xcap[n] * (1 + 1e-9))
-        return util::makeError(util::ErrorCode::BadInput, "end speed above the velocity limit");
     std::vector<Halfplane> hs;
     for (std::size_t i = n; i-- > 0;) {
-        stepConstraints(i, hs);
-        const double du = prof.u[i + 1] - prof.u[i];
+        g.stepConstraints(i, hs);
+        const double du = g.u[i + 1] - g.u[i];
         hs.push_back({1.0, 2.0 * du, hi[i + 1]});   // x + 2 w du ≤ hi_{i+1}
         hs.push_back({-1.0, -2.0 * du, -lo[i + 1]}); // x + 2 w du ≥ lo_{i+1}
         if (!rangeOfX(hs, lo[i], hi[i]))
-            return util::makeError(util::ErrorCode::BadInput, "no admissible motion to the end speed");
+            return false;
         lo[i] = std::max(lo[i], 0.0);
     }
-    if (x0 > hi[0] * (1 + 1e-9) + 1e-15 || x0 < lo[0] * (1 - 1e-9) - 1e-15)
-        return util::makeError(util::ErrorCode::BadInput, "start speed not admissible");
+    return true;
+}
 
-    // Forward pass: the greatest w keeping x_{i+1} in [lo, hi] and the step's constraints.
-    std::vector<double> x(n + 1);
+// Forward pass: from x0, the greatest w keeping x_{i+1} in [lo, hi] and the step's constraints.
+std::vector<double> fastestStates(const ReachabilityGrid& g, double x0, const std::vector<double>& lo,
+                                  const std::vector<double>& hi)
+{
+    std::vector<double> x(g.n + 1);
+    std::vector<Halfplane> hs;
     x[0] = std::clamp(x0, lo[0], hi[0]);
-    for (std::size_t i = 0; i < n; ++i) {
-        const double du = prof.u[i + 1] - prof.u[i];
-        stepConstraints(i, hs);
+    for (std::size_t i = 0; i < g.n; ++i) {
+        const double du = g.u[i + 1] - g.u[i];
+        g.stepConstraints(i, hs);
         double wlo = -std::numeric_limits<double>::infinity(), whi = -wlo;
         auto bound = [&](double b, double rhs) { // b w ≤ rhs
             if (b > 0.0)
@@ -151,12 +180,34 @@ util::Expected<ReachabilityProfile> planByReachability(const ReachabilityProblem
         const double w = whi >= wlo ? whi : 0.5 * (wlo + whi); // rounding: stay in the middle
         x[i + 1] = std::clamp(x[i] + 2.0 * w * du, lo[i + 1], hi[i + 1]);
     }
+    return x;
+}
+
+} // namespace
+
+util::Expected<ReachabilityProfile> planByReachability(const ReachabilityProblem& p)
+{
+    if (!p.derivatives || !(p.u1 > p.u0) || p.steps < 1)
+        return util::makeError(util::ErrorCode::InvalidOptions, "bad reachability problem");
+    const ReachabilityGrid g(p);
+    const std::size_t n = g.n;
+    const double x0 = p.v0 * p.v0 / g.d1[0].squaredNorm(), xe = p.ve * p.ve / g.d1L[n].squaredNorm();
+    if (xe > g.xcap[n] * (1 + 1e-9))
+        return util::makeError(util::ErrorCode::BadInput, "end speed above the velocity limit");
+    std::vector<double> lo, hi;
+    if (!reachableSets(g, xe, lo, hi))
+        return util::makeError(util::ErrorCode::BadInput, "no admissible motion to the end speed");
+    if (x0 > hi[0] * (1 + 1e-9) + 1e-15 || x0 < lo[0] * (1 - 1e-9) - 1e-15)
+        return util::makeError(util::ErrorCode::BadInput, "start speed not admissible");
+    const std::vector<double> x = fastestStates(g, x0, lo, hi);
+    ReachabilityProfile prof;
+    prof.u = g.u;
     prof.speed.resize(n + 1);
     for (std::size_t i = 0; i <= n; ++i)
-        prof.speed[i] = std::sqrt(std::max(0.0, x[i])) * (i == n ? d1L[i] : d1[i]).norm();
+        prof.speed[i] = std::sqrt(std::max(0.0, x[i])) * (i == n ? g.d1L[i] : g.d1[i]).norm();
     double t = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
-        const double du = prof.u[i + 1] - prof.u[i];
+        const double du = g.u[i + 1] - g.u[i];
         const double r = std::sqrt(std::max(0.0, x[i])) + std::sqrt(std::max(0.0, x[i + 1]));
         if (r <= 0.0)
             return util::makeError(util::ErrorCode::BadInput, "the motion stops inside the path");
