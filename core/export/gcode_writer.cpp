@@ -1,4 +1,5 @@
 #include "core/export/gcode_writer.h"
+#include "core/util/defaults.h"
 
 #include "core/util/number_text.h"
 #include "core/util/tolerances.h"
@@ -53,7 +54,7 @@ private:
     static constexpr std::size_t kEnd = static_cast<std::size_t>(-1);
     void header(std::size_t b); ///< the header comment, before block b (kEnd: at the end)
     // Decimals written in the program's units, and what their last digit is worth [mm].
-    int decimals(bool inch) const { return m_opt.precision >= 0 ? m_opt.precision : (inch ? 5 : 4); }
+    int decimals(bool inch) const { return m_opt.precision >= 0 ? m_opt.precision : util::defaultDecimals(inch); }
     double lastDigitMm(bool inch) const
     {
         return std::pow(10.0, -decimals(inch)) * (inch ? util::kMmPerInch : 1.0);
@@ -514,7 +515,7 @@ bool Writer::writeNurbs(const geometry::QuadraticBSpline& sp, double feed, std::
 // a clamped curve (a line is the straight span start, midpoint, end), and neighbours are joined
 // with a double knot, which allows a corner (C0). Fanuc accepts up to P = 3 equal knots, so one
 // G06.2 curve carries the whole run: its cost is the control points plus three closing blocks,
-// instead of that for every element (../shared/reference/fitting-notes.md, block cost).
+// instead of that (control points and closing knots) for every element.
 geometry::QuadraticBSpline Writer::runCurve(std::size_t first, std::size_t last) const
 {
     geometry::QuadraticBSpline out;

@@ -3,6 +3,7 @@
 /// every other block kept in its original order and text.
 
 #include "core/fitting/fitted_path.h"
+#include "core/util/defaults.h"
 #include "core/gcode/program.h"
 
 #include <string>
@@ -21,7 +22,7 @@ struct GcodeWriteOptions {
     std::string headerComment; ///< text of the comment recording version, tolerance, machine
     /// A spline read from the program that the dialect cannot carry (a curve with Z in
     /// LinuxCNC, any curve in G01) is written as G1 blocks within half of this [mm].
-    double tolerance = 0.01;
+    double tolerance = util::kDefaultTolerance;
     /// The deviation the plan lets the controller take at a corner it blends [mm]. LinuxCNC
     /// output asks for it with `G64 P<this> Q0` before the first motion (Q0: LinuxCNC merges no
     /// segments on its own), and the program's own G61/G61.1/G64 words are dropped; 0 writes

@@ -2,9 +2,9 @@
 /// @file Circular arcs and lines for planar runs (G2/G3 and G1 in the XY plane).
 ///
 /// Contours drawn in CAD are lines and circles, and curves sampled from them are followed by
-/// arcs much further than by quadratic spans, which cannot make a circle
-/// (../shared/reference/fitting-notes.md: ArcWelder's arcs need fewer blocks than the best
-/// quadratic fit on the 2D engravings). An arc is one block in every dialect, so for a run at
+/// arcs much further than by quadratic spans, which cannot make a circle (an arc compressor
+/// such as ArcWelder needs fewer blocks than the best quadratic fit on 2D engravings). An arc
+/// is one block in every dialect, so for a run at
 /// constant Z the fitter also makes a chain of arcs and lines and keeps it where it has fewer
 /// elements than the spline fit (fitter.cpp).
 

@@ -2,6 +2,7 @@
 /// @file Options of the fitting stage (paper §3).
 
 #include "core/geometry/vec3.h"
+#include "core/util/defaults.h"
 
 #include <algorithm>
 #include <string>
@@ -20,11 +21,11 @@ enum class FitMethod {
 
 struct FitOptions {
     FitMethod method = FitMethod::Approximate;
-    double tolerance = 0.01;  ///< two-sided fitting tolerance [mm]
-    double alpha = 4.0;       ///< eq. (2) coefficient [1]; the paper uses 4 or 9
-    geometry::Vec3 acceleration{3000.0, 3000.0, 1000.0}; ///< axis bounds Ax, Ay, Az [mm/s²]
-    double maxFeed = 100.0;   ///< F of eq. (2) [mm/s] (6000 mm/min)
-    double breakLength = 5.0; ///< G01 segments longer than this stay lines [mm] (§3.1)
+    double tolerance = util::kDefaultTolerance; ///< two-sided fitting tolerance [mm]
+    double alpha = util::kDefaultAlpha; ///< eq. (2) coefficient [1]; the paper uses 4 or 9
+    geometry::Vec3 acceleration{util::kDefaultAccelerationXY, util::kDefaultAccelerationXY, util::kDefaultAccelerationZ}; ///< axis bounds Ax, Ay, Az [mm/s²]
+    double maxFeed = util::kDefaultMaxFeed; ///< F of eq. (2) [mm/s]
+    double breakLength = util::kDefaultBreakLength; ///< G01 segments longer than this stay lines [mm] (§3.1)
     /// Arc-length window of the discrete curvature estimator [mm]; 0 = 10 × tolerance.
     double curvatureWindow = 0.0;
     /// Blend corners (corner_blend.h): where fitted elements meet at an angle, a tangent blend

@@ -2,8 +2,8 @@
 /// @file Least-squares approximation by a greedy chain of tangent-continuous quadratic spans.
 ///
 /// The paper interpolates its feature points (§3.3); between them the spline overshoots the
-/// polyline, and a two-sided tolerance then forces many extra feature points (measured in
-/// ../shared/reference/fitting-notes.md and by our corpus test). Approximating instead of
+/// polyline, and a two-sided tolerance then forces many extra feature points (the corpus test
+/// measures how many). Approximating instead of
 /// interpolating keeps the spans long: each span is extended (doubling, then bisection) while
 /// a least-squares quadratic through its end points still passes the two-sided check.
 

@@ -4,6 +4,7 @@
 /// along the path (paper Fig. 5) and the setpoint stream with per-axis accelerations (Figs. 6–7).
 
 #include "core/pipeline/pipeline.h"
+#include "core/util/defaults.h"
 
 #include <cstdint>
 #include <vector>
@@ -39,7 +40,7 @@ constexpr std::size_t kMaxSetpointRows = 2000000;
 struct SetpointSeries {
     std::size_t stride = 1;
     std::size_t count = 0; ///< setpoints in the stream
-    double period = 0.001;
+    double period = util::kDefaultPeriod;
     Vec3 bounds = Vec3::Zero(); ///< axis acceleration bounds [mm/s²]
     std::vector<double> t, s, v, ax, ay, az;
     std::vector<Vec3> position;

@@ -1,4 +1,5 @@
 #include "core/pipeline/pipeline.h"
+#include "core/util/defaults.h"
 
 #include "core/pipeline/render_output.h"
 
@@ -90,7 +91,7 @@ util::Expected<PipelineResult> runPipelineOnProgram(gcode::Program program,
     fitting::FitOptions fo = options.fitOptions();
     if (options.exportDecimals >= 0 || options.exportDefaultDecimals) {
         const bool inch = result.program.units == gcode::Units::Inch;
-        const int d = options.exportDecimals >= 0 ? options.exportDecimals : (inch ? 5 : 4);
+        const int d = options.exportDecimals >= 0 ? options.exportDecimals : util::defaultDecimals(inch);
         const double allowance = exportAllowance(d, inch);
         if (!(allowance < 0.5 * fo.tolerance))
             return util::makeError(util::ErrorCode::InvalidOptions,

@@ -3,6 +3,7 @@
 /// later stages).
 
 #include "core/fitting/fit_options.h"
+#include "core/util/defaults.h"
 #include "core/fitting/fitter.h"
 #include "core/fitting/fitted_path.h"
 #include "core/gcode/program.h"
@@ -23,7 +24,7 @@ namespace sp::pipeline {
 
 struct PipelineOptions {
     planning::MachineProfile machine;
-    double tolerance = 0.01; ///< fitting tolerance [mm]
+    double tolerance = util::kDefaultTolerance; ///< fitting tolerance [mm]
     fitting::FitMethod fitMethod = fitting::FitMethod::Approximate;
     bool cornerBlend = true;      ///< fitting::FitOptions::cornerBlend
     bool arcs = true;             ///< fitting::FitOptions::arcs

@@ -5,6 +5,7 @@
 /// the window describe the program the controller runs.
 
 #include "core/export/gcode_writer.h"
+#include "core/util/defaults.h"
 #include "core/fitting/fitted_path.h"
 #include "core/gcode/program.h"
 
@@ -19,7 +20,7 @@ enum class Optimize : std::uint8_t {
 struct RepresentationOptions {
     exporting::GcodeDialect dialect = exporting::GcodeDialect::Fanuc;
     int precision = -1;     ///< decimals written (as exporting::GcodeWriteOptions::precision)
-    double tolerance = 0.01; ///< the fit's tolerance, rounding allowance taken off [mm]
+    double tolerance = util::kDefaultTolerance; ///< the fit's tolerance, rounding allowance taken off [mm]
     Optimize optimize = Optimize::Blocks;
 };
 

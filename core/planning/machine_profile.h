@@ -3,6 +3,7 @@
 /// (documented in the README), built-in defaults, validation with precise messages.
 
 #include "core/geometry/vec3.h"
+#include "core/util/defaults.h"
 #include "core/util/expected.h"
 #include "core/util/tolerances.h"
 
@@ -14,14 +15,14 @@ using geometry::Vec3;
 
 struct MachineProfile {
     std::string name = "default 3-axis mill";
-    Vec3 acceleration{3000.0, 3000.0, 1000.0}; ///< axis bounds Ax, Ay, Az [mm/s²]
+    Vec3 acceleration{util::kDefaultAccelerationXY, util::kDefaultAccelerationXY, util::kDefaultAccelerationZ}; ///< axis bounds Ax, Ay, Az [mm/s²]
     Vec3 velocity{250.0, 250.0, 100.0};        ///< axis velocity bounds [mm/s]
-    double maxFeed = 100.0;    ///< cutting feed limit F [mm/s] (6000 mm/min)
-    double rapidFeed = 250.0;  ///< G0 feed [mm/s] (15000 mm/min)
-    double period = 0.001;     ///< interpolation sampling period T [s]
+    double maxFeed = util::kDefaultMaxFeed; ///< cutting feed limit F [mm/s]
+    double rapidFeed = util::kDefaultRapidFeed; ///< G0 feed [mm/s]
+    double period = util::kDefaultPeriod; ///< interpolation sampling period T [s]
     double chordError = 0.001; ///< interpolator chord tolerance δ [mm]; 0 turns the bound off
-    double alpha = 4.0;        ///< eq. (2) coefficient [1]
-    double breakLength = 5.0;  ///< segments longer than this stay lines [mm]
+    double alpha = util::kDefaultAlpha; ///< eq. (2) coefficient [1]
+    double breakLength = util::kDefaultBreakLength; ///< segments longer than this stay lines [mm]
     /// How far the end radius of a centre-format G2/G3 may differ from its start radius (the
     /// arc is then read as a spiral), as LinuxCNC's [RS274NGC]CENTER_ARC_RADIUS_TOLERANCE_MM and
     /// _INCH, each in its program unit [mm] and [in].

@@ -3,6 +3,7 @@
 /// straight quadratics) and circular/helical arcs, each on u ∈ [0, 1].
 
 #include "core/fitting/fitted_path.h"
+#include "core/util/defaults.h"
 #include "core/gcode/program.h"
 #include "core/geometry/quadratic_bezier.h"
 #include "core/util/tolerances.h"
@@ -44,8 +45,8 @@ struct PathPiece {
 inline constexpr double kCornerAngle = util::kCornerAngleRad;
 
 struct PieceOptions {
-    double maxFeed = 100.0;   ///< [mm/s]
-    double rapidFeed = 250.0; ///< [mm/s]
+    double maxFeed = util::kDefaultMaxFeed; ///< [mm/s]
+    double rapidFeed = util::kDefaultRapidFeed; ///< [mm/s]
     bool ignoreProgramFeed = false;
     /// The deviation the controller may take where it blends the corner between two lines
     /// (fitting::PathSegment::blendIn) [mm]: planned as one quadratic span tangent to both,

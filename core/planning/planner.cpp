@@ -655,8 +655,9 @@ double curveTime(const PathPiece& p, const Curve& c, double ua, double ub)
     return std::max(0.0, dt);
 }
 
-// Time along the cap: ∫ du/√x by 8-point Gauss–Legendre (the cap is smooth and positive).
-double capTime(const PathPiece& p, const SpeedBounds& b, double ua, double ub)
+// ∫ f over [ua, ub] by 8-point Gauss–Legendre.
+template <typename F>
+double gaussLegendre8(F f, double ua, double ub)
 {
     static const double xg[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267,
                                  0.9602898564975363};
@@ -665,9 +666,14 @@ double capTime(const PathPiece& p, const SpeedBounds& b, double ua, double ub)
     const double m = 0.5 * (ua + ub), h = 0.5 * (ub - ua);
     double sum = 0.0;
     for (int i = 0; i < 4; ++i)
-        sum += wg[i] * (1.0 / std::sqrt(capX(p, m + h * xg[i], b)) +
-                        1.0 / std::sqrt(capX(p, m - h * xg[i], b)));
+        sum += wg[i] * (f(m + h * xg[i]) + f(m - h * xg[i]));
     return h * sum;
+}
+
+// Time along the cap: ∫ du/√x (the cap is smooth and positive).
+double capTime(const PathPiece& p, const SpeedBounds& b, double ua, double ub)
+{
+    return gaussLegendre8([&](double u) { return 1.0 / std::sqrt(capX(p, u, b)); }, ua, ub);
 }
 
 // Whether only the feed can cap the speed on a spline span, and constant speed at the feed keeps
@@ -720,19 +726,11 @@ bool feedOnly(const PathPiece& p, const SpeedBounds& b)
     return true;
 }
 
-// Time at the feed from ua to ub: the arc length over F, by 8-point Gauss–Legendre on |P'| (the
-// same quadrature capTime() makes of 1/√x there).
+// Time at the feed from ua to ub: the arc length over F, by the same quadrature of |P'| as
+// capTime() makes of 1/√x there.
 double feedTime(const PathPiece& p, double ua, double ub)
 {
-    static const double xg[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267,
-                                 0.9602898564975363};
-    static const double wg[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745,
-                                 0.1012285362903763};
-    const double m = 0.5 * (ua + ub), h = 0.5 * (ub - ua);
-    double sum = 0.0;
-    for (int i = 0; i < 4; ++i)
-        sum += wg[i] * (sigmaAt(p, m + h * xg[i]) + sigmaAt(p, m - h * xg[i]));
-    return h * sum / p.feedCap;
+    return gaussLegendre8([&](double u) { return sigmaAt(p, u); }, ua, ub) / p.feedCap;
 }
 
 // One step between consecutive nodes of a chain. A chain can be a whole program (every

@@ -3,8 +3,8 @@
 ///
 /// The reference the closed-form planner of the paper (§4, Algorithm 3) is tested against: it
 /// needs no switching points or control axes, only the path's derivatives, and its time
-/// converges to the optimum from above as the grid is refined (see
-/// ../shared/reference/planning-notes.md).
+/// converges to the optimum from above as the grid is refined (each step's motion is a
+/// feasible one, and a finer grid allows more of them).
 ///
 /// Model: x = u̇² (squared parametric speed) and a piecewise-constant ü = w on each step, so
 /// x_{i+1} = x_i + 2 w Δu. The axis accelerations P''(u) x + P'(u) w are bounded at both ends of
@@ -13,6 +13,7 @@
 /// the greatest admissible w at each step.
 
 #include "core/geometry/vec3.h"
+#include "core/util/defaults.h"
 #include "core/util/expected.h"
 
 #include <functional>
@@ -32,7 +33,7 @@ struct ReachabilityProblem {
     std::function<void(double u, int side, Vec3& d1, Vec3& d2)> sidedDerivatives;
     double u0 = 0.0, u1 = 1.0;       ///< parameter range
     std::size_t steps = 1000;        ///< grid steps
-    Vec3 acceleration{3000, 3000, 1000}; ///< axis bounds [mm/s²]
+    Vec3 acceleration{util::kDefaultAccelerationXY, util::kDefaultAccelerationXY, util::kDefaultAccelerationZ}; ///< axis bounds [mm/s²]
     Vec3 velocity{1e9, 1e9, 1e9};    ///< axis velocity bounds [mm/s]
     double feed = 1e9;               ///< tangential speed bound [mm/s]
     double v0 = 0.0, ve = 0.0;       ///< tangential speed at the ends [mm/s]

@@ -2,6 +2,7 @@
 /// @file The velocity limit curve (paper §4.1, eqs. (7)–(8)) and the other speed bounds.
 
 #include "core/geometry/vec3.h"
+#include "core/util/defaults.h"
 
 namespace sp::planning {
 
@@ -9,10 +10,10 @@ using geometry::Vec3;
 
 /// Everything that caps the tangential speed at a point of the path.
 struct SpeedBounds {
-    Vec3 acceleration{3000, 3000, 1000}; ///< axis bounds A_i [mm/s²]
+    Vec3 acceleration{util::kDefaultAccelerationXY, util::kDefaultAccelerationXY, util::kDefaultAccelerationZ}; ///< axis bounds A_i [mm/s²]
     Vec3 velocity{1e9, 1e9, 1e9};        ///< axis bounds V_i [mm/s]
     double feed = 1e9;                   ///< tangential bound F [mm/s]
-    double period = 0.001;               ///< interpolation period T [s]
+    double period = util::kDefaultPeriod; ///< interpolation period T [s]
     double chordError = 0.0;             ///< interpolation chord tolerance δ [mm]; 0 = off
 };
 

@@ -20,10 +20,10 @@ foreach(target gcode machine path)
 endforeach()
 
 option(SPLINEPOST_FUZZ "Build the libFuzzer executables (needs clang)" OFF)
-# Each fuzzer makes a fixed number of runs from a fixed seed (on this 2-core machine about 45 s
-# for the machine and path profiles, 3.5 min for G-code, whose target also fits, writes every
-# dialect and converts spline curves): the time is bounded, though the inputs reached can differ between checkouts (seed
-# folders are read in directory order). For open-ended fuzzing run the executable by hand with
+# Each fuzzer makes a fixed number of runs from a fixed seed (the G-code target, which also
+# fits, writes every dialect and converts spline curves, costs several times the others per
+# run; the README's table says how long each takes): the time is bounded, though the inputs
+# reached can differ between checkouts (seed folders are read in directory order). For open-ended fuzzing run the executable by hand with
 # -max_total_time.
 set(SPLINEPOST_FUZZ_RUNS_gcode 150000 CACHE STRING "Runs of the G-code reader fuzzer under CTest")
 set(SPLINEPOST_FUZZ_RUNS_machine 600000 CACHE STRING "Runs of the machine profile fuzzer under CTest")

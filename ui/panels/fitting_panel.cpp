@@ -1,6 +1,7 @@
 #include "ui/panels/fitting_panel.h"
 
 #include "ui/option_ranges.h"
+#include "core/util/defaults.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -35,19 +36,19 @@ FittingPanel::FittingPanel(QWidget* parent) : QWidget(parent)
     setOptionRange(m_tolerance, "tolerance");
     m_tolerance->setSingleStep(0.001);
     m_tolerance->setSuffix(tr(" mm"));
-    m_tolerance->setValue(0.01);
+    m_tolerance->setValue(util::kDefaultTolerance);
     m_tolerance->setToolTip(tr("Two-sided fitting tolerance: the fitted path stays this close to the program's polyline, and the polyline to it."));
     form->addRow(tr("Tolerance"), m_tolerance);
     m_alpha = new QDoubleSpinBox(settings);
     m_alpha->setObjectName(QStringLiteral("alphaSpin"));
     setOptionRange(m_alpha, "alpha");
-    m_alpha->setValue(4.0);
+    m_alpha->setValue(util::kDefaultAlpha);
     m_alpha->setToolTip(tr("Curvature breaking coefficient α of eq. (2): κ > α·amax/F² breaks the path."));
     form->addRow(tr("α (curvature breaks)"), m_alpha);
     m_breakLength = new QDoubleSpinBox(settings);
     m_breakLength->setObjectName(QStringLiteral("breakLengthSpin"));
     setOptionRange(m_breakLength, "break-length");
-    m_breakLength->setValue(5.0);
+    m_breakLength->setValue(util::kDefaultBreakLength);
     m_breakLength->setSuffix(tr(" mm"));
     m_breakLength->setToolTip(tr("G01 segments longer than this stay lines."));
     form->addRow(tr("Break length"), m_breakLength);
