@@ -18,15 +18,25 @@ target_link_libraries(splinepost_make_sample PRIVATE splinepost_testgen splinepo
 
 add_executable(splinepost_core_tests
   core/test_main.cpp
-  core/util/test_util.cpp
-  core/geometry/test_geometry.cpp
+  core/util/test_error.cpp
+  core/util/test_expected.cpp
+  core/util/test_file_io.cpp
+  core/util/test_number_text.cpp
+  core/geometry/test_polynomial.cpp
+  core/geometry/test_quadratic_bezier.cpp
+  core/geometry/test_quadratic_bspline.cpp
+  core/geometry/test_douglas_peucker.cpp
   core/geometry/test_nurbs.cpp
   core/gcode/test_reader.cpp
   core/gcode/test_control_flow.cpp
-  core/fitting/test_fitter.cpp
+  core/fitting/test_curvature.cpp
+  core/fitting/test_feature_points.cpp
+  core/fitting/test_bspline_interpolation.cpp
+  core/fitting/test_deviation.cpp
+  core/fitting/test_span_chain.cpp
   core/fitting/test_arc_chain.cpp
   core/fitting/test_corner_blend.cpp
-  core/fitting/test_span_chain.cpp
+  core/fitting/test_fitter.cpp
   core/planning/test_machine_profile.cpp
   core/planning/test_reachability.cpp
   core/planning/test_vlc.cpp
@@ -34,9 +44,11 @@ add_executable(splinepost_core_tests
   core/planning/test_planner.cpp
   core/interpolation/test_interpolator.cpp
   core/export/test_gcode_writer.cpp
+  core/export/test_path_json.cpp
   core/mesh/test_mesh.cpp
-  core/pipeline/test_pipeline.cpp
   core/pipeline/test_option_table.cpp
+  core/pipeline/test_inspection.cpp
+  core/pipeline/test_pipeline.cpp
   core/test_corpus.cpp
 )
 target_link_libraries(splinepost_core_tests PRIVATE splinepost_core splinepost_testgen GTest::gtest
