@@ -47,7 +47,7 @@ std::map<std::string, QCommandLineOption> addTableOptions(QCommandLineParser& pa
 /// The machine profile (--machine), read before the options that override it.
 int readMachine(const std::string& path, pipeline::PipelineOptions& options)
 {
-    auto profile = planning::readMachineProfile(path);
+    auto profile = pipeline::readCheckedMachineProfile(path);
     if (!profile) {
         const auto& e = profile.error();
         if (e.diagnostics.empty())

@@ -1,5 +1,6 @@
 #include "core/pipeline/option_table.h"
 
+#include "core/util/error.h"
 #include "core/util/tolerances.h"
 
 #include <cerrno>
@@ -212,6 +213,15 @@ std::vector<OptionSpec> makeTable()
     addFileOptions(t);
     addFitPlanOptions(t);
     addMeshOptions(t);
+    // The options the machine profile holds too, by their JSON keys.
+    const std::pair<const char*, const char*> profileKeys[] = {
+        {"acc", "acceleration_mm_s2"}, {"feed", "max_feed_mm_min"},  {"period", "sampling_period_ms"},
+        {"chord-error", "chord_error_mm"}, {"alpha", "alpha"}, {"break-length", "break_length_mm"},
+    };
+    for (const auto& [option, key] : profileKeys)
+        for (OptionSpec& s : t)
+            if (std::string_view(s.name) == option)
+                s.profileKey = key;
     return t;
 }
 
@@ -300,6 +310,36 @@ std::string optionHelp(const OptionSpec& spec)
         text += ".";
     }
     return text;
+}
+
+std::string machineProfileProblems(const planning::MachineProfile& profile)
+{
+    PipelineOptions o;
+    o.machine = profile;
+    std::string out;
+    for (const OptionSpec& s : optionTable()) {
+        if (!s.profileKey || !s.field)
+            continue;
+        const double* v = s.field(o);
+        for (int i = 0; i < (s.type == OptionType::Triple ? 3 : 1); ++i) {
+            const double x = v[i] / s.scale;
+            if (!(x >= s.min && x <= s.max))
+                util::appendProblems(out, std::string(s.profileKey) + " " + formatNumber(x) + " is outside " +
+                                              formatNumber(s.min) + " to " + formatNumber(s.max) +
+                                              (*s.unit ? std::string(" ") + s.unit : std::string()));
+        }
+    }
+    return out;
+}
+
+util::Expected<planning::MachineProfile> readCheckedMachineProfile(const std::string& path)
+{
+    auto profile = planning::readMachineProfile(path);
+    if (!profile)
+        return profile;
+    if (const std::string problems = machineProfileProblems(*profile); !problems.empty())
+        return util::makeError(util::ErrorCode::InvalidOptions, path + ": " + problems);
+    return profile;
 }
 
 std::string manPageOptions()

@@ -36,6 +36,8 @@ struct OptionSpec {
     double scale;
     /// Other types: sets the options from the value, returns the problem ("" when valid).
     std::string (*parse)(PipelineOptions&, const std::string& value);
+    /// The same value's key in the machine profile JSON (in the same unit), or null.
+    const char* profileKey = nullptr;
 };
 
 /// Every option, in the order of `--help` and the man page.
@@ -57,6 +59,14 @@ std::string optionDefault(const OptionSpec& spec);
 
 /// The help text of an option: its help and, where it has one, "Default: …".
 std::string optionHelp(const OptionSpec& spec);
+
+/// The machine profile's values outside the ranges of their options, "; "-separated (each
+/// named by its JSON key, with the range), or "".
+std::string machineProfileProblems(const planning::MachineProfile& profile);
+
+/// Reads a machine profile (planning::readMachineProfile) and checks its values against the
+/// options' ranges: InvalidOptions naming each value outside.
+util::Expected<planning::MachineProfile> readCheckedMachineProfile(const std::string& path);
 
 /// The option list of the man page (troff, one .TP paragraph per option).
 std::string manPageOptions();

@@ -174,7 +174,7 @@ planning::MachineProfile MachineProfileDialog::profile() const
 
 bool MachineProfileDialog::loadFile(const QString& path, QString* error)
 {
-    auto p = planning::readMachineProfile(path.toStdString());
+    auto p = pipeline::readCheckedMachineProfile(path.toStdString());
     if (!p) {
         const auto& e = p.error();
         QString text = QString::fromStdString(e.message);

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <set>
 
 using namespace sp;
@@ -120,4 +121,31 @@ TEST(PipelineOptions, EachProblemIsNamedOnce)
     for (std::size_t at = why.find("axis X"); at != std::string::npos; at = why.find("axis X", at + 1))
         ++n;
     EXPECT_EQ(n, 1u) << why;
+}
+
+TEST(OptionTable, MachineProfileValuesAreCheckedAgainstTheOptionsRanges)
+{
+    sp::planning::MachineProfile m;
+    EXPECT_EQ(pipeline::machineProfileProblems(m), "") << "the built-in profile is within every range";
+    m.acceleration.y() = 0.5;
+    m.maxFeed = 2e7 / 60.0;
+    m.period = 2.0; // 2000 ms
+    const std::string why = pipeline::machineProfileProblems(m);
+    EXPECT_NE(why.find("acceleration_mm_s2 0.5 is outside 1 to 1000000 mm/s^2"), std::string::npos) << why;
+    EXPECT_NE(why.find("max_feed_mm_min 20000000 is outside"), std::string::npos) << why;
+    EXPECT_NE(why.find("sampling_period_ms 2000 is outside 0.01 to 1000 ms"), std::string::npos) << why;
+    EXPECT_EQ(why.find("alpha"), std::string::npos) << why;
+    // The file reader refuses such a profile, naming the file.
+    const std::string path = ::testing::TempDir() + "/sp_range_profile.json";
+    {
+        std::FILE* f = std::fopen(path.c_str(), "w");
+        ASSERT_NE(f, nullptr);
+        std::fputs("{\"format\": \"splinepost-machine\", \"version\": 1, \"alpha\": 500}\n", f);
+        std::fclose(f);
+    }
+    const auto r = pipeline::readCheckedMachineProfile(path);
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().code, sp::util::ErrorCode::InvalidOptions);
+    EXPECT_NE(r.error().message.find("alpha 500 is outside 0.1 to 100"), std::string::npos) << r.error().message;
+    std::remove(path.c_str());
 }
