@@ -14,6 +14,14 @@ QByteArray AppSettings::windowGeometry() const { return store().value(QStringLit
 void AppSettings::setWindowGeometry(const QByteArray& g) { store().setValue(QStringLiteral("window/geometry"), g); }
 QByteArray AppSettings::windowState() const { return store().value(QStringLiteral("window/state")).toByteArray(); }
 void AppSettings::setWindowState(const QByteArray& s) { store().setValue(QStringLiteral("window/state"), s); }
+QByteArray AppSettings::splitterState(const QString& name) const
+{
+    return store().value(QStringLiteral("window/splitter/") + name).toByteArray();
+}
+void AppSettings::setSplitterState(const QString& name, const QByteArray& s)
+{
+    store().setValue(QStringLiteral("window/splitter/") + name, s);
+}
 
 QString AppSettings::lastFolder() const { return store().value(QStringLiteral("files/lastFolder")).toString(); }
 void AppSettings::setLastFolder(const QString& folder) { store().setValue(QStringLiteral("files/lastFolder"), folder); }

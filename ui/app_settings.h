@@ -15,6 +15,10 @@ public:
     void setWindowGeometry(const QByteArray& g);
     QByteArray windowState() const;
     void setWindowState(const QByteArray& s);
+    /// The sizes of the window's splitter `name` (QSplitter::saveState), so the panels keep
+    /// their widths across a restart.
+    QByteArray splitterState(const QString& name) const;
+    void setSplitterState(const QString& name, const QByteArray& s);
 
     QString lastFolder() const;
     void setLastFolder(const QString& folder);

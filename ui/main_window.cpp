@@ -10,6 +10,8 @@
 #include "ui/views/program_view.h"
 #include "ui/views/toolpath_view.h"
 
+#include <algorithm>
+
 #include <QAction>
 #include <QActionGroup>
 #include <QApplication>
@@ -27,6 +29,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QLayout>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QToolBar>
@@ -71,7 +74,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     centre->addWidget(m_program);
     centre->addWidget(right);
     centre->setSizes({300, 800});
+    centre->setStretchFactor(0, 0); // a wider window widens the views, not the program
+    centre->setStretchFactor(1, 1);
     setCentralWidget(centre);
+    m_splitters = {centre, right};
+    for (QSplitter* s : m_splitters)
+        m_splitterRestored = s->restoreState(m_settings.splitterState(s->objectName())) || m_splitterRestored;
     auto* dock = new QDockWidget(tr("Fitting and planning"), this);
     dock->setObjectName(QStringLiteral("fittingDock"));
     dock->setWidget(m_fitting);
@@ -369,10 +377,31 @@ void MainWindow::editMachineProfile()
     }
 }
 
+void MainWindow::showEvent(QShowEvent* e)
+{
+    QMainWindow::showEvent(e);
+    if (m_splitterRestored)
+        return;
+    // The program panel shows a CAM line of 48 characters whole at first (as in "G1 X-123.4567
+    // Y-123.4567 Z-12.3456 F12000"), as long as that leaves the views more than half the width;
+    // wider or narrower as the user drags it, kept across restarts (longer lines scroll).
+    m_splitterRestored = true;
+    QSplitter* centre = m_splitters.front();
+    if (layout() != nullptr)
+        layout()->activate(); // the central splitter's width in the window as shown
+    const int total = centre->width() - centre->handleWidth();
+    const int programWidth =
+        std::min(m_program->fontMetrics().horizontalAdvance(QString(48, QLatin1Char('0'))) + 60, total * 45 / 100);
+    if (programWidth > centre->sizes().at(0))
+        centre->setSizes({programWidth, total - programWidth});
+}
+
 void MainWindow::closeEvent(QCloseEvent* e)
 {
     m_settings.setWindowGeometry(saveGeometry());
     m_settings.setWindowState(saveState());
+    for (QSplitter* s : m_splitters)
+        m_settings.setSplitterState(s->objectName(), s->saveState());
     QMainWindow::closeEvent(e);
 }
 

@@ -4,10 +4,12 @@
 #include "ui/app_settings.h"
 #include "ui/models/pipeline_runner.h"
 
+#include <QList>
 #include <QMainWindow>
 
 class QLabel;
 class QMenu;
+class QSplitter;
 
 namespace sp::ui {
 
@@ -50,6 +52,7 @@ signals:
     void runFailed();
 
 protected:
+    void showEvent(QShowEvent* e) override;
     void closeEvent(QCloseEvent* e) override;
     void dragEnterEvent(QDragEnterEvent* e) override;
     void dropEvent(QDropEvent* e) override;
@@ -68,6 +71,8 @@ private:
     PipelineRunner* m_runner;
     FittingPanel* m_fitting;
     PlotsPanel* m_plots;
+    QList<QSplitter*> m_splitters; ///< their sizes are kept in the settings
+    bool m_splitterRestored = false; ///< sizes from the settings (else set when first shown)
     ProgramView* m_program;
     ToolpathView* m_view;
     InputErrorsDialog* m_errors = nullptr;

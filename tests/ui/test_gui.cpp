@@ -24,6 +24,7 @@
 #include <QLocale>
 #include <QProcess>
 #include <QSettings>
+#include <QSplitter>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -235,6 +236,9 @@ private slots:
         QSignalSpy done(&w, &MainWindow::runFinished);
         w.openFile(MainWindow::samplePath());
         QVERIFY(waitFor(done));
+        // The 3D view as wide as it was when the picks below were chosen (a narrower view puts
+        // the neighbouring moves of the vase within a pixel of each other).
+        w.findChild<QSplitter*>(QStringLiteral("centralSplitter"))->setSizes({300, 800});
         // Program → 3D: clicking line 100 highlights that line's move; the arrow key moves on.
         ProgramView* text = w.programView();
         QCOMPARE(text->lineCount(), 8436);
@@ -256,6 +260,31 @@ private slots:
         QTest::mouseClick(w.toolpathView(), Qt::LeftButton, {}, mid);
         QCOMPARE(text->currentLine(), 2000);
         QCOMPARE(w.toolpathView()->highlightedLine(), 2000u);
+    }
+
+    void theProgramPanelShowsWholeLinesAndKeepsItsWidth()
+    {
+        int wider = 0;
+        {
+            MainWindow w;
+            w.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&w));
+            auto* centre = w.findChild<QSplitter*>(QStringLiteral("centralSplitter"));
+            QVERIFY(centre != nullptr);
+            // At first a CAM line of 48 characters fits (the panel cut them at about 30).
+            const int line = w.programView()->fontMetrics().horizontalAdvance(QString(48, QLatin1Char('0')));
+            QVERIFY2(centre->sizes().at(0) >= line, qPrintable(QString::number(centre->sizes().at(0))));
+            // Dragged wider, and the window closed.
+            wider = centre->sizes().at(0) + 150;
+            centre->setSizes({wider, centre->sizes().at(1) - 150});
+            wider = centre->sizes().at(0);
+            w.close();
+        }
+        MainWindow again;
+        again.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&again));
+        auto* centre = again.findChild<QSplitter*>(QStringLiteral("centralSplitter"));
+        QCOMPARE(centre->sizes().at(0), wider);
     }
 
     void exportEqualsTheCliOutput()
