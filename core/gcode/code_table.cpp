@@ -34,19 +34,19 @@ constexpr GCodeInfo kGCodes[] = {
     {720, 1, R::Refused, "lathe canned cycle"},
     {721, 1, R::Refused, "lathe canned cycle"},
     {722, 1, R::Refused, "lathe canned cycle"},
-    {730, 1, R::Motion, "chip-breaking drilling cycle"},
-    {740, 1, R::Motion, "left-hand tapping cycle"},
+    {730, 1, R::Motion, "chip-breaking drilling cycle", true},
+    {740, 1, R::Motion, "left-hand tapping cycle", true},
     {760, 1, R::Motion, "threading cycle"},
     {800, 1, R::Setting, "cancel canned cycle"},
-    {810, 1, R::Motion, "drilling cycle"},
-    {820, 1, R::Motion, "drilling cycle with dwell"},
-    {830, 1, R::Motion, "peck drilling cycle"},
-    {840, 1, R::Motion, "right-hand tapping cycle"},
-    {850, 1, R::Motion, "boring cycle, feed out"},
-    {860, 1, R::Motion, "boring cycle, spindle stop, rapid out"},
-    {870, 1, R::Motion, "back-boring cycle"},
+    {810, 1, R::Motion, "drilling cycle", true},
+    {820, 1, R::Motion, "drilling cycle with dwell", true},
+    {830, 1, R::Motion, "peck drilling cycle", true},
+    {840, 1, R::Motion, "right-hand tapping cycle", true},
+    {850, 1, R::Motion, "boring cycle, feed out", true},
+    {860, 1, R::Motion, "boring cycle, spindle stop, rapid out", true},
+    {870, 1, R::Motion, "back-boring cycle", true},
     {880, 1, R::Refused, "manual-retract boring cycle G88: the operator moves the tool"},
-    {890, 1, R::Motion, "boring cycle, dwell, feed out"},
+    {890, 1, R::Motion, "boring cycle, dwell, feed out", true},
     {40, 0, R::NonModal, "dwell"},
     {100, 0, R::NonModal, "set offsets and tool data"},
     {280, 0, R::NonModal, "go to the home position"},
@@ -123,6 +123,12 @@ const GCodeInfo* findGCode(int code)
     if (code < 0 || code >= kMaxCode || index[static_cast<std::size_t>(code)] == 0)
         return nullptr;
     return &kGCodes[index[static_cast<std::size_t>(code)] - 1];
+}
+
+bool isCannedCycle(int code)
+{
+    const GCodeInfo* info = findGCode(code);
+    return info != nullptr && info->cycle;
 }
 
 std::string gCodeName(int code)

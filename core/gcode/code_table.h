@@ -20,10 +20,14 @@ struct GCodeInfo {
     int group;        ///< the modal group; −1: no LinuxCNC code, no conflict check
     GRole role;
     const char* what; ///< what the code does (for a refused code, the reason)
+    bool cycle = false; ///< a canned cycle the reader expands into its moves (G73, G74, G81–G89)
 };
 
 /// The code's entry (code × 10), or null when the reader does not know it.
 const GCodeInfo* findGCode(int code);
+
+/// Whether `code` (× 10) is a canned cycle the reader expands.
+bool isCannedCycle(int code);
 
 /// "G38.2" for 382.
 std::string gCodeName(int code);

@@ -38,16 +38,6 @@ constexpr std::uint32_t kExtraAxisLetters = letterBit('A') | letterBit('B') | le
 // value. A line that starts with one (after an optional N) is read that way and passed through.
 constexpr double kMaxSpindleRpm = 1e6;
 
-/// The canned cycles the reader expands (motion codes ×10: G81 is 810).
-bool isCannedCycle(int motion)
-{
-    switch (motion) {
-    case 730: case 740: case 810: case 820: case 830: case 840: case 850: case 860: case 870: case 890:
-        return true;
-    default: return false;
-    }
-}
-
 bool isFirmwareMCode(const std::string& chars, std::size_t i)
 {
     auto digit = [&](std::size_t k) { return k < chars.size() && chars[k] >= '0' && chars[k] <= '9'; };
