@@ -80,26 +80,29 @@ struct FileOutcome {
     nlohmann::json report; ///< the run report, when the run succeeded
 };
 
+/// A file of the run that could not be written: the run fails with exit 73.
+bool cannotWrite(FileOutcome& o, const std::string& why)
+{
+    o.err += why + "\n";
+    o.error = why;
+    o.exitCode = kExitCantCreate;
+    return false;
+}
+
 /// Runs the plan's setpoint stream into the output file as it is computed: a long program's
 /// stream is never held whole. The stream's measure comes with it.
 bool writeSetpoints(const FileJob& job, pipeline::PipelineResult& result, const pipeline::PipelineOptions& options,
                     FileOutcome& o, pipeline::OutputSummary& summary)
 {
-    auto fail = [&](const std::string& why) {
-        o.err += why + "\n";
-        o.error = why;
-        o.exitCode = kExitCantCreate;
-        return false;
-    };
     util::AtomicFileWriter file;
     if (auto opened = file.open(job.output, job.input); !opened)
-        return fail(opened.error().message);
+        return cannotWrite(o, opened.error().message);
     const auto t0 = std::chrono::steady_clock::now();
     const auto written = exporting::writeSetpointsCsv(result.plan, options.machine.period,
                                                       [&](std::string_view piece) { return file.write(piece); });
     auto committed = file.commit();
     if (!written.complete || !committed)
-        return fail(committed ? job.output + ": error: write failed" : committed.error().message);
+        return cannotWrite(o, committed ? job.output + ": error: write failed" : committed.error().message);
     result.setpointCheck = written.stats;
     result.checkSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     summary.bytes = file.bytes();
@@ -130,13 +133,8 @@ bool writeRendered(const FileJob& job, pipeline::PipelineResult& result, const p
     if (rendered.zFallbackSplines > 0)
         o.err += "splinepost: warning: " + std::to_string(rendered.zFallbackSplines) +
                  " splines move in Z; LinuxCNC's G5.1 is XY only, so they keep their G1 blocks\n";
-    auto written = util::writeFileAtomically(job.output, rendered.text, job.input);
-    if (!written) {
-        o.err += written.error().message + "\n";
-        o.error = written.error().message;
-        o.exitCode = kExitCantCreate;
-        return false;
-    }
+    if (auto written = util::writeFileAtomically(job.output, rendered.text, job.input); !written)
+        return cannotWrite(o, written.error().message);
     summary.bytes = rendered.text.size();
     return true;
 }
@@ -208,11 +206,8 @@ FileOutcome processFile(const FileJob& job, const CliArgs& args, const util::Pro
     const std::string report = pipeline::makeReport(*result, args.options, &summary);
     o.report = nlohmann::json::parse(report);
     if (!job.report.empty()) {
-        auto written = util::writeFileAtomically(job.report, report, job.input);
-        if (!written) {
-            o.err += written.error().message + "\n";
-            o.error = written.error().message;
-            o.exitCode = kExitCantCreate;
+        if (auto written = util::writeFileAtomically(job.report, report, job.input); !written) {
+            cannotWrite(o, written.error().message);
             return o;
         }
     }
