@@ -36,6 +36,9 @@ struct PathSegment {
 /// Per spline: how many G01 points it stands for and its feature points.
 struct SplineInfo {
     std::uint32_t featurePoints = 0;
+    /// The spans (in order, counting spans of non-zero parameter length) that blend a corner
+    /// (corner_blend.h), for inspection.
+    std::vector<std::uint32_t> blendSpans;
 };
 
 struct FitStats {

@@ -82,6 +82,7 @@ private:
         QuadraticBezier tail{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()}; // kept over [tailFrom, 1]
         double tailFrom = 0.0;
         std::size_t tailFirst = 0; // first polyline point of the tail's element
+        std::vector<std::uint32_t> blendSpans; // in the chain, SplineInfo::blendSpans
     };
     void offerLine(std::size_t a, std::size_t b);
     void offerSpline(std::size_t a, std::size_t b, QuadraticBSpline spline,
@@ -132,7 +133,8 @@ private:
         publishLive();
     }
     void writeSpline(std::size_t a, std::size_t b, QuadraticBSpline spline,
-                     const std::vector<Vec3>& featurePositions, std::size_t pieces)
+                     const std::vector<Vec3>& featurePositions, std::size_t pieces,
+                     std::vector<std::uint32_t> blendSpans = {})
     {
         const std::size_t features = featurePositions.size();
         ++m_path.stats.splines;
@@ -142,7 +144,7 @@ private:
                                     featurePositions.end());
         m_out.push_back({true, a, b, static_cast<std::int32_t>(m_path.splines.size())});
         m_path.splines.push_back(std::move(spline));
-        m_path.splineInfo.push_back({static_cast<std::uint32_t>(features)});
+        m_path.splineInfo.push_back({static_cast<std::uint32_t>(features), std::move(blendSpans)});
     }
     bool chordFits(std::size_t a, std::size_t b) const;
     std::vector<std::size_t> initialFeatures(std::size_t a, std::size_t b) const;
@@ -449,8 +451,10 @@ void RunFitter::offer(std::size_t a, std::size_t b, std::vector<QuadraticBezier>
         for (const QuadraticBezier& q : own)
             append(q);
         append(g.tailFrom > 0.0 ? g.tail.piece(g.tailFrom, 1.0) : g.tail);
-        for (const QuadraticBezier& q : blend)
+        for (const QuadraticBezier& q : blend) {
+            g.blendSpans.push_back(static_cast<std::uint32_t>(g.chain ? g.chain->spans() : 0));
             append(q);
+        }
         g.joined = true;
         g.last = b;
         g.tailFirst = a;
@@ -503,7 +507,7 @@ void RunFitter::flushGroup()
             features.push_back(spline.controlPoints.back());
         }
         const std::size_t pieces = spline.spanCount();
-        writeSpline(g.first, g.last, std::move(spline), features, pieces);
+        writeSpline(g.first, g.last, std::move(spline), features, pieces, std::move(g.blendSpans));
     }
     const std::size_t at = g.last;
     g = Group{};
@@ -750,7 +754,7 @@ void addUnfitted(const gcode::Program& program, std::size_t i, FittedPath& path)
         seg.type = SegmentType::BSpline;
         seg.spline = static_cast<std::int32_t>(path.splines.size());
         path.splines.push_back(program.splines[static_cast<std::size_t>(m.arc)]);
-        path.splineInfo.push_back({0});
+        path.splineInfo.push_back({0, {}});
     } else if (arc) {
         seg.type = SegmentType::Arc;
         seg.arc = static_cast<std::int32_t>(path.arcs.size());

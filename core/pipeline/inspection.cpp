@@ -19,7 +19,9 @@ int samplesFor(const PathPiece& p)
     if (p.kind == PathPiece::Kind::Arc)
         return std::clamp(static_cast<int>(std::ceil(std::abs(p.sweep) / 0.1)), 4, 256);
     const bool straight = (p.bz.p1 - 0.5 * (p.bz.p0 + p.bz.p2)).squaredNorm() < 1e-18 * (1.0 + len * len);
-    return straight ? 1 : std::clamp(static_cast<int>(std::ceil(len / 0.5)), 4, 32);
+    // A line is sampled along its length too: its speed rises and falls along it.
+    return straight ? std::clamp(static_cast<int>(std::ceil(len / 2.0)), 1, 32)
+                    : std::clamp(static_cast<int>(std::ceil(len / 0.5)), 4, 32);
 }
 
 void addOriginalProgram(const gcode::Program& program, ToolpathSamples& out)
@@ -67,58 +69,238 @@ void addOriginalProgram(const gcode::Program& program, ToolpathSamples& out)
 
 namespace {
 
+/// The program's move nearest a point of the fitted path, searched near the last one found: the
+/// samples go along the path, so the nearest move goes along the program.
+class NearestMotion {
+public:
+    explicit NearestMotion(const gcode::Program& program) : m_program(program) {}
+    /// A new segment covering motions [m0, m1] with about `samples` samples along it. A blend
+    /// the controller makes into a line (PathSegment::blendIn) starts on the line before, so
+    /// its moves from `before` on are searched too.
+    void beginSegment(std::uint32_t before, std::uint32_t m0, std::uint32_t m1, std::size_t samples)
+    {
+        m_m0 = std::min(before, m0);
+        m_m1 = m1;
+        m_cursor = m_m0;
+        const std::size_t moves = static_cast<std::size_t>(m_m1 - m_m0) + 1;
+        m_ahead = 16 + 4 * (moves + samples - 1) / std::max<std::size_t>(samples, 1);
+    }
+    /// Distance [mm] to the nearest G1 move of the segment, and that move's index.
+    double nearest(const Vec3& q, std::uint32_t& motion)
+    {
+        // Both ways: where the program goes back over itself (a V-carve's retrace) the nearest
+        // move may have been a later one.
+        const std::size_t from = m_cursor > m_m0 + m_ahead ? m_cursor - m_ahead : m_m0;
+        const std::size_t to = std::min<std::size_t>(m_m1, m_cursor + m_ahead);
+        double best = std::numeric_limits<double>::infinity();
+        for (std::size_t mi = from; mi <= to; ++mi) {
+            const Vec3 a = m_program.motionStart(mi), d = m_program.motions[mi].end - a;
+            const double len2 = d.squaredNorm();
+            const double t = len2 > 0.0 ? std::clamp((q - a).dot(d) / len2, 0.0, 1.0) : 0.0;
+            const double dist = (a + t * d - q).norm();
+            if (dist < best) {
+                best = dist;
+                m_cursor = mi;
+            }
+        }
+        motion = static_cast<std::uint32_t>(m_cursor);
+        return best;
+    }
+
+private:
+    const gcode::Program& m_program;
+    std::uint32_t m_m0 = 0, m_m1 = 0;
+    std::size_t m_cursor = 0, m_ahead = 16;
+};
+
 // The fitted path and the velocity profile: the plan's pieces, sampled, with the profile arcs
-// walked alongside (they are in time order, so in piece and parameter order). False when
-// cancelled.
-bool samplePlan(const PipelineResult& r, Inspection& out, const util::CancelToken* cancel)
-{
-    const planning::Plan& plan = r.plan;
-    auto& f = out.fitted;
-    auto& prof = out.profile;
-    std::size_t arcIndex = 0;
-    double s = 0.0;
-    Vec3 last = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
-    for (std::size_t pi = 0; pi < plan.pieces.size(); ++pi) {
-        if (cancel != nullptr && (pi & 4095) == 0 && cancel->cancelled())
-            return false;
-        const PathPiece& p = plan.pieces[pi];
-        const auto& seg = r.path.segments[p.segment];
-        planning::SpeedBounds b = plan.bounds;
+// walked alongside (they are in time order, so in piece and parameter order).
+class PlanSampler {
+public:
+    PlanSampler(const PipelineResult& r, Inspection& out) : m_r(r), m_plan(r.plan), m_out(out), m_nearest(r.program) {}
+
+    /// False when cancelled.
+    bool run(const util::CancelToken* cancel)
+    {
+        m_out.minSpeed = std::numeric_limits<float>::infinity();
+        for (std::size_t pi = 0; pi < m_plan.pieces.size(); ++pi) {
+            if (cancel != nullptr && (pi & 4095) == 0 && cancel->cancelled())
+                return false;
+            piece(pi);
+        }
+        markSlowest();
+        return true;
+    }
+
+private:
+    /// What the piece is: a span of a fitted spline (or one of its blends), a fitted arc or
+    /// line, a blend the controller makes between two lines, or a move passed through.
+    ElementKind kindOf(std::size_t pi, const fitting::PathSegment& seg) const
+    {
+        const PathPiece& p = m_plan.pieces[pi];
+        if (p.rapid)
+            return ElementKind::Rapid;
+        if (seg.run < 0)
+            return ElementKind::PassedThrough;
+        switch (seg.type) {
+        case fitting::SegmentType::BSpline: {
+            const auto& blends = m_r.path.splineInfo[static_cast<std::size_t>(seg.spline)].blendSpans;
+            return std::binary_search(blends.begin(), blends.end(), static_cast<std::uint32_t>(m_spanInSegment))
+                       ? ElementKind::Blend
+                       : ElementKind::Spline;
+        }
+        case fitting::SegmentType::Arc:
+            return ElementKind::Arc;
+        case fitting::SegmentType::Line:
+            // buildPieces puts a controller blend before the line it leads into.
+            return pi + 1 < m_plan.pieces.size() && m_plan.pieces[pi + 1].segment == p.segment ? ElementKind::Blend
+                                                                                                 : ElementKind::Line;
+        }
+        return ElementKind::Spline;
+    }
+
+    /// Entering piece pi: its place in its segment, and for a new segment the motions it covers.
+    void enterPiece(std::size_t pi, const fitting::PathSegment& seg)
+    {
+        const PathPiece& p = m_plan.pieces[pi];
+        if (pi > 0 && m_plan.pieces[pi - 1].segment == p.segment) {
+            ++m_spanInSegment;
+            return;
+        }
+        m_spanInSegment = 0;
+        std::size_t samples = 0;
+        for (std::size_t k = pi; k < m_plan.pieces.size() && m_plan.pieces[k].segment == p.segment; ++k)
+            samples += static_cast<std::size_t>(samplesFor(m_plan.pieces[k]));
+        const bool blendIn = seg.blendIn && p.segment > 0;
+        m_nearest.beginSegment(blendIn ? m_r.path.segments[p.segment - 1].firstMotion : seg.firstMotion,
+                               seg.firstMotion, seg.lastMotion, samples);
+        // A cutting run starts after a rapid or where the fitted G1 run changes.
+        if (!p.rapid && (m_lastFeedRun == kNoRun || seg.run != m_lastFeedRun || seg.run < 0 || m_afterRapid))
+            m_out.runStarts.push_back(m_out.fitted.points.size());
+        if (p.rapid)
+            m_afterRapid = true;
+        else {
+            m_afterRapid = false;
+            m_lastFeedRun = seg.run;
+        }
+    }
+
+    /// Where piece pi is sampled: evenly (samplesFor), and where the profile changes from one
+    /// closed-form curve to the next (the switching points of §4.1), so that a plot drawn
+    /// through the samples follows the planned speed: an acceleration from a stop ends within
+    /// micrometres at a low feed, far closer than the even samples.
+    void parameters(std::size_t pi, bool continues)
+    {
+        const int n = samplesFor(m_plan.pieces[pi]);
+        m_u.clear();
+        for (int k = continues ? 1 : 0; k <= n; ++k)
+            m_u.push_back(static_cast<double>(k) / n);
+        for (std::size_t a = m_arc; a < m_plan.arcs.size() && m_plan.arcs[a].piece <= pi; ++a)
+            if (m_plan.arcs[a].piece == pi && m_plan.arcs[a].u0 > 0.0 && m_plan.arcs[a].u0 < 1.0)
+                m_u.push_back(m_plan.arcs[a].u0);
+        std::sort(m_u.begin(), m_u.end());
+        m_u.erase(std::unique(m_u.begin(), m_u.end(), [](double a, double b) { return b - a < 1e-12; }), m_u.end());
+    }
+
+    void piece(std::size_t pi)
+    {
+        const PathPiece& p = m_plan.pieces[pi];
+        const auto& seg = m_r.path.segments[p.segment];
+        enterPiece(pi, seg);
+        const ElementKind element = kindOf(pi, seg);
+        planning::SpeedBounds b = m_plan.bounds;
         b.feed = p.feedCap;
-        const int n = samplesFor(p);
-        for (int k = (pi > 0 && (p.point(0.0) - last).squaredNorm() < 1e-18) ? 1 : 0; k <= n; ++k) {
-            const double u = static_cast<double>(k) / n;
+        auto& f = m_out.fitted;
+        auto& prof = m_out.profile;
+        const bool continues = pi > 0 && (p.point(0.0) - m_last).squaredNorm() < 1e-18;
+        if (p.stopBefore && pi > 0)
+            m_out.stops.push_back(continues ? f.points.size() - 1 : f.points.size());
+        parameters(pi, continues);
+        for (const double u : m_u) {
+            const bool first = u == 0.0;
             const Vec3 q = p.point(u);
-            const bool start = f.points.empty() || (k == 0);
+            const bool start = f.points.empty() || first;
             if (!start)
-                s += (q - last).norm();
+                m_s += (q - m_last).norm();
             Vec3 d1, d2;
             p.derivatives(u, d1, d2);
-            while (arcIndex + 1 < plan.arcs.size() &&
-                   (plan.arcs[arcIndex].piece < pi || (plan.arcs[arcIndex].piece == pi && plan.arcs[arcIndex].u1 < u)))
-                ++arcIndex;
+            while (m_arc + 1 < m_plan.arcs.size() &&
+                   (m_plan.arcs[m_arc].piece < pi || (m_plan.arcs[m_arc].piece == pi && m_plan.arcs[m_arc].u1 < u)))
+                ++m_arc;
             double v = 0.0;
-            if (arcIndex < plan.arcs.size() && plan.arcs[arcIndex].piece == pi)
-                v = std::sqrt(std::max(0.0, planning::arcX(plan, plan.arcs[arcIndex], u))) * d1.norm();
+            double t = f.t.empty() ? 0.0 : f.t.back();
+            if (m_arc < m_plan.arcs.size() && m_plan.arcs[m_arc].piece == pi) {
+                const planning::ProfileArc& arc = m_plan.arcs[m_arc];
+                v = std::sqrt(std::max(0.0, planning::arcX(m_plan, arc, u))) * d1.norm();
+                t = arc.t0 + planning::arcTimeTo(m_plan, arc, std::max(u, arc.u0));
+            }
             const double vlcX = planning::accelerationLimitX(d1, d2, b.acceleration);
             const double vlc = std::isfinite(vlcX) ? std::sqrt(vlcX) * d1.norm()
                                                    : std::numeric_limits<double>::infinity();
+            std::uint32_t line = seg.firstLine;
+            float deviation = 0.0f;
+            if (seg.run >= 0) { // fitted from G1 moves: how far from them, and from which line
+                std::uint32_t motion = seg.firstMotion;
+                deviation = static_cast<float>(m_nearest.nearest(q, motion));
+                line = m_r.program.motionLine(motion);
+                m_out.maxDeviation = std::max(m_out.maxDeviation, deviation);
+            }
             f.points.push_back(q);
             f.kind.push_back(start ? ToolpathSamples::StripStart
                                    : (p.rapid ? ToolpathSamples::Rapid : ToolpathSamples::Feed));
-            f.line.push_back(seg.firstLine);
+            f.line.push_back(line);
             f.speed.push_back(static_cast<float>(v));
-            f.s.push_back(s);
-            out.maxSpeed = std::max(out.maxSpeed, static_cast<float>(v));
-            prof.s.push_back(s);
+            f.s.push_back(m_s);
+            f.t.push_back(t);
+            f.element.push_back(static_cast<std::uint8_t>(element));
+            f.deviation.push_back(deviation);
+            m_feedCap.push_back(static_cast<float>(p.feedCap));
+            if (!p.rapid) {
+                m_out.maxSpeed = std::max(m_out.maxSpeed, static_cast<float>(v));
+                m_out.minSpeed = std::min(m_out.minSpeed, static_cast<float>(v));
+            }
+            prof.s.push_back(m_s);
             prof.vlc.push_back(vlc);
             prof.cap.push_back(planning::speedLimit(d1, d2, b));
             prof.v.push_back(v);
-            last = q;
+            m_last = q;
         }
     }
-    return true;
-}
+
+    /// The slowest place that is not a stop: the lowest local minimum of the planned speed
+    /// above zero on the cutting moves (the approach to a stop falls to zero, no minimum there),
+    /// below 98% of the feed in force (a program that runs at its feed has none).
+    void markSlowest()
+    {
+        const auto& f = m_out.fitted;
+        float best = std::numeric_limits<float>::infinity();
+        for (std::size_t i = 1; i + 1 < f.points.size(); ++i) {
+            if (f.kind[i] != ToolpathSamples::Feed || f.kind[i + 1] != ToolpathSamples::Feed)
+                continue;
+            const float v = f.speed[i];
+            if (v > kStoppedSpeed && v < 0.98f * m_feedCap[i] && v <= f.speed[i - 1] && v <= f.speed[i + 1] && v < best) {
+                best = v;
+                m_out.slowest = i;
+            }
+        }
+        if (!std::isfinite(m_out.minSpeed))
+            m_out.minSpeed = 0.0f;
+    }
+
+    static constexpr std::int32_t kNoRun = std::numeric_limits<std::int32_t>::min();
+    const PipelineResult& m_r;
+    const planning::Plan& m_plan;
+    Inspection& m_out;
+    NearestMotion m_nearest;
+    std::size_t m_arc = 0;
+    std::size_t m_spanInSegment = 0;
+    std::vector<double> m_u; ///< the sample parameters of the current piece
+    std::vector<float> m_feedCap; ///< per sample, its piece's feed bound [mm/s]
+    std::int32_t m_lastFeedRun = kNoRun;
+    bool m_afterRapid = false;
+    double m_s = 0.0;
+    Vec3 m_last = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+};
 
 // Setpoint rows of a long stream: `stride` setpoints become two rows, their minima and maxima.
 class SetpointGroups {
@@ -212,22 +394,30 @@ Inspection inspect(const PipelineResult& r, const PipelineOptions& options, cons
     addOriginalProgram(r.program, out.original);
     if (cancel != nullptr && cancel->cancelled())
         return {};
-    if (!samplePlan(r, out, cancel) || !sampleSetpoints(r.plan, options, out.setpoints, cancel))
+    if (!PlanSampler(r, out).run(cancel) || !sampleSetpoints(r.plan, options, out.setpoints, cancel))
         return {};
     return out;
 }
 
-std::size_t nearestByArcLength(const ToolpathSamples& samples, double s)
+namespace {
+
+/// Index of the value of the sorted `values` nearest `x`.
+std::size_t nearestIn(const std::vector<double>& values, double x)
 {
-    if (samples.s.empty())
+    if (values.empty())
         return 0;
-    const auto it = std::lower_bound(samples.s.begin(), samples.s.end(), s);
-    if (it == samples.s.end())
-        return samples.s.size() - 1;
-    const std::size_t i = static_cast<std::size_t>(it - samples.s.begin());
-    if (i > 0 && s - samples.s[i - 1] < *it - s)
+    const auto it = std::lower_bound(values.begin(), values.end(), x);
+    if (it == values.end())
+        return values.size() - 1;
+    const std::size_t i = static_cast<std::size_t>(it - values.begin());
+    if (i > 0 && x - values[i - 1] < *it - x)
         return i - 1;
     return i;
 }
+
+} // namespace
+
+std::size_t nearestByArcLength(const ToolpathSamples& samples, double s) { return nearestIn(samples.s, s); }
+std::size_t nearestByTime(const ToolpathSamples& samples, double t) { return nearestIn(samples.t, t); }
 
 } // namespace sp::pipeline

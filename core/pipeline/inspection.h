@@ -13,14 +13,33 @@ namespace sp::pipeline {
 
 using geometry::Vec3;
 
+/// What a piece of the fitted path is (ToolpathSamples::element).
+enum class ElementKind : std::uint8_t {
+    Spline,        ///< a span of a fitted quadratic B-spline
+    Arc,           ///< a fitted arc
+    Line,          ///< a fitted line (long or collinear G1, or a run written as its polyline)
+    Blend,         ///< a corner blend (a spline's blend span, or the controller's blend of two lines)
+    PassedThrough, ///< a move of the program kept as written (G2/G3, G5.x, G1 with other words)
+    Rapid,
+};
+
+/// Planned speeds at or below this count as a stop [mm/s].
+constexpr float kStoppedSpeed = 1e-3f;
+
 /// A polyline in strips. Vertex i ends the move from vertex i − 1, except where a strip starts.
 struct ToolpathSamples {
     enum Kind : std::uint8_t { StripStart = 0, Feed = 1, Rapid = 2 };
     std::vector<Vec3> points;            ///< [mm]
     std::vector<std::uint8_t> kind;      ///< per vertex: how the move ending there is made
-    std::vector<std::uint32_t> line;     ///< per vertex: 1-based source line of that move
-    std::vector<float> speed;            ///< per vertex: planned speed [mm/s] (fitted path only)
-    std::vector<double> s;               ///< per vertex: arc length from the start [mm] (fitted)
+    /// per vertex: 1-based source line of that move (on the fitted path, of the program's G1
+    /// move nearest the vertex)
+    std::vector<std::uint32_t> line;
+    // Per vertex of the fitted path only:
+    std::vector<float> speed;            ///< planned speed [mm/s]
+    std::vector<double> s;               ///< arc length from the start [mm]
+    std::vector<double> t;               ///< planned time [s]
+    std::vector<std::uint8_t> element;   ///< ElementKind of the piece it lies on
+    std::vector<float> deviation;        ///< distance to the program's G1 moves it stands for [mm]
 };
 
 /// Along the path, per sample: arc length s [mm], the acceleration VLC of eqs. (7)–(8) [mm/s]
@@ -51,7 +70,14 @@ struct Inspection {
     ToolpathSamples fitted;   ///< the fitted path as planned, coloured by planned speed
     VelocityProfile profile;
     SetpointSeries setpoints;
-    float maxSpeed = 0.0f;    ///< highest planned speed [mm/s]
+    float maxSpeed = 0.0f;    ///< highest planned speed of the cutting moves [mm/s]
+    float minSpeed = 0.0f;    ///< lowest (0 where the tool stops) [mm/s]
+    float maxDeviation = 0.0f; ///< largest ToolpathSamples::deviation [mm]
+    /// Vertices of the fitted path (indices) where the tool stops (Plan::stops, in order), where
+    /// a cutting run starts (after a rapid, or where the fitted G1 run changes), and the slowest
+    /// place that is not a stop: the lowest dip of the speed below the feed (npos: none).
+    std::vector<std::size_t> stops, runStarts;
+    std::size_t slowest = static_cast<std::size_t>(-1);
 };
 
 /// Samples every piece of the plan and the whole setpoint stream (interpolates again).
@@ -59,7 +85,9 @@ struct Inspection {
 Inspection inspect(const PipelineResult& result, const PipelineOptions& options,
                    const util::CancelToken* cancel = nullptr);
 
-/// Index of the vertex of `samples` with arc length nearest `s` (fitted samples).
+/// Index of the vertex of `samples` with arc length nearest `s`, or time nearest `t` (fitted
+/// samples).
 std::size_t nearestByArcLength(const ToolpathSamples& samples, double s);
+std::size_t nearestByTime(const ToolpathSamples& samples, double t);
 
 } // namespace sp::pipeline

@@ -142,6 +142,14 @@ void addFitPlanOptions(std::vector<OptionSpec>& t)
              o.optimize = v == "time" ? Optimize::Time : Optimize::Blocks;
              return {};
          });
+    flag(t, "compare-original",
+         "Also plan the program as written, every G1 as it is, with the same planner and machine: stopping at "
+         "every corner (G61) and blended within the corner tolerance (G64 P). The report's original_program "
+         "gives both cycle times against the export's. Costs about two more plans.",
+         [](P& o, const std::string&) -> std::string {
+             o.planOriginal = true;
+             return {};
+         });
     flag(t, "check-setpoints",
          "Run the setpoint stream and measure it against the bounds (the report's plan.setpoint_check). The "
          "cycle time comes from the plan either way; without this and without --format setpoints no setpoint "

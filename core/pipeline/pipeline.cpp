@@ -77,6 +77,31 @@ std::string PipelineOptions::validate() const
     return out;
 }
 
+namespace {
+
+/// The original program planned twice, as G61 and as G64 P (PipelineOptions::planOriginal).
+util::Expected<OriginalPlans> planOriginalProgram(const PipelineResult& result, const PipelineOptions& options,
+                                                  const util::CancelToken* cancel)
+{
+    const auto t0 = std::chrono::steady_clock::now();
+    OriginalPlans out;
+    out.cornerTolerance = options.cornerTolerance > 0.0 ? options.cornerTolerance : options.tolerance;
+    for (const bool blended : {false, true}) {
+        planning::PlanOptions po = options.planOptions();
+        po.pieces.controllerBlend = blended ? out.cornerTolerance : 0.0;
+        const fitting::FittedPath path = originalPath(result.program, result.path, blended);
+        auto plan = planning::planPath(result.program, path, po, nullptr, cancel);
+        if (!plan)
+            return plan.takeError();
+        (blended ? out.blendedCycle : out.exactStopCycle) = plan->time + result.programStats.dwellSeconds;
+        (blended ? out.blendedStops : out.exactStopStops) = plan->stops;
+    }
+    out.seconds = secondsSince(t0);
+    return out;
+}
+
+} // namespace
+
 util::Expected<PipelineResult> runPipelineOnProgram(gcode::Program program,
                                                     const PipelineOptions& options,
                                                     const util::ProgressSink* progress,
@@ -129,6 +154,12 @@ util::Expected<PipelineResult> runPipelineOnProgram(gcode::Program program,
                 return util::makeError(util::ErrorCode::Cancelled, "setpoint check cancelled");
         result.setpointCheck = stream.stats();
         result.checkSeconds = secondsSince(t2);
+    }
+    if (options.planOriginal) {
+        auto original = planOriginalProgram(result, options, cancel);
+        if (!original)
+            return original.takeError();
+        result.original = *original;
     }
     return result;
 }
@@ -339,7 +370,6 @@ void reportOutput(json& j, const PipelineResult& r, const OutputSummary& output)
     OutputFormat format = OutputFormat::Json;
     if (!parseOutputFormat(output.format, format) || !isGcodeFormat(format))
         return;
-    const auto& ps = r.programStats;
     j["output"]["blocks"] = output.blocks;
     j["output"]["z_fallback_splines"] = output.zFallbackSplines;
     j["output"]["knot_fallback_splines"] = output.knotFallbackSplines;
@@ -348,13 +378,11 @@ void reportOutput(json& j, const PipelineResult& r, const OutputSummary& output)
                                 {"arc", output.blocksBy.arc},
                                 {"line", output.blocksBy.line},
                                 {"passthrough", output.blocksBy.passthrough}};
-    // Douglas–Peucker's program: its polyline of every fitted run, the other motion blocks as
-    // they are.
-    const std::size_t dpBlocks = r.path.stats.douglasPeuckerSegments + (ps.motionBlocks - ps.g01Segments);
-    j["compression"] = {{"block_ratio", ratio(ps.motionBlocks, output.blocks)},
-                        {"douglas_peucker_blocks", dpBlocks},
-                        {"block_ratio_vs_dp", ratio(dpBlocks, output.blocks)},
-                        {"byte_ratio", ratio(r.program.text.size(), output.bytes)}};
+    const Compression c = compression(r, output.blocks, output.bytes);
+    j["compression"] = {{"block_ratio", ratio(c.inputBlocks, c.outputBlocks)},
+                        {"douglas_peucker_blocks", c.douglasPeuckerBlocks},
+                        {"block_ratio_vs_dp", ratio(c.douglasPeuckerBlocks, c.outputBlocks)},
+                        {"byte_ratio", ratio(c.inputBytes, c.outputBytes)}};
 }
 
 } // namespace
@@ -378,6 +406,15 @@ std::string makeReport(const PipelineResult& r, const PipelineOptions& options, 
                                {"fit_blocks", rs.fitBlocks},
                                {"polyline_blocks", rs.polylineBlocks},
                                {"chosen_blocks", rs.chosenBlocks}};
+    }
+    if (r.original) {
+        const auto& o = *r.original;
+        j["original_program"] = {
+            {"exact_stop", {{"cycle_time_s", o.exactStopCycle}, {"stops", o.exactStopStops}}},
+            {"blended", {{"cycle_time_s", o.blendedCycle}, {"stops", o.blendedStops}, {"corner_tolerance_mm", o.cornerTolerance}}},
+            {"cycle_ratio_vs_exact_stop", o.exactStopCycle > 0.0 ? cycleTime(r) / o.exactStopCycle : 0.0},
+            {"cycle_ratio_vs_blended", o.blendedCycle > 0.0 ? cycleTime(r) / o.blendedCycle : 0.0},
+            {"seconds", o.seconds}};
     }
     if (output != nullptr && output->peakRssBytes > 0) {
         const std::size_t lines = r.programStats.lines;

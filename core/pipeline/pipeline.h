@@ -51,6 +51,11 @@ struct PipelineOptions {
     /// stream costs in proportion to the machining time, not to the program.
     bool checkSetpoints = false;
 
+    /// Also plan the original program, every G1 as written, with the same planner and machine
+    /// (PipelineResult::original): what the fit gains in cycle time. Costs two more plans of
+    /// the program's own segments.
+    bool planOriginal = false;
+
     /// Receives the fitting statistics while the fit runs (GUI live statistics); may be empty.
     fitting::FitStatsSink liveFitStats;
 
@@ -82,6 +87,16 @@ struct MeshRun {
     std::string cutter;      ///< "ball R3 mm"
 };
 
+/// The original program planned by the same planner as the fit (representation.h: originalPath).
+struct OriginalPlans {
+    double exactStopCycle = 0.0;   ///< stopping at every corner, as G61 [s], dwells included
+    std::size_t exactStopStops = 0;
+    double blendedCycle = 0.0;     ///< corners blended within cornerTolerance, as G64 P [s]
+    std::size_t blendedStops = 0;
+    double cornerTolerance = 0.0;  ///< [mm]
+    double seconds = 0.0;          ///< computing time of both plans
+};
+
 struct PipelineResult {
     std::optional<MeshRun> meshRun; ///< set when the input was a mesh
     gcode::Program program;
@@ -92,6 +107,8 @@ struct PipelineResult {
     std::optional<RepresentationStats> representation;
     /// The setpoint stream measured (PipelineOptions::checkSetpoints, or the setpoints export).
     std::optional<interpolation::InterpolationStats> setpointCheck;
+    /// The original program's plans (PipelineOptions::planOriginal).
+    std::optional<OriginalPlans> original;
     double readSeconds = 0.0;
     double fitSeconds = 0.0;
     double planSeconds = 0.0;

@@ -120,4 +120,16 @@ RenderedOutput renderOutput(const PipelineResult& result, const PipelineOptions&
     return out;
 }
 
+Compression compression(const PipelineResult& r, std::size_t outputBlocks, std::size_t outputBytes)
+{
+    const auto& ps = r.programStats;
+    Compression c;
+    c.inputBlocks = ps.motionBlocks;
+    c.inputBytes = r.program.text.size();
+    c.outputBlocks = outputBlocks;
+    c.outputBytes = outputBytes;
+    c.douglasPeuckerBlocks = r.path.stats.douglasPeuckerSegments + (ps.motionBlocks - ps.g01Segments);
+    return c;
+}
+
 } // namespace sp::pipeline

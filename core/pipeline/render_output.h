@@ -34,6 +34,20 @@ struct RenderedOutput {
     exporting::BlocksBy blocksBy;
 };
 
+/// A G-code output against the program it came from and against Douglas–Peucker's program
+/// (its polyline of every fitted run, the other motion blocks as they are): the report's
+/// `compression` section, the export summary and the window's statistics.
+struct Compression {
+    std::size_t inputBlocks = 0, inputBytes = 0;   ///< motion blocks and bytes of the program
+    std::size_t outputBlocks = 0, outputBytes = 0;
+    std::size_t douglasPeuckerBlocks = 0;
+    /// input / output, Douglas–Peucker / output, input bytes / output bytes (0: no output)
+    double blockRatio() const { return outputBlocks ? double(inputBlocks) / double(outputBlocks) : 0.0; }
+    double blockRatioVsDp() const { return outputBlocks ? double(douglasPeuckerBlocks) / double(outputBlocks) : 0.0; }
+    double byteRatio() const { return outputBytes ? double(inputBytes) / double(outputBytes) : 0.0; }
+};
+Compression compression(const PipelineResult& result, std::size_t outputBlocks, std::size_t outputBytes);
+
 /// Renders the run in `format`; `precision` as for optionsForExport.
 RenderedOutput renderOutput(const PipelineResult& result, const PipelineOptions& options,
                             OutputFormat format, int precision);

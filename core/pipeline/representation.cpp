@@ -27,6 +27,87 @@ struct RunRange {
     std::size_t first = 0, last = 0;
 };
 
+std::vector<RunRange> fittedRuns(const fitting::FittedPath& path)
+{
+    std::vector<RunRange> runs;
+    for (std::size_t si = 0; si < path.segments.size(); ++si) {
+        const PathSegment& s = path.segments[si];
+        if (s.run < 0)
+            continue;
+        if (!runs.empty() && path.segments[runs.back().last].run == s.run && runs.back().last + 1 == si)
+            runs.back().last = si;
+        else
+            runs.push_back({si, si});
+    }
+    return runs;
+}
+
+/// A run's points as the fitter took them (its start and the end of each motion that moves),
+/// with the motion each ends.
+struct RunPoints {
+    std::vector<Vec3> points;
+    std::vector<std::uint32_t> motion;
+};
+
+void runPoints(const gcode::Program& program, std::uint32_t m0, std::uint32_t m1, RunPoints& out)
+{
+    out.points.clear();
+    out.motion.clear();
+    out.points.push_back(program.motionStart(m0));
+    out.motion.push_back(m0);
+    for (std::uint32_t mi = m0; mi <= m1; ++mi)
+        if ((program.motions[mi].end - out.points.back()).norm() > util::kSamePointMm) {
+            out.points.push_back(program.motions[mi].end);
+            out.motion.push_back(mi);
+        }
+}
+
+/// Replaces, run by run, the fitted segments of `path` by lines through the run's points that
+/// `choose` keeps (indices into RunPoints::points, first and last included); a run for which
+/// it keeps fewer than two stays as fitted. Joins after the first line are marked blendIn
+/// where `blendJoins` is set. Returns how many runs were replaced.
+template <class Choose>
+std::size_t replaceRunsByLines(const gcode::Program& program, fitting::FittedPath& path, bool blendJoins,
+                               Choose&& choose)
+{
+    std::vector<PathSegment> out;
+    out.reserve(path.segments.size());
+    std::size_t copied = 0; // segments before this are in `out`
+    std::size_t replaced = 0;
+    RunPoints rp;
+    for (const RunRange& rr : fittedRuns(path)) {
+        const PathSegment& head = path.segments[rr.first];
+        const std::uint32_t m0 = head.firstMotion, m1 = path.segments[rr.last].lastMotion;
+        runPoints(program, m0, m1, rp);
+        const std::vector<std::size_t> keep = choose(head.run, rp.points);
+        if (keep.size() < 2)
+            continue;
+        ++replaced;
+        out.insert(out.end(), path.segments.begin() + static_cast<std::ptrdiff_t>(copied),
+                   path.segments.begin() + static_cast<std::ptrdiff_t>(rr.first));
+        for (std::size_t k = 0; k + 1 < keep.size(); ++k) {
+            PathSegment seg;
+            seg.type = SegmentType::Line;
+            seg.start = rp.points[keep[k]];
+            seg.end = rp.points[keep[k + 1]];
+            seg.feed = head.feed;
+            seg.run = head.run;
+            seg.firstMotion = k == 0 ? m0 : rp.motion[keep[k]] + 1;
+            seg.lastMotion = k + 2 == keep.size() ? m1 : rp.motion[keep[k + 1]];
+            seg.firstLine = program.motionLine(seg.firstMotion);
+            seg.lastLine = program.motionLine(seg.lastMotion);
+            seg.blendIn = blendJoins && k > 0;
+            out.push_back(seg);
+        }
+        copied = rr.last + 1;
+    }
+    if (replaced > 0) {
+        out.insert(out.end(), path.segments.begin() + static_cast<std::ptrdiff_t>(copied), path.segments.end());
+        path.segments = std::move(out);
+    }
+    return replaced;
+}
+
 } // namespace
 
 RepresentationStats chooseRepresentation(const gcode::Program& program, fitting::FittedPath& path,
@@ -38,72 +119,32 @@ RepresentationStats chooseRepresentation(const gcode::Program& program, fitting:
     go.precision = options.precision;
     go.tolerance = options.tolerance;
     const std::vector<std::size_t> fitCost = exporting::writeGcode(program, path, go).blocksOfRun;
-
-    std::vector<RunRange> runs;
-    for (std::size_t si = 0; si < path.segments.size(); ++si) {
-        const PathSegment& s = path.segments[si];
-        if (s.run < 0)
-            continue;
-        if (!runs.empty() && path.segments[runs.back().last].run == s.run && runs.back().last + 1 == si)
-            runs.back().last = si;
-        else
-            runs.push_back({si, si});
-    }
-    stats.runs = runs.size();
-
-    std::vector<PathSegment> out;
-    out.reserve(path.segments.size());
-    std::size_t copied = 0; // segments before this are in `out`
-    std::vector<Vec3> pts;
-    std::vector<std::uint32_t> ptMotion;
-    for (const RunRange& rr : runs) {
-        const PathSegment& head = path.segments[rr.first];
-        const PathSegment& tail = path.segments[rr.last];
-        const std::uint32_t m0 = head.firstMotion, m1 = tail.lastMotion;
-        // The run's points, as the fitter took them.
-        pts.clear();
-        ptMotion.clear();
-        pts.push_back(program.motionStart(m0));
-        ptMotion.push_back(m0);
-        for (std::uint32_t mi = m0; mi <= m1; ++mi)
-            if ((program.motions[mi].end - pts.back()).norm() > util::kSamePointMm) {
-                pts.push_back(program.motions[mi].end);
-                ptMotion.push_back(mi);
-            }
-        const std::size_t fit = static_cast<std::size_t>(head.run) < fitCost.size() ? fitCost[static_cast<std::size_t>(head.run)] : 0;
-        const std::vector<std::size_t> keep = pts.size() >= 2 ? runPolyline(pts, options.tolerance)
-                                                              : std::vector<std::size_t>{};
+    stats.runsAsPolyline = replaceRunsByLines(program, path, true, [&](std::int32_t run, const std::vector<Vec3>& pts) {
+        ++stats.runs;
+        const std::size_t fit = static_cast<std::size_t>(run) < fitCost.size() ? fitCost[static_cast<std::size_t>(run)] : 0;
+        std::vector<std::size_t> keep = pts.size() >= 2 ? runPolyline(pts, options.tolerance) : std::vector<std::size_t>{};
         const std::size_t poly = keep.empty() ? fit : keep.size() - 1;
         stats.fitBlocks += fit;
         stats.polylineBlocks += poly;
         const bool polyline = options.optimize == Optimize::Blocks && !keep.empty() && poly < fit;
         stats.chosenBlocks += polyline ? poly : fit;
         if (!polyline)
-            continue;
-        ++stats.runsAsPolyline;
-        out.insert(out.end(), path.segments.begin() + static_cast<std::ptrdiff_t>(copied),
-                   path.segments.begin() + static_cast<std::ptrdiff_t>(rr.first));
-        for (std::size_t k = 0; k + 1 < keep.size(); ++k) {
-            PathSegment seg;
-            seg.type = SegmentType::Line;
-            seg.start = pts[keep[k]];
-            seg.end = pts[keep[k + 1]];
-            seg.feed = head.feed;
-            seg.run = head.run;
-            seg.firstMotion = k == 0 ? m0 : ptMotion[keep[k]] + 1;
-            seg.lastMotion = k + 2 == keep.size() ? m1 : ptMotion[keep[k + 1]];
-            seg.firstLine = program.motionLine(seg.firstMotion);
-            seg.lastLine = program.motionLine(seg.lastMotion);
-            seg.blendIn = k > 0;
-            out.push_back(seg);
-        }
-        copied = rr.last + 1;
-    }
-    if (stats.runsAsPolyline > 0) {
-        out.insert(out.end(), path.segments.begin() + static_cast<std::ptrdiff_t>(copied), path.segments.end());
-        path.segments = std::move(out);
-    }
+            keep.clear();
+        return keep;
+    });
     return stats;
+}
+
+fitting::FittedPath originalPath(const gcode::Program& program, const fitting::FittedPath& path, bool blendJoins)
+{
+    fitting::FittedPath original = path;
+    replaceRunsByLines(program, original, blendJoins, [](std::int32_t, const std::vector<Vec3>& pts) {
+        std::vector<std::size_t> all(pts.size());
+        for (std::size_t i = 0; i < all.size(); ++i)
+            all[i] = i;
+        return all;
+    });
+    return original;
 }
 
 } // namespace sp::pipeline

@@ -43,4 +43,11 @@ std::vector<std::size_t> runPolyline(const std::vector<geometry::Vec3>& points, 
 RepresentationStats chooseRepresentation(const gcode::Program& program, fitting::FittedPath& path,
                                          const RepresentationOptions& options);
 
+/// The program as written, on the fitted path's frame: every fitted run of `path` replaced by
+/// lines through all of its G1 points, the rest (rapids, arcs and splines of the program, blocks
+/// passed through) as in `path`. With `blendJoins` each join inside a run is marked blendIn, so
+/// the planner blends it as a controller in G64 P would; without, it stops at every corner
+/// (G61). What the fit gains is measured against this (PipelineResult::original).
+fitting::FittedPath originalPath(const gcode::Program& program, const fitting::FittedPath& path, bool blendJoins);
+
 } // namespace sp::pipeline

@@ -86,6 +86,34 @@ std::string makeRasterProgram(std::size_t segments)
     return out;
 }
 
+std::string makeMixedElementsProgram()
+{
+    constexpr double kPi = 3.14159265358979;
+    std::string out = "(SplinePost mixed elements)\nG21 G90 G17 G94\nG0 X0 Y0 Z5\nG1 Z0 F600\nG1 X30 Y0\n";
+    char line[96];
+    for (int k = 1; k <= 120; ++k) { // a half circle of radius 10 about (30, 10), flat
+        const double a = -0.5 * kPi + k * kPi / 120.0;
+        std::snprintf(line, sizeof line, "G1 X%.4f Y%.4f\n", 30 + 10 * std::cos(a), 10 + 10 * std::sin(a));
+        out += line;
+    }
+    // A 3D wave along -X, then (a feed change ends the flat run) a 90° turn and one along +Y.
+    double x = 0, y = 0, z = 0;
+    for (int k = 1; k <= 160; ++k) {
+        x = 30 - k * 0.125, y = 20 + 1.5 * std::sin(k * 0.08);
+        z = -0.5 + 0.4 * std::sin(k * 0.05);
+        std::snprintf(line, sizeof line, "G1 X%.4f Y%.4f Z%.4f%s\n", x, y, z, k == 1 ? " F500" : "");
+        out += line;
+    }
+    const double x0 = x, y0 = y, z0 = z;
+    for (int k = 1; k <= 160; ++k) {
+        x = x0 + 1.5 * std::sin(k * 0.08), y = y0 + k * 0.125;
+        std::snprintf(line, sizeof line, "G1 X%.4f Y%.4f Z%.4f\n", x, y, z0 + 0.3 * std::sin(k * 0.05));
+        out += line;
+    }
+    std::snprintf(line, sizeof line, "G1 Z1\nG2 X%.4f Y%.4f I5 J0\nG0 Z5\nG0 X0 Y0\nM2\n", x + 10, y);
+    return out + line;
+}
+
 std::string makeEngravingProgram(std::size_t segments)
 {
     // Contours at constant Z, as a 2D engraving writes them: plunge, contour, retract. Each

@@ -20,6 +20,11 @@ std::string makeRasterProgram(std::size_t segments);
 /// constant Z, each plunged into, followed and retracted from (what arcs are for).
 std::string makeEngravingProgram(std::size_t segments);
 
+/// A small program with one of each element the fit makes and the views tell apart: a long
+/// G1 line (kept as a line), a half circle of 120 G1 moves at constant Z (an arc), a 3D
+/// wave with a 90° corner (splines with a blend), a G2 arc (passed through), and rapids.
+std::string makeMixedElementsProgram();
+
 /// A random LinuxCNC program from `seed` (the same seed, the same program): nested
 /// subroutines with arguments, local and global named parameters and return values; if,
 /// while, do-while, repeat, break and continue; G0/G1 moves with expressions, absolute and
