@@ -4,7 +4,7 @@
 <context>
     <name>sp::ui::ExportDialog</name>
     <message>
-        <location filename="../ui/dialogs/export_dialog.cpp" line="+39"/>
+        <location filename="../ui/dialogs/export_dialog.cpp" line="+46"/>
         <location line="+33"/>
         <location line="+5"/>
         <source>Export</source>
@@ -61,7 +61,7 @@
         <translation>Berechne, was der Export schreibt…</translation>
     </message>
     <message>
-        <location line="+33"/>
+        <location line="+38"/>
         <source>%1 motion blocks (input %2): block ratio %3</source>
         <translation>%1 Bewegungssätze (Eingabe %2): Satzverhältnis %3</translation>
     </message>
@@ -94,13 +94,13 @@
 <context>
     <name>sp::ui::FittingPanel</name>
     <message>
-        <location filename="../ui/panels/fitting_panel.cpp" line="+28"/>
-        <location line="+135"/>
+        <location filename="../ui/panels/fitting_panel.cpp" line="+34"/>
+        <location line="+156"/>
         <source>Fitting</source>
         <translation>Approximation</translation>
     </message>
     <message>
-        <location line="-128"/>
+        <location line="-149"/>
         <location line="+14"/>
         <source> mm</source>
         <translation> mm</translation>
@@ -171,7 +171,32 @@
         <translation>Läufe in konstanter Z-Höhe auch mit Bögen und Geraden annähern (G2/G3), wo sie weniger Sätze als Splines brauchen und ihre Halte wenig Zeit kosten.</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+4"/>
+        <source>Fanuc G06.2 NURBS</source>
+        <translation>Fanuc G06.2 NURBS</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>LinuxCNC G5.1</source>
+        <translation>LinuxCNC G5.1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>G01 (normalised)</source>
+        <translation>G01 (normalisiert)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The G-code the statistics describe: where the fit would cost more blocks than the program&apos;s own lines in this format, the export keeps the lines, and the plan is made of what is written.</source>
+        <translation>Der G-Code, den die Statistik beschreibt: Wo die Approximation in diesem Format mehr Sätze kostet als die eigenen Geraden des Programms, behält der Export die Geraden, und geplant wird, was geschrieben wird.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Export as</source>
+        <translation>Exportieren als</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>Fit and plan</source>
         <translation>Approximieren und planen</translation>
     </message>
@@ -181,12 +206,7 @@
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location line="+16"/>
-        <source>Statistics</source>
-        <translation>Statistik</translation>
-    </message>
-    <message>
-        <location line="+2"/>
+        <location line="+135"/>
         <source>G01 segments</source>
         <translation>G01-Segmente</translation>
     </message>
@@ -211,42 +231,162 @@
         <translation>Kompression (G01/Abschnitte)</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-18"/>
         <source>Max deviation</source>
         <translation>Max. Abweichung</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+18"/>
         <source>Feature points</source>
         <translation>Merkmalspunkte</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>Breaking points</source>
         <translation>Trennpunkte</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-20"/>
         <source>Cycle time</source>
         <translation>Bearbeitungszeit</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+21"/>
         <source>Blended corners</source>
         <translation>Verschliffene Ecken</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-20"/>
         <source>Stops</source>
         <translation>Halte</translation>
     </message>
     <message>
+        <location line="-4"/>
+        <source>What the export gains</source>
+        <translation>Was der Export gewinnt</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Blocks</source>
+        <translation>Sätze</translation>
+    </message>
+    <message>
         <location line="+0"/>
+        <source>vs Douglas–Peucker</source>
+        <translation>gegenüber Douglas–Peucker</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Bytes</source>
+        <translation>Bytes</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Original, exact stop (G61)</source>
+        <translation>Original, Genauhalt (G61)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Original, blended (G64 P)</source>
+        <translation>Original, verschliffen (G64 P)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Motion blocks the export writes, and how many times fewer than the program has.</source>
+        <translation>Bewegungssätze, die der Export schreibt, und um welchen Faktor weniger als das Programm hat.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>How many times fewer blocks than a Douglas–Peucker polyline of the same runs within the same tolerance (the usual G1 compressor).</source>
+        <translation>Um welchen Faktor weniger Sätze als ein Douglas–Peucker-Polygonzug derselben Läufe in derselben Toleranz (der übliche G1-Kompressor).</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Size of the export against the program.</source>
+        <translation>Größe des Exports gegenüber dem Programm.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Planned cycle time of the export, with the machine profile&apos;s bounds, dwells included.</source>
+        <translation>Geplante Bearbeitungszeit des Exports mit den Grenzen des Maschinenprofils, Verweilzeiten eingeschlossen.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The program as written, planned by the same planner stopping at every corner (G61): its cycle time and stops, and the export&apos;s time as a fraction of it.</source>
+        <translation>Das Programm, wie es geschrieben ist, vom selben Planer mit Halt an jeder Ecke geplant (G61): seine Bearbeitungszeit und Halte, und die Zeit des Exports im Vergleich dazu.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The program as written, planned by the same planner with its corners blended within the corner tolerance (G64 P): its cycle time and stops, and the export&apos;s time as a fraction of it.</source>
+        <translation>Das Programm, wie es geschrieben ist, vom selben Planer mit in der Eckentoleranz verschliffenen Ecken geplant (G64 P): seine Bearbeitungszeit und Halte, und die Zeit des Exports im Vergleich dazu.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Places where the planned speed of the export falls to zero.</source>
+        <translation>Stellen, an denen die geplante Geschwindigkeit des Exports auf null fällt.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Largest measured distance between the fitted path and the program&apos;s polyline, both ways.</source>
+        <translation>Größter gemessener Abstand zwischen approximierter Bahn und dem Polygonzug des Programms, in beide Richtungen.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>The fit in detail</source>
+        <translation>Die Approximation im Einzelnen</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>Arcs</source>
         <translation>Bögen</translation>
     </message>
     <message>
-        <location line="+70"/>
+        <location line="+2"/>
+        <source>Moving G1 blocks of the program.</source>
+        <translation>Bewegte G1-Sätze des Programms.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Quadratic B-splines of the fit. Runs joined by blends make one spline however long.</source>
+        <translation>Quadratische B-Splines der Approximation. Durch Übergänge verbundene Läufe ergeben einen Spline, wie lang er auch sei.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Quadratic spans of all splines, blends included.</source>
+        <translation>Quadratische Abschnitte aller Splines, Übergänge eingeschlossen.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The paper&apos;s compression ratio: G01 segments per spline. A spline chained through blended corners counts once, so this says little about the export; see Blocks above.</source>
+        <translation>Das Kompressionsverhältnis des Artikels: G01-Segmente je Spline. Ein über verschliffene Ecken verketteter Spline zählt einmal, daher sagt es wenig über den Export; siehe Sätze oben.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>G01 segments per quadratic span. Below 1 where blends add spans at the corners.</source>
+        <translation>G01-Segmente je quadratischem Abschnitt. Unter 1, wo Übergänge an den Ecken Abschnitte hinzufügen.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Points the splines pass through (paper §3.2).</source>
+        <translation>Punkte, durch die die Splines gehen (Artikel §3.2).</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Interior points where a run is split: by distance, by curvature (eq. 2), or to keep the tolerance.</source>
+        <translation>Innere Punkte, an denen ein Lauf getrennt wird: nach Abstand, nach Krümmung (Gl. 2) oder um die Toleranz zu halten.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Corners replaced by a tangent blend within the corner tolerance.</source>
+        <translation>Ecken, die durch einen tangentialen Übergang in der Eckentoleranz ersetzt sind.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Circular arcs fitted to flat runs.</source>
+        <translation>Kreisbögen, an ebene Läufe angepasst.</translation>
+    </message>
+    <message>
+        <location line="-43"/>
         <source>Reading</source>
         <translation>Lesen</translation>
     </message>
@@ -266,14 +406,45 @@
         <translation>Abtastung für die Ansichten</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+88"/>
         <source>%1 mm</source>
         <translation>%1 mm</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+14"/>
+        <source>%1×</source>
+        <translation>%1×</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <location line="+2"/>
+        <source>%1 of %2 (%3)</source>
+        <translation>%1 von %2 (%3)</translation>
+    </message>
+    <message>
+        <location line="-1"/>
+        <source>%1 (%2 blocks)</source>
+        <translation>%1 (%2 Sätze)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>%1 s</source>
         <translation>%1 s</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1 s (export %2%)</source>
+        <translation>%1 s (Export %2 %)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 stops. %2</source>
+        <translation>%1 Halte. %2</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Original, blended (G64 P%1)</source>
+        <translation>Original, verschliffen (G64 P%1)</translation>
     </message>
 </context>
 <context>
@@ -297,14 +468,14 @@
 <context>
     <name>sp::ui::MachineProfileDialog</name>
     <message>
-        <location filename="../ui/dialogs/machine_profile_dialog.cpp" line="+58"/>
-        <location line="+64"/>
+        <location filename="../ui/dialogs/machine_profile_dialog.cpp" line="+60"/>
+        <location line="+70"/>
         <location line="+7"/>
         <source>Machine profile</source>
         <translation>Maschinenprofil</translation>
     </message>
     <message>
-        <location line="-66"/>
+        <location line="-72"/>
         <source>(choose a preset)</source>
         <translation>(Vorlage wählen)</translation>
     </message>
@@ -324,7 +495,7 @@
         <translation> mm/s²</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Acceleration %1</source>
         <translation>Beschleunigung %1</translation>
     </message>
@@ -340,7 +511,7 @@
     </message>
     <message>
         <location line="+2"/>
-        <location line="+2"/>
+        <location line="+3"/>
         <source> mm/min</source>
         <translation> mm/min</translation>
     </message>
@@ -360,28 +531,28 @@
         <translation> ms</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Sampling period</source>
         <translation>Abtastperiode</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+4"/>
+        <location line="+6"/>
         <source> mm</source>
         <translation> mm</translation>
     </message>
     <message>
-        <location line="-3"/>
+        <location line="-4"/>
         <source>Interpolation chord tolerance</source>
         <translation>Sehnentoleranz der Interpolation</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>α (curvature breaks)</source>
         <translation>α (Krümmungstrennung)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Break length</source>
         <translation>Trennlänge</translation>
     </message>
@@ -415,13 +586,13 @@
 <context>
     <name>sp::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="+47"/>
-        <location line="+274"/>
+        <location filename="../ui/main_window.cpp" line="+50"/>
+        <location line="+442"/>
         <source>SplinePost</source>
         <translation>SplinePost</translation>
     </message>
     <message>
-        <location line="-247"/>
+        <location line="-408"/>
         <source>Fitting and planning</source>
         <translation>Approximation und Planung</translation>
     </message>
@@ -431,7 +602,7 @@
         <translation>Abgebrochen</translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+23"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
@@ -452,12 +623,12 @@
     </message>
     <message>
         <location line="+1"/>
-        <location line="+128"/>
+        <location line="+286"/>
         <source>Open</source>
         <translation>Öffnen</translation>
     </message>
     <message>
-        <location line="-121"/>
+        <location line="-279"/>
         <source>Open &amp;recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
@@ -512,7 +683,7 @@
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+40"/>
         <source>Original G01 path</source>
         <translation>Ursprüngliche G01-Bahn</translation>
     </message>
@@ -528,11 +699,36 @@
     </message>
     <message>
         <location line="+1"/>
+        <source>Stops</source>
+        <translation>Halte</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Breaking and feature points</source>
         <translation>Trenn- und Merkmalspunkte</translation>
     </message>
     <message>
         <location line="+17"/>
+        <source>&amp;Colour the fitted path by</source>
+        <translation>Approximierte Bahn &amp;färben nach</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Planned speed</source>
+        <translation>Geplante Geschwindigkeit</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Element type</source>
+        <translation>Elementart</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Deviation from the program</source>
+        <translation>Abweichung vom Programm</translation>
+    </message>
+    <message>
+        <location line="+26"/>
         <source>Top</source>
         <translation>Oben</translation>
     </message>
@@ -557,7 +753,12 @@
         <translation>Einpassen</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+240"/>
+        <source>%1 export: %2 blocks (%3× fewer)</source>
+        <translation>%1-Export: %2 Sätze (%3× weniger)</translation>
+    </message>
+    <message>
+        <location line="-342"/>
         <source>&amp;Language</source>
         <translation>&amp;Sprache</translation>
     </message>
@@ -597,7 +798,42 @@
         <translation>&lt;b&gt;SplinePost %1&lt;/b&gt;&lt;p&gt;Approximation mit quadratischen B-Splines und zeitoptimale Vorschubplanung für CNC-Fräsprogramme, nach Zhang, Yan, Yuan, Wang und Gao, Sci China Inf Sci 2011.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location line="+35"/>
+        <location line="+88"/>
+        <source>&amp;Go</source>
+        <translation>&amp;Gehe zu</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>&amp;Next stop</source>
+        <translation>&amp;Nächster Halt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Previous stop</source>
+        <translation>&amp;Vorheriger Halt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Next cutting &amp;run</source>
+        <translation>Nächster Schnitt&amp;lauf</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Previous cutting r&amp;un</source>
+        <translation>Vorheriger Schnittla&amp;uf</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The &amp;slowest place</source>
+        <translation>Die lang&amp;samste Stelle</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>There is no such place.</source>
+        <translation>Eine solche Stelle gibt es nicht.</translation>
+    </message>
+    <message>
+        <location line="+126"/>
         <source>%1 does not exist.</source>
         <translation>%1 existiert nicht.</translation>
     </message>
@@ -612,7 +848,7 @@
         <translation>(Werkzeugbahn wird aus dem Netz erzeugt…)</translation>
     </message>
     <message>
-        <location line="+54"/>
+        <location line="+68"/>
         <source>no program</source>
         <translation>kein Programm</translation>
     </message>
@@ -632,12 +868,7 @@
         <translation>%1 G01-Segmente</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>compression %1</source>
-        <translation>Kompression %1</translation>
-    </message>
-    <message>
-        <location line="+2"/>
+        <location line="+6"/>
         <source>cycle time %1 s</source>
         <translation>Bearbeitungszeit %1 s</translation>
     </message>
@@ -653,9 +884,47 @@
     </message>
 </context>
 <context>
+    <name>sp::ui::OverviewStrip</name>
+    <message>
+        <location filename="../ui/charts/overview_strip.cpp" line="+21"/>
+        <source>The planned speed of the whole program; the band is what the plots show. Click to go there.</source>
+        <translation>Die geplante Geschwindigkeit des ganzen Programms; das Band ist, was die Diagramme zeigen. Klicken, um dorthin zu gehen.</translation>
+    </message>
+</context>
+<context>
     <name>sp::ui::PlotsPanel</name>
     <message>
-        <location filename="../ui/charts/plots_panel.cpp" line="+72"/>
+        <location filename="../ui/charts/plots_panel.cpp" line="+81"/>
+        <source>2 s around the selection</source>
+        <translation>2 s um die Auswahl</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>10 s around the selection</source>
+        <translation>10 s um die Auswahl</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>60 s around the selection</source>
+        <translation>60 s um die Auswahl</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The selected cutting run</source>
+        <translation>Der gewählte Schnittlauf</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The whole program</source>
+        <translation>Das ganze Programm</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>How much of the program the plots show around the selected place (select a line, a move in 3D or a place in a plot).</source>
+        <translation>Wie viel des Programms die Diagramme um die gewählte Stelle zeigen (eine Zeile, eine Bewegung in 3D oder eine Stelle in einem Diagramm wählen).</translation>
+    </message>
+    <message>
+        <location line="+7"/>
         <source>Velocity along the path</source>
         <translation>Geschwindigkeit entlang der Bahn</translation>
     </message>
@@ -690,7 +959,12 @@
         <translation>Geschwindigkeit [mm/s]</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+7"/>
+        <source>Selected place</source>
+        <translation>Gewählte Stelle</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>Velocity</source>
         <translation>Geschwindigkeit</translation>
     </message>
@@ -735,7 +1009,7 @@
         <translation>Beschleunigung [mm/s²]</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+21"/>
         <source>Accelerations</source>
         <translation>Beschleunigungen</translation>
     </message>
@@ -743,14 +1017,54 @@
 <context>
     <name>sp::ui::ToolpathView</name>
     <message>
-        <location filename="../ui/views/toolpath_view.cpp" line="+97"/>
+        <location filename="../ui/views/toolpath_view.cpp" line="+484"/>
         <source>%1 mm/min</source>
         <translation>%1 mm/min</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+0"/>
         <source>planned feed</source>
         <translation>geplanter Vorschub</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>deviation</source>
+        <translation>Abweichung</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>%1 mm</source>
+        <translation>%1 mm</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>fitted as</source>
+        <translation>approximiert als</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>spline</source>
+        <translation>Spline</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>arc</source>
+        <translation>Bogen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>line</source>
+        <translation>Gerade</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>blend</source>
+        <translation>Übergang</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>as written</source>
+        <translation>wie geschrieben</translation>
     </message>
 </context>
 </TS>

@@ -32,6 +32,7 @@ add_library(splinepost_ui STATIC
   panels/fitting_panel.cpp
   charts/decimate.cpp
   charts/plots_panel.cpp
+  charts/overview_strip.cpp
   dialogs/machine_profile_dialog.cpp
   dialogs/export_dialog.cpp
   dialogs/input_errors_dialog.cpp

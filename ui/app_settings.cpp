@@ -52,6 +52,19 @@ void AppSettings::setCornerBlend(bool on) { store().setValue(QStringLiteral("fit
 bool AppSettings::arcs() const { return store().value(QStringLiteral("fit/arcs"), true).toBool(); }
 void AppSettings::setArcs(bool on) { store().setValue(QStringLiteral("fit/arcs"), on); }
 
+QString AppSettings::exportFormat() const
+{
+    return store().value(QStringLiteral("export/format"), QStringLiteral("fanuc")).toString();
+}
+void AppSettings::setExportFormat(const QString& format) { store().setValue(QStringLiteral("export/format"), format); }
+QString AppSettings::colourMode() const
+{
+    return store().value(QStringLiteral("view/colourMode"), QStringLiteral("speed")).toString();
+}
+void AppSettings::setColourMode(const QString& mode) { store().setValue(QStringLiteral("view/colourMode"), mode); }
+bool AppSettings::rapidsShown() const { return store().value(QStringLiteral("view/rapids"), true).toBool(); }
+void AppSettings::setRapidsShown(bool on) { store().setValue(QStringLiteral("view/rapids"), on); }
+
 QString AppSettings::language() const { return store().value(QStringLiteral("ui/language")).toString(); }
 void AppSettings::setLanguage(const QString& code) { store().setValue(QStringLiteral("ui/language"), code); }
 

@@ -41,6 +41,15 @@ public:
     bool arcs() const;
     void setArcs(bool on);
 
+    /// The G-code format the window's statistics describe: "fanuc", "linuxcnc" or "g01".
+    QString exportFormat() const;
+    void setExportFormat(const QString& format);
+    /// How the 3D view colours the fitted path: "speed", "element" or "deviation".
+    QString colourMode() const;
+    void setColourMode(const QString& mode);
+    bool rapidsShown() const;
+    void setRapidsShown(bool on);
+
     /// UI language: "" follows the system locale, else "en", "de", "zh_CN".
     QString language() const;
     void setLanguage(const QString& code);

@@ -3,6 +3,7 @@
 #include "ui/app_settings.h"
 #include "ui/main_window.h"
 
+#include <QAction>
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QLibraryInfo>
@@ -63,7 +64,15 @@ int runGui(int& argc, char** argv)
                                         QStringLiteral("OUT.png"));
     const QCommandLineOption lang(QStringLiteral("lang"), QStringLiteral("Interface language: en, de, zh_CN."),
                                   QStringLiteral("CODE"));
+    const QCommandLineOption selectLine(QStringLiteral("select-line"),
+                                        QStringLiteral("With --screenshot: select program line N first (the plots centre on it)."),
+                                        QStringLiteral("N"));
+    const QCommandLineOption colour(QStringLiteral("colour"),
+                                    QStringLiteral("With --screenshot: colour the fitted path by speed, element or deviation."),
+                                    QStringLiteral("MODE"));
     parser.addOption(screenshot);
+    parser.addOption(selectLine);
+    parser.addOption(colour);
     parser.addOption(lang);
     parser.addPositionalArgument(QStringLiteral("FILE"), QStringLiteral("Program or mesh to open."));
     parser.process(app);
@@ -84,7 +93,16 @@ int runGui(int& argc, char** argv)
     if (parser.isSet(screenshot)) {
         const QString out = parser.value(screenshot);
         int code = 0;
+        if (parser.isSet(colour)) {
+            const QString mode = parser.value(colour);
+            const char* name = mode == QLatin1String("element") ? "colourByElement"
+                               : mode == QLatin1String("deviation") ? "colourByDeviation" : "colourBySpeed";
+            if (auto* a = window.findChild<QAction*>(QLatin1String(name)))
+                a->trigger();
+        }
         QObject::connect(&window, &MainWindow::runFinished, &app, [&]() {
+            if (parser.isSet(selectLine))
+                window.selectLine(parser.value(selectLine).toInt());
             QTimer::singleShot(500, &app, [&]() {
                 const QPixmap shot = window.grab();
                 if (shot.isNull() || !shot.save(out, "PNG")) {

@@ -63,6 +63,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     m_fitting->setFromProfile(m_profile);
     m_fitting->setTolerance(m_settings.tolerance());
     m_fitting->setChoices(m_settings.fitMethod(), m_settings.cornerBlend(), m_settings.arcs());
+    m_fitting->setExportFormat(m_settings.exportFormat());
 
     auto* right = new QSplitter(Qt::Vertical, this);
     right->addWidget(m_view);
@@ -108,26 +109,15 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
         m_fitting->setRunning(false);
         statusBar()->showMessage(tr("Cancelled"), 5000);
     });
-    connect(m_program, &ProgramView::lineSelected, this, [this](int line) {
-        m_view->highlightLine(static_cast<std::uint32_t>(line));
-    });
-    connect(m_view, &ToolpathView::linePicked, this, [this](std::uint32_t line) {
-        m_program->selectLine(static_cast<int>(line));
-    });
+    connect(m_program, &ProgramView::lineSelected, this, &MainWindow::selectLine);
+    connect(m_view, &ToolpathView::linePicked, this, [this](std::uint32_t line) { selectLine(static_cast<int>(line)); });
     connect(m_plots, &PlotsPanel::arcLengthClicked, this, [this](double s) {
-        if (!m_outcome || m_outcome->inspection.fitted.points.empty())
-            return;
-        const auto& f = m_outcome->inspection.fitted;
-        const std::size_t i = pipeline::nearestByArcLength(f, s);
-        m_view->showMarker(f.points[i]);
-        m_program->selectLine(static_cast<int>(f.line[i]));
+        if (m_outcome && !m_outcome->inspection.fitted.points.empty())
+            selectPlace(pipeline::nearestByArcLength(m_outcome->inspection.fitted, s));
     });
     connect(m_plots, &PlotsPanel::timeClicked, this, [this](double t) {
-        if (!m_outcome || m_outcome->inspection.setpoints.t.empty())
-            return;
-        const auto& sp = m_outcome->inspection.setpoints;
-        const std::size_t i = std::min<std::size_t>(sp.t.size() - 1, static_cast<std::size_t>(std::lower_bound(sp.t.begin(), sp.t.end(), t) - sp.t.begin()));
-        m_view->showMarker(sp.position[i]);
+        if (m_outcome && !m_outcome->inspection.fitted.points.empty())
+            selectPlace(pipeline::nearestByTime(m_outcome->inspection.fitted, t));
     });
 
     resize(1400, 900);
@@ -176,45 +166,8 @@ void MainWindow::buildActions()
     cancel->setShortcut(QKeySequence(Qt::Key_Escape));
 
     auto* view = menuBar()->addMenu(tr("&View"));
-    tools->addSeparator();
-    struct LayerAction {
-        QString text;
-        ToolpathView::Layer layer;
-        const char* name;
-    };
-    const LayerAction layers[] = {{tr("Original G01 path"), ToolpathView::Layer::Original, "layerOriginal"},
-                                  {tr("Fitted path"), ToolpathView::Layer::Fitted, "layerFitted"},
-                                  {tr("Rapids"), ToolpathView::Layer::Rapids, "layerRapids"},
-                                  {tr("Breaking and feature points"), ToolpathView::Layer::Markers, "layerMarkers"}};
-    for (const LayerAction& l : layers) {
-        auto* a = view->addAction(l.text);
-        a->setObjectName(QLatin1String(l.name));
-        a->setCheckable(true);
-        a->setChecked(true);
-        const ToolpathView::Layer layer = l.layer;
-        connect(a, &QAction::toggled, this, [this, layer](bool on) { m_view->setLayerVisible(layer, on); });
-        tools->addAction(a);
-    }
-    view->addSeparator();
-    tools->addSeparator();
-    struct ViewAction {
-        QString text;
-        ToolpathView::StandardView v;
-        const char* key;
-    };
-    const ViewAction views[] = {{tr("Top"), ToolpathView::StandardView::Top, "Ctrl+1"},
-                                {tr("Front"), ToolpathView::StandardView::Front, "Ctrl+2"},
-                                {tr("Side"), ToolpathView::StandardView::Side, "Ctrl+3"},
-                                {tr("Isometric"), ToolpathView::StandardView::Iso, "Ctrl+4"}};
-    for (const ViewAction& v : views) {
-        const ToolpathView::StandardView sv = v.v;
-        auto* a = view->addAction(v.text, this, [this, sv]() { m_view->setStandardView(sv); });
-        a->setShortcut(QKeySequence(QLatin1String(v.key)));
-        tools->addAction(a);
-    }
-    auto* fit = view->addAction(tr("Fit to view"), this, [this]() { m_view->fitToView(); });
-    fit->setShortcut(QKeySequence(Qt::Key_F));
-    tools->addAction(fit);
+    buildViewMenu(view, tools);
+    buildGoMenu();
 
     view->addSeparator();
     auto* language = view->addMenu(tr("&Language"));
@@ -244,6 +197,199 @@ void MainWindow::buildActions()
     });
 }
 
+void MainWindow::buildViewMenu(QMenu* view, QToolBar* tools)
+{
+    tools->addSeparator();
+    struct LayerAction {
+        QString text;
+        ToolpathView::Layer layer;
+        const char* name;
+    };
+    const LayerAction layers[] = {{tr("Original G01 path"), ToolpathView::Layer::Original, "layerOriginal"},
+                                  {tr("Fitted path"), ToolpathView::Layer::Fitted, "layerFitted"},
+                                  {tr("Rapids"), ToolpathView::Layer::Rapids, "layerRapids"},
+                                  {tr("Stops"), ToolpathView::Layer::Stops, "layerStops"},
+                                  {tr("Breaking and feature points"), ToolpathView::Layer::Markers, "layerMarkers"}};
+    for (const LayerAction& l : layers) {
+        auto* a = view->addAction(l.text);
+        a->setObjectName(QLatin1String(l.name));
+        a->setCheckable(true);
+        const ToolpathView::Layer layer = l.layer;
+        const bool rapids = layer == ToolpathView::Layer::Rapids;
+        a->setChecked(rapids ? m_settings.rapidsShown() : m_view->layerVisible(layer));
+        m_view->setLayerVisible(layer, a->isChecked());
+        connect(a, &QAction::toggled, this, [this, layer, rapids](bool on) {
+            m_view->setLayerVisible(layer, on);
+            if (rapids)
+                m_settings.setRapidsShown(on);
+        });
+        tools->addAction(a);
+    }
+    view->addSeparator();
+    auto* colour = view->addMenu(tr("&Colour the fitted path by"));
+    auto* colours = new QActionGroup(this);
+    struct ColourAction {
+        QString text;
+        ToolpathView::ColourMode mode;
+        const char* name;
+        const char* key;
+    };
+    const ColourAction modes[] = {{tr("Planned speed"), ToolpathView::ColourMode::Speed, "colourBySpeed", "speed"},
+                                  {tr("Element type"), ToolpathView::ColourMode::Element, "colourByElement", "element"},
+                                  {tr("Deviation from the program"), ToolpathView::ColourMode::Deviation, "colourByDeviation", "deviation"}};
+    for (const ColourAction& c : modes) {
+        auto* a = colour->addAction(c.text);
+        a->setObjectName(QLatin1String(c.name));
+        a->setCheckable(true);
+        colours->addAction(a);
+        const ToolpathView::ColourMode mode = c.mode;
+        const QString key = QLatin1String(c.key);
+        if (m_settings.colourMode() == key) {
+            a->setChecked(true);
+            m_view->setColourMode(mode);
+        }
+        connect(a, &QAction::triggered, this, [this, mode, key]() {
+            m_view->setColourMode(mode);
+            m_settings.setColourMode(key);
+        });
+    }
+    if (colours->checkedAction() == nullptr)
+        colours->actions().front()->setChecked(true);
+    view->addSeparator();
+    tools->addSeparator();
+    struct ViewAction {
+        QString text;
+        ToolpathView::StandardView v;
+        const char* key;
+    };
+    const ViewAction views[] = {{tr("Top"), ToolpathView::StandardView::Top, "Ctrl+1"},
+                                {tr("Front"), ToolpathView::StandardView::Front, "Ctrl+2"},
+                                {tr("Side"), ToolpathView::StandardView::Side, "Ctrl+3"},
+                                {tr("Isometric"), ToolpathView::StandardView::Iso, "Ctrl+4"}};
+    for (const ViewAction& v : views) {
+        const ToolpathView::StandardView sv = v.v;
+        auto* a = view->addAction(v.text, this, [this, sv]() { m_view->setStandardView(sv); });
+        a->setShortcut(QKeySequence(QLatin1String(v.key)));
+        tools->addAction(a);
+    }
+    auto* fit = view->addAction(tr("Fit to view"), this, [this]() { m_view->fitToView(); });
+    fit->setShortcut(QKeySequence(Qt::Key_F));
+    tools->addAction(fit);
+}
+
+void MainWindow::buildGoMenu()
+{
+    auto* menu = menuBar()->addMenu(tr("&Go"));
+    struct GoAction {
+        QString text;
+        Go where;
+        const char* name;
+        QKeySequence key;
+    };
+    const GoAction actions[] = {{tr("&Next stop"), Go::NextStop, "nextStopAction", QKeySequence(Qt::Key_F6)},
+                                {tr("&Previous stop"), Go::PreviousStop, "previousStopAction", QKeySequence(Qt::SHIFT + Qt::Key_F6)},
+                                {tr("Next cutting &run"), Go::NextRun, "nextRunAction", QKeySequence(Qt::Key_F7)},
+                                {tr("Previous cutting r&un"), Go::PreviousRun, "previousRunAction", QKeySequence(Qt::SHIFT + Qt::Key_F7)},
+                                {tr("The &slowest place"), Go::Slowest, "slowestAction", QKeySequence(Qt::Key_F8)}};
+    for (const GoAction& g : actions) {
+        const Go where = g.where;
+        auto* a = menu->addAction(g.text, this, [this, where]() {
+            if (!go(where))
+                statusBar()->showMessage(tr("There is no such place."), 3000);
+        });
+        a->setObjectName(QLatin1String(g.name));
+        a->setShortcut(g.key);
+    }
+}
+
+std::size_t MainWindow::placeOfLine(std::uint32_t line) const
+{
+    constexpr std::size_t none = static_cast<std::size_t>(-1);
+    if (!m_outcome)
+        return none;
+    const auto& o = m_outcome->inspection.original;
+    const auto& f = m_outcome->inspection.fitted;
+    // The line's move on the program's polyline (its middle vertex)...
+    std::vector<std::size_t> own;
+    for (std::size_t i = 0; i < o.line.size(); ++i)
+        if (o.line[i] == line && o.kind[i] != pipeline::ToolpathSamples::StripStart)
+            own.push_back(i);
+    // ...and the fitted vertex nearest it among those standing for lines near it (a span
+    // stands for several moves, so not every line has a vertex of its own).
+    constexpr std::uint32_t kNear = 64;
+    std::size_t best = none;
+    double bestDistance = 0.0;
+    for (std::size_t i = 0; i < f.line.size(); ++i) {
+        const std::uint32_t l = f.line[i];
+        if (own.empty() ? l < line : (l + kNear < line || l > line + kNear))
+            continue;
+        const double d = own.empty() ? static_cast<double>(l - line) : (f.points[i] - o.points[own[own.size() / 2]]).norm();
+        if (best == none || d < bestDistance)
+            best = i, bestDistance = d;
+    }
+    return best;
+}
+
+void MainWindow::showPlace(std::size_t i)
+{
+    const auto& f = m_outcome->inspection.fitted;
+    m_selected = i;
+    m_selectedS = f.s[i];
+    m_view->showMarker(f.points[i]);
+    m_plots->centreOn(i);
+}
+
+void MainWindow::selectPlace(std::size_t i)
+{
+    if (!m_outcome || i >= m_outcome->inspection.fitted.points.size())
+        return;
+    const std::uint32_t line = m_outcome->inspection.fitted.line[i];
+    m_program->selectLine(static_cast<int>(line));
+    m_view->highlightLine(line);
+    showPlace(i);
+}
+
+void MainWindow::selectLine(int line)
+{
+    m_program->selectLine(line);
+    m_view->highlightLine(static_cast<std::uint32_t>(line));
+    if (const std::size_t i = placeOfLine(static_cast<std::uint32_t>(line)); i != static_cast<std::size_t>(-1))
+        showPlace(i);
+}
+
+bool MainWindow::go(Go where)
+{
+    if (!m_outcome || m_outcome->inspection.fitted.points.empty())
+        return false;
+    const auto& in = m_outcome->inspection;
+    const bool none = m_selected == static_cast<std::size_t>(-1);
+    const std::vector<std::size_t>& marks = where == Go::NextStop || where == Go::PreviousStop ? in.stops : in.runStarts;
+    std::size_t target = static_cast<std::size_t>(-1);
+    switch (where) {
+    case Go::NextStop:
+    case Go::NextRun: {
+        const auto it = none ? marks.begin() : std::upper_bound(marks.begin(), marks.end(), m_selected);
+        if (it != marks.end())
+            target = *it;
+        break;
+    }
+    case Go::PreviousStop:
+    case Go::PreviousRun: {
+        const auto it = none ? marks.begin() : std::lower_bound(marks.begin(), marks.end(), m_selected);
+        if (it != marks.begin())
+            target = *(it - 1);
+        break;
+    }
+    case Go::Slowest:
+        target = in.slowest;
+        break;
+    }
+    if (target >= in.fitted.points.size())
+        return false;
+    selectPlace(target);
+    return true;
+}
+
 void MainWindow::updateRecentMenu()
 {
     m_recent->clear();
@@ -257,9 +403,11 @@ pipeline::PipelineOptions MainWindow::currentOptions() const
     pipeline::PipelineOptions o;
     o.machine = m_profile;
     m_fitting->applyTo(o);
-    // The window shows the fit a G-code export at the default precision would write.
-    o.exportDefaultDecimals = true;
     o.raster.setFeeds(o.machine.maxFeed * util::kSecondsPerMinute);
+    // The window shows what an export in the chosen format at the default precision writes,
+    // planned as written, and the original program planned beside it.
+    o = pipeline::optionsForExport(o, m_fitting->exportFormat(), -1);
+    o.planOriginal = true;
     return o;
 }
 
@@ -289,6 +437,7 @@ void MainWindow::openFile(const QString& path)
         m_program->setProgramText(tr("(making the toolpath from the mesh…)"));
     }
     m_outcome.reset();
+    m_selected = static_cast<std::size_t>(-1);
     m_view->setInspection(nullptr, {}, {});
     m_plots->clear();
     m_fitting->clearStats();
@@ -303,20 +452,30 @@ void MainWindow::rerun()
     m_settings.setFitMethod(m_fitting->methodName());
     m_settings.setCornerBlend(m_fitting->cornerBlend());
     m_settings.setArcs(m_fitting->arcs());
+    m_settings.setExportFormat(m_fitting->exportFormatName());
     m_fitting->setRunning(true);
-    m_runner->start(m_path, currentOptions());
+    m_runner->start(m_path, currentOptions(), m_fitting->exportFormat());
 }
 
 void MainWindow::onFinished(RunOutcomePtr outcome)
 {
     m_outcome = std::move(outcome);
     m_fitting->setRunning(false);
-    m_fitting->showResult(m_outcome->result);
+    m_fitting->showResult(*m_outcome);
     if (m_outcome->result.meshRun)
         m_program->setProgramText(QByteArray::fromStdString(m_outcome->result.program.text));
     m_view->setInspection(std::shared_ptr<const pipeline::Inspection>(m_outcome, &m_outcome->inspection),
                           m_outcome->result.path.breakingPoints, m_outcome->result.path.featurePoints);
+    m_view->setTolerance(m_outcome->options.tolerance);
+    if (m_cameraPath != m_path) {
+        m_cameraPath = m_path;
+        m_view->resetCamera();
+        m_selected = static_cast<std::size_t>(-1);
+    }
     m_plots->setOutcome(m_outcome);
+    // A re-run keeps the selected place (found again by its arc length).
+    if (m_selected != static_cast<std::size_t>(-1) && !m_outcome->inspection.fitted.points.empty())
+        selectPlace(pipeline::nearestByArcLength(m_outcome->inspection.fitted, m_selectedS));
     showStatus();
     emit runFinished();
 }
@@ -352,9 +511,11 @@ void MainWindow::showStatus()
     const auto& r = m_outcome->result;
     m_statusUnits->setText(r.program.units == gcode::Units::Inch ? tr("program in inch (shown in mm)") : tr("mm"));
     m_statusSegments->setText(tr("%1 G01 segments").arg(loc.toString(static_cast<qulonglong>(r.programStats.g01Segments))));
-    const auto& fs = r.path.stats;
-    m_statusCompression->setText(fs.splines ? tr("compression %1").arg(loc.toString(static_cast<double>(r.programStats.g01Segments) / static_cast<double>(fs.splines), 'f', 2))
-                                            : QString());
+    const pipeline::Compression c = pipeline::compression(r, m_outcome->rendered.blocks, m_outcome->rendered.text.size());
+    m_statusCompression->setText(tr("%1 export: %2 blocks (%3× fewer)")
+                                     .arg(QLatin1String(pipeline::outputFormatName(m_outcome->format)))
+                                     .arg(loc.toString(static_cast<qulonglong>(c.outputBlocks)))
+                                     .arg(loc.toString(c.blockRatio(), 'f', 2)));
     m_statusCycle->setText(tr("cycle time %1 s").arg(loc.toString(pipeline::cycleTime(r), 'f', 2)));
 }
 

@@ -10,6 +10,7 @@
 class QLabel;
 class QMenu;
 class QSplitter;
+class QToolBar;
 
 namespace sp::ui {
 
@@ -44,6 +45,18 @@ public:
     /// The pipeline options the window runs with (the CLI's defaults plus the panel and profile).
     pipeline::PipelineOptions currentOptions() const;
 
+    /// Moves the selection to vertex `i` of the fitted path (pipeline::ToolpathSamples) in all
+    /// three views: the program's line, the 3D marker and the plots' window.
+    void selectPlace(std::size_t i);
+    /// Selects source line `line` as a click on it in the program would.
+    void selectLine(int line);
+    /// The selected vertex of the fitted path (npos: none).
+    std::size_t selectedPlace() const { return m_selected; }
+    /// Navigation: the next or previous stop or cutting run after the selection, and the
+    /// slowest place that is not a stop. False (and the selection kept) where there is none.
+    enum class Go { NextStop, PreviousStop, NextRun, PreviousRun, Slowest };
+    bool go(Go where);
+
     /// The bundled sample program (installed share folder, else the source tree).
     static QString samplePath();
 
@@ -63,10 +76,19 @@ private:
     void onFailed(const util::Error& error, const QString& path);
     void updateRecentMenu();
     void showStatus();
+    void buildViewMenu(QMenu* view, QToolBar* tools);
+    void buildGoMenu();
+    /// The first vertex of the fitted path that stands for source line `line` (or a later one).
+    std::size_t placeOfLine(std::uint32_t line) const;
+    /// Marks a place in the 3D view and the plots (the program's selection is the caller's).
+    void showPlace(std::size_t i);
 
     AppSettings m_settings;
     planning::MachineProfile m_profile;
     QString m_path;
+    QString m_cameraPath; ///< the file the 3D camera was last set up for
+    std::size_t m_selected = static_cast<std::size_t>(-1);
+    double m_selectedS = 0.0; ///< its arc length, to find the place again after a re-run
     RunOutcomePtr m_outcome;
     PipelineRunner* m_runner;
     FittingPanel* m_fitting;

@@ -4,6 +4,7 @@
 #include "core/pipeline/inspection.h"
 #include "tests/tools/program_generator.h"
 #include "ui/charts/decimate.h"
+#include "ui/charts/overview_strip.h"
 #include "ui/charts/plots_panel.h"
 #include "ui/dialogs/export_dialog.h"
 #include "ui/dialogs/input_errors_dialog.h"
@@ -15,7 +16,12 @@
 #include "ui/views/toolpath_view.h"
 
 #include <cmath>
+#include <cstring>
+#include <QAction>
 #include <QCheckBox>
+#include <QComboBox>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QImage>
@@ -193,14 +199,15 @@ private slots:
         QSignalSpy done(&w, &MainWindow::runFinished);
         w.openFile(MainWindow::samplePath());
         QVERIFY(waitFor(done));
-        const PlotsPanel* plots = w.plotsPanel();
+        PlotsPanel* plots = w.plotsPanel();
         const auto& in = w.outcome()->inspection;
         for (const char* name : {"vlcSeries", "capSeries", "plannedSeries", "interpolatedSeries", "axSeries",
                                  "aySeries", "azSeries"}) {
             auto* s = plots->series(QLatin1String(name));
             QVERIFY2(s && s->count() > 10, name);
         }
-        // Decimated: far fewer points than setpoints, but the extremes kept.
+        // Decimated: far fewer points than setpoints, but the extremes of the window kept.
+        plots->setSpan(PlotsPanel::Span::Whole);
         auto* ax = plots->series(QStringLiteral("axSeries"));
         QVERIFY(static_cast<std::size_t>(ax->count()) < in.setpoints.t.size() / 4);
         double top = 0, shown = 0;
@@ -236,9 +243,8 @@ private slots:
         QSignalSpy done(&w, &MainWindow::runFinished);
         w.openFile(MainWindow::samplePath());
         QVERIFY(waitFor(done));
-        // The 3D view as wide as it was when the picks below were chosen (a narrower view puts
-        // the neighbouring moves of the vase within a pixel of each other).
         w.findChild<QSplitter*>(QStringLiteral("centralSplitter"))->setSizes({300, 800});
+        w.toolpathView()->fitToView();
         // Program → 3D: clicking line 100 highlights that line's move; the arrow key moves on.
         ProgramView* text = w.programView();
         QCOMPARE(text->lineCount(), 8436);
@@ -248,18 +254,37 @@ private slots:
         QTest::keyClick(text, Qt::Key_Down);
         QCOMPARE(w.toolpathView()->highlightedLine(), 101u);
         QVERIFY(text->lineText(101).startsWith(QStringLiteral("G1")));
-        // 3D → program: clicking the middle of line 2000's move selects line 2000.
+        // 3D → program: clicking the middle of a move selects its line. The move: the first from
+        // line 2000 on whose middle is 1.5 px clear of every other move on the screen.
         const auto& o = w.outcome()->inspection.original;
-        std::size_t k = 0;
-        while (k < o.line.size() && !(o.line[k] == 2000 && o.kind[k] == sp::pipeline::ToolpathSamples::Feed))
+        ToolpathView* view = w.toolpathView();
+        std::vector<QPointF> screen(o.points.size());
+        for (std::size_t i = 0; i < o.points.size(); ++i)
+            screen[i] = view->project(o.points[i]);
+        auto clearance = [&](std::size_t k, const QPointF& c) {
+            double best = 1e300;
+            for (std::size_t i = 1; i < o.points.size(); ++i) {
+                if (i == k || o.kind[i] == sp::pipeline::ToolpathSamples::StripStart)
+                    continue;
+                const QPointF d = screen[i] - screen[i - 1];
+                const double len2 = QPointF::dotProduct(d, d);
+                const double t = len2 > 0 ? std::clamp(QPointF::dotProduct(c - screen[i - 1], d) / len2, 0.0, 1.0) : 0.0;
+                const QPointF e = screen[i - 1] + t * d - c;
+                best = std::min(best, std::sqrt(QPointF::dotProduct(e, e)));
+            }
+            return best;
+        };
+        std::size_t k = 1;
+        while (k < o.line.size() && !(o.line[k] >= 2000 && o.kind[k] == sp::pipeline::ToolpathSamples::Feed &&
+                                      clearance(k, (screen[k - 1] + screen[k]) / 2) > 1.5))
             ++k;
-        QVERIFY(k > 0 && k < o.line.size());
-        const QPointF a = w.toolpathView()->project(o.points[k - 1]), b = w.toolpathView()->project(o.points[k]);
-        const QPoint mid = ((a + b) / 2).toPoint();
-        QCOMPARE(w.toolpathView()->pickLine(mid), 2000u);
-        QTest::mouseClick(w.toolpathView(), Qt::LeftButton, {}, mid);
-        QCOMPARE(text->currentLine(), 2000);
-        QCOMPARE(w.toolpathView()->highlightedLine(), 2000u);
+        QVERIFY(k < o.line.size());
+        const std::uint32_t line = o.line[k];
+        const QPoint mid = ((screen[k - 1] + screen[k]) / 2).toPoint();
+        QCOMPARE(view->pickLine(mid), line);
+        QTest::mouseClick(view, Qt::LeftButton, {}, mid);
+        QCOMPARE(text->currentLine(), static_cast<int>(line));
+        QCOMPARE(view->highlightedLine(), line);
     }
 
     void theProgramPanelShowsWholeLinesAndKeepsItsWidth()
@@ -394,6 +419,257 @@ private slots:
                 red += c.red() > 180 && c.green() < 90 && c.blue() < 90;
             }
         QVERIFY(red > 200);
+    }
+
+    void selectingALineMovesThePlotWindowsAndTheOverviewMarksThem()
+    {
+        MainWindow w;
+        w.show();
+        QSignalSpy done(&w, &MainWindow::runFinished);
+        w.openFile(MainWindow::samplePath());
+        QVERIFY(waitFor(done));
+        PlotsPanel* plots = w.plotsPanel();
+        QCOMPARE(plots->span(), PlotsPanel::Span::Seconds10);
+        const auto& in = w.outcome()->inspection;
+        const auto& f = in.fitted;
+        // At first the plots show the first ten seconds, not the whole program.
+        QCOMPARE(plots->timeWindow().first, 0.0);
+        QVERIFY(std::abs(plots->timeWindow().second - 10.0) < 1e-9);
+        QVERIFY(plots->arcLengthWindow().second < 0.5 * f.s.back());
+        // Clicking a line late in the program centres both plots on its place.
+        ProgramView* text = w.programView();
+        QTest::mouseClick(text->viewport(), Qt::LeftButton, {}, text->linePosition(6000));
+        QCOMPARE(text->currentLine(), 6000);
+        const std::size_t i = w.selectedPlace();
+        QVERIFY(i < f.points.size());
+        // The place is on the fitted path at that line's move (within a sample spacing).
+        const auto& o = in.original;
+        const std::size_t end = static_cast<std::size_t>(std::find(o.line.begin(), o.line.end(), 6000u) - o.line.begin());
+        QVERIFY(end < o.line.size());
+        QVERIFY2((f.points[i] - o.points[end]).norm() < 0.5, qPrintable(QString::number((f.points[i] - o.points[end]).norm())));
+        const auto tw = plots->timeWindow();
+        QVERIFY2(std::abs(0.5 * (tw.first + tw.second) - f.t[i]) < 1e-6 || tw.second == f.t.back(),
+                 qPrintable(QStringLiteral("%1..%2 around %3").arg(tw.first).arg(tw.second).arg(f.t[i])));
+        QVERIFY(std::abs(tw.second - tw.first - 10.0) < 1e-9);
+        const auto sw = plots->arcLengthWindow();
+        QVERIFY(sw.first < f.s[i] && f.s[i] < sw.second);
+        // The marker in both plots is at the place.
+        QCOMPARE(plots->series(QStringLiteral("selectionSeries"))->at(0).x(), f.s[i]);
+        QCOMPARE(plots->series(QStringLiteral("selectionTimeSeries"))->at(0).x(), f.t[i]);
+        // The overview marks that window, and draws it where it says.
+        OverviewStrip* strip = plots->overview();
+        QCOMPARE(strip->windowStart(), sw.first);
+        QCOMPARE(strip->windowEnd(), sw.second);
+        const QRect band = strip->windowRect();
+        QVERIFY(band.left() > strip->width() / 2); // line 6000 of 8436
+        const QImage img = strip->grab().toImage();
+        auto orange = [&](int x) {
+            const QColor c = img.pixelColor(x, 2);
+            return c.red() > 200 && c.green() > 140 && c.green() < 235 && c.blue() < 200;
+        };
+        QVERIFY(orange(band.center().x()));
+        QVERIFY(!orange(band.left() - 20));
+        // A click on the overview selects that place.
+        QTest::mouseClick(strip, Qt::LeftButton, {}, QPoint(strip->width() / 4, strip->height() / 2));
+        QVERIFY(w.selectedPlace() < i);
+        QVERIFY(plots->arcLengthWindow().second < sw.first);
+        // One cutting run, and the whole program.
+        plots->setSpan(PlotsPanel::Span::Run);
+        const std::size_t j = w.selectedPlace();
+        const auto next = std::upper_bound(in.runStarts.begin(), in.runStarts.end(), j);
+        QVERIFY(next != in.runStarts.begin());
+        QCOMPARE(plots->timeWindow().first, f.t[*(next - 1)]);
+        plots->setSpan(PlotsPanel::Span::Whole);
+        QCOMPARE(plots->timeWindow().first, 0.0);
+        QCOMPARE(plots->timeWindow().second, f.t.back());
+    }
+
+    void colourModesColourTheExpectedElements()
+    {
+        QTemporaryDir dir;
+        const QString path = writeFile(dir, QStringLiteral("mixed.ngc"), QByteArray::fromStdString(sp::testgen::makeMixedElementsProgram()));
+        MainWindow w;
+        w.show();
+        QSignalSpy done(&w, &MainWindow::runFinished);
+        w.openFile(path);
+        QVERIFY(waitFor(done));
+        ToolpathView* view = w.toolpathView();
+        const auto& in = w.outcome()->inspection;
+        const auto& f = in.fitted;
+        using sp::pipeline::ElementKind;
+        // By element type: each vertex has its element's colour, and the legend names them.
+        w.findChild<QAction*>(QStringLiteral("colourByElement"))->trigger();
+        QCOMPARE(view->colourMode(), ToolpathView::ColourMode::Element);
+        std::set<int> seen;
+        for (std::size_t i = 0; i < f.points.size(); ++i) {
+            QCOMPARE(view->fittedColour(i), elementColour(static_cast<ElementKind>(f.element[i])));
+            seen.insert(f.element[i]);
+        }
+        QCOMPARE(seen.size(), 6u);
+        QVERIFY(view->legendText().contains(QStringLiteral("arc")));
+        QVERIFY(view->legendText().contains(QStringLiteral("blend")));
+        // Drawn: the arc's green is on the screen in this mode and not in the speed colours.
+        const QVector3D arc = elementColour(ElementKind::Arc);
+        auto arcPixels = [&]() {
+            view->update();
+            QCoreApplication::processEvents();
+            const QImage img = view->grabFramebuffer();
+            int n = 0;
+            for (int y = 0; y < img.height(); ++y)
+                for (int x = 0; x < img.width(); ++x) {
+                    const QColor c = img.pixelColor(x, y);
+                    n += std::abs(c.redF() - arc.x()) < 0.02 && std::abs(c.greenF() - arc.y()) < 0.02 && std::abs(c.blueF() - arc.z()) < 0.02;
+                }
+            return n;
+        };
+        view->setLayerVisible(ToolpathView::Layer::Original, false);
+        QVERIFY2(arcPixels() > 30, qPrintable(QString::number(arcPixels())));
+        // By speed: scaled to the plan's own range, so the fastest vertex is red and a stop blue.
+        w.findChild<QAction*>(QStringLiteral("colourBySpeed"))->trigger();
+        QCOMPARE(arcPixels(), 0);
+        QVERIFY(!in.stops.empty());
+        QCOMPARE(view->fittedColour(in.stops.front()), speedColour(0.0f));
+        const std::size_t fastest = static_cast<std::size_t>(std::max_element(f.speed.begin(), f.speed.end()) - f.speed.begin());
+        QCOMPARE(view->fittedColour(fastest), speedColour(1.0f));
+        QVERIFY(view->legendText().contains(QStringLiteral("%1 mm/min").arg(QLocale().toString(in.maxSpeed * 60.0, 'f', 0))));
+        // By deviation: 0 to the tolerance.
+        w.findChild<QAction*>(QStringLiteral("colourByDeviation"))->trigger();
+        const double tol = w.outcome()->options.tolerance;
+        for (std::size_t i = 0; i < f.points.size(); i += 7)
+            QCOMPARE(view->fittedColour(i), speedColour(static_cast<float>(f.deviation[i] / tol)));
+        QVERIFY(view->legendText().contains(QStringLiteral("deviation")));
+        // Rapids can be hidden, and stay hidden at the next start.
+        auto* rapids = w.findChild<QAction*>(QStringLiteral("layerRapids"));
+        rapids->setChecked(false);
+        QVERIFY(!view->layerVisible(ToolpathView::Layer::Rapids));
+        MainWindow again;
+        QVERIFY(!again.toolpathView()->layerVisible(ToolpathView::Layer::Rapids));
+        QVERIFY(!again.findChild<QAction*>(QStringLiteral("layerRapids"))->isChecked());
+        QCOMPARE(again.toolpathView()->colourMode(), ToolpathView::ColourMode::Deviation);
+    }
+
+    void aFlatProgramOpensFromTheTop()
+    {
+        QTemporaryDir dir;
+        const QString path = writeFile(dir, QStringLiteral("flat.ngc"), QByteArray::fromStdString(sp::testgen::makeEngravingProgram(3000)));
+        MainWindow w;
+        w.show();
+        QSignalSpy done(&w, &MainWindow::runFinished);
+        w.openFile(path);
+        QVERIFY(waitFor(done));
+        QVERIFY(w.toolpathView()->isPlanar());
+        // Looking down Z: a point's screen position does not depend on its Z.
+        const QPointF a = w.toolpathView()->project({10.0, 10.0, 0.0}), b = w.toolpathView()->project({10.0, 10.0, 5.0});
+        QVERIFY((a - b).manhattanLength() < 1e-3);
+        // The sample, a 3D finish, opens in the isometric view.
+        done.clear();
+        w.openFile(MainWindow::samplePath());
+        QVERIFY(waitFor(done));
+        QVERIFY(!w.toolpathView()->isPlanar());
+        const QPointF c = w.toolpathView()->project({10.0, 10.0, 0.0}), d = w.toolpathView()->project({10.0, 10.0, 5.0});
+        QVERIFY((c - d).manhattanLength() > 1.0);
+    }
+
+    void navigationLandsOnTheRightPlace()
+    {
+        MainWindow w;
+        w.show();
+        QSignalSpy done(&w, &MainWindow::runFinished);
+        w.openFile(MainWindow::samplePath());
+        QVERIFY(waitFor(done));
+        const auto& in = w.outcome()->inspection;
+        const auto& f = in.fitted;
+        QVERIFY(in.stops.size() >= 2 && in.runStarts.size() >= 2);
+        auto landed = [&](std::size_t expected) {
+            const std::size_t i = w.selectedPlace();
+            if (i != expected)
+                return false;
+            // In all three views: the program's line, the 3D highlight, the plots' window.
+            const auto sw = w.plotsPanel()->arcLengthWindow();
+            return w.programView()->currentLine() == static_cast<int>(f.line[i]) &&
+                   w.toolpathView()->highlightedLine() == f.line[i] && sw.first <= f.s[i] && f.s[i] <= sw.second;
+        };
+        auto trigger = [&](const char* name) { w.findChild<QAction*>(QLatin1String(name))->trigger(); };
+        trigger("nextStopAction");
+        QVERIFY(landed(in.stops[0]));
+        trigger("nextStopAction");
+        QVERIFY(landed(in.stops[1]));
+        trigger("previousStopAction");
+        QVERIFY(landed(in.stops[0]));
+        trigger("previousStopAction"); // none before the first: stays
+        QVERIFY(landed(in.stops[0]));
+        trigger("nextRunAction");
+        const auto run = std::upper_bound(in.runStarts.begin(), in.runStarts.end(), in.stops[0]);
+        QVERIFY(run != in.runStarts.end() && run + 1 != in.runStarts.end());
+        QVERIFY(landed(*run));
+        trigger("nextRunAction");
+        QVERIFY(landed(*(run + 1)));
+        trigger("previousRunAction");
+        QVERIFY(landed(*run));
+        trigger("slowestAction");
+        QVERIFY(landed(in.slowest));
+        QVERIFY(f.speed[in.slowest] > sp::pipeline::kStoppedSpeed);
+        // On keys: F6 and Shift+F6 the stops, F7 and Shift+F7 the runs, F8 the slowest place.
+        QCOMPARE(w.findChild<QAction*>(QStringLiteral("nextStopAction"))->shortcut(), QKeySequence(Qt::Key_F6));
+        QCOMPARE(w.findChild<QAction*>(QStringLiteral("previousRunAction"))->shortcut(), QKeySequence(Qt::SHIFT + Qt::Key_F7));
+        QCOMPARE(w.findChild<QAction*>(QStringLiteral("slowestAction"))->shortcut(), QKeySequence(Qt::Key_F8));
+    }
+
+    void headlineStatisticsEqualTheCliReportAndTheExportSummary()
+    {
+        MainWindow w;
+        w.show();
+        QSignalSpy done(&w, &MainWindow::runFinished);
+        w.openFile(MainWindow::samplePath());
+        QVERIFY(waitFor(done));
+        QTemporaryDir dir;
+        for (const char* format : {"fanuc", "linuxcnc"}) {
+            auto* combo = w.findChild<QComboBox*>(QStringLiteral("exportFormatCombo"));
+            if (combo->currentData().toString() != QLatin1String(format)) {
+                done.clear();
+                combo->setCurrentIndex(combo->findData(QLatin1String(format)));
+                QVERIFY(waitFor(done));
+            }
+            QCOMPARE(w.outcome()->format == sp::pipeline::OutputFormat::Fanuc, std::strcmp(format, "fanuc") == 0);
+            const QString report = dir.filePath(QStringLiteral("%1.json").arg(QLatin1String(format)));
+            QProcess p;
+            p.start(QStringLiteral(SPLINEPOST_EXECUTABLE),
+                    {QStringLiteral("--cli"), MainWindow::samplePath(), QStringLiteral("-o"), dir.filePath(QStringLiteral("out")),
+                     QStringLiteral("--format"), QLatin1String(format), QStringLiteral("--report"), report,
+                     QStringLiteral("--compare-original"), QStringLiteral("-q")});
+            QVERIFY(p.waitForFinished(120000));
+            QCOMPARE(p.exitCode(), 0);
+            QFile file(report);
+            QVERIFY(file.open(QIODevice::ReadOnly));
+            const QJsonObject r = QJsonDocument::fromJson(file.readAll()).object();
+            const FittingPanel* panel = w.fittingPanel();
+            auto stat = [&](const char* key) { return panel->statText(QLatin1String(key)); };
+            const QJsonObject output = r[QStringLiteral("output")].toObject();
+            const QJsonObject compression = r[QStringLiteral("compression")].toObject();
+            const QJsonObject original = r[QStringLiteral("original_program")].toObject();
+            const QJsonObject plan = r[QStringLiteral("plan")].toObject();
+            const QLocale loc;
+            QCOMPARE(number(stat("exportBlocks")), output[QStringLiteral("blocks")].toDouble());
+            QVERIFY2(stat("exportBlocks").contains(loc.toString(compression[QStringLiteral("block_ratio")].toDouble(), 'f', 2)), qPrintable(stat("exportBlocks")));
+            QCOMPARE(number(stat("exportBytes")), output[QStringLiteral("bytes")].toDouble());
+            QVERIFY(stat("dpRatio").contains(loc.toString(compression[QStringLiteral("block_ratio_vs_dp")].toDouble(), 'f', 2)));
+            QVERIFY(stat("dpRatio").contains(loc.toString(compression[QStringLiteral("douglas_peucker_blocks")].toInt())));
+            QCOMPARE(stat("cycleTime"), QStringLiteral("%1 s").arg(loc.toString(plan[QStringLiteral("cycle_time_s")].toDouble(), 'f', 2)));
+            QCOMPARE(number(stat("stops")), plan[QStringLiteral("stops")].toDouble());
+            QCOMPARE(number(stat("originalExactStop")),
+                     loc.toString(original[QStringLiteral("exact_stop")].toObject()[QStringLiteral("cycle_time_s")].toDouble(), 'f', 2).toDouble());
+            QCOMPARE(number(stat("originalBlended")),
+                     loc.toString(original[QStringLiteral("blended")].toObject()[QStringLiteral("cycle_time_s")].toDouble(), 'f', 2).toDouble());
+            QCOMPARE(stat("maxDeviation"), QStringLiteral("%1 mm").arg(loc.toString(r[QStringLiteral("fit")].toObject()[QStringLiteral("max_deviation_mm")].toDouble(), 'f', 4)));
+            // The export dialog's summary for the same format says the same.
+            ExportDialog d(w.outcome());
+            d.setFormat(w.outcome()->format);
+            QVERIFY(d.waitForSummary());
+            const QString summary = d.summaryText();
+            QVERIFY2(summary.startsWith(loc.toString(output[QStringLiteral("blocks")].toInt()) + QStringLiteral(" motion blocks")), qPrintable(summary));
+            QVERIFY(summary.contains(loc.toString(output[QStringLiteral("bytes")].toInt()) + QStringLiteral(" bytes")));
+            QVERIFY(summary.contains(stat("cycleTime")));
+        }
     }
 };
 

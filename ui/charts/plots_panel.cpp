@@ -1,7 +1,12 @@
 #include "ui/charts/plots_panel.h"
 
 #include "ui/charts/decimate.h"
+#include "ui/charts/overview_strip.h"
 
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QVBoxLayout>
 #include <QMouseEvent>
 #include <QWheelEvent>
 #include <QtCharts/QChart>
@@ -64,9 +69,26 @@ ClickableChartView* makeView(QChart* chart, QWidget* parent, const QString& name
 
 } // namespace
 
-PlotsPanel::PlotsPanel(QWidget* parent) : QTabWidget(parent)
+PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent)
 {
     setObjectName(QStringLiteral("plotsPanel"));
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->setSpacing(2);
+    m_tabs = new QTabWidget(this);
+    m_spanCombo = new QComboBox(this);
+    m_spanCombo->setObjectName(QStringLiteral("plotSpanCombo"));
+    m_spanCombo->addItem(tr("2 s around the selection"), static_cast<int>(Span::Seconds2));
+    m_spanCombo->addItem(tr("10 s around the selection"), static_cast<int>(Span::Seconds10));
+    m_spanCombo->addItem(tr("60 s around the selection"), static_cast<int>(Span::Seconds60));
+    m_spanCombo->addItem(tr("The selected cutting run"), static_cast<int>(Span::Run));
+    m_spanCombo->addItem(tr("The whole program"), static_cast<int>(Span::Whole));
+    m_spanCombo->setCurrentIndex(1);
+    m_spanCombo->setToolTip(tr("How much of the program the plots show around the selected place (select a line, a move in 3D or a place in a plot)."));
+    m_tabs->setCornerWidget(m_spanCombo, Qt::TopRightCorner);
+    m_overview = new OverviewStrip(this);
+    layout->addWidget(m_tabs, 1);
+    layout->addWidget(m_overview);
 
     auto* vc = new QChart;
     vc->setTitle(tr("Velocity along the path"));
@@ -84,10 +106,13 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QTabWidget(parent)
         s->attachAxis(m_sAxis);
         s->attachAxis(m_vAxis);
     }
-    vc->legend()->setAlignment(Qt::AlignRight);
+    m_selection = makeSeries(vc, tr("Selected place"), QStringLiteral("selectionSeries"), QColor(230, 110, 0), 1.5);
+    m_selection->attachAxis(m_sAxis);
+    m_selection->attachAxis(m_vAxis);
+    vc->legend()->setAlignment(Qt::AlignTop); // the plot keeps the width
     vc->setMargins(QMargins(4, 4, 4, 4));
     m_velocityView = makeView(vc, this, QStringLiteral("velocityChart"));
-    addTab(m_velocityView, tr("Velocity"));
+    m_tabs->addTab(m_velocityView, tr("Velocity"));
 
     auto* ac = new QChart;
     ac->setTitle(tr("Axis accelerations at the interpolation points"));
@@ -120,14 +145,23 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QTabWidget(parent)
         s->attachAxis(m_aAxis);
     }
     // Legend entries for the lower bound lines would repeat the upper ones.
+    m_selectionTime = makeSeries(ac, QString(), QStringLiteral("selectionTimeSeries"), QColor(230, 110, 0), 1.5);
+    m_selectionTime->attachAxis(m_tAxis);
+    m_selectionTime->attachAxis(m_aAxis);
     for (int i = 1; i < 6; i += 2)
         ac->legend()->markers(m_bounds[i]).value(0)->setVisible(false);
-    ac->legend()->setAlignment(Qt::AlignRight);
+    ac->legend()->markers(m_selectionTime).value(0)->setVisible(false);
+    ac->legend()->setAlignment(Qt::AlignTop);
     ac->setMargins(QMargins(4, 4, 4, 4));
     m_accelView = makeView(ac, this, QStringLiteral("accelerationChart"));
-    addTab(m_accelView, tr("Accelerations"));
+    m_tabs->addTab(m_accelView, tr("Accelerations"));
 
-    connect(m_sAxis, &QValueAxis::rangeChanged, this, [this]() { redecimateVelocity(); });
+    connect(m_sAxis, &QValueAxis::rangeChanged, this, [this]() {
+        m_overview->setWindow(m_sAxis->min(), m_sAxis->max());
+        redecimateVelocity();
+    });
+    connect(m_overview, &OverviewStrip::clickedAt, this, &PlotsPanel::arcLengthClicked);
+    connect(m_spanCombo, qOverload<int>(&QComboBox::currentIndexChanged), this, [this]() { applyWindow(); });
     connect(m_tAxis, &QValueAxis::rangeChanged, this, [this]() { redecimateAcceleration(); });
     connect(m_velocityView, &ClickableChartView::clickedAt, this, [this](QPointF v) { emit arcLengthClicked(v.x()); });
     connect(m_accelView, &ClickableChartView::clickedAt, this, [this](QPointF v) { emit timeClicked(v.x()); });
@@ -135,7 +169,7 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QTabWidget(parent)
 
 QLineSeries* PlotsPanel::series(const QString& name) const
 {
-    for (QLineSeries* s : {m_vlc, m_cap, m_planned, m_interpolated, m_acc[0], m_acc[1], m_acc[2]})
+    for (QLineSeries* s : {m_vlc, m_cap, m_planned, m_interpolated, m_acc[0], m_acc[1], m_acc[2], m_selection, m_selectionTime})
         if (s->objectName() == name)
             return s;
     return nullptr;
@@ -149,10 +183,12 @@ int PlotsPanel::buckets(const QChartView* view) const
 void PlotsPanel::clear()
 {
     m_outcome.reset();
-    for (QLineSeries* s : {m_vlc, m_cap, m_planned, m_interpolated, m_acc[0], m_acc[1], m_acc[2]})
+    m_selected = 0;
+    for (QLineSeries* s : {m_vlc, m_cap, m_planned, m_interpolated, m_acc[0], m_acc[1], m_acc[2], m_selection, m_selectionTime})
         s->clear();
     for (QLineSeries* s : m_bounds)
         s->clear();
+    m_overview->setProfile(nullptr, nullptr);
 }
 
 void PlotsPanel::setOutcome(RunOutcomePtr outcome)
@@ -161,26 +197,86 @@ void PlotsPanel::setOutcome(RunOutcomePtr outcome)
     if (!m_outcome)
         return clear();
     const auto& in = m_outcome->inspection;
-    m_updating = true;
-    const double sMax = in.profile.s.empty() ? 1.0 : std::max(1e-9, in.profile.s.back());
-    double vTop = 1.0;
-    for (double v : in.profile.cap)
-        if (std::isfinite(v))
-            vTop = std::max(vTop, v);
-    m_sAxis->setRange(0.0, sMax);
-    m_vAxis->setRange(0.0, 1.15 * vTop);
     const double tMax = in.setpoints.t.empty() ? 1.0 : std::max(1e-9, in.setpoints.t.back());
     const geometry::Vec3 A = in.setpoints.bounds;
     const double aTop = 1.15 * std::max({A.x(), A.y(), A.z(), 1.0});
-    m_tAxis->setRange(0.0, tMax);
+    m_updating = true;
     m_aAxis->setRange(-aTop, aTop);
     for (int i = 0; i < 3; ++i) {
         m_bounds[2 * i]->replace(QVector<QPointF>{{0.0, A[i]}, {tMax, A[i]}});
         m_bounds[2 * i + 1]->replace(QVector<QPointF>{{0.0, -A[i]}, {tMax, -A[i]}});
     }
     m_updating = false;
+    m_overview->setProfile(&in.profile.s, &in.profile.v);
+    m_selected = 0;
+    applyWindow();
+}
+
+void PlotsPanel::setSpan(Span span) { m_spanCombo->setCurrentIndex(m_spanCombo->findData(static_cast<int>(span))); }
+PlotsPanel::Span PlotsPanel::span() const { return static_cast<Span>(m_spanCombo->currentData().toInt()); }
+QPair<double, double> PlotsPanel::arcLengthWindow() const { return {m_sAxis->min(), m_sAxis->max()}; }
+QPair<double, double> PlotsPanel::timeWindow() const { return {m_tAxis->min(), m_tAxis->max()}; }
+
+void PlotsPanel::centreOn(std::size_t i)
+{
+    m_selected = i;
+    applyWindow();
+}
+
+void PlotsPanel::applyWindow()
+{
+    if (!m_outcome || m_outcome->inspection.fitted.points.empty())
+        return;
+    const auto& in = m_outcome->inspection;
+    const auto& f = in.fitted;
+    const std::size_t i = std::min(m_selected, f.points.size() - 1);
+    const double tEnd = std::max(1e-9, f.t.back());
+    double t0 = 0.0, t1 = tEnd;
+    const Span sp = span();
+    if (sp == Span::Run && !in.runStarts.empty()) {
+        // From the start of the run the place is on to the start of the next.
+        const auto next = std::upper_bound(in.runStarts.begin(), in.runStarts.end(), i);
+        const std::size_t first = next == in.runStarts.begin() ? 0 : *(next - 1);
+        const std::size_t last = next == in.runStarts.end() ? f.points.size() - 1 : *next;
+        t0 = f.t[first];
+        t1 = f.t[last];
+    } else if (sp != Span::Whole) {
+        const double w = sp == Span::Seconds2 ? 2.0 : sp == Span::Seconds10 ? 10.0 : 60.0;
+        t0 = std::max(0.0, f.t[i] - 0.5 * w);
+        t1 = std::min(tEnd, t0 + w);
+        t0 = std::max(0.0, t1 - w);
+    }
+    double s0 = f.s[pipeline::nearestByTime(f, t0)], s1 = f.s[pipeline::nearestByTime(f, t1)];
+    if (!(s1 - s0 > 1e-6)) { // a window with no travel (a dwell): a millimetre either side
+        s0 = std::max(0.0, f.s[i] - 1.0);
+        s1 = std::min(std::max(f.s.back(), 1e-9), f.s[i] + 1.0);
+    }
+    if (!(t1 - t0 > 1e-9))
+        t1 = t0 + 1e-3;
+    // The speed axis to the planned speed in the window, so the VLC does not fill the plot.
+    const auto& prof = in.profile;
+    const auto a = std::lower_bound(prof.s.begin(), prof.s.end(), s0), b = std::upper_bound(prof.s.begin(), prof.s.end(), s1);
+    double vTop = 1.0;
+    for (auto it = a; it != b; ++it)
+        vTop = std::max(vTop, prof.v[static_cast<std::size_t>(it - prof.s.begin())]);
+    m_updating = true;
+    m_sAxis->setRange(s0, s1);
+    m_vAxis->setRange(0.0, 1.3 * vTop);
+    m_tAxis->setRange(t0, t1);
+    m_updating = false;
+    m_overview->setWindow(s0, s1);
+    markSelection();
     redecimateVelocity();
     redecimateAcceleration();
+}
+
+void PlotsPanel::markSelection()
+{
+    const auto& f = m_outcome->inspection.fitted;
+    const std::size_t i = std::min(m_selected, f.points.size() - 1);
+    const double top = m_vAxis->max(), aTop = m_aAxis->max();
+    m_selection->replace(QVector<QPointF>{{f.s[i], 0.0}, {f.s[i], top}});
+    m_selectionTime->replace(QVector<QPointF>{{f.t[i], -aTop}, {f.t[i], aTop}});
 }
 
 void PlotsPanel::redecimateVelocity()

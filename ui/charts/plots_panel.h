@@ -1,15 +1,20 @@
 #pragma once
 /// @file The plots of paper Figs. 5–7: the VLC, the speed cap, the planned speed and the speed
 /// realised at the interpolation points against arc length; per-axis accelerations against time
-/// with their bounds. Rubber-band zoom (right click zooms out), wheel pans, decimated to the
-/// pixel width on every range change; a click reports the place so the 3D view can show it.
+/// with their bounds. Both show a window around the selected place (a few seconds of motion,
+/// one cutting run, or the whole program), with an overview strip of the whole program under
+/// them. Rubber-band zoom (right click zooms out), wheel pans, decimated to the pixel width on
+/// every range change; a click reports the place so the other views can show it.
 
 #include "ui/models/pipeline_runner.h"
 
 #include <QTabWidget>
+#include <QWidget>
 #include <QtCharts/QChartView>
 #include <QtCharts/QLineSeries>
 #include <QtCharts/QValueAxis>
+
+class QComboBox;
 
 namespace sp::ui {
 
@@ -28,16 +33,33 @@ private:
     QPoint m_press;
 };
 
-class PlotsPanel : public QTabWidget {
+class OverviewStrip;
+
+class PlotsPanel : public QWidget {
     Q_OBJECT
 public:
+    /// How much of the program the plots show around the selected place.
+    enum class Span { Seconds2, Seconds10, Seconds60, Run, Whole };
+
     explicit PlotsPanel(QWidget* parent = nullptr);
 
+    /// A new run: the plots show the window at its start.
     void setOutcome(RunOutcomePtr outcome);
     void clear();
 
+    /// Centres both plots on vertex `i` of the fitted path (ToolpathSamples) and marks it.
+    void centreOn(std::size_t i);
+    void setSpan(Span span);
+    Span span() const;
+    /// The window shown: arc length [mm] in the velocity plot, time [s] in the accelerations.
+    QPair<double, double> arcLengthWindow() const;
+    QPair<double, double> timeWindow() const;
+    OverviewStrip* overview() const { return m_overview; }
+    QTabWidget* tabs() const { return m_tabs; }
+
     /// Series by object name (tests): "vlcSeries", "capSeries", "plannedSeries",
-    /// "interpolatedSeries", "axSeries", "aySeries", "azSeries".
+    /// "interpolatedSeries", "axSeries", "aySeries", "azSeries", "selectionSeries",
+    /// "selectionTimeSeries".
     QtCharts::QLineSeries* series(const QString& name) const;
     QtCharts::QChartView* velocityView() const { return m_velocityView; }
     QtCharts::QChartView* accelerationView() const { return m_accelView; }
@@ -51,8 +73,14 @@ private:
     void redecimateVelocity();
     void redecimateAcceleration();
     int buckets(const QtCharts::QChartView* view) const;
+    void applyWindow();
+    void markSelection();
 
     RunOutcomePtr m_outcome;
+    std::size_t m_selected = 0; ///< vertex of the fitted path the window is centred on
+    QTabWidget* m_tabs;
+    QComboBox* m_spanCombo;
+    OverviewStrip* m_overview;
     ClickableChartView* m_velocityView;
     ClickableChartView* m_accelView;
     QtCharts::QValueAxis* m_sAxis;
@@ -65,6 +93,8 @@ private:
     QtCharts::QLineSeries* m_interpolated;
     QtCharts::QLineSeries* m_acc[3];
     QtCharts::QLineSeries* m_bounds[6];
+    QtCharts::QLineSeries* m_selection;
+    QtCharts::QLineSeries* m_selectionTime;
     bool m_updating = false;
 };
 

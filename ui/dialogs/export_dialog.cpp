@@ -26,7 +26,8 @@ constexpr qint64 kSummaryWaitMs = 30000;
 ExportDialog::Rendered ExportDialog::render(const RunOutcome& outcome, pipeline::OutputFormat format, int precision)
 {
     Rendered r;
-    const pipeline::PipelineOptions options = pipeline::optionsForExport(outcome.options, format, precision);
+    pipeline::PipelineOptions options = pipeline::optionsForExport(outcome.options, format, precision);
+    options.planOriginal = false; // the window has planned it already; the summary does not show it
     r.inputBlocks = outcome.result.programStats.motionBlocks;
     r.inputBytes = outcome.result.program.text.size();
     auto run = pipeline::runPipelineOnProgram(outcome.result.program, options);

@@ -12,6 +12,7 @@ namespace sp::ui {
 struct PipelineRunner::Job {
     QString path;
     pipeline::PipelineOptions options;
+    pipeline::OutputFormat format = pipeline::OutputFormat::Fanuc;
     util::CancelToken cancel;
     std::shared_ptr<RunOutcome> outcome;
     std::optional<util::Error> error;
@@ -43,7 +44,7 @@ void PipelineRunner::cancel()
 
 void PipelineRunner::wait() { m_watcher.waitForFinished(); }
 
-void PipelineRunner::start(const QString& path, const pipeline::PipelineOptions& options)
+void PipelineRunner::start(const QString& path, const pipeline::PipelineOptions& options, pipeline::OutputFormat format)
 {
     if (m_job) {
         m_job->cancel.cancel();
@@ -54,6 +55,7 @@ void PipelineRunner::start(const QString& path, const pipeline::PipelineOptions&
     auto job = std::make_shared<Job>();
     job->path = path;
     job->options = options;
+    job->format = format;
     job->sinceSignal.start();
     // Progress and live statistics: queued to this object, at most ~30 per second.
     auto ready = [job]() {
@@ -84,7 +86,9 @@ void PipelineRunner::start(const QString& path, const pipeline::PipelineOptions&
         outcome->inputPath = job->path;
         outcome->options = job->options;
         outcome->options.liveFitStats = nullptr; // the outcome outlives the runner's lambdas
+        outcome->format = job->format;
         outcome->result = std::move(r).value();
+        outcome->rendered = pipeline::renderOutput(outcome->result, outcome->options, job->format, -1);
         sink("inspect", 0.0);
         outcome->inspection = pipeline::inspect(outcome->result, outcome->options, &job->cancel);
         if (job->cancel.cancelled()) {

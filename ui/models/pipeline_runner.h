@@ -5,6 +5,7 @@
 
 #include "core/pipeline/inspection.h"
 #include "core/pipeline/pipeline.h"
+#include "core/pipeline/render_output.h"
 
 #include <QFutureWatcher>
 #include <QObject>
@@ -18,7 +19,10 @@ namespace sp::ui {
 struct RunOutcome {
     QString inputPath;
     pipeline::PipelineOptions options;
+    pipeline::OutputFormat format = pipeline::OutputFormat::Fanuc; ///< the export the run is for
     pipeline::PipelineResult result;
+    /// What an export in `format` at the default decimals writes (the CLI's -o, byte for byte).
+    pipeline::RenderedOutput rendered;
     pipeline::Inspection inspection;
 };
 using RunOutcomePtr = std::shared_ptr<const RunOutcome>;
@@ -29,8 +33,9 @@ public:
     explicit PipelineRunner(QObject* parent = nullptr);
     ~PipelineRunner() override;
 
-    /// Starts a run of `path` with `options` (a running one is cancelled first).
-    void start(const QString& path, const pipeline::PipelineOptions& options);
+    /// Starts a run of `path` with `options`, rendered as an export in `format` would be (a
+    /// running one is cancelled first).
+    void start(const QString& path, const pipeline::PipelineOptions& options, pipeline::OutputFormat format);
     void cancel();
     bool isRunning() const;
     /// Blocks until the current run, if any, has finished (tests, shutdown).

@@ -18,10 +18,13 @@
 namespace sp::ui {
 
 namespace {
-const char* const kStatKeys[] = {"g01",           "splines",        "pieces",  "compression",
-                                 "pieceCompression", "maxDeviation", "featurePoints",
-                                 "breakingPoints", "blendedCorners", "arcs", "stops", "cycleTime"};
-}
+// The headline: what the export gains. Then the fit in the paper's terms.
+const char* const kGainKeys[] = {"exportBlocks", "dpRatio",  "exportBytes",     "cycleTime",
+                                 "originalExactStop", "originalBlended", "stops", "maxDeviation"};
+const char* const kDetailKeys[] = {"g01",          "splines",        "pieces",         "compression",
+                                   "pieceCompression", "featurePoints", "breakingPoints", "blendedCorners",
+                                   "arcs"};
+} // namespace
 
 FittingPanel::FittingPanel(QWidget* parent) : QWidget(parent)
 {
@@ -67,6 +70,13 @@ FittingPanel::FittingPanel(QWidget* parent) : QWidget(parent)
     m_arcs->setChecked(true);
     m_arcs->setToolTip(tr("Fit runs at constant Z by arcs and lines too (G2/G3), where they need fewer blocks than splines and their stops cost little time."));
     form->addRow(QString(), m_arcs);
+    m_format = new QComboBox(settings);
+    m_format->setObjectName(QStringLiteral("exportFormatCombo"));
+    m_format->addItem(tr("Fanuc G06.2 NURBS"), QStringLiteral("fanuc"));
+    m_format->addItem(tr("LinuxCNC G5.1"), QStringLiteral("linuxcnc"));
+    m_format->addItem(tr("G01 (normalised)"), QStringLiteral("g01"));
+    m_format->setToolTip(tr("The G-code the statistics describe: where the fit would cost more blocks than the program's own lines in this format, the export keeps the lines, and the plan is made of what is written."));
+    form->addRow(tr("Export as"), m_format);
     layout->addWidget(settings);
 
     auto* buttons = new QHBoxLayout;
@@ -88,18 +98,7 @@ FittingPanel::FittingPanel(QWidget* parent) : QWidget(parent)
     m_stage->setObjectName(QStringLiteral("stageLabel"));
     layout->addWidget(m_stage);
 
-    auto* statsBox = new QGroupBox(tr("Statistics"), this);
-    auto* statsForm = new QFormLayout(statsBox);
-    const QString names[] = {tr("G01 segments"), tr("Splines"), tr("Pieces"), tr("Compression (G01/splines)"),
-                             tr("Compression (G01/pieces)"), tr("Max deviation"), tr("Feature points"),
-                             tr("Breaking points"), tr("Blended corners"), tr("Arcs"), tr("Stops"), tr("Cycle time")};
-    for (int i = 0; i < 12; ++i) {
-        auto* value = new QLabel(QStringLiteral("–"), statsBox);
-        value->setObjectName(QStringLiteral("stat_") + QLatin1String(kStatKeys[i]));
-        value->setTextInteractionFlags(Qt::TextSelectableByMouse);
-        statsForm->addRow(names[i], value);
-    }
-    layout->addWidget(statsBox);
+    buildStatistics(layout);
     layout->addStretch(1);
 
     // A changed setting re-runs after a short pause, so the statistics follow the spin box.
@@ -113,6 +112,7 @@ FittingPanel::FittingPanel(QWidget* parent) : QWidget(parent)
     connect(m_method, qOverload<int>(&QComboBox::currentIndexChanged), this, changed);
     connect(m_cornerBlend, &QCheckBox::toggled, this, changed);
     connect(m_arcs, &QCheckBox::toggled, this, changed);
+    connect(m_format, qOverload<int>(&QComboBox::currentIndexChanged), this, changed);
     connect(m_run, &QPushButton::clicked, this, &FittingPanel::runRequested);
     connect(m_cancel, &QPushButton::clicked, this, &FittingPanel::cancelRequested);
 }
@@ -122,6 +122,19 @@ void FittingPanel::setTolerance(double mm)
 {
     const QSignalBlocker block(m_tolerance);
     m_tolerance->setValue(mm);
+}
+QString FittingPanel::exportFormatName() const { return m_format->currentData().toString(); }
+pipeline::OutputFormat FittingPanel::exportFormat() const
+{
+    pipeline::OutputFormat f = pipeline::OutputFormat::Fanuc;
+    pipeline::parseOutputFormat(exportFormatName().toStdString(), f);
+    return f;
+}
+void FittingPanel::setExportFormat(const QString& name)
+{
+    const QSignalBlocker block(m_format);
+    const int i = m_format->findData(name);
+    m_format->setCurrentIndex(i >= 0 ? i : 0);
 }
 QString FittingPanel::methodName() const { return m_method->currentData().toString(); }
 bool FittingPanel::cornerBlend() const { return m_cornerBlend->isChecked(); }
@@ -180,6 +193,60 @@ void FittingPanel::showProgress(const QString& stage, double fraction)
     m_progress->setValue(static_cast<int>(fraction * 1000.0));
 }
 
+void FittingPanel::buildStatistics(QVBoxLayout* layout)
+{
+    auto* gains = new QGroupBox(tr("What the export gains"), this);
+    gains->setObjectName(QStringLiteral("gainsBox"));
+    auto* gainsForm = new QFormLayout(gains);
+    const QString gainNames[] = {tr("Blocks"), tr("vs Douglas–Peucker"), tr("Bytes"), tr("Cycle time"),
+                                 tr("Original, exact stop (G61)"), tr("Original, blended (G64 P)"), tr("Stops"),
+                                 tr("Max deviation")};
+    const QString gainTips[] = {
+        tr("Motion blocks the export writes, and how many times fewer than the program has."),
+        tr("How many times fewer blocks than a Douglas–Peucker polyline of the same runs within the same tolerance (the usual G1 compressor)."),
+        tr("Size of the export against the program."),
+        tr("Planned cycle time of the export, with the machine profile's bounds, dwells included."),
+        tr("The program as written, planned by the same planner stopping at every corner (G61): its cycle time and stops, and the export's time as a fraction of it."),
+        tr("The program as written, planned by the same planner with its corners blended within the corner tolerance (G64 P): its cycle time and stops, and the export's time as a fraction of it."),
+        tr("Places where the planned speed of the export falls to zero."),
+        tr("Largest measured distance between the fitted path and the program's polyline, both ways.")};
+    for (int i = 0; i < 8; ++i)
+        addStat(gainsForm, kGainKeys[i], gainNames[i], gainTips[i]);
+    layout->addWidget(gains);
+
+    auto* details = new QGroupBox(tr("The fit in detail"), this);
+    details->setObjectName(QStringLiteral("detailsBox"));
+    auto* detailsForm = new QFormLayout(details);
+    const QString detailNames[] = {tr("G01 segments"), tr("Splines"), tr("Pieces"), tr("Compression (G01/splines)"),
+                                   tr("Compression (G01/pieces)"), tr("Feature points"), tr("Breaking points"),
+                                   tr("Blended corners"), tr("Arcs")};
+    const QString detailTips[] = {
+        tr("Moving G1 blocks of the program."),
+        tr("Quadratic B-splines of the fit. Runs joined by blends make one spline however long."),
+        tr("Quadratic spans of all splines, blends included."),
+        tr("The paper's compression ratio: G01 segments per spline. A spline chained through blended corners counts once, so this says little about the export; see Blocks above."),
+        tr("G01 segments per quadratic span. Below 1 where blends add spans at the corners."),
+        tr("Points the splines pass through (paper §3.2)."),
+        tr("Interior points where a run is split: by distance, by curvature (eq. 2), or to keep the tolerance."),
+        tr("Corners replaced by a tangent blend within the corner tolerance."),
+        tr("Circular arcs fitted to flat runs.")};
+    for (int i = 0; i < 9; ++i)
+        addStat(detailsForm, kDetailKeys[i], detailNames[i], detailTips[i]);
+    layout->addWidget(details);
+}
+
+void FittingPanel::addStat(QFormLayout* form, const char* key, const QString& name, const QString& tip)
+{
+    auto* value = new QLabel(QStringLiteral("–"), form->parentWidget());
+    value->setObjectName(QStringLiteral("stat_") + QLatin1String(key));
+    value->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    value->setToolTip(tip);
+    auto* label = new QLabel(name, form->parentWidget());
+    label->setObjectName(QStringLiteral("statName_") + QLatin1String(key));
+    label->setToolTip(tip);
+    form->addRow(label, value);
+}
+
 QLabel* FittingPanel::stat(const QString& key) const
 {
     return findChild<QLabel*>(QStringLiteral("stat_") + key);
@@ -193,7 +260,9 @@ QString FittingPanel::statText(const QString& key) const
 
 void FittingPanel::clearStats()
 {
-    for (const char* k : kStatKeys)
+    for (const char* k : kGainKeys)
+        stat(QLatin1String(k))->setText(QStringLiteral("–"));
+    for (const char* k : kDetailKeys)
         stat(QLatin1String(k))->setText(QStringLiteral("–"));
 }
 
@@ -214,17 +283,39 @@ void FittingPanel::showLiveStats(const fitting::FitStats& s)
     stat(QStringLiteral("arcs"))->setText(loc.toString(static_cast<qulonglong>(s.arcs)));
 }
 
-void FittingPanel::showResult(const pipeline::PipelineResult& r)
+void FittingPanel::showResult(const RunOutcome& outcome)
 {
     const QLocale loc;
+    const pipeline::PipelineResult& r = outcome.result;
     const auto& s = r.path.stats;
     showLiveStats(s);
+    auto count = [&](std::size_t n) { return loc.toString(static_cast<qulonglong>(n)); };
+    auto times = [&](double x) { return x > 0.0 ? tr("%1×").arg(loc.toString(x, 'f', 2)) : QStringLiteral("–"); };
     const double g01 = static_cast<double>(r.programStats.g01Segments);
-    stat(QStringLiteral("g01"))->setText(loc.toString(static_cast<qulonglong>(r.programStats.g01Segments)));
+    stat(QStringLiteral("g01"))->setText(count(r.programStats.g01Segments));
     stat(QStringLiteral("compression"))->setText(s.splines ? loc.toString(g01 / static_cast<double>(s.splines), 'f', 2) : QStringLiteral("–"));
     stat(QStringLiteral("pieceCompression"))->setText(s.pieces ? loc.toString(g01 / static_cast<double>(s.pieces), 'f', 2) : QStringLiteral("–"));
-    stat(QStringLiteral("stops"))->setText(loc.toString(static_cast<qulonglong>(r.plan.stops)));
-    stat(QStringLiteral("cycleTime"))->setText(tr("%1 s").arg(loc.toString(pipeline::cycleTime(r), 'f', 2)));
+
+    const pipeline::Compression c = pipeline::compression(r, outcome.rendered.blocks, outcome.rendered.text.size());
+    stat(QStringLiteral("exportBlocks"))->setText(tr("%1 of %2 (%3)").arg(count(c.outputBlocks), count(c.inputBlocks), times(c.blockRatio())));
+    stat(QStringLiteral("dpRatio"))->setText(tr("%1 (%2 blocks)").arg(times(c.blockRatioVsDp()), count(c.douglasPeuckerBlocks)));
+    stat(QStringLiteral("exportBytes"))->setText(tr("%1 of %2 (%3)").arg(count(c.outputBytes), count(c.inputBytes), times(c.byteRatio())));
+    const double cycle = pipeline::cycleTime(r);
+    stat(QStringLiteral("cycleTime"))->setText(tr("%1 s").arg(loc.toString(cycle, 'f', 2)));
+    stat(QStringLiteral("stops"))->setText(count(r.plan.stops));
+    auto original = [&](const char* key, double t, std::size_t stops) {
+        // The export's time against it: −40% is 40% shorter.
+        const QString change = t > 0.0 ? loc.toString(100.0 * (cycle - t) / t, 'f', 1) : QStringLiteral("–");
+        QLabel* l = stat(QLatin1String(key));
+        l->setText(tr("%1 s (export %2%)").arg(loc.toString(t, 'f', 2), change));
+        l->setToolTip(tr("%1 stops. %2").arg(count(stops), findChild<QLabel*>(QStringLiteral("statName_") + QLatin1String(key))->toolTip()));
+    };
+    if (r.original) {
+        original("originalExactStop", r.original->exactStopCycle, r.original->exactStopStops);
+        original("originalBlended", r.original->blendedCycle, r.original->blendedStops);
+        findChild<QLabel*>(QStringLiteral("statName_originalBlended"))
+            ->setText(tr("Original, blended (G64 P%1)").arg(loc.toString(r.original->cornerTolerance, 'g', 4)));
+    }
 }
 
 } // namespace sp::ui

@@ -4,6 +4,7 @@
 
 #include "core/fitting/fitted_path.h"
 #include "core/pipeline/pipeline.h"
+#include "ui/models/pipeline_runner.h"
 
 #include <QTimer>
 #include <QWidget>
@@ -14,6 +15,8 @@ class QLabel;
 class QProgressBar;
 class QPushButton;
 class QCheckBox;
+class QFormLayout;
+class QVBoxLayout;
 
 namespace sp::ui {
 
@@ -24,6 +27,10 @@ public:
 
     double tolerance() const;
     void setTolerance(double mm);
+    /// The G-code export the statistics describe ("fanuc", "linuxcnc", "g01", as --format).
+    QString exportFormatName() const;
+    pipeline::OutputFormat exportFormat() const;
+    void setExportFormat(const QString& name);
     /// The method ("approximate" or "paper"), blends and arcs, as the settings keep them.
     QString methodName() const;
     bool cornerBlend() const;
@@ -39,12 +46,15 @@ public:
     void setRunning(bool running);
     void showProgress(const QString& stage, double fraction);
     void showLiveStats(const fitting::FitStats& stats);
-    void showResult(const pipeline::PipelineResult& result);
+    /// The run's statistics: what its export gains (blocks, bytes, against Douglas–Peucker,
+    /// cycle time against the original program), then the fit in the paper's terms.
+    void showResult(const RunOutcome& outcome);
     void clearStats();
 
-    /// The statistic labels by key (tests read them): "splines", "pieces", "compression",
-    /// "pieceCompression", "maxDeviation", "featurePoints", "breakingPoints", "blendedCorners",
-    /// "stops", "cycleTime".
+    /// The statistic labels by key (tests read them). What the export gains: "exportBlocks",
+    /// "dpRatio", "exportBytes", "cycleTime", "originalExactStop", "originalBlended", "stops",
+    /// "maxDeviation"; the fit: "g01", "splines", "pieces", "compression", "pieceCompression",
+    /// "featurePoints", "breakingPoints", "blendedCorners", "arcs".
     QString statText(const QString& key) const;
 
 signals:
@@ -53,6 +63,9 @@ signals:
 
 private:
     QLabel* stat(const QString& key) const;
+    void addStat(QFormLayout* form, const char* key, const QString& name, const QString& tip);
+    /// What the export gains, then the fit in detail.
+    void buildStatistics(QVBoxLayout* layout);
 
     QDoubleSpinBox* m_tolerance;
     QDoubleSpinBox* m_alpha;
@@ -60,6 +73,7 @@ private:
     QComboBox* m_method;
     QCheckBox* m_cornerBlend;
     QCheckBox* m_arcs;
+    QComboBox* m_format;
     QPushButton* m_run;
     QPushButton* m_cancel;
     QProgressBar* m_progress;

@@ -1,5 +1,6 @@
 #include "ui/views/toolpath_view.h"
 
+#include <QLocale>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QWheelEvent>
@@ -16,9 +17,11 @@ attribute vec3 position;
 attribute vec3 colour;
 uniform mat4 mvp;
 uniform float pointSize;
+uniform float depthBias;
 varying vec3 vColour;
 void main() {
     gl_Position = mvp * vec4(position, 1.0);
+    gl_Position.z += depthBias * gl_Position.w;
     gl_PointSize = pointSize;
     vColour = colour;
 })";
@@ -47,9 +50,10 @@ void push(std::vector<Vertex>& v, const geometry::Vec3& p, const QVector3D& c)
 }
 
 const QVector3D kOriginalColour(0.55f, 0.55f, 0.6f);
-const QVector3D kRapidColour(0.9f, 0.3f, 0.9f);
+const QVector3D kRapidColour(0.82f, 0.7f, 0.86f); // dim: on a raster program they would hide the part
+const QVector3D kStopColour(0.75f, 0.0f, 0.05f);
 const QVector3D kBreakColour(1.0f, 0.2f, 0.1f);
-const QVector3D kFeatureColour(0.35f, 0.35f, 0.4f);
+const QVector3D kFeatureColour(0.5f, 0.5f, 0.58f);
 const QVector3D kHighlightColour(1.0f, 0.55f, 0.0f);
 
 } // namespace
@@ -65,20 +69,49 @@ QVector3D speedColour(float f)
     return stops[i] * (1.0f - t) + stops[i + 1] * t;
 }
 
-/// The speed legend: a plain child widget over the GL view (raster painted, so no text is
-/// drawn through the GL paint engine).
-class SpeedLegend : public QWidget {
-public:
-    explicit SpeedLegend(QWidget* parent) : QWidget(parent)
-    {
-        setObjectName(QStringLiteral("speedLegend"));
-        setAttribute(Qt::WA_TransparentForMouseEvents);
-        resize(130, 190);
+QVector3D elementColour(pipeline::ElementKind kind)
+{
+    switch (kind) {
+    case pipeline::ElementKind::Spline: return {0.15f, 0.35f, 0.85f};
+    case pipeline::ElementKind::Arc: return {0.05f, 0.65f, 0.25f};
+    case pipeline::ElementKind::Line: return {0.95f, 0.55f, 0.05f};
+    case pipeline::ElementKind::Blend: return {0.85f, 0.1f, 0.55f};
+    case pipeline::ElementKind::PassedThrough: return {0.3f, 0.3f, 0.3f};
+    case pipeline::ElementKind::Rapid: return kRapidColour;
     }
-    void setMaximum(double mmPerMin)
+    return kOriginalColour;
+}
+
+/// The legend of the fitted path's colours: a gradient with its range, or the element types.
+/// A plain child widget over the GL view (raster painted, so no text is drawn through the GL
+/// paint engine).
+class ColourLegend : public QWidget {
+public:
+    explicit ColourLegend(QWidget* parent) : QWidget(parent)
     {
-        m_max = mmPerMin;
+        setObjectName(QStringLiteral("colourLegend"));
+        setAttribute(Qt::WA_TransparentForMouseEvents);
+        resize(150, 190);
+    }
+    void showGradient(const QString& title, const QString& top, const QString& middle, const QString& bottom)
+    {
+        m_title = title;
+        m_labels = QStringList{top, middle, bottom};
+        m_entries.clear();
         update();
+    }
+    void showEntries(const QString& title, QVector<QPair<QVector3D, QString>> entries)
+    {
+        m_title = title;
+        m_entries = std::move(entries);
+        update();
+    }
+    QString text() const
+    {
+        QStringList parts{m_title};
+        for (const auto& e : m_entries)
+            parts << e.second;
+        return m_entries.isEmpty() ? (parts + m_labels).join(QLatin1Char(' ')) : parts.join(QLatin1Char(' '));
     }
 
 protected:
@@ -86,6 +119,17 @@ protected:
     {
         QPainter p(this);
         p.fillRect(rect(), QColor(255, 255, 255, 200));
+        p.setPen(Qt::black);
+        if (!m_entries.isEmpty()) {
+            int y = 10;
+            for (const auto& e : m_entries) {
+                p.fillRect(8, y, 16, 10, QColor::fromRgbF(e.first.x(), e.first.y(), e.first.z()));
+                p.drawText(30, y + 10, e.second);
+                y += 20;
+            }
+            p.drawText(8, y + 12, m_title);
+            return;
+        }
         const int x = 8, y = 10, w = 16, h = 140;
         for (int i = 0; i < h; ++i) {
             const QVector3D c = speedColour(1.0f - static_cast<float>(i) / static_cast<float>(h - 1));
@@ -94,22 +138,43 @@ protected:
         }
         p.setPen(Qt::black);
         p.drawRect(x, y, w, h);
-        p.drawText(x + w + 6, y + 10, ToolpathView::tr("%1 mm/min").arg(m_max, 0, 'f', 0));
-        p.drawText(x + w + 6, y + h / 2 + 4, QString::number(m_max / 2, 'f', 0));
-        p.drawText(x + w + 6, y + h, QStringLiteral("0"));
-        p.drawText(x, y + h + 18, ToolpathView::tr("planned feed"));
+        if (m_labels.size() == 3) {
+            p.drawText(x + w + 6, y + 10, m_labels[0]);
+            p.drawText(x + w + 6, y + h / 2 + 4, m_labels[1]);
+            p.drawText(x + w + 6, y + h, m_labels[2]);
+        }
+        p.drawText(x, y + h + 18, m_title);
     }
 
 private:
-    double m_max = 0.0;
+    QString m_title;
+    QStringList m_labels;
+    QVector<QPair<QVector3D, QString>> m_entries;
 };
+
+namespace {
+
+/// A rapid move as dashes of `dash` mm with gaps of the same length.
+void pushDashed(std::vector<Vertex>& v, const geometry::Vec3& a, const geometry::Vec3& b, double dash)
+{
+    const double len = (b - a).norm();
+    if (!(len > 0.0))
+        return;
+    const geometry::Vec3 d = (b - a) / len;
+    for (double s = 0.0; s < len; s += 2.0 * dash) {
+        push(v, a + s * d, kRapidColour);
+        push(v, a + std::min(len, s + dash) * d, kRapidColour);
+    }
+}
+
+} // namespace
 
 ToolpathView::ToolpathView(QWidget* parent) : QOpenGLWidget(parent)
 {
     setObjectName(QStringLiteral("toolpathView"));
     setMinimumSize(320, 240);
     setFocusPolicy(Qt::StrongFocus);
-    m_legend = new SpeedLegend(this);
+    m_legend = new ColourLegend(this);
     m_legend->move(8, 8);
     m_legend->hide();
 }
@@ -119,7 +184,7 @@ ToolpathView::~ToolpathView()
     if (!m_glReady)
         return;
     makeCurrent();
-    for (Batch* b : {&m_original, &m_fitted, &m_rapids, &m_markers, &m_highlight, &m_cursor})
+    for (Batch* b : {&m_original, &m_fitted, &m_rapids, &m_markers, &m_stops, &m_highlight, &m_cursor})
         b->buffer.destroy();
     m_program.reset();
     doneCurrent();
@@ -153,7 +218,66 @@ void ToolpathView::setInspection(std::shared_ptr<const pipeline::Inspection> ins
     m_hasMarker = false;
     m_dirty = m_highlightDirty = true;
     updateLegend();
+    update();
+}
+
+bool ToolpathView::isPlanar() const
+{
+    if (!m_data)
+        return false;
+    const auto& f = m_data->fitted;
+    QVector3D lo, hi;
+    bool first = true;
+    for (std::size_t i = 1; i < f.points.size(); ++i) {
+        // Cutting moves in the plane: plunges and retracts do not make a program 3D.
+        const geometry::Vec3 d = f.points[i] - f.points[i - 1];
+        if (f.kind[i] != pipeline::ToolpathSamples::Feed || std::abs(d.z()) >= std::hypot(d.x(), d.y()))
+            continue;
+        const QVector3D q(static_cast<float>(f.points[i].x()), static_cast<float>(f.points[i].y()), static_cast<float>(f.points[i].z()));
+        if (first)
+            lo = hi = q, first = false;
+        lo = QVector3D(std::min(lo.x(), q.x()), std::min(lo.y(), q.y()), std::min(lo.z(), q.z()));
+        hi = QVector3D(std::max(hi.x(), q.x()), std::max(hi.y(), q.y()), std::max(hi.z(), q.z()));
+    }
+    const QVector3D e = hi - lo;
+    return !first && e.z() <= 0.05f * std::hypot(e.x(), e.y());
+}
+
+void ToolpathView::resetCamera()
+{
+    setStandardView(isPlanar() ? StandardView::Top : StandardView::Iso);
     fitToView();
+}
+
+void ToolpathView::setColourMode(ColourMode mode)
+{
+    m_colourMode = mode;
+    m_dirty = true;
+    updateLegend();
+    update();
+}
+
+void ToolpathView::setTolerance(double mm)
+{
+    m_tolerance = mm;
+    m_dirty = true;
+    updateLegend();
+    update();
+}
+
+QVector3D ToolpathView::fittedColour(std::size_t i) const
+{
+    const auto& f = m_data->fitted;
+    switch (m_colourMode) {
+    case ColourMode::Element:
+        return elementColour(static_cast<pipeline::ElementKind>(f.element[i]));
+    case ColourMode::Deviation:
+        return speedColour(static_cast<float>(f.deviation[i] / std::max(1e-9, m_tolerance)));
+    case ColourMode::Speed:
+        break;
+    }
+    const float lo = m_data->minSpeed, range = std::max(1e-6f, m_data->maxSpeed - m_data->minSpeed);
+    return speedColour((f.speed[i] - lo) / range);
 }
 
 void ToolpathView::setLayerVisible(Layer layer, bool visible)
@@ -231,7 +355,7 @@ void ToolpathView::initializeGL()
     m_program->bindAttributeLocation("position", 0);
     m_program->bindAttributeLocation("colour", 1);
     m_glReady = m_program->link();
-    for (Batch* b : {&m_original, &m_fitted, &m_rapids, &m_markers, &m_highlight, &m_cursor})
+    for (Batch* b : {&m_original, &m_fitted, &m_rapids, &m_markers, &m_stops, &m_highlight, &m_cursor})
         b->buffer.create();
     m_dirty = m_highlightDirty = true;
 }
@@ -240,34 +364,40 @@ void ToolpathView::resizeGL(int, int) {}
 
 void ToolpathView::upload()
 {
-    std::vector<Vertex> original, fitted, rapids, markers;
+    std::vector<Vertex> original, fitted, rapids, markers, stops;
     if (m_data) {
         const auto& o = m_data->original;
+        const double dash = std::max(1e-3, 0.005 * static_cast<double>((m_boundsMax - m_boundsMin).length()));
         for (std::size_t i = 1; i < o.points.size(); ++i) {
             if (o.kind[i] == pipeline::ToolpathSamples::StripStart)
                 continue;
-            auto& into = o.kind[i] == pipeline::ToolpathSamples::Rapid ? rapids : original;
-            const QVector3D c = o.kind[i] == pipeline::ToolpathSamples::Rapid ? kRapidColour : kOriginalColour;
-            push(into, o.points[i - 1], c);
-            push(into, o.points[i], c);
+            if (o.kind[i] == pipeline::ToolpathSamples::Rapid) {
+                pushDashed(rapids, o.points[i - 1], o.points[i], dash);
+                continue;
+            }
+            push(original, o.points[i - 1], kOriginalColour);
+            push(original, o.points[i], kOriginalColour);
         }
         const auto& f = m_data->fitted;
-        const float vmax = std::max(1e-6f, m_data->maxSpeed);
         for (std::size_t i = 1; i < f.points.size(); ++i) {
             if (f.kind[i] != pipeline::ToolpathSamples::Feed)
                 continue;
-            push(fitted, f.points[i - 1], speedColour(f.speed[i - 1] / vmax));
-            push(fitted, f.points[i], speedColour(f.speed[i] / vmax));
+            // A segment takes the colour of its end, so an element's first segment has its type.
+            push(fitted, f.points[i - 1], m_colourMode == ColourMode::Element ? fittedColour(i) : fittedColour(i - 1));
+            push(fitted, f.points[i], fittedColour(i));
         }
         for (const auto& p : m_breaks)
             push(markers, p, kBreakColour);
         for (const auto& p : m_features)
             push(markers, p, kFeatureColour);
+        for (const std::size_t i : m_data->stops)
+            push(stops, f.points[i], kStopColour);
     }
     fill(m_original, original);
     fill(m_fitted, fitted);
     fill(m_rapids, rapids);
     fill(m_markers, markers);
+    fill(m_stops, stops);
     m_dirty = false;
 }
 
@@ -289,12 +419,13 @@ void ToolpathView::uploadHighlight()
     m_highlightDirty = false;
 }
 
-void ToolpathView::drawBatch(Batch& b, GLenum mode, float pointSize)
+void ToolpathView::drawBatch(Batch& b, GLenum mode, float pointSize, float depthBias)
 {
     if (b.vertices == 0)
         return;
     b.buffer.bind();
     m_program->setUniformValue("pointSize", pointSize);
+    m_program->setUniformValue("depthBias", depthBias);
     m_program->enableAttributeArray(0);
     m_program->enableAttributeArray(1);
     m_program->setAttributeBuffer(0, GL_FLOAT, 0, 3, sizeof(Vertex));
@@ -319,14 +450,18 @@ void ToolpathView::paintGL()
     glEnable(GL_PROGRAM_POINT_SIZE);
     m_program->bind();
     m_program->setUniformValue("mvp", viewProjection());
-    if (m_show[static_cast<int>(Layer::Original)])
-        drawBatch(m_original, GL_LINES);
-    if (m_show[static_cast<int>(Layer::Rapids)])
-        drawBatch(m_rapids, GL_LINES);
+    // The program's polyline a little behind (0.1% of the depth range): where the fit lies on
+    // it, within the tolerance, the fit's colours win; zoomed in, both show side by side.
     if (m_show[static_cast<int>(Layer::Fitted)])
         drawBatch(m_fitted, GL_LINES);
+    if (m_show[static_cast<int>(Layer::Original)])
+        drawBatch(m_original, GL_LINES, 1.0f, 0.002f);
+    if (m_show[static_cast<int>(Layer::Rapids)])
+        drawBatch(m_rapids, GL_LINES);
     if (m_show[static_cast<int>(Layer::Markers)])
         drawBatch(m_markers, GL_POINTS, 3.0f);
+    if (m_show[static_cast<int>(Layer::Stops)])
+        drawBatch(m_stops, GL_POINTS, 5.0f);
     glDisable(GL_DEPTH_TEST);
     glLineWidth(3.0f);
     drawBatch(m_highlight, GL_LINES);
@@ -339,9 +474,33 @@ void ToolpathView::updateLegend()
 {
     const bool show = m_data && m_show[static_cast<int>(Layer::Fitted)];
     m_legend->setVisible(show);
-    if (show)
-        m_legend->setMaximum(m_data->maxSpeed * 60.0); // mm/min, as machinists read feeds
+    if (!show)
+        return;
+    const QLocale loc;
+    switch (m_colourMode) {
+    case ColourMode::Speed: {
+        // mm/min, as machinists read feeds
+        const double lo = m_data->minSpeed * 60.0, hi = m_data->maxSpeed * 60.0;
+        m_legend->showGradient(tr("planned feed"), tr("%1 mm/min").arg(loc.toString(hi, 'f', 0)),
+                               loc.toString(0.5 * (lo + hi), 'f', 0), loc.toString(lo, 'f', 0));
+        break;
+    }
+    case ColourMode::Deviation:
+        m_legend->showGradient(tr("deviation"), tr("%1 mm").arg(loc.toString(m_tolerance, 'g', 4)),
+                               loc.toString(0.5 * m_tolerance, 'g', 4), QStringLiteral("0"));
+        break;
+    case ColourMode::Element:
+        m_legend->showEntries(tr("fitted as"), {{elementColour(pipeline::ElementKind::Spline), tr("spline")},
+                                                {elementColour(pipeline::ElementKind::Arc), tr("arc")},
+                                                {elementColour(pipeline::ElementKind::Line), tr("line")},
+                                                {elementColour(pipeline::ElementKind::Blend), tr("blend")},
+                                                {elementColour(pipeline::ElementKind::PassedThrough), tr("as written")}});
+        break;
+    }
+    m_legend->update();
 }
+
+QString ToolpathView::legendText() const { return m_legend->isVisible() ? m_legend->text() : QString(); }
 
 QPointF ToolpathView::project(const geometry::Vec3& p) const
 {

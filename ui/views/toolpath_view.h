@@ -1,6 +1,7 @@
 #pragma once
 /// @file The 3D toolpath view: the original G01 polyline, the fitted path coloured by planned
-/// speed, rapids, breaking and feature points, in vertex buffers (one draw call per layer).
+/// speed, by element type or by deviation from the program, rapids (thin, dashed, dim), the
+/// stops, breaking and feature points, in vertex buffers (one draw call per layer).
 /// Orbit (left drag), pan (right or middle drag), zoom (wheel), standard views, picking.
 
 #include "core/pipeline/inspection.h"
@@ -17,13 +18,17 @@
 
 namespace sp::ui {
 
-class SpeedLegend;
+class ColourLegend;
 
 class ToolpathView : public QOpenGLWidget, protected QOpenGLFunctions {
     Q_OBJECT
 public:
-    enum class Layer { Original, Fitted, Rapids, Markers };
+    enum class Layer { Original, Fitted, Rapids, Markers, Stops };
     enum class StandardView { Top, Front, Side, Iso };
+    /// What the fitted path's colour shows: the planned speed (scaled to the plan's own range),
+    /// the element type (spline, arc, line, blend, passed through) or the distance from the
+    /// program's G1 moves (0 to the tolerance).
+    enum class ColourMode { Speed, Element, Deviation };
 
     explicit ToolpathView(QWidget* parent = nullptr);
     ~ToolpathView() override;
@@ -32,6 +37,17 @@ public:
     void setInspection(std::shared_ptr<const pipeline::Inspection> inspection,
                        std::vector<geometry::Vec3> breakingPoints,
                        std::vector<geometry::Vec3> featurePoints);
+    void setColourMode(ColourMode mode);
+    ColourMode colourMode() const { return m_colourMode; }
+    /// The fitting tolerance the deviation colours run up to [mm].
+    void setTolerance(double mm);
+    /// The colour the fitted path's vertex `i` is drawn in (tests).
+    QVector3D fittedColour(std::size_t i) const;
+    /// Top view for a planar program (the Z extent of the cutting moves that go more across
+    /// than down, so not plunges and retracts, within 5% of their XY extent), else isometric;
+    /// fitted to the window.
+    void resetCamera();
+    bool isPlanar() const;
     void setLayerVisible(Layer layer, bool visible);
     bool layerVisible(Layer layer) const;
     void setStandardView(StandardView view);
@@ -49,6 +65,8 @@ public:
     /// Where a point appears in the widget [px].
     QPointF project(const geometry::Vec3& p) const;
     bool glReady() const { return m_glReady; }
+    /// The legend's words (title, labels), empty when hidden (tests).
+    QString legendText() const;
 
 signals:
     void linePicked(std::uint32_t line);
@@ -69,7 +87,7 @@ private:
     };
     void upload();
     void uploadHighlight();
-    void drawBatch(Batch& b, GLenum mode, float pointSize = 1.0f);
+    void drawBatch(Batch& b, GLenum mode, float pointSize = 1.0f, float depthBias = 0.0f);
     QMatrix4x4 viewProjection() const;
     void updateLegend();
 
@@ -77,13 +95,16 @@ private:
     std::vector<geometry::Vec3> m_breaks, m_features;
     bool m_dirty = false, m_highlightDirty = false, m_glReady = false;
     std::unique_ptr<QOpenGLShaderProgram> m_program;
-    Batch m_original, m_fitted, m_rapids, m_markers, m_highlight, m_cursor;
-    bool m_show[4] = {true, true, true, true};
+    Batch m_original, m_fitted, m_rapids, m_markers, m_stops, m_highlight, m_cursor;
+    // Breaking and feature points are off at first: on a dense program they cover the part.
+    bool m_show[5] = {true, true, true, false, true};
+    ColourMode m_colourMode = ColourMode::Speed;
+    double m_tolerance = 0.01;
     std::uint32_t m_highlightLine = 0;
     bool m_hasMarker = false;
     geometry::Vec3 m_marker = geometry::Vec3::Zero();
     std::size_t m_segments = 0;
-    SpeedLegend* m_legend = nullptr;
+    ColourLegend* m_legend = nullptr;
 
     // Camera: orthographic, looking at m_target from yaw/pitch, m_scale mm per pixel.
     QVector3D m_target;
@@ -95,5 +116,7 @@ private:
 
 /// The speed colour map (blue → cyan → green → yellow → red) at f ∈ [0, 1].
 QVector3D speedColour(float f);
+/// The colour of an element type (ColourMode::Element).
+QVector3D elementColour(pipeline::ElementKind kind);
 
 } // namespace sp::ui
