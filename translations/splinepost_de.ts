@@ -900,8 +900,13 @@
     </message>
     <message>
         <location line="+1"/>
-        <source>10 s around the selection</source>
-        <translation>10 s um die Auswahl</translation>
+        <source>5 s around the selection</source>
+        <translation>5 s um die Auswahl</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>20 s around the selection</source>
+        <translation>20 s um die Auswahl</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -949,7 +954,12 @@
         <translation>An den Interpolationspunkten</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
+        <source>The program as written (G64 P)</source>
+        <translation>Das Programm wie geschrieben (G64 P)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
         <source>arc length [mm]</source>
         <translation>Bogenlänge [mm]</translation>
     </message>
@@ -964,7 +974,7 @@
         <translation>Gewählte Stelle</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+9"/>
         <source>Velocity</source>
         <translation>Geschwindigkeit</translation>
     </message>

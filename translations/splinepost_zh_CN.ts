@@ -900,8 +900,13 @@
     </message>
     <message>
         <location line="+1"/>
-        <source>10 s around the selection</source>
-        <translation>所选位置前后 10 秒</translation>
+        <source>5 s around the selection</source>
+        <translation>所选位置前后 5 秒</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>20 s around the selection</source>
+        <translation>所选位置前后 20 秒</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -949,7 +954,12 @@
         <translation>插补点处</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
+        <source>The program as written (G64 P)</source>
+        <translation>原样的程序 (G64 P)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
         <source>arc length [mm]</source>
         <translation>弧长 [毫米]</translation>
     </message>
@@ -964,7 +974,7 @@
         <translation>所选位置</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+9"/>
         <source>Velocity</source>
         <translation>速度</translation>
     </message>

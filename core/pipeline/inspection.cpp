@@ -69,6 +69,49 @@ void addOriginalProgram(const gcode::Program& program, ToolpathSamples& out)
 
 namespace {
 
+/// The plan's profile along its pieces, walked forward: the speed and time at (piece, u) for
+/// non-decreasing (piece, u).
+class ProfileWalker {
+public:
+    explicit ProfileWalker(const planning::Plan& plan) : m_plan(plan) {}
+
+    /// Where piece pi is sampled: evenly (samplesFor), and where the profile changes from one
+    /// closed-form curve to the next (the switching points of §4.1), so that a plot drawn
+    /// through the samples follows the planned speed: an acceleration from a stop ends within
+    /// micrometres at a low feed, far closer than the even samples.
+    void parameters(std::size_t pi, bool continues, std::vector<double>& u) const
+    {
+        const int n = samplesFor(m_plan.pieces[pi]);
+        u.clear();
+        for (int k = continues ? 1 : 0; k <= n; ++k)
+            u.push_back(static_cast<double>(k) / n);
+        for (std::size_t a = m_arc; a < m_plan.arcs.size() && m_plan.arcs[a].piece <= pi; ++a)
+            if (m_plan.arcs[a].piece == pi && m_plan.arcs[a].u0 > 0.0 && m_plan.arcs[a].u0 < 1.0)
+                u.push_back(m_plan.arcs[a].u0);
+        std::sort(u.begin(), u.end());
+        u.erase(std::unique(u.begin(), u.end(), [](double a, double b) { return b - a < 1e-12; }), u.end());
+    }
+
+    /// The planned speed [mm/s] (|P'(u)| = speedScale) and time [s] at u on piece pi; where no
+    /// arc covers it, the speed is 0 and `t` is left as it is.
+    void at(std::size_t pi, double u, double speedScale, double& v, double& t)
+    {
+        while (m_arc + 1 < m_plan.arcs.size() &&
+               (m_plan.arcs[m_arc].piece < pi || (m_plan.arcs[m_arc].piece == pi && m_plan.arcs[m_arc].u1 < u)))
+            ++m_arc;
+        v = 0.0;
+        if (m_arc < m_plan.arcs.size() && m_plan.arcs[m_arc].piece == pi) {
+            const planning::ProfileArc& arc = m_plan.arcs[m_arc];
+            v = std::sqrt(std::max(0.0, planning::arcX(m_plan, arc, u))) * speedScale;
+            t = arc.t0 + planning::arcTimeTo(m_plan, arc, std::max(u, arc.u0));
+        }
+    }
+
+private:
+    const planning::Plan& m_plan;
+    std::size_t m_arc = 0;
+};
+
 /// The program's move nearest a point of the fitted path, searched near the last one found: the
 /// samples go along the path, so the nearest move goes along the program.
 class NearestMotion {
@@ -117,7 +160,15 @@ private:
 // walked alongside (they are in time order, so in piece and parameter order).
 class PlanSampler {
 public:
-    PlanSampler(const PipelineResult& r, Inspection& out) : m_r(r), m_plan(r.plan), m_out(out), m_nearest(r.program) {}
+    PlanSampler(const PipelineResult& r, Inspection& out)
+        : m_r(r), m_plan(r.plan), m_out(out), m_nearest(r.program), m_profile(r.plan),
+          m_motionEndS(r.program.motions.size(), -1.0)
+    {
+    }
+
+    /// Per motion of the program, the fitted path's arc length where it ends (the farthest
+    /// vertex nearest it; a motion with none: the one before), non-decreasing [mm].
+    const std::vector<double>& motionEndS() const { return m_motionEndS; }
 
     /// False when cancelled.
     bool run(const util::CancelToken* cancel)
@@ -129,6 +180,9 @@ public:
             piece(pi);
         }
         markSlowest();
+        double s = 0.0;
+        for (double& e : m_motionEndS)
+            s = e = std::max(e, s);
         return true;
     }
 
@@ -185,23 +239,6 @@ private:
         }
     }
 
-    /// Where piece pi is sampled: evenly (samplesFor), and where the profile changes from one
-    /// closed-form curve to the next (the switching points of §4.1), so that a plot drawn
-    /// through the samples follows the planned speed: an acceleration from a stop ends within
-    /// micrometres at a low feed, far closer than the even samples.
-    void parameters(std::size_t pi, bool continues)
-    {
-        const int n = samplesFor(m_plan.pieces[pi]);
-        m_u.clear();
-        for (int k = continues ? 1 : 0; k <= n; ++k)
-            m_u.push_back(static_cast<double>(k) / n);
-        for (std::size_t a = m_arc; a < m_plan.arcs.size() && m_plan.arcs[a].piece <= pi; ++a)
-            if (m_plan.arcs[a].piece == pi && m_plan.arcs[a].u0 > 0.0 && m_plan.arcs[a].u0 < 1.0)
-                m_u.push_back(m_plan.arcs[a].u0);
-        std::sort(m_u.begin(), m_u.end());
-        m_u.erase(std::unique(m_u.begin(), m_u.end(), [](double a, double b) { return b - a < 1e-12; }), m_u.end());
-    }
-
     void piece(std::size_t pi)
     {
         const PathPiece& p = m_plan.pieces[pi];
@@ -215,7 +252,7 @@ private:
         const bool continues = pi > 0 && (p.point(0.0) - m_last).squaredNorm() < 1e-18;
         if (p.stopBefore && pi > 0)
             m_out.stops.push_back(continues ? f.points.size() - 1 : f.points.size());
-        parameters(pi, continues);
+        m_profile.parameters(pi, continues, m_u);
         for (const double u : m_u) {
             const bool first = u == 0.0;
             const Vec3 q = p.point(u);
@@ -224,16 +261,9 @@ private:
                 m_s += (q - m_last).norm();
             Vec3 d1, d2;
             p.derivatives(u, d1, d2);
-            while (m_arc + 1 < m_plan.arcs.size() &&
-                   (m_plan.arcs[m_arc].piece < pi || (m_plan.arcs[m_arc].piece == pi && m_plan.arcs[m_arc].u1 < u)))
-                ++m_arc;
             double v = 0.0;
             double t = f.t.empty() ? 0.0 : f.t.back();
-            if (m_arc < m_plan.arcs.size() && m_plan.arcs[m_arc].piece == pi) {
-                const planning::ProfileArc& arc = m_plan.arcs[m_arc];
-                v = std::sqrt(std::max(0.0, planning::arcX(m_plan, arc, u))) * d1.norm();
-                t = arc.t0 + planning::arcTimeTo(m_plan, arc, std::max(u, arc.u0));
-            }
+            m_profile.at(pi, u, d1.norm(), v, t);
             const double vlcX = planning::accelerationLimitX(d1, d2, b.acceleration);
             const double vlc = std::isfinite(vlcX) ? std::sqrt(vlcX) * d1.norm()
                                                    : std::numeric_limits<double>::infinity();
@@ -244,6 +274,9 @@ private:
                 deviation = static_cast<float>(m_nearest.nearest(q, motion));
                 line = m_r.program.motionLine(motion);
                 m_out.maxDeviation = std::max(m_out.maxDeviation, deviation);
+                m_motionEndS[motion] = std::max(m_motionEndS[motion], m_s);
+            } else if (seg.lastMotion < m_motionEndS.size()) {
+                m_motionEndS[seg.lastMotion] = std::max(m_motionEndS[seg.lastMotion], m_s);
             }
             f.points.push_back(q);
             f.kind.push_back(start ? ToolpathSamples::StripStart
@@ -292,7 +325,8 @@ private:
     const planning::Plan& m_plan;
     Inspection& m_out;
     NearestMotion m_nearest;
-    std::size_t m_arc = 0;
+    ProfileWalker m_profile;
+    std::vector<double> m_motionEndS;
     std::size_t m_spanInSegment = 0;
     std::vector<double> m_u; ///< the sample parameters of the current piece
     std::vector<float> m_feedCap; ///< per sample, its piece's feed bound [mm/s]
@@ -301,6 +335,55 @@ private:
     double m_s = 0.0;
     Vec3 m_last = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
 };
+
+/// The original program's blended plan (PipelineResult::original) against the fitted path's arc
+/// length: each of its pieces is placed by the program moves it covers, at the fitted path's arc
+/// length where those moves end (`motionEndS`), so both speeds can be read at one place. A
+/// controller blend, which belongs to the line it leads into, is centred on the corner.
+bool sampleOriginalPlan(const OriginalPlans& original, const std::vector<double>& motionEndS, VelocityProfile& out,
+                        const util::CancelToken* cancel)
+{
+    const planning::Plan& plan = *original.blendedPlan;
+    ProfileWalker walker(plan);
+    std::vector<double> us;
+    auto endOf = [&](std::int64_t m) {
+        return m < 0 || motionEndS.empty() ? 0.0 : motionEndS[static_cast<std::size_t>(std::min<std::int64_t>(m, static_cast<std::int64_t>(motionEndS.size()) - 1))];
+    };
+    double last = 0.0;
+    for (std::size_t pi = 0; pi < plan.pieces.size(); ++pi) {
+        if (cancel != nullptr && (pi & 4095) == 0 && cancel->cancelled())
+            return false;
+        const PathPiece& p = plan.pieces[pi];
+        if (p.rapid)
+            continue;
+        const auto [m0, m1] = original.segmentMotions[p.segment];
+        const double s0 = endOf(static_cast<std::int64_t>(m0) - 1), s1 = endOf(m1);
+        // The pieces of one segment share its stretch; a line's controller blend comes first.
+        std::size_t first = pi, count = 0;
+        while (first > 0 && plan.pieces[first - 1].segment == p.segment)
+            --first;
+        while (first + count < plan.pieces.size() && plan.pieces[first + count].segment == p.segment)
+            ++count;
+        const bool lineWithBlend = count == 2 && original.segmentIsLine[p.segment];
+        const bool blend = lineWithBlend && pi == first;
+        const double k = lineWithBlend ? 0.0 : static_cast<double>(pi - first);
+        const double parts = lineWithBlend ? 1.0 : static_cast<double>(count);
+        const double len = p.length();
+        walker.parameters(pi, false, us);
+        for (const double u : us) {
+            Vec3 d1, d2;
+            p.derivatives(u, d1, d2);
+            double v = 0.0, t = 0.0;
+            walker.at(pi, u, d1.norm(), v, t);
+            double s = blend ? s0 + (u - 0.5) * len : s0 + (s1 - s0) * (k + u) / parts;
+            s = std::max(s, last); // in order, for the plots' search
+            last = s;
+            out.s.push_back(s);
+            out.v.push_back(v);
+        }
+    }
+    return true;
+}
 
 // Setpoint rows of a long stream: `stride` setpoints become two rows, their minima and maxima.
 class SetpointGroups {
@@ -394,7 +477,11 @@ Inspection inspect(const PipelineResult& r, const PipelineOptions& options, cons
     addOriginalProgram(r.program, out.original);
     if (cancel != nullptr && cancel->cancelled())
         return {};
-    if (!PlanSampler(r, out).run(cancel) || !sampleSetpoints(r.plan, options, out.setpoints, cancel))
+    PlanSampler sampler(r, out);
+    if (!sampler.run(cancel) || !sampleSetpoints(r.plan, options, out.setpoints, cancel))
+        return {};
+    if (r.original && r.original->blendedPlan &&
+        !sampleOriginalPlan(*r.original, sampler.motionEndS(), out.originalProfile, cancel))
         return {};
     return out;
 }

@@ -69,6 +69,9 @@ struct Inspection {
     ToolpathSamples original; ///< the program as read (arcs and splines sampled)
     ToolpathSamples fitted;   ///< the fitted path as planned, coloured by planned speed
     VelocityProfile profile;
+    /// The program as written, planned blended (PipelineResult::original): its planned speed
+    /// (s and v only) at the fitted path's arc length of the same moves. Empty without it.
+    VelocityProfile originalProfile;
     SetpointSeries setpoints;
     float maxSpeed = 0.0f;    ///< highest planned speed of the cutting moves [mm/s]
     float minSpeed = 0.0f;    ///< lowest (0 where the tool stops) [mm/s]

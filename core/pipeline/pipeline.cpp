@@ -95,6 +95,15 @@ util::Expected<OriginalPlans> planOriginalProgram(const PipelineResult& result, 
             return plan.takeError();
         (blended ? out.blendedCycle : out.exactStopCycle) = plan->time + result.programStats.dwellSeconds;
         (blended ? out.blendedStops : out.exactStopStops) = plan->stops;
+        if (blended) {
+            out.blendedPlan = std::make_shared<const planning::Plan>(std::move(plan).value());
+            out.segmentMotions.reserve(path.segments.size());
+            out.segmentIsLine.reserve(path.segments.size());
+            for (const auto& seg : path.segments) {
+                out.segmentMotions.emplace_back(seg.firstMotion, seg.lastMotion);
+                out.segmentIsLine.push_back(seg.type == fitting::SegmentType::Line);
+            }
+        }
     }
     out.seconds = secondsSince(t0);
     return out;

@@ -17,6 +17,7 @@
 #include "core/util/cancel.h"
 #include "core/util/expected.h"
 
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -95,6 +96,11 @@ struct OriginalPlans {
     std::size_t blendedStops = 0;
     double cornerTolerance = 0.0;  ///< [mm]
     double seconds = 0.0;          ///< computing time of both plans
+    /// The blended plan itself, for the inspector's plot, and per segment of the path it was
+    /// planned on the program's motions it covers (first, last).
+    std::shared_ptr<const planning::Plan> blendedPlan;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> segmentMotions;
+    std::vector<bool> segmentIsLine;
 };
 
 struct PipelineResult {

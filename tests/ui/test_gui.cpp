@@ -201,8 +201,8 @@ private slots:
         QVERIFY(waitFor(done));
         PlotsPanel* plots = w.plotsPanel();
         const auto& in = w.outcome()->inspection;
-        for (const char* name : {"vlcSeries", "capSeries", "plannedSeries", "interpolatedSeries", "axSeries",
-                                 "aySeries", "azSeries"}) {
+        for (const char* name : {"vlcSeries", "capSeries", "plannedSeries", "interpolatedSeries", "originalSeries",
+                                 "axSeries", "aySeries", "azSeries"}) {
             auto* s = plots->series(QLatin1String(name));
             QVERIFY2(s && s->count() > 10, name);
         }
@@ -429,12 +429,13 @@ private slots:
         w.openFile(MainWindow::samplePath());
         QVERIFY(waitFor(done));
         PlotsPanel* plots = w.plotsPanel();
-        QCOMPARE(plots->span(), PlotsPanel::Span::Seconds10);
+        QCOMPARE(plots->span(), PlotsPanel::Span::Seconds5);
+        const double span = PlotsPanel::seconds(plots->span());
         const auto& in = w.outcome()->inspection;
         const auto& f = in.fitted;
-        // At first the plots show the first ten seconds, not the whole program.
+        // At first the plots show the first five seconds, not the whole program.
         QCOMPARE(plots->timeWindow().first, 0.0);
-        QVERIFY(std::abs(plots->timeWindow().second - 10.0) < 1e-9);
+        QVERIFY(std::abs(plots->timeWindow().second - span) < 1e-9);
         QVERIFY(plots->arcLengthWindow().second < 0.5 * f.s.back());
         // Clicking a line late in the program centres both plots on its place.
         ProgramView* text = w.programView();
@@ -450,7 +451,7 @@ private slots:
         const auto tw = plots->timeWindow();
         QVERIFY2(std::abs(0.5 * (tw.first + tw.second) - f.t[i]) < 1e-6 || tw.second == f.t.back(),
                  qPrintable(QStringLiteral("%1..%2 around %3").arg(tw.first).arg(tw.second).arg(f.t[i])));
-        QVERIFY(std::abs(tw.second - tw.first - 10.0) < 1e-9);
+        QVERIFY(std::abs(tw.second - tw.first - span) < 1e-9);
         const auto sw = plots->arcLengthWindow();
         QVERIFY(sw.first < f.s[i] && f.s[i] < sw.second);
         // The marker in both plots is at the place.

@@ -79,7 +79,8 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent)
     m_spanCombo = new QComboBox(this);
     m_spanCombo->setObjectName(QStringLiteral("plotSpanCombo"));
     m_spanCombo->addItem(tr("2 s around the selection"), static_cast<int>(Span::Seconds2));
-    m_spanCombo->addItem(tr("10 s around the selection"), static_cast<int>(Span::Seconds10));
+    m_spanCombo->addItem(tr("5 s around the selection"), static_cast<int>(Span::Seconds5));
+    m_spanCombo->addItem(tr("20 s around the selection"), static_cast<int>(Span::Seconds20));
     m_spanCombo->addItem(tr("60 s around the selection"), static_cast<int>(Span::Seconds60));
     m_spanCombo->addItem(tr("The selected cutting run"), static_cast<int>(Span::Run));
     m_spanCombo->addItem(tr("The whole program"), static_cast<int>(Span::Whole));
@@ -96,13 +97,19 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent)
     m_cap = makeSeries(vc, tr("Speed limit (VLC, feed, chord error)"), QStringLiteral("capSeries"), QColor(230, 140, 40), 1.0);
     m_planned = makeSeries(vc, tr("Planned speed"), QStringLiteral("plannedSeries"), QColor(30, 90, 200), 2.0);
     m_interpolated = makeSeries(vc, tr("At the interpolation points"), QStringLiteral("interpolatedSeries"), QColor(20, 160, 60), 1.0);
+    m_original = makeSeries(vc, tr("The program as written (G64 P)"), QStringLiteral("originalSeries"), QColor(150, 60, 170), 1.2);
+    {
+        QPen pen = m_original->pen();
+        pen.setStyle(Qt::DashLine);
+        m_original->setPen(pen);
+    }
     m_sAxis = new QValueAxis(vc);
     m_sAxis->setTitleText(tr("arc length [mm]"));
     m_vAxis = new QValueAxis(vc);
     m_vAxis->setTitleText(tr("speed [mm/s]"));
     vc->addAxis(m_sAxis, Qt::AlignBottom);
     vc->addAxis(m_vAxis, Qt::AlignLeft);
-    for (QLineSeries* s : {m_vlc, m_cap, m_planned, m_interpolated}) {
+    for (QLineSeries* s : {m_vlc, m_cap, m_planned, m_interpolated, m_original}) {
         s->attachAxis(m_sAxis);
         s->attachAxis(m_vAxis);
     }
@@ -110,6 +117,9 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent)
     m_selection->attachAxis(m_sAxis);
     m_selection->attachAxis(m_vAxis);
     vc->legend()->setAlignment(Qt::AlignTop); // the plot keeps the width
+    QFont small = vc->legend()->font();
+    small.setPointSizeF(small.pointSizeF() * 0.85);
+    vc->legend()->setFont(small);
     vc->setMargins(QMargins(4, 4, 4, 4));
     m_velocityView = makeView(vc, this, QStringLiteral("velocityChart"));
     m_tabs->addTab(m_velocityView, tr("Velocity"));
@@ -169,7 +179,7 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent)
 
 QLineSeries* PlotsPanel::series(const QString& name) const
 {
-    for (QLineSeries* s : {m_vlc, m_cap, m_planned, m_interpolated, m_acc[0], m_acc[1], m_acc[2], m_selection, m_selectionTime})
+    for (QLineSeries* s : {m_vlc, m_cap, m_planned, m_interpolated, m_original, m_acc[0], m_acc[1], m_acc[2], m_selection, m_selectionTime})
         if (s->objectName() == name)
             return s;
     return nullptr;
@@ -184,7 +194,7 @@ void PlotsPanel::clear()
 {
     m_outcome.reset();
     m_selected = 0;
-    for (QLineSeries* s : {m_vlc, m_cap, m_planned, m_interpolated, m_acc[0], m_acc[1], m_acc[2], m_selection, m_selectionTime})
+    for (QLineSeries* s : {m_vlc, m_cap, m_planned, m_interpolated, m_original, m_acc[0], m_acc[1], m_acc[2], m_selection, m_selectionTime})
         s->clear();
     for (QLineSeries* s : m_bounds)
         s->clear();
@@ -210,6 +220,19 @@ void PlotsPanel::setOutcome(RunOutcomePtr outcome)
     m_overview->setProfile(&in.profile.s, &in.profile.v);
     m_selected = 0;
     applyWindow();
+}
+
+double PlotsPanel::seconds(Span span)
+{
+    switch (span) {
+    case Span::Seconds2: return 2.0;
+    case Span::Seconds5: return 5.0;
+    case Span::Seconds20: return 20.0;
+    case Span::Seconds60: return 60.0;
+    case Span::Run:
+    case Span::Whole: break;
+    }
+    return 0.0;
 }
 
 void PlotsPanel::setSpan(Span span) { m_spanCombo->setCurrentIndex(m_spanCombo->findData(static_cast<int>(span))); }
@@ -241,7 +264,7 @@ void PlotsPanel::applyWindow()
         t0 = f.t[first];
         t1 = f.t[last];
     } else if (sp != Span::Whole) {
-        const double w = sp == Span::Seconds2 ? 2.0 : sp == Span::Seconds10 ? 10.0 : 60.0;
+        const double w = seconds(sp);
         t0 = std::max(0.0, f.t[i] - 0.5 * w);
         t1 = std::min(tEnd, t0 + w);
         t0 = std::max(0.0, t1 - w);
@@ -291,6 +314,7 @@ void PlotsPanel::redecimateVelocity()
     m_cap->replace(decimateMinMax(in.profile.s, in.profile.cap, x0, x1, n, clip));
     m_planned->replace(decimateMinMax(in.profile.s, in.profile.v, x0, x1, n, clip));
     m_interpolated->replace(decimateMinMax(in.setpoints.s, in.setpoints.v, x0, x1, n, clip));
+    m_original->replace(decimateMinMax(in.originalProfile.s, in.originalProfile.v, x0, x1, n, clip));
 }
 
 void PlotsPanel::redecimateAcceleration()

@@ -1,6 +1,7 @@
 #pragma once
 /// @file The plots of paper Figs. 5–7: the VLC, the speed cap, the planned speed and the speed
-/// realised at the interpolation points against arc length; per-axis accelerations against time
+/// realised at the interpolation points against arc length, beside the original program's
+/// speed under the same planner; per-axis accelerations against time
 /// with their bounds. Both show a window around the selected place (a few seconds of motion,
 /// one cutting run, or the whole program), with an overview strip of the whole program under
 /// them. Rubber-band zoom (right click zooms out), wheel pans, decimated to the pixel width on
@@ -39,7 +40,9 @@ class PlotsPanel : public QWidget {
     Q_OBJECT
 public:
     /// How much of the program the plots show around the selected place.
-    enum class Span { Seconds2, Seconds10, Seconds60, Run, Whole };
+    enum class Span { Seconds2, Seconds5, Seconds20, Seconds60, Run, Whole };
+    /// The length of a span of seconds [s] (0 for Run and Whole).
+    static double seconds(Span span);
 
     explicit PlotsPanel(QWidget* parent = nullptr);
 
@@ -58,7 +61,7 @@ public:
     QTabWidget* tabs() const { return m_tabs; }
 
     /// Series by object name (tests): "vlcSeries", "capSeries", "plannedSeries",
-    /// "interpolatedSeries", "axSeries", "aySeries", "azSeries", "selectionSeries",
+    /// "interpolatedSeries", "originalSeries", "axSeries", "aySeries", "azSeries", "selectionSeries",
     /// "selectionTimeSeries".
     QtCharts::QLineSeries* series(const QString& name) const;
     QtCharts::QChartView* velocityView() const { return m_velocityView; }
@@ -91,6 +94,7 @@ private:
     QtCharts::QLineSeries* m_cap;
     QtCharts::QLineSeries* m_planned;
     QtCharts::QLineSeries* m_interpolated;
+    QtCharts::QLineSeries* m_original; ///< the program as written, planned blended
     QtCharts::QLineSeries* m_acc[3];
     QtCharts::QLineSeries* m_bounds[6];
     QtCharts::QLineSeries* m_selection;

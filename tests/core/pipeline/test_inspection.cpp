@@ -198,6 +198,16 @@ TEST(Inspection, TellsTheElementsApartAndMarksStopsRunsAndTheSlowestPlace)
         }
     }
     EXPECT_LT(f.speed[in.slowest], 0.9f * in.maxSpeed);
+    // The original program's planned speed, at the fitted path's arc length of the same moves:
+    // in order, within the fitted path and the feed, stopping where it stops.
+    const auto& op = in.originalProfile;
+    ASSERT_GT(op.s.size(), r.programStats.g01Segments);
+    EXPECT_TRUE(std::is_sorted(op.s.begin(), op.s.end()));
+    EXPECT_GE(op.s.front(), 0.0);
+    EXPECT_LE(op.s.back(), f.s.back());
+    EXPECT_LE(*std::max_element(op.v.begin(), op.v.end()), m.options.machine.maxFeed * (1 + 1e-9));
+    EXPECT_GT(*std::max_element(op.v.begin(), op.v.end()), 0.5 * in.maxSpeed);
+    EXPECT_LE(*std::min_element(op.v.begin(), op.v.end()), kStoppedSpeed);
 }
 
 TEST(Pipeline, PlansTheOriginalProgramStoppingAtCornersAndBlended)
