@@ -432,7 +432,12 @@
         <translation>%1 s</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+3"/>
+        <source>planning…</source>
+        <translation>wird geplant…</translation>
+    </message>
+    <message>
+        <location line="+14"/>
         <source>%1 s (export %2%)</source>
         <translation>%1 s (Export %2 %)</translation>
     </message>
@@ -587,17 +592,17 @@
     <name>sp::ui::MainWindow</name>
     <message>
         <location filename="../ui/main_window.cpp" line="+50"/>
-        <location line="+442"/>
+        <location line="+449"/>
         <source>SplinePost</source>
         <translation>SplinePost</translation>
     </message>
     <message>
-        <location line="-408"/>
+        <location line="-415"/>
         <source>Fitting and planning</source>
         <translation>Approximation und Planung</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+34"/>
         <source>Cancelled</source>
         <translation>Abgebrochen</translation>
     </message>
@@ -623,12 +628,12 @@
     </message>
     <message>
         <location line="+1"/>
-        <location line="+286"/>
+        <location line="+284"/>
         <source>Open</source>
         <translation>Öffnen</translation>
     </message>
     <message>
-        <location line="-279"/>
+        <location line="-277"/>
         <source>Open &amp;recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
@@ -753,12 +758,12 @@
         <translation>Einpassen</translation>
     </message>
     <message>
-        <location line="+240"/>
+        <location line="+239"/>
         <source>%1 export: %2 blocks (%3× fewer)</source>
         <translation>%1-Export: %2 Sätze (%3× weniger)</translation>
     </message>
     <message>
-        <location line="-342"/>
+        <location line="-341"/>
         <source>&amp;Language</source>
         <translation>&amp;Sprache</translation>
     </message>
@@ -833,7 +838,7 @@
         <translation>Eine solche Stelle gibt es nicht.</translation>
     </message>
     <message>
-        <location line="+126"/>
+        <location line="+124"/>
         <source>%1 does not exist.</source>
         <translation>%1 existiert nicht.</translation>
     </message>
@@ -848,7 +853,7 @@
         <translation>(Werkzeugbahn wird aus dem Netz erzeugt…)</translation>
     </message>
     <message>
-        <location line="+68"/>
+        <location line="+69"/>
         <source>no program</source>
         <translation>kein Programm</translation>
     </message>

@@ -432,7 +432,12 @@
         <translation>%1 秒</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+3"/>
+        <source>planning…</source>
+        <translation>规划中…</translation>
+    </message>
+    <message>
+        <location line="+14"/>
         <source>%1 s (export %2%)</source>
         <translation>%1 秒（导出 %2%）</translation>
     </message>
@@ -587,17 +592,17 @@
     <name>sp::ui::MainWindow</name>
     <message>
         <location filename="../ui/main_window.cpp" line="+50"/>
-        <location line="+442"/>
+        <location line="+449"/>
         <source>SplinePost</source>
         <translation>SplinePost</translation>
     </message>
     <message>
-        <location line="-408"/>
+        <location line="-415"/>
         <source>Fitting and planning</source>
         <translation>拟合与规划</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+34"/>
         <source>Cancelled</source>
         <translation>已取消</translation>
     </message>
@@ -623,12 +628,12 @@
     </message>
     <message>
         <location line="+1"/>
-        <location line="+286"/>
+        <location line="+284"/>
         <source>Open</source>
         <translation>打开</translation>
     </message>
     <message>
-        <location line="-279"/>
+        <location line="-277"/>
         <source>Open &amp;recent</source>
         <translation>最近打开(&amp;R)</translation>
     </message>
@@ -753,12 +758,12 @@
         <translation>适合窗口</translation>
     </message>
     <message>
-        <location line="+240"/>
+        <location line="+239"/>
         <source>%1 export: %2 blocks (%3× fewer)</source>
         <translation>%1 导出：%2 个程序段（少 %3 倍）</translation>
     </message>
     <message>
-        <location line="-342"/>
+        <location line="-341"/>
         <source>&amp;Language</source>
         <translation>语言(&amp;L)</translation>
     </message>
@@ -833,7 +838,7 @@
         <translation>没有这样的位置。</translation>
     </message>
     <message>
-        <location line="+126"/>
+        <location line="+124"/>
         <source>%1 does not exist.</source>
         <translation>%1 不存在。</translation>
     </message>
@@ -848,7 +853,7 @@
         <translation>（正在由网格生成刀具路径…）</translation>
     </message>
     <message>
-        <location line="+68"/>
+        <location line="+69"/>
         <source>no program</source>
         <translation>无程序</translation>
     </message>

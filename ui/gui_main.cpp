@@ -103,6 +103,9 @@ int runGui(int& argc, char** argv)
         QObject::connect(&window, &MainWindow::runFinished, &app, [&]() {
             if (parser.isSet(selectLine))
                 window.selectLine(parser.value(selectLine).toInt());
+        });
+        // The picture once the original program is planned too (its numbers and speed shown).
+        QObject::connect(&window, &MainWindow::originalPlanned, &app, [&]() {
             QTimer::singleShot(500, &app, [&]() {
                 const QPixmap shot = window.grab();
                 if (shot.isNull() || !shot.save(out, "PNG")) {

@@ -105,6 +105,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     connect(m_runner, &PipelineRunner::liveStats, m_fitting, &FittingPanel::showLiveStats);
     connect(m_runner, &PipelineRunner::finished, this, &MainWindow::onFinished);
     connect(m_runner, &PipelineRunner::failed, this, &MainWindow::onFailed);
+    connect(m_runner, &PipelineRunner::originalReady, this, [this](OriginalOutcomePtr original, RunOutcomePtr of) {
+        if (of != m_outcome)
+            return;
+        m_original = std::move(original);
+        m_fitting->showOriginal(m_original->plans, pipeline::cycleTime(m_outcome->result));
+        m_plots->setOriginal(m_original);
+        emit originalPlanned();
+    });
     connect(m_runner, &PipelineRunner::cancelled, this, [this]() {
         m_fitting->setRunning(false);
         statusBar()->showMessage(tr("Cancelled"), 5000);
@@ -405,10 +413,8 @@ pipeline::PipelineOptions MainWindow::currentOptions() const
     m_fitting->applyTo(o);
     o.raster.setFeeds(o.machine.maxFeed * util::kSecondsPerMinute);
     // The window shows what an export in the chosen format at the default precision writes,
-    // planned as written, and the original program planned beside it.
-    o = pipeline::optionsForExport(o, m_fitting->exportFormat(), -1);
-    o.planOriginal = true;
-    return o;
+    // planned as written (the runner plans the original program beside it afterwards).
+    return pipeline::optionsForExport(o, m_fitting->exportFormat(), -1);
 }
 
 void MainWindow::setMachineProfile(const planning::MachineProfile& profile)
@@ -460,6 +466,7 @@ void MainWindow::rerun()
 void MainWindow::onFinished(RunOutcomePtr outcome)
 {
     m_outcome = std::move(outcome);
+    m_original.reset();
     m_fitting->setRunning(false);
     m_fitting->showResult(*m_outcome);
     if (m_outcome->result.meshRun)

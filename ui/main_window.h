@@ -34,6 +34,8 @@ public:
     void editMachineProfile();
 
     RunOutcomePtr outcome() const { return m_outcome; }
+    /// The original program of the run shown, planned (null until originalPlanned).
+    OriginalOutcomePtr original() const { return m_original; }
     PipelineRunner* runner() const { return m_runner; }
     FittingPanel* fittingPanel() const { return m_fitting; }
     PlotsPanel* plotsPanel() const { return m_plots; }
@@ -63,6 +65,8 @@ public:
 signals:
     void runFinished();
     void runFailed();
+    /// The original program of the run shown is planned and its numbers and speed shown.
+    void originalPlanned();
 
 protected:
     void showEvent(QShowEvent* e) override;
@@ -90,6 +94,7 @@ private:
     std::size_t m_selected = static_cast<std::size_t>(-1);
     double m_selectedS = 0.0; ///< its arc length, to find the place again after a re-run
     RunOutcomePtr m_outcome;
+    OriginalOutcomePtr m_original;
     PipelineRunner* m_runner;
     FittingPanel* m_fitting;
     PlotsPanel* m_plots;

@@ -343,6 +343,8 @@ private:
 bool sampleOriginalPlan(const OriginalPlans& original, const std::vector<double>& motionEndS, VelocityProfile& out,
                         const util::CancelToken* cancel)
 {
+    if (!original.blendedPlan)
+        return true;
     const planning::Plan& plan = *original.blendedPlan;
     ProfileWalker walker(plan);
     std::vector<double> us;
@@ -480,8 +482,17 @@ Inspection inspect(const PipelineResult& r, const PipelineOptions& options, cons
     PlanSampler sampler(r, out);
     if (!sampler.run(cancel) || !sampleSetpoints(r.plan, options, out.setpoints, cancel))
         return {};
-    if (r.original && r.original->blendedPlan &&
-        !sampleOriginalPlan(*r.original, sampler.motionEndS(), out.originalProfile, cancel))
+    out.motionEndS = sampler.motionEndS();
+    if (r.original && !sampleOriginalPlan(*r.original, out.motionEndS, out.originalProfile, cancel))
+        return {};
+    return out;
+}
+
+VelocityProfile originalProfile(const OriginalPlans& original, const Inspection& inspection,
+                                const util::CancelToken* cancel)
+{
+    VelocityProfile out;
+    if (!sampleOriginalPlan(original, inspection.motionEndS, out, cancel))
         return {};
     return out;
 }

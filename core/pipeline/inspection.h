@@ -81,12 +81,20 @@ struct Inspection {
     /// place that is not a stop: the lowest dip of the speed below the feed (npos: none).
     std::vector<std::size_t> stops, runStarts;
     std::size_t slowest = static_cast<std::size_t>(-1);
+    /// Per motion of the program, the fitted path's arc length where it ends (the farthest
+    /// vertex nearest it; a motion with none: the one before), non-decreasing [mm].
+    std::vector<double> motionEndS;
 };
 
 /// Samples every piece of the plan and the whole setpoint stream (interpolates again).
 /// Cancelled returns an empty Inspection.
 Inspection inspect(const PipelineResult& result, const PipelineOptions& options,
                    const util::CancelToken* cancel = nullptr);
+
+/// The original program's blended plan (PipelineResult::original, or planOriginalProgram) as
+/// Inspection::originalProfile samples it, for a run inspected without it. Cancelled: empty.
+VelocityProfile originalProfile(const OriginalPlans& original, const Inspection& inspection,
+                                const util::CancelToken* cancel = nullptr);
 
 /// Index of the vertex of `samples` with arc length nearest `s`, or time nearest `t` (fitted
 /// samples).

@@ -77,9 +77,6 @@ std::string PipelineOptions::validate() const
     return out;
 }
 
-namespace {
-
-/// The original program planned twice, as G61 and as G64 P (PipelineOptions::planOriginal).
 util::Expected<OriginalPlans> planOriginalProgram(const PipelineResult& result, const PipelineOptions& options,
                                                   const util::CancelToken* cancel)
 {
@@ -108,8 +105,6 @@ util::Expected<OriginalPlans> planOriginalProgram(const PipelineResult& result, 
     out.seconds = secondsSince(t0);
     return out;
 }
-
-} // namespace
 
 util::Expected<PipelineResult> runPipelineOnProgram(gcode::Program program,
                                                     const PipelineOptions& options,

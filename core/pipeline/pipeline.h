@@ -146,6 +146,12 @@ util::Expected<PipelineResult> runPipelineOnProgram(gcode::Program program,
                                                     const util::ProgressSink* progress = nullptr,
                                                     const util::CancelToken* cancel = nullptr);
 
+/// The original program of a run planned twice, stopping at every corner (G61) and blended
+/// (G64 P), as PipelineOptions::planOriginal does after the run (the window does it after
+/// showing the run). Errors: Cancelled.
+util::Expected<OriginalPlans> planOriginalProgram(const PipelineResult& result, const PipelineOptions& options,
+                                                  const util::CancelToken* cancel = nullptr);
+
 /// What was written, for the report's `output` and `compression` sections.
 struct OutputSummary {
     bool written = false;

@@ -197,8 +197,10 @@ private slots:
         MainWindow w;
         w.show();
         QSignalSpy done(&w, &MainWindow::runFinished);
+        QSignalSpy planned(&w, &MainWindow::originalPlanned);
         w.openFile(MainWindow::samplePath());
         QVERIFY(waitFor(done));
+        QVERIFY(waitFor(planned)); // the original program's speed comes after the run
         PlotsPanel* plots = w.plotsPanel();
         const auto& in = w.outcome()->inspection;
         for (const char* name : {"vlcSeries", "capSeries", "plannedSeries", "interpolatedSeries", "originalSeries",
@@ -621,16 +623,24 @@ private slots:
         MainWindow w;
         w.show();
         QSignalSpy done(&w, &MainWindow::runFinished);
+        QSignalSpy planned(&w, &MainWindow::originalPlanned);
+        // The run is shown at once; the original program's rows follow when it is planned.
+        QString atFinish;
+        connect(&w, &MainWindow::runFinished, this, [&]() { atFinish = w.fittingPanel()->statText(QStringLiteral("originalBlended")); });
         w.openFile(MainWindow::samplePath());
         QVERIFY(waitFor(done));
+        QCOMPARE(atFinish, QStringLiteral("planning…"));
         QTemporaryDir dir;
         for (const char* format : {"fanuc", "linuxcnc"}) {
             auto* combo = w.findChild<QComboBox*>(QStringLiteral("exportFormatCombo"));
             if (combo->currentData().toString() != QLatin1String(format)) {
                 done.clear();
+                planned.clear();
                 combo->setCurrentIndex(combo->findData(QLatin1String(format)));
                 QVERIFY(waitFor(done));
             }
+            QVERIFY(waitFor(planned));
+            QCOMPARE(w.original() != nullptr, true);
             QCOMPARE(w.outcome()->format == sp::pipeline::OutputFormat::Fanuc, std::strcmp(format, "fanuc") == 0);
             const QString report = dir.filePath(QStringLiteral("%1.json").arg(QLatin1String(format)));
             QProcess p;

@@ -193,6 +193,7 @@ int PlotsPanel::buckets(const QChartView* view) const
 void PlotsPanel::clear()
 {
     m_outcome.reset();
+    m_originalOutcome.reset();
     m_selected = 0;
     for (QLineSeries* s : {m_vlc, m_cap, m_planned, m_interpolated, m_original, m_acc[0], m_acc[1], m_acc[2], m_selection, m_selectionTime})
         s->clear();
@@ -204,6 +205,7 @@ void PlotsPanel::clear()
 void PlotsPanel::setOutcome(RunOutcomePtr outcome)
 {
     m_outcome = std::move(outcome);
+    m_originalOutcome.reset();
     if (!m_outcome)
         return clear();
     const auto& in = m_outcome->inspection;
@@ -233,6 +235,12 @@ double PlotsPanel::seconds(Span span)
     case Span::Whole: break;
     }
     return 0.0;
+}
+
+void PlotsPanel::setOriginal(OriginalOutcomePtr original)
+{
+    m_originalOutcome = std::move(original);
+    redecimateVelocity();
 }
 
 void PlotsPanel::setSpan(Span span) { m_spanCombo->setCurrentIndex(m_spanCombo->findData(static_cast<int>(span))); }
@@ -314,7 +322,8 @@ void PlotsPanel::redecimateVelocity()
     m_cap->replace(decimateMinMax(in.profile.s, in.profile.cap, x0, x1, n, clip));
     m_planned->replace(decimateMinMax(in.profile.s, in.profile.v, x0, x1, n, clip));
     m_interpolated->replace(decimateMinMax(in.setpoints.s, in.setpoints.v, x0, x1, n, clip));
-    m_original->replace(decimateMinMax(in.originalProfile.s, in.originalProfile.v, x0, x1, n, clip));
+    const pipeline::VelocityProfile& op = m_originalOutcome ? m_originalOutcome->profile : in.originalProfile;
+    m_original->replace(decimateMinMax(op.s, op.v, x0, x1, n, clip));
 }
 
 void PlotsPanel::redecimateAcceleration()

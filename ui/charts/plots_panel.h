@@ -48,6 +48,8 @@ public:
 
     /// A new run: the plots show the window at its start.
     void setOutcome(RunOutcomePtr outcome);
+    /// The original program's planned speed, once planned (null: none yet).
+    void setOriginal(OriginalOutcomePtr original);
     void clear();
 
     /// Centres both plots on vertex `i` of the fitted path (ToolpathSamples) and marks it.
@@ -80,6 +82,7 @@ private:
     void markSelection();
 
     RunOutcomePtr m_outcome;
+    OriginalOutcomePtr m_originalOutcome;
     std::size_t m_selected = 0; ///< vertex of the fitted path the window is centred on
     QTabWidget* m_tabs;
     QComboBox* m_spanCombo;

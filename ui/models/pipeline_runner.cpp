@@ -15,6 +15,7 @@ struct PipelineRunner::Job {
     pipeline::OutputFormat format = pipeline::OutputFormat::Fanuc;
     util::CancelToken cancel;
     std::shared_ptr<RunOutcome> outcome;
+    std::shared_ptr<OriginalOutcome> original;
     std::optional<util::Error> error;
     QElapsedTimer sinceSignal; ///< throttles queued signals to ~30 per second
     std::mutex signalMutex;
@@ -23,9 +24,11 @@ struct PipelineRunner::Job {
 PipelineRunner::PipelineRunner(QObject* parent) : QObject(parent)
 {
     qRegisterMetaType<sp::ui::RunOutcomePtr>();
+    qRegisterMetaType<sp::ui::OriginalOutcomePtr>();
     qRegisterMetaType<sp::fitting::FitStats>();
     qRegisterMetaType<sp::util::Error>();
     connect(&m_watcher, &QFutureWatcher<void>::finished, this, &PipelineRunner::onJobDone);
+    connect(&m_originalWatcher, &QFutureWatcher<void>::finished, this, &PipelineRunner::onOriginalDone);
 }
 
 PipelineRunner::~PipelineRunner()
@@ -42,11 +45,18 @@ void PipelineRunner::cancel()
         m_job->cancel.cancel();
 }
 
-void PipelineRunner::wait() { m_watcher.waitForFinished(); }
+void PipelineRunner::wait()
+{
+    m_watcher.waitForFinished();
+    m_originalWatcher.waitForFinished();
+}
 
 void PipelineRunner::start(const QString& path, const pipeline::PipelineOptions& options, pipeline::OutputFormat format)
 {
     if (m_job) {
+        // The old run's original program may still be planning: it sees the cancel between two
+        // stops, which on a raster can be the whole program, so it is not waited for. It
+        // only touches its own job, and what it makes is dropped (onOriginalDone).
         m_job->cancel.cancel();
         m_watcher.waitForFinished();
         // setFuture() below drops a finished signal the old future may still have pending, and
@@ -106,11 +116,34 @@ void PipelineRunner::onJobDone()
         return;
     if (job->outcome) {
         emit finished(job->outcome);
+        if (m_job != job) // a new run was started from the slot
+            return;
+        m_originalWatcher.setFuture(QtConcurrent::run([job]() {
+            auto plans = pipeline::planOriginalProgram(job->outcome->result, job->outcome->options, &job->cancel);
+            if (!plans)
+                return;
+            auto original = std::make_shared<OriginalOutcome>();
+            original->plans = std::move(plans).value();
+            original->profile = pipeline::originalProfile(original->plans, job->outcome->inspection, &job->cancel);
+            // Sampled: the plan itself (a million-line program's is half a gigabyte) is not kept.
+            original->plans.blendedPlan.reset();
+            original->plans.segmentMotions = {};
+            original->plans.segmentIsLine = {};
+            if (!job->cancel.cancelled())
+                job->original = std::move(original);
+        }));
     } else if (job->error && job->error->code == util::ErrorCode::Cancelled) {
         emit cancelled();
     } else if (job->error) {
         emit failed(*job->error, job->path);
     }
+}
+
+void PipelineRunner::onOriginalDone()
+{
+    const std::shared_ptr<Job> job = m_job;
+    if (job && job->original && !job->cancel.cancelled())
+        emit originalReady(job->original, job->outcome);
 }
 
 } // namespace sp::ui

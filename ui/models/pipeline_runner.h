@@ -1,7 +1,9 @@
 #pragma once
 /// @file Runs the pipeline off the GUI thread (QtConcurrent) on a snapshot of the inputs:
 /// throttled progress and live statistics come back as queued signals, cancel goes through a
-/// CancelToken that core polls.
+/// CancelToken that core polls. Once a run is shown, the original program is planned beside
+/// it in the background (two more plans of every G1 move: on a million-line program they take
+/// longer than the run).
 
 #include "core/pipeline/inspection.h"
 #include "core/pipeline/pipeline.h"
@@ -27,6 +29,14 @@ struct RunOutcome {
 };
 using RunOutcomePtr = std::shared_ptr<const RunOutcome>;
 
+/// The program as written, planned by the same planner after the run (what the run gains over
+/// it): both plans, and the blended one's speed for the plots.
+struct OriginalOutcome {
+    pipeline::OriginalPlans plans;
+    pipeline::VelocityProfile profile; ///< pipeline::originalProfile
+};
+using OriginalOutcomePtr = std::shared_ptr<const OriginalOutcome>;
+
 class PipelineRunner : public QObject {
     Q_OBJECT
 public:
@@ -45,19 +55,24 @@ signals:
     void progress(const QString& stage, double fraction);
     void liveStats(const sp::fitting::FitStats& stats);
     void finished(sp::ui::RunOutcomePtr outcome);
+    /// The original program of `outcome`, planned (after finished; not when cancelled).
+    void originalReady(sp::ui::OriginalOutcomePtr original, sp::ui::RunOutcomePtr outcome);
     void failed(const sp::util::Error& error, const QString& inputPath);
     void cancelled();
 
 private:
     struct Job;
     void onJobDone();
+    void onOriginalDone();
 
     std::shared_ptr<Job> m_job;
     QFutureWatcher<void> m_watcher;
+    QFutureWatcher<void> m_originalWatcher;
 };
 
 } // namespace sp::ui
 
 Q_DECLARE_METATYPE(sp::ui::RunOutcomePtr)
+Q_DECLARE_METATYPE(sp::ui::OriginalOutcomePtr)
 Q_DECLARE_METATYPE(sp::fitting::FitStats)
 Q_DECLARE_METATYPE(sp::util::Error)

@@ -303,19 +303,29 @@ void FittingPanel::showResult(const RunOutcome& outcome)
     const double cycle = pipeline::cycleTime(r);
     stat(QStringLiteral("cycleTime"))->setText(tr("%1 s").arg(loc.toString(cycle, 'f', 2)));
     stat(QStringLiteral("stops"))->setText(count(r.plan.stops));
+    for (const char* key : {"originalExactStop", "originalBlended"}) {
+        stat(QLatin1String(key))->setText(tr("planning…"));
+        stat(QLatin1String(key))->setToolTip(findChild<QLabel*>(QStringLiteral("statName_") + QLatin1String(key))->toolTip());
+    }
+    if (r.original)
+        showOriginal(*r.original, cycle);
+}
+
+void FittingPanel::showOriginal(const pipeline::OriginalPlans& o, double cycle)
+{
+    const QLocale loc;
     auto original = [&](const char* key, double t, std::size_t stops) {
         // The export's time against it: −40% is 40% shorter.
         const QString change = t > 0.0 ? loc.toString(100.0 * (cycle - t) / t, 'f', 1) : QStringLiteral("–");
         QLabel* l = stat(QLatin1String(key));
         l->setText(tr("%1 s (export %2%)").arg(loc.toString(t, 'f', 2), change));
-        l->setToolTip(tr("%1 stops. %2").arg(count(stops), findChild<QLabel*>(QStringLiteral("statName_") + QLatin1String(key))->toolTip()));
+        l->setToolTip(tr("%1 stops. %2").arg(loc.toString(static_cast<qulonglong>(stops)),
+                                             findChild<QLabel*>(QStringLiteral("statName_") + QLatin1String(key))->toolTip()));
     };
-    if (r.original) {
-        original("originalExactStop", r.original->exactStopCycle, r.original->exactStopStops);
-        original("originalBlended", r.original->blendedCycle, r.original->blendedStops);
-        findChild<QLabel*>(QStringLiteral("statName_originalBlended"))
-            ->setText(tr("Original, blended (G64 P%1)").arg(loc.toString(r.original->cornerTolerance, 'g', 4)));
-    }
+    original("originalExactStop", o.exactStopCycle, o.exactStopStops);
+    original("originalBlended", o.blendedCycle, o.blendedStops);
+    findChild<QLabel*>(QStringLiteral("statName_originalBlended"))
+        ->setText(tr("Original, blended (G64 P%1)").arg(loc.toString(o.cornerTolerance, 'g', 4)));
 }
 
 } // namespace sp::ui

@@ -49,6 +49,9 @@ public:
     /// The run's statistics: what its export gains (blocks, bytes, against Douglas–Peucker,
     /// cycle time against the original program), then the fit in the paper's terms.
     void showResult(const RunOutcome& outcome);
+    /// The original program's cycle times against the export's `cycle` [s] (they come after
+    /// the result: PipelineRunner::originalReady).
+    void showOriginal(const pipeline::OriginalPlans& original, double cycle);
     void clearStats();
 
     /// The statistic labels by key (tests read them). What the export gains: "exportBlocks",

@@ -238,6 +238,14 @@ TEST(Pipeline, PlansTheOriginalProgramStoppingAtCornersAndBlended)
     EXPECT_EQ(report["original_program"]["exact_stop"]["stops"], o.exactStopStops);
     EXPECT_DOUBLE_EQ(report["original_program"]["blended"]["cycle_time_s"].get<double>(), o.blendedCycle);
     EXPECT_DOUBLE_EQ(report["original_program"]["cycle_ratio_vs_exact_stop"].get<double>(), cycleTime(r) / o.exactStopCycle);
+    // Planned after the run (the window's way), the same plans and the same speed samples.
+    auto later = planOriginalProgram(r, m.options);
+    ASSERT_TRUE(later.ok());
+    EXPECT_EQ(later->exactStopCycle, o.exactStopCycle);
+    EXPECT_EQ(later->blendedStops, o.blendedStops);
+    const VelocityProfile profile = originalProfile(*later, m.inspection);
+    EXPECT_EQ(profile.s, m.inspection.originalProfile.s);
+    EXPECT_EQ(profile.v, m.inspection.originalProfile.v);
     // Not asked for: not planned.
     PipelineOptions plain;
     auto again = runPipelineOnProgram(r.program, plain);
