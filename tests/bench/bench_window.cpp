@@ -60,7 +60,9 @@ int main(int argc, char** argv)
         frames.push_back(seconds(f) * 1e3);
     }
     std::sort(frames.begin(), frames.end());
-    std::printf("frame %.0f ms (median of 5), %zu fitted vertices\n", frames[2], w.outcome()->inspection.fitted.points.size());
+    std::printf("frame %.0f ms (median of 5); vertices drawn of sampled: fitted %d of %d, program %d of %d\n", frames[2],
+                view->drawnVertices(ToolpathView::Layer::Fitted), view->sampledVertices(ToolpathView::Layer::Fitted),
+                view->drawnVertices(ToolpathView::Layer::Original), view->sampledVertices(ToolpathView::Layer::Original));
     waitFor(planned);
     std::printf("original program planned after %.2f s\n", seconds(t));
     // A re-fit at another tolerance, as the spin box starts it after its pause (not counted).

@@ -35,6 +35,7 @@
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTranslator>
+#include <QWheelEvent>
 #include <QtTest>
 
 #include <set>
@@ -681,6 +682,34 @@ private slots:
             QVERIFY(summary.contains(loc.toString(output[QStringLiteral("bytes")].toInt()) + QStringLiteral(" bytes")));
             QVERIFY(summary.contains(stat("cycleTime")));
         }
+    }
+
+    void theViewDrawsLessDetailWhenZoomedOut()
+    {
+        QTemporaryDir dir;
+        const QString path = writeFile(dir, QStringLiteral("raster.ngc"), QByteArray::fromStdString(sp::testgen::makeRasterProgram(20000)));
+        MainWindow w;
+        w.show();
+        QSignalSpy done(&w, &MainWindow::runFinished);
+        w.openFile(path);
+        QVERIFY(waitFor(done));
+        ToolpathView* view = w.toolpathView();
+        view->grabFramebuffer(); // uploads the buffers
+        using L = ToolpathView::Layer;
+        // The whole raster in the window: 0.5 mm moves, far below a pixel, are merged.
+        QVERIFY(view->sampledVertices(L::Original) >= 40000);
+        QVERIFY2(view->drawnVertices(L::Original) < view->sampledVertices(L::Original) / 2,
+                 qPrintable(QStringLiteral("%1 of %2").arg(view->drawnVertices(L::Original)).arg(view->sampledVertices(L::Original))));
+        QVERIFY(view->drawnVertices(L::Fitted) < view->sampledVertices(L::Fitted));
+        QVERIFY(view->drawnVertices(L::Fitted) > 0);
+        // Zoomed in, every sample is drawn.
+        for (int i = 0; i < 30; ++i) {
+            QWheelEvent e(QPointF(50, 50), view->mapToGlobal(QPoint(50, 50)), QPoint(), QPoint(0, 120), Qt::NoButton, Qt::NoModifier,
+                          Qt::NoScrollPhase, false);
+            QCoreApplication::sendEvent(view, &e);
+        }
+        QCOMPARE(view->drawnVertices(L::Original), view->sampledVertices(L::Original));
+        QCOMPARE(view->drawnVertices(L::Fitted), view->sampledVertices(L::Fitted));
     }
 };
 

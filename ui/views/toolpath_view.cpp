@@ -167,6 +167,44 @@ void pushDashed(std::vector<Vertex>& v, const geometry::Vec3& a, const geometry:
     }
 }
 
+/// Lines (pairs of vertices) merged along each chain until a merged line is `step` long or the
+/// colour changes: a coarser picture of the same path for a zoomed-out view.
+std::vector<Vertex> mergeLines(const std::vector<Vertex>& lines, float step)
+{
+    std::vector<Vertex> out;
+    out.reserve(lines.size() / 2);
+    auto same = [](const Vertex& a, const Vertex& b) { return a.x == b.x && a.y == b.y && a.z == b.z; };
+    auto sameColour = [](const Vertex& a, const Vertex& b) { return a.r == b.r && a.g == b.g && a.b == b.b; };
+    auto far = [step](const Vertex& a, const Vertex& b) {
+        const float dx = a.x - b.x, dy = a.y - b.y, dz = a.z - b.z;
+        return dx * dx + dy * dy + dz * dz >= step * step;
+    };
+    Vertex anchor{}, end{};
+    bool open = false, pending = false;
+    for (std::size_t i = 0; i + 1 < lines.size(); i += 2) {
+        const Vertex& p = lines[i];
+        const Vertex& q = lines[i + 1];
+        if (!open || !same(p, end)) { // a new chain
+            if (pending)
+                out.push_back(anchor), out.push_back(end);
+            anchor = p;
+            open = true;
+            pending = false;
+        }
+        end = q;
+        pending = true;
+        if (far(anchor, q) || !sameColour(anchor, q)) {
+            out.push_back(anchor);
+            out.push_back(q);
+            anchor = q;
+            pending = false;
+        }
+    }
+    if (pending)
+        out.push_back(anchor), out.push_back(end);
+    return out;
+}
+
 } // namespace
 
 ToolpathView::ToolpathView(QWidget* parent) : QOpenGLWidget(parent)
@@ -184,8 +222,11 @@ ToolpathView::~ToolpathView()
     if (!m_glReady)
         return;
     makeCurrent();
-    for (Batch* b : {&m_original, &m_fitted, &m_rapids, &m_markers, &m_stops, &m_highlight, &m_cursor})
+    for (Batch* b : {&m_rapids, &m_markers, &m_stops, &m_highlight, &m_cursor})
         b->buffer.destroy();
+    for (LodBatch* l : {&m_original, &m_fitted})
+        for (Batch& b : l->level)
+            b.buffer.destroy();
     m_program.reset();
     doneCurrent();
 }
@@ -355,8 +396,11 @@ void ToolpathView::initializeGL()
     m_program->bindAttributeLocation("position", 0);
     m_program->bindAttributeLocation("colour", 1);
     m_glReady = m_program->link();
-    for (Batch* b : {&m_original, &m_fitted, &m_rapids, &m_markers, &m_stops, &m_highlight, &m_cursor})
+    for (Batch* b : {&m_rapids, &m_markers, &m_stops, &m_highlight, &m_cursor})
         b->buffer.create();
+    for (LodBatch* l : {&m_original, &m_fitted})
+        for (Batch& b : l->level)
+            b.buffer.create();
     m_dirty = m_highlightDirty = true;
 }
 
@@ -393,8 +437,14 @@ void ToolpathView::upload()
         for (const std::size_t i : m_data->stops)
             push(stops, f.points[i], kStopColour);
     }
-    fill(m_original, original);
-    fill(m_fitted, fitted);
+    const float extent = std::max(1e-3f, (m_boundsMax - m_boundsMin).length());
+    for (auto [lod, lines] : {std::pair<LodBatch*, const std::vector<Vertex>*>{&m_original, &original}, {&m_fitted, &fitted}}) {
+        fill(lod->level[0], *lines);
+        for (int k = 1; k < kLevels; ++k) {
+            lod->step[k] = extent / static_cast<float>(2048 >> (2 * (k - 1)));
+            fill(lod->level[k], mergeLines(*lines, lod->step[k]));
+        }
+    }
     fill(m_rapids, rapids);
     fill(m_markers, markers);
     fill(m_stops, stops);
@@ -453,9 +503,9 @@ void ToolpathView::paintGL()
     // The program's polyline a little behind (0.1% of the depth range): where the fit lies on
     // it, within the tolerance, the fit's colours win; zoomed in, both show side by side.
     if (m_show[static_cast<int>(Layer::Fitted)])
-        drawBatch(m_fitted, GL_LINES);
+        drawBatch(m_fitted.level[levelFor(m_fitted)], GL_LINES);
     if (m_show[static_cast<int>(Layer::Original)])
-        drawBatch(m_original, GL_LINES, 1.0f, 0.002f);
+        drawBatch(m_original.level[levelFor(m_original)], GL_LINES, 1.0f, 0.002f);
     if (m_show[static_cast<int>(Layer::Rapids)])
         drawBatch(m_rapids, GL_LINES);
     if (m_show[static_cast<int>(Layer::Markers)])
@@ -468,6 +518,26 @@ void ToolpathView::paintGL()
     glLineWidth(1.0f);
     drawBatch(m_cursor, GL_POINTS, 10.0f);
     m_program->release();
+}
+
+int ToolpathView::levelFor(const LodBatch& b) const
+{
+    // The coarsest level whose merged lines are at most a pixel long.
+    int k = 0;
+    while (k + 1 < kLevels && b.step[k + 1] > 0.0f && b.step[k + 1] <= m_scale)
+        ++k;
+    return k;
+}
+
+int ToolpathView::drawnVertices(Layer layer) const
+{
+    const LodBatch& b = layer == Layer::Original ? m_original : m_fitted;
+    return b.level[levelFor(b)].vertices;
+}
+
+int ToolpathView::sampledVertices(Layer layer) const
+{
+    return (layer == Layer::Original ? m_original : m_fitted).level[0].vertices;
 }
 
 void ToolpathView::updateLegend()

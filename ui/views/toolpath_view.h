@@ -67,6 +67,10 @@ public:
     bool glReady() const { return m_glReady; }
     /// The legend's words (title, labels), empty when hidden (tests).
     QString legendText() const;
+    /// Vertices the fitted or original layer draws at the current zoom (level of detail), and
+    /// as sampled (tests).
+    int drawnVertices(Layer layer) const;
+    int sampledVertices(Layer layer) const;
 
 signals:
     void linePicked(std::uint32_t line);
@@ -85,6 +89,14 @@ private:
         QOpenGLBuffer buffer{QOpenGLBuffer::VertexBuffer};
         int vertices = 0;
     };
+    /// A line layer at three levels of detail: as sampled, and merged to steps of 1/2048 and
+    /// 1/512 of the toolpath's extent; the coarsest whose step is at most a pixel is drawn.
+    static constexpr int kLevels = 3;
+    struct LodBatch {
+        Batch level[kLevels];
+        float step[kLevels] = {0.0f, 0.0f, 0.0f}; ///< [mm]
+    };
+    int levelFor(const LodBatch& b) const;
     void upload();
     void uploadHighlight();
     void drawBatch(Batch& b, GLenum mode, float pointSize = 1.0f, float depthBias = 0.0f);
@@ -95,7 +107,8 @@ private:
     std::vector<geometry::Vec3> m_breaks, m_features;
     bool m_dirty = false, m_highlightDirty = false, m_glReady = false;
     std::unique_ptr<QOpenGLShaderProgram> m_program;
-    Batch m_original, m_fitted, m_rapids, m_markers, m_stops, m_highlight, m_cursor;
+    LodBatch m_original, m_fitted;
+    Batch m_rapids, m_markers, m_stops, m_highlight, m_cursor;
     // Breaking and feature points are off at first: on a dense program they cover the part.
     bool m_show[5] = {true, true, true, false, true};
     ColourMode m_colourMode = ColourMode::Speed;
