@@ -592,7 +592,7 @@
     <name>sp::ui::MainWindow</name>
     <message>
         <location filename="../ui/main_window.cpp" line="+50"/>
-        <location line="+449"/>
+        <location line="+456"/>
         <source>SplinePost</source>
         <translation>SplinePost</translation>
     </message>
@@ -934,7 +934,22 @@
         <translation>Wie viel des Programms die Diagramme um die gewählte Stelle zeigen (eine Zeile, eine Bewegung in 3D oder eine Stelle in einem Diagramm wählen).</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+3"/>
+        <source>against arc length</source>
+        <translation>über der Bogenlänge</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>against time</source>
+        <translation>über der Zeit</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>What the velocity plot&apos;s horizontal axis is: the distance along the path, or the time of the motion.</source>
+        <translation>Was die waagerechte Achse des Geschwindigkeitsdiagramms ist: der Weg entlang der Bahn oder die Zeit der Bewegung.</translation>
+    </message>
+    <message>
+        <location line="+12"/>
         <source>Velocity along the path</source>
         <translation>Geschwindigkeit entlang der Bahn</translation>
     </message>
@@ -965,11 +980,12 @@
     </message>
     <message>
         <location line="+7"/>
+        <location line="+68"/>
         <source>arc length [mm]</source>
         <translation>Bogenlänge [mm]</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-66"/>
         <source>speed [mm/s]</source>
         <translation>Geschwindigkeit [mm/s]</translation>
     </message>
@@ -1015,11 +1031,12 @@
     </message>
     <message>
         <location line="+7"/>
+        <location line="+31"/>
         <source>time [s]</source>
         <translation>Zeit [s]</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-29"/>
         <source>acceleration [mm/s²]</source>
         <translation>Beschleunigung [mm/s²]</translation>
     </message>
@@ -1032,7 +1049,7 @@
 <context>
     <name>sp::ui::ToolpathView</name>
     <message>
-        <location filename="../ui/views/toolpath_view.cpp" line="+484"/>
+        <location filename="../ui/views/toolpath_view.cpp" line="+554"/>
         <source>%1 mm/min</source>
         <translation>%1 mm/min</translation>
     </message>

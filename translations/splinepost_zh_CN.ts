@@ -592,7 +592,7 @@
     <name>sp::ui::MainWindow</name>
     <message>
         <location filename="../ui/main_window.cpp" line="+50"/>
-        <location line="+449"/>
+        <location line="+456"/>
         <source>SplinePost</source>
         <translation>SplinePost</translation>
     </message>
@@ -934,7 +934,22 @@
         <translation>图表在所选位置周围显示多少程序内容（选择一行、三维中的一段运动或图表中的一个位置）。</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+3"/>
+        <source>against arc length</source>
+        <translation>按弧长</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>against time</source>
+        <translation>按时间</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>What the velocity plot&apos;s horizontal axis is: the distance along the path, or the time of the motion.</source>
+        <translation>速度图横轴的含义：沿路径的距离，或运动的时间。</translation>
+    </message>
+    <message>
+        <location line="+12"/>
         <source>Velocity along the path</source>
         <translation>沿路径的速度</translation>
     </message>
@@ -965,11 +980,12 @@
     </message>
     <message>
         <location line="+7"/>
+        <location line="+68"/>
         <source>arc length [mm]</source>
         <translation>弧长 [毫米]</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-66"/>
         <source>speed [mm/s]</source>
         <translation>速度 [毫米/秒]</translation>
     </message>
@@ -1015,11 +1031,12 @@
     </message>
     <message>
         <location line="+7"/>
+        <location line="+31"/>
         <source>time [s]</source>
         <translation>时间 [秒]</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-29"/>
         <source>acceleration [mm/s²]</source>
         <translation>加速度 [毫米/秒²]</translation>
     </message>
@@ -1032,7 +1049,7 @@
 <context>
     <name>sp::ui::ToolpathView</name>
     <message>
-        <location filename="../ui/views/toolpath_view.cpp" line="+484"/>
+        <location filename="../ui/views/toolpath_view.cpp" line="+554"/>
         <source>%1 mm/min</source>
         <translation>%1 毫米/分</translation>
     </message>

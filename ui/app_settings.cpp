@@ -65,6 +65,11 @@ void AppSettings::setColourMode(const QString& mode) { store().setValue(QStringL
 bool AppSettings::rapidsShown() const { return store().value(QStringLiteral("view/rapids"), true).toBool(); }
 void AppSettings::setRapidsShown(bool on) { store().setValue(QStringLiteral("view/rapids"), on); }
 
+int AppSettings::plotSpan() const { return store().value(QStringLiteral("plots/span"), -1).toInt(); }
+void AppSettings::setPlotSpan(int span) { store().setValue(QStringLiteral("plots/span"), span); }
+bool AppSettings::plotAgainstTime() const { return store().value(QStringLiteral("plots/againstTime"), false).toBool(); }
+void AppSettings::setPlotAgainstTime(bool on) { store().setValue(QStringLiteral("plots/againstTime"), on); }
+
 QString AppSettings::language() const { return store().value(QStringLiteral("ui/language")).toString(); }
 void AppSettings::setLanguage(const QString& code) { store().setValue(QStringLiteral("ui/language"), code); }
 

@@ -49,6 +49,11 @@ public:
     void setColourMode(const QString& mode);
     bool rapidsShown() const;
     void setRapidsShown(bool on);
+    /// The plots' span (PlotsPanel::Span as a number, −1: none kept) and axis.
+    int plotSpan() const;
+    void setPlotSpan(int span);
+    bool plotAgainstTime() const;
+    void setPlotAgainstTime(bool on);
 
     /// UI language: "" follows the system locale, else "en", "de", "zh_CN".
     QString language() const;

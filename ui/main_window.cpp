@@ -59,6 +59,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     m_program = new ProgramView(this);
     m_view = new ToolpathView(this);
     m_plots = new PlotsPanel(this);
+    if (const int span = m_settings.plotSpan(); span >= 0 && span <= static_cast<int>(PlotsPanel::Span::Whole))
+        m_plots->setSpan(static_cast<PlotsPanel::Span>(span));
+    m_plots->setAgainstTime(m_settings.plotAgainstTime());
+    connect(m_plots, &PlotsPanel::viewChanged, this, [this]() {
+        m_settings.setPlotSpan(static_cast<int>(m_plots->span()));
+        m_settings.setPlotAgainstTime(m_plots->againstTime());
+    });
     m_fitting = new FittingPanel(this);
     m_fitting->setFromProfile(m_profile);
     m_fitting->setTolerance(m_settings.tolerance());

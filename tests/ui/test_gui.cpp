@@ -486,6 +486,24 @@ private slots:
         plots->setSpan(PlotsPanel::Span::Whole);
         QCOMPARE(plots->timeWindow().first, 0.0);
         QCOMPARE(plots->timeWindow().second, f.t.back());
+        // Against time: the velocity plot shows the same window as the accelerations.
+        plots->setSpan(PlotsPanel::Span::Seconds2);
+        plots->setAgainstTime(true);
+        const std::size_t k = w.selectedPlace();
+        auto* axis = qobject_cast<QtCharts::QValueAxis*>(plots->velocityView()->chart()->axes(Qt::Horizontal).value(0));
+        QVERIFY(axis);
+        QCOMPARE(axis->min(), plots->timeWindow().first);
+        QCOMPARE(axis->max(), plots->timeWindow().second);
+        QCOMPARE(plots->series(QStringLiteral("selectionSeries"))->at(0).x(), f.t[k]);
+        const auto planned = plots->series(QStringLiteral("plannedSeries"))->points();
+        QVERIFY(planned.size() > 10);
+        for (int p = 1; p + 1 < planned.size(); ++p) // one point either side runs to the edges
+            QVERIFY(planned[p].x() >= axis->min() && planned[p].x() <= axis->max());
+        QVERIFY(plots->arcLengthWindow().first <= f.s[k] && f.s[k] <= plots->arcLengthWindow().second);
+        // Kept for the next start.
+        MainWindow again;
+        QCOMPARE(again.plotsPanel()->span(), PlotsPanel::Span::Seconds2);
+        QVERIFY(again.plotsPanel()->againstTime());
     }
 
     void colourModesColourTheExpectedElements()

@@ -86,7 +86,17 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent)
     m_spanCombo->addItem(tr("The whole program"), static_cast<int>(Span::Whole));
     m_spanCombo->setCurrentIndex(1);
     m_spanCombo->setToolTip(tr("How much of the program the plots show around the selected place (select a line, a move in 3D or a place in a plot)."));
-    m_tabs->setCornerWidget(m_spanCombo, Qt::TopRightCorner);
+    m_axisCombo = new QComboBox(this);
+    m_axisCombo->setObjectName(QStringLiteral("plotAxisCombo"));
+    m_axisCombo->addItem(tr("against arc length"));
+    m_axisCombo->addItem(tr("against time"));
+    m_axisCombo->setToolTip(tr("What the velocity plot's horizontal axis is: the distance along the path, or the time of the motion."));
+    auto* corner = new QWidget(this);
+    auto* cornerLayout = new QHBoxLayout(corner);
+    cornerLayout->setContentsMargins(0, 0, 0, 0);
+    cornerLayout->addWidget(m_axisCombo);
+    cornerLayout->addWidget(m_spanCombo);
+    m_tabs->setCornerWidget(corner, Qt::TopRightCorner);
     m_overview = new OverviewStrip(this);
     layout->addWidget(m_tabs, 1);
     layout->addWidget(m_overview);
@@ -167,13 +177,27 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent)
     m_tabs->addTab(m_accelView, tr("Accelerations"));
 
     connect(m_sAxis, &QValueAxis::rangeChanged, this, [this]() {
-        m_overview->setWindow(m_sAxis->min(), m_sAxis->max());
+        const auto w = arcLengthWindow();
+        m_overview->setWindow(w.first, w.second);
         redecimateVelocity();
     });
+    connect(m_axisCombo, qOverload<int>(&QComboBox::currentIndexChanged), this, [this]() {
+        m_sAxis->setTitleText(againstTime() ? tr("time [s]") : tr("arc length [mm]"));
+        applyWindow();
+        emit viewChanged();
+    });
     connect(m_overview, &OverviewStrip::clickedAt, this, &PlotsPanel::arcLengthClicked);
-    connect(m_spanCombo, qOverload<int>(&QComboBox::currentIndexChanged), this, [this]() { applyWindow(); });
+    connect(m_spanCombo, qOverload<int>(&QComboBox::currentIndexChanged), this, [this]() {
+        applyWindow();
+        emit viewChanged();
+    });
     connect(m_tAxis, &QValueAxis::rangeChanged, this, [this]() { redecimateAcceleration(); });
-    connect(m_velocityView, &ClickableChartView::clickedAt, this, [this](QPointF v) { emit arcLengthClicked(v.x()); });
+    connect(m_velocityView, &ClickableChartView::clickedAt, this, [this](QPointF v) {
+        if (againstTime())
+            emit timeClicked(v.x());
+        else
+            emit arcLengthClicked(v.x());
+    });
     connect(m_accelView, &ClickableChartView::clickedAt, this, [this](QPointF v) { emit timeClicked(v.x()); });
 }
 
@@ -206,6 +230,7 @@ void PlotsPanel::setOutcome(RunOutcomePtr outcome)
 {
     m_outcome = std::move(outcome);
     m_originalOutcome.reset();
+    m_originalT.clear();
     if (!m_outcome)
         return clear();
     const auto& in = m_outcome->inspection;
@@ -240,12 +265,22 @@ double PlotsPanel::seconds(Span span)
 void PlotsPanel::setOriginal(OriginalOutcomePtr original)
 {
     m_originalOutcome = std::move(original);
+    m_originalT.clear();
     redecimateVelocity();
 }
 
 void PlotsPanel::setSpan(Span span) { m_spanCombo->setCurrentIndex(m_spanCombo->findData(static_cast<int>(span))); }
 PlotsPanel::Span PlotsPanel::span() const { return static_cast<Span>(m_spanCombo->currentData().toInt()); }
-QPair<double, double> PlotsPanel::arcLengthWindow() const { return {m_sAxis->min(), m_sAxis->max()}; }
+bool PlotsPanel::againstTime() const { return m_axisCombo->currentIndex() == 1; }
+void PlotsPanel::setAgainstTime(bool on) { m_axisCombo->setCurrentIndex(on ? 1 : 0); }
+
+QPair<double, double> PlotsPanel::arcLengthWindow() const
+{
+    if (!againstTime() || !m_outcome || m_outcome->inspection.fitted.points.empty())
+        return {m_sAxis->min(), m_sAxis->max()};
+    const auto& f = m_outcome->inspection.fitted;
+    return {f.s[pipeline::nearestByTime(f, m_sAxis->min())], f.s[pipeline::nearestByTime(f, m_sAxis->max())]};
+}
 QPair<double, double> PlotsPanel::timeWindow() const { return {m_tAxis->min(), m_tAxis->max()}; }
 
 void PlotsPanel::centreOn(std::size_t i)
@@ -291,7 +326,10 @@ void PlotsPanel::applyWindow()
     for (auto it = a; it != b; ++it)
         vTop = std::max(vTop, prof.v[static_cast<std::size_t>(it - prof.s.begin())]);
     m_updating = true;
-    m_sAxis->setRange(s0, s1);
+    if (againstTime())
+        m_sAxis->setRange(t0, t1);
+    else
+        m_sAxis->setRange(s0, s1);
     m_vAxis->setRange(0.0, 1.3 * vTop);
     m_tAxis->setRange(t0, t1);
     m_updating = false;
@@ -306,7 +344,8 @@ void PlotsPanel::markSelection()
     const auto& f = m_outcome->inspection.fitted;
     const std::size_t i = std::min(m_selected, f.points.size() - 1);
     const double top = m_vAxis->max(), aTop = m_aAxis->max();
-    m_selection->replace(QVector<QPointF>{{f.s[i], 0.0}, {f.s[i], top}});
+    const double x = againstTime() ? f.t[i] : f.s[i];
+    m_selection->replace(QVector<QPointF>{{x, 0.0}, {x, top}});
     m_selectionTime->replace(QVector<QPointF>{{f.t[i], -aTop}, {f.t[i], aTop}});
 }
 
@@ -318,12 +357,22 @@ void PlotsPanel::redecimateVelocity()
     const double x0 = m_sAxis->min(), x1 = m_sAxis->max();
     const int n = buckets(m_velocityView);
     const double clip = 1.1 * m_vAxis->max();
-    m_vlc->replace(decimateMinMax(in.profile.s, in.profile.vlc, x0, x1, n, clip));
-    m_cap->replace(decimateMinMax(in.profile.s, in.profile.cap, x0, x1, n, clip));
-    m_planned->replace(decimateMinMax(in.profile.s, in.profile.v, x0, x1, n, clip));
-    m_interpolated->replace(decimateMinMax(in.setpoints.s, in.setpoints.v, x0, x1, n, clip));
+    // The profile has one sample per vertex of the fitted path, so its times are the path's.
+    const bool time = againstTime();
+    const std::vector<double>& x = time ? in.fitted.t : in.profile.s;
+    m_vlc->replace(decimateMinMax(x, in.profile.vlc, x0, x1, n, clip));
+    m_cap->replace(decimateMinMax(x, in.profile.cap, x0, x1, n, clip));
+    m_planned->replace(decimateMinMax(x, in.profile.v, x0, x1, n, clip));
+    m_interpolated->replace(decimateMinMax(time ? in.setpoints.t : in.setpoints.s, in.setpoints.v, x0, x1, n, clip));
     const pipeline::VelocityProfile& op = m_originalOutcome ? m_originalOutcome->profile : in.originalProfile;
-    m_original->replace(decimateMinMax(op.s, op.v, x0, x1, n, clip));
+    if (time && m_originalT.size() != op.s.size()) {
+        // The original's samples at the fitted path's time where it has their arc length.
+        const auto& f = in.fitted;
+        m_originalT.resize(op.s.size());
+        for (std::size_t k = 0; k < op.s.size(); ++k)
+            m_originalT[k] = f.t.empty() ? 0.0 : f.t[pipeline::nearestByArcLength(f, op.s[k])];
+    }
+    m_original->replace(decimateMinMax(time ? m_originalT : op.s, op.v, x0, x1, n, clip));
 }
 
 void PlotsPanel::redecimateAcceleration()

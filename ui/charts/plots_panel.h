@@ -56,8 +56,12 @@ public:
     void centreOn(std::size_t i);
     void setSpan(Span span);
     Span span() const;
-    /// The window shown: arc length [mm] in the velocity plot, time [s] in the accelerations.
+    /// The window shown: arc length [mm] (the velocity plot's, or its times' on the path) and
+    /// time [s] (the accelerations').
     QPair<double, double> arcLengthWindow() const;
+    /// The velocity plot against time instead of arc length.
+    bool againstTime() const;
+    void setAgainstTime(bool on);
     QPair<double, double> timeWindow() const;
     OverviewStrip* overview() const { return m_overview; }
     QTabWidget* tabs() const { return m_tabs; }
@@ -73,6 +77,8 @@ signals:
     /// A click on the velocity plot (arc length [mm]) or the acceleration plot (time [s]).
     void arcLengthClicked(double s);
     void timeClicked(double t);
+    /// The span or the velocity plot's axis was changed by the user (the window keeps them).
+    void viewChanged();
 
 private:
     void redecimateVelocity();
@@ -86,6 +92,8 @@ private:
     std::size_t m_selected = 0; ///< vertex of the fitted path the window is centred on
     QTabWidget* m_tabs;
     QComboBox* m_spanCombo;
+    QComboBox* m_axisCombo;
+    std::vector<double> m_originalT; ///< the original's samples' times on the fitted path
     OverviewStrip* m_overview;
     ClickableChartView* m_velocityView;
     ClickableChartView* m_accelView;
