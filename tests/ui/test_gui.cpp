@@ -58,6 +58,15 @@ bool waitFor(QSignalSpy& spy, int ms = 60000)
     return spy.count() > 0 || spy.wait(ms);
 }
 
+/// Shows the window, opens `path` and waits for its run: false when it did not finish.
+bool openAndWait(MainWindow& w, const QString& path)
+{
+    w.show();
+    QSignalSpy done(&w, &MainWindow::runFinished);
+    w.openFile(path);
+    return waitFor(done);
+}
+
 /// The number a statistic label shows ("8,421" → 8421; "–" → 0).
 double number(const QString& text)
 {
@@ -509,12 +518,8 @@ private slots:
     void colourModesColourTheExpectedElements()
     {
         QTemporaryDir dir;
-        const QString path = writeFile(dir, QStringLiteral("mixed.ngc"), QByteArray::fromStdString(sp::testgen::makeMixedElementsProgram()));
         MainWindow w;
-        w.show();
-        QSignalSpy done(&w, &MainWindow::runFinished);
-        w.openFile(path);
-        QVERIFY(waitFor(done));
+        QVERIFY(openAndWait(w, writeFile(dir, QStringLiteral("mixed.ngc"), QByteArray::fromStdString(sp::testgen::makeMixedElementsProgram()))));
         ToolpathView* view = w.toolpathView();
         const auto& in = w.outcome()->inspection;
         const auto& f = in.fitted;
@@ -573,20 +578,14 @@ private slots:
     void aFlatProgramOpensFromTheTop()
     {
         QTemporaryDir dir;
-        const QString path = writeFile(dir, QStringLiteral("flat.ngc"), QByteArray::fromStdString(sp::testgen::makeEngravingProgram(3000)));
         MainWindow w;
-        w.show();
-        QSignalSpy done(&w, &MainWindow::runFinished);
-        w.openFile(path);
-        QVERIFY(waitFor(done));
+        QVERIFY(openAndWait(w, writeFile(dir, QStringLiteral("flat.ngc"), QByteArray::fromStdString(sp::testgen::makeEngravingProgram(3000)))));
         QVERIFY(w.toolpathView()->isPlanar());
         // Looking down Z: a point's screen position does not depend on its Z.
         const QPointF a = w.toolpathView()->project({10.0, 10.0, 0.0}), b = w.toolpathView()->project({10.0, 10.0, 5.0});
         QVERIFY((a - b).manhattanLength() < 1e-3);
         // The sample, a 3D finish, opens in the isometric view.
-        done.clear();
-        w.openFile(MainWindow::samplePath());
-        QVERIFY(waitFor(done));
+        QVERIFY(openAndWait(w, MainWindow::samplePath()));
         QVERIFY(!w.toolpathView()->isPlanar());
         const QPointF c = w.toolpathView()->project({10.0, 10.0, 0.0}), d = w.toolpathView()->project({10.0, 10.0, 5.0});
         QVERIFY((c - d).manhattanLength() > 1.0);
@@ -705,12 +704,8 @@ private slots:
     void theViewDrawsLessDetailWhenZoomedOut()
     {
         QTemporaryDir dir;
-        const QString path = writeFile(dir, QStringLiteral("raster.ngc"), QByteArray::fromStdString(sp::testgen::makeRasterProgram(20000)));
         MainWindow w;
-        w.show();
-        QSignalSpy done(&w, &MainWindow::runFinished);
-        w.openFile(path);
-        QVERIFY(waitFor(done));
+        QVERIFY(openAndWait(w, writeFile(dir, QStringLiteral("raster.ngc"), QByteArray::fromStdString(sp::testgen::makeRasterProgram(20000)))));
         ToolpathView* view = w.toolpathView();
         view->grabFramebuffer(); // uploads the buffers
         using L = ToolpathView::Layer;
