@@ -101,6 +101,36 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent)
     layout->addWidget(m_tabs, 1);
     layout->addWidget(m_overview);
 
+    buildVelocityChart();
+    buildAccelerationChart();
+
+    connect(m_sAxis, &QValueAxis::rangeChanged, this, [this]() {
+        const auto w = arcLengthWindow();
+        m_overview->setWindow(w.first, w.second);
+        redecimateVelocity();
+    });
+    connect(m_axisCombo, qOverload<int>(&QComboBox::currentIndexChanged), this, [this]() {
+        m_sAxis->setTitleText(againstTime() ? tr("time [s]") : tr("arc length [mm]"));
+        applyWindow();
+        emit viewChanged();
+    });
+    connect(m_overview, &OverviewStrip::clickedAt, this, &PlotsPanel::arcLengthClicked);
+    connect(m_spanCombo, qOverload<int>(&QComboBox::currentIndexChanged), this, [this]() {
+        applyWindow();
+        emit viewChanged();
+    });
+    connect(m_tAxis, &QValueAxis::rangeChanged, this, [this]() { redecimateAcceleration(); });
+    connect(m_velocityView, &ClickableChartView::clickedAt, this, [this](QPointF v) {
+        if (againstTime())
+            emit timeClicked(v.x());
+        else
+            emit arcLengthClicked(v.x());
+    });
+    connect(m_accelView, &ClickableChartView::clickedAt, this, [this](QPointF v) { emit timeClicked(v.x()); });
+}
+
+void PlotsPanel::buildVelocityChart()
+{
     auto* vc = new QChart;
     vc->setTitle(tr("Velocity along the path"));
     m_vlc = makeSeries(vc, tr("VLC (axis accelerations)"), QStringLiteral("vlcSeries"), QColor(150, 150, 150), 1.0);
@@ -133,7 +163,10 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent)
     vc->setMargins(QMargins(4, 4, 4, 4));
     m_velocityView = makeView(vc, this, QStringLiteral("velocityChart"));
     m_tabs->addTab(m_velocityView, tr("Velocity"));
+}
 
+void PlotsPanel::buildAccelerationChart()
+{
     auto* ac = new QChart;
     ac->setTitle(tr("Axis accelerations at the interpolation points"));
     const QColor colours[3] = {QColor(200, 40, 40), QColor(40, 150, 40), QColor(40, 80, 200)};
@@ -175,30 +208,6 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent)
     ac->setMargins(QMargins(4, 4, 4, 4));
     m_accelView = makeView(ac, this, QStringLiteral("accelerationChart"));
     m_tabs->addTab(m_accelView, tr("Accelerations"));
-
-    connect(m_sAxis, &QValueAxis::rangeChanged, this, [this]() {
-        const auto w = arcLengthWindow();
-        m_overview->setWindow(w.first, w.second);
-        redecimateVelocity();
-    });
-    connect(m_axisCombo, qOverload<int>(&QComboBox::currentIndexChanged), this, [this]() {
-        m_sAxis->setTitleText(againstTime() ? tr("time [s]") : tr("arc length [mm]"));
-        applyWindow();
-        emit viewChanged();
-    });
-    connect(m_overview, &OverviewStrip::clickedAt, this, &PlotsPanel::arcLengthClicked);
-    connect(m_spanCombo, qOverload<int>(&QComboBox::currentIndexChanged), this, [this]() {
-        applyWindow();
-        emit viewChanged();
-    });
-    connect(m_tAxis, &QValueAxis::rangeChanged, this, [this]() { redecimateAcceleration(); });
-    connect(m_velocityView, &ClickableChartView::clickedAt, this, [this](QPointF v) {
-        if (againstTime())
-            emit timeClicked(v.x());
-        else
-            emit arcLengthClicked(v.x());
-    });
-    connect(m_accelView, &ClickableChartView::clickedAt, this, [this](QPointF v) { emit timeClicked(v.x()); });
 }
 
 QLineSeries* PlotsPanel::series(const QString& name) const

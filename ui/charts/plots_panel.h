@@ -84,6 +84,8 @@ private:
     void redecimateVelocity();
     void redecimateAcceleration();
     int buckets(const QtCharts::QChartView* view) const;
+    void buildVelocityChart();
+    void buildAccelerationChart();
     void applyWindow();
     void markSelection();
 
