@@ -145,7 +145,12 @@ double advanceByLength(const PathPiece& p, double u, double ds, double u1)
         const double err = ds - lengthBetween(p, u, u + w);
         const double step = err / sigmaAt(p, u + w);
         w += step;
-        if (std::abs(step) <= 1e-8 * std::abs(w)) // the error left is of the order of step²
+        // Newton's error after a step is about (σ'/2σ)·step²: once a step is below 1e-5 of w,
+        // what is left is of the order of 1e-10 of w (w covers one period's feed, a tenth of a
+        // millimetre at 6 m/min and 1 ms), below the quadrature's own error. From the
+        // second-order guess that is usually the first step, so the step that would only
+        // confirm it is not taken.
+        if (std::abs(step) <= 1e-5 * std::abs(w))
             break;
     }
     const double v = u + w;
