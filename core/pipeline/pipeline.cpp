@@ -83,10 +83,12 @@ util::Expected<OriginalPlans> planOriginalProgram(const PipelineResult& result, 
     const auto t0 = std::chrono::steady_clock::now();
     OriginalPlans out;
     out.cornerTolerance = options.cornerTolerance > 0.0 ? options.cornerTolerance : options.tolerance;
+    // One path for both plans: the planner blends a join marked blendIn only where the
+    // controller blend is set, so without it the same path stops at every corner (G61).
+    const fitting::FittedPath path = originalPath(result.program, result.path, true);
     for (const bool blended : {false, true}) {
         planning::PlanOptions po = options.planOptions();
         po.pieces.controllerBlend = blended ? out.cornerTolerance : 0.0;
-        const fitting::FittedPath path = originalPath(result.program, result.path, blended);
         auto plan = planning::planPath(result.program, path, po, nullptr, cancel);
         if (!plan)
             return plan.takeError();
