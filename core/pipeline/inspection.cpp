@@ -352,20 +352,22 @@ bool sampleOriginalPlan(const OriginalPlans& original, const std::vector<double>
         return m < 0 || motionEndS.empty() ? 0.0 : motionEndS[static_cast<std::size_t>(std::min<std::int64_t>(m, static_cast<std::int64_t>(motionEndS.size()) - 1))];
     };
     double last = 0.0;
+    std::size_t first = 0, count = 0; // the pieces of the current segment (they are contiguous)
     for (std::size_t pi = 0; pi < plan.pieces.size(); ++pi) {
         if (cancel != nullptr && (pi & 4095) == 0 && cancel->cancelled())
             return false;
         const PathPiece& p = plan.pieces[pi];
+        if (pi >= first + count) {
+            first = pi;
+            count = 0;
+            while (first + count < plan.pieces.size() && plan.pieces[first + count].segment == p.segment)
+                ++count;
+        }
         if (p.rapid)
             continue;
         const auto [m0, m1] = original.segmentMotions[p.segment];
         const double s0 = endOf(static_cast<std::int64_t>(m0) - 1), s1 = endOf(m1);
         // The pieces of one segment share its stretch; a line's controller blend comes first.
-        std::size_t first = pi, count = 0;
-        while (first > 0 && plan.pieces[first - 1].segment == p.segment)
-            --first;
-        while (first + count < plan.pieces.size() && plan.pieces[first + count].segment == p.segment)
-            ++count;
         const bool lineWithBlend = count == 2 && original.segmentIsLine[p.segment];
         const bool blend = lineWithBlend && pi == first;
         const double k = lineWithBlend ? 0.0 : static_cast<double>(pi - first);
