@@ -25,6 +25,7 @@ void OverviewStrip::setProfile(const std::vector<double>* s, const std::vector<d
 {
     m_s = s;
     m_v = v;
+    m_columnsWidth = -1;
     m_sMax = 1.0;
     m_vMax = 1.0;
     if (m_s && m_v && !m_s->empty()) {
@@ -61,24 +62,33 @@ QRect OverviewStrip::windowRect() const
     return QRect(a, 0, b - a + 1, height());
 }
 
+void OverviewStrip::computeColumns(int w)
+{
+    // Min and max of the speed per pixel column, once per profile and width: the strip is
+    // repainted at every move of the selection, and a long program has millions of samples.
+    m_lo.assign(static_cast<std::size_t>(w) + 1, INFINITY);
+    m_hi.assign(static_cast<std::size_t>(w) + 1, -INFINITY);
+    for (std::size_t i = 0; i < m_s->size(); ++i) {
+        const auto c = static_cast<std::size_t>(std::clamp(static_cast<int>((*m_s)[i] / m_sMax * w), 0, w));
+        m_lo[c] = std::min(m_lo[c], (*m_v)[i]);
+        m_hi[c] = std::max(m_hi[c], (*m_v)[i]);
+    }
+    m_columnsWidth = w;
+}
+
 void OverviewStrip::paintEvent(QPaintEvent*)
 {
     QPainter p(this);
     p.fillRect(rect(), QColor(250, 250, 252));
+    const int w = std::max(1, width() - 2 * kMargin), h = height() - 2;
     if (m_s && m_v && !m_s->empty()) {
-        // Min and max of the speed per pixel column.
-        const int w = std::max(1, width() - 2 * kMargin), h = height() - 2;
-        std::vector<double> lo(static_cast<std::size_t>(w) + 1, INFINITY), hi(static_cast<std::size_t>(w) + 1, -INFINITY);
-        for (std::size_t i = 0; i < m_s->size(); ++i) {
-            const auto c = static_cast<std::size_t>(std::clamp(static_cast<int>((*m_s)[i] / m_sMax * w), 0, w));
-            lo[c] = std::min(lo[c], (*m_v)[i]);
-            hi[c] = std::max(hi[c], (*m_v)[i]);
-        }
+        if (m_columnsWidth != w)
+            computeColumns(w);
         p.setPen(QColor(30, 90, 200));
         for (int c = 0; c <= w; ++c)
-            if (std::isfinite(lo[static_cast<std::size_t>(c)])) {
-                const int y0 = h - static_cast<int>(hi[static_cast<std::size_t>(c)] / m_vMax * (h - 2));
-                const int y1 = h - static_cast<int>(lo[static_cast<std::size_t>(c)] / m_vMax * (h - 2));
+            if (std::isfinite(m_lo[static_cast<std::size_t>(c)])) {
+                const int y0 = h - static_cast<int>(m_hi[static_cast<std::size_t>(c)] / m_vMax * (h - 2));
+                const int y1 = h - static_cast<int>(m_lo[static_cast<std::size_t>(c)] / m_vMax * (h - 2));
                 p.drawLine(kMargin + c, y0, kMargin + c, y1);
             }
     }

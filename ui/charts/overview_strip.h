@@ -36,11 +36,14 @@ protected:
 private:
     double arcLengthAt(int x) const;
     int xAt(double s) const;
+    void computeColumns(int width);
 
     const std::vector<double>* m_s = nullptr;
     const std::vector<double>* m_v = nullptr;
     double m_sMax = 1.0, m_vMax = 1.0;
     double m_w0 = 0.0, m_w1 = 0.0;
+    std::vector<double> m_lo, m_hi; ///< the speed's min and max per pixel column
+    int m_columnsWidth = -1;        ///< the width they were made for (−1: none)
 };
 
 } // namespace sp::ui
