@@ -513,6 +513,13 @@ bool Reader::cycleMotion(Block& block, int code, bool modeChanged)
         error(m_words.has('Q') ? m_words.col('Q') : col, "peck depth Q must be positive");
         return false;
     }
+    // A peck depth far below the hole's depth would make the cycle's moves without end (and a
+    // depth below the rounding of Z, a loop that never moves): bounded like G76's passes.
+    constexpr double kMaxPecks = 1e6;
+    if ((code == 730 || code == 830) && (h.r - h.bottom) / h.peck * repeats > kMaxPecks) {
+        error(m_words.has('Q') ? m_words.col('Q') : col, "peck depth Q would make more than 1000000 pecks");
+        return false;
+    }
     const double peckClearance = 0.010 * util::kMmPerInch; // LinuxCNC's, in either unit [mm]
     h.peckClearance = m_words.has('P') && (code == 730 || code == 830) ? m_words.get('P') * u : peckClearance;
     for (int k = 0; k < repeats; ++k) {

@@ -276,6 +276,19 @@ TEST(CannedCycles, IncrementalRepeatsAndPecks)
     EXPECT_NE(readError("G0 Z5\nG81 X1 R1 Z-1 L0 F100\n").message.find("from 1"), std::string::npos);
 }
 
+TEST(CannedCycles, APeckTooSmallForTheHoleIsAnErrorAtItsColumnNotAHang)
+{
+    // Found by fuzz_gcode: 3 mm in pecks of 1e-18 mm would be 3e18 moves. Bounded at 1e6 pecks,
+    // counted over the repeats L as well; a cycle just inside the bound still reads.
+    const util::Diagnostic e = readError("G0 Z5\nG91 G73 X5 R-1 Z-3 Q0.000000000000000001 F100\n");
+    EXPECT_NE(e.message.find("1000000 pecks"), std::string::npos) << e.message;
+    EXPECT_EQ(e.line, 2u);
+    EXPECT_EQ(e.column, 20u) << "at the Q word";
+    EXPECT_NE(readError("G0 Z5\nG91 G83 X1 R-1 Z-1 Q0.001 L1001 F100\n").message.find("pecks"), std::string::npos);
+    const Program p = readOk("G0 Z5\nG90 G73 X1 R1 Z0 Q0.0001 F100\n");
+    EXPECT_GT(p.motions.size(), 10000u);
+}
+
 TEST(CannedCycles, BackBoringGoesInBesideTheHoleAndCutsUpToK)
 {
     // G87 at X10 from Z5 with R2, Z-4, I1 J0 K-2 (G98): across at 5, down to R, over by I J,
