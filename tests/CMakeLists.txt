@@ -41,6 +41,7 @@ add_executable(splinepost_core_tests
   core/planning/test_reachability.cpp
   core/planning/test_vlc.cpp
   core/planning/test_integration_curve.cpp
+  core/planning/test_first_change.cpp
   core/planning/test_planner.cpp
   core/interpolation/test_interpolator.cpp
   core/export/test_gcode_writer.cpp

@@ -21,13 +21,8 @@ Vec3 PathPiece::point(double u) const
     return q;
 }
 
-void PathPiece::derivatives(double u, Vec3& d1, Vec3& d2) const
+void PathPiece::arcDerivatives(double u, Vec3& d1, Vec3& d2) const
 {
-    if (kind == Kind::Quadratic) {
-        d1 = bz.derivative(u);
-        d2 = bz.secondDerivative();
-        return;
-    }
     const double th = theta0 + u * sweep;
     const double c = std::cos(th), s = std::sin(th);
     const double r = radius + u * radiusChange, dr = radiusChange;
@@ -41,14 +36,9 @@ void PathPiece::derivatives(double u, Vec3& d1, Vec3& d2) const
     d2 = 2.0 * dr * sweep * tangential - sweep * sweep * r * radial;
 }
 
-double PathPiece::coordinateDelta(int axis, double ua, double ub) const
+double PathPiece::arcCoordinateDelta(int axis, double ua, double ub) const
 {
     const double du = ub - ua;
-    if (kind == Kind::Quadratic) {
-        const double a = bz.p0[axis] - 2.0 * bz.p1[axis] + bz.p2[axis];
-        const double b = 2.0 * (bz.p1[axis] - bz.p0[axis]);
-        return du * (a * (ua + ub) + b);
-    }
     const double ta = theta0 + ua * sweep, tb = theta0 + ub * sweep;
     const double sm = std::sin(0.5 * (tb - ta)), mid = 0.5 * (ta + tb);
     const double dc = -2.0 * std::sin(mid) * sm; // cos tb − cos ta

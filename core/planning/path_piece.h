@@ -34,10 +34,31 @@ struct PathPiece {
     bool stopBefore = false;   ///< the path has a tangent discontinuity at its start
 
     Vec3 point(double u) const;
-    void derivatives(double u, Vec3& d1, Vec3& d2) const;
+    /// P'(u) and P''(u). The planner asks for them at every sample of every step: the
+    /// quadratic case is inline.
+    void derivatives(double u, Vec3& d1, Vec3& d2) const
+    {
+        if (kind == Kind::Quadratic) {
+            d1 = bz.derivative(u);
+            d2 = bz.secondDerivative();
+            return;
+        }
+        arcDerivatives(u, d1, d2);
+    }
     double length() const; ///< arc length [mm]
     /// P_axis(ub) − P_axis(ua), computed without cancellation [mm].
-    double coordinateDelta(int axis, double ua, double ub) const;
+    double coordinateDelta(int axis, double ua, double ub) const
+    {
+        if (kind != Kind::Quadratic)
+            return arcCoordinateDelta(axis, ua, ub);
+        const double a = bz.p0[axis] - 2.0 * bz.p1[axis] + bz.p2[axis];
+        const double b = 2.0 * (bz.p1[axis] - bz.p0[axis]);
+        return (ub - ua) * (a * (ua + ub) + b);
+    }
+
+private:
+    void arcDerivatives(double u, Vec3& d1, Vec3& d2) const;
+    double arcCoordinateDelta(int axis, double ua, double ub) const;
 };
 
 /// Junctions whose tangent directions differ by more than this are corners: the speed must be

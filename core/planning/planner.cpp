@@ -1,8 +1,10 @@
 #include "core/planning/planner.h"
 
 #include "core/geometry/polynomial.h"
+#include "core/planning/first_change.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -56,10 +58,9 @@ double hdot2(const PathPiece& p, const Curve& c, double u)
     return c.h2Ref + 2.0 * c.sign * c.accel * p.coordinateDelta(c.axis, c.uRef, u);
 }
 
-double curveX(const PathPiece& p, const Curve& c, double u)
+// x on the curve at u, from the piece's derivatives there (d1 = P'(u), d2 = P''(u)).
+double curveXAt(const PathPiece& p, const Curve& c, double u, const Vec3& d1, const Vec3& d2)
 {
-    Vec3 d1, d2;
-    p.derivatives(u, d1, d2);
     if (c.singular && p.kind == PathPiece::Kind::Quadratic) {
         // ḣ = 0 where H' = 0 on a quadratic: H − H_k = (H''/2)(u − u_k)², so x = sA/H''
         // everywhere on the curve, exactly (computing it from n would cancel catastrophically).
@@ -77,13 +78,18 @@ double curveX(const PathPiece& p, const Curve& c, double u)
     return hp != 0.0 ? std::max(0.0, num) / (hp * hp) : kInf;
 }
 
+double curveX(const PathPiece& p, const Curve& c, double u)
+{
+    Vec3 d1, d2;
+    p.derivatives(u, d1, d2);
+    return curveXAt(p, c, u, d1, d2);
+}
+
 // x' along the curve: from ḣ² = n + 2sAH and x = ḣ²/H'²: x' = 2sA/H' − 2ḣ²H''/H'³.
-double curveSlope(const PathPiece& p, const Curve& c, double u)
+double curveSlopeAt(const PathPiece& p, const Curve& c, double u, const Vec3& d1, const Vec3& d2)
 {
     if (c.singular && p.kind == PathPiece::Kind::Quadratic)
         return 0.0; // x is constant on it (see curveX)
-    Vec3 d1, d2;
-    p.derivatives(u, d1, d2);
     const double hp = d1[c.axis];
     const double h2 = hdot2(p, c, u);
     return 2.0 * c.sign * c.accel / hp - 2.0 * h2 * d2[c.axis] / (hp * hp * hp);
@@ -110,6 +116,19 @@ Curve curveThrough(const PathPiece& p, int axis, double sign, double accel, doub
     }
     return c;
 }
+
+/// At most six curves: one per axis, and one more per axis that stands still at a switching
+/// point. Held in place: the integration asks for them at every transition.
+class CurveSet {
+public:
+    void push_back(const Curve& c) { m_curves[m_size++] = c; }
+    const Curve* begin() const { return m_curves.data(); }
+    const Curve* end() const { return m_curves.data() + m_size; }
+
+private:
+    std::array<Curve, 6> m_curves{};
+    std::size_t m_size = 0;
+};
 
 /// The bounds of ü at (u, x) from every moving axis: hi = min of the upper bounds, lo = max of
 /// the lower bounds (a_i = P_i''x + P_i'ü ∈ [−A_i, A_i]).
@@ -145,10 +164,10 @@ double violation(const PathPiece& p, const Curve& c, double v, const Vec3& A)
 {
     Vec3 d1, d2;
     p.derivatives(v, d1, d2);
-    const double x = curveX(p, c, v);
+    const double x = curveXAt(p, c, v, d1, d2);
     if (!std::isfinite(x))
         return kInf;
-    const double xp = curveSlope(p, c, v);
+    const double xp = curveSlopeAt(p, c, v, d1, d2);
     double worst = -1.0;
     for (int K = 0; K < 3; ++K)
         worst = std::max(worst, std::abs(d2[K] * x + d1[K] * xp / 2.0) / A[K] - 1.0);
@@ -160,7 +179,7 @@ double violation(const PathPiece& p, const Curve& c, double v, const Vec3& A)
 /// deceleration). Near-ties, and points where an axis stands still (its bound is then
 /// undefined), are decided by looking a little ahead: the trajectory follows the lowest of the
 /// candidate curves (x' = 2·min or 2·max of the bounds).
-std::vector<Curve> candidateAxes(const PathPiece& p, double u, double x, double dir, double uLimit,
+CurveSet candidateAxes(const PathPiece& p, double u, double x, double dir, double uLimit,
                                  const Vec3& A)
 {
     Vec3 d1, d2;
@@ -170,7 +189,8 @@ std::vector<Curve> candidateAxes(const PathPiece& p, double u, double x, double 
         Curve c;
         double bound, ahead;
     };
-    std::vector<Cand> cands;
+    std::array<Cand, 3> cands;
+    std::size_t n = 0;
     const double step = std::max(1e-9, 1e-7 * std::abs(uLimit - u));
     const double ahead = std::clamp(u + dir * step, 0.0, 1.0);
     for (int i = 0; i < 3; ++i) {
@@ -180,17 +200,20 @@ std::vector<Curve> candidateAxes(const PathPiece& p, double u, double x, double 
         const double b = dir > 0 ? (s * A[i] - d2[i] * x) / d1[i] : (-s * A[i] - d2[i] * x) / d1[i];
         // Forward: the active bound is a_i = s·A_i; backward: a_i = −s·A_i.
         const Curve c = curveThrough(p, i, dir > 0 ? s : -s, A[i], u, x);
-        cands.push_back({c, b, curveX(p, c, ahead)});
+        cands[n++] = {c, b, curveX(p, c, ahead)};
     }
-    std::sort(cands.begin(), cands.end(), [&](const Cand& l, const Cand& r) {
+    auto before = [&](const Cand& l, const Cand& r) {
         const double scale = std::abs(l.bound) + std::abs(r.bound) + 1e-300;
         if (std::abs(l.bound - r.bound) > 1e-9 * scale)
             return dir > 0 ? l.bound < r.bound : l.bound > r.bound;
         return l.ahead < r.ahead;
-    });
-    std::vector<Curve> out;
-    for (const Cand& c : cands)
-        out.push_back(c.c);
+    };
+    for (std::size_t i = 1; i < n; ++i) // insertion sort of at most three
+        for (std::size_t j = i; j > 0 && before(cands[j], cands[j - 1]); --j)
+            std::swap(cands[j], cands[j - 1]);
+    CurveSet out;
+    for (std::size_t i = 0; i < n; ++i)
+        out.push_back(cands[i].c);
     return out;
 }
 
@@ -261,7 +284,7 @@ double nextEvent(const PathPiece& p, const Curve& c, double u, double dir, doubl
         if (hp == 0.0 || h2 <= 0.0)
             return 1.0;
         const double x = h2 / (hp * hp);
-        const double xp = curveSlope(p, c, v);
+        const double xp = curveSlopeAt(p, c, v, d1, d2);
         double worst = -1.0;
         for (int K = 0; K < 3; ++K) {
             if (K == H)
@@ -282,17 +305,12 @@ double nextEvent(const PathPiece& p, const Curve& c, double u, double dir, doubl
         p.derivatives(v, d1, d2);
         const bool bad = violation(v) > 1e-12 || d1[H] * hpSign <= 0.0;
         if (bad) {
-            double lo = prev, hi = v;
-            for (int it = 0; it < 36; ++it) { // 2^-36 of the interval: below any setpoint's effect
-                const double mid = 0.5 * (lo + hi);
+            auto isBad = [&](double w) {
                 Vec3 e1, e2;
-                p.derivatives(mid, e1, e2);
-                if (violation(mid) > 1e-12 || e1[H] * hpSign <= 0.0)
-                    hi = mid;
-                else
-                    lo = mid;
-            }
-            return lo;
+                p.derivatives(w, e1, e2);
+                return violation(w) > 1e-12 || e1[H] * hpSign <= 0.0;
+            };
+            return firstChange(isBad, prev, v, false).kept;
         }
         prev = v;
     }
@@ -303,10 +321,10 @@ double nextEvent(const PathPiece& p, const Curve& c, double u, double dir, doubl
 /// integrate(). At a zero of some P_K' (a switching point of §4.1) on K's own bound
 /// x = A_K/|P_K''|, the extremal curve is K's with ḣ_K = 0 there: n = −2sA_K K(u). Elsewhere the
 /// axis is stepped off by a negligible amount (u moves), where its curve is well conditioned.
-std::vector<Curve> continuations(const PathPiece& p, double& u, double x, double dir, double uEnd, const Vec3& A,
+CurveSet continuations(const PathPiece& p, double& u, double x, double dir, double uEnd, const Vec3& A,
                                  const Curve* singularBefore)
 {
-    std::vector<Curve> cands;
+    CurveSet cands;
     Vec3 e1, e2;
     p.derivatives(u, e1, e2);
     for (int i = 0; i < 3; ++i) {
@@ -342,7 +360,7 @@ std::vector<Curve> continuations(const PathPiece& p, double& u, double x, double
 /// its arc ends: at its next event, or where a sampled check finds it leaving the bounds (a
 /// bound that was tight at the start and tightens further has no root to find). False when
 /// none continues. `last`: the final transition allowed, which runs to uEnd.
-bool chooseContinuation(const PathPiece& p, const std::vector<Curve>& cands, double u, double dir, double uEnd,
+bool chooseContinuation(const PathPiece& p, const CurveSet& cands, double u, double dir, double uEnd,
                         const Vec3& A, bool last, Curve& c, double& e)
 {
     e = uEnd;
@@ -350,25 +368,25 @@ bool chooseContinuation(const PathPiece& p, const std::vector<Curve>& cands, dou
     for (const Curve& cand : cands) {
         double ev = last ? uEnd : nextEvent(p, cand, u, dir, uEnd, A);
         constexpr int kChecks = 8;
-        double prev = u;
+        constexpr double kAllowed = kVlcSlack * 10;
+        auto excess = [&](double v) { return violation(p, cand, v, A) - kAllowed; };
+        double prev = u, fPrev = -kInf; // fPrev: excess at prev, computed when needed at u
         bool immediate = false;
         for (int k = 1; k <= kChecks; ++k) {
             const double v = u + (ev - u) * k / kChecks;
-            if (violation(p, cand, v, A) > kVlcSlack * 10) {
-                double lo = prev, hi = v;
-                for (int b2 = 0; b2 < 45; ++b2) {
-                    const double mid = 0.5 * (lo + hi);
-                    if (violation(p, cand, mid, A) > kVlcSlack * 10)
-                        hi = mid;
-                    else
-                        lo = mid;
-                }
+            const double fv = excess(v);
+            if (fv > 0.0) {
+                if (k == 1)
+                    fPrev = excess(u);
+                // Out of the bounds at u already: the curve cannot start here.
+                const double lo = fPrev > 0.0 ? u : firstCrossing(excess, prev, fPrev, v, fv).kept;
                 if (std::abs(lo - u) <= kParamEps * 10)
                     immediate = true;
                 ev = lo;
                 break;
             }
             prev = v;
+            fPrev = fv;
         }
         if (immediate)
             continue;
@@ -420,7 +438,7 @@ double integrate(const PathPiece& p, double ua, double ub, double x, double dir,
             break;
         }
         // The extremal curves that may continue here, and the first that stays in the bounds.
-        const std::vector<Curve> cands =
+        const CurveSet cands =
             continuations(p, u, x, dir, uEnd, A, havePrev && prev.singular ? &prev : nullptr);
         Curve c;
         double e = uEnd;
@@ -520,7 +538,7 @@ bool capFollowable(const PathPiece& p, double u, const SpeedBounds& bounds)
     // is from one side.
     const double x = velocityBinds ? xv : xa;
     const double slack = velocityBinds ? 1e-9 : kVlcFollowSlack;
-    const double c = capAt(u);
+    const double c = x; // capAt(u): the same derivatives, the same cap
     auto admissible = [&](double w) {
         for (int i = 0; i < 3; ++i)
             if (std::abs(d2[i] * x + d1[i] * w) > bounds.acceleration[i] * (1.0 + slack))
@@ -617,13 +635,9 @@ std::vector<double> pieceNodes(const PathPiece& p, const SpeedBounds& bounds)
             const double u = static_cast<double>(k) / kScan;
             const bool ok = capFollowable(p, u, bounds);
             if (k > 0 && ok != prevOk) {
-                double lo = prevU, hi = u;
-                for (int it = 0; it < 40; ++it) {
-                    const double mid = 0.5 * (lo + hi);
-                    (capFollowable(p, mid, bounds) == prevOk ? lo : hi) = mid;
-                }
-                add(lo);
-                add(hi);
+                const Change c = firstChange([&](double w) { return capFollowable(p, w, bounds); }, prevU, u, prevOk);
+                add(c.kept);
+                add(c.changed);
             }
             prevOk = ok;
             prevU = u;
@@ -764,15 +778,16 @@ private:
 };
 
 // x of a list of curves at u (the curves cover [front.u0, back.u1] in order); inf outside.
-double curvesX(const PathPiece& p, const std::vector<Curve>& cs, double u, double lo, double hi)
+double curvesX(const PathPiece& p, const std::vector<Curve>& cs, double u, double lo, double hi, const Vec3& d1,
+               const Vec3& d2)
 {
     // Only where the curves are: the envelope must choose from what the plan can be made of.
     if (cs.empty() || u < std::max(lo, cs.front().u0) - 1e-15 || u > std::min(hi, cs.back().u1) + 1e-15)
         return kInf;
     for (const Curve& c : cs)
         if (u <= c.u1 + 1e-15)
-            return curveX(p, c, u);
-    return curveX(p, cs.back(), u);
+            return curveXAt(p, c, u, d1, d2);
+    return curveXAt(p, cs.back(), u, d1, d2);
 }
 
 } // namespace
@@ -959,9 +974,11 @@ private:
     // Which of the forward curves (0), the backward curves (1) and the cap (2) is lowest at u.
     int lowest(const PathPiece& p, const Step& s, double u) const
     {
-        const double f = curvesX(p, m_fwd, u, s.ua, m_fwdReach);
-        const double b = curvesX(p, m_bwd, u, m_bwdReach, s.ub);
-        const double c = capX(p, u, m_bounds);
+        Vec3 d1, d2;
+        p.derivatives(u, d1, d2);
+        const double f = curvesX(p, m_fwd, u, s.ua, m_fwdReach, d1, d2);
+        const double b = curvesX(p, m_bwd, u, m_bwdReach, s.ub, d1, d2);
+        const double c = capXAt(p, d1, d2, m_bounds);
         if (f <= b && f <= c)
             return 0;
         return b <= c ? 1 : 2;
@@ -982,14 +999,9 @@ private:
             // Several changes may lie between two samples: find them one after the other, each
             // new source read just past its boundary.
             for (int guard = 0; guard < 8 && lowest(p, s, u) != prevSrc; ++guard) {
-                double lo = prevU, hi = u;
-                for (int it = 0; it < 36; ++it) { // 2^-36 of a step
-                    const double mid = 0.5 * (lo + hi);
-                    if (lowest(p, s, mid) == prevSrc)
-                        lo = mid;
-                    else
-                        hi = mid;
-                }
+                const int from = prevSrc;
+                const double hi =
+                    firstChange([&](double w) { return lowest(p, s, w) == from; }, prevU, u, true).changed;
                 prevSrc = lowest(p, s, hi);
                 runs.push_back({hi, prevSrc});
                 prevU = hi;
@@ -1019,13 +1031,11 @@ private:
             const bool ok = capFollowable(p, uq, m_bounds);
             if (ok != prevOk || !ok) {
                 m_followable = false;
-                double lo = prevU, hi = uq;
-                for (int it = 0; it < 40 && ok != prevOk; ++it) {
-                    const double mid = 0.5 * (lo + hi);
-                    (capFollowable(p, mid, m_bounds) == prevOk ? lo : hi) = mid;
-                }
-                m_extra.push_back({piece, lo});
-                m_extra.push_back({piece, hi});
+                Change c{prevU, uq};
+                if (ok != prevOk)
+                    c = firstChange([&](double w) { return capFollowable(p, w, m_bounds); }, prevU, uq, prevOk);
+                m_extra.push_back({piece, c.kept});
+                m_extra.push_back({piece, c.changed});
             }
             prevOk = ok;
             prevU = uq;
