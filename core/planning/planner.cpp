@@ -935,9 +935,30 @@ private:
             }
             double xFar = 0.0;
             m_bwd.clear();
-            integrate(p, s.ua, s.ub, v2 / std::pow(sigmaAt(p, s.ub), 2), -1.0, m_bounds.acceleration, m_bwd, xFar);
+            const double reach =
+                integrate(p, s.ua, s.ub, v2 / std::pow(sigmaAt(p, s.ub), 2), -1.0, m_bounds.acceleration, m_bwd, xFar);
             v2 = std::isfinite(xFar) ? xFar * std::pow(sigmaAt(p, s.ua), 2) : kInf;
+            if (m_cachedCurves.size() + m_bwd.size() <= kCachedCurves) {
+                m_cached.push_back({static_cast<std::uint32_t>(k), static_cast<std::uint32_t>(m_cachedCurves.size()),
+                                    static_cast<std::uint32_t>(m_bwd.size()), reach});
+                m_cachedCurves.insert(m_cachedCurves.end(), m_bwd.begin(), m_bwd.end());
+            }
         }
+        m_cursor = m_cached.size();
+    }
+
+    // The backward curves of step k as the backward pass integrated them, into m_bwd and
+    // m_bwdReach; false where they were not kept. Asked for in increasing k.
+    bool cachedBackward(std::size_t k)
+    {
+        while (m_cursor > 0 && m_cached[m_cursor - 1].step < k)
+            --m_cursor;
+        if (m_cursor == 0 || m_cached[m_cursor - 1].step != k)
+            return false;
+        const CachedBackward& c = m_cached[m_cursor - 1];
+        m_bwd.assign(m_cachedCurves.begin() + c.offset, m_cachedCurves.begin() + c.offset + c.count);
+        m_bwdReach = c.reach;
+        return true;
     }
 
     // Step k from v² = v2 at its start: its forward and backward curves, their envelope with
@@ -955,8 +976,10 @@ private:
         const Vec3& A = m_bounds.acceleration;
         m_fwdReach = integrate(p, s.ua, s.ub, v2 / std::pow(sigmaAt(p, s.ua), 2), 1.0, A, m_fwd, xFar);
         const double next = std::isfinite(xFar) ? xFar * std::pow(sigmaAt(p, s.ub), 2) : kInf;
-        m_bwd.clear();
-        m_bwdReach = integrate(p, s.ua, s.ub, m_bwdStart[k] / std::pow(sigmaAt(p, s.ub), 2), -1.0, A, m_bwd, xFar);
+        if (!cachedBackward(k)) {
+            m_bwd.clear();
+            m_bwdReach = integrate(p, s.ua, s.ub, m_bwdStart[k] / std::pow(sigmaAt(p, s.ub), 2), -1.0, A, m_bwd, xFar);
+        }
         const std::vector<std::pair<double, int>> runs = envelope(s);
         for (std::size_t r = 0; r < runs.size(); ++r) {
             const double ra = runs[r].first;
@@ -1090,6 +1113,17 @@ private:
     std::vector<double> m_bwdStart; // per step: v² where its backward curves start
     std::vector<Curve> m_fwd, m_bwd; // the current step's curves
     double m_fwdReach = 0.0, m_bwdReach = 0.0;
+    // The backward pass's curves, kept for the forward sweep, which needs the same curves again
+    // (the same integration from the same start). Kept up to a bound (16 MB), beyond which they
+    // are integrated again: a chain can be a whole program.
+    struct CachedBackward {
+        std::uint32_t step, offset, count;
+        double reach;
+    };
+    static constexpr std::size_t kCachedCurves = std::size_t{1} << 18;
+    std::vector<CachedBackward> m_cached; // in decreasing step order, as the backward pass runs
+    std::vector<Curve> m_cachedCurves;
+    std::size_t m_cursor = 0;             // into m_cached, for the forward sweep
 };
 
 bool planChainOnce(const std::vector<PathPiece>& pieces, std::size_t first, std::size_t last,
