@@ -491,16 +491,23 @@ double velocityCapX(const PathPiece& p, const Vec3& d1, const Vec3& d2, const Sp
     const double s2 = d1.squaredNorm();
     if (!(s2 > 0.0))
         return 0.0;
+    // Evaluated at every sample of the envelope and of the node scan: each bound is divided out
+    // only where it is the lowest so far.
     double x = p.feedCap * p.feedCap / s2;
-    for (int i = 0; i < 3; ++i)
-        if (d1[i] != 0.0)
-            x = std::min(x, bounds.velocity[i] * bounds.velocity[i] / (d1[i] * d1[i]));
+    for (int i = 0; i < 3; ++i) {
+        const double d = d1[i] * d1[i], v2 = bounds.velocity[i] * bounds.velocity[i];
+        if (d != 0.0 && v2 < x * d)
+            x = v2 / d;
+    }
     if (bounds.chordError > 0.0) {
         const double cross = d1.cross(d2).norm();
         if (cross > 0.0) {
             const double rho = s2 * std::sqrt(s2) / cross;
             const double delta = std::min(bounds.chordError, rho);
-            x = std::min(x, 4.0 / (bounds.period * bounds.period) * (2.0 * rho * delta - delta * delta) / s2);
+            const double c = 4.0 * (2.0 * rho * delta - delta * delta); // x·T²·s2 on the cap
+            const double t2s2 = bounds.period * bounds.period * s2;
+            if (c < x * t2s2)
+                x = c / t2s2;
         }
     }
     return x;
