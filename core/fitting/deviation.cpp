@@ -1,6 +1,7 @@
 #include "core/fitting/deviation.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace sp::fitting {
@@ -29,20 +30,23 @@ void split(const QuadraticBezier& b, QuadraticBezier& left, QuadraticBezier& rig
 inline std::size_t nearestSegment(const Vec3& p, const std::vector<Vec3>& points, std::size_t hint, std::size_t seg0,
                                   std::size_t seg1, double tolerance, double& d)
 {
+    // By squared distance: the same order, one square root at the end.
     std::size_t near = hint;
+    double d2 = d * d;
     auto search = [&](std::size_t from, std::size_t to) {
         for (std::size_t i = from; i < to; ++i) {
-            const double di = geometry::distanceToSegment(p, points[i], points[i + 1]);
-            if (di < d) {
-                d = di;
+            const double di = geometry::squaredDistanceToSegment(p, points[i], points[i + 1]);
+            if (di < d2) {
+                d2 = di;
                 near = i;
             }
         }
     };
     constexpr std::size_t kLocal = 3;
     search(hint > seg0 + kLocal ? hint - kLocal : seg0, std::min(hint + kLocal + 1, seg1));
-    if (d > tolerance)
+    if (std::sqrt(d2) > tolerance)
         search(seg0, seg1);
+    d = std::sqrt(d2);
     return near;
 }
 
@@ -52,10 +56,11 @@ inline std::size_t nearestSegment(const Vec3& p, const std::vector<Vec3>& points
 inline bool certified(const QuadraticBezier& bz, const std::vector<Vec3>& points, std::size_t near, std::size_t seg0,
                       std::size_t seg1, double tolerance)
 {
+    const double tol2 = tolerance * tolerance;
     auto within = [&](const Vec3& a, const Vec3& b) {
-        return geometry::distanceToSegment(bz.p0, a, b) <= tolerance &&
-               geometry::distanceToSegment(bz.p1, a, b) <= tolerance &&
-               geometry::distanceToSegment(bz.p2, a, b) <= tolerance;
+        return geometry::squaredDistanceToSegment(bz.p0, a, b) <= tol2 &&
+               geometry::squaredDistanceToSegment(bz.p1, a, b) <= tol2 &&
+               geometry::squaredDistanceToSegment(bz.p2, a, b) <= tol2;
     };
     const std::size_t lo = near > seg0 ? near - 1 : seg0;
     for (std::size_t i = lo; i <= near + 1 && i < seg1; ++i)
