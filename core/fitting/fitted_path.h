@@ -88,6 +88,14 @@ struct FittedPath {
     std::vector<Vec3> breakingPoints;
     std::vector<Vec3> featurePoints;
     FitStats stats;
+    /// The Douglas–Peucker polyline of each run, when the fit counted it
+    /// (FitOptions::douglasPeuckerBaseline): run r keeps its points
+    /// polylineKeep[polylineStart[r] .. polylineStart[r + 1]) (indices into the run's start and
+    /// the ends of its motions that move). The choice of representation uses it instead of
+    /// simplifying every run a second time; on a long raster that simplification is most of
+    /// the run time. Empty where not counted.
+    std::vector<std::uint32_t> polylineKeep;
+    std::vector<std::size_t> polylineStart;
 
     /// What a fit appended so far, to take a run's splines back (fitter.cpp: a run written as
     /// arcs instead).

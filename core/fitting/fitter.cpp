@@ -879,11 +879,17 @@ util::Expected<FittedPath> fitProgram(const gcode::Program& program, const FitOp
             }
         }
         ++path.stats.runs;
+        if (options.douglasPeuckerBaseline && path.polylineStart.empty())
+            path.polylineStart.push_back(0);
+        if (pts.size() >= 2 && options.douglasPeuckerBaseline) {
+            const std::vector<std::size_t> keep = geometry::douglasPeucker(pts, options.tolerance);
+            path.stats.douglasPeuckerSegments += keep.size() - 1;
+            path.polylineKeep.insert(path.polylineKeep.end(), keep.begin(), keep.end());
+        }
+        if (options.douglasPeuckerBaseline)
+            path.polylineStart.push_back(path.polylineKeep.size());
         if (pts.size() >= 2) {
             path.stats.points += pts.size();
-            if (options.douglasPeuckerBaseline)
-                path.stats.douglasPeuckerSegments +=
-                    geometry::douglasPeucker(pts, options.tolerance).size() - 1;
             std::vector<RunElement> elems;
             std::vector<std::optional<ChainArc>> arcOf;
             fitRun(pts, m.feed, options, path, &publish, elems, arcOf);

@@ -1,4 +1,5 @@
 #include "core/export/path_json.h"
+#include "core/fitting/fitter.h"
 #include "core/util/error.h"
 #include "core/gcode/reader.h"
 #include "core/pipeline/inspection.h"
@@ -131,4 +132,64 @@ TEST(Pipeline, DwellsCountInTheCycleTime)
     EXPECT_DOUBLE_EQ(report["plan"]["dwell_s"].get<double>(), 2.5);
     EXPECT_NEAR(report["plan"]["cycle_time_s"].get<double>(),
                 report["plan"]["motion_time_s"].get<double>() + 2.5, 1e-12);
+}
+
+TEST(Pipeline, TheChoiceOfRepresentationUsesTheFitsPolylineAndChoosesAsWithout)
+{
+    // Two runs: a 3D zig-zag of straight legs, each written as five collinear moves, turning
+    // 20° at every corner (its polyline, a segment per leg, is cheaper than legs and blends),
+    // and a smooth arc of G1 moves (its fit is cheaper), split by a rapid.
+    std::string text = "G21 G90 G17\nG0 X0 Y0 Z1\nG1 Z0 F600\n";
+    double x = 0.0, y = 0.0, z = 0.0;
+    for (int leg = 0; leg < 12; ++leg) {
+        const double th = (leg % 2 ? 10.0 : -10.0) * 3.14159265358979 / 180.0;
+        for (int k = 0; k < 5; ++k) {
+            x += std::cos(th);
+            y += std::sin(th);
+            z -= 0.05;
+            text += "G1 X" + std::to_string(x) + " Y" + std::to_string(y) + " Z" + std::to_string(z) + "\n";
+        }
+    }
+    text += "G0 Z1\nG0 X50 Y0\nG1 Z0\n";
+    for (int i = 1; i <= 90; ++i)
+        text += "G1 X" + std::to_string(50.0 + 20.0 * std::sin(i * 0.02)) + " Y" +
+                std::to_string(20.0 - 20.0 * std::cos(i * 0.02)) + "\n";
+    text += "M2\n";
+    auto program = sp::gcode::readProgram(text, {});
+    ASSERT_TRUE(program.ok());
+    PipelineOptions o;
+    auto fitted = sp::fitting::fitProgram(*program, o.fitOptions());
+    ASSERT_TRUE(fitted.ok());
+    const sp::fitting::FittedPath& path = *fitted;
+    ASSERT_EQ(path.polylineStart.size(), path.stats.runs + 1);
+    EXPECT_EQ(path.polylineKeep.size() - path.stats.runs, path.stats.douglasPeuckerSegments)
+        << "each run's polyline has one vertex more than segments";
+    RepresentationOptions ro;
+    ro.tolerance = o.fitOptions().tolerance;
+    sp::fitting::FittedPath withKept = path, without = path;
+    without.polylineKeep.clear();
+    without.polylineStart.clear();
+    const RepresentationStats a = chooseRepresentation(*program, withKept, ro);
+    const RepresentationStats b = chooseRepresentation(*program, without, ro);
+    EXPECT_EQ(a.runs, 2u);
+    EXPECT_EQ(a.runsAsPolyline, 1u) << "the jagged run as its polyline, the arc as fitted";
+    EXPECT_EQ(a.runsAsPolyline, b.runsAsPolyline);
+    EXPECT_EQ(a.polylineBlocks, b.polylineBlocks);
+    EXPECT_EQ(a.chosenBlocks, b.chosenBlocks);
+    ASSERT_EQ(withKept.segments.size(), without.segments.size());
+    for (std::size_t i = 0; i < withKept.segments.size(); ++i) {
+        EXPECT_EQ(withKept.segments[i].type, without.segments[i].type) << i;
+        EXPECT_EQ(withKept.segments[i].start, without.segments[i].start) << i;
+        EXPECT_EQ(withKept.segments[i].end, without.segments[i].end) << i;
+    }
+    // And it is the fit's polyline that is used: one kept for the zig-zag (its first run)
+    // with a vertex fewer is what is written.
+    sp::fitting::FittedPath altered = path;
+    const std::size_t n0 = altered.polylineStart[1] - altered.polylineStart[0];
+    ASSERT_GE(n0, 3u);
+    altered.polylineKeep.erase(altered.polylineKeep.begin() + 1);
+    for (std::size_t r = 1; r < altered.polylineStart.size(); ++r)
+        --altered.polylineStart[r];
+    const RepresentationStats c = chooseRepresentation(*program, altered, ro);
+    EXPECT_EQ(c.polylineBlocks + 1, a.polylineBlocks);
 }
