@@ -29,6 +29,10 @@ add_library(splinepost_core STATIC
   planning/integration_curve.cpp
   planning/path_piece.cpp
   planning/planner.cpp
+  planning/switching_points.cpp
+  planning/extremal_curves.cpp
+  planning/passes.cpp
+  planning/chain_lookahead.cpp
   interpolation/interpolator.cpp
   export/path_json.cpp
   export/setpoints_csv.cpp

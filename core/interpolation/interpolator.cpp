@@ -16,15 +16,6 @@ namespace {
 constexpr double kGaussX[3] = {-0.7745966692414834, 0.0, 0.7745966692414834};
 constexpr double kGaussW[3] = {0.5555555555555556, 0.8888888888888888, 0.5555555555555556};
 
-double sigmaAt(const PathPiece& p, double u)
-{
-    if (p.kind == PathPiece::Kind::Quadratic)
-        return p.bz.derivative(u).norm();
-    Vec3 d1, d2;
-    p.derivatives(u, d1, d2);
-    return d1.norm();
-}
-
 // Time from ua to ub on a stretch that follows the speed cap.
 double capTimeBetween(const Plan& plan, const ProfileArc& arc, double ua, double ub)
 {

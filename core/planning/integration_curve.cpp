@@ -1,26 +1,144 @@
 #include "core/planning/integration_curve.h"
 
+#include "core/geometry/polynomial.h"
+#include "core/planning/first_change.h"
+
+#include <array>
+
 namespace sp::planning {
 
-IntegrationCurve IntegrationCurve::through(const geometry::QuadraticBezier& path, int axis,
-                                           double sign, double accel, double u, double v)
+IntegrationCurve curveThrough(const PathPiece& p, int axis, double sign, double accel, double u, double x)
 {
+    Vec3 d1, d2;
+    p.derivatives(u, d1, d2);
     IntegrationCurve c;
     c.axis = axis;
     c.sign = sign;
     c.accel = accel;
-    const geometry::Vec3 d1 = path.derivative(u);
-    const double hdot = d1[axis] * v / d1.norm(); // axis speed
-    c.n = hdot * hdot - 2.0 * sign * accel * path.point(u)[axis];
+    c.uRef = u;
+    c.h2Ref = d1[axis] * d1[axis] * x;
+    c.u0 = c.u1 = u;
+    // On a quadratic the curve with x = sA/H'' is the singular one (ḣ = 0 where H' = 0), on
+    // which x is constant. A curve through a point that close to it is that curve: formed from
+    // n it would be the ratio of two vanishing numbers near the zero of H'.
+    if (p.kind == PathPiece::Kind::Quadratic && d2[axis] != 0.0) {
+        const double xs = sign * accel / d2[axis];
+        if (xs > 0.0 && std::abs(x - xs) <= kSnapSingular * xs)
+            c.singular = true;
+    }
     return c;
 }
 
-double IntegrationCurve::speedSquared(const geometry::QuadraticBezier& path, double u) const
+// ḣ = H'·√x at both ends.
+double curveTime(const PathPiece& p, const IntegrationCurve& c, double ua, double ub)
 {
-    const geometry::Vec3 d1 = path.derivative(u);
-    const double hp = d1[axis];
-    const double hdot2 = n + 2.0 * sign * accel * path.point(u)[axis];
-    return d1.squaredNorm() / (hp * hp) * hdot2;
+    Vec3 d1a, d2a, d1b, d2b;
+    p.derivatives(ua, d1a, d2a);
+    p.derivatives(ub, d1b, d2b);
+    const double ha = d1a[c.axis] * std::sqrt(curveX(p, c, ua));
+    const double hb = d1b[c.axis] * std::sqrt(curveX(p, c, ub));
+    const double dt = (hb - ha) / (c.sign * c.accel);
+    return std::max(0.0, dt);
+}
+
+/// The first parameter after u (in direction dir, up to uEnd) where the curve leaves its
+/// validity: another axis reaches its bound (an axis transition), the control axis stops
+/// (H' = 0) or the axis speed vanishes (ḣ² = 0). Returns uEnd when none.
+///
+/// On a quadratic piece the transition is a root of a cubic (§4.1): along the curve of axis H,
+/// a_K = s_K A_K multiplied by H'³ reads (n + 2sA_H H)(P_K''H' − P_K'H'') + sA_H P_K' H'² −
+/// s_K A_K H'³ = 0, where P_K''H' − P_K'H'' is constant. On an arc, the same conditions are
+/// located by sampling and bisection.
+double nextEvent(const PathPiece& p, const IntegrationCurve& c, double u, double dir, double uEnd,
+                 const Vec3& A)
+{
+    // On a quadratic, a singular curve has x constant and ü = 0 (see curveX): every axis
+    // acceleration P_K''x is constant along it, so nothing can happen before the step's end.
+    if (c.singular && p.kind == PathPiece::Kind::Quadratic)
+        return uEnd;
+    // A singular start is itself a (double) root of every condition: look past it.
+    const double skip = c.singular ? kSingularSkip : kParamEps;
+    auto ahead = [&](double r) {
+        return dir > 0 ? (r > u + skip && r < uEnd) : (r < u - skip && r > uEnd);
+    };
+    double best = uEnd;
+    auto consider = [&](double r) {
+        if (ahead(r) && (dir > 0 ? r < best : r > best))
+            best = r;
+    };
+    const int H = c.axis;
+    const double sA = c.sign * c.accel;
+    const double cn = c.h2Ref - 2.0 * sA * p.point(c.uRef)[H]; // n of eq. (6)
+    if (p.kind == PathPiece::Kind::Quadratic) {
+        const Vec3 qa = p.bz.p0 - 2.0 * p.bz.p1 + p.bz.p2; // P = qa u² + qb u + qc
+        const Vec3 qb = 2.0 * (p.bz.p1 - p.bz.p0);
+        const Vec3 qc = p.bz.p0;
+        const double L = 2.0 * qa[H], M = qb[H]; // H' = L u + M
+        std::array<double, 3> roots{};
+        if (L != 0.0)
+            consider(-M / L);
+        const int nq = geometry::solveQuadratic(sA * 2.0 * qa[H], sA * 2.0 * qb[H], cn + sA * 2.0 * qc[H], roots);
+        for (int i = 0; i < nq; ++i)
+            consider(roots[i]);
+        for (int K = 0; K < 3; ++K) {
+            if (K == H)
+                continue;
+            const double C = 2.0 * qa[K] * qb[H] - 2.0 * qa[H] * qb[K];
+            const double aK = qa[K], bK = qb[K];
+            for (double sK : {1.0, -1.0}) {
+                const double c3 = sA * 2.0 * aK * L * L - sK * A[K] * L * L * L;
+                const double c2 = C * sA * 2.0 * qa[H] + sA * (4.0 * aK * L * M + bK * L * L) -
+                                  3.0 * sK * A[K] * L * L * M;
+                const double c1 = C * sA * 2.0 * qb[H] + sA * (2.0 * aK * M * M + 2.0 * bK * L * M) -
+                                  3.0 * sK * A[K] * L * M * M;
+                const double c0 = C * (cn + sA * 2.0 * qc[H]) + sA * bK * M * M - sK * A[K] * M * M * M;
+                const int n = geometry::solveCubic(c3, c2, c1, c0, roots);
+                for (int i = 0; i < n; ++i)
+                    consider(roots[i]);
+            }
+        }
+        return best;
+    }
+    // Arc: sample, then bisect the first sign change of the violation measure.
+    auto violation = [&](double v) {
+        Vec3 d1, d2;
+        p.derivatives(v, d1, d2);
+        const double hp = d1[H];
+        const double h2 = hdot2(p, c, v);
+        if (hp == 0.0 || h2 <= 0.0)
+            return 1.0;
+        const double x = h2 / (hp * hp);
+        const double xp = curveSlopeAt(p, c, v, d1, d2);
+        double worst = -1.0;
+        for (int K = 0; K < 3; ++K) {
+            if (K == H)
+                continue;
+            const double aK = d2[K] * x + d1[K] * xp / 2.0;
+            worst = std::max(worst, std::abs(aK) / A[K] - 1.0);
+        }
+        return worst;
+    };
+    Vec3 d1s, d2s;
+    p.derivatives(u, d1s, d2s);
+    const double hpSign = d1s[H] > 0 ? 1.0 : -1.0;
+    constexpr int kSamples = 8;
+    double prev = u;
+    for (int k = 1; k <= kSamples; ++k) {
+        const double v = u + (uEnd - u) * k / kSamples;
+        Vec3 d1, d2;
+        p.derivatives(v, d1, d2);
+        const bool bad = violation(v) > 1e-12 || d1[H] * hpSign <= 0.0;
+        if (bad) {
+            auto isBad = [&](double w) {
+                Vec3 e1, e2;
+                p.derivatives(w, e1, e2);
+                return violation(w) > 1e-12 || e1[H] * hpSign <= 0.0;
+            };
+            return firstChange(isBad, prev, v, false).kept;
+        }
+        prev = v;
+    }
+    return uEnd;
 }
 
 } // namespace sp::planning

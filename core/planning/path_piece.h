@@ -61,6 +61,14 @@ private:
     double arcCoordinateDelta(int axis, double ua, double ub) const;
 };
 
+/// σ = |P'(u)|, the parametric speed of a piece at u [mm].
+inline double sigmaAt(const PathPiece& p, double u)
+{
+    Vec3 d1, d2;
+    p.derivatives(u, d1, d2);
+    return d1.norm();
+}
+
 /// Junctions whose tangent directions differ by more than this are corners: the speed must be
 /// zero there under finite acceleration [rad].
 inline constexpr double kCornerAngle = util::kCornerAngleRad;

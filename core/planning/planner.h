@@ -52,13 +52,8 @@ inline double arcEndTime(const Plan& plan, std::size_t i)
     return i + 1 < plan.arcs.size() ? plan.arcs[i + 1].t0 : plan.time;
 }
 
-/// x = u̇² of an arc at parameter u (on its piece).
+/// x = u̇² of an arc at parameter u (on its piece). The speed cap, capX(), is in vlc.h.
 double arcX(const Plan& plan, const ProfileArc& arc, double u);
-/// The speed cap of a piece as x = u̇² at u (the VLC of eqs. (7)–(8) together with the feed,
-/// axis-velocity and chord-error bounds).
-double capX(const PathPiece& piece, double u, const SpeedBounds& bounds);
-/// The same from the derivatives d1 = P'(u), d2 = P''(u) of the piece at u.
-double capXAt(const PathPiece& piece, const Vec3& d1, const Vec3& d2, const SpeedBounds& bounds);
 
 /// Time from arc.u0 to u along an arc [s] (closed form for integration curves).
 double arcTimeTo(const Plan& plan, const ProfileArc& arc, double u);

@@ -2,7 +2,11 @@
 /// @file The velocity limit curve (paper §4.1, eqs. (7)–(8)) and the other speed bounds.
 
 #include "core/geometry/vec3.h"
+#include "core/planning/path_piece.h"
 #include "core/util/defaults.h"
+
+#include <algorithm>
+#include <cmath>
 
 namespace sp::planning {
 
@@ -32,5 +36,64 @@ double accelerationLimitX(const Vec3& d1, const Vec3& d2, const Vec3& accelerati
 /// acceleration VLC, the feed, the axis velocity bounds (|P_i'| u̇ ≤ V_i) and the chord-error
 /// bound of the interpolator v ≤ (2/T)·sqrt(2ρδ − δ²), ρ the radius of curvature (§4.2).
 double speedLimit(const Vec3& d1, const Vec3& d2, const SpeedBounds& bounds);
+
+/// x = u̇² of the velocity caps only (feed, axis velocity, chord error), not the VLC, from the
+/// derivatives at u: capX() without the acceleration term. Defined once here; speedLimit() is
+/// its square root times σ with the VLC.
+inline double velocityCapX(const PathPiece& p, const Vec3& d1, const Vec3& d2, const SpeedBounds& bounds)
+{
+    const double s2 = d1.squaredNorm();
+    if (!(s2 > 0.0))
+        return 0.0;
+    // Evaluated at every sample of the envelope and of the node scan: each bound is divided out
+    // only where it is the lowest so far.
+    double x = p.feedCap * p.feedCap / s2;
+    for (int i = 0; i < 3; ++i) {
+        const double d = d1[i] * d1[i], v2 = bounds.velocity[i] * bounds.velocity[i];
+        if (d != 0.0 && v2 < x * d)
+            x = v2 / d;
+    }
+    if (bounds.chordError > 0.0) {
+        const double cross = d1.cross(d2).norm();
+        if (cross > 0.0) {
+            const double rho = s2 * std::sqrt(s2) / cross;
+            const double delta = std::min(bounds.chordError, rho);
+            const double c = 4.0 * (2.0 * rho * delta - delta * delta); // x·T²·s2 on the cap
+            const double t2s2 = bounds.period * bounds.period * s2;
+            if (c < x * t2s2)
+                x = c / t2s2;
+        }
+    }
+    return x;
+}
+
+/// The speed cap of a piece as x = u̇² at u: the VLC of eqs. (7)–(8) together with the feed,
+/// axis-velocity and chord-error bounds (speedLimit() squared over σ²), from the derivatives
+/// d1 = P'(u), d2 = P''(u) of the piece at u.
+inline double capXAt(const PathPiece& piece, const Vec3& d1, const Vec3& d2, const SpeedBounds& bounds)
+{
+    // Formed directly in x = u̇²: it is evaluated for every sample of the envelope and of the
+    // interpolator, so without square roots.
+    if (!(d1.squaredNorm() > 0.0))
+        return 0.0;
+    return std::min(velocityCapX(piece, d1, d2, bounds), accelerationLimitX(d1, d2, bounds.acceleration));
+}
+
+/// The same at parameter u of the piece.
+inline double capX(const PathPiece& piece, double u, const SpeedBounds& bounds)
+{
+    Vec3 d1, d2;
+    piece.derivatives(u, d1, d2);
+    return capXAt(piece, d1, d2, bounds);
+}
+
+/// Whether the planned speed may follow the cap at u (the ü it needs is admissible there).
+bool capFollowable(const PathPiece& p, double u, const SpeedBounds& bounds);
+
+/// Time along the cap from ua to ub: ∫ du/√x by 8-point Gauss–Legendre [s].
+double capTime(const PathPiece& p, const SpeedBounds& b, double ua, double ub);
+
+/// Time at the piece's feed from ua to ub: its arc length over the feed [s].
+double feedTime(const PathPiece& p, double ua, double ub);
 
 } // namespace sp::planning

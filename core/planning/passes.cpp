@@ -1,0 +1,368 @@
+#include "core/planning/passes.h"
+
+#include "core/planning/extremal_curves.h"
+#include "core/planning/first_change.h"
+#include "core/planning/switching_points.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sp::planning {
+
+IntegrationCurve curveOf(const SpeedBounds& bounds, const ProfileArc& arc)
+{
+    IntegrationCurve c;
+    c.axis = arc.axis;
+    c.sign = arc.sign;
+    c.accel = bounds.acceleration[arc.axis];
+    c.uRef = arc.uRef;
+    c.h2Ref = arc.h2Ref;
+    c.singular = arc.singular;
+    return c;
+}
+
+double arcXOn(const std::vector<PathPiece>& pieces, const SpeedBounds& bounds, const ProfileArc& arc, double u)
+{
+    const PathPiece& p = pieces[arc.piece];
+    return arc.axis < 0 ? capX(p, u, bounds) : curveX(p, curveOf(bounds, arc), u);
+}
+
+namespace {
+
+// One step between consecutive nodes of a chain. A chain can be a whole program (every
+// join blended), so a step holds no curves: the backward pass keeps the x it starts from at
+// the step's end (and its curves, up to a bound), the forward sweep integrates the forward
+// curves one step at a time.
+struct Step {
+    std::uint32_t piece;
+    double ua, ub;
+};
+
+// The steps of a chain, 12 bytes each: the piece and the end parameter (a step starts where
+// the one before it on the same piece ends, or at 0).
+class StepList {
+public:
+    void add(std::uint32_t piece, double ub)
+    {
+        m_piece.push_back(piece);
+        m_ub.push_back(ub);
+    }
+    std::size_t size() const { return m_ub.size(); }
+    Step operator[](std::size_t k) const
+    {
+        const double ua = k > 0 && m_piece[k - 1] == m_piece[k] ? m_ub[k - 1] : 0.0;
+        return {m_piece[k], ua, m_ub[k]};
+    }
+
+private:
+    std::vector<std::uint32_t> m_piece;
+    std::vector<double> m_ub;
+};
+
+// x of a list of curves at u (the curves cover [front.u0, back.u1] in order); inf outside.
+double curvesX(const PathPiece& p, const std::vector<IntegrationCurve>& cs, double u, double lo, double hi, const Vec3& d1,
+               const Vec3& d2)
+{
+    // Only where the curves are: the envelope must choose from what the plan can be made of.
+    if (cs.empty() || u < std::max(lo, cs.front().u0) - 1e-15 || u > std::min(hi, cs.back().u1) + 1e-15)
+        return kInf;
+    for (const IntegrationCurve& c : cs)
+        if (u <= c.u1 + 1e-15)
+            return curveXAt(p, c, u, d1, d2);
+    return curveXAt(p, cs.back(), u, d1, d2);
+}
+
+// The source of the planned profile at a place: the lowest of the three.
+enum class Lowest : std::uint8_t { Forward, Backward, Cap };
+
+// Plans pieces [first, last) that start and end at rest and join tangentially in between
+// (planChainOnce()).
+class ChainPlan {
+public:
+    ChainPlan(const std::vector<PathPiece>& pieces, std::size_t first, std::size_t last, const SpeedBounds& bounds,
+              std::deque<ProfileArc>& arcs, double& clock, ExtraNodes& extra, double v0sq, double vesq)
+        : m_pieces(pieces), m_first(first), m_last(last), m_bounds(bounds), m_arcs(arcs), m_clock(clock),
+          m_extra(extra), m_v0sq(v0sq), m_vesq(vesq)
+    {
+    }
+
+    bool run()
+    {
+        makeSteps();
+        backwardPass();
+        // Steps 3-5: the planned curve is the lower envelope of the forward curves, the
+        // backward curves and the cap. With a node at every switching point, the backward curve
+        // from a node on the VLC is what the repair of step 5 computes; the envelope is taken
+        // per step. Forward pass (step 2: maximum acceleration from v0 = 0, clipped at nodes)
+        // together with the envelope, step by step.
+        double v2 = kInf; // clipped to v0² at the first node
+        for (std::size_t k = 0; k < m_steps.size(); ++k)
+            v2 = forwardStep(k, std::min(v2, capV2(k)));
+        return m_followable;
+    }
+
+private:
+    // The steps: each piece's nodes (none inside where only the feed can bind), with the extra
+    // nodes of an earlier attempt.
+    void makeSteps()
+    {
+        std::sort(m_extra.begin(), m_extra.end());
+        std::size_t next = 0; // into extra
+        m_feedOnly.assign(m_last - m_first, 0);
+        for (std::size_t pi = m_first; pi < m_last; ++pi) {
+            const bool simple = feedOnly(m_pieces[pi], m_bounds);
+            m_feedOnly[pi - m_first] = simple;
+            std::vector<double> nodes = simple ? std::vector<double>{0.0, 1.0} : pieceNodes(m_pieces[pi], m_bounds);
+            if (next < m_extra.size() && m_extra[next].first == pi) {
+                for (; next < m_extra.size() && m_extra[next].first == pi; ++next)
+                    nodes.push_back(m_extra[next].second);
+                std::sort(nodes.begin(), nodes.end());
+                nodes.erase(std::unique(nodes.begin(), nodes.end(),
+                                        [](double a, double b) { return std::abs(a - b) < 1e-12; }),
+                            nodes.end());
+            }
+            for (std::size_t k = 0; k + 1 < nodes.size(); ++k)
+                m_steps.add(static_cast<std::uint32_t>(pi), nodes[k + 1]);
+        }
+    }
+
+    // v² caps at the step boundaries: both sides of a piece boundary (a knot) count; v0² at the
+    // start and ve² at the end (at rest for a whole chain).
+    double capV2(std::size_t k) const
+    {
+        if (k == 0)
+            return m_v0sq;
+        if (k == m_steps.size())
+            return m_vesq;
+        const Step a = m_steps[k - 1], b = m_steps[k];
+        const PathPiece& pa = m_pieces[a.piece];
+        const PathPiece& pb = m_pieces[b.piece];
+        return std::min(capX(pa, a.ub, m_bounds) * std::pow(sigmaAt(pa, a.ub), 2),
+                        capX(pb, b.ua, m_bounds) * std::pow(sigmaAt(pb, b.ua), 2));
+    }
+
+    // On a feed-only piece a state at the feed stays at or above it in both directions (the
+    // feed is followable there: the extremal curves cannot cross it from above): a step entered
+    // at the feed from both sides is travelled at the feed, and its passes need no integration.
+    static bool atFeed(const PathPiece& p, double v2sq) { return v2sq >= p.feedCap * p.feedCap * (1.0 - 1e-12); }
+    bool feedOnlyStep(const Step& s) const { return m_feedOnly[s.piece - m_first] != 0; }
+
+    // Backward pass (Algorithm 3): maximum deceleration from ve = 0, clipped at nodes; kept is
+    // where each step's backward curves start.
+    void backwardPass()
+    {
+        const std::size_t ns = m_steps.size();
+        m_bwdStart.assign(ns, 0.0);
+        double v2 = kInf; // clipped to ve² at the last node
+        for (std::size_t k = ns; k-- > 0;) {
+            const Step s = m_steps[k];
+            const PathPiece& p = m_pieces[s.piece];
+            v2 = std::min(v2, capV2(k + 1));
+            m_bwdStart[k] = v2;
+            if (feedOnlyStep(s) && atFeed(p, v2)) {
+                v2 = kInf; // at or above the feed at the step's start: clipped there to the cap
+                continue;
+            }
+            double xFar = 0.0;
+            m_bwd.clear();
+            const double reach =
+                integrateExtremal(p, s.ua, s.ub, v2 / std::pow(sigmaAt(p, s.ub), 2), -1.0, m_bounds.acceleration, m_bwd, xFar);
+            v2 = std::isfinite(xFar) ? xFar * std::pow(sigmaAt(p, s.ua), 2) : kInf;
+            if (m_cachedCurves.size() + m_bwd.size() <= kCachedCurves) {
+                m_cached.push_back({static_cast<std::uint32_t>(k), static_cast<std::uint32_t>(m_cachedCurves.size()),
+                                    static_cast<std::uint32_t>(m_bwd.size()), reach});
+                m_cachedCurves.insert(m_cachedCurves.end(), m_bwd.begin(), m_bwd.end());
+            }
+        }
+        m_cursor = m_cached.size();
+    }
+
+    // The backward curves of step k as the backward pass integrated them, into m_bwd and
+    // m_bwdReach; false where they were not kept. Asked for in increasing k.
+    bool cachedBackward(std::size_t k)
+    {
+        while (m_cursor > 0 && m_cached[m_cursor - 1].step < k)
+            --m_cursor;
+        if (m_cursor == 0 || m_cached[m_cursor - 1].step != k)
+            return false;
+        const CachedBackward& c = m_cached[m_cursor - 1];
+        m_bwd.assign(m_cachedCurves.begin() + c.offset, m_cachedCurves.begin() + c.offset + c.count);
+        m_bwdReach = c.reach;
+        return true;
+    }
+
+    // Step k from v² = v2 at its start: its forward and backward curves, their envelope with
+    // the cap as profile arcs. Returns v² at its end on the forward curve.
+    double forwardStep(std::size_t k, double v2)
+    {
+        const Step s = m_steps[k];
+        const PathPiece& p = m_pieces[s.piece];
+        if (feedOnlyStep(s) && atFeed(p, v2) && atFeed(p, m_bwdStart[k])) {
+            pushCapArc(s.piece, s.ua, s.ub, feedTime(p, s.ua, s.ub));
+            return kInf;
+        }
+        double xFar = 0.0;
+        m_fwd.clear();
+        const Vec3& A = m_bounds.acceleration;
+        m_fwdReach = integrateExtremal(p, s.ua, s.ub, v2 / std::pow(sigmaAt(p, s.ua), 2), 1.0, A, m_fwd, xFar);
+        const double next = std::isfinite(xFar) ? xFar * std::pow(sigmaAt(p, s.ub), 2) : kInf;
+        if (!cachedBackward(k)) {
+            m_bwd.clear();
+            m_bwdReach = integrateExtremal(p, s.ua, s.ub, m_bwdStart[k] / std::pow(sigmaAt(p, s.ub), 2), -1.0, A, m_bwd, xFar);
+        }
+        const std::vector<std::pair<double, Lowest>> runs = envelope(s);
+        for (std::size_t r = 0; r < runs.size(); ++r) {
+            const double ra = runs[r].first;
+            const double rb = r + 1 < runs.size() ? runs[r + 1].first : s.ub;
+            if (rb - ra <= kParamEps)
+                continue;
+            if (runs[r].second == Lowest::Cap)
+                followCap(s.piece, ra, rb);
+            else
+                pushCurveArcs(s.piece, runs[r].second == Lowest::Forward ? m_fwd : m_bwd, ra, rb);
+        }
+        return next;
+    }
+
+    // Which of the forward curves, the backward curves and the cap is lowest at u.
+    Lowest lowest(const PathPiece& p, const Step& s, double u) const
+    {
+        Vec3 d1, d2;
+        p.derivatives(u, d1, d2);
+        const double f = curvesX(p, m_fwd, u, s.ua, m_fwdReach, d1, d2);
+        const double b = curvesX(p, m_bwd, u, m_bwdReach, s.ub, d1, d2);
+        const double c = capXAt(p, d1, d2, m_bounds);
+        if (f <= b && f <= c)
+            return Lowest::Forward;
+        return b <= c ? Lowest::Backward : Lowest::Cap;
+    }
+
+    // The lower envelope on a step as runs (start u, source): sampled, then every change of
+    // the minimum bisected.
+    std::vector<std::pair<double, Lowest>> envelope(const Step& s) const
+    {
+        const PathPiece& p = m_pieces[s.piece];
+        constexpr int kSamples = 16;
+        std::vector<std::pair<double, Lowest>> runs;
+        Lowest prevSrc = lowest(p, s, s.ua);
+        runs.push_back({s.ua, prevSrc});
+        double prevU = s.ua;
+        for (int k = 1; k <= kSamples; ++k) {
+            const double u = s.ua + (s.ub - s.ua) * k / kSamples;
+            // Several changes may lie between two samples: find them one after the other, each
+            // new source read just past its boundary.
+            for (int guard = 0; guard < 8 && lowest(p, s, u) != prevSrc; ++guard) {
+                const Lowest from = prevSrc;
+                const double hi =
+                    firstChange([&](double w) { return lowest(p, s, w) == from; }, prevU, u, true).changed;
+                prevSrc = lowest(p, s, hi);
+                runs.push_back({hi, prevSrc});
+                prevU = hi;
+            }
+            prevU = u;
+        }
+        return runs;
+    }
+
+    // Follow the cap exactly on [ra, rb] (the paper's min(vsd, vlim) of §4.2); its time by
+    // quadrature, the cap being smooth and positive there. Where the cap varies on a finer scale
+    // than the node scan saw (near-cusp spans), a stretch may turn out not followable: then its
+    // boundaries become nodes and the chain is planned again.
+    void followCap(std::uint32_t piece, double ra, double rb)
+    {
+        const PathPiece& p = m_pieces[piece];
+        constexpr int kFollowChecks = 16;
+        // A stretch traversed in less than this is left as it is: whatever it exceeds lasts too
+        // short to show in any setpoint (and replanning a chain that may be the whole program
+        // for it would double the planning time).
+        constexpr double kNegligibleSeconds = 1e-7;
+        const double stretchTime = capTime(p, m_bounds, ra, rb);
+        bool prevOk = stretchTime < kNegligibleSeconds || capFollowable(p, ra, m_bounds);
+        double prevU = ra;
+        for (int q = 1; q <= kFollowChecks && stretchTime >= kNegligibleSeconds; ++q) {
+            const double uq = ra + (rb - ra) * q / kFollowChecks;
+            const bool ok = capFollowable(p, uq, m_bounds);
+            if (ok != prevOk || !ok) {
+                m_followable = false;
+                Change c{prevU, uq};
+                if (ok != prevOk)
+                    c = firstChange([&](double w) { return capFollowable(p, w, m_bounds); }, prevU, uq, prevOk);
+                m_extra.push_back({piece, c.kept});
+                m_extra.push_back({piece, c.changed});
+            }
+            prevOk = ok;
+            prevU = uq;
+        }
+        pushCapArc(piece, ra, rb, stretchTime);
+    }
+
+    void pushCapArc(std::uint32_t piece, double u0, double u1, double seconds)
+    {
+        ProfileArc arc;
+        arc.piece = piece;
+        arc.u0 = u0;
+        arc.u1 = u1;
+        arc.axis = -1;
+        arc.t0 = m_clock;
+        m_clock += seconds;
+        m_arcs.push_back(arc);
+    }
+
+    void pushCurveArcs(std::uint32_t piece, const std::vector<IntegrationCurve>& curves, double ra, double rb)
+    {
+        const PathPiece& p = m_pieces[piece];
+        for (const IntegrationCurve& c : curves) {
+            const double a = std::max(ra, c.u0), b = std::min(rb, c.u1);
+            if (b - a <= kParamEps)
+                continue;
+            ProfileArc arc;
+            arc.piece = piece;
+            arc.u0 = a;
+            arc.u1 = b;
+            arc.axis = static_cast<std::int8_t>(c.axis);
+            arc.sign = static_cast<std::int8_t>(c.sign > 0.0 ? 1 : -1);
+            arc.uRef = c.uRef;
+            arc.h2Ref = c.h2Ref;
+            arc.singular = c.singular;
+            arc.t0 = m_clock;
+            m_clock += curveTime(p, c, a, b);
+            m_arcs.push_back(arc);
+        }
+    }
+
+    const std::vector<PathPiece>& m_pieces;
+    const std::size_t m_first, m_last;
+    const SpeedBounds& m_bounds;
+    std::deque<ProfileArc>& m_arcs;
+    double& m_clock;
+    ExtraNodes& m_extra;
+    const double m_v0sq, m_vesq;
+    bool m_followable = true;
+    StepList m_steps;
+    std::vector<char> m_feedOnly;  // per piece of the chain: only the feed can bind (feedOnly())
+    std::vector<double> m_bwdStart; // per step: v² where its backward curves start
+    std::vector<IntegrationCurve> m_fwd, m_bwd; // the current step's curves
+    double m_fwdReach = 0.0, m_bwdReach = 0.0;
+    // The backward pass's curves, kept for the forward sweep, which needs the same curves again
+    // (the same integration from the same start). Kept up to a bound (16 MB), beyond which they
+    // are integrated again: a chain can be a whole program.
+    struct CachedBackward {
+        std::uint32_t step, offset, count;
+        double reach;
+    };
+    static constexpr std::size_t kCachedCurves = std::size_t{1} << 18;
+    std::vector<CachedBackward> m_cached; // in decreasing step order, as the backward pass runs
+    std::vector<IntegrationCurve> m_cachedCurves;
+    std::size_t m_cursor = 0;             // into m_cached, for the forward sweep
+};
+
+} // namespace
+
+bool planChainOnce(const std::vector<PathPiece>& pieces, std::size_t first, std::size_t last,
+                   const SpeedBounds& bounds, std::deque<ProfileArc>& arcs, double& clock,
+                   ExtraNodes& extra, double v0sq, double vesq)
+{
+    return ChainPlan(pieces, first, last, bounds, arcs, clock, extra, v0sq, vesq).run();
+}
+
+} // namespace sp::planning

@@ -1,0 +1,162 @@
+#include "core/planning/switching_points.h"
+
+#include "core/planning/first_change.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sp::planning {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+} // namespace
+
+// On a quadratic span P' is linear and P'' constant, so each pair bound of eq. (7) in
+// x = u̇², (A_i|P_j'| + A_j|P_i'|)/|P_i''P_j' − P_j''P_i'|, is piecewise linear in u: its kinks
+// are the zeros of the P_i', and the VLC's slope discontinuities are those kinks and the
+// intersections of two pair bounds (eq. (9)). There are no tangency switching points: on a
+// linear piece of the VLC with constraints i, j active, the only admissible ü is the constant
+// w = (s_iA_iP_j'' − s_jA_jP_i'')/D, so an extremal trajectory on the VLC has slope x' = 2w
+// while the VLC has slope −w; they never touch tangentially unless w = 0, where the VLC is
+// flat and admissible to follow. The interior knots of a spline are piece ends.
+std::vector<double> pieceNodes(const PathPiece& p, const SpeedBounds& bounds)
+{
+    const Vec3& A = bounds.acceleration;
+    std::vector<double> nodes{0.0, 1.0};
+    auto add = [&](double u) {
+        if (u > 1e-9 && u < 1.0 - 1e-9 && std::isfinite(u))
+            nodes.push_back(u);
+    };
+    if (p.kind == PathPiece::Kind::Quadratic) {
+        const Vec3 qa = p.bz.p0 - 2.0 * p.bz.p1 + p.bz.p2;
+        const Vec3 qb = 2.0 * (p.bz.p1 - p.bz.p0);
+        std::vector<double> kinks{0.0, 1.0};
+        for (int i = 0; i < 3; ++i)
+            if (qa[i] != 0.0) {
+                const double r = -qb[i] / (2.0 * qa[i]);
+                add(r);
+                if (r > 0.0 && r < 1.0)
+                    kinks.push_back(r);
+            }
+        std::sort(kinks.begin(), kinks.end());
+        // Pair bounds as linear functions α + βu on each sub-interval between kinks.
+        for (std::size_t k = 0; k + 1 < kinks.size(); ++k) {
+            const double mid = 0.5 * (kinks[k] + kinks[k + 1]);
+            double alpha[3], beta[3];
+            bool ok[3];
+            int idx = 0;
+            for (int i = 0; i < 3; ++i)
+                for (int j = i + 1; j < 3; ++j, ++idx) {
+                    const double D = std::abs(2.0 * qa[i] * (2.0 * qa[j] * mid + qb[j]) -
+                                              2.0 * qa[j] * (2.0 * qa[i] * mid + qb[i]));
+                    ok[idx] = D > 0.0;
+                    if (!ok[idx])
+                        continue;
+                    const double si = (2.0 * qa[i] * mid + qb[i]) >= 0 ? 1.0 : -1.0;
+                    const double sj = (2.0 * qa[j] * mid + qb[j]) >= 0 ? 1.0 : -1.0;
+                    // A_i |P_j'| + A_j |P_i'| = A_i s_j (2a_j u + b_j) + A_j s_i (2a_i u + b_i)
+                    alpha[idx] = (A[i] * sj * qb[j] + A[j] * si * qb[i]) / D;
+                    beta[idx] = (A[i] * sj * 2.0 * qa[j] + A[j] * si * 2.0 * qa[i]) / D;
+                }
+            for (int m = 0; m < 3; ++m)
+                for (int q = m + 1; q < 3; ++q)
+                    if (ok[m] && ok[q] && beta[m] != beta[q]) {
+                        const double r = (alpha[q] - alpha[m]) / (beta[m] - beta[q]);
+                        if (r > kinks[k] && r < kinks[k + 1])
+                            add(r);
+                    }
+        }
+        // Curvature maximum (vertex of the parabola), where a chord-error cap is lowest.
+        const double aa = qa.squaredNorm();
+        if (aa > 0.0)
+            add(-qb.dot(qa) / (2.0 * aa));
+        add(1.0 / 3.0);
+        add(2.0 / 3.0);
+    } else {
+        // Arcs: the zeros of each axis velocity component (θ at multiples of π/2 in the plane)
+        // and a node at least every π/8, where the VLC is evaluated exactly.
+        const double sweep = std::abs(p.sweep);
+        const int parts = std::max(2, static_cast<int>(std::ceil(sweep / (kPi / 8.0))));
+        for (int k = 1; k < parts; ++k)
+            add(static_cast<double>(k) / parts);
+        const double lo = std::min(p.theta0, p.theta0 + p.sweep), hi = std::max(p.theta0, p.theta0 + p.sweep);
+        for (double th = std::ceil(lo / (kPi / 2.0)) * (kPi / 2.0); th < hi; th += kPi / 2.0)
+            add((th - p.theta0) / p.sweep);
+    }
+    // The velocity caps (feed, axis velocity, chord error) can be followed only where the ü
+    // they need is admissible; where that changes, the profile must leave or join them, and
+    // the passes need a node there (the velocity-limit analogue of the tangency points).
+    {
+        constexpr int kScan = 32;
+        bool prevOk = true;
+        double prevU = 0.0;
+        for (int k = 0; k <= kScan; ++k) {
+            const double u = static_cast<double>(k) / kScan;
+            const bool ok = capFollowable(p, u, bounds);
+            if (k > 0 && ok != prevOk) {
+                const Change c = firstChange([&](double w) { return capFollowable(p, w, bounds); }, prevU, u, prevOk);
+                add(c.kept);
+                add(c.changed);
+            }
+            prevOk = ok;
+            prevU = u;
+        }
+    }
+    std::sort(nodes.begin(), nodes.end());
+    nodes.erase(std::unique(nodes.begin(), nodes.end(),
+                            [](double a, double b) { return std::abs(a - b) < 1e-12; }),
+                nodes.end());
+    return nodes;
+}
+
+// Whether only the feed can cap the speed on a spline span, and constant speed at the feed keeps
+// every axis within its bound (closed form, sufficient): the feed's x = F²/σ² is largest where σ
+// is least; the acceleration VLC is piecewise linear in x between the zeros of the P_i' (eq. (7):
+// the pair bounds are linear on a span), so its least value is at an end or at such a zero, and
+// it must stay above the feed there; the chord-error cap is least where the curvature is
+// largest, which on a span is where σ is least (|P' × P''| is constant); axis velocity bounds at
+// or above the feed never bind; and at constant speed F each axis's acceleration is at most
+// F²κ_max.
+bool feedOnly(const PathPiece& p, const SpeedBounds& b)
+{
+    if (p.kind != PathPiece::Kind::Quadratic)
+        return false;
+    const double F = p.feedCap;
+    for (int i = 0; i < 3; ++i)
+        if (b.velocity[i] < F)
+            return false;
+    const Vec3 a = p.bz.p0 - 2.0 * p.bz.p1 + p.bz.p2; // P' = bv + 2a·u, P'' = 2a
+    const Vec3 bv = 2.0 * (p.bz.p1 - p.bz.p0);
+    const double aa = a.squaredNorm();
+    const double um = aa > 0.0 ? std::clamp(-a.dot(bv) / (2.0 * aa), 0.0, 1.0) : 0.0;
+    const Vec3 dm = bv + 2.0 * um * a;
+    const double s2min = dm.squaredNorm();
+    if (!(s2min > 0.0))
+        return false;
+    const double xfMax = F * F / s2min * (1.0 + 1e-9);
+    auto vlcAbove = [&](double u) {
+        return accelerationLimitX(bv + 2.0 * u * a, 2.0 * a, b.acceleration) > xfMax;
+    };
+    if (!vlcAbove(0.0) || !vlcAbove(1.0))
+        return false;
+    for (int i = 0; i < 3; ++i)
+        if (a[i] != 0.0) {
+            const double r = -bv[i] / (2.0 * a[i]);
+            if (r > 0.0 && r < 1.0 && !vlcAbove(r))
+                return false;
+        }
+    const double cross = dm.cross(2.0 * a).norm();
+    if (cross > 0.0) {
+        const double rho = s2min * std::sqrt(s2min) / cross;
+        if (b.chordError > 0.0) {
+            const double delta = std::min(b.chordError, rho);
+            if (!(4.0 / (b.period * b.period) * (2.0 * rho * delta - delta * delta) > F * F * (1.0 + 1e-9)))
+                return false;
+        }
+        if (F * F / rho > b.acceleration.minCoeff())
+            return false;
+    }
+    return true;
+}
+
+} // namespace sp::planning

@@ -1,0 +1,22 @@
+#pragma once
+/// @file Where a piece's plan must have a node (paper §4.1): its switching points, the VLC's
+/// discrete points and slope discontinuities (eq. (9)), and where following a speed cap stops
+/// or starts being admissible.
+
+#include "core/planning/path_piece.h"
+#include "core/planning/vlc.h"
+
+#include <vector>
+
+namespace sp::planning {
+
+/// The parameters of the nodes of a piece, sorted: its ends, its switching points, and the
+/// places where the velocity caps may have their minima or stop being followable.
+std::vector<double> pieceNodes(const PathPiece& p, const SpeedBounds& bounds);
+
+/// Whether only the feed can cap the speed on the piece, constant speed at the feed keeping
+/// every axis within its bound (a sufficient test, in closed form): such a piece needs no node
+/// inside.
+bool feedOnly(const PathPiece& p, const SpeedBounds& b);
+
+} // namespace sp::planning
