@@ -52,4 +52,7 @@ target_link_libraries(splinepost_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE assimp::assimp Threads::Threads
   PRIVATE splinepost_warnings)
+# The engine's own sources also keep clear of shadowed names (its headers are used by the GUI,
+# which is built without it: Qt's own headers are not clean).
+target_compile_options(splinepost_core PRIVATE -Wshadow)
 target_compile_definitions(splinepost_core PUBLIC SPLINEPOST_VERSION="${PROJECT_VERSION}")

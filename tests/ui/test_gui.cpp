@@ -34,6 +34,8 @@
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTemporaryDir>
+#include <QTimer>
+#include <QElapsedTimer>
 #include <QTranslator>
 #include <QWheelEvent>
 #include <QtTest>
@@ -128,6 +130,51 @@ private slots:
         QVERIFY2(piecesAfter < piecesBefore, qPrintable(QStringLiteral("%1 -> %2").arg(piecesBefore).arg(piecesAfter)));
         QVERIFY(number(w.fittingPanel()->statText(QStringLiteral("maxDeviation"))) <= 0.05);
         QCOMPARE(w.outcome()->options.tolerance, 0.05);
+    }
+
+    void aToleranceChangeOnA100kProgramKeepsTheWindowResponsive()
+    {
+        // The re-fit and re-plan of a 100,000-line raster run beside the event loop: a timer
+        // keeps ticking while they do (the longest gap between ticks is the longest freeze; the
+        // bound is generous, for a loaded or sanitised build), and then the statistics and the
+        // 3D view show the new fit. The time it takes is a figure of splinepost_bench_window.
+        QTemporaryDir dir;
+        MainWindow w;
+        QVERIFY(openAndWait(w, writeFile(dir, QStringLiteral("raster.ngc"),
+                                         QByteArray::fromStdString(sp::testgen::makeRasterProgram(100000)))));
+        const double piecesBefore = number(w.fittingPanel()->statText(QStringLiteral("pieces")));
+        using Layer = ToolpathView::Layer;
+        w.toolpathView()->grabFramebuffer(); // uploads the buffers
+        const int sampledBefore = w.toolpathView()->sampledVertices(Layer::Fitted);
+        QVERIFY(piecesBefore > 1000);
+        QSignalSpy done(&w, &MainWindow::runFinished);
+        QElapsedTimer clock;
+        qint64 last = 0, longestGap = 0;
+        int ticks = 0;
+        QTimer tick;
+        tick.setInterval(20);
+        connect(&tick, &QTimer::timeout, [&] {
+            const qint64 now = clock.elapsed();
+            longestGap = std::max(longestGap, now - last);
+            last = now;
+            ++ticks;
+        });
+        clock.start();
+        tick.start();
+        w.findChild<QDoubleSpinBox*>(QStringLiteral("toleranceSpin"))->setValue(0.05);
+        QVERIFY(waitFor(done, 120000));
+        tick.stop();
+        QVERIFY(ticks > 10);
+        QVERIFY2(longestGap < 5000, qPrintable(QStringLiteral("the event loop stopped for %1 ms").arg(longestGap)));
+        const double piecesAfter = number(w.fittingPanel()->statText(QStringLiteral("pieces")));
+        QVERIFY2(piecesAfter < piecesBefore, qPrintable(QStringLiteral("%1 -> %2").arg(piecesBefore).arg(piecesAfter)));
+        QCOMPARE(w.outcome()->options.tolerance, 0.05);
+        // The 3D view samples the new fit: fewer pieces, fewer vertices along them.
+        w.toolpathView()->grabFramebuffer();
+        const int sampledAfter = w.toolpathView()->sampledVertices(Layer::Fitted);
+        QVERIFY2(sampledAfter > 0 && sampledAfter < sampledBefore,
+                 qPrintable(QStringLiteral("%1 -> %2").arg(sampledBefore).arg(sampledAfter)));
+        qInfo("tolerance change on 100,000 lines: finished after %lld ms, longest gap %lld ms", clock.elapsed(), longestGap);
     }
 
     void switchingCornerBlendsOffStopsAtTheCorners()
