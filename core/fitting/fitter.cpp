@@ -845,6 +845,8 @@ util::Expected<FittedPath> fitProgram(const gcode::Program& program, const FitOp
 
     std::vector<Vec3> pts;
     std::vector<std::uint32_t> ptMotion; // motion whose end is the point
+    if (options.douglasPeuckerBaseline)
+        path.polylineStart.push_back(0); // run r's polyline ends where run r + 1's begins
     std::size_t i = 0;
     std::size_t nextLive = 0;
     while (i < nm) {
@@ -879,15 +881,14 @@ util::Expected<FittedPath> fitProgram(const gcode::Program& program, const FitOp
             }
         }
         ++path.stats.runs;
-        if (options.douglasPeuckerBaseline && path.polylineStart.empty())
-            path.polylineStart.push_back(0);
-        if (pts.size() >= 2 && options.douglasPeuckerBaseline) {
-            const std::vector<std::size_t> keep = geometry::douglasPeucker(pts, options.tolerance);
-            path.stats.douglasPeuckerSegments += keep.size() - 1;
-            path.polylineKeep.insert(path.polylineKeep.end(), keep.begin(), keep.end());
-        }
-        if (options.douglasPeuckerBaseline)
+        if (options.douglasPeuckerBaseline) {
+            if (pts.size() >= 2) {
+                const std::vector<std::size_t> keep = geometry::douglasPeucker(pts, options.tolerance);
+                path.stats.douglasPeuckerSegments += keep.size() - 1;
+                path.polylineKeep.insert(path.polylineKeep.end(), keep.begin(), keep.end());
+            }
             path.polylineStart.push_back(path.polylineKeep.size());
+        }
         if (pts.size() >= 2) {
             path.stats.points += pts.size();
             std::vector<RunElement> elems;

@@ -62,18 +62,19 @@ void runPoints(const gcode::Program& program, std::uint32_t m0, std::uint32_t m1
         }
 }
 
-/// The polyline the fit kept for run `run` (FittedPath::polylineKeep) when it has one for a run
-/// of `points` points, else nothing.
-std::vector<std::size_t> knownPolyline(const fitting::FittedPath& path, std::int32_t run, std::size_t points)
+/// The polyline of run `run` of points `pts`: the one the fit kept (FittedPath::polylineKeep)
+/// where it has one for that many points, else runPolyline().
+std::vector<std::size_t> polylineOf(const fitting::FittedPath& path, std::int32_t run, const std::vector<Vec3>& pts,
+                                    double tolerance)
 {
     const std::size_t r = static_cast<std::size_t>(run);
-    if (run < 0 || r + 1 >= path.polylineStart.size())
-        return {};
-    const auto first = path.polylineKeep.begin() + static_cast<std::ptrdiff_t>(path.polylineStart[r]);
-    const auto last = path.polylineKeep.begin() + static_cast<std::ptrdiff_t>(path.polylineStart[r + 1]);
-    if (last - first < 2 || *first != 0 || *(last - 1) + 1 != points)
-        return {};
-    return std::vector<std::size_t>(first, last);
+    if (run >= 0 && r + 1 < path.polylineStart.size()) {
+        const auto first = path.polylineKeep.begin() + static_cast<std::ptrdiff_t>(path.polylineStart[r]);
+        const auto last = path.polylineKeep.begin() + static_cast<std::ptrdiff_t>(path.polylineStart[r + 1]);
+        if (last - first >= 2 && *first == 0 && *(last - 1) + 1 == pts.size())
+            return std::vector<std::size_t>(first, last);
+    }
+    return runPolyline(pts, tolerance);
 }
 
 /// Replaces, run by run, the fitted segments of `path` by lines through the run's points that
@@ -136,9 +137,8 @@ RepresentationStats chooseRepresentation(const gcode::Program& program, fitting:
     stats.runsAsPolyline = replaceRunsByLines(program, path, true, [&](std::int32_t run, const std::vector<Vec3>& pts) {
         ++stats.runs;
         const std::size_t fit = static_cast<std::size_t>(run) < fitCost.size() ? fitCost[static_cast<std::size_t>(run)] : 0;
-        std::vector<std::size_t> keep = pts.size() >= 2 ? knownPolyline(path, run, pts.size()) : std::vector<std::size_t>{};
-        if (keep.empty() && pts.size() >= 2)
-            keep = runPolyline(pts, options.tolerance);
+        std::vector<std::size_t> keep =
+            pts.size() >= 2 ? polylineOf(path, run, pts, options.tolerance) : std::vector<std::size_t>{};
         const std::size_t poly = keep.empty() ? fit : keep.size() - 1;
         stats.fitBlocks += fit;
         stats.polylineBlocks += poly;

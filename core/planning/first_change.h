@@ -5,15 +5,18 @@
 /// axis bounds, where the lowest of the envelope's curves changes, where a speed cap stops being
 /// followable, the events of an arc. Every such search ends at the same resolution in u.
 
+#include "core/planning/planner_tolerances.h"
+
 #include <cmath>
 #include <utility>
 
 namespace sp::planning {
 
-/// The resolution of every searched event [parameter]. u runs over [0, 1] on a piece of at
-/// most a few hundred millimetres, so this is below 1e-10 mm along the path: no setpoint at
-/// any sampling period can tell two such places apart.
-inline constexpr double kSearchResolution = 1e-13;
+/// The resolution of every searched event [parameter]: the planner's resolution of events,
+/// kParamEps. u runs over [0, 1] on a piece of at most a few hundred millimetres, so this is
+/// below 1e-10 mm along the path: no setpoint at any sampling period can tell two such places
+/// apart.
+inline constexpr double kSearchResolution = kParamEps;
 
 /// A bracket of the change: `kept` is the last parameter found on the side where the search
 /// began, `changed` the first found past the change; |changed − kept| ≤ kSearchResolution.

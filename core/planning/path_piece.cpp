@@ -1,6 +1,7 @@
 #include "core/planning/path_piece.h"
 
 #include "core/fitting/corner_blend.h"
+#include "core/geometry/quadrature.h"
 #include "core/util/tolerances.h"
 
 #include <algorithm>
@@ -54,19 +55,8 @@ double PathPiece::length() const
 {
     if (kind == Kind::Arc && radiusChange == 0.0)
         return std::hypot(sweep * radius, rise);
-    // 8-point Gauss–Legendre on |P'(u)| (smooth on a quadratic span and on an arc).
-    static const double x[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267,
-                                0.9602898564975363};
-    static const double w[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745,
-                                0.1012285362903763};
-    double sum = 0.0;
-    for (int i = 0; i < 4; ++i) {
-        Vec3 d1a, d2a, d1b, d2b;
-        derivatives(0.5 + 0.5 * x[i], d1a, d2a);
-        derivatives(0.5 - 0.5 * x[i], d1b, d2b);
-        sum += w[i] * (d1a.norm() + d1b.norm());
-    }
-    return 0.5 * sum;
+    // |P'(u)| is smooth on a quadratic span and on an arc.
+    return geometry::gaussLegendre8([this](double u) { return sigmaAt(*this, u); }, 0.0, 1.0);
 }
 
 namespace {

@@ -1,7 +1,7 @@
 #pragma once
 /// @file The planner's numeric tolerances, in one place: what counts as zero, as on a curve and
-/// as an event to the passes of paper §4 (the resolution of searched events is in
-/// first_change.h).
+/// as an event to the passes of paper §4 (kParamEps is also the resolution to which
+/// first_change.h searches).
 
 #include <limits>
 

@@ -1,5 +1,6 @@
 #include "core/planning/vlc.h"
 
+#include "core/geometry/quadrature.h"
 #include "core/planning/planner_tolerances.h"
 
 #include <algorithm>
@@ -29,20 +30,18 @@ double speedLimit(const Vec3& d1, const Vec3& d2, const SpeedBounds& b)
     const double s2 = d1.squaredNorm();
     if (!(s2 > 0.0))
         return 0.0;
-    PathPiece feed; // the caps of a piece whose feed is b.feed
-    feed.feedCap = b.feed;
-    return std::sqrt(s2 * capXAt(feed, d1, d2, b));
+    return std::sqrt(s2 * std::min(velocityCapX(b.feed, d1, d2, b), accelerationLimitX(d1, d2, b.acceleration)));
 }
 
-// The ü the profile needs to follow the cap at u (half the cap's slope in
-// x) lies within the admissible interval at x = cap. Where a velocity cap binds (feed, axis
-// velocity, chord error) the interval is open; on the VLC itself it closes to a point, so
-// the VLC is followable only where its slope is that point (within kVlcFollowSlack).
+// The cap is followable at u where the ü it needs (half its slope in x) lies within the
+// admissible interval at x = cap. Where a velocity cap binds (feed, axis velocity, chord error)
+// the interval is open; on the VLC itself it closes to a point, so the VLC is followable only
+// where its slope is that point (within kVlcFollowSlack).
 bool capFollowable(const PathPiece& p, double u, const SpeedBounds& bounds)
 {
     Vec3 d1, d2;
     p.derivatives(u, d1, d2);
-    const double xv = velocityCapX(p, d1, d2, bounds);
+    const double xv = velocityCapX(p.feedCap, d1, d2, bounds);
     const double xa = accelerationLimitX(d1, d2, bounds.acceleration);
     const bool velocityBinds = xv < xa;
     const double h = 1e-6;
@@ -55,7 +54,8 @@ bool capFollowable(const PathPiece& p, double u, const SpeedBounds& bounds)
         } else {
             p.derivatives(v, e1, e2);
         }
-        return velocityBinds ? velocityCapX(p, e1, e2, bounds) : accelerationLimitX(e1, e2, bounds.acceleration);
+        return velocityBinds ? velocityCapX(p.feedCap, e1, e2, bounds)
+                             : accelerationLimitX(e1, e2, bounds.acceleration);
     };
     // Followable where every axis acceleration P_i''x + P_i'ü with ü = w (half the cap's slope
     // in x) stays within its bound. On the VLC the admissible interval of ü closes to a point:
@@ -66,45 +66,27 @@ bool capFollowable(const PathPiece& p, double u, const SpeedBounds& bounds)
     // is from one side.
     const double x = velocityBinds ? xv : xa;
     const double slack = velocityBinds ? 1e-9 : kVlcFollowSlack;
-    const double c = x; // capAt(u): the same derivatives, the same cap
     auto admissible = [&](double w) {
         for (int i = 0; i < 3; ++i)
             if (std::abs(d2[i] * x + d1[i] * w) > bounds.acceleration[i] * (1.0 + slack))
                 return false;
         return true;
     };
-    return (ub > u && admissible(0.5 * (capAt(ub) - c) / (ub - u))) ||
-           (ua < u && admissible(0.5 * (c - capAt(ua)) / (u - ua)));
+    return (ub > u && admissible(0.5 * (capAt(ub) - x) / (ub - u))) ||
+           (ua < u && admissible(0.5 * (x - capAt(ua)) / (u - ua)));
 }
-
-namespace {
-// ∫ f over [ua, ub] by 8-point Gauss–Legendre.
-template <typename F>
-double gaussLegendre8(F f, double ua, double ub)
-{
-    static const double xg[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267,
-                                 0.9602898564975363};
-    static const double wg[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745,
-                                 0.1012285362903763};
-    const double m = 0.5 * (ua + ub), h = 0.5 * (ub - ua);
-    double sum = 0.0;
-    for (int i = 0; i < 4; ++i)
-        sum += wg[i] * (f(m + h * xg[i]) + f(m - h * xg[i]));
-    return h * sum;
-}
-} // namespace
 
 // Time along the cap: ∫ du/√x (the cap is smooth and positive).
 double capTime(const PathPiece& p, const SpeedBounds& b, double ua, double ub)
 {
-    return gaussLegendre8([&](double u) { return 1.0 / std::sqrt(capX(p, u, b)); }, ua, ub);
+    return geometry::gaussLegendre8([&](double u) { return 1.0 / std::sqrt(capX(p, u, b)); }, ua, ub);
 }
 
 // Time at the feed from ua to ub: the arc length over F, by the same quadrature of |P'| as
 // capTime() makes of 1/√x there.
 double feedTime(const PathPiece& p, double ua, double ub)
 {
-    return gaussLegendre8([&](double u) { return sigmaAt(p, u); }, ua, ub) / p.feedCap;
+    return geometry::gaussLegendre8([&](double u) { return sigmaAt(p, u); }, ua, ub) / p.feedCap;
 }
 
 } // namespace sp::planning

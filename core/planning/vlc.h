@@ -37,17 +37,17 @@ double accelerationLimitX(const Vec3& d1, const Vec3& d2, const Vec3& accelerati
 /// bound of the interpolator v ≤ (2/T)·sqrt(2ρδ − δ²), ρ the radius of curvature (§4.2).
 double speedLimit(const Vec3& d1, const Vec3& d2, const SpeedBounds& bounds);
 
-/// x = u̇² of the velocity caps only (feed, axis velocity, chord error), not the VLC, from the
-/// derivatives at u: capX() without the acceleration term. Defined once here; speedLimit() is
-/// its square root times σ with the VLC.
-inline double velocityCapX(const PathPiece& p, const Vec3& d1, const Vec3& d2, const SpeedBounds& bounds)
+/// x = u̇² of the velocity caps only (the feed `feed` [mm/s], axis velocity, chord error), not the
+/// VLC, from the derivatives at u: capX() without the acceleration term. Defined once here;
+/// speedLimit() is its square root times σ with the VLC.
+inline double velocityCapX(double feed, const Vec3& d1, const Vec3& d2, const SpeedBounds& bounds)
 {
     const double s2 = d1.squaredNorm();
     if (!(s2 > 0.0))
         return 0.0;
     // Evaluated at every sample of the envelope and of the node scan: each bound is divided out
     // only where it is the lowest so far.
-    double x = p.feedCap * p.feedCap / s2;
+    double x = feed * feed / s2;
     for (int i = 0; i < 3; ++i) {
         const double d = d1[i] * d1[i], v2 = bounds.velocity[i] * bounds.velocity[i];
         if (d != 0.0 && v2 < x * d)
@@ -76,7 +76,7 @@ inline double capXAt(const PathPiece& piece, const Vec3& d1, const Vec3& d2, con
     // interpolator, so without square roots.
     if (!(d1.squaredNorm() > 0.0))
         return 0.0;
-    return std::min(velocityCapX(piece, d1, d2, bounds), accelerationLimitX(d1, d2, bounds.acceleration));
+    return std::min(velocityCapX(piece.feedCap, d1, d2, bounds), accelerationLimitX(d1, d2, bounds.acceleration));
 }
 
 /// The same at parameter u of the piece.
