@@ -147,6 +147,7 @@ private:
         m_path.splineInfo.push_back({static_cast<std::uint32_t>(features), std::move(blendSpans)});
     }
     bool chordFits(std::size_t a, std::size_t b) const;
+    bool absorbableTurn(std::size_t a, std::size_t k, std::size_t b) const;
     std::vector<std::size_t> initialFeatures(std::size_t a, std::size_t b) const;
     void writeLine(std::size_t a, std::size_t b)
     {
@@ -176,6 +177,26 @@ bool RunFitter::chordFits(std::size_t a, std::size_t b) const
         if (geometry::distanceToSegment(m_p[k], m_p[a], m_p[b]) > m_tol)
             return false;
     return true;
+}
+
+bool RunFitter::absorbableTurn(std::size_t a, std::size_t k, std::size_t b) const
+{
+    // §3.1 breaks where κ > κmax so that a corner stays a corner. Where the polyline is coarser
+    // than the curvature window, κ is the curvature of the circle through a vertex and its
+    // neighbours, and on a tight but smooth curve every vertex exceeds κmax: breaking at each
+    // one turns the curve into lines and a blend per vertex, more elements than it had
+    // segments. A turn θ between legs of length l1, l2 is no corner when a tangent curve
+    // crossing the vertex at d = min(l1, l2)/2 from it stays within half the tolerance: its
+    // quadratic (control point at the vertex) passes d·sin(θ/2)/2 from the vertex. Such a turn
+    // is left to the spline chain, which fits the curve through it; the planner slows there
+    // along the velocity limit curve, as the break would have made it.
+    const Vec3 u = m_p[k] - m_p[a], v = m_p[b] - m_p[k];
+    const double l1 = u.norm(), l2 = v.norm();
+    if (!(l1 > 0.0) || !(l2 > 0.0))
+        return false;
+    const double c = std::clamp(u.dot(v) / (l1 * l2), -1.0, 1.0);
+    const double sinHalf = std::sqrt(0.5 * (1.0 - c));
+    return 0.5 * std::min(l1, l2) * sinHalf / 2.0 <= m_tol;
 }
 
 std::vector<std::size_t> RunFitter::initialFeatures(std::size_t a, std::size_t b) const
@@ -569,6 +590,8 @@ std::vector<RunElement> RunFitter::run()
         while (hi + 1 < n && m_s[hi + 1] - m_s[k] <= window)
             ++hi;
         if (brk[k] || !(m_kappa[k] > kappaMax))
+            continue;
+        if (absorbableTurn(lo > 0 ? lo - 1 : 0, k, std::min(hi + 1, n - 1)))
             continue;
         bool extremum = true;
         for (std::size_t j = lo; j <= hi && extremum; ++j)

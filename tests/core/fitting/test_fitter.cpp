@@ -112,6 +112,39 @@ TEST(Fitting, CompressesSmoothPaths)
     EXPECT_LT(path.stats.pieces * 10, p.size()) << "a finely sampled circle needs few spans";
 }
 
+// §3.1 breaks where κ > κmax. A circle of radius 2 mm sampled every 0.3 mm, fitted for F10000
+// at A = 2000, 2000, 1000 (κmax = 4·3000/166.7² = 0.43/mm < 1/2 mm): every vertex is above κmax,
+// but each turns by 8.6°, which a smooth curve absorbs within the tolerance. Breaking there made
+// a line and a corner blend per vertex, more elements than the program had segments.
+TEST(Fitting, ATightSmoothCurveIsOneChainNotACornerPerVertex)
+{
+    FitOptions o = options(0.01);
+    o.acceleration = Vec3(2000, 2000, 1000);
+    o.maxFeed = 10000.0 / 60.0;
+    const double r = 2.0;
+    const int n = static_cast<int>(std::ceil(2.0 * M_PI * r / 0.3));
+    std::vector<Vec3> p;
+    for (int i = 0; i <= n / 2; ++i) // half a turn, open
+        p.emplace_back(r * std::cos(i * 2.0 * M_PI / n), r * std::sin(i * 2.0 * M_PI / n), 0);
+    ASSERT_GT(1.0 / r, o.kappaMax());
+    FittedPath path;
+    fitPolyline(p, o, path);
+    EXPECT_EQ(path.stats.curvatureBreaks, 0u);
+    EXPECT_LT(path.stats.pieces, (p.size() - 1) / 2) << "fewer spans than half the segments";
+    expectTwoSided(p, o, "tight circle");
+
+    // A corner stays a corner at the same sampling: a 90° turn between two 0.3 mm-sampled legs.
+    std::vector<Vec3> l;
+    for (int i = 0; i <= 10; ++i)
+        l.emplace_back(i * 0.3, 0, 0);
+    for (int i = 1; i <= 10; ++i)
+        l.emplace_back(3.0, i * 0.3, 0);
+    FittedPath corner;
+    fitPolyline(l, o, corner);
+    EXPECT_EQ(corner.stats.curvatureBreaks, 1u);
+    expectTwoSided(l, o, "right angle");
+}
+
 TEST(Fitting, DegenerateInputs)
 {
     FitOptions o = options();
