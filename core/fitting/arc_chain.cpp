@@ -51,7 +51,7 @@ struct Candidate {
 
 class ArcFitter {
 public:
-    ArcFitter(const std::vector<Vec3>& p, double tol) : m_p(p), m_tol(tol)
+    ArcFitter(const std::vector<Vec3>& p, double tol, bool prune) : m_p(p), m_tol(tol), m_prune(prune)
     {
         m_q.reserve(p.size());
         for (const Vec3& q : p)
@@ -92,8 +92,13 @@ public:
         return c;
     }
 
-    double arcError(std::size_t a, std::size_t e, V2 center, bool clockwise) const
+    // The certified two-sided error of the arc from a to e about `center`, or, once it is known
+    // to exceed `cutoff` (3 tolerances unless told), a value above the cutoff: enough to know
+    // it fails, or that it loses a comparison.
+    double arcError(std::size_t a, std::size_t e, V2 center, bool clockwise, double cutoff = -1.0) const
     {
+        if (!(cutoff >= 0.0))
+            cutoff = 3.0 * m_tol;
         constexpr double kFail = std::numeric_limits<double>::infinity();
         const double R = norm(m_q[a] - center);
         if (!(R > 2.0 * m_tol) || R > kMaxRadiusMm)
@@ -125,8 +130,8 @@ public:
             const double beyond = std::max(0.0, (R - rn) * dot(u, r) / rn);
             const double over = std::max(before, beyond);
             worst = std::max(worst, std::sqrt(bound * bound + over * over));
-            if (worst > 3.0 * m_tol)
-                return worst; // enough to know it fails, and by how much roughly
+            if (worst > cutoff)
+                return worst;
             prevR = r;
             prevNorm = rn;
         }
@@ -144,8 +149,12 @@ public:
     // arc's point projects past an end of the chord, the root of B² and that overshoot squared.
     Candidate arc(std::size_t a, std::size_t e, V2 center, bool clockwise) const
     {
+        return arcWithError(a, e, center, clockwise, arcError(a, e, center, clockwise));
+    }
+    // The arc with its error known already.
+    Candidate arcWithError(std::size_t a, std::size_t e, V2 center, bool clockwise, double err) const
+    {
         Candidate c;
-        const double err = arcError(a, e, center, clockwise);
         if (!(err <= m_tol))
             return c;
         c.ok = true;
@@ -206,35 +215,40 @@ public:
             const double R = (h2 + b * b) / (2.0 * std::abs(b));
             return M + (b - (b > 0.0 ? R : -R)) * N;
         };
-        auto error = [&](double b) {
+        auto error = [&](double b, double cutoff = -1.0) {
             if (!(std::abs(b) > 1e-12 * chord) || b * side <= 0.0)
                 return std::numeric_limits<double>::infinity();
-            return arcError(a, e, centerOf(b), b > 0.0);
+            return arcError(a, e, centerOf(b), b > 0.0, cutoff);
         };
         double bestB = b0, bestErr = error(b0);
         // Searched only where the least-squares circle nearly fits (most ends the longest-
-        // element search tries are far beyond what fits, and cost the search nothing then).
-        if (!(bestErr <= m_tol) && bestErr <= 3.0 * m_tol) {
+        // element search tries are far beyond what fits, and cost the search nothing then),
+        // and where some circle of the bracket can pass the vertices (below).
+        if (!(bestErr <= m_tol) && bestErr <= 3.0 * m_tol &&
+            (!m_prune || bracketMayFit(a, e, M, N, h2, b0 - 2.0 * m_tol, b0 + 2.0 * m_tol, side))) {
             // The points' offsets from the chord change about linearly with b: the circle of
             // least two-sided error is looked for within twice the tolerance of the
-            // least-squares one (golden-section search).
+            // least-squares one (golden-section search). A new point is only compared with the
+            // one kept, so its error is computed no further than it takes to exceed that one's:
+            // a point that loses is dropped, and the point kept is always one measured whole.
             constexpr double kGolden = 0.6180339887498949;
+            const double cap = 3.0 * m_tol;
             double lo = b0 - 2.0 * m_tol, hi = b0 + 2.0 * m_tol;
             double x1 = hi - kGolden * (hi - lo), x2 = lo + kGolden * (hi - lo);
-            double f1 = error(x1), f2 = error(x2);
+            double f1 = error(x1), f2 = error(x2, std::min(cap, f1));
             for (int it = 0; it < 12; ++it) {
                 if (f1 <= f2) {
                     hi = x2;
                     x2 = x1;
                     f2 = f1;
                     x1 = hi - kGolden * (hi - lo);
-                    f1 = error(x1);
+                    f1 = error(x1, std::min(cap, f2));
                 } else {
                     lo = x1;
                     x1 = x2;
                     f1 = f2;
                     x2 = lo + kGolden * (hi - lo);
-                    f2 = error(x2);
+                    f2 = error(x2, std::min(cap, f1));
                 }
             }
             for (auto [x, f] : {std::pair{x1, f1}, std::pair{x2, f2}})
@@ -243,7 +257,49 @@ public:
                     bestB = x;
                 }
         }
-        return arc(a, e, centerOf(bestB), bestB > 0.0);
+        // bestErr is the whole error of bestB's arc (a value cut short always lost to it).
+        return arcWithError(a, e, centerOf(bestB), bestB > 0.0, bestErr);
+    }
+
+    // Whether a circle through points a and e with its bulge in [lo, hi] (on the side `side`)
+    // may pass within the tolerance of every vertex between them: false only where none can,
+    // so skipping the search there changes no result. Such a circle has its centre at
+    // c = M + w·N, w = (b² − h²)/(2b) increasing with the bulge b, and radius R = √(h² + w²).
+    // For a vertex q, with d = (q − M)·N and G = |q − M|² − h², |q − c|² − R² = G − 2wd, which
+    // is the radial distance ρ times |q − c| + R; |ρ| ≤ tol then gives |G − 2wd| ≤ tol·(2R +
+    // tol) ≤ τ with R at its largest on the bracket: an interval of w per vertex, and the
+    // vertices' intervals must meet inside the bracket.
+    bool bracketMayFit(std::size_t a, std::size_t e, V2 M, V2 N, double h2, double lo, double hi,
+                       double side) const
+    {
+        constexpr double kTiny = 1e-12;
+        if (side > 0.0)
+            lo = std::max(lo, kTiny * std::sqrt(h2));
+        else
+            hi = std::min(hi, -kTiny * std::sqrt(h2));
+        if (!(lo < hi))
+            return false;
+        auto wOf = [&](double b) { return (b * b - h2) / (2.0 * b); };
+        double wLo = wOf(lo), wHi = wOf(hi);
+        const double w2 = std::max(wLo * wLo, wHi * wHi);
+        const double tau = m_tol * (2.0 * std::sqrt(h2 + w2) + m_tol);
+        for (std::size_t k = a + 1; k < e; ++k) {
+            const V2 r = m_q[k] - M;
+            const double d = dot(r, N);
+            const double g = dot(r, r) - h2;
+            if (d > 0.0) {
+                wLo = std::max(wLo, (g - tau) / (2.0 * d));
+                wHi = std::min(wHi, (g + tau) / (2.0 * d));
+            } else if (d < 0.0) {
+                wLo = std::max(wLo, (g + tau) / (2.0 * d));
+                wHi = std::min(wHi, (g - tau) / (2.0 * d));
+            } else if (std::abs(g) > tau) {
+                return false;
+            }
+            if (wLo > wHi)
+                return false;
+        }
+        return true;
     }
 
     // Continuing the direction T at a: the circle through a and e tangent to T there (a line
@@ -272,6 +328,7 @@ public:
 private:
     const std::vector<Vec3>& m_p;
     const double m_tol;
+    const bool m_prune;
     std::vector<V2> m_q;          // the points in XY
     std::vector<double> m_invLen; // 1 / length of segment k
 };
@@ -304,10 +361,11 @@ Vec3 directionAt(const ChainArc& e, const std::vector<Vec3>& p, const Vec3& at)
 Vec3 startDirection(const ChainArc& e, const std::vector<Vec3>& p) { return directionAt(e, p, p[e.first]); }
 Vec3 endDirection(const ChainArc& e, const std::vector<Vec3>& p) { return directionAt(e, p, p[e.last]); }
 
-ArcChainResult fitArcChain(const std::vector<Vec3>& p, std::size_t a, std::size_t b, double tolerance)
+ArcChainResult fitArcChain(const std::vector<Vec3>& p, std::size_t a, std::size_t b, double tolerance,
+                           bool prune)
 {
     ArcChainResult out;
-    ArcFitter fitter(p, tolerance);
+    ArcFitter fitter(p, tolerance, prune);
     // The element from `cur` (to at most `to`) as the chain takes it: the tangent one unless
     // the free one is markedly longer.
     auto step = [&](std::size_t cur, std::size_t to, bool haveDir, V2 dir, std::size_t guess) {

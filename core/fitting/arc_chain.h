@@ -43,7 +43,10 @@ bool planarRun(const std::vector<Vec3>& p, std::size_t a, std::size_t b);
 /// @pre planarRun(p, a, b), a < b
 /// @post elements chain from a to b; every polyline point between an element's ends is within
 ///       the tolerance of it and every point of it within the tolerance of that polyline.
-ArcChainResult fitArcChain(const std::vector<Vec3>& p, std::size_t a, std::size_t b, double tolerance);
+/// `prune`: skip the search for a circle where a bound on its vertices shows that none fits
+/// (the same chain, faster); false searches everywhere, for tests.
+ArcChainResult fitArcChain(const std::vector<Vec3>& p, std::size_t a, std::size_t b, double tolerance,
+                           bool prune = true);
 
 /// Direction of travel at the start and at the end of an element [unit vector in XY].
 Vec3 startDirection(const ChainArc& e, const std::vector<Vec3>& p);

@@ -153,6 +153,44 @@ TEST(ArcChain, RandomPlanarCurvesStayWithinTheToleranceBothWays)
     }
 }
 
+// The search skips circles where a bound on the vertices shows that none of the bracket fits:
+// the chain must be the one the full search makes, element for element, on curves where most
+// searches end near the boundary of what fits (smooth, noisy, coarse, with corners).
+TEST(ArcChain, PruningTheCircleSearchChangesNoElement)
+{
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> U(-1.0, 1.0);
+    std::size_t elements = 0;
+    for (int trial = 0; trial < 18; ++trial) {
+        std::vector<Vec3> p;
+        const double a1 = 3 * U(rng), a2 = 2 * U(rng), f1 = 0.2 + 0.1 * U(rng), f2 = 0.5 + 0.3 * U(rng);
+        const double step = trial % 3 == 0 ? 1.0 : trial % 3 == 1 ? 0.3 : 0.08;
+        const double noise = trial % 2 == 0 ? 0.003 : 0.008;
+        for (double s = 0; s < 20; s += step * (1 + 0.3 * U(rng))) {
+            double y = a1 * std::sin(f1 * s) + a2 * std::sin(f2 * s);
+            if (trial % 4 == 3 && s > 10)
+                y += 1.0;
+            p.emplace_back(s, y + noise * U(rng), 0.0);
+        }
+        for (double tol : {0.005, 0.01, 0.05}) {
+            const auto fast = fitting::fitArcChain(p, 0, p.size() - 1, tol);
+            const auto full = fitting::fitArcChain(p, 0, p.size() - 1, tol, false);
+            ASSERT_EQ(fast.elements.size(), full.elements.size()) << trial << " " << tol;
+            for (std::size_t k = 0; k < fast.elements.size(); ++k) {
+                const ChainArc &x = fast.elements[k], &y = full.elements[k];
+                EXPECT_EQ(x.first, y.first);
+                EXPECT_EQ(x.last, y.last);
+                EXPECT_EQ(x.line, y.line);
+                EXPECT_EQ(x.clockwise, y.clockwise);
+                EXPECT_EQ(x.center, y.center) << trial << " " << tol << " element " << k;
+            }
+            EXPECT_EQ(fast.maxDeviation, full.maxDeviation);
+            elements += fast.elements.size();
+        }
+    }
+    EXPECT_GT(elements, 500u);
+}
+
 namespace {
 
 // A 2.5D contour program: plunge, a circle of radius 8 as 360 G1 segments at Z −0.5, retract.
