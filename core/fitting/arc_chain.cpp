@@ -40,7 +40,7 @@ V2 operator+(V2 a, V2 b) { return {a.x + b.x, a.y + b.y}; }
 V2 operator*(double s, V2 a) { return {s * a.x, s * a.y}; }
 double dot(V2 a, V2 b) { return a.x * b.x + a.y * b.y; }
 double cross(V2 a, V2 b) { return a.x * b.y - a.y * b.x; }
-double norm(V2 a) { return std::hypot(a.x, a.y); }
+double norm(V2 a) { return std::sqrt(a.x * a.x + a.y * a.y); } // no hypot: coordinates are mm, far from overflow
 V2 left(V2 a) { return {-a.y, a.x}; }
 
 struct Candidate {
@@ -170,7 +170,19 @@ public:
     // Free to turn at a: a line if one fits, else the circle through both ends with its centre
     // on their bisector placed by least squares on the (linearised) circle equation of the
     // points between.
+    // free(a, e), remembered: the look-back's searches and the next element's try many of
+    // the same ends (a pure function of a and e, so what is remembered is what it would give).
     Candidate free(std::size_t a, std::size_t e) const
+    {
+        Memo& m = m_memo[(a * 0x9E3779B1u + e) & (kMemo - 1)];
+        if (m.a != a || m.e != e) {
+            m.a = a;
+            m.e = e;
+            m.c = freeUncached(a, e);
+        }
+        return m.c;
+    }
+    Candidate freeUncached(std::size_t a, std::size_t e) const
     {
         Candidate l = line(a, e);
         if (l.ok || e == a + 1)
@@ -220,12 +232,14 @@ public:
                 return std::numeric_limits<double>::infinity();
             return arcError(a, e, centerOf(b), b > 0.0, cutoff);
         };
+        // Where no circle within twice the tolerance of the least-squares one passes every
+        // vertex (bracketMayFit), neither it nor the search below can fit: most ends the
+        // longest-element search tries are beyond what fits.
+        if (m_prune && !bracketMayFit(a, e, M, N, h2, b0 - 2.0 * m_tol, b0 + 2.0 * m_tol, side))
+            return {};
         double bestB = b0, bestErr = error(b0);
-        // Searched only where the least-squares circle nearly fits (most ends the longest-
-        // element search tries are far beyond what fits, and cost the search nothing then),
-        // and where some circle of the bracket can pass the vertices (below).
-        if (!(bestErr <= m_tol) && bestErr <= 3.0 * m_tol &&
-            (!m_prune || bracketMayFit(a, e, M, N, h2, b0 - 2.0 * m_tol, b0 + 2.0 * m_tol, side))) {
+        // Searched only where the least-squares circle nearly fits.
+        if (!(bestErr <= m_tol) && bestErr <= 3.0 * m_tol) {
             // The points' offsets from the chord change about linearly with b: the circle of
             // least two-sided error is looked for within twice the tolerance of the
             // least-squares one (golden-section search). A new point is only compared with the
@@ -329,6 +343,12 @@ private:
     const std::vector<Vec3>& m_p;
     const double m_tol;
     const bool m_prune;
+    struct Memo {
+        std::size_t a = static_cast<std::size_t>(-1), e = 0;
+        Candidate c;
+    };
+    static constexpr std::size_t kMemo = 256; // a power of two
+    mutable std::vector<Memo> m_memo = std::vector<Memo>(kMemo);
     std::vector<V2> m_q;          // the points in XY
     std::vector<double> m_invLen; // 1 / length of segment k
 };

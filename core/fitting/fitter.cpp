@@ -43,13 +43,17 @@ private:
 /// Fits the points of one run; see fitPolyline().
 class RunFitter {
 public:
+    /// `budget`: the caller only wants a fit of at most this many elements (pieces and
+    /// lines); the fit stops once it is known to need more, and stopped() says so.
     RunFitter(const std::vector<Vec3>& points, const FitOptions& options, FittedPath& path,
-              LivePublisher* live = nullptr)
-        : m_p(points), m_opt(options), m_path(path), m_tol(options.tolerance), m_live(live)
+              LivePublisher* live = nullptr, std::size_t budget = static_cast<std::size_t>(-1))
+        : m_p(points), m_opt(options), m_path(path), m_tol(options.tolerance), m_live(live),
+          m_budget(budget), m_pieces0(path.stats.pieces), m_lines0(path.stats.lines)
     {
     }
 
     std::vector<RunElement> run();
+    bool stopped() const { return m_stopped; }
 
 private:
     struct Range {
@@ -160,6 +164,11 @@ private:
     FittedPath& m_path;
     const double m_tol;
     LivePublisher* m_live;
+    const std::size_t m_budget;
+    const std::size_t m_pieces0, m_lines0; // the path's counts before this run
+    bool m_stopped = false;
+    // Elements written so far: a lower bound of what the fit will cost.
+    std::size_t written() const { return m_path.stats.pieces - m_pieces0 + m_path.stats.lines - m_lines0; }
     std::vector<double> m_s;
     std::vector<double> m_kappa;
     std::vector<RunElement> m_out;
@@ -224,7 +233,14 @@ std::vector<std::size_t> RunFitter::initialFeatures(std::size_t a, std::size_t b
 
 void RunFitter::fitRangeByApproximation(std::size_t a, std::size_t b)
 {
-    const ChainResult chain = fitSpanChain(m_p, m_s, a, b, m_tol);
+    // Each span of the chain becomes a piece or a line (blends add pieces), so a chain of more
+    // spans than the budget leaves is a fit over budget.
+    const std::size_t left = m_budget > written() ? m_budget - written() : 0;
+    const ChainResult chain = fitSpanChain(m_p, m_s, a, b, m_tol, left);
+    if (chain.stopped) {
+        m_stopped = true;
+        return;
+    }
     m_path.stats.maxDeviation = std::max(m_path.stats.maxDeviation, chain.maxDeviation);
     std::vector<QuadraticBezier> group;
     std::size_t groupStart = a;
@@ -613,11 +629,15 @@ std::vector<RunElement> RunFitter::run()
             offerLine(a, k);
         } else {
             work.push_back({a, k});
-            while (!work.empty()) {
+            while (!work.empty() && !m_stopped) {
                 const Range r = work.back();
                 work.pop_back();
                 fitRange(r.a, r.b, work);
             }
+        }
+        if (m_stopped || written() > m_budget) {
+            m_stopped = true;
+            return {};
         }
         a = k;
     }
@@ -637,11 +657,17 @@ std::vector<RunElement> fitPolyline(const std::vector<Vec3>& points, const FitOp
 }
 
 namespace {
+// With a budget: empty and *stopped where the fit would take more than `budget` elements.
 std::vector<RunElement> fitPolylineLive(const std::vector<Vec3>& points, const FitOptions& options,
-                                        FittedPath& path, LivePublisher* live)
+                                        FittedPath& path, LivePublisher* live,
+                                        std::size_t budget = static_cast<std::size_t>(-1),
+                                        bool* stopped = nullptr)
 {
-    RunFitter fitter(points, options, path, live);
-    return fitter.run();
+    RunFitter fitter(points, options, path, live, budget);
+    std::vector<RunElement> out = fitter.run();
+    if (stopped != nullptr)
+        *stopped = fitter.stopped();
+    return out;
 }
 } // namespace
 
@@ -662,30 +688,39 @@ void fitStretch(const std::vector<Vec3>& pts, std::size_t offset, bool flat, dou
                 std::vector<RunElement>& elems, std::vector<std::optional<ChainArc>>& arcOf)
 {
     const FittedPath::Mark mark = path.mark();
-    std::vector<RunElement> fitted = fitPolylineLive(pts, options, path, live);
+    std::optional<ArcChainResult> ac;
+    std::size_t arcStops = 0;
+    double v = 0.0, a = 0.0, length = 0.0;
+    auto affordable = [&](std::size_t extraStops) {
+        return static_cast<double>(extraStops) * v / a <= kArcStopBudget * length / v;
+    };
     if (flat && pts.size() >= 3) {
-        ArcChainResult ac = fitArcChain(pts, 0, pts.size() - 1, options.tolerance);
+        ac = fitArcChain(pts, 0, pts.size() - 1, options.tolerance);
+        for (std::size_t k = 1; k < ac->elements.size(); ++k)
+            arcStops += !ac->elements[k].tangentToPrevious;
+        v = feed > 0.0 ? std::min(feed, options.maxFeed) : options.maxFeed;
+        a = std::min(options.acceleration.x(), options.acceleration.y());
+        for (std::size_t k = 1; k < pts.size(); ++k)
+            length += (pts[k] - pts[k - 1]).norm();
+    }
+    // Where the arcs' stops are affordable even if the splines had none, the arcs win as soon
+    // as the splines need more elements than they: the spline fit stops there.
+    const std::size_t budget = ac && affordable(arcStops) ? ac->elements.size() : static_cast<std::size_t>(-1);
+    bool overBudget = false;
+    std::vector<RunElement> fitted = fitPolylineLive(pts, options, path, live, budget, &overBudget);
+    if (ac) {
         std::size_t splineCost = 0;
         for (const RunElement& el : fitted)
             splineCost += el.spline ? path.splines[static_cast<std::size_t>(el.splineIndex)].spanCount() : 1;
-        std::size_t arcStops = 0;
-        for (std::size_t k = 1; k < ac.elements.size(); ++k)
-            arcStops += !ac.elements[k].tangentToPrevious;
         const std::size_t splineStops = path.stats.c0Joins() - mark.stats.c0Joins();
-        const double v = feed > 0.0 ? std::min(feed, options.maxFeed) : options.maxFeed;
-        const double a = std::min(options.acceleration.x(), options.acceleration.y());
-        double length = 0.0;
-        for (std::size_t k = 1; k < pts.size(); ++k)
-            length += (pts[k] - pts[k - 1]).norm();
-        const double extraStops = arcStops > splineStops ? static_cast<double>(arcStops - splineStops) : 0.0;
-        const bool stopsAffordable = extraStops * v / a <= kArcStopBudget * length / v;
-        if (ac.elements.size() < splineCost && stopsAffordable) {
+        const std::size_t extraStops = arcStops > splineStops ? arcStops - splineStops : 0;
+        if (overBudget || (ac->elements.size() < splineCost && affordable(extraStops))) {
             path.rollBack(mark);
             FitStats& st = path.stats;
             ++st.arcRuns;
-            st.maxDeviation = std::max(st.maxDeviation, ac.maxDeviation);
-            for (std::size_t k = 0; k < ac.elements.size(); ++k) {
-                const ChainArc& ce = ac.elements[k];
+            st.maxDeviation = std::max(st.maxDeviation, ac->maxDeviation);
+            for (std::size_t k = 0; k < ac->elements.size(); ++k) {
+                const ChainArc& ce = ac->elements[k];
                 RunElement el;
                 el.first = ce.first + offset;
                 el.last = ce.last + offset;

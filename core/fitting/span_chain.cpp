@@ -182,7 +182,7 @@ bool joinsTangentially(const QuadraticBezier& a, const QuadraticBezier& b)
 }
 
 ChainResult fitSpanChain(const std::vector<Vec3>& p, const std::vector<double>& s, std::size_t a,
-                         std::size_t b, double tolerance)
+                         std::size_t b, double tolerance, std::size_t maxSpans)
 {
     ChainResult out;
     ChainFitter fitter(p, s, tolerance);
@@ -211,6 +211,10 @@ ChainResult fitSpanChain(const std::vector<Vec3>& p, const std::vector<double>& 
         }
         out.spans.push_back({best.bz, cur, end, c1});
         out.maxDeviation = std::max(out.maxDeviation, best.pointDeviation);
+        if (out.spans.size() > maxSpans) {
+            out.stopped = true;
+            return out;
+        }
         const Vec3 leg = best.bz.p2 - best.bz.p1;
         haveTangent = leg.norm() > kMinLegFraction * (best.bz.p2 - best.bz.p0).norm();
         if (haveTangent)

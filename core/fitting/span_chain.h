@@ -26,13 +26,17 @@ struct ChainSpan {
 struct ChainResult {
     std::vector<ChainSpan> spans;
     double maxDeviation = 0.0; ///< measured two-sided [mm]
+    bool stopped = false; ///< more than maxSpans spans were needed: the chain is incomplete
 };
 
-/// Fits points a … b of `p` (cumulative length `s`) within `tolerance`, two-sided.
-/// @post spans chain from a to b; each is certified within the tolerance of the polyline
-///       between its points, and those points within the tolerance of it.
+/// Fits points a … b of `p` (cumulative length `s`) within `tolerance`, two-sided. Stops (and
+/// says so) once it has more than `maxSpans` spans, for a caller that only wants the chain
+/// if it is that short.
+/// @post spans chain from a to b (unless stopped); each is certified within the tolerance of
+///       the polyline between its points, and those points within the tolerance of it.
 ChainResult fitSpanChain(const std::vector<Vec3>& p, const std::vector<double>& s, std::size_t a,
-                         std::size_t b, double tolerance);
+                         std::size_t b, double tolerance,
+                         std::size_t maxSpans = static_cast<std::size_t>(-1));
 
 /// The quadratic B-spline whose Bézier spans are `spans`, which must join with tangent
 /// continuity (each middle control point, the join and the next middle control point in a line,

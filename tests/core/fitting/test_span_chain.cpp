@@ -120,3 +120,31 @@ TEST(SpanChain, ChainsFromFirstToLastPointWithinTheToleranceBothWays)
         }
     }
 }
+
+// A caller that only wants a chain of at most N spans (the fitter, weighing splines against
+// arcs) gets it whole where it is that short, and a stop, not a longer chain, where it is not.
+TEST(SpanChain, StopsOnceItNeedsMoreSpansThanAllowed)
+{
+    std::vector<Vec3> p;
+    std::vector<double> s;
+    for (int i = 0; i <= 400; ++i) {
+        const double x = 0.1 * i;
+        p.emplace_back(x, 3.0 * std::sin(0.4 * x), 0.0);
+        s.push_back(i == 0 ? 0.0 : s.back() + (p[static_cast<std::size_t>(i)] - p[static_cast<std::size_t>(i - 1)]).norm());
+    }
+    const fitting::ChainResult whole = fitting::fitSpanChain(p, s, 0, 400, 0.01);
+    ASSERT_GT(whole.spans.size(), 3u);
+    EXPECT_FALSE(whole.stopped);
+    const fitting::ChainResult exact = fitting::fitSpanChain(p, s, 0, 400, 0.01, whole.spans.size());
+    EXPECT_FALSE(exact.stopped);
+    ASSERT_EQ(exact.spans.size(), whole.spans.size());
+    for (std::size_t k = 0; k < whole.spans.size(); ++k)
+        EXPECT_EQ(exact.spans[k].last, whole.spans[k].last);
+    const fitting::ChainResult shorter = fitting::fitSpanChain(p, s, 0, 400, 0.01, whole.spans.size() - 1);
+    EXPECT_TRUE(shorter.stopped);
+    EXPECT_EQ(shorter.spans.size(), whole.spans.size());
+    const fitting::ChainResult half = fitting::fitSpanChain(p, s, 0, 400, 0.01, whole.spans.size() / 2);
+    EXPECT_TRUE(half.stopped);
+    EXPECT_EQ(half.spans.size(), whole.spans.size() / 2 + 1);
+    EXPECT_LT(half.spans.back().last, 400u);
+}
