@@ -142,6 +142,9 @@ util::Expected<PipelineResult> runPipelineOnProgram(gcode::Program program,
         ro.precision = options.exportDecimals;
         ro.tolerance = fo.tolerance;
         ro.optimize = options.optimize;
+        ro.maxFeed = options.machine.maxFeed;
+        ro.ignoreProgramFeed = options.ignoreProgramFeed;
+        ro.servoPeriod = options.machine.period;
         result.representation = chooseRepresentation(result.program, result.path, ro);
     }
     result.fitSeconds = secondsSince(t0);

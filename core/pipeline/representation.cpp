@@ -4,6 +4,8 @@
 #include "core/util/tolerances.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace sp::pipeline {
 
@@ -123,7 +125,58 @@ std::size_t replaceRunsByLines(const gcode::Program& program, fitting::FittedPat
     return replaced;
 }
 
+// The feed a run is cut at [mm/s].
+double runFeed(double programmed, const RepresentationOptions& o)
+{
+    return o.ignoreProgramFeed || !(programmed > 0.0) ? o.maxFeed : std::min(programmed, o.maxFeed);
+}
+
+// Per run, the time LinuxCNC's least move times add to the run written as fitted, over moving
+// at the feed [s]: its G5.1 spans, straight spans, arcs and lines as the writer writes them.
+// Infinite for a run with a spline that moves in Z: G5.1 is XY only, so the writer would keep
+// the original G1 blocks there, not the fit that was planned; the polyline is written and
+// planned instead.
+std::vector<double> linuxCncFitPenalty(const fitting::FittedPath& path, const RepresentationOptions& o)
+{
+    std::vector<double> t;
+    for (const PathSegment& seg : path.segments) {
+        if (seg.run < 0)
+            continue;
+        const std::size_t r = static_cast<std::size_t>(seg.run);
+        if (t.size() <= r)
+            t.resize(r + 1, 0.0);
+        const double f = runFeed(seg.feed, o);
+        auto add = [&](double length, bool g51) {
+            t[r] += linuxCncSeconds(length, g51, f, o.servoPeriod) - length / f;
+        };
+        if (seg.type != SegmentType::BSpline) {
+            add((seg.end - seg.start).norm(), false);
+            continue;
+        }
+        const auto& sp = path.splines[static_cast<std::size_t>(seg.spline)];
+        bool flat = true;
+        for (const Vec3& q : sp.controlPoints)
+            flat = flat && std::abs(q.z() - sp.controlPoints.front().z()) <= util::kSamePointMm;
+        if (!flat) {
+            t[r] = std::numeric_limits<double>::infinity();
+            continue;
+        }
+        for (const auto& bz : sp.toBezier()) {
+            // A span's length lies between its chord and its control polygon.
+            const double l = 0.5 * ((bz.p2 - bz.p0).norm() + (bz.p1 - bz.p0).norm() + (bz.p2 - bz.p1).norm());
+            const bool straight = (bz.p1 - 0.5 * (bz.p0 + bz.p2)).norm() <= util::kSamePointMm;
+            add(l, !straight);
+        }
+    }
+    return t;
+}
+
 } // namespace
+
+double linuxCncSeconds(double length, bool g51, double feed, double servoPeriod)
+{
+    return std::max(length / feed, (g51 ? kLinuxCncG51Periods : kLinuxCncMovePeriods) * servoPeriod);
+}
 
 RepresentationStats chooseRepresentation(const gcode::Program& program, fitting::FittedPath& path,
                                          const RepresentationOptions& options)
@@ -134,15 +187,34 @@ RepresentationStats chooseRepresentation(const gcode::Program& program, fitting:
     go.precision = options.precision;
     go.tolerance = options.tolerance;
     const std::vector<std::size_t> fitCost = exporting::writeGcode(program, path, go).blocksOfRun;
+    // For time on LinuxCNC: what its least move times add to each run as fitted, against what
+    // they add to the polyline (both move along about the same length at the same feed, and
+    // where neither is held back the fit, smoother, stays).
+    const bool linuxCncTime = options.optimize == Optimize::Time && options.dialect == exporting::GcodeDialect::LinuxCnc;
+    const std::vector<double> fitPenalty = linuxCncTime ? linuxCncFitPenalty(path, options) : std::vector<double>{};
+    std::vector<double> runFeeds(fitPenalty.size(), 0.0);
+    for (const PathSegment& seg : path.segments)
+        if (seg.run >= 0 && static_cast<std::size_t>(seg.run) < runFeeds.size())
+            runFeeds[static_cast<std::size_t>(seg.run)] = runFeed(seg.feed, options);
     stats.runsAsPolyline = replaceRunsByLines(program, path, true, [&](std::int32_t run, const std::vector<Vec3>& pts) {
         ++stats.runs;
-        const std::size_t fit = static_cast<std::size_t>(run) < fitCost.size() ? fitCost[static_cast<std::size_t>(run)] : 0;
+        const std::size_t r = static_cast<std::size_t>(run);
+        const std::size_t fit = r < fitCost.size() ? fitCost[r] : 0;
         std::vector<std::size_t> keep =
             pts.size() >= 2 ? polylineOf(path, run, pts, options.tolerance) : std::vector<std::size_t>{};
         const std::size_t poly = keep.empty() ? fit : keep.size() - 1;
         stats.fitBlocks += fit;
         stats.polylineBlocks += poly;
-        const bool polyline = options.optimize == Optimize::Blocks && !keep.empty() && poly < fit;
+        bool slowerOnLinuxCnc = false;
+        if (linuxCncTime && r < fitPenalty.size() && !keep.empty()) {
+            double polyPenalty = 0.0;
+            for (std::size_t k = 0; k + 1 < keep.size(); ++k) {
+                const double l = (pts[keep[k + 1]] - pts[keep[k]]).norm();
+                polyPenalty += linuxCncSeconds(l, false, runFeeds[r], options.servoPeriod) - l / runFeeds[r];
+            }
+            slowerOnLinuxCnc = polyPenalty < fitPenalty[r];
+        }
+        const bool polyline = !keep.empty() && ((options.optimize == Optimize::Blocks && poly < fit) || slowerOnLinuxCnc);
         stats.chosenBlocks += polyline ? poly : fit;
         if (!polyline)
             keep.clear();

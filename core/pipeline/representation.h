@@ -14,7 +14,10 @@ namespace sp::pipeline {
 /// What the representation is chosen for.
 enum class Optimize : std::uint8_t {
     Blocks, ///< per run the fewest blocks of the dialect (ties: the fit, which is smoother)
-    Time,   ///< the fit everywhere: the blended curves plan fastest, whatever they cost
+    /// The fit, whose blended curves plan fastest, whatever it costs in blocks; in the LinuxCNC
+    /// dialect the polyline where LinuxCNC would run the fit's G5.1 spans more slowly
+    /// (linuxCncSeconds()).
+    Time,
 };
 
 struct RepresentationOptions {
@@ -22,7 +25,23 @@ struct RepresentationOptions {
     int precision = -1;     ///< decimals written (as exporting::GcodeWriteOptions::precision)
     double tolerance = util::kDefaultTolerance; ///< the fit's tolerance, rounding allowance taken off [mm]
     Optimize optimize = Optimize::Blocks;
+    double maxFeed = util::kDefaultMaxFeed; ///< the machine's feed limit [mm/s]
+    bool ignoreProgramFeed = false;         ///< every run at maxFeed
+    double servoPeriod = util::kDefaultPeriod; ///< the controller's servo period [s]
 };
+
+/// LinuxCNC 2.9's least time for a G5.1, in servo periods: it runs one as about a dozen
+/// internal moves of two periods each, whatever its length (measured with its own planner and
+/// motion controller on 0.08 mm to 1.3 mm spans: 24–25 periods each; README, "On LinuxCNC's
+/// own motion controller").
+inline constexpr double kLinuxCncG51Periods = 24.0;
+/// The least time of any other move, in servo periods (LinuxCNC: at least 1.02, so two).
+inline constexpr double kLinuxCncMovePeriods = 2.0;
+
+/// A lower bound of the time LinuxCNC takes for moves of these lengths at `feed` [s]: each at
+/// the feed, but no shorter than its least time (kLinuxCncG51Periods for a G5.1, else
+/// kLinuxCncMovePeriods).
+double linuxCncSeconds(double length, bool g51, double feed, double servoPeriod);
 
 struct RepresentationStats {
     std::size_t runs = 0;             ///< fitted G1 runs

@@ -2,8 +2,9 @@
 # every corpus program with its feeds raised to F10000, cut to a prefix of about PREFIX_SECONDS
 # of planned machine time, is exported as --format linuxcnc and run on LinuxCNC headless in real
 # time (HARNESS: ../shared/tools/linuxcnc/lcnc_cycle_time.sh). Any LinuxCNC error fails the test.
-# The original prefix is run too, under G64 P0.01 (its own G61/G64 words removed), and both
-# cycle times are printed: the README's table comes from this output.
+# The original prefix is run too, under G64 P0.01 (its own G61/G64 words removed), and so is the
+# --optimize time export where it differs; the cycle times are printed: the README's table
+# comes from this output.
 # Exits with 77 (skipped) where the harness, LinuxCNC or the corpus is missing.
 if(NOT EXISTS "${HARNESS}")
   message("no LinuxCNC harness at ${HARNESS}: skipped")
@@ -104,8 +105,34 @@ foreach(p ${programs})
   if(NOT error STREQUAL "")
     string(APPEND failed "${name}: LinuxCNC stopped the export: ${error}\n")
   endif()
-  string(APPEND table "${name}: ${keep} of ${total} lines, ${blocksIn} -> ${blocksOut} blocks; LinuxCNC original (G64 P0.01) ${otime} s, export ${etime} s; planned ${eplanned} s\n")
-  message("${name}: ${keep} of ${total} lines, ${blocksIn} -> ${blocksOut} blocks; LinuxCNC original (G64 P0.01) ${otime} s, export ${etime} s; planned ${eplanned} s")
+  set(line "${name}: ${keep} of ${total} lines, ${blocksIn} -> ${blocksOut} blocks; LinuxCNC original (G64 P0.01) ${otime} s, export ${etime} s; planned ${eplanned} s")
+  # --optimize time, which on LinuxCNC writes the polyline where its least move times would
+  # hold the fit's G5.1 spans back: run where it writes something else.
+  set(tout ${WORK_DIR}/${name}.time.linuxcnc.ngc)
+  execute_process(COMMAND ${SPLINEPOST} --cli -q ${prefix} -o ${tout} --format linuxcnc --optimize time
+                          --acc 2000,2000,1000 --feed 10000 --report ${tout}.report.json
+                  RESULT_VARIABLE rc ERROR_QUIET)
+  if(NOT rc EQUAL 0)
+    string(APPEND failed "${name}: splinepost exit ${rc} with --optimize time\n")
+  else()
+    file(READ ${out} blocksText)
+    file(READ ${tout} timeText)
+    if(NOT blocksText STREQUAL timeText)
+      execute_process(COMMAND ${HARNESS} ${tout} ${limits} default
+                      RESULT_VARIABLE rc OUTPUT_VARIABLE tjson ERROR_VARIABLE err TIMEOUT 300)
+      harness_result("${tjson}" ttime terror)
+      file(READ ${tout}.report.json treport)
+      string(JSON tblocks GET "${treport}" output blocks)
+      if(ttime STREQUAL "")
+        string(APPEND failed "${name}: the harness gave no result on the --optimize time export (exit ${rc}): ${err}\n")
+      elseif(NOT terror STREQUAL "")
+        string(APPEND failed "${name}: LinuxCNC stopped the --optimize time export: ${terror}\n")
+      endif()
+      string(APPEND line "; --optimize time ${tblocks} blocks, ${ttime} s")
+    endif()
+  endif()
+  string(APPEND table "${line}\n")
+  message("${line}")
 endforeach()
 message("--- summary\n${table}")
 if(failed)

@@ -193,3 +193,45 @@ TEST(Pipeline, TheChoiceOfRepresentationUsesTheFitsPolylineAndChoosesAsWithout)
     const RepresentationStats c = chooseRepresentation(*program, altered, ro);
     EXPECT_EQ(c.polylineBlocks + 1, a.polylineBlocks);
 }
+
+// --optimize time on LinuxCNC: its planner spends at least kLinuxCncG51Periods servo periods
+// on every G5.1, so a run of short spans at a high feed runs faster as its polyline, and at a
+// low feed (each span longer in time than that) as its fit. A flat wavy run of 0.3 mm segments,
+// 10.5 mm waves.
+TEST(Pipeline, TimeOnLinuxCncWritesShortSpansAtHighFeedAsThePolyline)
+{
+    std::string text = "G21 G90 G17\nG0 X0 Y0 Z1\nG1 Z0 F200\n";
+    for (int i = 1; i <= 400; ++i) {
+        const double x = 0.3 * i;
+        text += "G1 X" + std::to_string(x) + " Y" + std::to_string(0.5 * std::sin(0.6 * x)) + "\n";
+    }
+    text += "G0 Z1\nM2\n";
+    auto program = sp::gcode::readProgram(text, {});
+    ASSERT_TRUE(program.ok());
+    EXPECT_EQ(linuxCncSeconds(0.3, true, 1000.0, 0.001), kLinuxCncG51Periods * 0.001);
+    EXPECT_EQ(linuxCncSeconds(0.3, false, 1000.0, 0.001), kLinuxCncMovePeriods * 0.001);
+    EXPECT_EQ(linuxCncSeconds(3.0, true, 10.0, 0.001), 0.3);
+    auto run = [&](double feed, bool ignoreProgramFeed, Optimize optimize) {
+        PipelineOptions o;
+        o.machine.maxFeed = feed;
+        o.ignoreProgramFeed = ignoreProgramFeed;
+        o.representFor = sp::exporting::GcodeDialect::LinuxCnc;
+        o.exportDefaultDecimals = true;
+        o.optimize = optimize;
+        o.arcs = false; // splines, not arcs (an arc, like a line, takes two periods at least)
+        auto r = runPipelineOnProgram(*program, o, nullptr, nullptr);
+        EXPECT_TRUE(r.ok());
+        return r.ok() && r->representation ? *r->representation : RepresentationStats{};
+    };
+    // F10000: each span of the fit would take 24 ms where the polyline's segments take 2 ms
+    // or their length at the feed.
+    const RepresentationStats fast = run(10000.0 / 60.0, true, Optimize::Time);
+    EXPECT_EQ(fast.runs, 1u);
+    EXPECT_EQ(fast.runsAsPolyline, 1u);
+    EXPECT_EQ(fast.chosenBlocks, fast.polylineBlocks);
+    EXPECT_LT(fast.fitBlocks, fast.polylineBlocks) << "fewer blocks as fitted: blocks would keep the fit";
+    EXPECT_EQ(run(10000.0 / 60.0, true, Optimize::Blocks).runsAsPolyline, 0u);
+    // The program's F200 (3.3 mm/s): every span takes longer than 24 ms at the feed.
+    const RepresentationStats slow = run(10000.0 / 60.0, false, Optimize::Time);
+    EXPECT_EQ(slow.runsAsPolyline, 0u);
+}
