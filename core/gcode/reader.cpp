@@ -655,7 +655,10 @@ bool Reader::threadingCycle(Block& block, const Vec3& target)
     const double taperPitch = taper > 0.0 ? pitch * std::hypot(taper, full) / taper : pitch;
     if (towardsPlus)
         taper = -taper;
-    const int taperEnds = m_words.has('L') ? std::max(0, static_cast<int>(m_words.get('L'))) : 0;
+    // L selects the tapered ends (1 entry, 2 exit, 3 both); clamped before the cast, which is
+    // undefined for a value beyond int.
+    const double ends = m_words.has('L') ? m_words.get('L') : 0.0;
+    const int taperEnds = ends >= 1.0 ? static_cast<int>(std::min(ends, 3.0)) : 0;
     const bool entryTaper = taper != 0.0 && (taperEnds & 1), exitTaper = taper != 0.0 && (taperEnds & 2);
     const double endZ = target.z() + full * std::tan(angle);
     auto xAt = [&](double depth) { return boring ? start.x() + depth : start.x() - depth; };
