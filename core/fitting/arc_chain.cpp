@@ -167,11 +167,8 @@ public:
         return c;
     }
 
-    // Free to turn at a: a line if one fits, else the circle through both ends with its centre
-    // on their bisector placed by least squares on the (linearised) circle equation of the
-    // points between.
-    // free(a, e), remembered: the look-back's searches and the next element's try many of
-    // the same ends (a pure function of a and e, so what is remembered is what it would give).
+    // freeUncached(a, e), remembered: the look-back's searches and the next element's try many
+    // of the same ends (a pure function of a and e, so what is remembered is what it would give).
     Candidate free(std::size_t a, std::size_t e) const
     {
         Memo& m = m_memo[(a * 0x9E3779B1u + e) & (kMemo - 1)];
@@ -182,6 +179,9 @@ public:
         }
         return m.c;
     }
+    // Free to turn at a: a line if one fits, else the circle through both ends with its centre
+    // on their bisector placed by least squares on the (linearised) circle equation of the
+    // points between.
     Candidate freeUncached(std::size_t a, std::size_t e) const
     {
         Candidate l = line(a, e);

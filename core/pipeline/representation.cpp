@@ -131,23 +131,29 @@ double runFeed(double programmed, const RepresentationOptions& o)
     return o.ignoreProgramFeed || !(programmed > 0.0) ? o.maxFeed : std::min(programmed, o.maxFeed);
 }
 
-// Per run, the time LinuxCNC's least move times add to the run written as fitted, over moving
-// at the feed [s]: its G5.1 spans, straight spans, arcs and lines as the writer writes them.
-// Infinite for a run with a spline that moves in Z: G5.1 is XY only, so the writer would keep
-// the original G1 blocks there, not the fit that was planned; the polyline is written and
-// planned instead.
-std::vector<double> linuxCncFitPenalty(const fitting::FittedPath& path, const RepresentationOptions& o)
+// A run as fitted, on LinuxCNC: its feed [mm/s], and the time LinuxCNC's least move times add
+// over moving at that feed [s] (its G5.1 spans, straight spans, arcs and lines as the writer
+// writes them). The penalty is infinite for a run with a spline that moves in Z: G5.1 is XY
+// only, so the writer would keep the original G1 blocks there, not the fit that was planned;
+// the polyline is written and planned instead.
+struct LinuxCncRun {
+    double feed = 0.0;
+    double penalty = 0.0;
+};
+
+std::vector<LinuxCncRun> linuxCncFitRuns(const fitting::FittedPath& path, const RepresentationOptions& o)
 {
-    std::vector<double> t;
+    std::vector<LinuxCncRun> t;
     for (const PathSegment& seg : path.segments) {
         if (seg.run < 0)
             continue;
         const std::size_t r = static_cast<std::size_t>(seg.run);
         if (t.size() <= r)
-            t.resize(r + 1, 0.0);
+            t.resize(r + 1);
         const double f = runFeed(seg.feed, o);
+        t[r].feed = f;
         auto add = [&](double length, bool g51) {
-            t[r] += linuxCncSeconds(length, g51, f, o.servoPeriod) - length / f;
+            t[r].penalty += linuxCncSeconds(length, g51, f, o.servoPeriod) - length / f;
         };
         if (seg.type != SegmentType::BSpline) {
             add((seg.end - seg.start).norm(), false);
@@ -158,7 +164,7 @@ std::vector<double> linuxCncFitPenalty(const fitting::FittedPath& path, const Re
         for (const Vec3& q : sp.controlPoints)
             flat = flat && std::abs(q.z() - sp.controlPoints.front().z()) <= util::kSamePointMm;
         if (!flat) {
-            t[r] = std::numeric_limits<double>::infinity();
+            t[r].penalty = std::numeric_limits<double>::infinity();
             continue;
         }
         for (const auto& bz : sp.toBezier()) {
@@ -191,11 +197,7 @@ RepresentationStats chooseRepresentation(const gcode::Program& program, fitting:
     // they add to the polyline (both move along about the same length at the same feed, and
     // where neither is held back the fit, smoother, stays).
     const bool linuxCncTime = options.optimize == Optimize::Time && options.dialect == exporting::GcodeDialect::LinuxCnc;
-    const std::vector<double> fitPenalty = linuxCncTime ? linuxCncFitPenalty(path, options) : std::vector<double>{};
-    std::vector<double> runFeeds(fitPenalty.size(), 0.0);
-    for (const PathSegment& seg : path.segments)
-        if (seg.run >= 0 && static_cast<std::size_t>(seg.run) < runFeeds.size())
-            runFeeds[static_cast<std::size_t>(seg.run)] = runFeed(seg.feed, options);
+    const std::vector<LinuxCncRun> onLinuxCnc = linuxCncTime ? linuxCncFitRuns(path, options) : std::vector<LinuxCncRun>{};
     stats.runsAsPolyline = replaceRunsByLines(program, path, true, [&](std::int32_t run, const std::vector<Vec3>& pts) {
         ++stats.runs;
         const std::size_t r = static_cast<std::size_t>(run);
@@ -206,13 +208,14 @@ RepresentationStats chooseRepresentation(const gcode::Program& program, fitting:
         stats.fitBlocks += fit;
         stats.polylineBlocks += poly;
         bool slowerOnLinuxCnc = false;
-        if (linuxCncTime && r < fitPenalty.size() && !keep.empty()) {
+        if (r < onLinuxCnc.size() && !keep.empty()) {
+            const double f = onLinuxCnc[r].feed;
             double polyPenalty = 0.0;
             for (std::size_t k = 0; k + 1 < keep.size(); ++k) {
                 const double l = (pts[keep[k + 1]] - pts[keep[k]]).norm();
-                polyPenalty += linuxCncSeconds(l, false, runFeeds[r], options.servoPeriod) - l / runFeeds[r];
+                polyPenalty += linuxCncSeconds(l, false, f, options.servoPeriod) - l / f;
             }
-            slowerOnLinuxCnc = polyPenalty < fitPenalty[r];
+            slowerOnLinuxCnc = polyPenalty < onLinuxCnc[r].penalty;
         }
         const bool polyline = !keep.empty() && ((options.optimize == Optimize::Blocks && poly < fit) || slowerOnLinuxCnc);
         stats.chosenBlocks += polyline ? poly : fit;
