@@ -82,23 +82,21 @@ bool feedBinds(const Plan& plan, const PathPiece& p, double u)
 // the pair bounds are linear on a span, and their kinks and crossings are nodes), so its least
 // value is at an end; the feed's x = F²/σ² is largest where σ is least; the chord-error cap is
 // least where the curvature is largest, which on a span is also where σ is least (|P' × P''| is
-// constant); axis velocity bounds at or above the feed never bind.
+// constant); an axis velocity bound binds nowhere where the axis's speed stays under it at the
+// feed (planning::axisVelocitiesWithinFeed()).
 bool feedBindsOnWholeStretch(const Plan& plan, const PathPiece& p, double u0, double u1)
 {
     if (p.kind != PathPiece::Kind::Quadratic)
         return false;
     const planning::SpeedBounds& b = plan.bounds;
     const double F = p.feedCap;
-    for (int i = 0; i < 3; ++i)
-        if (b.velocity[i] < F)
-            return false;
     const Vec3 a = p.bz.p0 - 2.0 * p.bz.p1 + p.bz.p2; // P' = bv + 2a·u
     const Vec3 bv = 2.0 * (p.bz.p1 - p.bz.p0);
     const double aa = a.squaredNorm();
     const double um = aa > 0.0 ? std::clamp(-a.dot(bv) / (2.0 * aa), u0, u1) : u0;
     const Vec3 dm = bv + 2.0 * um * a;
     const double s2min = dm.squaredNorm();
-    if (!(s2min > 0.0))
+    if (!(s2min > 0.0) || !planning::axisVelocitiesWithinFeed(bv + 2.0 * u0 * a, bv + 2.0 * u1 * a, s2min, F, b.velocity))
         return false;
     const double xfMax = F * F / s2min;
     for (double u : {u0, u1}) {

@@ -102,16 +102,17 @@ public:
     }
 
 private:
-    // The steps: each piece's nodes (none inside where only the feed can bind), with the extra
+    // The steps: each piece's nodes (none inside where the cap is one constant speed), with the extra
     // nodes of an earlier attempt.
     void makeSteps()
     {
         std::sort(m_extra.begin(), m_extra.end());
         std::size_t next = 0; // into extra
-        m_feedOnly.assign(m_last - m_first, 0);
+        m_flatCap.assign(m_last - m_first, 0.0);
         for (std::size_t pi = m_first; pi < m_last; ++pi) {
-            const bool simple = feedOnly(m_pieces[pi], m_bounds);
-            m_feedOnly[pi - m_first] = simple;
+            const double flat = constantCapSpeed(m_pieces[pi], m_bounds);
+            const bool simple = flat > 0.0;
+            m_flatCap[pi - m_first] = flat;
             std::vector<double> nodes = simple ? std::vector<double>{0.0, 1.0} : pieceNodes(m_pieces[pi], m_bounds);
             if (next < m_extra.size() && m_extra[next].first == pi) {
                 for (; next < m_extra.size() && m_extra[next].first == pi; ++next)
@@ -141,11 +142,13 @@ private:
                         capX(pb, b.ua, m_bounds) * std::pow(sigmaAt(pb, b.ua), 2));
     }
 
-    // On a feed-only piece a state at the feed stays at or above it in both directions (the
-    // feed is followable there: the extremal curves cannot cross it from above): a step entered
-    // at the feed from both sides is travelled at the feed, and its passes need no integration.
-    static bool atFeed(const PathPiece& p, double v2sq) { return v2sq >= p.feedCap * p.feedCap * (1.0 - 1e-12); }
-    bool feedOnlyStep(const Step& s) const { return m_feedOnly[s.piece - m_first] != 0; }
+    // On a piece whose cap is one constant speed v_c (constantCapSpeed()) a state at v_c stays at
+    // or above it in both directions (v_c is followable there: the extremal curves cannot cross
+    // it from above): a step entered at v_c from both sides is travelled at v_c, and its passes
+    // need no integration.
+    double flatCap(const Step& s) const { return m_flatCap[s.piece - m_first]; }
+    bool flatStep(const Step& s) const { return flatCap(s) > 0.0; }
+    bool atFlatCap(const Step& s, double v2sq) const { return v2sq >= flatCap(s) * flatCap(s) * (1.0 - 1e-12); }
 
     // Backward pass (Algorithm 3): maximum deceleration from ve = 0, clipped at nodes; kept is
     // where each step's backward curves start.
@@ -159,7 +162,7 @@ private:
             const PathPiece& p = m_pieces[s.piece];
             v2 = std::min(v2, capV2(k + 1));
             m_bwdStart[k] = v2;
-            if (feedOnlyStep(s) && atFeed(p, v2)) {
+            if (flatStep(s) && atFlatCap(s, v2)) {
                 v2 = kInf; // at or above the feed at the step's start: clipped there to the cap
                 continue;
             }
@@ -197,8 +200,8 @@ private:
     {
         const Step s = m_steps[k];
         const PathPiece& p = m_pieces[s.piece];
-        if (feedOnlyStep(s) && atFeed(p, v2) && atFeed(p, m_bwdStart[k])) {
-            pushCapArc(s.piece, s.ua, s.ub, feedTime(p, s.ua, s.ub));
+        if (flatStep(s) && atFlatCap(s, v2) && atFlatCap(s, m_bwdStart[k])) {
+            pushCapArc(s.piece, s.ua, s.ub, timeAtSpeed(p, s.ua, s.ub, flatCap(s)));
             return kInf;
         }
         double xFar = 0.0;
@@ -339,7 +342,7 @@ private:
     const double m_v0sq, m_vesq;
     bool m_followable = true;
     StepList m_steps;
-    std::vector<char> m_feedOnly;  // per piece of the chain: only the feed can bind (feedOnly())
+    std::vector<double> m_flatCap;  // per piece of the chain: its constant cap speed, or 0 (constantCapSpeed())
     std::vector<double> m_bwdStart; // per step: v² where its backward curves start
     std::vector<IntegrationCurve> m_fwd, m_bwd; // the current step's curves
     double m_fwdReach = 0.0, m_bwdReach = 0.0;

@@ -109,22 +109,20 @@ std::vector<double> pieceNodes(const PathPiece& p, const SpeedBounds& bounds)
     return nodes;
 }
 
-// Whether only the feed can cap the speed on a spline span, and constant speed at the feed keeps
-// every axis within its bound (closed form, sufficient): the feed's x = F²/σ² is largest where σ
-// is least; the acceleration VLC is piecewise linear in x between the zeros of the P_i' (eq. (7):
-// the pair bounds are linear on a span), so its least value is at an end or at such a zero, and
-// it must stay above the feed there; the chord-error cap is least where the curvature is
-// largest, which on a span is where σ is least (|P' × P''| is constant); axis velocity bounds at
-// or above the feed never bind; and at constant speed F each axis's acceleration is at most
-// F²κ_max.
-bool feedOnly(const PathPiece& p, const SpeedBounds& b)
+// The constant speed the caps hold a spline span to, in closed form (sufficient): 0 unless the
+// cap is one speed v_c on the whole span and constant speed v_c keeps every axis within its
+// bound. The feed's x = F²/σ² is largest where σ is least; an axis velocity bound binds nowhere
+// where the axis's speed stays under it at the feed (axisVelocitiesWithinFeed()), and on a
+// straight span, where P'/σ is one direction, it caps the speed at one value V_i·σ/|P_i'|; the
+// acceleration VLC is piecewise linear in x between the zeros of the P_i' (eq. (7): the pair
+// bounds are linear on a span), so its least value is at an end or at such a zero, and it must
+// stay above v_c there; the chord-error cap is least where the curvature is largest, which on a
+// span is where σ is least (|P' × P''| is constant); and at constant speed v_c each axis's
+// acceleration is at most v_c²κ_max.
+double constantCapSpeed(const PathPiece& p, const SpeedBounds& b)
 {
     if (p.kind != PathPiece::Kind::Quadratic)
-        return false;
-    const double F = p.feedCap;
-    for (int i = 0; i < 3; ++i)
-        if (b.velocity[i] < F)
-            return false;
+        return 0.0;
     const Vec3 a = p.bz.p0 - 2.0 * p.bz.p1 + p.bz.p2; // P' = bv + 2a·u, P'' = 2a
     const Vec3 bv = 2.0 * (p.bz.p1 - p.bz.p0);
     const double aa = a.squaredNorm();
@@ -132,31 +130,42 @@ bool feedOnly(const PathPiece& p, const SpeedBounds& b)
     const Vec3 dm = bv + 2.0 * um * a;
     const double s2min = dm.squaredNorm();
     if (!(s2min > 0.0))
-        return false;
-    const double xfMax = F * F / s2min * (1.0 + 1e-9);
+        return 0.0;
+    double v = p.feedCap;
+    if (!axisVelocitiesWithinFeed(bv, bv + 2.0 * a, s2min, v, b.velocity)) {
+        // A line is a quadratic with its middle point at the midpoint: P'' is rounding, some
+        // 1e-16 of the coordinates, against a P' of the line's length.
+        if (!(aa <= 1e-18 * bv.squaredNorm()))
+            return 0.0;
+        const double s = std::sqrt(s2min);
+        for (int i = 0; i < 3; ++i)
+            if (bv[i] != 0.0)
+                v = std::min(v, b.velocity[i] * s / std::abs(bv[i]));
+    }
+    const double xMax = v * v / s2min * (1.0 + 1e-9);
     auto vlcAbove = [&](double u) {
-        return accelerationLimitX(bv + 2.0 * u * a, 2.0 * a, b.acceleration) > xfMax;
+        return accelerationLimitX(bv + 2.0 * u * a, 2.0 * a, b.acceleration) > xMax;
     };
     if (!vlcAbove(0.0) || !vlcAbove(1.0))
-        return false;
+        return 0.0;
     for (int i = 0; i < 3; ++i)
         if (a[i] != 0.0) {
             const double r = -bv[i] / (2.0 * a[i]);
             if (r > 0.0 && r < 1.0 && !vlcAbove(r))
-                return false;
+                return 0.0;
         }
     const double cross = dm.cross(2.0 * a).norm();
     if (cross > 0.0) {
         const double rho = s2min * std::sqrt(s2min) / cross;
         if (b.chordError > 0.0) {
             const double delta = std::min(b.chordError, rho);
-            if (!(4.0 / (b.period * b.period) * (2.0 * rho * delta - delta * delta) > F * F * (1.0 + 1e-9)))
-                return false;
+            if (!(4.0 / (b.period * b.period) * (2.0 * rho * delta - delta * delta) > v * v * (1.0 + 1e-9)))
+                return 0.0;
         }
-        if (F * F / rho > b.acceleration.minCoeff())
-            return false;
+        if (v * v / rho > b.acceleration.minCoeff())
+            return 0.0;
     }
-    return true;
+    return v;
 }
 
 } // namespace sp::planning

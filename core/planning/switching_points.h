@@ -14,9 +14,10 @@ namespace sp::planning {
 /// places where the velocity caps may have their minima or stop being followable.
 std::vector<double> pieceNodes(const PathPiece& p, const SpeedBounds& bounds);
 
-/// Whether only the feed can cap the speed on the piece, constant speed at the feed keeping
-/// every axis within its bound (a sufficient test, in closed form): such a piece needs no node
-/// inside.
-bool feedOnly(const PathPiece& p, const SpeedBounds& b);
+/// The speed v_c [mm/s] where the caps hold the piece to one constant speed and moving at v_c
+/// keeps every axis within its bound (a sufficient test, in closed form): the feed on a gentle
+/// span, or an axis velocity bound on a steep line. Such a piece needs no node inside. 0 where
+/// the test does not show it.
+double constantCapSpeed(const PathPiece& p, const SpeedBounds& b);
 
 } // namespace sp::planning

@@ -82,11 +82,11 @@ double capTime(const PathPiece& p, const SpeedBounds& b, double ua, double ub)
     return geometry::gaussLegendre8([&](double u) { return 1.0 / std::sqrt(capX(p, u, b)); }, ua, ub);
 }
 
-// Time at the feed from ua to ub: the arc length over F, by the same quadrature of |P'| as
-// capTime() makes of 1/√x there.
-double feedTime(const PathPiece& p, double ua, double ub)
+// Time at speed v from ua to ub: the arc length over v, by the same quadrature of |P'| as
+// capTime() makes of 1/√x where the cap is v.
+double timeAtSpeed(const PathPiece& p, double ua, double ub, double v)
 {
-    return geometry::gaussLegendre8([&](double u) { return sigmaAt(p, u); }, ua, ub) / p.feedCap;
+    return geometry::gaussLegendre8([&](double u) { return sigmaAt(p, u); }, ua, ub) / v;
 }
 
 } // namespace sp::planning

@@ -67,6 +67,20 @@ inline double velocityCapX(double feed, const Vec3& d1, const Vec3& d2, const Sp
     return x;
 }
 
+/// Whether no axis velocity bound V_i can bind at tangential speeds up to F on a quadratic
+/// stretch whose P' is d1a at its start and d1b at its end and whose least σ² is s2min (closed
+/// form, sufficient): P' is linear there, so each |P_i'| is largest at an end, and the axis speed
+/// F·|P_i'|/σ is at most F·max|P_i'|/σmin. A bound below the feed binds only on axes that move
+/// fast enough: a Z bound of 100 mm/s does not bind on an XY move at 166 mm/s.
+inline bool axisVelocitiesWithinFeed(const Vec3& d1a, const Vec3& d1b, double s2min, double F, const Vec3& V)
+{
+    const double smin = std::sqrt(s2min);
+    for (int i = 0; i < 3; ++i)
+        if (F * std::max(std::abs(d1a[i]), std::abs(d1b[i])) > V[i] * smin * (1.0 - 1e-12))
+            return false;
+    return true;
+}
+
 /// The speed cap of a piece as x = u̇² at u: the VLC of eqs. (7)–(8) together with the feed,
 /// axis-velocity and chord-error bounds (speedLimit() squared over σ²), from the derivatives
 /// d1 = P'(u), d2 = P''(u) of the piece at u.
@@ -93,7 +107,7 @@ bool capFollowable(const PathPiece& p, double u, const SpeedBounds& bounds);
 /// Time along the cap from ua to ub: ∫ du/√x by 8-point Gauss–Legendre [s].
 double capTime(const PathPiece& p, const SpeedBounds& b, double ua, double ub);
 
-/// Time at the piece's feed from ua to ub: its arc length over the feed [s].
-double feedTime(const PathPiece& p, double ua, double ub);
+/// Time at constant speed v [mm/s] from ua to ub: its arc length over v [s].
+double timeAtSpeed(const PathPiece& p, double ua, double ub, double v);
 
 } // namespace sp::planning

@@ -1,5 +1,6 @@
 #include "core/planning/planner.h"
 #include "core/planning/reachability.h"
+#include "core/planning/switching_points.h"
 #include "tests/core/plan_checks.h"
 #include "tests/core/planning/pieces.h"
 
@@ -89,6 +90,23 @@ TEST(Planner, DiagonalLineUsesTheTangentialBound)
     auto plan = planPieces({quadratic({0, 0, 0}, d / 2, d)}, options({3000, 1000, 1000}));
     ASSERT_TRUE(plan.ok());
     EXPECT_NEAR(plan->time, 2 * std::sqrt(L / (1000 * std::sqrt(2.0))), 1e-9);
+}
+
+TEST(Planner, SteepLineCruisesAtItsAxisVelocityBound)
+{
+    // Direction (0.6, 0, −0.8): Z at 100 mm/s holds the tangential speed to 125 mm/s, under the
+    // feed; Z's 1000 mm/s² holds the tangential acceleration to 1250 mm/s². Split into tangent
+    // pieces, each planned at its constant cap (constantCapSpeed()).
+    const double L = 50, vc = 125, at = 1250;
+    const Vec3 end = Vec3(0.6, 0, -0.8) * L;
+    PlanOptions o = options({3000, 3000, 1000});
+    o.bounds.velocity = {250, 250, 100};
+    const std::vector<PathPiece> ps = splitSpan(quadratic({0, 0, 0}, end / 2, end, 10000.0 / 60.0), 3);
+    for (const PathPiece& p : ps)
+        EXPECT_NEAR(constantCapSpeed(p, o.bounds), vc, 1e-9);
+    auto plan = planPieces(ps, o);
+    ASSERT_TRUE(plan.ok());
+    EXPECT_NEAR(plan->time, L / vc + vc / at, 1e-9);
 }
 
 TEST(Planner, LCornerStops)

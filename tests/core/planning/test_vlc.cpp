@@ -1,4 +1,5 @@
 #include "core/planning/vlc.h"
+#include "core/planning/switching_points.h"
 
 #include <gtest/gtest.h>
 
@@ -96,4 +97,46 @@ TEST(Vlc, CapXIsTheSpeedLimitInParameterTerms)
         const double v = speedLimit(d1, d2, bf);
         EXPECT_NEAR(capX(p, u, b), v * v / d1.squaredNorm(), 1e-9 * v * v / d1.squaredNorm()) << k;
     }
+}
+
+namespace {
+PathPiece span(const Vec3& a, const Vec3& b, const Vec3& c, double feed)
+{
+    PathPiece p;
+    p.bz = {a, b, c};
+    p.feedCap = feed;
+    return p;
+}
+} // namespace
+
+TEST(ConstantCap, IsTheFeedOnAnXyMoveWhateverTheZBound)
+{
+    // Z's bound (100 mm/s) is below the feed (166.7 mm/s), but an XY move never moves Z.
+    SpeedBounds b;
+    b.velocity = {250, 250, 100};
+    b.chordError = 0.0;
+    const double F = 10000.0 / 60.0;
+    EXPECT_DOUBLE_EQ(constantCapSpeed(span({0, 0, 0}, {5, 0.2, 0}, {10, 0, 0}, F), b), F);
+    EXPECT_DOUBLE_EQ(constantCapSpeed(span({0, 0, 0}, {5, 0, 0}, {10, 0, 0}, F), b), F);
+}
+
+TEST(ConstantCap, IsTheAxisBoundOnASteepLineAndNoneOnASteepCurve)
+{
+    SpeedBounds b;
+    b.velocity = {250, 250, 100};
+    b.chordError = 0.0;
+    const double F = 10000.0 / 60.0;
+    // A line: the cap is V_z/|dz| = 100/0.8 everywhere, as speedLimit() says.
+    const PathPiece line = span({0, 0, 0}, {3, 0, -4}, {6, 0, -8}, F);
+    const double v = constantCapSpeed(line, b);
+    EXPECT_NEAR(v, 125.0, 1e-9);
+    for (double u : {0.0, 0.3, 1.0}) {
+        Vec3 d1, d2;
+        line.derivatives(u, d1, d2);
+        EXPECT_NEAR(speedLimit(d1, d2, b), v, 1e-9) << u;
+    }
+    // A curved span whose Z speed at the feed passes the bound: the cap varies along it.
+    EXPECT_EQ(constantCapSpeed(span({0, 0, 0}, {3, 0, -4}, {8, 0, -5}, F), b), 0.0);
+    // A tight span: at the feed its curvature asks more than the accelerations give.
+    EXPECT_EQ(constantCapSpeed(span({0, 0, 0}, {0.1, 0.1, 0}, {0.2, 0, 0}, F), b), 0.0);
 }
