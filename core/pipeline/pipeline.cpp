@@ -154,6 +154,7 @@ util::Expected<PipelineResult> runPipelineOnProgram(gcode::Program program,
         return plan.takeError();
     result.plan = std::move(plan).value();
     result.planSeconds = secondsSince(t1);
+    result.plannedPieces = result.plan.pieces.size();
     if (options.checkSetpoints) {
         const auto t2 = std::chrono::steady_clock::now();
         interpolation::SetpointStream stream(result.plan, options.machine.period);
@@ -350,6 +351,7 @@ json reportPlan(const PipelineResult& r, const PipelineOptions& options)
         {"dwell_s", r.programStats.dwellSeconds},
         {"feed_time_s", r.plan.feedTime},
         {"stops", r.plan.stops},
+        {"pieces", r.plannedPieces},
         {"interpolation_points", interpolation::setpointCount(r.plan, options.machine.period)},
         {"ignore_program_feed", options.ignoreProgramFeed},
         {"corner_model", options.cornerBlend ? "blend" : "stop"},

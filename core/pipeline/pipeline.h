@@ -109,6 +109,9 @@ struct PipelineResult {
     gcode::ProgramStats programStats;
     fitting::FittedPath path;
     planning::Plan plan;
+    /// How many pieces were planned (plan.pieces.size() after planning: the CLI frees the
+    /// pieces before it renders a G-code export).
+    std::size_t plannedPieces = 0;
     /// What the export writes for the fitted runs (set where PipelineOptions::representFor is).
     std::optional<RepresentationStats> representation;
     /// The setpoint stream measured (PipelineOptions::checkSetpoints, or the setpoints export).

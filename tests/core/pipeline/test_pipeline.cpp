@@ -48,6 +48,8 @@ TEST(Pipeline, SampleFitsWithinToleranceAndCompresses)
     EXPECT_NEAR(report["plan"]["interpolation_points"].get<double>(),
                 std::ceil(report["plan"]["motion_time_s"].get<double>() / o.machine.period) + 1, 1.0);
     EXPECT_EQ(report["plan"]["machine"]["format"], "splinepost-machine");
+    EXPECT_EQ(report["plan"]["pieces"], r->plan.pieces.size());
+    EXPECT_GE(report["plan"]["pieces"].get<std::size_t>(), fs.pieces + fs.lines);
 }
 
 TEST(Pipeline, PathJsonChainsAndCoversTheProgram)
