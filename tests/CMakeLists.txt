@@ -50,6 +50,7 @@ add_executable(splinepost_core_tests
   core/pipeline/test_option_table.cpp
   core/pipeline/test_inspection.cpp
   core/pipeline/test_pipeline.cpp
+  core/pipeline/test_representation.cpp
   core/test_corpus.cpp
 )
 target_link_libraries(splinepost_core_tests PRIVATE splinepost_core splinepost_testgen GTest::gtest

@@ -145,6 +145,13 @@ util::Expected<PipelineResult> runPipelineOnProgram(gcode::Program program,
         ro.maxFeed = options.machine.maxFeed;
         ro.ignoreProgramFeed = options.ignoreProgramFeed;
         ro.servoPeriod = options.machine.period;
+        ro.plan = options.planOptions();
+        ro.fullTolerance = options.tolerance;
+        if (options.exportDecimals >= 0 || options.exportDefaultDecimals) {
+            const bool inch = result.program.units == gcode::Units::Inch;
+            ro.unitMm = inch ? util::kMmPerInch : 1.0;
+            ro.digit = std::pow(10.0, -(options.exportDecimals >= 0 ? options.exportDecimals : util::defaultDecimals(inch)));
+        }
         result.representation = chooseRepresentation(result.program, result.path, ro);
     }
     result.fitSeconds = secondsSince(t0);
@@ -414,6 +421,7 @@ std::string makeReport(const PipelineResult& r, const PipelineOptions& options, 
         j["representation"] = {{"optimize", options.optimize == Optimize::Blocks ? "blocks" : "time"},
                                {"runs", rs.runs},
                                {"runs_as_polyline", rs.runsAsPolyline},
+                               {"runs_as_linuxcnc_merge", rs.runsAsLinuxCncMerge},
                                {"fit_blocks", rs.fitBlocks},
                                {"polyline_blocks", rs.polylineBlocks},
                                {"chosen_blocks", rs.chosenBlocks}};

@@ -22,6 +22,43 @@ std::vector<std::size_t> runPolyline(const std::vector<Vec3>& points, double tol
     return geometry::douglasPeucker(points, tolerance);
 }
 
+std::vector<std::size_t> linuxCncMergedPolyline(const std::vector<Vec3>& points, double tolerance,
+                                                const std::vector<Vec3>* asWritten)
+{
+    const std::vector<Vec3>& ends = asWritten != nullptr ? *asWritten : points;
+    // The chain is points (start, k]; LinuxCNC checks the whole chain against each new end.
+    constexpr std::size_t kMaxChain = 101;
+    std::vector<std::size_t> keep;
+    if (points.empty())
+        return keep;
+    keep.push_back(0);
+    const double t2 = tolerance * tolerance;
+    std::size_t start = 0;
+    auto linkable = [&](std::size_t end) {
+        if (end - start > kMaxChain)
+            return false;
+        const Vec3 m = ends[end] - ends[start];
+        const double mm = m.squaredNorm();
+        if (!(mm > 0.0))
+            return false;
+        for (std::size_t i = start + 1; i < end; ++i) {
+            const Vec3 d = points[i] - ends[start];
+            const double t = std::clamp(d.dot(m) / mm, 0.0, 1.0);
+            if ((d - t * m).squaredNorm() > t2)
+                return false;
+        }
+        return true;
+    };
+    for (std::size_t k = 2; k < points.size(); ++k)
+        if (!linkable(k)) {
+            start = k - 1;
+            keep.push_back(start);
+        }
+    if (points.size() > 1)
+        keep.push_back(points.size() - 1);
+    return keep;
+}
+
 namespace {
 
 // A run of the path: segments [first, last] with the same PathSegment::run.
@@ -177,6 +214,29 @@ std::vector<LinuxCncRun> linuxCncFitRuns(const fitting::FittedPath& path, const 
     return t;
 }
 
+// The planned time of the polyline through pts[keep] at `feed` [mm/s], from rest to rest, its
+// joins blended as the controller blends them [s].
+double polylinePlanSeconds(const std::vector<Vec3>& pts, const std::vector<std::size_t>& keep, double feed,
+                           const planning::PlanOptions& plan)
+{
+    fitting::FittedPath path;
+    path.segments.reserve(keep.size());
+    for (std::size_t k = 0; k + 1 < keep.size(); ++k) {
+        PathSegment seg;
+        seg.type = SegmentType::Line;
+        seg.start = pts[keep[k]];
+        seg.end = pts[keep[k + 1]];
+        seg.feed = feed;
+        seg.blendIn = k > 0;
+        path.segments.push_back(seg);
+    }
+    planning::PlanOptions po = plan;
+    po.pieces.ignoreProgramFeed = false;
+    static const gcode::Program kNoProgram;
+    const auto planned = planning::planPath(kNoProgram, path, po, nullptr, nullptr);
+    return planned ? planned->time : std::numeric_limits<double>::infinity();
+}
+
 } // namespace
 
 double linuxCncSeconds(double length, bool g51, double feed, double servoPeriod)
@@ -207,9 +267,24 @@ RepresentationStats chooseRepresentation(const gcode::Program& program, fitting:
         const std::size_t poly = keep.empty() ? fit : keep.size() - 1;
         stats.fitBlocks += fit;
         stats.polylineBlocks += poly;
-        bool slowerOnLinuxCnc = false;
+        bool slowerOnLinuxCnc = false, merged = false;
         if (r < onLinuxCnc.size() && !keep.empty()) {
             const double f = onLinuxCnc[r].feed;
+            // LinuxCNC runs its own merge of the original exactly as it runs the original under
+            // G64 P Q; Douglas–Peucker's polyline may run faster or slower than that (measured:
+            // faster on the bear relief, slower on evenly sampled outlines). The planner,
+            // blending the joins as LinuxCNC's G64 P does, ranks them as LinuxCNC does on the
+            // corpus (README, "On LinuxCNC's own motion controller").
+            std::vector<Vec3> written = pts;
+            if (options.digit > 0.0)
+                for (Vec3& q : written)
+                    for (int i = 0; i < 3; ++i)
+                        q[i] = std::round(q[i] / options.unitMm / options.digit) * options.digit * options.unitMm;
+            std::vector<std::size_t> lc = linuxCncMergedPolyline(pts, options.fullTolerance, &written);
+            if (lc != keep && polylinePlanSeconds(pts, lc, f, options.plan) < polylinePlanSeconds(pts, keep, f, options.plan)) {
+                keep = std::move(lc);
+                merged = true;
+            }
             double polyPenalty = 0.0;
             for (std::size_t k = 0; k + 1 < keep.size(); ++k) {
                 const double l = (pts[keep[k + 1]] - pts[keep[k]]).norm();
@@ -218,7 +293,8 @@ RepresentationStats chooseRepresentation(const gcode::Program& program, fitting:
             slowerOnLinuxCnc = polyPenalty < onLinuxCnc[r].penalty;
         }
         const bool polyline = !keep.empty() && ((options.optimize == Optimize::Blocks && poly < fit) || slowerOnLinuxCnc);
-        stats.chosenBlocks += polyline ? poly : fit;
+        stats.chosenBlocks += polyline ? keep.size() - 1 : fit;
+        stats.runsAsLinuxCncMerge += polyline && merged ? 1 : 0;
         if (!polyline)
             keep.clear();
         return keep;

@@ -8,6 +8,7 @@
 #include "core/util/defaults.h"
 #include "core/fitting/fitted_path.h"
 #include "core/gcode/program.h"
+#include "core/planning/planner.h"
 
 namespace sp::pipeline {
 
@@ -15,8 +16,9 @@ namespace sp::pipeline {
 enum class Optimize : std::uint8_t {
     Blocks, ///< per run the fewest blocks of the dialect (ties: the fit, which is smoother)
     /// The fit, whose blended curves plan fastest, whatever it costs in blocks; in the LinuxCNC
-    /// dialect the polyline where LinuxCNC would run the fit's G5.1 spans more slowly
-    /// (linuxCncSeconds()).
+    /// dialect a polyline where LinuxCNC would run the fit's G5.1 spans more slowly
+    /// (linuxCncSeconds()): of the Douglas–Peucker polyline and the one LinuxCNC itself makes of
+    /// the run under G64 P Q (linuxCncMergedPolyline()), the one that plans faster.
     Time,
 };
 
@@ -28,6 +30,15 @@ struct RepresentationOptions {
     double maxFeed = util::kDefaultMaxFeed; ///< the machine's feed limit [mm/s]
     bool ignoreProgramFeed = false;         ///< every run at maxFeed
     double servoPeriod = util::kDefaultPeriod; ///< the controller's servo period [s]
+    /// How polylines are planned when they are compared for time (Optimize::Time, LinuxCNC):
+    /// the machine and the corner blend of the export.
+    planning::PlanOptions plan;
+    /// LinuxCNC's merge (Optimize::Time, LinuxCNC) is tested on the coordinates as written,
+    /// against the tolerance as given: `fullTolerance` [mm], the written coordinates' last digit
+    /// `digit` [program units, 0: not rounded] and `unitMm` [mm per program unit].
+    double fullTolerance = util::kDefaultTolerance;
+    double digit = 0.0;
+    double unitMm = 1.0;
 };
 
 /// LinuxCNC 2.9's least time for a G5.1, in servo periods: it runs one as about a dozen
@@ -45,7 +56,8 @@ double linuxCncSeconds(double length, bool g51, double feed, double servoPeriod)
 
 struct RepresentationStats {
     std::size_t runs = 0;             ///< fitted G1 runs
-    std::size_t runsAsPolyline = 0;   ///< of them written as their Douglas–Peucker polyline
+    std::size_t runsAsPolyline = 0;   ///< of them written as a polyline
+    std::size_t runsAsLinuxCncMerge = 0; ///< of those, as linuxCncMergedPolyline() (else Douglas–Peucker)
     std::size_t fitBlocks = 0;        ///< motion blocks the fit of every run would cost
     std::size_t polylineBlocks = 0;   ///< the same, every run as its polyline
     std::size_t chosenBlocks = 0;     ///< the same, as chosen
@@ -54,6 +66,22 @@ struct RepresentationStats {
 /// The Douglas–Peucker polyline of a run's points [mm] (the run's start and the end of each
 /// motion that moves), two-sided within `tolerance`: indices of the points kept.
 std::vector<std::size_t> runPolyline(const std::vector<geometry::Vec3>& points, double tolerance);
+
+/// The polyline LinuxCNC 2.9 itself makes of a run of G1 moves in G64 P… Q mode (its
+/// "naive CAM" merge in the canonical interface, emccanon.cc), with Q = `tolerance`, as indices
+/// of the points kept. Greedy, one chain at a time: a point joins the chain when every point of
+/// the chain, itself included, lies within Q of the segment from the chain's start to it (the
+/// nearest point of the segment), and a chain holds at most 101 points; otherwise the chain is
+/// one line from its start to its last point, and the next begins there. On points sampled
+/// evenly along a curve it keeps fewer than Douglas–Peucker, whose splits at the farthest point
+/// leave pieces of every size. Written with Q0, it is the motion LinuxCNC makes of the original
+/// program under G64 P Q (a zero-length move, which ends LinuxCNC's chain, is not among the
+/// run's points). With `asWritten` (the points as the export rounds them, one per point) each
+/// line is tested as written, from and to the rounded points, against the points as read: the
+/// written polyline is then within `tolerance` of them without a rounding allowance, and where
+/// the program's own digits are written (rounding changes nothing) the merge is LinuxCNC's.
+std::vector<std::size_t> linuxCncMergedPolyline(const std::vector<geometry::Vec3>& points, double tolerance,
+                                                const std::vector<geometry::Vec3>* asWritten = nullptr);
 
 /// Replaces, in `path`, every fitted run whose export would cost more motion blocks than its
 /// polyline by that polyline: one line per polyline segment, each join after the first marked

@@ -230,8 +230,10 @@ TEST(Pipeline, TimeOnLinuxCncWritesShortSpansAtHighFeedAsThePolyline)
     const RepresentationStats fast = run(10000.0 / 60.0, true, Optimize::Time);
     EXPECT_EQ(fast.runs, 1u);
     EXPECT_EQ(fast.runsAsPolyline, 1u);
-    EXPECT_EQ(fast.chosenBlocks, fast.polylineBlocks);
-    EXPECT_LT(fast.fitBlocks, fast.polylineBlocks) << "fewer blocks as fitted: blocks would keep the fit";
+    // The polyline: Douglas–Peucker's, or LinuxCNC's own merge where that plans faster.
+    EXPECT_LE(fast.chosenBlocks, fast.polylineBlocks);
+    EXPECT_EQ(fast.chosenBlocks < fast.polylineBlocks, fast.runsAsLinuxCncMerge == 1u);
+    EXPECT_LT(fast.fitBlocks, fast.chosenBlocks) << "fewer blocks as fitted: blocks would keep the fit";
     EXPECT_EQ(run(10000.0 / 60.0, true, Optimize::Blocks).runsAsPolyline, 0u);
     // The program's F200 (3.3 mm/s): every span takes longer than 24 ms at the feed.
     const RepresentationStats slow = run(10000.0 / 60.0, false, Optimize::Time);

@@ -1,0 +1,110 @@
+#include "core/gcode/reader.h"
+#include "core/pipeline/pipeline.h"
+#include "core/pipeline/representation.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+using namespace sp::pipeline;
+using sp::geometry::Vec3;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Distance from p to the segment a–b [mm].
+double toSegment(const Vec3& p, const Vec3& a, const Vec3& b)
+{
+    const Vec3 m = b - a;
+    const double t = std::clamp((p - a).dot(m) / m.squaredNorm(), 0.0, 1.0);
+    return (p - (a + t * m)).norm();
+}
+
+// Points every `step` mm (in XY) along a circle of radius r, `turns` times round, descending
+// `pitch` per turn.
+std::vector<Vec3> circle(double r, double step, double turns, double pitch = 0.0)
+{
+    std::vector<Vec3> pts;
+    const int n = static_cast<int>(std::round(2.0 * kPi * r * turns / step));
+    for (int i = 0; i <= n; ++i) {
+        const double a = 2.0 * kPi * turns * i / n;
+        pts.emplace_back(r * std::cos(a), r * std::sin(a), -pitch * turns * i / n);
+    }
+    return pts;
+}
+
+} // namespace
+
+TEST(LinuxCncMerge, EndsAChainAtItsHundredAndFirstPoint)
+{
+    // 300 collinear moves: LinuxCNC's chain holds at most 101 points, so three lines.
+    std::vector<Vec3> pts;
+    for (int i = 0; i <= 300; ++i)
+        pts.emplace_back(0.1 * i, 0.0, 0.0);
+    EXPECT_EQ(linuxCncMergedPolyline(pts, 0.01), (std::vector<std::size_t>{0, 101, 202, 300}));
+}
+
+TEST(LinuxCncMerge, IsGreedyWithinTheToleranceAndKeepsFewerThanDouglasPeucker)
+{
+    const double tol = 0.01;
+    const std::vector<Vec3> pts = circle(40.0, 0.5, 1.0);
+    const std::vector<std::size_t> keep = linuxCncMergedPolyline(pts, tol);
+    ASSERT_GE(keep.size(), 2u);
+    EXPECT_EQ(keep.front(), 0u);
+    EXPECT_EQ(keep.back(), pts.size() - 1);
+    for (std::size_t k = 0; k + 1 < keep.size(); ++k) {
+        const Vec3 &a = pts[keep[k]], &b = pts[keep[k + 1]];
+        for (std::size_t i = keep[k] + 1; i < keep[k + 1]; ++i)
+            EXPECT_LE(toSegment(pts[i], a, b), tol) << "line " << k << ", point " << i;
+        // Greedy: one point further, some point of the chain leaves the tolerance.
+        if (keep[k + 1] + 1 < pts.size()) {
+            double worst = 0.0;
+            for (std::size_t i = keep[k] + 1; i <= keep[k + 1]; ++i)
+                worst = std::max(worst, toSegment(pts[i], a, pts[keep[k + 1] + 1]));
+            EXPECT_GT(worst, tol) << "line " << k << " could have gone one point further";
+        }
+    }
+    // A 0.5 mm chord of a 40 mm circle deviates 0.78 µm, three of them 7 µm and four 12.5 µm:
+    // the merge takes three moves per line; Douglas–Peucker's splits leave pieces of two.
+    const std::size_t dp = runPolyline(pts, tol).size() - 1;
+    EXPECT_LT(keep.size() - 1, dp);
+    EXPECT_LE(keep.size() - 1, (pts.size() - 1) / 3 + 1);
+}
+
+TEST(LinuxCncMerge, TimeOnLinuxCncWritesTheMergeWhereItPlansFaster)
+{
+    // An evenly sampled helix (a ramp), which LinuxCNC cannot be given as G5.1 (XY only): the
+    // export is a polyline. Of the two, the merge has evener lines, and its blended corners
+    // plan faster.
+    std::string text = "G21 G90 G17\nG0 X40 Y0 Z1\nG1 Z0 F10000\n";
+    const std::vector<Vec3> pts = circle(40.0, 0.5, 2.0, 0.5);
+    char line[96];
+    for (std::size_t i = 1; i < pts.size(); ++i) {
+        std::snprintf(line, sizeof line, "G1 X%.4f Y%.4f Z%.4f\n", pts[i].x(), pts[i].y(), pts[i].z());
+        text += line;
+    }
+    text += "G0 Z1\nM2\n";
+    auto program = sp::gcode::readProgram(text, {});
+    ASSERT_TRUE(program.ok());
+    auto run = [&](Optimize optimize) {
+        PipelineOptions o;
+        o.machine.acceleration = {2000, 2000, 1000};
+        o.machine.maxFeed = 10000.0 / 60.0;
+        o.representFor = sp::exporting::GcodeDialect::LinuxCnc;
+        o.exportDefaultDecimals = true;
+        o.optimize = optimize;
+        auto r = runPipelineOnProgram(*program, o, nullptr, nullptr);
+        EXPECT_TRUE(r.ok());
+        return r.ok() && r->representation ? *r->representation : RepresentationStats{};
+    };
+    const RepresentationStats time = run(Optimize::Time);
+    EXPECT_EQ(time.runsAsPolyline, 1u);
+    EXPECT_EQ(time.runsAsLinuxCncMerge, 1u);
+    EXPECT_LT(time.chosenBlocks, time.polylineBlocks) << "the merge keeps fewer lines than Douglas–Peucker here";
+    const RepresentationStats blocks = run(Optimize::Blocks);
+    EXPECT_EQ(blocks.runsAsLinuxCncMerge, 0u) << "only time on LinuxCNC weighs the merge";
+}
