@@ -22,10 +22,16 @@ std::vector<std::size_t> runPolyline(const std::vector<Vec3>& points, double tol
     return geometry::douglasPeucker(points, tolerance);
 }
 
-std::vector<std::size_t> linuxCncMergedPolyline(const std::vector<Vec3>& points, double tolerance,
-                                                const std::vector<Vec3>* asWritten)
+std::vector<std::size_t> linuxCncMergedPolyline(const std::vector<Vec3>& points, double tolerance, double digit,
+                                                double unitMm)
 {
-    const std::vector<Vec3>& ends = asWritten != nullptr ? *asWritten : points;
+    auto written = [&](std::size_t i) {
+        Vec3 q = points[i];
+        if (digit > 0.0)
+            for (int a = 0; a < 3; ++a)
+                q[a] = std::round(q[a] / unitMm / digit) * digit * unitMm;
+        return q;
+    };
     // The chain is points (start, k]; LinuxCNC checks the whole chain against each new end.
     constexpr std::size_t kMaxChain = 101;
     std::vector<std::size_t> keep;
@@ -37,12 +43,13 @@ std::vector<std::size_t> linuxCncMergedPolyline(const std::vector<Vec3>& points,
     auto linkable = [&](std::size_t end) {
         if (end - start > kMaxChain)
             return false;
-        const Vec3 m = ends[end] - ends[start];
+        const Vec3 a = written(start);
+        const Vec3 m = written(end) - a;
         const double mm = m.squaredNorm();
         if (!(mm > 0.0))
             return false;
         for (std::size_t i = start + 1; i < end; ++i) {
-            const Vec3 d = points[i] - ends[start];
+            const Vec3 d = points[i] - a;
             const double t = std::clamp(d.dot(m) / mm, 0.0, 1.0);
             if ((d - t * m).squaredNorm() > t2)
                 return false;
@@ -267,20 +274,29 @@ RepresentationStats chooseRepresentation(const gcode::Program& program, fitting:
         const std::size_t poly = keep.empty() ? fit : keep.size() - 1;
         stats.fitBlocks += fit;
         stats.polylineBlocks += poly;
+        // LinuxCNC's own merge of the run, tested on the coordinates as written.
+        // Tested with a margin of 1e-9 of the tolerance, so that a point at the tolerance
+        // exactly (a program written to two decimals has them) stays within it as measured
+        // again from the written file (--verify); LinuxCNC would merge it.
+        auto linuxCncMerge = [&]() {
+            return linuxCncMergedPolyline(pts, options.fullTolerance * (1.0 - 1e-9), options.digit, options.unitMm);
+        };
         bool slowerOnLinuxCnc = false, merged = false;
-        if (r < onLinuxCnc.size() && !keep.empty()) {
+        if (options.optimize == Optimize::Blocks && !keep.empty()) {
+            // Of the two polylines the one with fewer lines (ties: Douglas–Peucker's).
+            std::vector<std::size_t> lc = linuxCncMerge();
+            if (lc.size() < keep.size()) {
+                keep = std::move(lc);
+                merged = true;
+            }
+        } else if (r < onLinuxCnc.size() && !keep.empty()) {
             const double f = onLinuxCnc[r].feed;
             // LinuxCNC runs its own merge of the original exactly as it runs the original under
             // G64 P Q; Douglas–Peucker's polyline may run faster or slower than that (measured:
             // faster on the bear relief, slower on evenly sampled outlines). The planner,
             // blending the joins as LinuxCNC's G64 P does, ranks them as LinuxCNC does on the
-            // corpus (README, "On LinuxCNC's own motion controller").
-            std::vector<Vec3> written = pts;
-            if (options.digit > 0.0)
-                for (Vec3& q : written)
-                    for (int i = 0; i < 3; ++i)
-                        q[i] = std::round(q[i] / options.unitMm / options.digit) * options.digit * options.unitMm;
-            std::vector<std::size_t> lc = linuxCncMergedPolyline(pts, options.fullTolerance, &written);
+            // corpus but for two runs of LHchips4 (README, "On LinuxCNC's own motion controller").
+            std::vector<std::size_t> lc = linuxCncMerge();
             if (lc != keep && polylinePlanSeconds(pts, lc, f, options.plan) < polylinePlanSeconds(pts, keep, f, options.plan)) {
                 keep = std::move(lc);
                 merged = true;
@@ -292,8 +308,9 @@ RepresentationStats chooseRepresentation(const gcode::Program& program, fitting:
             }
             slowerOnLinuxCnc = polyPenalty < onLinuxCnc[r].penalty;
         }
-        const bool polyline = !keep.empty() && ((options.optimize == Optimize::Blocks && poly < fit) || slowerOnLinuxCnc);
-        stats.chosenBlocks += polyline ? keep.size() - 1 : fit;
+        const std::size_t lines = keep.empty() ? fit : keep.size() - 1;
+        const bool polyline = !keep.empty() && ((options.optimize == Optimize::Blocks && lines < fit) || slowerOnLinuxCnc);
+        stats.chosenBlocks += polyline ? lines : fit;
         stats.runsAsLinuxCncMerge += polyline && merged ? 1 : 0;
         if (!polyline)
             keep.clear();

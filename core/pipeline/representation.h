@@ -14,7 +14,10 @@ namespace sp::pipeline {
 
 /// What the representation is chosen for.
 enum class Optimize : std::uint8_t {
-    Blocks, ///< per run the fewest blocks of the dialect (ties: the fit, which is smoother)
+    /// Per run the fewest blocks of the dialect: the fit, or the polyline with fewer lines of
+    /// Douglas–Peucker's and LinuxCNC's own merge (ties: the fit, which is smoother, then
+    /// Douglas–Peucker's).
+    Blocks,
     /// The fit, whose blended curves plan fastest, whatever it costs in blocks; in the LinuxCNC
     /// dialect a polyline where LinuxCNC would run the fit's G5.1 spans more slowly
     /// (linuxCncSeconds()): of the Douglas–Peucker polyline and the one LinuxCNC itself makes of
@@ -33,7 +36,7 @@ struct RepresentationOptions {
     /// How polylines are planned when they are compared for time (Optimize::Time, LinuxCNC):
     /// the machine and the corner blend of the export.
     planning::PlanOptions plan;
-    /// LinuxCNC's merge (Optimize::Time, LinuxCNC) is tested on the coordinates as written,
+    /// LinuxCNC's merge (linuxCncMergedPolyline()) is tested on the coordinates as written,
     /// against the tolerance as given: `fullTolerance` [mm], the written coordinates' last digit
     /// `digit` [program units, 0: not rounded] and `unitMm` [mm per program unit].
     double fullTolerance = util::kDefaultTolerance;
@@ -57,7 +60,7 @@ double linuxCncSeconds(double length, bool g51, double feed, double servoPeriod)
 struct RepresentationStats {
     std::size_t runs = 0;             ///< fitted G1 runs
     std::size_t runsAsPolyline = 0;   ///< of them written as a polyline
-    std::size_t runsAsLinuxCncMerge = 0; ///< of those, as linuxCncMergedPolyline() (else Douglas–Peucker)
+    std::size_t runsAsLinuxCncMerge = 0; ///< of those, as linuxCncMergedPolyline() (else Douglas–Peucker's)
     std::size_t fitBlocks = 0;        ///< motion blocks the fit of every run would cost
     std::size_t polylineBlocks = 0;   ///< the same, every run as its polyline
     std::size_t chosenBlocks = 0;     ///< the same, as chosen
@@ -76,12 +79,13 @@ std::vector<std::size_t> runPolyline(const std::vector<geometry::Vec3>& points, 
 /// evenly along a curve it keeps fewer than Douglas–Peucker, whose splits at the farthest point
 /// leave pieces of every size. Written with Q0, it is the motion LinuxCNC makes of the original
 /// program under G64 P Q (a zero-length move, which ends LinuxCNC's chain, is not among the
-/// run's points). With `asWritten` (the points as the export rounds them, one per point) each
-/// line is tested as written, from and to the rounded points, against the points as read: the
-/// written polyline is then within `tolerance` of them without a rounding allowance, and where
-/// the program's own digits are written (rounding changes nothing) the merge is LinuxCNC's.
+/// run's points). With `digit` (the last digit written [program units], `unitMm` mm per program
+/// unit) each line is tested as written, from and to its ends rounded as the export rounds
+/// them, against the points as read: the written polyline is then within `tolerance` of them
+/// without a rounding allowance, and where the program's own digits are written (rounding
+/// changes nothing) the merge is LinuxCNC's.
 std::vector<std::size_t> linuxCncMergedPolyline(const std::vector<geometry::Vec3>& points, double tolerance,
-                                                const std::vector<geometry::Vec3>* asWritten = nullptr);
+                                                double digit = 0.0, double unitMm = 1.0);
 
 /// Replaces, in `path`, every fitted run whose export would cost more motion blocks than its
 /// polyline by that polyline: one line per polyline segment, each join after the first marked

@@ -75,7 +75,7 @@ TEST(LinuxCncMerge, IsGreedyWithinTheToleranceAndKeepsFewerThanDouglasPeucker)
     EXPECT_LE(keep.size() - 1, (pts.size() - 1) / 3 + 1);
 }
 
-TEST(LinuxCncMerge, TimeOnLinuxCncWritesTheMergeWhereItPlansFaster)
+TEST(LinuxCncMerge, IsWrittenWhereItPlansFasterOrHasFewerLines)
 {
     // An evenly sampled helix (a ramp), which LinuxCNC cannot be given as G5.1 (XY only): the
     // export is a polyline. Of the two, the merge has evener lines, and its blended corners
@@ -105,6 +105,9 @@ TEST(LinuxCncMerge, TimeOnLinuxCncWritesTheMergeWhereItPlansFaster)
     EXPECT_EQ(time.runsAsPolyline, 1u);
     EXPECT_EQ(time.runsAsLinuxCncMerge, 1u);
     EXPECT_LT(time.chosenBlocks, time.polylineBlocks) << "the merge keeps fewer lines than Douglas–Peucker here";
+    // Blocks: the polyline with fewer lines, the same merge here.
     const RepresentationStats blocks = run(Optimize::Blocks);
-    EXPECT_EQ(blocks.runsAsLinuxCncMerge, 0u) << "only time on LinuxCNC weighs the merge";
+    EXPECT_EQ(blocks.runsAsLinuxCncMerge, 1u);
+    EXPECT_EQ(blocks.chosenBlocks, time.chosenBlocks);
+    EXPECT_LT(blocks.chosenBlocks, blocks.fitBlocks);
 }
