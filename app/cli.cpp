@@ -228,7 +228,7 @@ int runVerify(const CliArgs& args)
         programs.push_back(std::move(p).value());
     }
     const pipeline::VerifyResult v = pipeline::comparePaths(programs[0], programs[1], tol);
-    const bool ok = !(v.maxDistance() > tol);
+    const bool ok = v.within(tol);
     std::printf("verify: original to exported %s%.5f mm, exported to original %s%.5f mm: %s "
                 "the tolerance %g mm\n",
                 v.capped && v.aToB >= 8 * tol ? ">=" : "", v.aToB, v.capped && v.bToA >= 8 * tol ? ">=" : "", v.bToA,

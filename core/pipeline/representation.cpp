@@ -38,7 +38,6 @@ std::vector<std::size_t> linuxCncMergedPolyline(const std::vector<Vec3>& points,
     if (points.empty())
         return keep;
     keep.push_back(0);
-    const double t2 = tolerance * tolerance;
     std::size_t start = 0;
     auto linkable = [&](std::size_t end) {
         if (end - start > kMaxChain)
@@ -48,10 +47,11 @@ std::vector<std::size_t> linuxCncMergedPolyline(const std::vector<Vec3>& points,
         const double mm = m.squaredNorm();
         if (!(mm > 0.0))
             return false;
+        // As LinuxCNC computes it, so that a point at the tolerance exactly (programs written
+        // to two decimals have them) is decided the same way.
         for (std::size_t i = start + 1; i < end; ++i) {
-            const Vec3 d = points[i] - a;
-            const double t = std::clamp(d.dot(m) / mm, 0.0, 1.0);
-            if ((d - t * m).squaredNorm() > t2)
+            const double t = std::clamp(m.dot(points[i] - a) / mm, 0.0, 1.0);
+            if ((points[i] - (a + t * m)).norm() > tolerance)
                 return false;
         }
         return true;
@@ -275,11 +275,8 @@ RepresentationStats chooseRepresentation(const gcode::Program& program, fitting:
         stats.fitBlocks += fit;
         stats.polylineBlocks += poly;
         // LinuxCNC's own merge of the run, tested on the coordinates as written.
-        // Tested with a margin of 1e-9 of the tolerance, so that a point at the tolerance
-        // exactly (a program written to two decimals has them) stays within it as measured
-        // again from the written file (--verify); LinuxCNC would merge it.
         auto linuxCncMerge = [&]() {
-            return linuxCncMergedPolyline(pts, options.fullTolerance * (1.0 - 1e-9), options.digit, options.unitMm);
+            return linuxCncMergedPolyline(pts, options.fullTolerance, options.digit, options.unitMm);
         };
         bool slowerOnLinuxCnc = false, merged = false;
         if (options.optimize == Optimize::Blocks && !keep.empty()) {

@@ -11,6 +11,10 @@ struct VerifyResult {
     bool capped = false;   ///< some point is farther than the search radius: the value is a floor
     std::size_t samples = 0;
     double maxDistance() const { return aToB > bToA ? aToB : bToA; }
+    /// Whether both distances are within `tolerance`, up to the rounding of distances computed
+    /// from coordinates of a few hundred millimetres (1e-9 of the tolerance): a point exactly at
+    /// the tolerance, as programs written to two decimals have, measures some 1e-15 mm over.
+    bool within(double tolerance) const { return !(maxDistance() > tolerance * (1.0 + 1e-9)); }
 };
 
 /// Compares the whole tool motion of `a` and `b` (every motion, rapids included): lines and

@@ -246,7 +246,7 @@ TEST(Corpus, ExportsReadBackWithinToleranceAndNoLongerThanDouglasPeucker)
                 auto back = sp::gcode::readProgram(out.text, {});
                 ASSERT_TRUE(back.ok()) << back.error().diagnostics.front().format();
                 const auto v = sp::pipeline::comparePaths(r->program, *back, o.tolerance);
-                EXPECT_LE(v.maxDistance(), o.tolerance);
+                EXPECT_TRUE(v.within(o.tolerance)) << v.maxDistance();
                 std::printf("%-24s %-8s %s blocks %6zu -> %6zu (%.2f; DP %.2f, %.3fx DP), runs as polylines "
                             "%zu/%zu, feed time %.2f s, deviation %.5f mm\n",
                             path.filename().string().c_str(), sp::pipeline::outputFormatName(format),

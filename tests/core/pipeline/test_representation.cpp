@@ -1,6 +1,7 @@
 #include "core/gcode/reader.h"
 #include "core/pipeline/pipeline.h"
 #include "core/pipeline/representation.h"
+#include "core/pipeline/verify.h"
 
 #include <gtest/gtest.h>
 
@@ -110,4 +111,19 @@ TEST(LinuxCncMerge, IsWrittenWhereItPlansFasterOrHasFewerLines)
     EXPECT_EQ(blocks.runsAsLinuxCncMerge, 1u);
     EXPECT_EQ(blocks.chosenBlocks, time.chosenBlocks);
     EXPECT_LT(blocks.chosenBlocks, blocks.fitBlocks);
+}
+
+TEST(LinuxCncMerge, MergesAPointAtTheToleranceExactlyAndVerifyAgrees)
+{
+    // Two decimals, as CAM systems write them: the middle point is 0.01 mm off the chord.
+    const std::vector<Vec3> pts{{0.0, 0.0, -1.5}, {10.0, 0.01, -1.5}, {20.0, 0.0, -1.5}};
+    EXPECT_EQ(linuxCncMergedPolyline(pts, 0.01, 1e-4), (std::vector<std::size_t>{0, 2}));
+    EXPECT_EQ(linuxCncMergedPolyline(pts, 0.0099, 1e-4), (std::vector<std::size_t>{0, 1, 2}));
+    auto original = sp::gcode::readProgram("G21 G90\nG0 X0 Y0 Z-1.5\nG1 X10 Y0.01 F1000\nG1 X20 Y0\nM2\n", {});
+    auto merged = sp::gcode::readProgram("G21 G90\nG0 X0 Y0 Z-1.5\nG1 X20 Y0 F1000\nM2\n", {});
+    ASSERT_TRUE(original.ok() && merged.ok());
+    const VerifyResult v = comparePaths(*original, *merged, 0.01);
+    EXPECT_NEAR(v.maxDistance(), 0.01, 1e-12);
+    EXPECT_TRUE(v.within(0.01));
+    EXPECT_FALSE(v.within(0.0099));
 }
