@@ -20,6 +20,15 @@ using gcode::MotionType;
 
 namespace {
 
+// A program coordinate [mm] written with `decimals` in inch or mm and read back [mm].
+double writtenCoordinate(double mm, bool inch, int decimals)
+{
+    const double unit = inch ? util::kMmPerInch : 1.0;
+    const double scale = std::pow(10.0, decimals);
+    return std::round(mm / unit * scale) / scale * unit;
+}
+
+
 // The least turn [rad] between the end tangents of a G5.1 as written for which LinuxCNC's biarc
 // is well conditioned (its quadratic's leading coefficient is 2(cos θ − 1) ≈ −θ²; spans turning
 // 1e-5 rad ran on LinuxCNC 2.9, parallel tangents did not).
@@ -84,14 +93,7 @@ private:
         const double perMin = mmPerSecond * util::kSecondsPerMinute / (inch ? util::kMmPerInch : 1.0);
         return " F" + util::fixedDecimals(perMin, 3, false);
     }
-    Vec3 offsetAt(std::uint32_t block) const
-    {
-        Vec3 off = Vec3::Zero();
-        for (const auto& c : m_program.offsetChanges)
-            if (c.block <= block)
-                off = c.offset;
-        return off;
-    }
+    Vec3 offsetAt(std::uint32_t block) const { return m_program.offsetAt(block); }
     // LinuxCNC output sets its own path control (GcodeWriteOptions::cornerTolerance).
     bool controlsPath() const
     {
@@ -205,12 +207,7 @@ private:
     }
     bool writeSpline(const fitting::PathSegment& seg, std::uint32_t block);
     // A coordinate as the controller reads it back: rounded to the written decimals [mm].
-    double asWritten(double mm, bool inch) const
-    {
-        const double unit = inch ? util::kMmPerInch : 1.0;
-        const double scale = std::pow(10.0, decimals(inch));
-        return std::round(mm / unit * scale) / scale * unit;
-    }
+    double asWritten(double mm, bool inch) const { return writtenCoordinate(mm, inch, decimals(inch)); }
     int g51Chords(const geometry::QuadraticBezier& bz, bool inch, const Vec3& off) const;
     bool writeNurbs(const geometry::QuadraticBSpline& sp, double feed, std::uint32_t block);
     geometry::QuadraticBSpline runCurve(std::size_t first, std::size_t last) const;
@@ -226,12 +223,10 @@ private:
             line("G91.1");
             m_restore += "G90.1\n";
         }
-        const double unit = inch ? util::kMmPerInch : 1.0;
-        const double scale = std::pow(10.0, decimals(inch));
         const Vec3 off = offsetAt(block);
         Vec3 start = seg.start - off;
         for (int a = 0; a < 3; ++a)
-            start[a] = std::round(start[a] / unit * scale) / scale * unit;
+            start[a] = asWritten(start[a], inch);
         const Vec3 ij = arc.center - off - start;
         line(std::string(seg.clockwise ? "G2 " : "G3 ") + axes(seg.end, block) + " I" + number(ij.x(), inch) +
              " J" + number(ij.y(), inch) + feedWord(seg.feed, block));
@@ -749,6 +744,17 @@ GcodeWriteResult writeGcode(const gcode::Program& program, const fitting::Fitted
 {
     Writer w(program, path, options);
     return w.run();
+}
+
+Vec3 asWritten(const gcode::Program& program, std::uint32_t block, const Vec3& p, int precision)
+{
+    const bool inch = program.blocks[block].flags & gcode::kInchUnits;
+    const int d = precision >= 0 ? precision : util::defaultDecimals(inch);
+    const Vec3 off = program.offsetAt(block);
+    Vec3 q;
+    for (int a = 0; a < 3; ++a)
+        q[a] = writtenCoordinate(p[a] - off[a], inch, d) + off[a];
+    return q;
 }
 
 } // namespace sp::exporting

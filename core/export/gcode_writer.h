@@ -60,4 +60,9 @@ struct GcodeWriteResult {
 GcodeWriteResult writeGcode(const gcode::Program& program, const fitting::FittedPath& path,
                             const GcodeWriteOptions& options);
 
+/// A position [mm] as the writer writes it at block `block` with `precision` decimals
+/// (GcodeWriteOptions::precision) and the controller reads it back: each program coordinate
+/// (the position less the G92 offset in force there, in the block's units) rounded [mm].
+geometry::Vec3 asWritten(const gcode::Program& program, std::uint32_t block, const geometry::Vec3& p, int precision);
+
 } // namespace sp::exporting

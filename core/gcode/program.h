@@ -127,6 +127,15 @@ struct Program {
     /// Start point of motion i [mm].
     const Vec3& motionStart(std::size_t i) const { return i == 0 ? start : motions[i - 1].end; }
     std::uint32_t motionLine(std::size_t i) const { return blocks[motions[i].block].line; }
+    /// The G92 offset in force at block `block` [mm]: program coordinates = positions − it.
+    Vec3 offsetAt(std::uint32_t block) const
+    {
+        Vec3 off = Vec3::Zero();
+        for (const OffsetChange& c : offsetChanges)
+            if (c.block <= block)
+                off = c.offset;
+        return off;
+    }
 };
 
 /// The geometry of a G2/G3 in its plane: axis indices (first, second, normal), start and end

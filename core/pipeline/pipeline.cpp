@@ -147,11 +147,6 @@ util::Expected<PipelineResult> runPipelineOnProgram(gcode::Program program,
         ro.servoPeriod = options.machine.period;
         ro.plan = options.planOptions();
         ro.fullTolerance = options.tolerance;
-        if (options.exportDecimals >= 0 || options.exportDefaultDecimals) {
-            const bool inch = result.program.units == gcode::Units::Inch;
-            ro.unitMm = inch ? util::kMmPerInch : 1.0;
-            ro.digit = std::pow(10.0, -(options.exportDecimals >= 0 ? options.exportDecimals : util::defaultDecimals(inch)));
-        }
         result.representation = chooseRepresentation(result.program, result.path, ro);
     }
     result.fitSeconds = secondsSince(t0);

@@ -22,16 +22,9 @@ std::vector<std::size_t> runPolyline(const std::vector<Vec3>& points, double tol
     return geometry::douglasPeucker(points, tolerance);
 }
 
-std::vector<std::size_t> linuxCncMergedPolyline(const std::vector<Vec3>& points, double tolerance, double digit,
-                                                double unitMm)
+std::vector<std::size_t> linuxCncMergedPolyline(const std::vector<Vec3>& points, double tolerance,
+                                                const std::vector<double>* rounding)
 {
-    auto written = [&](std::size_t i) {
-        Vec3 q = points[i];
-        if (digit > 0.0)
-            for (int a = 0; a < 3; ++a)
-                q[a] = std::round(q[a] / unitMm / digit) * digit * unitMm;
-        return q;
-    };
     // The chain is points (start, k]; LinuxCNC checks the whole chain against each new end.
     constexpr std::size_t kMaxChain = 101;
     std::vector<std::size_t> keep;
@@ -42,16 +35,19 @@ std::vector<std::size_t> linuxCncMergedPolyline(const std::vector<Vec3>& points,
     auto linkable = [&](std::size_t end) {
         if (end - start > kMaxChain)
             return false;
-        const Vec3 a = written(start);
-        const Vec3 m = written(end) - a;
+        const Vec3& a = points[start];
+        const Vec3 m = points[end] - a;
         const double mm = m.squaredNorm();
         if (!(mm > 0.0))
             return false;
+        // The line as written moves by at most the larger rounding of its ends.
+        const double within =
+            rounding != nullptr ? tolerance - std::max((*rounding)[start], (*rounding)[end]) : tolerance;
         // As LinuxCNC computes it, so that a point at the tolerance exactly (programs written
         // to two decimals have them) is decided the same way.
         for (std::size_t i = start + 1; i < end; ++i) {
             const double t = std::clamp(m.dot(points[i] - a) / mm, 0.0, 1.0);
-            if ((points[i] - (a + t * m)).norm() > tolerance)
+            if ((points[i] - (a + t * m)).norm() > within)
                 return false;
         }
         return true;
@@ -140,7 +136,7 @@ std::size_t replaceRunsByLines(const gcode::Program& program, fitting::FittedPat
         const PathSegment& head = path.segments[rr.first];
         const std::uint32_t m0 = head.firstMotion, m1 = path.segments[rr.last].lastMotion;
         runPoints(program, m0, m1, rp);
-        const std::vector<std::size_t> keep = choose(head.run, rp.points);
+        const std::vector<std::size_t> keep = choose(head.run, rp);
         if (keep.size() < 2)
             continue;
         ++replaced;
@@ -265,7 +261,8 @@ RepresentationStats chooseRepresentation(const gcode::Program& program, fitting:
     // where neither is held back the fit, smoother, stays).
     const bool linuxCncTime = options.optimize == Optimize::Time && options.dialect == exporting::GcodeDialect::LinuxCnc;
     const std::vector<LinuxCncRun> onLinuxCnc = linuxCncTime ? linuxCncFitRuns(path, options) : std::vector<LinuxCncRun>{};
-    stats.runsAsPolyline = replaceRunsByLines(program, path, true, [&](std::int32_t run, const std::vector<Vec3>& pts) {
+    stats.runsAsPolyline = replaceRunsByLines(program, path, true, [&](std::int32_t run, const RunPoints& rp) {
+        const std::vector<Vec3>& pts = rp.points;
         ++stats.runs;
         const std::size_t r = static_cast<std::size_t>(run);
         const std::size_t fit = r < fitCost.size() ? fitCost[r] : 0;
@@ -274,9 +271,14 @@ RepresentationStats chooseRepresentation(const gcode::Program& program, fitting:
         const std::size_t poly = keep.empty() ? fit : keep.size() - 1;
         stats.fitBlocks += fit;
         stats.polylineBlocks += poly;
-        // LinuxCNC's own merge of the run, tested on the coordinates as written.
+        // LinuxCNC's own merge of the run, within the tolerance as written: each point moves by
+        // its rounding where the writer rounds it, at the block of the motion that ends there.
         auto linuxCncMerge = [&]() {
-            return linuxCncMergedPolyline(pts, options.fullTolerance, options.digit, options.unitMm);
+            std::vector<double> rounding(pts.size());
+            for (std::size_t i = 0; i < pts.size(); ++i)
+                rounding[i] = (exporting::asWritten(program, program.motions[rp.motion[i]].block, pts[i],
+                                                    options.precision) - pts[i]).norm();
+            return linuxCncMergedPolyline(pts, options.fullTolerance, &rounding);
         };
         bool slowerOnLinuxCnc = false, merged = false;
         if (options.optimize == Optimize::Blocks && !keep.empty()) {
@@ -319,8 +321,8 @@ RepresentationStats chooseRepresentation(const gcode::Program& program, fitting:
 fitting::FittedPath originalPath(const gcode::Program& program, const fitting::FittedPath& path, bool blendJoins)
 {
     fitting::FittedPath original = path;
-    replaceRunsByLines(program, original, blendJoins, [](std::int32_t, const std::vector<Vec3>& pts) {
-        std::vector<std::size_t> all(pts.size());
+    replaceRunsByLines(program, original, blendJoins, [](std::int32_t, const RunPoints& rp) {
+        std::vector<std::size_t> all(rp.points.size());
         for (std::size_t i = 0; i < all.size(); ++i)
             all[i] = i;
         return all;

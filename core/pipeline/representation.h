@@ -36,12 +36,9 @@ struct RepresentationOptions {
     /// How polylines are planned when they are compared for time (Optimize::Time, LinuxCNC):
     /// the machine and the corner blend of the export.
     planning::PlanOptions plan;
-    /// LinuxCNC's merge (linuxCncMergedPolyline()) is tested on the coordinates as written,
-    /// against the tolerance as given: `fullTolerance` [mm], the written coordinates' last digit
-    /// `digit` [program units, 0: not rounded] and `unitMm` [mm per program unit].
+    /// The tolerance as given [mm]: LinuxCNC's merge (linuxCncMergedPolyline()) is tested
+    /// against it less the rounding of each line's ends as written, not the whole allowance.
     double fullTolerance = util::kDefaultTolerance;
-    double digit = 0.0;
-    double unitMm = 1.0;
 };
 
 /// LinuxCNC 2.9's least time for a G5.1, in servo periods: it runs one as about a dozen
@@ -79,13 +76,12 @@ std::vector<std::size_t> runPolyline(const std::vector<geometry::Vec3>& points, 
 /// evenly along a curve it keeps fewer than Douglas–Peucker, whose splits at the farthest point
 /// leave pieces of every size. Written with Q0, it is the motion LinuxCNC makes of the original
 /// program under G64 P Q (a zero-length move, which ends LinuxCNC's chain, is not among the
-/// run's points). With `digit` (the last digit written [program units], `unitMm` mm per program
-/// unit) each line is tested as written, from and to its ends rounded as the export rounds
-/// them, against the points as read: the written polyline is then within `tolerance` of them
-/// without a rounding allowance, and where the program's own digits are written (rounding
-/// changes nothing) the merge is LinuxCNC's.
+/// run's points). With `rounding` (per point, how far the export's rounding moves it [mm]) each
+/// line must stay within `tolerance` less the larger rounding of its ends, so that the line as
+/// written is within `tolerance` of the points; where the program's own digits are written
+/// (rounding 0) the merge is LinuxCNC's.
 std::vector<std::size_t> linuxCncMergedPolyline(const std::vector<geometry::Vec3>& points, double tolerance,
-                                                double digit = 0.0, double unitMm = 1.0);
+                                                const std::vector<double>* rounding = nullptr);
 
 /// Replaces, in `path`, every fitted run whose export would cost more motion blocks than its
 /// polyline by that polyline: one line per polyline segment, each join after the first marked

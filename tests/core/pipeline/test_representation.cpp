@@ -117,8 +117,11 @@ TEST(LinuxCncMerge, MergesAPointAtTheToleranceExactlyAndVerifyAgrees)
 {
     // Two decimals, as CAM systems write them: the middle point is 0.01 mm off the chord.
     const std::vector<Vec3> pts{{0.0, 0.0, -1.5}, {10.0, 0.01, -1.5}, {20.0, 0.0, -1.5}};
-    EXPECT_EQ(linuxCncMergedPolyline(pts, 0.01, 1e-4), (std::vector<std::size_t>{0, 2}));
-    EXPECT_EQ(linuxCncMergedPolyline(pts, 0.0099, 1e-4), (std::vector<std::size_t>{0, 1, 2}));
+    const std::vector<double> unrounded(3, 0.0), rounded(3, 1e-4);
+    EXPECT_EQ(linuxCncMergedPolyline(pts, 0.01, &unrounded), (std::vector<std::size_t>{0, 2}));
+    EXPECT_EQ(linuxCncMergedPolyline(pts, 0.0099, &unrounded), (std::vector<std::size_t>{0, 1, 2}));
+    // Ends the export would move by 1e-4 mm leave the line 1e-4 mm less room.
+    EXPECT_EQ(linuxCncMergedPolyline(pts, 0.01, &rounded), (std::vector<std::size_t>{0, 1, 2}));
     auto original = sp::gcode::readProgram("G21 G90\nG0 X0 Y0 Z-1.5\nG1 X10 Y0.01 F1000\nG1 X20 Y0\nM2\n", {});
     auto merged = sp::gcode::readProgram("G21 G90\nG0 X0 Y0 Z-1.5\nG1 X20 Y0 F1000\nM2\n", {});
     ASSERT_TRUE(original.ok() && merged.ok());
