@@ -76,46 +76,6 @@ bool feedBinds(const Plan& plan, const PathPiece& p, double u)
     return planning::capXAt(p, d1, d2, plan.bounds) >= xf * (1.0 - 1e-12);
 }
 
-// Whether the programmed feed binds on the whole of [u0, u1] of a spline span, decided in
-// closed form (a sufficient condition; false sends the stream to the check at every setpoint).
-// Between two nodes of the plan the acceleration VLC in x is one linear function of u (eq. (7):
-// the pair bounds are linear on a span, and their kinks and crossings are nodes), so its least
-// value is at an end; the feed's x = F²/σ² is largest where σ is least; the chord-error cap is
-// least where the curvature is largest, which on a span is also where σ is least (|P' × P''| is
-// constant); an axis velocity bound binds nowhere where the axis's speed stays under it at the
-// feed (planning::axisVelocitiesWithinFeed()).
-bool feedBindsOnWholeStretch(const Plan& plan, const PathPiece& p, double u0, double u1)
-{
-    if (p.kind != PathPiece::Kind::Quadratic)
-        return false;
-    const planning::SpeedBounds& b = plan.bounds;
-    const double F = p.feedCap;
-    const Vec3 a = p.bz.p0 - 2.0 * p.bz.p1 + p.bz.p2; // P' = bv + 2a·u
-    const Vec3 bv = 2.0 * (p.bz.p1 - p.bz.p0);
-    const double aa = a.squaredNorm();
-    const double um = aa > 0.0 ? std::clamp(-a.dot(bv) / (2.0 * aa), u0, u1) : u0;
-    const Vec3 dm = bv + 2.0 * um * a;
-    const double s2min = dm.squaredNorm();
-    if (!(s2min > 0.0) || !planning::axisVelocitiesWithinFeed(bv + 2.0 * u0 * a, bv + 2.0 * u1 * a, s2min, F, b.velocity))
-        return false;
-    const double xfMax = F * F / s2min;
-    for (double u : {u0, u1}) {
-        const Vec3 d1 = bv + 2.0 * u * a;
-        if (planning::accelerationLimitX(d1, 2.0 * a, b.acceleration) < xfMax)
-            return false;
-    }
-    if (b.chordError > 0.0) {
-        const double cross = dm.cross(2.0 * a).norm();
-        if (cross > 0.0) {
-            const double rho = s2min * std::sqrt(s2min) / cross;
-            const double delta = std::min(b.chordError, rho);
-            if (4.0 / (b.period * b.period) * (2.0 * rho * delta - delta * delta) < F * F)
-                return false;
-        }
-    }
-    return true;
-}
-
 // On a stretch at the feed: the parameter that lies `ds` of arc length past u [mm], by Newton's
 // method on the arc length from the guess u + ds/σ(u). Returns a negative value where it does
 // not converge or leaves the stretch.
@@ -213,7 +173,8 @@ double SetpointStream::parameterAt(double t)
         }
     } else if (arc.axis < 0) {
         if (m_feedAtU < 0) {
-            m_feedWhole = feedBindsOnWholeStretch(m_plan, p, arc.u0, arc.u1);
+            // The feed binds on the whole stretch where it is the one speed the caps hold it to.
+            m_feedWhole = planning::constantCapOn(p, m_plan.bounds, arc.u0, arc.u1) >= p.feedCap;
             m_feedAtU = m_feedWhole || feedBinds(m_plan, p, m_u) ? 1 : 0;
         }
         if (m_feedAtU > 0) {

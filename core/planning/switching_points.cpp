@@ -111,63 +111,13 @@ std::vector<double> pieceNodes(const PathPiece& p, const SpeedBounds& bounds)
     return nodes;
 }
 
-// The constant speed the caps hold a spline span to, in closed form (sufficient): 0 unless the
-// cap is one speed v_c on the whole span and constant speed v_c keeps every axis within its
-// bound. The feed's x = F²/σ² is largest where σ is least; an axis velocity bound binds nowhere
-// where the axis's speed stays under it at the feed (axisVelocitiesWithinFeed()), and on a
-// straight span, where P'/σ is one direction, it caps the speed at one value V_i·σ/|P_i'|; the
-// acceleration VLC is piecewise linear in x between the zeros of the P_i' (eq. (7): the pair
-// bounds are linear on a span), so its least value is at an end or at such a zero, and it must
-// stay above v_c there; the chord-error cap is least where the curvature is largest, which on a
-// span is where σ is least (|P' × P''| is constant); and at constant speed v_c each axis's
-// acceleration is at most v_c²κ_max.
+// On a span whose caps are one speed v_c on the whole of it (constantCapOn()), moving at v_c
+// gives each axis an acceleration of at most v_c²κ_max.
 double constantCapSpeed(const PathPiece& p, const SpeedBounds& b)
 {
-    if (p.kind != PathPiece::Kind::Quadratic)
-        return 0.0;
-    const Vec3 a = p.bz.p0 - 2.0 * p.bz.p1 + p.bz.p2; // P' = bv + 2a·u, P'' = 2a
-    const Vec3 bv = 2.0 * (p.bz.p1 - p.bz.p0);
-    const double aa = a.squaredNorm();
-    const double um = aa > 0.0 ? std::clamp(-a.dot(bv) / (2.0 * aa), 0.0, 1.0) : 0.0;
-    const Vec3 dm = bv + 2.0 * um * a;
-    const double s2min = dm.squaredNorm();
-    if (!(s2min > 0.0))
-        return 0.0;
-    double v = p.feedCap;
-    if (!axisVelocitiesWithinFeed(bv, bv + 2.0 * a, s2min, v, b.velocity)) {
-        // A line is a quadratic with its middle point at the midpoint: P'' is rounding, some
-        // 1e-16 of the coordinates, against a P' of the line's length.
-        if (!(aa <= 1e-18 * bv.squaredNorm()))
-            return 0.0;
-        const double s = std::sqrt(s2min);
-        for (int i = 0; i < 3; ++i)
-            if (bv[i] != 0.0)
-                v = std::min(v, b.velocity[i] * s / std::abs(bv[i]));
-    }
-    const double xMax = v * v / s2min * (1.0 + 1e-9);
-    auto vlcAbove = [&](double u) {
-        return accelerationLimitX(bv + 2.0 * u * a, 2.0 * a, b.acceleration) > xMax;
-    };
-    if (!vlcAbove(0.0) || !vlcAbove(1.0))
-        return 0.0;
-    for (int i = 0; i < 3; ++i)
-        if (a[i] != 0.0) {
-            const double r = -bv[i] / (2.0 * a[i]);
-            if (r > 0.0 && r < 1.0 && !vlcAbove(r))
-                return 0.0;
-        }
-    const double cross = dm.cross(2.0 * a).norm();
-    if (cross > 0.0) {
-        const double rho = s2min * std::sqrt(s2min) / cross;
-        if (b.chordError > 0.0) {
-            const double delta = std::min(b.chordError, rho);
-            if (!(4.0 / (b.period * b.period) * (2.0 * rho * delta - delta * delta) > v * v * (1.0 + 1e-9)))
-                return 0.0;
-        }
-        if (v * v / rho > b.acceleration.minCoeff())
-            return 0.0;
-    }
-    return v;
+    double kappa = 0.0;
+    const double v = constantCapOn(p, b, 0.0, 1.0, &kappa);
+    return v * v * kappa > b.acceleration.minCoeff() ? 0.0 : v;
 }
 
 } // namespace sp::planning

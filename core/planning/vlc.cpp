@@ -33,6 +33,53 @@ double speedLimit(const Vec3& d1, const Vec3& d2, const SpeedBounds& b)
     return std::sqrt(s2 * std::min(velocityCapX(b.feed, d1, d2, b), accelerationLimitX(d1, d2, b.acceleration)));
 }
 
+double constantCapOn(const PathPiece& p, const SpeedBounds& b, double u0, double u1, double* maxCurvature)
+{
+    if (p.kind != PathPiece::Kind::Quadratic)
+        return 0.0;
+    const Vec3 a = p.bz.p0 - 2.0 * p.bz.p1 + p.bz.p2; // P' = bv + 2a·u, P'' = 2a
+    const Vec3 bv = 2.0 * (p.bz.p1 - p.bz.p0);
+    const double aa = a.squaredNorm();
+    const double um = aa > 0.0 ? std::clamp(-a.dot(bv) / (2.0 * aa), u0, u1) : u0;
+    const Vec3 dm = bv + 2.0 * um * a;
+    const double s2min = dm.squaredNorm();
+    if (!(s2min > 0.0))
+        return 0.0;
+    double v = p.feedCap;
+    if (!axisVelocitiesWithinFeed(bv + 2.0 * u0 * a, bv + 2.0 * u1 * a, s2min, v, b.velocity)) {
+        // A line is a quadratic with its middle point at the midpoint: P'' is rounding, some
+        // 1e-16 of the coordinates, against a P' of the line's length.
+        if (!(aa <= 1e-18 * bv.squaredNorm()))
+            return 0.0;
+        const double s = std::sqrt(s2min);
+        for (int i = 0; i < 3; ++i)
+            if (bv[i] != 0.0)
+                v = std::min(v, b.velocity[i] * s / std::abs(bv[i]));
+    }
+    const double xMax = v * v / s2min * (1.0 + 1e-9);
+    auto vlcAbove = [&](double u) {
+        return accelerationLimitX(bv + 2.0 * u * a, 2.0 * a, b.acceleration) > xMax;
+    };
+    if (!vlcAbove(u0) || !vlcAbove(u1))
+        return 0.0;
+    for (int i = 0; i < 3; ++i)
+        if (a[i] != 0.0) {
+            const double r = -bv[i] / (2.0 * a[i]);
+            if (r > u0 && r < u1 && !vlcAbove(r))
+                return 0.0;
+        }
+    const double cross = dm.cross(2.0 * a).norm();
+    const double rho = cross > 0.0 ? s2min * std::sqrt(s2min) / cross : 0.0;
+    if (rho > 0.0 && b.chordError > 0.0) {
+        const double delta = std::min(b.chordError, rho);
+        if (!(4.0 / (b.period * b.period) * (2.0 * rho * delta - delta * delta) > v * v * (1.0 + 1e-9)))
+            return 0.0;
+    }
+    if (maxCurvature)
+        *maxCurvature = rho > 0.0 ? 1.0 / rho : 0.0;
+    return v;
+}
+
 // The cap is followable at u where the ü it needs (half its slope in x) lies within the
 // admissible interval at x = cap. Where a velocity cap binds (feed, axis velocity, chord error)
 // the interval is open; on the VLC itself it closes to a point, so the VLC is followable only

@@ -81,6 +81,18 @@ inline bool axisVelocitiesWithinFeed(const Vec3& d1a, const Vec3& d1b, double s2
     return true;
 }
 
+/// The one speed v_c [mm/s] that the caps (feed, axis velocity, chord error and the VLC) hold
+/// [u0, u1] of a quadratic span to, in closed form (a sufficient test); 0 where the test does not
+/// show it, and on arcs. The feed's x = F²/σ² is largest where σ is least; an axis velocity bound
+/// binds nowhere where the axis's speed stays under it at the feed (axisVelocitiesWithinFeed()),
+/// and on a straight span, where P'/σ is one direction, it caps the speed at one value
+/// V_i·σ/|P_i'|; the acceleration VLC is piecewise linear in x between the zeros of the P_i'
+/// (eq. (7): the pair bounds are linear on a span), so its least value is at an end or at such a
+/// zero, and it must stay above v_c there; the chord-error cap is least where the curvature is
+/// largest, which on a span is where σ is least (|P' × P''| is constant). Where given,
+/// `maxCurvature` receives that largest curvature [1/mm] (0 on a straight span).
+double constantCapOn(const PathPiece& p, const SpeedBounds& b, double u0, double u1, double* maxCurvature = nullptr);
+
 /// The speed cap of a piece as x = u̇² at u: the VLC of eqs. (7)–(8) together with the feed,
 /// axis-velocity and chord-error bounds (speedLimit() squared over σ²), from the derivatives
 /// d1 = P'(u), d2 = P''(u) of the piece at u.
