@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 namespace sp::testing {
 
 /// One canonical move, in program units (inch or mm, as the program is at that move).
@@ -51,13 +53,29 @@ struct Rs274Result {
     std::vector<CanonMove> moves;
 };
 
+/// A path of this test process's own under the temporary directory: two test runs on one
+/// machine (a build's and a sanitizer build's) must not write each other's files.
+inline std::filesystem::path processTempPath(const std::string& name)
+{
+    return std::filesystem::temp_directory_path() / ("sp_" + std::to_string(::getpid()) + "_" + name);
+}
+
 /// Runs `rs274 -g` on `path` in the program's folder (where LinuxCNC finds subroutine files).
 inline Rs274Result runRs274(const std::string& path, const std::string& toolTable)
 {
     namespace fs = std::filesystem;
     Rs274Result r;
     const fs::path p = fs::absolute(path);
-    const std::string out = (fs::temp_directory_path() / ("rs274_" + p.filename().string() + ".canon")).string();
+    const std::string out = processTempPath(p.filename().string() + ".canon").string();
+    struct Removed { // rs274's output, once read
+        std::string path;
+        ~Removed()
+        {
+            std::error_code ec;
+            fs::remove(path, ec);
+            fs::remove(path + ".err", ec);
+        }
+    } removed{out};
     const std::string cmd = "cd '" + p.parent_path().string() + "' && timeout 60 rs274 -t '" + toolTable +
                             "' -g '" + p.string() + "' > '" + out + "' 2> '" + out + ".err'";
     const int rc = std::system(cmd.c_str());

@@ -72,7 +72,7 @@ TEST(Conformance, ReadsWhatLinuxCncsInterpreterReads)
     if (programs.empty())
         GTEST_SKIP() << "no programs: neither LinuxCNC's ncfiles nor the corpus at " << corpusDir();
     std::sort(programs.begin(), programs.end());
-    const std::string toolTable = sp::testing::writeToolTable(::testing::TempDir() + "/conformance_tools.tbl");
+    const std::string toolTable = sp::testing::writeToolTable(sp::testing::processTempPath("conformance_tools.tbl").string());
 
     std::size_t accepted = 0, identical = 0, refusedAsListed = 0;
     std::vector<std::string> failures;
@@ -115,6 +115,7 @@ TEST(Conformance, ReadsWhatLinuxCncsInterpreterReads)
     for (const std::string& f : failures)
         ADD_FAILURE() << f;
     EXPECT_LE(kExpectedRefusals.size(), 8u) << "the list stays short";
+    fs::remove(toolTable, ec);
 }
 
 // Programs no CAM system wrote: nested subroutines, loops, branches, cycles and arcs in every
@@ -125,7 +126,7 @@ TEST(Conformance, GeneratedProgramsReadAsLinuxCncsInterpreterReadsThem)
     if (!sp::testing::rs274Available())
         GTEST_SKIP() << "rs274 not found (Debian package linuxcnc-uspace)";
     constexpr unsigned kPrograms = 500;
-    const fs::path dir = fs::path(::testing::TempDir()) / "sp_generated_ngc";
+    const fs::path dir = sp::testing::processTempPath("generated_ngc");
     fs::create_directories(dir);
     const std::string toolTable = sp::testing::writeToolTable((dir / "tools.tbl").string());
     std::size_t identical = 0, moves = 0;
@@ -144,4 +145,6 @@ TEST(Conformance, GeneratedProgramsReadAsLinuxCncsInterpreterReadsThem)
         moves += canon.moves.size();
     }
     std::printf("[ TALLY    ] %u generated programs (%zu moves): %zu read identically\n", kPrograms, moves, identical);
+    if (!HasFailure())
+        fs::remove_all(dir); // kept where a program failed, to be read
 }
