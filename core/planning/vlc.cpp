@@ -80,6 +80,67 @@ double constantCapOn(const PathPiece& p, const SpeedBounds& b, double u0, double
     return v;
 }
 
+namespace {
+
+// The slopes dx/du at u of the caps of a quadratic span that attain the binding one there, the
+// velocity caps' (feed, axis velocity, chord error) or the VLC's, in closed form: P' is linear
+// and P'' constant on a span, so σ² has the derivative 2P'·P'', |P' × P''| and each pair
+// bound's denominator |P_i''P_j' − P_j''P_i'| are constant, and the chord-error cap depends on u
+// through σ and ρ = σ³/|P' × P''| only. At a kink two caps (or both signs of a |P_i'| at its
+// zero) attain the least value, and the slopes of both sides are returned. `x` is the binding
+// cap as velocityCapX() or accelerationLimitX() gives it.
+template <typename Emit>
+void bindingCapSlopes(const Vec3& d1, const Vec3& d2, double x, bool velocityBinds, double feed,
+                      const SpeedBounds& b, Emit emit)
+{
+    auto attains = [&](double xi) { return std::abs(xi - x) <= 1e-12 * x; };
+    const double s2 = d1.squaredNorm();
+    const double ds2 = 2.0 * d1.dot(d2); // (σ²)'
+    if (velocityBinds) {
+        if (attains(feed * feed / s2))
+            emit(-feed * feed * ds2 / (s2 * s2));
+        for (int i = 0; i < 3; ++i)
+            if (d1[i] != 0.0 && attains(b.velocity[i] * b.velocity[i] / (d1[i] * d1[i])))
+                emit(-2.0 * b.velocity[i] * b.velocity[i] * d2[i] / (d1[i] * d1[i] * d1[i]));
+        if (b.chordError > 0.0) {
+            const double cross = d1.cross(d2).norm();
+            if (cross > 0.0) {
+                const double sigma = std::sqrt(s2);
+                const double rho = s2 * sigma / cross;
+                const double drho = 1.5 * sigma * ds2 / cross;
+                const double delta = std::min(b.chordError, rho);
+                const double c = 4.0 * (2.0 * rho * delta - delta * delta);
+                const double dc = b.chordError < rho ? 8.0 * b.chordError * drho : 8.0 * rho * drho;
+                const double t2 = b.period * b.period;
+                if (attains(c / (t2 * s2)))
+                    emit((dc * s2 - c * ds2) / (t2 * s2 * s2));
+            }
+        }
+        return;
+    }
+    const Vec3& A = b.acceleration;
+    bool any = false;
+    for (int i = 0; i < 3; ++i)
+        for (int j = i + 1; j < 3; ++j) {
+            const double den = std::abs(d2[i] * d1[j] - d2[j] * d1[i]);
+            if (!(den > 0.0) || !attains((A[i] * std::abs(d1[j]) + A[j] * std::abs(d1[i])) / den))
+                continue;
+            // d|P_k'|/du = sign(P_k')·P_k'', both signs at a zero.
+            for (double si : {-1.0, 1.0})
+                for (double sj : {-1.0, 1.0}) {
+                    if ((d1[i] > 0.0 && si < 0.0) || (d1[i] < 0.0 && si > 0.0) ||
+                        (d1[j] > 0.0 && sj < 0.0) || (d1[j] < 0.0 && sj > 0.0))
+                        continue;
+                    emit((A[i] * sj * d2[j] + A[j] * si * d2[i]) / den);
+                    any = true;
+                }
+        }
+    if (!any)
+        emit(0.0); // a still axis's A_i/|P_i''| alone, or no bound at all
+}
+
+} // namespace
+
 // The cap is followable at u where the ü it needs (half its slope in x) lies within the
 // admissible interval at x = cap. Where a velocity cap binds (feed, axis velocity, chord error)
 // the interval is open; on the VLC itself it closes to a point, so the VLC is followable only
@@ -91,26 +152,12 @@ bool capFollowable(const PathPiece& p, double u, const SpeedBounds& bounds)
     const double xv = velocityCapX(p.feedCap, d1, d2, bounds);
     const double xa = accelerationLimitX(d1, d2, bounds.acceleration);
     const bool velocityBinds = xv < xa;
-    const double h = 1e-6;
-    const double ua = std::max(0.0, u - h), ub = std::min(1.0, u + h);
-    auto capAt = [&](double v) {
-        Vec3 e1, e2;
-        if (p.kind == PathPiece::Kind::Quadratic) {
-            e1 = d1 + (v - u) * d2; // P' is linear, P'' constant on a quadratic
-            e2 = d2;
-        } else {
-            p.derivatives(v, e1, e2);
-        }
-        return velocityBinds ? velocityCapX(p.feedCap, e1, e2, bounds)
-                             : accelerationLimitX(e1, e2, bounds.acceleration);
-    };
     // Followable where every axis acceleration P_i''x + P_i'ü with ü = w (half the cap's slope
     // in x) stays within its bound. On the VLC the admissible interval of ü closes to a point:
     // allow for its rounding, measured on the axes' accelerations (a slack on ü itself would
     // grow without bound near a zero of some P_i', where that axis's ü bounds ±A_i/P_i' are
-    // huge). The slope is taken on each side: the cap has kinks (they are nodes), and a
-    // difference across one is the slope of neither side; the cap is followable at u where it
-    // is from one side.
+    // huge). The slope is taken on each side: the cap has kinks (they are nodes), and the cap
+    // is followable at u where it is from one side.
     const double x = velocityBinds ? xv : xa;
     const double slack = velocityBinds ? 1e-9 : kVlcFollowSlack;
     auto admissible = [&](double w) {
@@ -119,11 +166,28 @@ bool capFollowable(const PathPiece& p, double u, const SpeedBounds& bounds)
                 return false;
         return true;
     };
+    if (p.kind == PathPiece::Kind::Quadratic) {
+        if (!(x > 0.0) || !std::isfinite(x))
+            return true; // at rest, or on a line whose speed no cap bounds
+        bool ok = false;
+        bindingCapSlopes(d1, d2, x, velocityBinds, p.feedCap, bounds, [&](double slope) {
+            ok = ok || admissible(0.5 * slope);
+        });
+        return ok;
+    }
+    // On an arc the slope is a one-sided difference over h of the parameter.
+    const double h = 1e-6;
+    const double ua = std::max(0.0, u - h), ub = std::min(1.0, u + h);
+    auto capAt = [&](double v) {
+        Vec3 e1, e2;
+        p.derivatives(v, e1, e2);
+        return velocityBinds ? velocityCapX(p.feedCap, e1, e2, bounds)
+                             : accelerationLimitX(e1, e2, bounds.acceleration);
+    };
     return (ub > u && admissible(0.5 * (capAt(ub) - x) / (ub - u))) ||
            (ua < u && admissible(0.5 * (x - capAt(ua)) / (u - ua)));
 }
 
-// Time along the cap: ∫ du/√x (the cap is smooth and positive).
 double capTime(const PathPiece& p, const SpeedBounds& b, double ua, double ub)
 {
     return geometry::gaussLegendre8([&](double u) { return 1.0 / std::sqrt(capX(p, u, b)); }, ua, ub);

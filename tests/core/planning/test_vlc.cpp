@@ -1,9 +1,11 @@
 #include "core/planning/vlc.h"
+#include "core/planning/planner_tolerances.h"
 #include "core/planning/switching_points.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <random>
 
@@ -139,4 +141,58 @@ TEST(ConstantCap, IsTheAxisBoundOnASteepLineAndNoneOnASteepCurve)
     EXPECT_EQ(constantCapSpeed(span({0, 0, 0}, {3, 0, -4}, {8, 0, -5}, F), b), 0.0);
     // A tight span: at the feed its curvature asks more than the accelerations give.
     EXPECT_EQ(constantCapSpeed(span({0, 0, 0}, {0.1, 0.1, 0}, {0.2, 0, 0}, F), b), 0.0);
+}
+
+// capFollowable takes a span's cap slope in closed form. Away from the cap's kinks and from
+// places where the needed ü is at the edge of its interval, it must decide as a central
+// difference of the cap would; the spans mix the feed, axis velocity, chord-error and VLC caps.
+TEST(CapFollowable, OnASpanAgreesWithTheCapsNumericalSlope)
+{
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> U(-3, 3);
+    std::uniform_real_distribution<double> F(20, 400);
+    SpeedBounds b;
+    b.acceleration = Vec3(2000, 2000, 1000);
+    b.velocity = Vec3(250, 300, 80);
+    b.period = 0.002;
+    int compared = 0, followable = 0;
+    for (int k = 0; k < 400; ++k) {
+        b.chordError = k % 2 ? 1e-4 : 0.0; // on half the spans it binds below the VLC
+        PathPiece p;
+        p.bz = {Vec3(U(rng), U(rng), 0.3 * U(rng)), Vec3(U(rng), U(rng), 0.3 * U(rng)), Vec3(U(rng), U(rng), 0.3 * U(rng))};
+        p.feedCap = F(rng);
+        for (int q = 1; q < 40; ++q) {
+            const double u = q / 40.0, h = 1e-5;
+            Vec3 d1, d2;
+            p.derivatives(u, d1, d2);
+            const double xv = velocityCapX(p.feedCap, d1, d2, b), xa = accelerationLimitX(d1, d2, b.acceleration);
+            const bool velocity = xv < xa;
+            auto cap = [&](double w) {
+                Vec3 e1, e2;
+                p.derivatives(w, e1, e2);
+                return velocity ? velocityCapX(p.feedCap, e1, e2, b) : accelerationLimitX(e1, e2, b.acceleration);
+            };
+            const double x = velocity ? xv : xa;
+            const double left = (x - cap(u - h)) / h, right = (cap(u + h) - x) / h;
+            const double slope = (cap(u + h) - cap(u - h)) / (2 * h);
+            if (!(std::abs(left - right) <= 1e-3 * std::abs(slope) + 1e-9 * x) || std::abs(xv - xa) < 1e-3 * x)
+                continue; // a kink, or where the binding cap changes
+            // The largest axis acceleration at ü = slope/2, over its bound, less one.
+            double worst = -1.0;
+            for (int i = 0; i < 3; ++i)
+                worst = std::max(worst, std::abs(d2[i] * x + d1[i] * 0.5 * slope) / b.acceleration[i] - 1.0);
+            const double slack = velocity ? 1e-9 : kVlcFollowSlack; // capFollowable's
+            if (std::abs(worst - slack) < 1e-4)
+                continue; // at the edge: a difference cannot tell
+            const bool expected = worst <= slack;
+            EXPECT_EQ(capFollowable(p, u, b), expected) << "piece " << k << " u " << u << " worst " << worst;
+            ++compared;
+            followable += expected;
+        }
+    }
+    // The cases are mixed enough to mean something.
+    std::printf("[ COUNT    ] %d places compared, %d followable\n", compared, followable);
+    EXPECT_GT(compared, 5000);
+    EXPECT_GT(followable, compared / 20);
+    EXPECT_LT(followable, compared - compared / 20);
 }
