@@ -242,13 +242,28 @@ private:
 
     // The lower envelope on a step as runs (start u, source): sampled, then every change of
     // the minimum bisected.
+    //
+    // Between two nodes each pair of the three crosses at most once (§4.1, Algorithm 3): where
+    // two curves meet, their slopes in x are 2ü at the ends of the one admissible interval of ü,
+    // so the forward curve can only pass the backward one from below; where a curve meets the
+    // cap, the side it passes to is decided by whether the cap's own ü lies in that interval,
+    // and that changes only where followability does, at a node (pieceNodes()). So a source
+    // that is lowest at both ends of a step is lowest on all of it. It is also checked at the
+    // step's quarter points: where the nodes missed a change (the scan of pieceNodes() has a
+    // resolution) the step is sampled in full.
     std::vector<std::pair<double, Lowest>> envelope(const Step& s) const
     {
         const PathPiece& p = m_pieces[s.piece];
-        constexpr int kSamples = 16;
         std::vector<std::pair<double, Lowest>> runs;
         Lowest prevSrc = lowest(p, s, s.ua);
         runs.push_back({s.ua, prevSrc});
+        bool one = true;
+        for (double q : {1.0, 0.5, 0.25, 0.75})
+            if (one && lowest(p, s, s.ua + (s.ub - s.ua) * q) != prevSrc)
+                one = false;
+        if (one)
+            return runs;
+        constexpr int kSamples = 16;
         double prevU = s.ua;
         for (int k = 1; k <= kSamples; ++k) {
             const double u = s.ua + (s.ub - s.ua) * k / kSamples;
