@@ -134,6 +134,21 @@ CurveSet continuations(const PathPiece& p, double& u, double x, double dir, doub
     return cands;
 }
 
+/// Whether every axis but the curve's own is clearly within its bound at u (by 1e-6 of it).
+bool othersWithin(const PathPiece& p, const IntegrationCurve& c, double u, const Vec3& A)
+{
+    Vec3 d1, d2;
+    p.derivatives(u, d1, d2);
+    const double x = curveXAt(p, c, u, d1, d2);
+    if (!std::isfinite(x))
+        return false;
+    const double half = curveSlopeAt(p, c, u, d1, d2) / 2.0;
+    for (int K = 0; K < 3; ++K)
+        if (K != c.axis && !(std::abs(d2[K] * x + d1[K] * half) < A[K] * (1.0 - 1e-6)))
+            return false;
+    return true;
+}
+
 /// The first candidate whose curve stays within every axis bound just ahead of u, and where
 /// its arc ends: at its next event, or where a sampled check finds it leaving the bounds (a
 /// bound that was tight at the start and tightens further has no root to find). False when
@@ -150,7 +165,11 @@ bool chooseContinuation(const PathPiece& p, const CurveSet& cands, double u, dou
         auto excess = [&](double v) { return violation(p, cand, v, A) - kAllowed; };
         double prev = u, fPrev = -kInf; // fPrev: excess at prev, computed when needed at u
         bool immediate = false;
-        for (int k = 1; k <= kChecks; ++k) {
+        // On a quadratic piece nextEvent() has every place where another axis reaches its
+        // bound as a root of a cubic; where no other axis is near its bound at u, the curve
+        // can leave the bounds before ev only through one of them, and needs no check.
+        const int checks = !last && p.kind == PathPiece::Kind::Quadratic && othersWithin(p, cand, u, A) ? 0 : kChecks;
+        for (int k = 1; k <= checks; ++k) {
             const double v = u + (ev - u) * k / kChecks;
             const double fv = excess(v);
             if (fv > 0.0) {
