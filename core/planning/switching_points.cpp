@@ -4,11 +4,86 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace sp::planning {
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
+
+// Where following the cap starts or stops being admissible on [c0, c1] of a quadratic span, in
+// closed form where the VLC lies below the velocity caps on all of it; false (nothing found)
+// where that is not shown. [c0, c1] lies between two consecutive zeros of the P_i' or crossings
+// of the pair bounds, so one pair bound of eq. (7), x = α + βu, is the VLC there. Following it
+// needs ü = β/2, and each axis acceleration P_m''x + P_m'ü is then linear in u: the cap is
+// followable (capFollowable(), within kVlcFollowSlack) on one interval, whose ends are nodes.
+// The velocity caps are least where σ is largest (the feed, F²/σ²), where |P_i'| is (axis
+// velocity), and where σ is least (chord error: 4(2ρδ − δ²)/(T²σ²) with ρ = σ³/|P' × P''|
+// grows with σ, |P' × P''| being constant on a span), so the test is an inequality at the ends
+// and at the least σ.
+bool vlcFollowChanges(const PathPiece& p, const SpeedBounds& b, const Vec3& qa, const Vec3& qb, double c0,
+                      double c1, std::vector<double>& found)
+{
+    const Vec3& A = b.acceleration;
+    const Vec3 d2 = 2.0 * qa;
+    const double K = qb.cross(d2).norm();
+    if (!(K > 0.0) || !(c1 > c0))
+        return false;
+    const Vec3 dm = qb + (c0 + c1) * qa; // P' at the middle
+    double best = std::numeric_limits<double>::infinity(), alpha = 0.0, beta = 0.0;
+    for (int i = 0; i < 3; ++i)
+        for (int j = i + 1; j < 3; ++j) {
+            const double den = std::abs(d2[i] * dm[j] - d2[j] * dm[i]);
+            if (!(den > 0.0))
+                continue;
+            const double si = dm[i] >= 0.0 ? 1.0 : -1.0, sj = dm[j] >= 0.0 ? 1.0 : -1.0;
+            const double x = (A[i] * std::abs(dm[j]) + A[j] * std::abs(dm[i])) / den;
+            if (x < best) {
+                best = x;
+                alpha = (A[i] * sj * qb[j] + A[j] * si * qb[i]) / den;
+                beta = 2.0 * (A[i] * sj * qa[j] + A[j] * si * qa[i]) / den;
+            }
+        }
+    if (!std::isfinite(best))
+        return false;
+    const double xMax = std::max(alpha + beta * c0, alpha + beta * c1) * (1.0 + 1e-9);
+    const Vec3 e0 = qb + 2.0 * c0 * qa, e1 = qb + 2.0 * c1 * qa;
+    if (!(xMax * std::max(e0.squaredNorm(), e1.squaredNorm()) < p.feedCap * p.feedCap))
+        return false;
+    for (int i = 0; i < 3; ++i)
+        if (!(xMax * std::max(e0[i] * e0[i], e1[i] * e1[i]) < b.velocity[i] * b.velocity[i]))
+            return false;
+    if (b.chordError > 0.0) {
+        const double aa = qa.squaredNorm();
+        const double um = std::clamp(aa > 0.0 ? -qb.dot(qa) / (2.0 * aa) : c0, c0, c1);
+        const double s2 = (qb + 2.0 * um * qa).squaredNorm();
+        const double rho = s2 * std::sqrt(s2) / K;
+        const double delta = std::min(b.chordError, rho);
+        if (!(xMax * b.period * b.period * s2 < 4.0 * (2.0 * rho * delta - delta * delta)))
+            return false;
+    }
+    // Followable where |P_m''(α + βu) + P_m'(u)·β/2| ≤ A_m(1 + slack) for every axis.
+    const double w = 0.5 * beta;
+    double lo = c0, hi = c1;
+    for (int m = 0; m < 3 && lo <= hi; ++m) {
+        const double c = d2[m] * alpha + qb[m] * w; // the acceleration is c + g·u
+        const double g = d2[m] * beta + 2.0 * qa[m] * w;
+        const double B = A[m] * (1.0 + kVlcFollowSlack);
+        if (g == 0.0) {
+            if (std::abs(c) > B)
+                hi = lo - 1.0; // nowhere
+            continue;
+        }
+        const double r0 = (-B - c) / g, r1 = (B - c) / g;
+        lo = std::max(lo, std::min(r0, r1));
+        hi = std::min(hi, std::max(r0, r1));
+    }
+    if (lo <= hi) {
+        found.push_back(lo);
+        found.push_back(hi);
+    }
+    return true;
+}
 } // namespace
 
 // On a quadratic span P' is linear and P'' constant, so each pair bound of eq. (7) in
@@ -27,13 +102,15 @@ std::vector<double> pieceNodes(const PathPiece& p, const SpeedBounds& bounds)
 {
     const Vec3& A = bounds.acceleration;
     std::vector<double> nodes{0.0, 1.0};
+    std::vector<double> cuts; // on a span: the zeros of the P_i' and the pair bounds' crossings
+    Vec3 qa = Vec3::Zero(), qb = Vec3::Zero();
     auto add = [&](double u) {
         if (u > 1e-9 && u < 1.0 - 1e-9 && std::isfinite(u))
             nodes.push_back(u);
     };
     if (p.kind == PathPiece::Kind::Quadratic) {
-        const Vec3 qa = p.bz.p0 - 2.0 * p.bz.p1 + p.bz.p2;
-        const Vec3 qb = 2.0 * (p.bz.p1 - p.bz.p0);
+        qa = p.bz.p0 - 2.0 * p.bz.p1 + p.bz.p2;
+        qb = 2.0 * (p.bz.p1 - p.bz.p0);
         std::vector<double> kinks{0.0, 1.0};
         for (int i = 0; i < 3; ++i)
             if (qa[i] != 0.0) {
@@ -43,6 +120,7 @@ std::vector<double> pieceNodes(const PathPiece& p, const SpeedBounds& bounds)
                     kinks.push_back(r);
             }
         std::sort(kinks.begin(), kinks.end());
+        cuts = kinks;
         // Pair bounds as linear functions α + βu on each sub-interval between kinks.
         for (std::size_t k = 0; k + 1 < kinks.size(); ++k) {
             const double mid = 0.5 * (kinks[k] + kinks[k + 1]);
@@ -66,8 +144,10 @@ std::vector<double> pieceNodes(const PathPiece& p, const SpeedBounds& bounds)
                 for (int q = m + 1; q < 3; ++q)
                     if (ok[m] && ok[q] && beta[m] != beta[q]) {
                         const double r = (alpha[q] - alpha[m]) / (beta[m] - beta[q]);
-                        if (r > kinks[k] && r < kinks[k + 1])
+                        if (r > kinks[k] && r < kinks[k + 1]) {
                             add(r);
+                            cuts.push_back(r);
+                        }
                     }
         }
         // Curvature maximum (vertex of the parabola), where a chord-error cap is lowest.
@@ -87,22 +167,37 @@ std::vector<double> pieceNodes(const PathPiece& p, const SpeedBounds& bounds)
     }
     // The velocity caps (feed, axis velocity, chord error) can be followed only where the ü
     // they need is admissible; where that changes, the profile must leave or join them, and
-    // the passes need a node there (the velocity-limit analogue of the tangency points).
-    {
-        constexpr int kScan = 32;
-        bool prevOk = true;
-        double prevU = 0.0;
-        for (int k = 0; k <= kScan; ++k) {
-            const double u = static_cast<double>(k) / kScan;
+    // the passes need a node there (the velocity-limit analogue of the tangency points). Between
+    // a span's cuts where the VLC is the cap this is found in closed form, elsewhere by a scan.
+    constexpr int kScan = 32;
+    // Scanned at the multiples of 1/kScan within [a, b] and at its ends, each change bisected.
+    auto scan = [&](double a, double b) {
+        bool prevOk = capFollowable(p, a, bounds);
+        double prevU = a;
+        for (int k = static_cast<int>(std::floor(a * kScan)) + 1;; ++k) {
+            const double u = std::min(b, static_cast<double>(k) / kScan);
             const bool ok = capFollowable(p, u, bounds);
-            if (k > 0 && ok != prevOk) {
+            if (ok != prevOk) {
                 const Change c = firstChange([&](double w) { return capFollowable(p, w, bounds); }, prevU, u, prevOk);
                 add(c.kept);
                 add(c.changed);
             }
             prevOk = ok;
             prevU = u;
+            if (u >= b)
+                break;
         }
+    };
+    if (p.kind == PathPiece::Kind::Quadratic) {
+        std::sort(cuts.begin(), cuts.end());
+        std::vector<double> found;
+        for (std::size_t k = 0; k + 1 < cuts.size(); ++k)
+            if (cuts[k + 1] > cuts[k] && !vlcFollowChanges(p, bounds, qa, qb, cuts[k], cuts[k + 1], found))
+                scan(cuts[k], cuts[k + 1]);
+        for (double u : found)
+            add(u);
+    } else {
+        scan(0.0, 1.0);
     }
     std::sort(nodes.begin(), nodes.end());
     nodes.erase(std::unique(nodes.begin(), nodes.end(),

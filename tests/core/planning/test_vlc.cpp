@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -195,4 +196,56 @@ TEST(CapFollowable, OnASpanAgreesWithTheCapsNumericalSlope)
     EXPECT_GT(compared, 5000);
     EXPECT_GT(followable, compared / 20);
     EXPECT_LT(followable, compared - compared / 20);
+}
+
+// pieceNodes() promises a node wherever following the cap starts or stops being admissible;
+// where the VLC is the cap it finds those places in closed form, so on blend-like spans at a
+// high feed, where the VLC is the cap at every one of 4,001 places, capFollowable may change
+// only across a node (to that spacing). Where a velocity cap binds the nodes are scanned, to
+// the scan's resolution, which this does not check.
+TEST(PieceNodes, FollowabilityOnTheVlcChangesOnlyAtNodes)
+{
+    std::mt19937 rng(8);
+    std::uniform_real_distribution<double> U(-1, 1);
+    SpeedBounds b;
+    b.acceleration = Vec3(2000, 2000, 1000);
+    b.period = 0.001;
+    int changes = 0, spans = 0;
+    for (int k = 0; k < 300; ++k) {
+        PathPiece p;
+        // A corner's blend: legs of 0.05–0.5 mm meeting at a random angle, Z moving a little.
+        const Vec3 a(U(rng), U(rng), 0.2 * U(rng)), c(U(rng), U(rng), 0.2 * U(rng));
+        const double s = 0.05 + 0.45 * (0.5 + 0.5 * U(rng));
+        p.bz = {s * a, Vec3(0, 0, 0), s * c};
+        p.feedCap = 10000.0 / 60.0;
+        b.chordError = k % 2 ? 0.001 : 0.0;
+        constexpr int kScan = 4000;
+        bool onVlc = true;
+        for (int q = 0; q <= kScan && onVlc; ++q) {
+            Vec3 d1, d2;
+            p.derivatives(static_cast<double>(q) / kScan, d1, d2);
+            onVlc = velocityCapX(p.feedCap, d1, d2, b) > accelerationLimitX(d1, d2, b.acceleration);
+        }
+        if (!onVlc)
+            continue;
+        ++spans;
+        const std::vector<double> nodes = pieceNodes(p, b);
+        bool prev = capFollowable(p, 0.0, b);
+        for (int q = 1; q <= kScan; ++q) {
+            const double u0 = (q - 1.0) / kScan, u1 = static_cast<double>(q) / kScan;
+            const bool ok = capFollowable(p, u1, b);
+            if (ok != prev) {
+                ++changes;
+                const bool nodeBetween = std::any_of(nodes.begin(), nodes.end(), [&](double n) {
+                    return n >= u0 - 1e-9 && n <= u1 + 1e-9;
+                });
+                EXPECT_TRUE(nodeBetween) << "span " << k << ": followability changes in [" << u0 << ", " << u1
+                                         << "] and no node is there";
+            }
+            prev = ok;
+        }
+    }
+    std::printf("[ COUNT    ] %d spans on the VLC, %d changes of followability seen\n", spans, changes);
+    EXPECT_GT(spans, 100);
+    EXPECT_GT(changes, 50);
 }
