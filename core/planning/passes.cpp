@@ -240,8 +240,37 @@ private:
         return b <= c ? Lowest::Backward : Lowest::Cap;
     }
 
+    // x of one source at u: +inf where its curves are not.
+    double sourceX(const PathPiece& p, const Step& s, double u, Lowest src) const
+    {
+        Vec3 d1, d2;
+        p.derivatives(u, d1, d2);
+        if (src == Lowest::Forward)
+            return curvesX(p, m_fwd, u, s.ua, m_fwdReach, d1, d2);
+        if (src == Lowest::Backward)
+            return curvesX(p, m_bwd, u, m_bwdReach, s.ub, d1, d2);
+        return capXAt(p, d1, d2, m_bounds);
+    }
+
+    // Where `from`, lowest at u0, stops being lowest before u1, where `to` is: the first place
+    // past the change (to kSearchResolution). Where the two are finite at both ends this is
+    // their crossing, found by false position on their difference and confirmed by which
+    // source is lowest on each side of it; otherwise, or where a third source is lowest in
+    // between, the change is bisected.
+    double sourceChange(const PathPiece& p, const Step& s, Lowest from, double u0, Lowest to, double u1) const
+    {
+        auto diff = [&](double w) { return sourceX(p, s, w, from) - sourceX(p, s, w, to); };
+        const double f0 = diff(u0), f1 = diff(u1);
+        if (std::isfinite(f0) && std::isfinite(f1) && f0 <= 0.0 && f1 > 0.0) {
+            const Change c = firstCrossing(diff, u0, f0, u1, f1);
+            if (lowest(p, s, c.kept) == from && lowest(p, s, c.changed) != from)
+                return c.changed;
+        }
+        return firstChange([&](double w) { return lowest(p, s, w) == from; }, u0, u1, true).changed;
+    }
+
     // The lower envelope on a step as runs (start u, source): sampled, then every change of
-    // the minimum bisected.
+    // the minimum found (sourceChange()).
     //
     // Between two nodes each pair of the three crosses at most once (§4.1, Algorithm 3): where
     // two curves meet, their slopes in x are 2ü at the ends of the one admissible interval of ü,
@@ -269,13 +298,13 @@ private:
             const double u = s.ua + (s.ub - s.ua) * k / kSamples;
             // Several changes may lie between two samples: find them one after the other, each
             // new source read just past its boundary.
-            for (int guard = 0; guard < 8 && lowest(p, s, u) != prevSrc; ++guard) {
-                const Lowest from = prevSrc;
-                const double hi =
-                    firstChange([&](double w) { return lowest(p, s, w) == from; }, prevU, u, true).changed;
+            Lowest at = lowest(p, s, u);
+            for (int guard = 0; guard < 8 && at != prevSrc; ++guard) {
+                const double hi = sourceChange(p, s, prevSrc, prevU, at, u);
                 prevSrc = lowest(p, s, hi);
                 runs.push_back({hi, prevSrc});
                 prevU = hi;
+                at = lowest(p, s, u);
             }
             prevU = u;
         }
