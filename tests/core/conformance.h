@@ -4,6 +4,7 @@
 
 #include "core/gcode/program.h"
 #include "core/util/tolerances.h"
+#include "tests/core/temp_path.h"
 
 #include <algorithm>
 #include <array>
@@ -16,7 +17,6 @@
 #include <string>
 #include <vector>
 
-#include <unistd.h>
 
 namespace sp::testing {
 
@@ -52,13 +52,6 @@ struct Rs274Result {
     std::string error; ///< rs274's message where it refused the program
     std::vector<CanonMove> moves;
 };
-
-/// A path of this test process's own under the temporary directory: two test runs on one
-/// machine (a build's and a sanitizer build's) must not write each other's files.
-inline std::filesystem::path processTempPath(const std::string& name)
-{
-    return std::filesystem::temp_directory_path() / ("sp_" + std::to_string(::getpid()) + "_" + name);
-}
 
 /// Runs `rs274 -g` on `path` in the program's folder (where LinuxCNC finds subroutine files).
 inline Rs274Result runRs274(const std::string& path, const std::string& toolTable)

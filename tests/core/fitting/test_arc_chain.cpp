@@ -8,10 +8,12 @@
 #include "core/pipeline/verify.h"
 #include "tests/core/fit_checker.h"
 #include "tests/core/plan_checks.h"
+#include "tests/core/temp_path.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <sstream>
 
@@ -274,7 +276,7 @@ TEST(ArcFitting, ArcRunsArePlannedWithinTheBounds)
 {
     // Through the whole pipeline: stops only where the fit says it left corners, and the
     // setpoint stream within the axis bounds.
-    const std::string file = ::testing::TempDir() + "/arc_contour.ngc";
+    const std::string file = sp::testing::processTempPath("arc_contour.ngc").string();
     {
         FILE* f = std::fopen(file.c_str(), "w");
         ASSERT_NE(f, nullptr);
@@ -285,6 +287,7 @@ TEST(ArcFitting, ArcRunsArePlannedWithinTheBounds)
     pipeline::PipelineOptions o;
     o.checkSetpoints = true;
     auto r = pipeline::runPipeline(file, o);
+    std::remove(file.c_str());
     ASSERT_TRUE(r.ok() && r->setpointCheck);
     EXPECT_GT(r->path.stats.arcs, 0u);
     EXPECT_LE(r->setpointCheck->maxAxisAccRatio, 1.005);

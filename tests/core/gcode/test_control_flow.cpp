@@ -4,6 +4,7 @@
 #include "core/export/gcode_writer.h"
 #include "core/fitting/fitter.h"
 #include "core/gcode/reader.h"
+#include "tests/core/temp_path.h"
 
 #include <gtest/gtest.h>
 
@@ -200,7 +201,7 @@ TEST(ControlFlow, ProgramEndInsideALoopStopsTheProgram)
 
 TEST(ControlFlow, SubroutineFilesAreFoundNextToTheProgram)
 {
-    const fs::path dir = fs::path(::testing::TempDir()) / "sp_subfiles";
+    const fs::path dir = sp::testing::processTempPath("subfiles");
     fs::create_directories(dir);
     std::ofstream(dir / "corner.ngc") << "o<corner> sub\nG1 X#1 Y#2 F100\no<corner> endsub\n";
     std::ofstream(dir / "main.ngc") << "G0 X0 Y0\no<corner> call [4] [5]\nM2\n";
@@ -214,6 +215,7 @@ TEST(ControlFlow, SubroutineFilesAreFoundNextToTheProgram)
     auto missing = gcode::readProgramFile((dir / "main.ngc").string());
     ASSERT_FALSE(missing.ok());
     EXPECT_NE(missing.error().diagnostics.front().message.find("o<corner>"), std::string::npos);
+    fs::remove_all(dir);
 }
 
 TEST(ControlFlow, TheExportWritesTheLinesThatRanWithoutStatements)

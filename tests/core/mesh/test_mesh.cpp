@@ -8,6 +8,7 @@
 #include "core/util/file_io.h"
 
 #include "tests/tools/mesh_generator.h"
+#include "tests/core/temp_path.h"
 
 #include <gtest/gtest.h>
 
@@ -90,9 +91,17 @@ fs::path testdataDir()
 
 fs::path tempFile(const std::string& name)
 {
-    const fs::path dir = fs::temp_directory_path() / "splinepost_mesh_tests";
-    fs::create_directories(dir);
-    return dir / name;
+    // This process's folder, removed when the tests end.
+    static const struct Folder {
+        fs::path path = sp::testing::processTempPath("mesh_tests");
+        Folder() { fs::create_directories(path); }
+        ~Folder()
+        {
+            std::error_code ec;
+            fs::remove_all(path, ec);
+        }
+    } folder;
+    return folder.path / name;
 }
 
 } // namespace

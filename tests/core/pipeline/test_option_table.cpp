@@ -1,4 +1,5 @@
 #include "core/pipeline/option_table.h"
+#include "tests/core/temp_path.h"
 
 #include <gtest/gtest.h>
 
@@ -136,7 +137,7 @@ TEST(OptionTable, MachineProfileValuesAreCheckedAgainstTheOptionsRanges)
     EXPECT_NE(why.find("sampling_period_ms 2000 is outside 0.01 to 1000 ms"), std::string::npos) << why;
     EXPECT_EQ(why.find("alpha"), std::string::npos) << why;
     // The file reader refuses such a profile, naming the file.
-    const std::string path = ::testing::TempDir() + "/sp_range_profile.json";
+    const std::string path = sp::testing::processTempPath("range_profile.json").string();
     {
         std::FILE* f = std::fopen(path.c_str(), "w");
         ASSERT_NE(f, nullptr);
