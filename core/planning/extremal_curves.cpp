@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace sp::planning {
 
@@ -69,6 +70,7 @@ CurveSet candidateAxes(const PathPiece& p, double u, double x, double dir, doubl
     };
     std::array<Cand, 3> cands;
     std::size_t n = 0;
+    constexpr double kNotYet = std::numeric_limits<double>::quiet_NaN();
     const double step = std::max(1e-9, 1e-7 * std::abs(uLimit - u));
     const double ahead = std::clamp(u + dir * step, 0.0, 1.0);
     for (int i = 0; i < 3; ++i) {
@@ -78,13 +80,19 @@ CurveSet candidateAxes(const PathPiece& p, double u, double x, double dir, doubl
         const double b = dir > 0 ? (s * A[i] - d2[i] * x) / d1[i] : (-s * A[i] - d2[i] * x) / d1[i];
         // Forward: the active bound is a_i = s·A_i; backward: a_i = −s·A_i.
         const IntegrationCurve c = curveThrough(p, i, dir > 0 ? s : -s, A[i], u, x);
-        cands[n++] = {c, b, curveX(p, c, ahead)};
+        cands[n++] = {c, b, kNotYet};
     }
-    auto before = [&](const Cand& l, const Cand& r) {
+    // x a little ahead, which only a near-tie reads: computed then.
+    auto aheadX = [&](Cand& k) {
+        if (std::isnan(k.ahead))
+            k.ahead = curveX(p, k.c, ahead);
+        return k.ahead;
+    };
+    auto before = [&](Cand& l, Cand& r) {
         const double scale = std::abs(l.bound) + std::abs(r.bound) + 1e-300;
         if (std::abs(l.bound - r.bound) > 1e-9 * scale)
             return dir > 0 ? l.bound < r.bound : l.bound > r.bound;
-        return l.ahead < r.ahead;
+        return aheadX(l) < aheadX(r);
     };
     for (std::size_t i = 1; i < n; ++i) // insertion sort of at most three
         for (std::size_t j = i; j > 0 && before(cands[j], cands[j - 1]); --j)
