@@ -3,6 +3,7 @@
 #include "core/planning/first_change.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -10,6 +11,33 @@ namespace sp::planning {
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
+
+// The pair bounds of eq. (7) on a quadratic span P' = qb + 2qa·u, P'' = 2qa, as linear functions
+// x = α + βu: A_i|P_j'| + A_j|P_i'| = A_i s_j (2a_j u + b_j) + A_j s_i (2a_i u + b_i), with the
+// signs s of the P_i' at `mid` (so valid up to the next zero of a P_i'), over the constant
+// |P_i''P_j' − P_j''P_i'|. In the order (0, 1), (0, 2), (1, 2); not ok where that vanishes.
+struct PairBound {
+    double alpha = 0.0, beta = 0.0;
+    bool ok = false;
+};
+
+std::array<PairBound, 3> pairBounds(const Vec3& qa, const Vec3& qb, const Vec3& A, double mid)
+{
+    std::array<PairBound, 3> pb{};
+    int idx = 0;
+    for (int i = 0; i < 3; ++i)
+        for (int j = i + 1; j < 3; ++j, ++idx) {
+            const double D = std::abs(2.0 * qa[i] * (2.0 * qa[j] * mid + qb[j]) -
+                                      2.0 * qa[j] * (2.0 * qa[i] * mid + qb[i]));
+            if (!(D > 0.0))
+                continue;
+            const double si = (2.0 * qa[i] * mid + qb[i]) >= 0 ? 1.0 : -1.0;
+            const double sj = (2.0 * qa[j] * mid + qb[j]) >= 0 ? 1.0 : -1.0;
+            pb[idx] = {(A[i] * sj * qb[j] + A[j] * si * qb[i]) / D, (A[i] * sj * 2.0 * qa[j] + A[j] * si * 2.0 * qa[i]) / D,
+                       true};
+        }
+    return pb;
+}
 
 // Where following the cap starts or stops being admissible on [c0, c1] of a quadratic span, in
 // closed form where the VLC lies below the velocity caps on all of it; false (nothing found)
@@ -29,20 +57,14 @@ bool vlcFollowChanges(const PathPiece& p, const SpeedBounds& b, const Vec3& qa, 
     const double K = qb.cross(d2).norm();
     if (!(K > 0.0) || !(c1 > c0))
         return false;
-    const Vec3 dm = qb + (c0 + c1) * qa; // P' at the middle
+    // The pair bound that is the VLC on the cut: the least at its middle.
+    const double mid = 0.5 * (c0 + c1);
     double best = std::numeric_limits<double>::infinity(), alpha = 0.0, beta = 0.0;
-    for (int i = 0; i < 3; ++i)
-        for (int j = i + 1; j < 3; ++j) {
-            const double den = std::abs(d2[i] * dm[j] - d2[j] * dm[i]);
-            if (!(den > 0.0))
-                continue;
-            const double si = dm[i] >= 0.0 ? 1.0 : -1.0, sj = dm[j] >= 0.0 ? 1.0 : -1.0;
-            const double x = (A[i] * std::abs(dm[j]) + A[j] * std::abs(dm[i])) / den;
-            if (x < best) {
-                best = x;
-                alpha = (A[i] * sj * qb[j] + A[j] * si * qb[i]) / den;
-                beta = 2.0 * (A[i] * sj * qa[j] + A[j] * si * qa[i]) / den;
-            }
+    for (const PairBound& pb : pairBounds(qa, qb, A, mid))
+        if (pb.ok && pb.alpha + pb.beta * mid < best) {
+            best = pb.alpha + pb.beta * mid;
+            alpha = pb.alpha;
+            beta = pb.beta;
         }
     if (!std::isfinite(best))
         return false;
@@ -58,8 +80,7 @@ bool vlcFollowChanges(const PathPiece& p, const SpeedBounds& b, const Vec3& qa, 
         const double um = std::clamp(aa > 0.0 ? -qb.dot(qa) / (2.0 * aa) : c0, c0, c1);
         const double s2 = (qb + 2.0 * um * qa).squaredNorm();
         const double rho = s2 * std::sqrt(s2) / K;
-        const double delta = std::min(b.chordError, rho);
-        if (!(xMax * b.period * b.period * s2 < 4.0 * (2.0 * rho * delta - delta * delta)))
+        if (!(xMax * b.period * b.period * s2 < chordErrorBoundT2(rho, b.chordError)))
             return false;
     }
     // Followable where |P_m''(α + βu) + P_m'(u)·β/2| ≤ A_m(1 + slack) for every axis.
@@ -123,27 +144,11 @@ std::vector<double> pieceNodes(const PathPiece& p, const SpeedBounds& bounds)
         cuts = kinks;
         // Pair bounds as linear functions α + βu on each sub-interval between kinks.
         for (std::size_t k = 0; k + 1 < kinks.size(); ++k) {
-            const double mid = 0.5 * (kinks[k] + kinks[k + 1]);
-            double alpha[3], beta[3];
-            bool ok[3];
-            int idx = 0;
-            for (int i = 0; i < 3; ++i)
-                for (int j = i + 1; j < 3; ++j, ++idx) {
-                    const double D = std::abs(2.0 * qa[i] * (2.0 * qa[j] * mid + qb[j]) -
-                                              2.0 * qa[j] * (2.0 * qa[i] * mid + qb[i]));
-                    ok[idx] = D > 0.0;
-                    if (!ok[idx])
-                        continue;
-                    const double si = (2.0 * qa[i] * mid + qb[i]) >= 0 ? 1.0 : -1.0;
-                    const double sj = (2.0 * qa[j] * mid + qb[j]) >= 0 ? 1.0 : -1.0;
-                    // A_i |P_j'| + A_j |P_i'| = A_i s_j (2a_j u + b_j) + A_j s_i (2a_i u + b_i)
-                    alpha[idx] = (A[i] * sj * qb[j] + A[j] * si * qb[i]) / D;
-                    beta[idx] = (A[i] * sj * 2.0 * qa[j] + A[j] * si * 2.0 * qa[i]) / D;
-                }
+            const std::array<PairBound, 3> pb = pairBounds(qa, qb, A, 0.5 * (kinks[k] + kinks[k + 1]));
             for (int m = 0; m < 3; ++m)
                 for (int q = m + 1; q < 3; ++q)
-                    if (ok[m] && ok[q] && beta[m] != beta[q]) {
-                        const double r = (alpha[q] - alpha[m]) / (beta[m] - beta[q]);
+                    if (pb[m].ok && pb[q].ok && pb[m].beta != pb[q].beta) {
+                        const double r = (pb[q].alpha - pb[m].alpha) / (pb[m].beta - pb[q].beta);
                         if (r > kinks[k] && r < kinks[k + 1]) {
                             add(r);
                             cuts.push_back(r);

@@ -70,11 +70,9 @@ double constantCapOn(const PathPiece& p, const SpeedBounds& b, double u0, double
         }
     const double cross = dm.cross(2.0 * a).norm();
     const double rho = cross > 0.0 ? s2min * std::sqrt(s2min) / cross : 0.0;
-    if (rho > 0.0 && b.chordError > 0.0) {
-        const double delta = std::min(b.chordError, rho);
-        if (!(4.0 / (b.period * b.period) * (2.0 * rho * delta - delta * delta) > v * v * (1.0 + 1e-9)))
-            return 0.0;
-    }
+    if (rho > 0.0 && b.chordError > 0.0 &&
+        !(chordErrorBoundT2(rho, b.chordError) / (b.period * b.period) > v * v * (1.0 + 1e-9)))
+        return 0.0;
     if (maxCurvature)
         *maxCurvature = rho > 0.0 ? 1.0 / rho : 0.0;
     return v;
@@ -108,9 +106,8 @@ void bindingCapSlopes(const Vec3& d1, const Vec3& d2, double x, bool velocityBin
                 const double sigma = std::sqrt(s2);
                 const double rho = s2 * sigma / cross;
                 const double drho = 1.5 * sigma * ds2 / cross;
-                const double delta = std::min(b.chordError, rho);
-                const double c = 4.0 * (2.0 * rho * delta - delta * delta);
-                const double dc = b.chordError < rho ? 8.0 * b.chordError * drho : 8.0 * rho * drho;
+                const double c = chordErrorBoundT2(rho, b.chordError);
+                const double dc = 8.0 * std::min(b.chordError, rho) * drho; // δ fixed, or δ = ρ
                 const double t2 = b.period * b.period;
                 if (attains(c / (t2 * s2)))
                     emit((dc * s2 - c * ds2) / (t2 * s2 * s2));
@@ -127,13 +124,11 @@ void bindingCapSlopes(const Vec3& d1, const Vec3& d2, double x, bool velocityBin
                 continue;
             // d|P_k'|/du = sign(P_k')·P_k'', both signs at a zero.
             for (double si : {-1.0, 1.0})
-                for (double sj : {-1.0, 1.0}) {
-                    if ((d1[i] > 0.0 && si < 0.0) || (d1[i] < 0.0 && si > 0.0) ||
-                        (d1[j] > 0.0 && sj < 0.0) || (d1[j] < 0.0 && sj > 0.0))
-                        continue;
-                    emit((A[i] * sj * d2[j] + A[j] * si * d2[i]) / den);
-                    any = true;
-                }
+                for (double sj : {-1.0, 1.0})
+                    if (si * d1[i] >= 0.0 && sj * d1[j] >= 0.0) {
+                        emit((A[i] * sj * d2[j] + A[j] * si * d2[i]) / den);
+                        any = true;
+                    }
         }
     if (!any)
         emit(0.0); // a still axis's A_i/|P_i''| alone, or no bound at all
@@ -188,6 +183,7 @@ bool capFollowable(const PathPiece& p, double u, const SpeedBounds& bounds)
            (ua < u && admissible(0.5 * (x - capAt(ua)) / (u - ua)));
 }
 
+// Time along the cap: ∫ du/√x (the cap is smooth and positive).
 double capTime(const PathPiece& p, const SpeedBounds& b, double ua, double ub)
 {
     return geometry::gaussLegendre8([&](double u) { return 1.0 / std::sqrt(capX(p, u, b)); }, ua, ub);

@@ -37,6 +37,14 @@ double accelerationLimitX(const Vec3& d1, const Vec3& d2, const Vec3& accelerati
 /// bound of the interpolator v ≤ (2/T)·sqrt(2ρδ − δ²), ρ the radius of curvature (§4.2).
 double speedLimit(const Vec3& d1, const Vec3& d2, const SpeedBounds& bounds);
 
+/// The interpolator's chord-error bound of §4.2 as v²·T² at radius of curvature ρ [mm]:
+/// v ≤ (2/T)·sqrt(2ρδ − δ²) with δ = min(δ_max, ρ), so this is 4(2ρδ − δ²) [mm²].
+inline double chordErrorBoundT2(double rho, double chordError)
+{
+    const double delta = std::min(chordError, rho);
+    return 4.0 * (2.0 * rho * delta - delta * delta);
+}
+
 /// x = u̇² of the velocity caps only (the feed `feed` [mm/s], axis velocity, chord error), not the
 /// VLC, from the derivatives at u: capX() without the acceleration term. Defined once here;
 /// speedLimit() is its square root times σ with the VLC.
@@ -57,8 +65,7 @@ inline double velocityCapX(double feed, const Vec3& d1, const Vec3& d2, const Sp
         const double cross = d1.cross(d2).norm();
         if (cross > 0.0) {
             const double rho = s2 * std::sqrt(s2) / cross;
-            const double delta = std::min(bounds.chordError, rho);
-            const double c = 4.0 * (2.0 * rho * delta - delta * delta); // x·T²·s2 on the cap
+            const double c = chordErrorBoundT2(rho, bounds.chordError); // x·T²·s2 on the cap
             const double t2s2 = bounds.period * bounds.period * s2;
             if (c < x * t2s2)
                 x = c / t2s2;
