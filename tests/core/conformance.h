@@ -17,7 +17,6 @@
 #include <string>
 #include <vector>
 
-
 namespace sp::testing {
 
 /// One canonical move, in program units (inch or mm, as the program is at that move).

@@ -2,6 +2,7 @@
 #include "core/util/expected.h"
 #include "core/util/file_io.h"
 #include "core/util/number_text.h"
+#include "tests/core/temp_path.h"
 
 #include <gtest/gtest.h>
 
@@ -18,7 +19,7 @@ class FileIo : public ::testing::Test {
 protected:
     void SetUp() override
     {
-        dir = fs::temp_directory_path() / ("splinepost_fileio_" + std::to_string(::getpid()));
+        dir = sp::testing::processTempPath("fileio");
         fs::create_directories(dir);
     }
     void TearDown() override { fs::remove_all(dir); }
