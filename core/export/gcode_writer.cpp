@@ -28,6 +28,25 @@ double writtenCoordinate(double mm, bool inch, int decimals)
     return std::round(mm / unit * scale) / scale * unit;
 }
 
+// The fewest decimals, from `from` to `upTo`, that write `v` [units] exactly (to 1e-10 of a
+// unit: a number a program wrote, read back as a double), else `from`.
+int exactDecimals(double v, int from, int upTo)
+{
+    double scale = std::pow(10.0, from);
+    for (int d = from; d <= upTo; ++d, scale *= 10.0)
+        if (std::abs(std::round(v * scale) / scale - v) <= 1e-10)
+            return d;
+    return from;
+}
+
+// A position coordinate [mm] as the writer writes it and it is read back: at `decimals`, or
+// with its own decimals up to `own` (ownDecimals()) where it has them.
+double writtenPosition(double mm, bool inch, int decimals, int own)
+{
+    const double unit = inch ? util::kMmPerInch : 1.0;
+    return writtenCoordinate(mm, inch, exactDecimals(mm / unit, decimals, own));
+}
+
 
 // The least turn [rad] between the end tangents of a G5.1 as written for which LinuxCNC's biarc
 // is well conditioned (its quadratic's leading coefficient is 2(cos θ − 1) ≈ −θ²; spans turning
@@ -38,7 +57,8 @@ class Writer {
 public:
     Writer(const gcode::Program& program, const fitting::FittedPath& path,
            const GcodeWriteOptions& options)
-        : m_program(program), m_path(path), m_opt(options)
+        : m_program(program), m_path(path), m_opt(options),
+          m_ownDecimals(options.precision < 0 ? ownDecimals(program) : 0)
     {
     }
 
@@ -73,12 +93,19 @@ private:
     {
         return util::fixedDecimals(inch ? mm / util::kMmPerInch : mm, decimals(inch), true);
     }
+    // A position coordinate in the program's units, as written [units]: with its own decimals
+    // where it has up to kMaxOwnDecimals and no precision is asked for (positionDecimals()).
+    std::string position(double mm, bool inch) const
+    {
+        const double v = inch ? mm / util::kMmPerInch : mm;
+        return util::fixedDecimals(v, exactDecimals(v, decimals(inch), m_ownDecimals), true);
+    }
     std::string axes(const Vec3& p, std::uint32_t block) const
     {
         const Block& b = m_program.blocks[block];
         const bool inch = b.flags & gcode::kInchUnits;
         const Vec3 q = p - offsetAt(block);
-        return "X" + number(q.x(), inch) + " Y" + number(q.y(), inch) + " Z" + number(q.z(), inch);
+        return "X" + position(q.x(), inch) + " Y" + position(q.y(), inch) + " Z" + position(q.z(), inch);
     }
     // The F word of an inserted motion, or nothing where that feed is in force already.
     std::string feedWord(double mmPerSecond, std::uint32_t block)
@@ -208,6 +235,10 @@ private:
     bool writeSpline(const fitting::PathSegment& seg, std::uint32_t block);
     // A coordinate as the controller reads it back: rounded to the written decimals [mm].
     double asWritten(double mm, bool inch) const { return writtenCoordinate(mm, inch, decimals(inch)); }
+    double positionAsWritten(double mm, bool inch) const
+    {
+        return writtenPosition(mm, inch, decimals(inch), m_ownDecimals);
+    }
     int g51Chords(const geometry::QuadraticBezier& bz, bool inch, const Vec3& off) const;
     bool writeNurbs(const geometry::QuadraticBSpline& sp, double feed, std::uint32_t block);
     geometry::QuadraticBSpline runCurve(std::size_t first, std::size_t last) const;
@@ -226,7 +257,7 @@ private:
         const Vec3 off = offsetAt(block);
         Vec3 start = seg.start - off;
         for (int a = 0; a < 3; ++a)
-            start[a] = asWritten(start[a], inch);
+            start[a] = positionAsWritten(start[a], inch);
         const Vec3 ij = arc.center - off - start;
         line(std::string(seg.clockwise ? "G2 " : "G3 ") + axes(seg.end, block) + " I" + number(ij.x(), inch) +
              " J" + number(ij.y(), inch) + feedWord(seg.feed, block));
@@ -260,6 +291,7 @@ private:
     const gcode::Program& m_program;
     const fitting::FittedPath& m_path;
     const GcodeWriteOptions& m_opt;
+    int m_ownDecimals; // positions keep up to this many of their own decimals (ownDecimals())
     GcodeWriteResult m_out;
     // A motion block written, of `kind`, for the run being written (m_run).
     void counted(std::size_t& kind, std::size_t n = 1)
@@ -398,8 +430,8 @@ int Writer::g51Chords(const geometry::QuadraticBezier& bz, bool inch, const Vec3
     // The tangents LinuxCNC computes from the words: I J, and the end minus the control point.
     double ws[2], we[2], ij[2];
     for (int a = 0; a < 2; ++a) {
-        ws[a] = asWritten(bz.p0[a] - off[a], inch);
-        we[a] = asWritten(bz.p2[a] - off[a], inch);
+        ws[a] = positionAsWritten(bz.p0[a] - off[a], inch);
+        we[a] = positionAsWritten(bz.p2[a] - off[a], inch);
         ij[a] = asWritten(bz.p1[a] - bz.p0[a], inch);
     }
     const double t0x = ij[0], t0y = ij[1];
@@ -444,7 +476,7 @@ bool Writer::writeSpline(const fitting::PathSegment& seg, std::uint32_t block)
             }
             const Vec3 ij = bz.p1 - bz.p0;
             const Vec3 e = bz.p2 - off;
-            line("G5.1 X" + number(e.x(), inch) + " Y" + number(e.y(), inch) + " I" +
+            line("G5.1 X" + position(e.x(), inch) + " Y" + position(e.y(), inch) + " I" +
                  number(ij.x(), inch) + " J" + number(ij.y(), inch) + feed());
             counted(m_out.blocksBy.spline);
         }
@@ -746,14 +778,30 @@ GcodeWriteResult writeGcode(const gcode::Program& program, const fitting::Fitted
     return w.run();
 }
 
-Vec3 asWritten(const gcode::Program& program, std::uint32_t block, const Vec3& p, int precision)
+int ownDecimals(const gcode::Program& program)
+{
+    int most = 0;
+    std::size_t change = 0;
+    Vec3 off = Vec3::Zero();
+    for (const gcode::Motion& m : program.motions) {
+        while (change < program.offsetChanges.size() && program.offsetChanges[change].block <= m.block)
+            off = program.offsetChanges[change++].offset;
+        const bool inch = program.blocks[m.block].flags & gcode::kInchUnits;
+        for (int a = 0; a < 3; ++a)
+            most = std::max(most, exactDecimals((m.end[a] - off[a]) / (inch ? util::kMmPerInch : 1.0), most,
+                                                util::kMaxOwnDecimals));
+    }
+    return most;
+}
+
+Vec3 asWritten(const gcode::Program& program, std::uint32_t block, const Vec3& p, int precision, int own)
 {
     const bool inch = program.blocks[block].flags & gcode::kInchUnits;
     const int d = precision >= 0 ? precision : util::defaultDecimals(inch);
     const Vec3 off = program.offsetAt(block);
     Vec3 q;
     for (int a = 0; a < 3; ++a)
-        q[a] = writtenCoordinate(p[a] - off[a], inch, d) + off[a];
+        q[a] = writtenPosition(p[a] - off[a], inch, d, precision < 0 ? own : 0) + off[a];
     return q;
 }
 

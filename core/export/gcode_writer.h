@@ -18,7 +18,9 @@ enum class GcodeDialect {
 
 struct GcodeWriteOptions {
     GcodeDialect dialect = GcodeDialect::Fanuc;
-    int precision = -1;        ///< decimals; −1: 4 in mm, 5 in inch programs
+    /// Decimals; −1: 4 in mm, 5 in inch programs, and a position that has the decimals the
+    /// program writes (ownDecimals()) keeps them: the program's own points stay exact.
+    int precision = -1;
     std::string headerComment; ///< text of the comment recording version, tolerance, machine
     /// A spline read from the program that the dialect cannot carry (a curve with Z in
     /// LinuxCNC, any curve in G01) is written as G1 blocks within half of this [mm].
@@ -62,7 +64,17 @@ GcodeWriteResult writeGcode(const gcode::Program& program, const fitting::Fitted
 
 /// A position [mm] as the writer writes it at block `block` with `precision` decimals
 /// (GcodeWriteOptions::precision) and the controller reads it back: each program coordinate
-/// (the position less the G92 offset in force there, in the block's units) rounded [mm].
-geometry::Vec3 asWritten(const gcode::Program& program, std::uint32_t block, const geometry::Vec3& p, int precision);
+/// (the position less the G92 offset in force there, in the block's units) rounded [mm], a
+/// coordinate with up to `own` decimals of its own kept where `precision` is −1
+/// (GcodeWriteOptions::precision; `own` from ownDecimals()).
+geometry::Vec3 asWritten(const gcode::Program& program, std::uint32_t block, const geometry::Vec3& p, int precision,
+                         int own);
+
+/// The most decimals, up to util::kMaxOwnDecimals, with which the program writes the end of a
+/// motion (in its units, less its G92 offsets): 6 for a program written to the micrometre's
+/// thousandth, 3 for one to the micrometre. Where no precision is asked for, a position written
+/// exactly with that many keeps them (a line through the program's own points is the
+/// program's own line); any other is rounded to the default decimals.
+int ownDecimals(const gcode::Program& program);
 
 } // namespace sp::exporting

@@ -80,7 +80,7 @@ void addFileOptions(std::vector<OptionSpec>& t)
     app(t, "machine", 0, T::Word, "FILE",
         "Machine profile JSON (format splinepost-machine, see README); the options below override it.");
     app(t, "precision", 0, T::Number, "N", "Decimals of G-code output, from 0 to 9.",
-        "4 in mm programs, 5 in inch");
+        "4 in mm programs, 5 in inch; up to 6 where the program wrote a point so");
     t.back().min = 0;
     t.back().max = 9;
     app(t, "verify", 0, T::Flag, "",

@@ -256,6 +256,7 @@ RepresentationStats chooseRepresentation(const gcode::Program& program, fitting:
     go.precision = options.precision;
     go.tolerance = options.tolerance;
     const std::vector<std::size_t> fitCost = exporting::writeGcode(program, path, go).blocksOfRun;
+    const int own = options.precision < 0 ? exporting::ownDecimals(program) : 0;
     // For time on LinuxCNC: what its least move times add to each run as fitted, against what
     // they add to the polyline (both move along about the same length at the same feed, and
     // where neither is held back the fit, smoother, stays).
@@ -277,7 +278,7 @@ RepresentationStats chooseRepresentation(const gcode::Program& program, fitting:
             std::vector<double> rounding(pts.size());
             for (std::size_t i = 0; i < pts.size(); ++i)
                 rounding[i] = (exporting::asWritten(program, program.motions[rp.motion[i]].block, pts[i],
-                                                    options.precision) - pts[i]).norm();
+                                                    options.precision, own) - pts[i]).norm();
             return linuxCncMergedPolyline(pts, options.fullTolerance, &rounding);
         };
         bool slowerOnLinuxCnc = false, merged = false;

@@ -17,5 +17,10 @@ inline constexpr double kDefaultTolerance = 0.01;        ///< two-sided fitting 
 /// Decimals of G-code output when none is asked for: 4 in mm programs (0.1 µm), 5 in inch
 /// (0.25 µm).
 inline constexpr int defaultDecimals(bool inch) { return inch ? 5 : 4; }
+/// Where no precision is asked for, a position that the program wrote with more decimals than
+/// defaultDecimals() (its own point, read back exactly) is written with them, up to this many:
+/// a line through the program's own points is then the program's own line on the controller.
+inline constexpr int kMaxOwnDecimals = 6;
+
 
 } // namespace sp::util

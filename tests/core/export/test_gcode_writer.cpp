@@ -170,10 +170,63 @@ TEST(GcodeWriter, InchProgramsAreWrittenInInch)
     // 5 decimals in inch, 4 in mm (the defaults).
     const Exported in5 = exportProgram("G20 G90\nG1 X0.12345 Y0.5 F10\nX0.2 Y0.6\n", GcodeDialect::G01);
     EXPECT_NE(in5.out.text.find("X0.12345 "), std::string::npos) << in5.out.text;
-    const Exported mm4 = exportProgram("G21 G90\nG1 X0.12346 Y0.5 F10\nX0.2 Y0.6\n", GcodeDialect::G01);
+    // A coordinate with more than six decimals of its own is rounded to the default four.
+    const Exported mm4 = exportProgram("G21 G90\nG1 X0.1234567 Y0.5 F10\nX0.2 Y0.6\n", GcodeDialect::G01);
     EXPECT_NE(mm4.out.text.find("X0.1235 "), std::string::npos) << mm4.out.text;
     EXPECT_NE(mm4.out.text.find(" F10\n"), std::string::npos) << "feed in the program's units per minute";
     (void)mm;
+}
+
+// Where no precision is asked for, the program's own points keep the decimals the program
+// writes (up to six), so a line through them is the program's own line; a point the fit made
+// is rounded to the default decimals whatever digits it happens to have.
+TEST(GcodeWriter, ProgramPointsKeepTheirOwnDecimals)
+{
+    auto read = [](const std::string& text) {
+        auto p = gcode::readProgram(text, {});
+        EXPECT_TRUE(p.ok());
+        return std::move(p).value();
+    };
+    EXPECT_EQ(exporting::ownDecimals(read("G21 G90\nG1 X1.5 Y2.25 F100\nX3 Y1\n")), 2);
+    EXPECT_EQ(exporting::ownDecimals(read("G21 G90\nG1 X1.123456 Y2 F100\nX3 Y1.5\n")), 6);
+    EXPECT_EQ(exporting::ownDecimals(read("G20 G90\nG1 X0.12345 Y2 F10\n")), 5) << "in the program's units";
+    EXPECT_EQ(exporting::ownDecimals(read("G21 G90\nG1 X1.12 F100\nG92 X0.5\nG1 X2.125\n")), 3)
+        << "less the G92 offset, as written";
+    EXPECT_EQ(exporting::ownDecimals(read("G21 G90\nG1 X1.12345678 Y1 F100\n")), 0) << "past six: none kept";
+
+    const Exported six = exportProgram("G21 G90\nG1 X0.123456 Y0.5 F10\nX0.2 Y0.654321\n", GcodeDialect::G01);
+    EXPECT_NE(six.out.text.find("X0.123456 Y0.5 "), std::string::npos) << six.out.text;
+    EXPECT_NE(six.out.text.find("X0.2 Y0.654321 "), std::string::npos) << six.out.text;
+    const gcode::Program sixProgram = read("G21 G90\nG1 X0.123456 Y0.5 F10\n");
+    const geometry::Vec3 p(0.123456, 0.5, 0.0), q(0.1234567, 0.5, 0.0);
+    EXPECT_EQ(exporting::asWritten(sixProgram, 1, p, -1, 6).x(), 0.123456);
+    EXPECT_NEAR(exporting::asWritten(sixProgram, 1, p, 4, 6).x(), 0.1235, 1e-12) << "a precision asked for is kept";
+    EXPECT_NEAR(exporting::asWritten(sixProgram, 1, q, -1, 6).x(), 0.1235, 1e-12);
+
+    // A 3-decimal sampled arc: the spline's control points (midpoints and the like, exact at
+    // five or six decimals at times) are written with four.
+    std::string t = "G21 G90 G17\nG0 X10 Y0 Z1\nG1 Z0 F300\n";
+    for (int i = 1; i <= 90; ++i) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "G1 X%.3f Y%.3f\n", 10.0 * std::cos(i * 0.0349), 10.0 * std::sin(i * 0.0349));
+        t += buf;
+    }
+    const Exported fanuc = exportProgram(t, GcodeDialect::Fanuc);
+    std::size_t numbers = 0;
+    for (const std::string& l : fanuc.lines) {
+        if (l.empty() || l[0] == '(')
+            continue;
+        for (std::size_t i = 0; i < l.size(); ++i)
+            if (l[i] == '.') {
+                std::size_t d = 0;
+                while (i + 1 + d < l.size() && std::isdigit(static_cast<unsigned char>(l[i + 1 + d])))
+                    ++d;
+                EXPECT_LE(d, 4u) << l;
+                ++numbers;
+            }
+    }
+    EXPECT_GT(fanuc.out.blocksBy.spline, 0u);
+    EXPECT_GT(numbers, 10u);
 }
 
 TEST(GcodeWriter, LinuxCncKeepsG1WhereASplineMovesInZ)
