@@ -134,10 +134,10 @@ void addFitPlanOptions(std::vector<OptionSpec>& t)
              return {};
          });
     word(t, "optimize", "blocks|time",
-         "G-code output: blocks writes each fitted run as the fit or as its Douglas-Peucker polyline, "
-         "whichever has fewer blocks; time writes the fit everywhere (its blended curves plan fastest), "
-         "and in the linuxcnc format the polyline where LinuxCNC's least time per G5.1 (24 servo periods) "
-         "would hold the fit back.",
+         "G-code output: blocks writes each fitted run as the fit or as a polyline at the same tolerance "
+         "(Douglas-Peucker's or LinuxCNC's own merge), whichever has fewer blocks; time writes the fit "
+         "everywhere (its blended curves plan fastest). In the linuxcnc format both write the polyline "
+         "where LinuxCNC's least time per G5.1 (24 servo periods) would hold the fit back.",
          "blocks", [](P& o, const std::string& v) -> std::string {
              if (v != "blocks" && v != "time")
                  return "unknown --optimize '" + v + "' (blocks or time)";

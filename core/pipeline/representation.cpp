@@ -257,11 +257,15 @@ RepresentationStats chooseRepresentation(const gcode::Program& program, fitting:
     go.tolerance = options.tolerance;
     const std::vector<std::size_t> fitCost = exporting::writeGcode(program, path, go).blocksOfRun;
     const int own = options.precision < 0 ? exporting::ownDecimals(program) : 0;
-    // For time on LinuxCNC: what its least move times add to each run as fitted, against what
-    // they add to the polyline (both move along about the same length at the same feed, and
-    // where neither is held back the fit, smoother, stays).
-    const bool linuxCncTime = options.optimize == Optimize::Time && options.dialect == exporting::GcodeDialect::LinuxCnc;
-    const std::vector<LinuxCncRun> onLinuxCnc = linuxCncTime ? linuxCncFitRuns(path, options) : std::vector<LinuxCncRun>{};
+    // On LinuxCNC: what its least move times add to each run as fitted, against what they add
+    // to the polyline (both move along about the same length at the same feed, and where
+    // neither is held back the fit, smoother, stays).
+    const bool linuxCnc = options.dialect == exporting::GcodeDialect::LinuxCnc;
+    const std::vector<LinuxCncRun> onLinuxCnc = linuxCnc ? linuxCncFitRuns(path, options) : std::vector<LinuxCncRun>{};
+    // What LinuxCNC's time resolves: each of its moves lasts whole servo periods, at least
+    // kLinuxCncMovePeriods of them, so a difference of fewer planned periods than that between
+    // two forms of a run says nothing about which LinuxCNC runs faster.
+    const double resolution = kLinuxCncMovePeriods * options.servoPeriod;
     stats.runsAsPolyline = replaceRunsByLines(program, path, true, [&](std::int32_t run, const RunPoints& rp) {
         const std::vector<Vec3>& pts = rp.points;
         ++stats.runs;
@@ -290,23 +294,35 @@ RepresentationStats chooseRepresentation(const gcode::Program& program, fitting:
                 merged = true;
             }
         } else if (r < onLinuxCnc.size() && !keep.empty()) {
-            const double f = onLinuxCnc[r].feed;
             // LinuxCNC runs its own merge of the original exactly as it runs the original under
             // G64 P Q; Douglas–Peucker's polyline may run faster or slower than that (measured:
-            // faster on the bear relief, slower on evenly sampled outlines). The planner,
-            // blending the joins as LinuxCNC's G64 P does, ranks them as LinuxCNC does on the
-            // corpus but for two runs of LHchips4 (README, "On LinuxCNC's own motion controller").
+            // faster on the bear relief, slower on evenly sampled outlines). The planner, blending
+            // the joins as LinuxCNC's G64 P does, ranks them as LinuxCNC does where they differ by
+            // more than LinuxCNC resolves; within that the merge, the original's own motion, is
+            // written (on the corpus the planner ranked Douglas–Peucker up to 1.03 ms faster on
+            // runs of LHchips4 and vcarve that LinuxCNC ran more slowly: README, "On LinuxCNC's
+            // own motion controller").
+            const double f = onLinuxCnc[r].feed;
             std::vector<std::size_t> lc = linuxCncMerge();
-            if (lc != keep && polylinePlanSeconds(pts, lc, f, options.plan) < polylinePlanSeconds(pts, keep, f, options.plan)) {
+            if (lc != keep &&
+                polylinePlanSeconds(pts, lc, f, options.plan) < polylinePlanSeconds(pts, keep, f, options.plan) + resolution) {
                 keep = std::move(lc);
                 merged = true;
             }
+        }
+        if (r < onLinuxCnc.size() && !keep.empty()) {
+            // Where LinuxCNC's least times hold the fit's moves back by more than it resolves
+            // over the polyline's, the polyline is written: in Optimize::Blocks too, because at
+            // a high feed on short spans LinuxCNC 2.9 would run the fewest blocks more slowly
+            // than the original program (24 servo periods per G5.1 whatever its length).
+            const double f = onLinuxCnc[r].feed;
             double polyPenalty = 0.0;
             for (std::size_t k = 0; k + 1 < keep.size(); ++k) {
                 const double l = (pts[keep[k + 1]] - pts[keep[k]]).norm();
                 polyPenalty += linuxCncSeconds(l, false, f, options.servoPeriod) - l / f;
             }
-            slowerOnLinuxCnc = polyPenalty < onLinuxCnc[r].penalty;
+            slowerOnLinuxCnc = options.optimize == Optimize::Blocks ? polyPenalty + resolution < onLinuxCnc[r].penalty
+                                                                   : polyPenalty < onLinuxCnc[r].penalty;
         }
         const std::size_t lines = keep.empty() ? fit : keep.size() - 1;
         const bool polyline = !keep.empty() && ((options.optimize == Optimize::Blocks && lines < fit) || slowerOnLinuxCnc);

@@ -16,12 +16,15 @@ namespace sp::pipeline {
 enum class Optimize : std::uint8_t {
     /// Per run the fewest blocks of the dialect: the fit, or the polyline with fewer lines of
     /// Douglas–Peucker's and LinuxCNC's own merge (ties: the fit, which is smoother, then
-    /// Douglas–Peucker's).
+    /// Douglas–Peucker's). In the LinuxCNC dialect the polyline also where LinuxCNC's least
+    /// move times (linuxCncSeconds()) would hold the fit back by more than two servo periods
+    /// over it: the fewest blocks, but not slower on LinuxCNC than the original program.
     Blocks,
     /// The fit, whose blended curves plan fastest, whatever it costs in blocks; in the LinuxCNC
     /// dialect a polyline where LinuxCNC would run the fit's G5.1 spans more slowly
     /// (linuxCncSeconds()): of the Douglas–Peucker polyline and the one LinuxCNC itself makes of
-    /// the run under G64 P Q (linuxCncMergedPolyline()), the one that plans faster.
+    /// the run under G64 P Q (linuxCncMergedPolyline()), the one that plans faster by more than
+    /// two servo periods (ties within that: the merge, the motion LinuxCNC makes of the original).
     Time,
 };
 

@@ -3,8 +3,8 @@
 # of planned machine time, is exported as --format linuxcnc and run on LinuxCNC headless in real
 # time (HARNESS: ../shared/tools/linuxcnc/lcnc_cycle_time.sh). Any LinuxCNC error fails the test.
 # The original prefix is run too, under G64 P0.01 (its own G61/G64 words removed), and so is the
-# --optimize time export where it differs; the cycle times are printed: the README's table
-# comes from this output.
+# --optimize time export where it differs; neither export may run longer than the original
+# (check_not_slower); the cycle times are printed: the README's table comes from this output.
 # Exits with 77 (skipped) where the harness, LinuxCNC or the corpus is missing.
 if(NOT EXISTS "${HARNESS}")
   message("no LinuxCNC harness at ${HARNESS}: skipped")
@@ -21,15 +21,17 @@ if(NOT programs)
   message("no G-code corpus at ${TESTDATA}: skipped")
   cmake_language(EXIT 77)
 endif()
-# The harness prints one JSON object: cycle_time_s, and error (absent or null when the program
-# ran to its end). time is empty where there is no such object.
+# The harness prints one JSON object: cycle_time_s, servo_cycles, and error (absent or null
+# when the program ran to its end). time is empty where there is no such object.
 function(harness_result json timeVar errorVar)
   string(JSON t ERROR_VARIABLE noTime GET "${json}" cycle_time_s)
-  if(noTime)
+  string(JSON c ERROR_VARIABLE noCycles GET "${json}" servo_cycles)
+  if(noTime OR noCycles)
     set(${timeVar} "" PARENT_SCOPE)
     set(${errorVar} "no result" PARENT_SCOPE)
     return()
   endif()
+  set(${timeVar}_cycles "${c}" PARENT_SCOPE)
   string(JSON e ERROR_VARIABLE noError GET "${json}" error)
   if(noError)
     set(e "")
@@ -41,6 +43,17 @@ if(NOT PREFIX_SECONDS)
   set(PREFIX_SECONDS 10)
 endif()
 set(limits 2000 2000 1000 200 200 200)
+# An export may not run longer on LinuxCNC than the original prefix does: by at most SLACK_PERMILLE
+# thousandths, the run-to-run variation of the original's time (up to 13 servo periods on 11.17
+# s, 1.2 per mille, measured on LHchips4) with room. The cat's G5.1 export was 524 per mille
+# slower before the representation took LinuxCNC's least move times into account in blocks too.
+set(SLACK_PERMILLE 2)
+function(check_not_slower name what cycles originalCycles)
+  math(EXPR allowed "${originalCycles} + (${originalCycles} * ${SLACK_PERMILLE} + 999) / 1000")
+  if(cycles GREATER allowed)
+    set(failed "${failed}${name}: ${what} runs ${cycles} servo periods on LinuxCNC, the original ${originalCycles} (at most ${allowed})\n" PARENT_SCOPE)
+  endif()
+endfunction()
 file(MAKE_DIRECTORY ${WORK_DIR})
 set(failed "")
 set(table "")
@@ -104,6 +117,8 @@ foreach(p ${programs})
   string(JSON eplanned GET "${ereport}" plan cycle_time_s)
   if(NOT error STREQUAL "")
     string(APPEND failed "${name}: LinuxCNC stopped the export: ${error}\n")
+  else()
+    check_not_slower(${name} "the export" ${etime_cycles} ${otime_cycles})
   endif()
   set(line "${name}: ${keep} of ${total} lines, ${blocksIn} -> ${blocksOut} blocks; LinuxCNC original (G64 P0.01) ${otime} s, export ${etime} s; planned ${eplanned} s")
   # --optimize time, which on LinuxCNC writes the polyline where its least move times would
@@ -127,6 +142,8 @@ foreach(p ${programs})
         string(APPEND failed "${name}: the harness gave no result on the --optimize time export (exit ${rc}): ${err}\n")
       elseif(NOT terror STREQUAL "")
         string(APPEND failed "${name}: LinuxCNC stopped the --optimize time export: ${terror}\n")
+      else()
+        check_not_slower(${name} "the --optimize time export" ${ttime_cycles} ${otime_cycles})
       endif()
       string(APPEND line "; --optimize time ${tblocks} blocks, ${ttime} s")
     endif()

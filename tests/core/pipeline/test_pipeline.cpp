@@ -196,10 +196,10 @@ TEST(Pipeline, TheChoiceOfRepresentationUsesTheFitsPolylineAndChoosesAsWithout)
     EXPECT_EQ(c.polylineBlocks + 1, a.polylineBlocks);
 }
 
-// --optimize time on LinuxCNC: its planner spends at least kLinuxCncG51Periods servo periods
-// on every G5.1, so a run of short spans at a high feed runs faster as its polyline, and at a
-// low feed (each span longer in time than that) as its fit. A flat wavy run of 0.3 mm segments,
-// 10.5 mm waves.
+// On LinuxCNC its planner spends at least kLinuxCncG51Periods servo periods on every G5.1, so
+// a run of short spans at a high feed runs faster as its polyline, and at a low feed (each
+// span longer in time than that) as its fit; both --optimize modes write that. A flat wavy run
+// of 0.3 mm segments, 10.5 mm waves.
 TEST(Pipeline, TimeOnLinuxCncWritesShortSpansAtHighFeedAsThePolyline)
 {
     std::string text = "G21 G90 G17\nG0 X0 Y0 Z1\nG1 Z0 F200\n";
@@ -234,8 +234,17 @@ TEST(Pipeline, TimeOnLinuxCncWritesShortSpansAtHighFeedAsThePolyline)
     EXPECT_LE(fast.chosenBlocks, fast.polylineBlocks);
     EXPECT_EQ(fast.chosenBlocks < fast.polylineBlocks, fast.runsAsLinuxCncMerge == 1u);
     EXPECT_LT(fast.fitBlocks, fast.chosenBlocks) << "fewer blocks as fitted: blocks would keep the fit";
-    EXPECT_EQ(run(10000.0 / 60.0, true, Optimize::Blocks).runsAsPolyline, 0u);
-    // The program's F200 (3.3 mm/s): every span takes longer than 24 ms at the feed.
+    // Blocks too writes the polyline where LinuxCNC would hold the fewer spans back (by more
+    // than it resolves): its polyline with fewer lines.
+    const RepresentationStats fewest = run(10000.0 / 60.0, true, Optimize::Blocks);
+    EXPECT_EQ(fewest.runsAsPolyline, 1u);
+    EXPECT_LE(fewest.chosenBlocks, fast.chosenBlocks);
+    EXPECT_LE(fewest.chosenBlocks, fewest.polylineBlocks);
+    // The program's F200 (3.3 mm/s): every span takes longer than 24 ms at the feed, and both
+    // keep the fit.
     const RepresentationStats slow = run(10000.0 / 60.0, false, Optimize::Time);
     EXPECT_EQ(slow.runsAsPolyline, 0u);
+    const RepresentationStats slowBlocks = run(10000.0 / 60.0, false, Optimize::Blocks);
+    EXPECT_EQ(slowBlocks.runsAsPolyline, 0u);
+    EXPECT_LT(slowBlocks.chosenBlocks, fewest.chosenBlocks);
 }
