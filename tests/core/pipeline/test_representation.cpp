@@ -130,3 +130,125 @@ TEST(LinuxCncMerge, MergesAPointAtTheToleranceExactlyAndVerifyAgrees)
     EXPECT_TRUE(v.within(0.01));
     EXPECT_FALSE(v.within(0.0099));
 }
+
+#include "core/pipeline/render_output.h"
+
+namespace {
+
+// Generated programs of the kinds CAM systems write, as G1 moves with `decimals` decimals.
+std::string g1Program(const std::vector<Vec3>& pts, int decimals, bool inch, double feed)
+{
+    std::string t = inch ? "G20 G90 G17\n" : "G21 G90 G17\n";
+    char line[128];
+    std::snprintf(line, sizeof line, "G0 X%.*f Y%.*f Z1\nG1 Z%.*f F%.0f\n", decimals, pts[0].x(), decimals, pts[0].y(),
+                  decimals, pts[0].z(), feed);
+    t += line;
+    for (std::size_t i = 1; i < pts.size(); ++i) {
+        std::snprintf(line, sizeof line, "G1 X%.*f Y%.*f Z%.*f\n", decimals, pts[i].x(), decimals, pts[i].y(), decimals,
+                      pts[i].z());
+        t += line;
+    }
+    return t + "G0 Z1\nM2\n";
+}
+
+// A relief finishing raster: passes 0.5 mm apart in Y, points every 0.2 mm, a smooth bump with
+// a wall (a step of 1 mm over 0.4 mm) across it.
+std::vector<Vec3> relief()
+{
+    std::vector<Vec3> pts;
+    for (int pass = 0; pass < 8; ++pass) {
+        const double y = 0.5 * pass;
+        for (int i = 0; i <= 150; ++i) {
+            const int k = pass % 2 ? 150 - i : i;
+            const double x = 0.2 * k;
+            const double wall = std::clamp((x - 15.0) / 0.4, 0.0, 1.0);
+            pts.emplace_back(x, y, -2.0 + std::sin(0.2 * x) * std::cos(0.3 * y) + wall);
+        }
+    }
+    return pts;
+}
+
+// A flat engraving: a wavy outline of 0.3 mm chords with tight turns, then a zigzag of 2 mm
+// legs at right angles, then a circle.
+std::vector<Vec3> engraving()
+{
+    std::vector<Vec3> pts;
+    for (int i = 0; i <= 300; ++i) {
+        const double x = 0.3 * i;
+        pts.emplace_back(x, 3.0 * std::sin(0.15 * x) + 0.4 * std::sin(1.3 * x), -0.5);
+    }
+    const Vec3 end = pts.back();
+    for (int i = 1; i <= 20; ++i)
+        pts.emplace_back(end.x() + 2.0 * ((i + 1) / 2), end.y() + 2.0 * (i / 2 % 2 ? 0 : 1) - 2.0 * ((i / 2) % 2), -0.5);
+    const Vec3 c = pts.back() + Vec3(10.0, 0.0, 0.0);
+    for (int i = 0; i <= 200; ++i) {
+        const double a = kPi + 2.0 * kPi * i / 200.0;
+        pts.emplace_back(c.x() + 10.0 * std::cos(a), c.y() + 10.0 * std::sin(a), -0.5);
+    }
+    return pts;
+}
+
+// Points along a straight line, each up to 4 µm beside it (a noisy CAM output).
+std::vector<Vec3> noisyLine()
+{
+    std::vector<Vec3> pts;
+    for (int i = 0; i <= 400; ++i)
+        pts.emplace_back(0.25 * i, 0.004 * std::sin(7.7 * i), -1.0 + 0.001 * std::cos(3.1 * i));
+    return pts;
+}
+
+} // namespace
+
+// Block ratio against Douglas–Peucker on generated programs (the corpus has its own test): the
+// Fanuc and LinuxCNC exports, as the CLI writes them, have no more motion blocks than
+// Douglas–Peucker's polyline program at the same tolerance, and read back within it. Kinds: a
+// 3D relief raster, a flat engraving (waves, right-angled zigzag, circle), a helical ramp, a
+// noisy line; mm with 3 decimals, and inch with 6 (the program's own digits kept); at the
+// default machine and at A = 2000, 2000, 1000, F10000.
+TEST(Representation, GeneratedExportsHaveNoMoreBlocksThanDouglasPeucker)
+{
+    struct Case {
+        const char* name;
+        std::vector<Vec3> pts;
+    };
+    const std::vector<Case> cases{{"relief", relief()},
+                                  {"engraving", engraving()},
+                                  {"helix", circle(8.0, 0.4, 3.0, 0.6)},
+                                  {"noisy line", noisyLine()}};
+    for (const Case& c : cases)
+        for (int inch = 0; inch < 2; ++inch) {
+            std::vector<Vec3> pts = c.pts;
+            if (inch)
+                for (Vec3& p : pts)
+                    p /= 25.4;
+            const std::string text = g1Program(pts, inch ? 6 : 3, inch, inch ? 40.0 : 1000.0);
+            for (int machine = 0; machine < 2; ++machine)
+                for (auto format : {OutputFormat::Fanuc, OutputFormat::LinuxCnc}) {
+                    SCOPED_TRACE(std::string(c.name) + (inch ? " inch" : " mm") + (machine ? " F10000 " : " ") +
+                                 outputFormatName(format));
+                    PipelineOptions base;
+                    if (machine) {
+                        base.machine.acceleration = {2000, 2000, 1000};
+                        base.machine.maxFeed = 10000.0 / 60.0;
+                        base.ignoreProgramFeed = true;
+                    }
+                    const PipelineOptions o = optionsForExport(base, format, -1);
+                    auto program = sp::gcode::readProgram(text, {});
+                    ASSERT_TRUE(program.ok());
+                    auto r = runPipelineOnProgram(std::move(program).value(), o, nullptr, nullptr);
+                    ASSERT_TRUE(r.ok());
+                    const RenderedOutput out = renderOutput(*r, o, format, -1);
+                    const Compression cmp = compression(*r, out.blocks, out.text.size());
+                    EXPECT_GT(cmp.douglasPeuckerBlocks, 0u);
+                    EXPECT_LE(out.blocks, cmp.douglasPeuckerBlocks);
+                    EXPECT_LE(out.blocks, r->programStats.motionBlocks);
+                    auto back = sp::gcode::readProgram(out.text, {});
+                    ASSERT_TRUE(back.ok()) << back.error().diagnostics.front().format();
+                    const VerifyResult v = comparePaths(r->program, *back, o.tolerance);
+                    EXPECT_TRUE(v.within(o.tolerance)) << v.maxDistance();
+                    std::printf("%-10s %-4s %-6s %-8s blocks %4zu -> %4zu, DP %4zu, deviation %.5f mm\n", c.name,
+                                inch ? "inch" : "mm", machine ? "F10000" : "own F", outputFormatName(format),
+                                r->programStats.motionBlocks, out.blocks, cmp.douglasPeuckerBlocks, v.maxDistance());
+                }
+        }
+}
