@@ -21,10 +21,17 @@ using gcode::MotionType;
 namespace {
 
 // A program coordinate [mm] written with `decimals` in inch or mm and read back [mm].
+// 10^d for the decimals written (0 to 9, --precision's range), exact.
+double powerOfTen(int d)
+{
+    static constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9};
+    return d >= 0 && d <= 9 ? kPow10[d] : std::pow(10.0, d);
+}
+
 double writtenCoordinate(double mm, bool inch, int decimals)
 {
     const double unit = inch ? util::kMmPerInch : 1.0;
-    const double scale = std::pow(10.0, decimals);
+    const double scale = powerOfTen(decimals);
     return std::round(mm / unit * scale) / scale * unit;
 }
 
@@ -32,10 +39,11 @@ double writtenCoordinate(double mm, bool inch, int decimals)
 // unit: a number a program wrote, read back as a double), else `from`.
 int exactDecimals(double v, int from, int upTo)
 {
-    double scale = std::pow(10.0, from);
-    for (int d = from; d <= upTo; ++d, scale *= 10.0)
+    for (int d = from; d <= upTo; ++d) {
+        const double scale = powerOfTen(d);
         if (std::abs(std::round(v * scale) / scale - v) <= 1e-10)
             return d;
+    }
     return from;
 }
 
@@ -790,6 +798,8 @@ int ownDecimals(const gcode::Program& program)
         for (int a = 0; a < 3; ++a)
             most = std::max(most, exactDecimals((m.end[a] - off[a]) / (inch ? util::kMmPerInch : 1.0), most,
                                                 util::kMaxOwnDecimals));
+        if (most == util::kMaxOwnDecimals)
+            break;
     }
     return most;
 }
