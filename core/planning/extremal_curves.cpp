@@ -213,6 +213,37 @@ bool chooseContinuation(const PathPiece& p, const CurveSet& cands, double u, dou
     return found;
 }
 
+/// On a line (PathPiece::straight()) each axis acceleration is P_i'·ü with P' constant: the
+/// same axis binds all along, the one of the least A_i/|P_i'| (ties: the first, as
+/// candidateAxes() ranks them), ü is constant and x linear in u, and nothing happens before the
+/// step's end (moving away from the start x only grows, so ḣ² has no zero ahead, and the
+/// acceleration VLC A_i/|P_i''| is unbounded). One curve covers the step; false where the start
+/// is not finite or no axis moves.
+bool lineCurve(const PathPiece& p, double u, double x, double dir, const Vec3& A, IntegrationCurve& c)
+{
+    if (!std::isfinite(x) || x < 0.0)
+        return false;
+    Vec3 d1, d2;
+    p.derivatives(u, d1, d2);
+    const double sigma = d1.norm();
+    int axis = -1;
+    double least = kInf;
+    for (int i = 0; i < 3; ++i) {
+        if (std::abs(d1[i]) <= kMovingAxis * sigma)
+            continue;
+        const double b = A[i] / std::abs(d1[i]);
+        if (b < least) {
+            least = b;
+            axis = i;
+        }
+    }
+    if (axis < 0)
+        return false;
+    const double s = d1[axis] > 0 ? 1.0 : -1.0;
+    c = curveThrough(p, axis, dir > 0 ? s : -s, A[axis], u, x);
+    return true;
+}
+
 } // namespace
 
 double integrateExtremal(const PathPiece& p, double ua, double ub, double x, double dir, const Vec3& A,
@@ -221,6 +252,13 @@ double integrateExtremal(const PathPiece& p, double ua, double ub, double x, dou
     const std::size_t first = out.size();
     double u = dir > 0 ? ua : ub;
     const double uEnd = dir > 0 ? ub : ua;
+    if (IntegrationCurve line; p.straight() && lineCurve(p, u, x, dir, A, line)) {
+        line.u0 = ua;
+        line.u1 = ub;
+        out.push_back(line);
+        xFar = curveX(p, line, uEnd);
+        return uEnd;
+    }
     double reached = uEnd;
     bool exceeded = false;
     IntegrationCurve prev;

@@ -286,9 +286,13 @@ private:
         std::vector<std::pair<double, Lowest>> runs;
         Lowest prevSrc = lowest(p, s, s.ua);
         runs.push_back({s.ua, prevSrc});
+        // On a line whose curves cover the step no scan resolution is involved: the cap is one
+        // speed, x grows along the forward curve and falls along the backward one, so the ends
+        // decide (a source lowest at both is lowest in between).
+        const bool line = p.straight() && m_fwdReach == s.ub && m_bwdReach == s.ua;
         bool one = true;
         for (double q : {1.0, 0.5, 0.25, 0.75})
-            if (one && lowest(p, s, s.ua + (s.ub - s.ua) * q) != prevSrc)
+            if (one && (q == 1.0 || !line) && lowest(p, s, s.ua + (s.ub - s.ua) * q) != prevSrc)
                 one = false;
         if (one)
             return runs;

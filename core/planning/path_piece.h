@@ -46,6 +46,15 @@ struct PathPiece {
         arcDerivatives(u, d1, d2);
     }
     double length() const; ///< arc length [mm]
+    /// A line: a quadratic whose P'' (twice p0 − 2p1 + p2) is rounding, at most 1e-9 of P'
+    /// (a line's middle point is the midpoint, computed: some 1e-16 of the coordinates).
+    bool straight() const
+    {
+        if (kind != Kind::Quadratic)
+            return false;
+        const Vec3 a = bz.p0 - 2.0 * bz.p1 + bz.p2;
+        return a.squaredNorm() <= 1e-18 * (4.0 * (bz.p1 - bz.p0).squaredNorm());
+    }
     /// P_axis(ub) − P_axis(ua), computed without cancellation [mm].
     double coordinateDelta(int axis, double ua, double ub) const
     {

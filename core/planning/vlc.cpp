@@ -47,9 +47,7 @@ double constantCapOn(const PathPiece& p, const SpeedBounds& b, double u0, double
         return 0.0;
     double v = p.feedCap;
     if (!axisVelocitiesWithinFeed(bv + 2.0 * u0 * a, bv + 2.0 * u1 * a, s2min, v, b.velocity)) {
-        // A line is a quadratic with its middle point at the midpoint: P'' is rounding, some
-        // 1e-16 of the coordinates, against a P' of the line's length.
-        if (!(aa <= 1e-18 * bv.squaredNorm()))
+        if (!p.straight())
             return 0.0;
         const double s = std::sqrt(s2min);
         for (int i = 0; i < 3; ++i)
