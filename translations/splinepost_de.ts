@@ -42,8 +42,8 @@
     </message>
     <message>
         <location line="+5"/>
-        <source>default (4 in mm, 5 in inch)</source>
-        <translation>Standard (4 bei mm, 5 bei Zoll)</translation>
+        <source>default (4 in mm, 5 in inch; the program&apos;s own up to 6)</source>
+        <translation>Standard (4 bei mm, 5 bei Zoll; die des Programms bis 6)</translation>
     </message>
     <message>
         <location line="+1"/>

@@ -42,8 +42,8 @@
     </message>
     <message>
         <location line="+5"/>
-        <source>default (4 in mm, 5 in inch)</source>
-        <translation>默认（毫米 4 位，英寸 5 位）</translation>
+        <source>default (4 in mm, 5 in inch; the program&apos;s own up to 6)</source>
+        <translation>默认（毫米 4 位，英寸 5 位；程序自身的位数最多 6 位）</translation>
     </message>
     <message>
         <location line="+1"/>

@@ -58,7 +58,7 @@ ExportDialog::ExportDialog(RunOutcomePtr outcome, QWidget* parent) : QDialog(par
     m_precision->setObjectName(QStringLiteral("precisionSpin"));
     m_precision->setRange(-1, 9);
     m_precision->setValue(-1);
-    m_precision->setSpecialValueText(tr("default (4 in mm, 5 in inch)"));
+    m_precision->setSpecialValueText(tr("default (4 in mm, 5 in inch; the program's own up to 6)"));
     form->addRow(tr("Decimals"), m_precision);
     layout->addLayout(form);
     m_summary = new QLabel(this);
