@@ -5,6 +5,7 @@
 #include "core/planning/switching_points.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace sp::planning {
@@ -277,38 +278,49 @@ private:
     // so the forward curve can only pass the backward one from below; where a curve meets the
     // cap, the side it passes to is decided by whether the cap's own ü lies in that interval,
     // and that changes only where followability does, at a node (pieceNodes()). So a source
-    // that is lowest at both ends of a step is lowest on all of it. It is also checked at the
-    // step's quarter points: where the nodes missed a change (the scan of pieceNodes() has a
-    // resolution) the step is sampled in full.
+    // that is lowest at both ends of a step is lowest on all of it. It is also read at the
+    // step's quarter points, where the nodes may have missed a change (the scan of
+    // pieceNodes() has a resolution); where the five reads disagree, every change between two
+    // of them is found (sourceChange()). (Sampling such a step 16 times instead gave every
+    // corpus export and cycle time the same, at four sets of bounds.)
     std::vector<std::pair<double, Lowest>> envelope(const Step& s) const
     {
         const PathPiece& p = m_pieces[s.piece];
         std::vector<std::pair<double, Lowest>> runs;
-        Lowest prevSrc = lowest(p, s, s.ua);
-        runs.push_back({s.ua, prevSrc});
+        constexpr int kReads = 4; // intervals
+        std::array<Lowest, kReads + 1> src;
+        std::array<bool, kReads + 1> read{};
+        auto at = [&](int k) { return k == kReads ? s.ub : s.ua + (s.ub - s.ua) * k / kReads; };
+        auto sourceAt = [&](int k) {
+            if (!read[k]) {
+                src[k] = lowest(p, s, at(k));
+                read[k] = true;
+            }
+            return src[k];
+        };
+        runs.push_back({s.ua, sourceAt(0)});
         // On a line whose curves cover the step no scan resolution is involved: the cap is one
         // speed, x grows along the forward curve and falls along the backward one, so the ends
         // decide (a source lowest at both is lowest in between).
         const bool line = p.straight() && m_fwdReach == s.ub && m_bwdReach == s.ua;
-        bool one = true;
-        for (double q : {1.0, 0.5, 0.25, 0.75})
-            if (one && (q == 1.0 || !line) && lowest(p, s, s.ua + (s.ub - s.ua) * q) != prevSrc)
-                one = false;
+        bool one = sourceAt(kReads) == src[0];
+        for (int k = 1; k < kReads && one && !line; ++k)
+            one = sourceAt(k) == src[0];
         if (one)
             return runs;
-        constexpr int kSamples = 16;
+        Lowest prevSrc = src[0];
         double prevU = s.ua;
-        for (int k = 1; k <= kSamples; ++k) {
-            const double u = s.ua + (s.ub - s.ua) * k / kSamples;
-            // Several changes may lie between two samples: find them one after the other, each
+        for (int k = 1; k <= kReads; ++k) {
+            const double u = at(k);
+            // Several changes may lie between two reads: find them one after the other, each
             // new source read just past its boundary.
-            Lowest at = lowest(p, s, u);
-            for (int guard = 0; guard < 8 && at != prevSrc; ++guard) {
-                const double hi = sourceChange(p, s, prevSrc, prevU, at, u);
+            Lowest here = sourceAt(k);
+            for (int guard = 0; guard < 8 && here != prevSrc; ++guard) {
+                const double hi = sourceChange(p, s, prevSrc, prevU, here, u);
                 prevSrc = lowest(p, s, hi);
                 runs.push_back({hi, prevSrc});
                 prevU = hi;
-                at = lowest(p, s, u);
+                here = lowest(p, s, u);
             }
             prevU = u;
         }
