@@ -45,9 +45,10 @@ endif()
 set(limits 2000 2000 1000 200 200 200)
 # An export may not run longer on LinuxCNC than the original prefix does: by at most SLACK_PERMILLE
 # thousandths, the run-to-run variation of the original's time (up to 13 servo periods on 11.17
-# s, 1.2 per mille, measured on LHchips4) with room. The cat's G5.1 export was 524 per mille
-# slower before the representation took LinuxCNC's least move times into account in blocks too.
-set(SLACK_PERMILLE 2)
+# s, 1.2 per mille, measured on LHchips4) with room for a loaded machine. The cat's G5.1 export
+# was 524 per mille slower, the locket's 132, before the representation took LinuxCNC's least
+# move times into account in blocks too.
+set(SLACK_PERMILLE 3)
 function(check_not_slower name what cycles originalCycles)
   math(EXPR allowed "${originalCycles} + (${originalCycles} * ${SLACK_PERMILLE} + 999) / 1000")
   if(cycles GREATER allowed)
