@@ -180,6 +180,8 @@ private:
         const Block& blk = m_program.blocks[b];
         if (blk.kind == BlockKind::Control)
             return;
+        if (blk.kind != BlockKind::Empty && blk.kind != BlockKind::Comment)
+            releaseAbsolute(blk.flags & gcode::kIncremental);
         pathControl(b);
         std::string prefix;
         if (m_modalLost && blk.kind == BlockKind::Motion && !(blk.flags & gcode::kExplicitMotion) &&
@@ -279,13 +281,33 @@ private:
         counted(m_out.blocksBy.line);
         m_modalLost = false;
     }
+    // The g01 format's absolute words inside incremental code: one G90 before the first of
+    // consecutive such blocks (they carry no modal words of their own, kExtraWords), and the
+    // program's G91 again before the next block written as it was that is read in it (a block
+    // in G90 after its own words needs none).
+    void holdAbsolute(std::uint32_t block)
+    {
+        if ((m_program.blocks[block].flags & gcode::kIncremental) && !m_absoluteHeld) {
+            line("G90");
+            m_absoluteHeld = true;
+        }
+    }
+    void releaseAbsolute(bool incremental)
+    {
+        if (m_absoluteHeld && incremental)
+            line("G91");
+        m_absoluteHeld = false;
+    }
     // Wrap an inserted block so it is read in absolute G17 coordinates, as written.
     void enterAbsolute(std::uint32_t block, bool needXY)
     {
         const Block& b = m_program.blocks[block];
+        const bool held = m_absoluteHeld; // G90 in force already (holdAbsolute())
+        m_absoluteHeld = false;
         m_restore.clear();
         if (b.flags & gcode::kIncremental) {
-            line("G90");
+            if (!held)
+                line("G90");
             m_restore += "G91\n";
         }
         if (needXY && b.modal.plane != static_cast<std::uint8_t>(gcode::Plane::XY)) {
@@ -300,6 +322,7 @@ private:
     const fitting::FittedPath& m_path;
     const GcodeWriteOptions& m_opt;
     int m_ownDecimals; // positions keep up to this many of their own decimals (ownDecimals())
+    bool m_absoluteHeld = false; // a G90 of holdAbsolute() is in force in incremental code
     GcodeWriteResult m_out;
     // A motion block written, of `kind`, for the run being written (m_run).
     void counted(std::size_t& kind, std::size_t n = 1)
@@ -756,6 +779,7 @@ GcodeWriteResult Writer::run()
             if (m_opt.dialect == GcodeDialect::G01 && m_program.motions[mi].type == MotionType::Linear &&
                 !(blk.flags & gcode::kExtraWords)) {
                 const auto& m = m_program.motions[mi];
+                holdAbsolute(static_cast<std::uint32_t>(b));
                 line("G1 " + axes(m.end, static_cast<std::uint32_t>(b)) +
                      feedWord(m.feed, static_cast<std::uint32_t>(b)));
                 m_run = m_runOfMotion[mi];
@@ -773,6 +797,7 @@ GcodeWriteResult Writer::run()
         writeOriginal(b);
     }
     flushPending(true);
+    releaseAbsolute(true);
     header(kEnd);
     return std::move(m_out);
 }
