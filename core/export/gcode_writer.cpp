@@ -277,14 +277,16 @@ private:
     }
     void writeLine(const fitting::PathSegment& seg, std::uint32_t block)
     {
+        holdAbsolute(block);
         line("G1 " + axes(seg.end, block) + feedWord(seg.feed, block));
         counted(m_out.blocksBy.line);
         m_modalLost = false;
     }
-    // The g01 format's absolute words inside incremental code: one G90 before the first of
-    // consecutive such blocks (they carry no modal words of their own, kExtraWords), and the
-    // program's G91 again before the next block written as it was that is read in it (a block
-    // in G90 after its own words needs none).
+    // Lines with absolute words inside incremental code (a fitted or polyline line, the g01
+    // format's G1): one G90 before the first of consecutive such blocks (the blocks they stand
+    // for carry no modal words of their own, kExtraWords), and the program's G91 again before
+    // the next block written as it was that is read in it (a block in G90 after its own words
+    // needs none).
     void holdAbsolute(std::uint32_t block)
     {
         if ((m_program.blocks[block].flags & gcode::kIncremental) && !m_absoluteHeld) {

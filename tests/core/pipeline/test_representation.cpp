@@ -135,20 +135,23 @@ TEST(LinuxCncMerge, MergesAPointAtTheToleranceExactlyAndVerifyAgrees)
 
 namespace {
 
-// Generated programs of the kinds CAM systems write, as G1 moves with `decimals` decimals.
-std::string g1Program(const std::vector<Vec3>& pts, int decimals, bool inch, double feed)
+// Generated programs of the kinds CAM systems write, as G1 moves with `decimals` decimals,
+// in absolute words or, `incremental`, in G91 (each move's increment as written).
+std::string g1Program(const std::vector<Vec3>& pts, int decimals, bool inch, double feed, bool incremental = false)
 {
     std::string t = inch ? "G20 G90 G17\n" : "G21 G90 G17\n";
     char line[128];
     std::snprintf(line, sizeof line, "G0 X%.*f Y%.*f Z1\nG1 Z%.*f F%.0f\n", decimals, pts[0].x(), decimals, pts[0].y(),
                   decimals, pts[0].z(), feed);
     t += line;
+    if (incremental)
+        t += "G91\n";
     for (std::size_t i = 1; i < pts.size(); ++i) {
-        std::snprintf(line, sizeof line, "G1 X%.*f Y%.*f Z%.*f\n", decimals, pts[i].x(), decimals, pts[i].y(), decimals,
-                      pts[i].z());
+        const Vec3 w = incremental ? Vec3(pts[i] - pts[i - 1]) : pts[i];
+        std::snprintf(line, sizeof line, "G1 X%.*f Y%.*f Z%.*f\n", decimals, w.x(), decimals, w.y(), decimals, w.z());
         t += line;
     }
-    return t + "G0 Z1\nM2\n";
+    return t + (incremental ? "G90\n" : "") + "G0 Z1\nM2\n";
 }
 
 // A relief finishing raster: passes 0.5 mm apart in Y, points every 0.2 mm, a smooth bump with
@@ -203,8 +206,9 @@ std::vector<Vec3> noisyLine()
 // Fanuc and LinuxCNC exports, as the CLI writes them, have no more motion blocks than
 // Douglas–Peucker's polyline program at the same tolerance, and read back within it. Kinds: a
 // 3D relief raster, a flat engraving (waves, right-angled zigzag, circle), a helical ramp, a
-// noisy line; mm with 3 decimals, and inch with 6 (the program's own digits kept); at the
-// default machine and at A = 2000, 2000, 1000, F10000.
+// noisy line; mm with 3 decimals, inch with 6 (the program's own digits kept), and mm in
+// incremental code (G91: the lines, curves and polylines written with absolute words need G90
+// around them); at the default machine and at A = 2000, 2000, 1000, F10000.
 TEST(Representation, GeneratedExportsHaveNoMoreBlocksThanDouglasPeucker)
 {
     struct Case {
@@ -216,16 +220,17 @@ TEST(Representation, GeneratedExportsHaveNoMoreBlocksThanDouglasPeucker)
                                   {"helix", circle(8.0, 0.4, 3.0, 0.6)},
                                   {"noisy line", noisyLine()}};
     for (const Case& c : cases)
-        for (int inch = 0; inch < 2; ++inch) {
+        for (int variant = 0; variant < 3; ++variant) {
+            const bool inch = variant == 1, incremental = variant == 2;
             std::vector<Vec3> pts = c.pts;
             if (inch)
                 for (Vec3& p : pts)
                     p /= 25.4;
-            const std::string text = g1Program(pts, inch ? 6 : 3, inch, inch ? 40.0 : 1000.0);
+            const std::string text = g1Program(pts, inch ? 6 : 3, inch, inch ? 40.0 : 1000.0, incremental);
             for (int machine = 0; machine < 2; ++machine)
                 for (auto format : {OutputFormat::Fanuc, OutputFormat::LinuxCnc}) {
-                    SCOPED_TRACE(std::string(c.name) + (inch ? " inch" : " mm") + (machine ? " F10000 " : " ") +
-                                 outputFormatName(format));
+                    SCOPED_TRACE(std::string(c.name) + (inch ? " inch" : incremental ? " mm G91" : " mm") +
+                                 (machine ? " F10000 " : " ") + outputFormatName(format));
                     PipelineOptions base;
                     if (machine) {
                         base.machine.acceleration = {2000, 2000, 1000};
@@ -246,8 +251,9 @@ TEST(Representation, GeneratedExportsHaveNoMoreBlocksThanDouglasPeucker)
                     ASSERT_TRUE(back.ok()) << back.error().diagnostics.front().format();
                     const VerifyResult v = comparePaths(r->program, *back, o.tolerance);
                     EXPECT_TRUE(v.within(o.tolerance)) << v.maxDistance();
-                    std::printf("%-10s %-4s %-6s %-8s blocks %4zu -> %4zu, DP %4zu, deviation %.5f mm\n", c.name,
-                                inch ? "inch" : "mm", machine ? "F10000" : "own F", outputFormatName(format),
+                    std::printf("%-10s %-6s %-6s %-8s blocks %4zu -> %4zu, DP %4zu, deviation %.5f mm\n", c.name,
+                                inch ? "inch" : incremental ? "mm G91" : "mm", machine ? "F10000" : "own F",
+                                outputFormatName(format),
                                 r->programStats.motionBlocks, out.blocks, cmp.douglasPeuckerBlocks, v.maxDistance());
                 }
         }
