@@ -20,7 +20,6 @@ using gcode::MotionType;
 
 namespace {
 
-// A program coordinate [mm] written with `decimals` in inch or mm and read back [mm].
 // 10^d for the decimals written (0 to 9, --precision's range), exact.
 double powerOfTen(int d)
 {
@@ -28,6 +27,7 @@ double powerOfTen(int d)
     return d >= 0 && d <= 9 ? kPow10[d] : std::pow(10.0, d);
 }
 
+// A program coordinate [mm] written with `decimals` in inch or mm and read back [mm].
 double writtenCoordinate(double mm, bool inch, int decimals)
 {
     const double unit = inch ? util::kMmPerInch : 1.0;
@@ -102,7 +102,7 @@ private:
         return util::fixedDecimals(inch ? mm / util::kMmPerInch : mm, decimals(inch), true);
     }
     // A position coordinate in the program's units, as written [units]: with its own decimals
-    // where it has up to kMaxOwnDecimals and no precision is asked for (positionDecimals()).
+    // where it has up to m_ownDecimals of them (exactDecimals(); 0 where a precision is asked for).
     std::string position(double mm, bool inch) const
     {
         const double v = inch ? mm / util::kMmPerInch : mm;

@@ -214,33 +214,18 @@ bool chooseContinuation(const PathPiece& p, const CurveSet& cands, double u, dou
 }
 
 /// On a line (PathPiece::straight()) each axis acceleration is P_i'·ü with P' constant: the
-/// same axis binds all along, the one of the least A_i/|P_i'| (ties: the first, as
-/// candidateAxes() ranks them), ü is constant and x linear in u, and nothing happens before the
-/// step's end (moving away from the start x only grows, so ḣ² has no zero ahead, and the
-/// acceleration VLC A_i/|P_i''| is unbounded). One curve covers the step; false where the start
-/// is not finite or no axis moves.
-bool lineCurve(const PathPiece& p, double u, double x, double dir, const Vec3& A, IntegrationCurve& c)
+/// same axis binds all along (candidateAxes()' first, the one of the least A_i/|P_i'|), ü is
+/// constant and x linear in u, and nothing happens before the step's end (moving away from the
+/// start x only grows, so ḣ² has no zero ahead, and the acceleration VLC A_i/|P_i''| is
+/// unbounded). One curve covers the step; false where the start is not finite or no axis moves.
+bool lineCurve(const PathPiece& p, double u, double x, double dir, double uEnd, const Vec3& A, IntegrationCurve& c)
 {
     if (!std::isfinite(x) || x < 0.0)
         return false;
-    Vec3 d1, d2;
-    p.derivatives(u, d1, d2);
-    const double sigma = d1.norm();
-    int axis = -1;
-    double least = kInf;
-    for (int i = 0; i < 3; ++i) {
-        if (std::abs(d1[i]) <= kMovingAxis * sigma)
-            continue;
-        const double b = A[i] / std::abs(d1[i]);
-        if (b < least) {
-            least = b;
-            axis = i;
-        }
-    }
-    if (axis < 0)
+    const CurveSet cands = candidateAxes(p, u, x, dir, uEnd, A);
+    if (cands.begin() == cands.end())
         return false;
-    const double s = d1[axis] > 0 ? 1.0 : -1.0;
-    c = curveThrough(p, axis, dir > 0 ? s : -s, A[axis], u, x);
+    c = *cands.begin();
     return true;
 }
 
@@ -252,7 +237,7 @@ double integrateExtremal(const PathPiece& p, double ua, double ub, double x, dou
     const std::size_t first = out.size();
     double u = dir > 0 ? ua : ub;
     const double uEnd = dir > 0 ? ub : ua;
-    if (IntegrationCurve line; p.straight() && lineCurve(p, u, x, dir, A, line)) {
+    if (IntegrationCurve line; p.straight() && lineCurve(p, u, x, dir, uEnd, A, line)) {
         line.u0 = ua;
         line.u1 = ub;
         out.push_back(line);
