@@ -70,4 +70,23 @@ int solveCubic(double a, double b, double c, double d, std::array<double, 3>& ro
     return n;
 }
 
+bool cubicRootFreeOn(double a, double b, double c, double d, double lo, double hi)
+{
+    // p(lo + h·s) = e0 + e1 s + e2 s² + e3 s³ on s ∈ [0, 1] (Taylor at lo), then to Bernstein.
+    const double h = hi - lo;
+    const double e0 = ((a * lo + b) * lo + c) * lo + d;
+    const double e1 = ((3.0 * a * lo + 2.0 * b) * lo + c) * h;
+    const double e2 = (3.0 * a * lo + b) * h * h;
+    const double e3 = a * h * h * h;
+    const double b0 = e0, b1 = e0 + e1 / 3.0, b2 = e0 + (2.0 * e1 + e2) / 3.0, b3 = e0 + e1 + e2 + e3;
+    // What rounding can make of each: a small multiple of the magnitude of the terms summed.
+    const double m = std::max({1.0, std::abs(lo), std::abs(hi)});
+    const double clear = 1e-9 * (((std::abs(a) * m + std::abs(b)) * m + std::abs(c)) * m + std::abs(d));
+    if (b0 > clear)
+        return b1 > clear && b2 > clear && b3 > clear;
+    if (b0 < -clear)
+        return b1 < -clear && b2 < -clear && b3 < -clear;
+    return false;
+}
+
 } // namespace sp::geometry

@@ -3,6 +3,7 @@
 #include "core/geometry/polynomial.h"
 #include "core/planning/first_change.h"
 
+#include <algorithm>
 #include <array>
 
 namespace sp::planning {
@@ -92,6 +93,10 @@ double nextEvent(const PathPiece& p, const IntegrationCurve& c, double u, double
                 const double c1 = C * sA * 2.0 * qb[H] + sA * (2.0 * aK * M * M + 2.0 * bK * L * M) -
                                   3.0 * sK * A[K] * L * M * M;
                 const double c0 = C * (cn + sA * 2.0 * qc[H]) + sA * bK * M * M - sK * A[K] * M * M * M;
+                // Only a root between u and the nearest event so far matters: where the cubic
+                // has none there (one sign on the interval), it is not solved.
+                if (geometry::cubicRootFreeOn(c3, c2, c1, c0, std::min(u, best), std::max(u, best)))
+                    continue;
                 const int n = geometry::solveCubic(c3, c2, c1, c0, roots);
                 for (int i = 0; i < n; ++i)
                     consider(roots[i]);
