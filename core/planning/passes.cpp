@@ -110,12 +110,19 @@ private:
         std::sort(m_extra.begin(), m_extra.end());
         std::size_t next = 0; // into extra
         m_flatCap.assign(m_last - m_first, 0.0);
+        m_closedForm.assign(m_last - m_first, 0);
         for (std::size_t pi = m_first; pi < m_last; ++pi) {
             const double flat = constantCapSpeed(m_pieces[pi], m_bounds);
             const bool simple = flat > 0.0;
             m_flatCap[pi - m_first] = flat;
-            std::vector<double> nodes = simple ? std::vector<double>{0.0, 1.0} : pieceNodes(m_pieces[pi], m_bounds);
+            std::vector<double>& nodes = m_nodes;
+            bool closedForm = true; // a constant cap is followable all along
+            if (simple)
+                nodes.assign({0.0, 1.0});
+            else
+                closedForm = pieceNodes(m_pieces[pi], m_bounds, nodes);
             if (next < m_extra.size() && m_extra[next].first == pi) {
+                closedForm = false; // an earlier attempt found a change between its nodes
                 for (; next < m_extra.size() && m_extra[next].first == pi; ++next)
                     nodes.push_back(m_extra[next].second);
                 std::sort(nodes.begin(), nodes.end());
@@ -123,6 +130,7 @@ private:
                                         [](double a, double b) { return std::abs(a - b) < 1e-12; }),
                             nodes.end());
             }
+            m_closedForm[pi - m_first] = closedForm ? 1 : 0;
             for (std::size_t k = 0; k + 1 < nodes.size(); ++k)
                 m_steps.add(static_cast<std::uint32_t>(pi), nodes[k + 1]);
         }
@@ -214,7 +222,7 @@ private:
             m_bwd.clear();
             m_bwdReach = integrateExtremal(p, s.ua, s.ub, m_bwdStart[k] / std::pow(sigmaAt(p, s.ub), 2), -1.0, A, m_bwd, xFar);
         }
-        const std::vector<std::pair<double, Lowest>> runs = envelope(s);
+        const std::vector<std::pair<double, Lowest>>& runs = envelope(s);
         for (std::size_t r = 0; r < runs.size(); ++r) {
             const double ra = runs[r].first;
             const double rb = r + 1 < runs.size() ? runs[r + 1].first : s.ub;
@@ -283,10 +291,11 @@ private:
     // pieceNodes() has a resolution); where the five reads disagree, every change between two
     // of them is found (sourceChange()). (Sampling such a step 16 times instead gave every
     // corpus export and cycle time the same, at four sets of bounds.)
-    std::vector<std::pair<double, Lowest>> envelope(const Step& s) const
+    const std::vector<std::pair<double, Lowest>>& envelope(const Step& s)
     {
         const PathPiece& p = m_pieces[s.piece];
-        std::vector<std::pair<double, Lowest>> runs;
+        std::vector<std::pair<double, Lowest>>& runs = m_runs;
+        runs.clear();
         constexpr int kReads = 4; // intervals
         std::array<Lowest, kReads + 1> src;
         std::array<bool, kReads + 1> read{};
@@ -301,10 +310,14 @@ private:
         runs.push_back({s.ua, sourceAt(0)});
         // On a line whose curves cover the step no scan resolution is involved: the cap is one
         // speed, x grows along the forward curve and falls along the backward one, so the ends
-        // decide (a source lowest at both is lowest in between).
-        const bool line = p.straight() && m_fwdReach == s.ub && m_bwdReach == s.ua;
+        // decide (a source lowest at both is lowest in between). So they do on a piece whose
+        // nodes were all found in closed form (pieceNodes()): no change of followability can
+        // lie between them, and a curve that ends inside the step ends above the VLC, so above
+        // the other two, which it could then only undercut by crossing one of them twice.
+        const bool endsDecide =
+            (p.straight() && m_fwdReach == s.ub && m_bwdReach == s.ua) || m_closedForm[s.piece - m_first] != 0;
         bool one = sourceAt(kReads) == src[0];
-        for (int k = 1; k < kReads && one && !line; ++k)
+        for (int k = 1; k < kReads && one && !endsDecide; ++k)
             one = sourceAt(k) == src[0];
         if (one)
             return runs;
@@ -402,10 +415,13 @@ private:
     const double m_v0sq, m_vesq;
     bool m_followable = true;
     StepList m_steps;
+    std::vector<double> m_nodes; // makeSteps()' nodes of one piece, its storage reused
     std::vector<double> m_flatCap;  // per piece of the chain: its constant cap speed, or 0 (constantCapSpeed())
+    std::vector<std::uint8_t> m_closedForm; // per piece: 1 where its nodes are all in closed form (pieceNodes())
     std::vector<double> m_bwdStart; // per step: v² where its backward curves start
     std::vector<IntegrationCurve> m_fwd, m_bwd; // the current step's curves
     double m_fwdReach = 0.0, m_bwdReach = 0.0;
+    std::vector<std::pair<double, Lowest>> m_runs; // envelope()'s runs of the current step
     // The backward pass's curves, kept for the forward sweep, which needs the same curves again
     // (the same integration from the same start). Kept up to a bound (16 MB), beyond which they
     // are integrated again: a chain can be a whole program.

@@ -12,6 +12,14 @@ namespace sp::planning {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 
+// Insertion sort of the few values of a fixed array (no NaN among them).
+void sortFew(double* v, std::size_t n)
+{
+    for (std::size_t i = 1; i < n; ++i)
+        for (std::size_t j = i; j > 0 && v[j] < v[j - 1]; --j)
+            std::swap(v[j], v[j - 1]);
+}
+
 // The pair bounds of eq. (7) on a quadratic span P' = qb + 2qa·u, P'' = 2qa, as linear functions
 // x = α + βu: A_i|P_j'| + A_j|P_i'| = A_i s_j (2a_j u + b_j) + A_j s_i (2a_i u + b_i), with the
 // signs s of the P_i' at `mid` (so valid up to the next zero of a P_i'), over the constant
@@ -44,13 +52,13 @@ std::array<PairBound, 3> pairBounds(const Vec3& qa, const Vec3& qb, const Vec3& 
 // where that is not shown. [c0, c1] lies between two consecutive zeros of the P_i' or crossings
 // of the pair bounds, so one pair bound of eq. (7), x = α + βu, is the VLC there. Following it
 // needs ü = β/2, and each axis acceleration P_m''x + P_m'ü is then linear in u: the cap is
-// followable (capFollowable(), within kVlcFollowSlack) on one interval, whose ends are nodes.
-// The velocity caps are least where σ is largest (the feed, F²/σ²), where |P_i'| is (axis
+// followable (capFollowable(), within kVlcFollowSlack) on one interval, whose ends are nodes:
+// `found`, where `anywhere` says it is not empty. The velocity caps are least where σ is largest (the feed, F²/σ²), where |P_i'| is (axis
 // velocity), and where σ is least (chord error: 4(2ρδ − δ²)/(T²σ²) with ρ = σ³/|P' × P''|
 // grows with σ, |P' × P''| being constant on a span), so the test is an inequality at the ends
 // and at the least σ.
 bool vlcFollowChanges(const PathPiece& p, const SpeedBounds& b, const Vec3& qa, const Vec3& qb, double c0,
-                      double c1, std::vector<double>& found)
+                      double c1, std::array<double, 2>& found, bool& anywhere)
 {
     const Vec3& A = b.acceleration;
     const Vec3 d2 = 2.0 * qa;
@@ -99,10 +107,8 @@ bool vlcFollowChanges(const PathPiece& p, const SpeedBounds& b, const Vec3& qa, 
         lo = std::max(lo, std::min(r0, r1));
         hi = std::min(hi, std::max(r0, r1));
     }
-    if (lo <= hi) {
-        found.push_back(lo);
-        found.push_back(hi);
-    }
+    anywhere = lo <= hi;
+    found = {lo, hi};
     return true;
 }
 } // namespace
@@ -119,11 +125,15 @@ bool vlcFollowChanges(const PathPiece& p, const SpeedBounds& b, const Vec3& qa, 
 // needs (§4.1 places nodes at switching points only): fixed nodes at u = 1/3 and 2/3, kept
 // from the first planner, changed no corpus cycle time by more than 2e-11 (relative) and cost
 // a third of the bear's planning time.
-std::vector<double> pieceNodes(const PathPiece& p, const SpeedBounds& bounds)
+bool pieceNodes(const PathPiece& p, const SpeedBounds& bounds, std::vector<double>& nodes)
 {
     const Vec3& A = bounds.acceleration;
-    std::vector<double> nodes{0.0, 1.0};
-    std::vector<double> cuts; // on a span: the zeros of the P_i' and the pair bounds' crossings
+    nodes.assign({0.0, 1.0});
+    bool closedForm = true;
+    // On a span: the zeros of the P_i' (at most three) and the pair bounds' crossings (at most
+    // three on each of the four intervals between them), with the ends.
+    std::array<double, 17> cuts{};
+    std::size_t nCuts = 0;
     Vec3 qa = Vec3::Zero(), qb = Vec3::Zero();
     auto add = [&](double u) {
         if (u > 1e-9 && u < 1.0 - 1e-9 && std::isfinite(u))
@@ -132,18 +142,20 @@ std::vector<double> pieceNodes(const PathPiece& p, const SpeedBounds& bounds)
     if (p.kind == PathPiece::Kind::Quadratic) {
         qa = p.bz.p0 - 2.0 * p.bz.p1 + p.bz.p2;
         qb = 2.0 * (p.bz.p1 - p.bz.p0);
-        std::vector<double> kinks{0.0, 1.0};
+        std::array<double, 5> kinks{0.0, 1.0};
+        std::size_t nKinks = 2;
         for (int i = 0; i < 3; ++i)
             if (qa[i] != 0.0) {
                 const double r = -qb[i] / (2.0 * qa[i]);
                 add(r);
                 if (r > 0.0 && r < 1.0)
-                    kinks.push_back(r);
+                    kinks[nKinks++] = r;
             }
-        std::sort(kinks.begin(), kinks.end());
-        cuts = kinks;
+        sortFew(kinks.data(), nKinks);
+        std::copy(kinks.begin(), kinks.begin() + nKinks, cuts.begin());
+        nCuts = nKinks;
         // Pair bounds as linear functions α + βu on each sub-interval between kinks.
-        for (std::size_t k = 0; k + 1 < kinks.size(); ++k) {
+        for (std::size_t k = 0; k + 1 < nKinks; ++k) {
             const std::array<PairBound, 3> pb = pairBounds(qa, qb, A, 0.5 * (kinks[k] + kinks[k + 1]));
             for (int m = 0; m < 3; ++m)
                 for (int q = m + 1; q < 3; ++q)
@@ -151,7 +163,7 @@ std::vector<double> pieceNodes(const PathPiece& p, const SpeedBounds& bounds)
                         const double r = (pb[q].alpha - pb[m].alpha) / (pb[m].beta - pb[q].beta);
                         if (r > kinks[k] && r < kinks[k + 1]) {
                             add(r);
-                            cuts.push_back(r);
+                            cuts[nCuts++] = r;
                         }
                     }
         }
@@ -177,6 +189,7 @@ std::vector<double> pieceNodes(const PathPiece& p, const SpeedBounds& bounds)
     constexpr int kScan = 32;
     // Scanned at the multiples of 1/kScan within [a, b] and at its ends, each change bisected.
     auto scan = [&](double a, double b) {
+        closedForm = false;
         bool prevOk = capFollowable(p, a, bounds);
         double prevU = a;
         for (int k = static_cast<int>(std::floor(a * kScan)) + 1;; ++k) {
@@ -194,13 +207,19 @@ std::vector<double> pieceNodes(const PathPiece& p, const SpeedBounds& bounds)
         }
     };
     if (p.kind == PathPiece::Kind::Quadratic) {
-        std::sort(cuts.begin(), cuts.end());
-        std::vector<double> found;
-        for (std::size_t k = 0; k + 1 < cuts.size(); ++k)
-            if (cuts[k + 1] > cuts[k] && !vlcFollowChanges(p, bounds, qa, qb, cuts[k], cuts[k + 1], found))
+        sortFew(cuts.data(), nCuts);
+        for (std::size_t k = 0; k + 1 < nCuts; ++k) {
+            if (!(cuts[k + 1] > cuts[k]))
+                continue;
+            std::array<double, 2> found{};
+            bool anywhere = false;
+            if (!vlcFollowChanges(p, bounds, qa, qb, cuts[k], cuts[k + 1], found, anywhere))
                 scan(cuts[k], cuts[k + 1]);
-        for (double u : found)
-            add(u);
+            else if (anywhere) {
+                add(found[0]);
+                add(found[1]);
+            }
+        }
     } else {
         scan(0.0, 1.0);
     }
@@ -208,6 +227,13 @@ std::vector<double> pieceNodes(const PathPiece& p, const SpeedBounds& bounds)
     nodes.erase(std::unique(nodes.begin(), nodes.end(),
                             [](double a, double b) { return std::abs(a - b) < 1e-12; }),
                 nodes.end());
+    return closedForm;
+}
+
+std::vector<double> pieceNodes(const PathPiece& p, const SpeedBounds& bounds)
+{
+    std::vector<double> nodes;
+    pieceNodes(p, bounds, nodes);
     return nodes;
 }
 

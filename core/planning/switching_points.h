@@ -14,6 +14,12 @@ namespace sp::planning {
 /// places where the velocity caps may have their minima or stop being followable.
 std::vector<double> pieceNodes(const PathPiece& p, const SpeedBounds& bounds);
 
+/// The same into `nodes` (its storage reused). True where every node was found in closed form;
+/// false where some stretch of the piece was scanned at a resolution (where the cap stops
+/// being followable, on arcs and where the VLC is not the cap), so a change may lie between
+/// two nodes.
+bool pieceNodes(const PathPiece& p, const SpeedBounds& bounds, std::vector<double>& nodes);
+
 /// The speed v_c [mm/s] where the caps hold the piece to one constant speed and moving at v_c
 /// keeps every axis within its bound (a sufficient test, in closed form): the feed on a gentle
 /// span, or an axis velocity bound on a steep line. Such a piece needs no node inside. 0 where
