@@ -16,6 +16,8 @@ namespace {
 class CurveSet {
 public:
     void push_back(const IntegrationCurve& c) { m_curves[m_size++] = c; }
+    std::size_t size() const { return m_size; }
+    IntegrationCurve& operator[](std::size_t i) { return m_curves[i]; }
     const IntegrationCurve* begin() const { return m_curves.data(); }
     const IntegrationCurve* end() const { return m_curves.data() + m_size; }
 
@@ -53,22 +55,20 @@ UddotBounds uddotBounds(const Vec3& d1, const Vec3& d2, double x, const Vec3& A)
     return b;
 }
 
-/// Candidate control axes at (u, x), best first: for forward integration the axis of the least
-/// upper bound of ü (maximum acceleration), for backward the greatest lower bound (maximum
-/// deceleration). Near-ties, and points where an axis stands still (its bound is then
+/// The curves of the candidate control axes at (u, x), appended to `out` best first (d1 = P'(u),
+/// d2 = P''(u)): for forward integration the axis of the least upper bound of ü (maximum
+/// acceleration), for backward the greatest lower bound (maximum deceleration). Near-ties, and points where an axis stands still (its bound is then
 /// undefined), are decided by looking a little ahead: the trajectory follows the lowest of the
 /// candidate curves (x' = 2·min or 2·max of the bounds).
-CurveSet candidateAxes(const PathPiece& p, double u, double x, double dir, double uLimit,
-                                 const Vec3& A)
+void candidateAxes(const PathPiece& p, double u, double x, double dir, double uLimit, const Vec3& A, const Vec3& d1,
+                   const Vec3& d2, CurveSet& out)
 {
-    Vec3 d1, d2;
-    p.derivatives(u, d1, d2);
     const double sigma = d1.norm();
     struct Cand {
-        IntegrationCurve c;
-        double bound, ahead;
+        int axis;
+        double sign, bound, ahead;
     };
-    std::array<Cand, 3> cands;
+    std::array<Cand, 3> cands{};
     std::size_t n = 0;
     constexpr double kNotYet = std::numeric_limits<double>::quiet_NaN();
     const double step = std::max(1e-9, 1e-7 * std::abs(uLimit - u));
@@ -79,13 +79,13 @@ CurveSet candidateAxes(const PathPiece& p, double u, double x, double dir, doubl
         const double s = d1[i] > 0 ? 1.0 : -1.0;
         const double b = dir > 0 ? (s * A[i] - d2[i] * x) / d1[i] : (-s * A[i] - d2[i] * x) / d1[i];
         // Forward: the active bound is a_i = s·A_i; backward: a_i = −s·A_i.
-        const IntegrationCurve c = curveThrough(p, i, dir > 0 ? s : -s, A[i], u, x);
-        cands[n++] = {c, b, kNotYet};
+        cands[n++] = {i, dir > 0 ? s : -s, b, kNotYet};
     }
+    auto curveOf = [&](const Cand& k) { return curveThroughAt(p, k.axis, k.sign, A[k.axis], u, x, d1, d2); };
     // x a little ahead, which only a near-tie reads: computed then.
     auto aheadX = [&](Cand& k) {
         if (std::isnan(k.ahead))
-            k.ahead = curveX(p, k.c, ahead);
+            k.ahead = curveX(p, curveOf(k), ahead);
         return k.ahead;
     };
     auto before = [&](Cand& l, Cand& r) {
@@ -97,30 +97,27 @@ CurveSet candidateAxes(const PathPiece& p, double u, double x, double dir, doubl
     for (std::size_t i = 1; i < n; ++i) // insertion sort of at most three
         for (std::size_t j = i; j > 0 && before(cands[j], cands[j - 1]); --j)
             std::swap(cands[j], cands[j - 1]);
-    CurveSet out;
     for (std::size_t i = 0; i < n; ++i)
-        out.push_back(cands[i].c);
-    return out;
+        out.push_back(curveOf(cands[i]));
 }
 
 /// The extremal curves that may continue the integration at u (x = u̇² there), for
 /// integrateExtremal(). At a zero of some P_K' (a switching point of §4.1) on K's own bound
 /// x = A_K/|P_K''|, the extremal curve is K's with ḣ_K = 0 there: n = −2sA_K K(u). Elsewhere the
 /// axis is stepped off by a negligible amount (u moves), where its curve is well conditioned.
-CurveSet continuations(const PathPiece& p, double& u, double x, double dir, double uEnd, const Vec3& A,
-                                 const IntegrationCurve* singularBefore)
+/// d1, d2: P' and P'' at the u given; the curves are appended to `cands`.
+void continuations(const PathPiece& p, double& u, double x, double dir, double uEnd, const Vec3& A,
+                   const IntegrationCurve* singularBefore, const Vec3& d1, const Vec3& d2, CurveSet& cands)
 {
-    CurveSet cands;
-    Vec3 e1, e2;
-    p.derivatives(u, e1, e2);
+    const double uAt = u; // where d1, d2 are
     for (int i = 0; i < 3; ++i) {
-        if (!(std::abs(e1[i]) <= kSingular * e1.norm() && e2[i] != 0.0))
+        if (!(std::abs(d1[i]) <= kSingular * d1.norm() && d2[i] != 0.0))
             continue;
-        const double xk = A[i] / std::abs(e2[i]);
+        const double xk = A[i] / std::abs(d2[i]);
         if (std::abs(x - xk) <= 1e-6 * xk) {
             IntegrationCurve sc;
             sc.axis = i;
-            sc.sign = e2[i] > 0 ? 1.0 : -1.0;
+            sc.sign = d2[i] > 0 ? 1.0 : -1.0;
             sc.accel = A[i];
             sc.uRef = u;
             sc.h2Ref = 0.0;
@@ -132,14 +129,15 @@ CurveSet continuations(const PathPiece& p, double& u, double x, double dir, doub
                 u = nudged;
         }
     }
-    for (const IntegrationCurve& c2 : candidateAxes(p, u, x, dir, uEnd, A)) {
-        // Continuing on the same singular curve after an event: keep it exact.
-        if (singularBefore && c2.axis == singularBefore->axis && c2.sign == singularBefore->sign)
-            cands.push_back(*singularBefore);
-        else
-            cands.push_back(c2);
-    }
-    return cands;
+    Vec3 n1 = d1, n2 = d2;
+    if (u != uAt)
+        p.derivatives(u, n1, n2);
+    const std::size_t axes = cands.size();
+    candidateAxes(p, u, x, dir, uEnd, A, n1, n2, cands);
+    // Continuing on the same singular curve after an event: keep it exact.
+    for (std::size_t i = axes; singularBefore && i < cands.size(); ++i)
+        if (cands[i].axis == singularBefore->axis && cands[i].sign == singularBefore->sign)
+            cands[i] = *singularBefore;
 }
 
 /// Whether every axis but the curve's own is clearly within its bound at u (by 1e-6 of it).
@@ -222,7 +220,10 @@ bool lineCurve(const PathPiece& p, double u, double x, double dir, double uEnd, 
 {
     if (!std::isfinite(x) || x < 0.0)
         return false;
-    const CurveSet cands = candidateAxes(p, u, x, dir, uEnd, A);
+    Vec3 d1, d2;
+    p.derivatives(u, d1, d2);
+    CurveSet cands;
+    candidateAxes(p, u, x, dir, uEnd, A, d1, d2, cands);
     if (cands.begin() == cands.end())
         return false;
     c = *cands.begin();
@@ -264,8 +265,8 @@ double integrateExtremal(const PathPiece& p, double ua, double ub, double x, dou
             break;
         }
         // The extremal curves that may continue here, and the first that stays in the bounds.
-        const CurveSet cands =
-            continuations(p, u, x, dir, uEnd, A, havePrev && prev.singular ? &prev : nullptr);
+        CurveSet cands;
+        continuations(p, u, x, dir, uEnd, A, havePrev && prev.singular ? &prev : nullptr, d1, d2, cands);
         IntegrationCurve c;
         double e = uEnd;
         const bool found = chooseContinuation(p, cands, u, dir, uEnd, A, it == kMaxTransitions, c, e);

@@ -12,6 +12,12 @@ IntegrationCurve curveThrough(const PathPiece& p, int axis, double sign, double 
 {
     Vec3 d1, d2;
     p.derivatives(u, d1, d2);
+    return curveThroughAt(p, axis, sign, accel, u, x, d1, d2);
+}
+
+IntegrationCurve curveThroughAt(const PathPiece& p, int axis, double sign, double accel, double u, double x,
+                                const Vec3& d1, const Vec3& d2)
+{
     IntegrationCurve c;
     c.axis = axis;
     c.sign = sign;
@@ -36,8 +42,8 @@ double curveTime(const PathPiece& p, const IntegrationCurve& c, double ua, doubl
     Vec3 d1a, d2a, d1b, d2b;
     p.derivatives(ua, d1a, d2a);
     p.derivatives(ub, d1b, d2b);
-    const double ha = d1a[c.axis] * std::sqrt(curveX(p, c, ua));
-    const double hb = d1b[c.axis] * std::sqrt(curveX(p, c, ub));
+    const double ha = d1a[c.axis] * std::sqrt(curveXAt(p, c, ua, d1a, d2a));
+    const double hb = d1b[c.axis] * std::sqrt(curveXAt(p, c, ub, d1b, d2b));
     const double dt = (hb - ha) / (c.sign * c.accel);
     return std::max(0.0, dt);
 }

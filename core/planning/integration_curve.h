@@ -68,6 +68,9 @@ inline double curveSlopeAt(const PathPiece& p, const IntegrationCurve& c, double
 
 /// The curve of control axis `axis`, acceleration sign·accel, through x = u̇² at u of `p`.
 IntegrationCurve curveThrough(const PathPiece& p, int axis, double sign, double accel, double u, double x);
+/// The same, given the piece's derivatives at u (d1 = P'(u), d2 = P''(u)).
+IntegrationCurve curveThroughAt(const PathPiece& p, int axis, double sign, double accel, double u, double x,
+                                const Vec3& d1, const Vec3& d2);
 
 /// How far the curve leaves the axis bounds A at v: max_K |a_K|/A_K − 1 (≤ 0 inside).
 inline double violation(const PathPiece& p, const IntegrationCurve& c, double v, const Vec3& A)
