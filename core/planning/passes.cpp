@@ -98,7 +98,7 @@ public:
         // together with the envelope, step by step.
         double v2 = kInf; // clipped to v0² at the first node
         for (std::size_t k = 0; k < m_steps.size(); ++k)
-            v2 = forwardStep(k, std::min(v2, capV2(k)));
+            v2 = forwardStep(k, std::min(v2, k == 0 ? capV2(0) : m_nodeCap[k - 1]));
         return m_followable;
     }
 
@@ -165,11 +165,13 @@ private:
     {
         const std::size_t ns = m_steps.size();
         m_bwdStart.assign(ns, 0.0);
+        m_nodeCap.assign(ns, 0.0);
         double v2 = kInf; // clipped to ve² at the last node
         for (std::size_t k = ns; k-- > 0;) {
             const Step s = m_steps[k];
             const PathPiece& p = m_pieces[s.piece];
-            v2 = std::min(v2, capV2(k + 1));
+            m_nodeCap[k] = capV2(k + 1);
+            v2 = std::min(v2, m_nodeCap[k]);
             m_bwdStart[k] = v2;
             if (flatStep(s) && atFlatCap(s, v2)) {
                 v2 = kInf; // at or above the feed at the step's start: clipped there to the cap
@@ -214,13 +216,23 @@ private:
             return kInf;
         }
         double xFar = 0.0;
-        m_fwd.clear();
         const Vec3& A = m_bounds.acceleration;
-        m_fwdReach = integrateExtremal(p, s.ua, s.ub, v2 / std::pow(sigmaAt(p, s.ua), 2), 1.0, A, m_fwd, xFar);
-        const double next = std::isfinite(xFar) ? xFar * std::pow(sigmaAt(p, s.ub), 2) : kInf;
         if (!cachedBackward(k)) {
             m_bwd.clear();
             m_bwdReach = integrateExtremal(p, s.ua, s.ub, m_bwdStart[k] / std::pow(sigmaAt(p, s.ub), 2), -1.0, A, m_bwd, xFar);
+        }
+        m_fwd.clear();
+        const double xStart = v2 / std::pow(sigmaAt(p, s.ua), 2);
+        double next = kInf;
+        if (forwardAbove(p, s, xStart)) {
+            // The planned profile is the backward curves or the cap on all of the step, and the
+            // next step starts from the cap at the node or above the backward curves there.
+            m_fwdReach = s.ua;
+            m_fwdAbove = true;
+        } else {
+            m_fwdReach = integrateExtremal(p, s.ua, s.ub, xStart, 1.0, A, m_fwd, xFar);
+            m_fwdAbove = false;
+            next = std::isfinite(xFar) ? xFar * std::pow(sigmaAt(p, s.ub), 2) : kInf;
         }
         const std::vector<std::pair<double, Lowest>>& runs = envelope(s);
         for (std::size_t r = 0; r < runs.size(); ++r) {
@@ -236,6 +248,20 @@ private:
         return next;
     }
 
+    // Whether the forward curve from x = xStart at the step's start would lie above its backward
+    // curves on all of it, so that it need not be integrated: it starts above them (by more than
+    // rounding), and it can only pass a backward curve from below (its slope in x is 2·max ü
+    // where theirs is 2·min ü, §4.1), so the gap only grows.
+    bool forwardAbove(const PathPiece& p, const Step& s, double xStart) const
+    {
+        if (m_bwd.empty() || m_bwdReach > s.ua || !std::isfinite(xStart))
+            return false;
+        Vec3 d1, d2;
+        p.derivatives(s.ua, d1, d2);
+        const double xb = curvesX(p, m_bwd, s.ua, m_bwdReach, s.ub, d1, d2);
+        return std::isfinite(xb) && xStart > xb * (1.0 + 1e-9);
+    }
+
     // Which of the forward curves, the backward curves and the cap is lowest at u.
     Lowest lowest(const PathPiece& p, const Step& s, double u) const
     {
@@ -249,11 +275,9 @@ private:
         return b <= c ? Lowest::Backward : Lowest::Cap;
     }
 
-    // x of one source at u: +inf where its curves are not.
-    double sourceX(const PathPiece& p, const Step& s, double u, Lowest src) const
+    // x of one source at u (d1 = P'(u), d2 = P''(u)): +inf where its curves are not.
+    double sourceX(const PathPiece& p, const Step& s, double u, Lowest src, const Vec3& d1, const Vec3& d2) const
     {
-        Vec3 d1, d2;
-        p.derivatives(u, d1, d2);
         if (src == Lowest::Forward)
             return curvesX(p, m_fwd, u, s.ua, m_fwdReach, d1, d2);
         if (src == Lowest::Backward)
@@ -262,20 +286,29 @@ private:
     }
 
     // Where `from`, lowest at u0, stops being lowest before u1, where `to` is: the first place
-    // past the change (to kSearchResolution). Where the two are finite at both ends this is
-    // their crossing, found by false position on their difference and confirmed by which
-    // source is lowest on each side of it; otherwise, or where a third source is lowest in
-    // between, the change is bisected.
-    double sourceChange(const PathPiece& p, const Step& s, Lowest from, double u0, Lowest to, double u1) const
+    // past the change (to kSearchResolution), and the source lowest there. Where the two are
+    // finite at both ends this is their crossing, found by false position on their difference
+    // and confirmed by which source is lowest on each side of it; otherwise, or where a third
+    // source is lowest in between, the change is bisected.
+    std::pair<double, Lowest> sourceChange(const PathPiece& p, const Step& s, Lowest from, double u0, Lowest to,
+                                           double u1) const
     {
-        auto diff = [&](double w) { return sourceX(p, s, w, from) - sourceX(p, s, w, to); };
+        auto diff = [&](double w) {
+            Vec3 d1, d2;
+            p.derivatives(w, d1, d2);
+            return sourceX(p, s, w, from, d1, d2) - sourceX(p, s, w, to, d1, d2);
+        };
         const double f0 = diff(u0), f1 = diff(u1);
         if (std::isfinite(f0) && std::isfinite(f1) && f0 <= 0.0 && f1 > 0.0) {
             const Change c = firstCrossing(diff, u0, f0, u1, f1);
-            if (lowest(p, s, c.kept) == from && lowest(p, s, c.changed) != from)
-                return c.changed;
+            if (lowest(p, s, c.kept) == from) {
+                const Lowest past = lowest(p, s, c.changed);
+                if (past != from)
+                    return {c.changed, past};
+            }
         }
-        return firstChange([&](double w) { return lowest(p, s, w) == from; }, u0, u1, true).changed;
+        const double changed = firstChange([&](double w) { return lowest(p, s, w) == from; }, u0, u1, true).changed;
+        return {changed, lowest(p, s, changed)};
     }
 
     // The lower envelope on a step as runs (start u, source): sampled, then every change of
@@ -315,7 +348,8 @@ private:
         // lie between them, and a curve that ends inside the step ends above the VLC, so above
         // the other two, which it could then only undercut by crossing one of them twice.
         const bool endsDecide =
-            (p.straight() && m_fwdReach == s.ub && m_bwdReach == s.ua) || m_closedForm[s.piece - m_first] != 0;
+            (p.straight() && (m_fwdAbove || m_fwdReach == s.ub) && m_bwdReach == s.ua) ||
+            m_closedForm[s.piece - m_first] != 0;
         bool one = sourceAt(kReads) == src[0];
         for (int k = 1; k < kReads && one && !endsDecide; ++k)
             one = sourceAt(k) == src[0];
@@ -329,11 +363,10 @@ private:
             // new source read just past its boundary.
             Lowest here = sourceAt(k);
             for (int guard = 0; guard < 8 && here != prevSrc; ++guard) {
-                const double hi = sourceChange(p, s, prevSrc, prevU, here, u);
-                prevSrc = lowest(p, s, hi);
+                const auto [hi, past] = sourceChange(p, s, prevSrc, prevU, here, u);
+                prevSrc = past;
                 runs.push_back({hi, prevSrc});
                 prevU = hi;
-                here = lowest(p, s, u);
             }
             prevU = u;
         }
@@ -419,8 +452,10 @@ private:
     std::vector<double> m_flatCap;  // per piece of the chain: its constant cap speed, or 0 (constantCapSpeed())
     std::vector<std::uint8_t> m_closedForm; // per piece: 1 where its nodes are all in closed form (pieceNodes())
     std::vector<double> m_bwdStart; // per step: v² where its backward curves start
+    std::vector<double> m_nodeCap;  // per step: the cap on v² at its end node (capV2()), for both passes
     std::vector<IntegrationCurve> m_fwd, m_bwd; // the current step's curves
     double m_fwdReach = 0.0, m_bwdReach = 0.0;
+    bool m_fwdAbove = false; // the step's forward curve was not integrated (forwardAbove())
     std::vector<std::pair<double, Lowest>> m_runs; // envelope()'s runs of the current step
     // The backward pass's curves, kept for the forward sweep, which needs the same curves again
     // (the same integration from the same start). Kept up to a bound (16 MB), beyond which they
