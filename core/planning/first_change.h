@@ -43,7 +43,8 @@ Change firstChange(Pred pred, double from, double to, bool atFrom)
 
 /// The crossing of zero by a measure f between `from` (f ≤ 0 there, value fFrom) and `to`
 /// (f > 0 there, value fTo): the same bracket as firstChange() on the predicate f ≤ 0, found by
-/// false position with the Illinois correction, which converges superlinearly where f is smooth.
+/// false position with the Illinois correction, which converges superlinearly where f is smooth
+/// (about eight evaluations from a bracket of the whole piece).
 /// Where f is not (a kink, a jump, an infinite value), three steps in a row that do not halve
 /// the bracket are followed by a bisection step, so the search never takes more than about
 /// four times bisection's steps.
@@ -57,7 +58,16 @@ Change firstCrossing(F f, double from, double fFrom, double to, double fTo)
         const double width = std::abs(changed - kept);
         double mid = 0.5 * (kept + changed);
         if (slow < 3 && std::isfinite(fk) && std::isfinite(fc) && fc > fk) {
-            const double m = kept + fk / (fk - fc) * (changed - kept); // fk ≤ 0 < fc
+            double m = kept + fk / (fk - fc) * (changed - kept); // fk ≤ 0 < fc
+            // An estimate within half the resolution of an end (at it where f is 0 there) is
+            // taken half the resolution inside: past a root found to within the resolution,
+            // that closes the bracket in one step, where the estimate itself would only move
+            // the end it lies at, and bisection would take the rest.
+            const double inward = changed > kept ? 0.5 * kSearchResolution : -0.5 * kSearchResolution;
+            if ((m - (kept + inward)) * inward < 0.0)
+                m = kept + inward;
+            if (((changed - inward) - m) * inward < 0.0)
+                m = changed - inward;
             if (std::isfinite(m) && m != kept && m != changed)
                 mid = m;
         }

@@ -81,3 +81,31 @@ TEST(FirstCrossing, StaysABracketWhereTheMeasureJumpsOrIsInfinite)
     EXPECT_LE(k.changed - k.kept, kSearchResolution);
     EXPECT_LE(calls, 4 * 45) << "at most four times bisection";
 }
+
+TEST(FirstCrossing, ClosesTheBracketOnceTheRootIsFound)
+{
+    // A smooth measure that is exactly 0 at a representable root: false position lands on it
+    // and would then only move that end, leaving bisection to close the bracket (31 calls).
+    const double r = 0.3;
+    int calls = 0;
+    auto f = [&](double u) {
+        ++calls;
+        const double d = u - r;
+        return d * (1.0 + 0.5 * d + 0.3 * d * d);
+    };
+    const Change c = firstCrossing(f, 0.0, f(0.0), 1.0, f(1.0));
+    calls -= 2;
+    EXPECT_LE(f(c.kept), 0.0);
+    EXPECT_GT(f(c.changed), 0.0);
+    EXPECT_LE(std::abs(c.changed - c.kept), kSearchResolution);
+    EXPECT_LE(calls, 12);
+    // The same searched backwards (the measure rising towards smaller u).
+    auto g = [&](double u) { return -f(u); };
+    const double g0 = g(1.0), g1 = g(0.0);
+    calls = 0;
+    const Change b = firstCrossing(g, 1.0, g0, 0.0, g1);
+    EXPECT_LE(calls, 12);
+    EXPECT_LE(g(b.kept), 0.0);
+    EXPECT_GT(g(b.changed), 0.0);
+    EXPECT_LE(std::abs(b.changed - b.kept), kSearchResolution);
+}
