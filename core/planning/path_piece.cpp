@@ -79,10 +79,15 @@ void blendLines(const fitting::PathSegment& a, const fitting::PathSegment& b, do
     if (!(na > 0.0 && nb > 0.0) || (prev.bz.p2 - corner).norm() > util::kSamePointMm)
         return;
     const Vec3 d1 = la / na, d2 = lb / nb;
-    const double turn = std::atan2(d1.cross(d2).norm(), d1.dot(d2));
-    if (!(turn > kCornerAngle) || turn > fitting::kMaxBlendTurn)
+    // sin(θ/2) of the turn θ from the chord of the two unit directions, |d1 − d2| = 2 sin(θ/2)
+    // (well conditioned at every angle, and no atan2 and sine per corner); θ's bounds compared
+    // through it, sin(θ/2) rising on [0, π].
+    static const double sinHalfCorner = std::sin(0.5 * kCornerAngle);
+    static const double sinHalfMaxTurn = std::sin(0.5 * fitting::kMaxBlendTurn);
+    const double sinHalf = 0.5 * (d1 - d2).norm();
+    if (!(sinHalf > sinHalfCorner) || sinHalf > sinHalfMaxTurn)
         return;
-    const double len = std::min({2.0 * tolerance / std::sin(0.5 * turn), fitting::kMaxTrim * na, fitting::kMaxTrim * nb});
+    const double len = std::min({2.0 * tolerance / sinHalf, fitting::kMaxTrim * na, fitting::kMaxTrim * nb});
     const Vec3 p0 = corner - len * d1, p2 = corner + len * d2;
     prev.bz = {prev.bz.p0, 0.5 * (prev.bz.p0 + p0), p0};
     PathPiece blend = next;
@@ -148,7 +153,14 @@ std::vector<PathPiece> buildPieces(const fitting::FittedPath& path,
         }
         }
     }
-    // Stops: at the first piece, between rapid and feed moves, and where the tangent turns.
+    // Stops: at the first piece, between rapid and feed moves, and where the tangent turns by
+    // more than kCornerAngle (its cosine compared, not the angle: an acos per piece).
+    const double cosCorner = std::cos(kCornerAngle);
+    auto endPoint = [](const PathPiece& q, double u) {
+        if (q.kind == PathPiece::Kind::Quadratic)
+            return u == 0.0 ? q.bz.p0 : q.bz.p2; // what point() gives there, without evaluating it
+        return q.point(u);
+    };
     for (std::size_t i = 0; i < pieces.size(); ++i) {
         if (i == 0 || pieces[i].rapid != pieces[i - 1].rapid) {
             pieces[i].stopBefore = true;
@@ -159,9 +171,8 @@ std::vector<PathPiece> buildPieces(const fitting::FittedPath& path,
         pieces[i].derivatives(0.0, b1, b2);
         const double na = a1.norm(), nb = b1.norm();
         const double c = na > 0 && nb > 0 ? a1.dot(b1) / (na * nb) : -1.0;
-        const double angle = std::acos(std::clamp(c, -1.0, 1.0));
-        const bool joined = (pieces[i - 1].point(1.0) - pieces[i].point(0.0)).norm() <= 1e-9;
-        pieces[i].stopBefore = !joined || !(angle <= kCornerAngle);
+        const bool joined = (endPoint(pieces[i - 1], 1.0) - endPoint(pieces[i], 0.0)).norm() <= 1e-9;
+        pieces[i].stopBefore = !joined || !(c >= cosCorner);
     }
     return pieces;
 }

@@ -46,13 +46,22 @@ double constantCapOn(const PathPiece& p, const SpeedBounds& b, double u0, double
     if (!(s2min > 0.0))
         return 0.0;
     double v = p.feedCap;
+    const bool straight = p.straight();
     if (!axisVelocitiesWithinFeed(bv + 2.0 * u0 * a, bv + 2.0 * u1 * a, s2min, v, b.velocity)) {
-        if (!p.straight())
+        if (!straight)
             return 0.0;
         const double s = std::sqrt(s2min);
         for (int i = 0; i < 3; ++i)
             if (bv[i] != 0.0)
                 v = std::min(v, b.velocity[i] * s / std::abs(bv[i]));
+    }
+    // A line (P'' only the rounding of its midpoint, straight()) has no VLC and no chord error:
+    // the velocity caps are all. (What eqs. (7)-(8) make of that rounding is some 1e9 times its
+    // speed limit at the axis bounds, and the chord error's radius as large.)
+    if (straight) {
+        if (maxCurvature)
+            *maxCurvature = 0.0;
+        return v;
     }
     const double xMax = v * v / s2min * (1.0 + 1e-9);
     auto vlcAbove = [&](double u) {
@@ -188,9 +197,13 @@ double capTime(const PathPiece& p, const SpeedBounds& b, double ua, double ub)
 }
 
 // Time at speed v from ua to ub: the arc length over v, by the same quadrature of |P'| as
-// capTime() makes of 1/√x where the cap is v.
+// capTime() makes of 1/√x where the cap is v. On a line |P'| is one constant (straight()), and the
+// length is that times ub − ua: half the pieces of a relief, each step of which would otherwise
+// take eight evaluations.
 double timeAtSpeed(const PathPiece& p, double ua, double ub, double v)
 {
+    if (p.straight())
+        return sigmaAt(p, 0.5 * (ua + ub)) * (ub - ua) / v;
     return geometry::gaussLegendre8([&](double u) { return sigmaAt(p, u); }, ua, ub) / v;
 }
 
