@@ -145,10 +145,16 @@ private:
         if (k == m_steps.size())
             return m_vesq;
         const Step a = m_steps[k - 1], b = m_steps[k];
-        const PathPiece& pa = m_pieces[a.piece];
-        const PathPiece& pb = m_pieces[b.piece];
-        return std::min(capX(pa, a.ub, m_bounds) * std::pow(sigmaAt(pa, a.ub), 2),
-                        capX(pb, b.ua, m_bounds) * std::pow(sigmaAt(pb, b.ua), 2));
+        // v² = x·σ² from one evaluation of the derivatives at each side; inside a piece both
+        // sides are the same place.
+        auto capAt = [&](const PathPiece& p, double u) {
+            Vec3 d1, d2;
+            p.derivatives(u, d1, d2);
+            const double sigma = d1.norm();
+            return capXAt(p, d1, d2, m_bounds) * (sigma * sigma);
+        };
+        const double va = capAt(m_pieces[a.piece], a.ub);
+        return a.piece == b.piece && a.ub == b.ua ? va : std::min(va, capAt(m_pieces[b.piece], b.ua));
     }
 
     // On a piece whose cap is one constant speed v_c (constantCapSpeed()) a state at v_c stays at
