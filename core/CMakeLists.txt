@@ -4,6 +4,7 @@ find_package(Threads REQUIRED)
 add_library(splinepost_core STATIC
   util/error.cpp
   util/file_io.cpp
+  util/huge_pages.cpp
   util/json_text.cpp
   geometry/polynomial.cpp
   geometry/quadratic_bezier.cpp

@@ -1,5 +1,7 @@
 #include "core/planning/path_piece.h"
 
+#include "core/util/huge_pages.h"
+
 #include "core/fitting/corner_blend.h"
 #include "core/geometry/quadrature.h"
 #include "core/util/tolerances.h"
@@ -111,6 +113,7 @@ std::vector<PathPiece> buildPieces(const fitting::FittedPath& path,
                       : 1) +
                  (seg.blendIn ? 1 : 0);
     pieces.reserve(count);
+    util::adviseHugePagesFor(pieces);
     for (std::size_t si = 0; si < path.segments.size(); ++si) {
         const fitting::PathSegment& seg = path.segments[si];
         double cap = seg.rapid ? options.rapidFeed : options.maxFeed;
