@@ -57,9 +57,10 @@ UddotBounds uddotBounds(const Vec3& d1, const Vec3& d2, double x, const Vec3& A)
 
 /// The curves of the candidate control axes at (u, x), appended to `out` best first (d1 = P'(u),
 /// d2 = P''(u)): for forward integration the axis of the least upper bound of ü (maximum
-/// acceleration), for backward the greatest lower bound (maximum deceleration). Near-ties, and points where an axis stands still (its bound is then
-/// undefined), are decided by looking a little ahead: the trajectory follows the lowest of the
-/// candidate curves (x' = 2·min or 2·max of the bounds).
+/// acceleration), for backward the greatest lower bound (maximum deceleration). Near-ties, and
+/// points where an axis stands still (its bound is then undefined), are decided by looking a
+/// little ahead: the trajectory follows the lowest of the candidate curves (x' = 2·min or 2·max
+/// of the bounds).
 void candidateAxes(const PathPiece& p, double u, double x, double dir, double uLimit, const Vec3& A, const Vec3& d1,
                    const Vec3& d2, CurveSet& out)
 {

@@ -146,7 +146,7 @@ private:
             return m_vesq;
         const Step a = m_steps[k - 1], b = m_steps[k];
         // v² = x·σ² from one evaluation of the derivatives at each side; inside a piece both
-        // sides are the same place.
+        // sides are the same place (a step starts where the one before it on its piece ends).
         auto capAt = [&](const PathPiece& p, double u) {
             Vec3 d1, d2;
             p.derivatives(u, d1, d2);
@@ -154,7 +154,7 @@ private:
             return capXAt(p, d1, d2, m_bounds) * (sigma * sigma);
         };
         const double va = capAt(m_pieces[a.piece], a.ub);
-        return a.piece == b.piece && a.ub == b.ua ? va : std::min(va, capAt(m_pieces[b.piece], b.ua));
+        return a.piece == b.piece ? va : std::min(va, capAt(m_pieces[b.piece], b.ua));
     }
 
     // On a piece whose cap is one constant speed v_c (constantCapSpeed()) a state at v_c stays at
@@ -228,9 +228,11 @@ private:
             m_bwdReach = integrateExtremal(p, s.ua, s.ub, m_bwdStart[k] / std::pow(sigmaAt(p, s.ub), 2), -1.0, A, m_bwd, xFar);
         }
         m_fwd.clear();
-        const double xStart = v2 / std::pow(sigmaAt(p, s.ua), 2);
+        Vec3 d1, d2;
+        p.derivatives(s.ua, d1, d2);
+        const double xStart = v2 / std::pow(d1.norm(), 2);
         double next = kInf;
-        if (forwardAbove(p, s, xStart)) {
+        if (forwardAbove(p, s, xStart, d1, d2)) {
             // The planned profile is the backward curves or the cap on all of the step, and the
             // next step starts from the cap at the node or above the backward curves there.
             m_fwdReach = s.ua;
@@ -257,13 +259,11 @@ private:
     // Whether the forward curve from x = xStart at the step's start would lie above its backward
     // curves on all of it, so that it need not be integrated: it starts above them (by more than
     // rounding), and it can only pass a backward curve from below (its slope in x is 2·max ü
-    // where theirs is 2·min ü, §4.1), so the gap only grows.
-    bool forwardAbove(const PathPiece& p, const Step& s, double xStart) const
+    // where theirs is 2·min ü, §4.1), so the gap only grows. d1, d2: P' and P'' at the start.
+    bool forwardAbove(const PathPiece& p, const Step& s, double xStart, const Vec3& d1, const Vec3& d2) const
     {
         if (m_bwd.empty() || m_bwdReach > s.ua || !std::isfinite(xStart))
             return false;
-        Vec3 d1, d2;
-        p.derivatives(s.ua, d1, d2);
         const double xb = curvesX(p, m_bwd, s.ua, m_bwdReach, s.ub, d1, d2);
         return std::isfinite(xb) && xStart > xb * (1.0 + 1e-9);
     }
