@@ -1,11 +1,13 @@
 #include "core/planning/switching_points.h"
 
+#include "core/geometry/polynomial.h"
 #include "core/planning/first_change.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 namespace sp::planning {
 
@@ -47,53 +49,33 @@ std::array<PairBound, 3> pairBounds(const Vec3& qa, const Vec3& qb, const Vec3& 
     return pb;
 }
 
-// Where following the cap starts or stops being admissible on [c0, c1] of a quadratic span, in
-// closed form where the VLC lies below the velocity caps on all of it; false (nothing found)
-// where that is not shown. [c0, c1] lies between two consecutive zeros of the P_i' or crossings
-// of the pair bounds, so one pair bound of eq. (7), x = α + βu, is the VLC there. Following it
-// needs ü = β/2, and each axis acceleration P_m''x + P_m'ü is then linear in u: the cap is
-// followable (capFollowable(), within kVlcFollowSlack) on one interval, whose ends are nodes:
-// `found`, where `anywhere` says it is not empty. The velocity caps are least where σ is largest (the feed, F²/σ²), where |P_i'| is (axis
-// velocity), and where σ is least (chord error: 4(2ρδ − δ²)/(T²σ²) with ρ = σ³/|P' × P''|
-// grows with σ, |P' × P''| being constant on a span), so the test is an inequality at the ends
-// and at the least σ.
-bool vlcFollowChanges(const PathPiece& p, const SpeedBounds& b, const Vec3& qa, const Vec3& qb, double c0,
-                      double c1, std::array<double, 2>& found, bool& anywhere)
+// The pair bound of eq. (7) that is the VLC on a cut [c0, c1] (between consecutive zeros of the
+// P_i' and crossings of the pair bounds, so one of them throughout), x = α + βu: the least at
+// the cut's middle. False where none is finite.
+bool vlcOnCut(const Vec3& qa, const Vec3& qb, const Vec3& A, double c0, double c1, double& alpha, double& beta)
 {
-    const Vec3& A = b.acceleration;
-    const Vec3 d2 = 2.0 * qa;
-    const double K = qb.cross(d2).norm();
-    if (!(K > 0.0) || !(c1 > c0))
-        return false;
-    // The pair bound that is the VLC on the cut: the least at its middle.
     const double mid = 0.5 * (c0 + c1);
-    double best = std::numeric_limits<double>::infinity(), alpha = 0.0, beta = 0.0;
+    double best = std::numeric_limits<double>::infinity();
     for (const PairBound& pb : pairBounds(qa, qb, A, mid))
         if (pb.ok && pb.alpha + pb.beta * mid < best) {
             best = pb.alpha + pb.beta * mid;
             alpha = pb.alpha;
             beta = pb.beta;
         }
-    if (!std::isfinite(best))
-        return false;
-    const double xMax = std::max(alpha + beta * c0, alpha + beta * c1) * (1.0 + 1e-9);
-    const Vec3 e0 = qb + 2.0 * c0 * qa, e1 = qb + 2.0 * c1 * qa;
-    if (!(xMax * std::max(e0.squaredNorm(), e1.squaredNorm()) < p.feedCap * p.feedCap))
-        return false;
-    for (int i = 0; i < 3; ++i)
-        if (!(xMax * std::max(e0[i] * e0[i], e1[i] * e1[i]) < b.velocity[i] * b.velocity[i]))
-            return false;
-    if (b.chordError > 0.0) {
-        const double aa = qa.squaredNorm();
-        const double um = std::clamp(aa > 0.0 ? -qb.dot(qa) / (2.0 * aa) : c0, c0, c1);
-        const double s2 = (qb + 2.0 * um * qa).squaredNorm();
-        const double rho = s2 * std::sqrt(s2) / K;
-        if (!(xMax * b.period * b.period * s2 < chordErrorBoundT2(rho, b.chordError)))
-            return false;
-    }
-    // Followable where |P_m''(α + βu) + P_m'(u)·β/2| ≤ A_m(1 + slack) for every axis.
+    return std::isfinite(best);
+}
+
+// Where following the VLC's pair bound x = α + βu is admissible on [c0, c1]: it needs ü = β/2,
+// and each axis acceleration P_m''x + P_m'ü is then linear in u, so it is followable (as
+// capFollowable() decides, within kVlcFollowSlack) on one interval [lo, hi], empty where
+// lo > hi.
+void vlcFollowInterval(const Vec3& qa, const Vec3& qb, const Vec3& A, double alpha, double beta, double c0,
+                       double c1, double& lo, double& hi)
+{
+    const Vec3 d2 = 2.0 * qa;
     const double w = 0.5 * beta;
-    double lo = c0, hi = c1;
+    lo = c0;
+    hi = c1;
     for (int m = 0; m < 3 && lo <= hi; ++m) {
         const double c = d2[m] * alpha + qb[m] * w; // the acceleration is c + g·u
         const double g = d2[m] * beta + 2.0 * qa[m] * w;
@@ -107,8 +89,265 @@ bool vlcFollowChanges(const PathPiece& p, const SpeedBounds& b, const Vec3& qa, 
         lo = std::max(lo, std::min(r0, r1));
         hi = std::min(hi, std::max(r0, r1));
     }
+}
+
+// Whether the chord-error cap lies above x = xAbove on all of [c0, c1] of a quadratic span
+// (|P' × P''| = K there): it is least where σ is (4(2ρδ − δ²)/(T²σ²) with ρ = σ³/K grows with
+// σ), at um with σ² = s2min there. True where the cap is off.
+bool chordCapAbove(const SpeedBounds& b, double K, double s2min, double xAbove)
+{
+    if (!(b.chordError > 0.0))
+        return true;
+    const double rho = s2min * std::sqrt(s2min) / K;
+    return xAbove * b.period * b.period * s2min < chordErrorBoundT2(rho, b.chordError);
+}
+
+// Where following the cap starts or stops being admissible on [c0, c1] of a quadratic span, in
+// closed form where the VLC lies below the velocity caps on all of it; false (nothing found)
+// where that is not shown. [c0, c1] lies between two consecutive zeros of the P_i' or crossings
+// of the pair bounds, so one pair bound of eq. (7), x = α + βu, is the VLC there
+// (vlcOnCut()), and the cap is followable on one interval (vlcFollowInterval()), whose ends are
+// nodes: `found`, where `anywhere` says it is not empty. The velocity caps are least where σ is
+// largest (the feed, F²/σ²), where |P_i'| is (axis velocity), and where σ is least (chord
+// error, chordCapAbove()), so the test is an inequality at the ends and at the least σ.
+bool vlcFollowChanges(const PathPiece& p, const SpeedBounds& b, const Vec3& qa, const Vec3& qb, double c0,
+                      double c1, std::array<double, 2>& found, bool& anywhere)
+{
+    const Vec3& A = b.acceleration;
+    const double K = qb.cross(2.0 * qa).norm();
+    double alpha = 0.0, beta = 0.0;
+    if (!(K > 0.0) || !(c1 > c0) || !vlcOnCut(qa, qb, A, c0, c1, alpha, beta))
+        return false;
+    const double xMax = std::max(alpha + beta * c0, alpha + beta * c1) * (1.0 + 1e-9);
+    const Vec3 e0 = qb + 2.0 * c0 * qa, e1 = qb + 2.0 * c1 * qa;
+    if (!(xMax * std::max(e0.squaredNorm(), e1.squaredNorm()) < p.feedCap * p.feedCap))
+        return false;
+    for (int i = 0; i < 3; ++i)
+        if (!(xMax * std::max(e0[i] * e0[i], e1[i] * e1[i]) < b.velocity[i] * b.velocity[i]))
+            return false;
+    const double aa = qa.squaredNorm();
+    const double um = std::clamp(aa > 0.0 ? -qb.dot(qa) / (2.0 * aa) : c0, c0, c1);
+    if (!chordCapAbove(b, K, (qb + 2.0 * um * qa).squaredNorm(), xMax))
+        return false;
+    double lo = 0.0, hi = 0.0;
+    vlcFollowInterval(qa, qb, A, alpha, beta, c0, c1, lo, hi);
     anywhere = lo <= hi;
     found = {lo, hi};
+    return true;
+}
+
+// A place where following the cap stops or starts being admissible, and whether it was before.
+struct FollowChange {
+    double u = 0.0;
+    bool before = false;
+};
+using FollowChanges = std::array<FollowChange, 32>;
+
+// Small polynomials in u, coefficients from the constant term up.
+struct Poly {
+    std::array<double, 5> c{};
+    int degree = 0;
+};
+
+Poly product(const Poly& f, const Poly& g)
+{
+    Poly h;
+    h.degree = f.degree + g.degree;
+    for (int i = 0; i <= f.degree; ++i)
+        for (int j = 0; j <= g.degree; ++j)
+            h.c[static_cast<std::size_t>(i + j)] += f.c[static_cast<std::size_t>(i)] * g.c[static_cast<std::size_t>(j)];
+    return h;
+}
+
+Poly difference(const Poly& f, const Poly& g)
+{
+    Poly h;
+    h.degree = std::max(f.degree, g.degree);
+    for (std::size_t k = 0; k < h.c.size(); ++k)
+        h.c[k] = f.c[k] - g.c[k];
+    return h;
+}
+
+// Where following the cap starts or stops being admissible on [c0, c1] of a quadratic span on
+// which the VLC's pair bound (vlcOnCut()), the feed and the axis velocity bounds are the caps,
+// in closed form: the chord-error cap lies above them (chordCapAbove()). False (nothing found)
+// where that is not shown. The changes are written to `out` (n of them) in increasing u, to
+// within the polynomials' rounding: callers locate each again on capFollowable() itself.
+//
+// Each cap is x = num/den with polynomials in u: the VLC α + βu over 1, the feed F² over σ²
+// (σ² = |P'|² is quadratic), axis i's bound V_i² over P_i'² (only on axes that can be the cap:
+// axisVelocitiesWithinFeed() for that axis alone). Which one is the cap changes only where two
+// are equal, at a root of num_c·den_d − num_d·den_c (a cubic at most); between those places:
+// - on the VLC, following it is vlcFollowInterval()'s linear test;
+// - on the feed, x = F²/σ² and ü = x'/2 = −F²(P'·P'')/σ⁴, so axis m's acceleration
+//   P_m''x + P_m'ü is F²N_m/σ⁴ with N = P''σ² − P'(P'·P'') = P' × (P'' × P'), linear in u
+//   (P'' × P' is constant on a span): the test |F²N_m| ≤ A_m(1 + 1e-9)σ⁴ (capFollowable()'s
+//   slack where a velocity cap binds) is two quartics per axis;
+// - on axis i's bound, x = V_i²/P_i'² and ü = −V_i²P_i''/P_i'³, so a_m = V_i²C_mi/P_i'³ with
+//   C_mi = P_m''P_i' − P_m'P_i'' constant: the test V_i²|C_mi| ≤ A_m(1 + 1e-9)|P_i'|³ is a cubic
+//   per axis (P_i' keeps its sign on a cut).
+// Between the sign changes of those polynomials the test holds or fails throughout.
+bool velocityCapFollowChanges(const PathPiece& p, const SpeedBounds& b, const Vec3& qa, const Vec3& qb, double c0,
+                              double c1, FollowChanges& out, std::size_t& n)
+{
+    const Vec3& A = b.acceleration;
+    const Vec3 d2 = 2.0 * qa;
+    const double K = qb.cross(d2).norm();
+    const double F = p.feedCap;
+    double alpha = 0.0, beta = 0.0;
+    if (!(K > 0.0) || !(c1 > c0) || !(F > 0.0) || !std::isfinite(F) || !vlcOnCut(qa, qb, A, c0, c1, alpha, beta))
+        return false;
+    const double aa = qa.squaredNorm();
+    const double um = std::clamp(aa > 0.0 ? -qb.dot(qa) / (2.0 * aa) : c0, c0, c1);
+    const double s2min = (qb + 2.0 * um * qa).squaredNorm();
+    const double F2 = F * F;
+    const double xBelow = std::min(std::max(alpha + beta * c0, alpha + beta * c1), F2 / s2min) * (1.0 + 1e-9);
+    if (!(s2min > 0.0) || !chordCapAbove(b, K, s2min, xBelow))
+        return false;
+    // The caps: 0 the VLC, 1 the feed, then the axis bounds that can bind.
+    struct Cap {
+        Poly num, den;
+        int axis = -1; // an axis velocity bound's axis
+    };
+    std::array<Cap, 5> caps{};
+    std::size_t nc = 0;
+    caps[nc++] = {{{alpha, beta}, 1}, {{1.0}, 0}, -1};
+    const Poly sigma2{{qb.squaredNorm(), 4.0 * qa.dot(qb), 4.0 * aa}, 2};
+    caps[nc++] = {{{F2}, 0}, sigma2, -1};
+    const Vec3 e0 = qb + 2.0 * c0 * qa, e1 = qb + 2.0 * c1 * qa;
+    for (int i = 0; i < 3; ++i) {
+        const Vec3 one = Vec3::Unit(i);
+        if (axisVelocitiesWithinFeed(one.cwiseProduct(e0), one.cwiseProduct(e1), s2min, F, b.velocity))
+            continue;
+        const double V2 = b.velocity[i] * b.velocity[i];
+        caps[nc++] = {{{V2}, 0}, {{qb[i] * qb[i], 4.0 * qa[i] * qb[i], 4.0 * qa[i] * qa[i]}, 2}, i};
+    }
+    auto capXOf = [&](const Cap& c, double u) {
+        double num = 0.0, den = 0.0;
+        for (int k = c.num.degree; k >= 0; --k)
+            num = num * u + c.num.c[static_cast<std::size_t>(k)];
+        for (int k = c.den.degree; k >= 0; --k)
+            den = den * u + c.den.c[static_cast<std::size_t>(k)];
+        return den > 0.0 ? num / den : kInf;
+    };
+    // The tests at u, each on its own cap.
+    auto feedFollowable = [&](double u) {
+        const Vec3 d1 = qb + 2.0 * u * qa;
+        const double sq = d1.squaredNorm(), dd = d1.dot(d2);
+        for (int m = 0; m < 3; ++m)
+            if (std::abs(F2 * (d2[m] * sq - d1[m] * dd)) > A[m] * (1.0 + 1e-9) * sq * sq)
+                return false;
+        return true;
+    };
+    auto axisFollowable = [&](int i, double u) {
+        const double hp = std::abs(qb[i] + 2.0 * u * qa[i]);
+        const double V2 = b.velocity[i] * b.velocity[i];
+        for (int m = 0; m < 3; ++m)
+            if (V2 * std::abs(d2[m] * qb[i] - d2[i] * qb[m]) > A[m] * (1.0 + 1e-9) * hp * hp * hp)
+                return false;
+        return true;
+    };
+    double vlo = 0.0, vhi = 0.0;
+    vlcFollowInterval(qa, qb, A, alpha, beta, c0, c1, vlo, vhi);
+    auto followable = [&](std::size_t cap, double u) {
+        if (cap == 0)
+            return u >= vlo && u <= vhi;
+        return cap == 1 ? feedFollowable(u) : axisFollowable(caps[cap].axis, u);
+    };
+    // Where one cap gives way to another, to add `found` sign changes of f on [lo, hi] to `at`.
+    constexpr std::size_t kMaxPlaces = 40;
+    auto changesOf = [&](const Poly& f, double lo, double hi, std::array<double, kMaxPlaces>& at, std::size_t& na) {
+        std::array<geometry::SignChange, 4> ch{};
+        const int k = geometry::signChangesOn(f.c, f.degree, lo, hi, kSearchResolution, ch);
+        if (k < 0 || na + static_cast<std::size_t>(k) > at.size())
+            return false;
+        for (int i = 0; i < k; ++i)
+            at[na++] = 0.5 * (ch[static_cast<std::size_t>(i)].kept + ch[static_cast<std::size_t>(i)].changed);
+        return true;
+    };
+    std::array<double, kMaxPlaces> bounds{c0};
+    std::size_t nb = 1;
+    for (std::size_t c = 0; c < nc; ++c)
+        for (std::size_t d = c + 1; d < nc; ++d)
+            if (!changesOf(difference(product(caps[c].num, caps[d].den), product(caps[d].num, caps[c].den)), c0, c1,
+                           bounds, nb))
+                return false;
+    sortFew(bounds.data() + 1, nb - 1);
+    bounds[nb++] = c1;
+    // Each stretch between those places cut again where its cap's test may change, and the test
+    // read between those places.
+    n = 0;
+    bool havePrev = false, prevOk = false;
+    auto emit = [&](double from, double to, bool ok) {
+        if (!(to > from))
+            return true;
+        if (havePrev && ok != prevOk) {
+            if (n == out.size())
+                return false;
+            out[n++] = {from, prevOk};
+        }
+        havePrev = true;
+        prevOk = ok;
+        return true;
+    };
+    for (std::size_t s = 0; s + 1 < nb; ++s) {
+        const double sa = bounds[s], sb = bounds[s + 1];
+        if (!(sb > sa))
+            continue;
+        const double mid = 0.5 * (sa + sb);
+        std::size_t cap = 0;
+        double least = kInf;
+        for (std::size_t c = 0; c < nc; ++c)
+            if (const double x = capXOf(caps[c], mid); x < least) {
+                least = x;
+                cap = c;
+            }
+        std::array<double, kMaxPlaces> at{sa};
+        std::size_t na = 1;
+        if (cap == 0) {
+            for (double v : {vlo, vhi})
+                if (v > sa && v < sb)
+                    at[na++] = v;
+        } else if (cap == 1) {
+            const Poly sigma4 = product(sigma2, sigma2);
+            for (int m = 0; m < 3; ++m) {
+                const double n0 = d2[m] * sigma2.c[0] - qb[m] * qb.dot(d2);
+                const double n1 = 4.0 * qa[m] * qa.dot(qb) - 4.0 * qb[m] * aa;
+                const double Am = A[m] * (1.0 + 1e-9);
+                for (double sign : {1.0, -1.0}) {
+                    Poly q = sigma4;
+                    for (double& v : q.c)
+                        v *= Am;
+                    q.c[0] -= sign * F2 * n0;
+                    q.c[1] -= sign * F2 * n1;
+                    if (!changesOf(q, sa, sb, at, na))
+                        return false;
+                }
+            }
+        } else {
+            const int i = caps[cap].axis;
+            const double V2 = b.velocity[i] * b.velocity[i];
+            const double si = qb[i] + 2.0 * mid * qa[i] >= 0.0 ? 1.0 : -1.0;
+            const double h0 = qb[i], h1 = 2.0 * qa[i]; // P_i' = h0 + h1·u
+            for (int m = 0; m < 3; ++m) {
+                if (m == i)
+                    continue;
+                const double Am = A[m] * (1.0 + 1e-9) * si;
+                const Poly q{{Am * h0 * h0 * h0 - V2 * std::abs(d2[m] * qb[i] - d2[i] * qb[m]), Am * 3.0 * h0 * h0 * h1,
+                              Am * 3.0 * h0 * h1 * h1, Am * h1 * h1 * h1},
+                             3};
+                if (!changesOf(q, sa, sb, at, na))
+                    return false;
+            }
+        }
+        sortFew(at.data() + 1, na - 1);
+        if (na == at.size())
+            return false;
+        at[na++] = sb;
+        for (std::size_t k = 0; k + 1 < na; ++k)
+            if (!emit(at[k], at[k + 1], followable(cap, 0.5 * (at[k] + at[k + 1]))))
+                return false;
+    }
     return true;
 }
 } // namespace
@@ -185,7 +424,9 @@ bool pieceNodes(const PathPiece& p, const SpeedBounds& bounds, std::vector<doubl
     // The velocity caps (feed, axis velocity, chord error) can be followed only where the ü
     // they need is admissible; where that changes, the profile must leave or join them, and
     // the passes need a node there (the velocity-limit analogue of the tangency points). Between
-    // a span's cuts where the VLC is the cap this is found in closed form, elsewhere by a scan.
+    // a span's cuts this is found in closed form where the VLC is the cap
+    // (vlcFollowChanges()) or where it, the feed and the axis velocity bounds are
+    // (velocityCapFollowChanges()); elsewhere (the chord-error cap, arcs) by a scan.
     constexpr int kScan = 32;
     // Scanned at the multiples of 1/kScan within [a, b] and at its ends, each change bisected.
     auto scan = [&](double a, double b) {
@@ -206,6 +447,36 @@ bool pieceNodes(const PathPiece& p, const SpeedBounds& bounds, std::vector<doubl
                 break;
         }
     };
+    // Where the VLC, the feed and the axis velocity bounds are the caps, the changes are found in closed form
+    // (velocityCapFollowChanges()) and each is then located on capFollowable() itself, from a bracket a
+    // little wider than the polynomials' rounding: so the nodes are the scan's, kept on the side
+    // where following the cap is as before, and changed past it. Where capFollowable() does not
+    // confirm a change there, the cut is scanned.
+    auto capChanges = [&](double a, double b) {
+        FollowChanges changes{};
+        std::size_t n = 0;
+        if (!velocityCapFollowChanges(p, bounds, qa, qb, a, b, changes, n))
+            return false;
+        std::array<double, 2 * std::tuple_size_v<FollowChanges>> located{};
+        for (std::size_t i = 0; i < n; ++i) {
+            const FollowChange& c = changes[i];
+            bool confirmed = false;
+            for (double h = 1e-11; h <= 1e-7 && !confirmed; h *= 100.0) {
+                const double lo = std::max(a, c.u - h), hi = std::min(b, c.u + h);
+                if (capFollowable(p, lo, bounds) != c.before || capFollowable(p, hi, bounds) == c.before)
+                    continue;
+                const Change ch = firstChange([&](double w) { return capFollowable(p, w, bounds); }, lo, hi, c.before);
+                located[2 * i] = ch.kept;
+                located[2 * i + 1] = ch.changed;
+                confirmed = true;
+            }
+            if (!confirmed)
+                return false;
+        }
+        for (std::size_t i = 0; i < 2 * n; ++i)
+            add(located[i]);
+        return true;
+    };
     if (p.kind == PathPiece::Kind::Quadratic) {
         sortFew(cuts.data(), nCuts);
         for (std::size_t k = 0; k + 1 < nCuts; ++k) {
@@ -213,9 +484,10 @@ bool pieceNodes(const PathPiece& p, const SpeedBounds& bounds, std::vector<doubl
                 continue;
             std::array<double, 2> found{};
             bool anywhere = false;
-            if (!vlcFollowChanges(p, bounds, qa, qb, cuts[k], cuts[k + 1], found, anywhere))
-                scan(cuts[k], cuts[k + 1]);
-            else if (anywhere) {
+            if (!vlcFollowChanges(p, bounds, qa, qb, cuts[k], cuts[k + 1], found, anywhere)) {
+                if (!capChanges(cuts[k], cuts[k + 1]))
+                    scan(cuts[k], cuts[k + 1]);
+            } else if (anywhere) {
                 add(found[0]);
                 add(found[1]);
             }

@@ -16,8 +16,8 @@ std::vector<double> pieceNodes(const PathPiece& p, const SpeedBounds& bounds);
 
 /// The same into `nodes` (its storage reused). True where every node was found in closed form;
 /// false where some stretch of the piece was scanned at a resolution (where the cap stops
-/// being followable, on arcs and where the VLC is not the cap), so a change may lie between
-/// two nodes.
+/// being followable, on arcs and where the chord-error cap may be the cap), so a change may
+/// lie between two nodes.
 bool pieceNodes(const PathPiece& p, const SpeedBounds& bounds, std::vector<double>& nodes);
 
 /// The speed v_c [mm/s] where the caps hold the piece to one constant speed and moving at v_c

@@ -198,11 +198,35 @@ TEST(CapFollowable, OnASpanAgreesWithTheCapsNumericalSlope)
     EXPECT_LT(followable, compared - compared / 20);
 }
 
+namespace {
+// The changes of capFollowable() between 4,001 places of a span, each expected across one of
+// its nodes (to that spacing); returns how many there were.
+int expectFollowabilityChangesAtNodes(const PathPiece& p, const SpeedBounds& b, const std::vector<double>& nodes,
+                                      int span)
+{
+    constexpr int kPlaces = 4000;
+    int changes = 0;
+    bool prev = capFollowable(p, 0.0, b);
+    for (int q = 1; q <= kPlaces; ++q) {
+        const double u0 = (q - 1.0) / kPlaces, u1 = static_cast<double>(q) / kPlaces;
+        const bool ok = capFollowable(p, u1, b);
+        if (ok != prev) {
+            ++changes;
+            const bool nodeBetween =
+                std::any_of(nodes.begin(), nodes.end(), [&](double n) { return n >= u0 - 1e-9 && n <= u1 + 1e-9; });
+            EXPECT_TRUE(nodeBetween) << "span " << span << ": followability changes in [" << u0 << ", " << u1
+                                     << "] and no node is there";
+        }
+        prev = ok;
+    }
+    return changes;
+}
+} // namespace
+
 // pieceNodes() promises a node wherever following the cap starts or stops being admissible;
 // where the VLC is the cap it finds those places in closed form, so on blend-like spans at a
 // high feed, where the VLC is the cap at every one of 4,001 places, capFollowable may change
-// only across a node (to that spacing). Where a velocity cap binds the nodes are scanned, to
-// the scan's resolution, which this does not check.
+// only across a node (to that spacing). Where a velocity cap binds, see the next test.
 TEST(PieceNodes, FollowabilityOnTheVlcChangesOnlyAtNodes)
 {
     std::mt19937 rng(8);
@@ -229,23 +253,53 @@ TEST(PieceNodes, FollowabilityOnTheVlcChangesOnlyAtNodes)
         if (!onVlc)
             continue;
         ++spans;
-        const std::vector<double> nodes = pieceNodes(p, b);
-        bool prev = capFollowable(p, 0.0, b);
-        for (int q = 1; q <= kScan; ++q) {
-            const double u0 = (q - 1.0) / kScan, u1 = static_cast<double>(q) / kScan;
-            const bool ok = capFollowable(p, u1, b);
-            if (ok != prev) {
-                ++changes;
-                const bool nodeBetween = std::any_of(nodes.begin(), nodes.end(), [&](double n) {
-                    return n >= u0 - 1e-9 && n <= u1 + 1e-9;
-                });
-                EXPECT_TRUE(nodeBetween) << "span " << k << ": followability changes in [" << u0 << ", " << u1
-                                         << "] and no node is there";
-            }
-            prev = ok;
-        }
+        changes += expectFollowabilityChangesAtNodes(p, b, pieceNodes(p, b), k);
     }
     std::printf("[ COUNT    ] %d spans on the VLC, %d changes of followability seen\n", spans, changes);
     EXPECT_GT(spans, 100);
     EXPECT_GT(changes, 50);
+}
+
+// Where the feed and an axis velocity bound are the cap on parts of a span and the VLC on the
+// rest, pieceNodes() finds the changes of followability in closed form too (the feed's test is
+// a quartic per axis, the axis bound's a cubic): on blend-like spans at feeds around their VLC,
+// with a Z velocity bound below the feed, the nodes come in closed form on most of them, and
+// there capFollowable may change only across a node (at 4,001 places). (pieceNodes() says
+// whether all its nodes came in closed form; elsewhere a scan at 1/32 finds them.)
+TEST(PieceNodes, FollowabilityUnderTheFeedAndAxisBoundsChangesOnlyAtNodes)
+{
+    std::mt19937 rng(9);
+    std::uniform_real_distribution<double> U(-1, 1);
+    SpeedBounds b;
+    b.acceleration = Vec3(2000, 2000, 1000);
+    b.period = 0.001;
+    int changes = 0, closedForm = 0, velocityBound = 0;
+    constexpr int kSpans = 300;
+    for (int k = 0; k < kSpans; ++k) {
+        PathPiece p;
+        const Vec3 a(U(rng), U(rng), 0.5 * U(rng)), c(U(rng), U(rng), 0.5 * U(rng));
+        const double s = 0.05 + 0.45 * (0.5 + 0.5 * U(rng));
+        p.bz = {s * a, Vec3(0, 0, 0), s * c};
+        p.feedCap = 5.0 + 35.0 * (0.5 + 0.5 * U(rng));
+        b.velocity = Vec3(1e9, 1e9, p.feedCap * (0.1 + 0.4 * (0.5 + 0.5 * U(rng))));
+        b.chordError = k % 2 ? 0.001 : 0.0;
+        std::vector<double> nodes;
+        if (!pieceNodes(p, b, nodes))
+            continue;
+        ++closedForm;
+        changes += expectFollowabilityChangesAtNodes(p, b, nodes, k);
+        bool bound = false;
+        for (int q = 0; q <= 100 && !bound; ++q) {
+            Vec3 d1, d2;
+            p.derivatives(q / 100.0, d1, d2);
+            bound = velocityCapX(p.feedCap, d1, d2, b) < accelerationLimitX(d1, d2, b.acceleration);
+        }
+        velocityBound += bound;
+    }
+    std::printf("[ COUNT    ] %d of %d spans with nodes in closed form, %d of them with a velocity cap binding, "
+                "%d changes of followability seen\n",
+                closedForm, kSpans, velocityBound, changes);
+    EXPECT_GT(closedForm, kSpans / 2);
+    EXPECT_GT(velocityBound, kSpans / 4);
+    EXPECT_GT(changes, 100);
 }
