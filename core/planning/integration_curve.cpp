@@ -75,8 +75,12 @@ double nextEvent(const PathPiece& p, const IntegrationCurve& c, double u, double
     };
     const int H = c.axis;
     const double sA = c.sign * c.accel;
-    const double cn = c.h2Ref - 2.0 * sA * p.point(c.uRef)[H]; // n of eq. (6)
     if (p.kind == PathPiece::Kind::Quadratic) {
+        // n of eq. (6), from the control axis's coordinate alone (as QuadraticBezier::point()
+        // computes it).
+        const double w = 1.0 - c.uRef;
+        const double hRef = w * w * p.bz.p0[H] + 2.0 * c.uRef * w * p.bz.p1[H] + c.uRef * c.uRef * p.bz.p2[H];
+        const double cn = c.h2Ref - 2.0 * sA * hRef;
         const Vec3 qa = p.bz.p0 - 2.0 * p.bz.p1 + p.bz.p2; // P = qa u² + qb u + qc
         const Vec3 qb = 2.0 * (p.bz.p1 - p.bz.p0);
         const Vec3 qc = p.bz.p0;

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace sp::planning {
 
@@ -138,7 +139,9 @@ private:
 
     // v² caps at the step boundaries: both sides of a piece boundary (a knot) count; v0² at the
     // start and ve² at the end (at rest for a whole chain).
-    double capV2(std::size_t k) const
+    // The cap's x at each side is kept for the envelope's reads at the step ends
+    // (m_capXEnd[k - 1], m_capXStart[k]).
+    double capV2(std::size_t k)
     {
         if (k == 0)
             return m_v0sq;
@@ -147,14 +150,19 @@ private:
         const Step a = m_steps[k - 1], b = m_steps[k];
         // v² = x·σ² from one evaluation of the derivatives at each side; inside a piece both
         // sides are the same place (a step starts where the one before it on its piece ends).
-        auto capAt = [&](const PathPiece& p, double u) {
+        auto capAt = [&](const PathPiece& p, double u, double& x) {
             Vec3 d1, d2;
             p.derivatives(u, d1, d2);
             const double sigma = d1.norm();
-            return capXAt(p, d1, d2, m_bounds) * (sigma * sigma);
+            x = capXAt(p, d1, d2, m_bounds);
+            return x * (sigma * sigma);
         };
-        const double va = capAt(m_pieces[a.piece], a.ub);
-        return a.piece == b.piece ? va : std::min(va, capAt(m_pieces[b.piece], b.ua));
+        const double va = capAt(m_pieces[a.piece], a.ub, m_capXEnd[k - 1]);
+        if (a.piece == b.piece) {
+            m_capXStart[k] = m_capXEnd[k - 1];
+            return va;
+        }
+        return std::min(va, capAt(m_pieces[b.piece], b.ua, m_capXStart[k]));
     }
 
     // On a piece whose cap is one constant speed v_c (constantCapSpeed()) a state at v_c stays at
@@ -172,6 +180,8 @@ private:
         const std::size_t ns = m_steps.size();
         m_bwdStart.assign(ns, 0.0);
         m_nodeCap.assign(ns, 0.0);
+        m_capXStart.assign(ns, kNotRead);
+        m_capXEnd.assign(ns, kNotRead);
         double v2 = kInf; // clipped to ve² at the last node
         for (std::size_t k = ns; k-- > 0;) {
             const Step s = m_steps[k];
@@ -242,7 +252,7 @@ private:
             m_fwdAbove = false;
             next = std::isfinite(xFar) ? xFar * std::pow(sigmaAt(p, s.ub), 2) : kInf;
         }
-        const std::vector<std::pair<double, Lowest>>& runs = envelope(s);
+        const std::vector<std::pair<double, Lowest>>& runs = envelope(k, s);
         for (std::size_t r = 0; r < runs.size(); ++r) {
             const double ra = runs[r].first;
             const double rb = r + 1 < runs.size() ? runs[r + 1].first : s.ub;
@@ -268,14 +278,15 @@ private:
         return std::isfinite(xb) && xStart > xb * (1.0 + 1e-9);
     }
 
-    // Which of the forward curves, the backward curves and the cap is lowest at u.
-    Lowest lowest(const PathPiece& p, const Step& s, double u) const
+    // Which of the forward curves, the backward curves and the cap is lowest at u; capX: the
+    // cap's x there where it is known (capV2() computed it), else kNotRead.
+    Lowest lowest(const PathPiece& p, const Step& s, double u, double capX = kNotRead) const
     {
         Vec3 d1, d2;
         p.derivatives(u, d1, d2);
         const double f = curvesX(p, m_fwd, u, s.ua, m_fwdReach, d1, d2);
         const double b = curvesX(p, m_bwd, u, m_bwdReach, s.ub, d1, d2);
-        const double c = capXAt(p, d1, d2, m_bounds);
+        const double c = std::isnan(capX) ? capXAt(p, d1, d2, m_bounds) : capX;
         if (f <= b && f <= c)
             return Lowest::Forward;
         return b <= c ? Lowest::Backward : Lowest::Cap;
@@ -330,7 +341,7 @@ private:
     // pieceNodes() has a resolution); where the five reads disagree, every change between two
     // of them is found (sourceChange()). (Sampling such a step 16 times instead gave every
     // corpus export and cycle time the same, at four sets of bounds.)
-    const std::vector<std::pair<double, Lowest>>& envelope(const Step& s)
+    const std::vector<std::pair<double, Lowest>>& envelope(std::size_t step, const Step& s)
     {
         const PathPiece& p = m_pieces[s.piece];
         std::vector<std::pair<double, Lowest>>& runs = m_runs;
@@ -341,7 +352,8 @@ private:
         auto at = [&](int k) { return k == kReads ? s.ub : s.ua + (s.ub - s.ua) * k / kReads; };
         auto sourceAt = [&](int k) {
             if (!read[k]) {
-                src[k] = lowest(p, s, at(k));
+                const double capX = k == 0 ? m_capXStart[step] : k == kReads ? m_capXEnd[step] : kNotRead;
+                src[k] = lowest(p, s, at(k), capX);
                 read[k] = true;
             }
             return src[k];
@@ -459,6 +471,10 @@ private:
     std::vector<std::uint8_t> m_closedForm; // per piece: 1 where its nodes are all in closed form (pieceNodes())
     std::vector<double> m_bwdStart; // per step: v² where its backward curves start
     std::vector<double> m_nodeCap;  // per step: the cap on v² at its end node (capV2()), for both passes
+    // per step: the cap's x at its start and at its end on its piece, where capV2() computed it
+    // (not at the chain's ends): kNotRead elsewhere
+    std::vector<double> m_capXStart, m_capXEnd;
+    static constexpr double kNotRead = std::numeric_limits<double>::quiet_NaN();
     std::vector<IntegrationCurve> m_fwd, m_bwd; // the current step's curves
     double m_fwdReach = 0.0, m_bwdReach = 0.0;
     bool m_fwdAbove = false; // the step's forward curve was not integrated (forwardAbove())
