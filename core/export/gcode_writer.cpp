@@ -20,18 +20,11 @@ using gcode::MotionType;
 
 namespace {
 
-// 10^d for the decimals written (0 to 9, --precision's range), exact.
-double powerOfTen(int d)
-{
-    static constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9};
-    return d >= 0 && d <= 9 ? kPow10[d] : std::pow(10.0, d);
-}
-
 // A program coordinate [mm] written with `decimals` in inch or mm and read back [mm].
 double writtenCoordinate(double mm, bool inch, int decimals)
 {
     const double unit = inch ? util::kMmPerInch : 1.0;
-    const double scale = powerOfTen(decimals);
+    const double scale = util::powerOfTen(decimals);
     return std::round(mm / unit * scale) / scale * unit;
 }
 
@@ -40,7 +33,7 @@ double writtenCoordinate(double mm, bool inch, int decimals)
 int exactDecimals(double v, int from, int upTo)
 {
     for (int d = from; d <= upTo; ++d) {
-        const double scale = powerOfTen(d);
+        const double scale = util::powerOfTen(d);
         if (std::abs(std::round(v * scale) / scale - v) <= 1e-10)
             return d;
     }

@@ -8,12 +8,20 @@
 
 namespace sp::util {
 
+/// 10^d, exact: a table for the decimals written (0 to 9, --precision's range), where std::pow
+/// would be called for every number of an export.
+inline double powerOfTen(int d)
+{
+    static constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9};
+    return d >= 0 && d <= 9 ? kPow10[d] : std::pow(10.0, d);
+}
+
 /// `v` rounded to `decimals` decimals: "12.5000" → "12.5", "-0.00001" → "0". `keepPoint` keeps
 /// the decimal point of a whole number ("3.", as Fanuc-style programs write coordinates);
 /// otherwise it goes too ("3").
 inline std::string fixedDecimals(double v, int decimals, bool keepPoint)
 {
-    const double scale = std::pow(10.0, decimals);
+    const double scale = powerOfTen(decimals);
     const double scaled = std::round(v * scale);
     if (decimals >= 0 && decimals <= 9 && std::abs(scaled) < 1e15) {
         // The digits of the rounded value as a whole number of 10^-decimals: what printf of
