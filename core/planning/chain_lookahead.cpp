@@ -30,10 +30,13 @@ void planChain(const std::vector<PathPiece>& pieces, std::size_t first, std::siz
             arcs.push_back(a);
         }
     };
-    if (planChainOnce(pieces, first, last, bounds, chain, clock, extra)) {
-        append(chain, 0.0);
+    // The first plan goes straight into the plan's arcs; only where it must be mended are its
+    // arcs taken back out into `chain`, to be spliced with the windows' plans.
+    const std::size_t start = arcs.size();
+    if (planChainOnce(pieces, first, last, bounds, arcs, clock, extra))
         return;
-    }
+    chain.assign(arcs.begin() + static_cast<std::ptrdiff_t>(start), arcs.end());
+    arcs.erase(arcs.begin() + static_cast<std::ptrdiff_t>(start), arcs.end());
     const double chainEnd = clock;
     std::sort(extra.begin(), extra.end());
     // Arcs of piece p start at index firstArc(p) of `chain` (pieces in order).
