@@ -74,6 +74,36 @@ double curvesX(const PathPiece& p, const std::vector<IntegrationCurve>& cs, doub
     return curveXAt(p, cs.back(), u, d1, d2);
 }
 
+// Curves kept in chunks of 1,024, each step's curves within one chunk (a step has at most
+// kMaxTransitions + 1): growing it copies nothing, where one vector grown by doubling copied
+// them again at every doubling, and touched fresh memory for each copy (on the bear that was a
+// tenth of the planning time).
+class CurveStore {
+public:
+    static constexpr std::size_t kChunk = 1024;
+    static_assert(kMaxTransitions + 1 <= static_cast<int>(kChunk));
+
+    std::size_t size() const { return m_size; }
+    // Appends the curves, returns where they start (for at()).
+    std::uint32_t add(const std::vector<IntegrationCurve>& curves)
+    {
+        if (m_chunks.empty() || m_chunks.back().size() + curves.size() > kChunk) {
+            m_chunks.emplace_back();
+            m_chunks.back().reserve(kChunk); // written only as it fills
+        }
+        std::vector<IntegrationCurve>& chunk = m_chunks.back();
+        const auto at = static_cast<std::uint32_t>((m_chunks.size() - 1) * kChunk + chunk.size());
+        chunk.insert(chunk.end(), curves.begin(), curves.end());
+        m_size += curves.size();
+        return at;
+    }
+    const IntegrationCurve* at(std::uint32_t where) const { return m_chunks[where / kChunk].data() + where % kChunk; }
+
+private:
+    std::vector<std::vector<IntegrationCurve>> m_chunks;
+    std::size_t m_size = 0;
+};
+
 // The source of the planned profile at a place: the lowest of the three.
 enum class Lowest : std::uint8_t { Forward, Backward, Cap };
 
@@ -198,11 +228,9 @@ private:
             const double reach =
                 integrateExtremal(p, s.ua, s.ub, v2 / std::pow(sigmaAt(p, s.ub), 2), -1.0, m_bounds.acceleration, m_bwd, xFar);
             v2 = std::isfinite(xFar) ? xFar * std::pow(sigmaAt(p, s.ua), 2) : kInf;
-            if (m_cachedCurves.size() + m_bwd.size() <= kCachedCurves) {
-                m_cached.push_back({static_cast<std::uint32_t>(k), static_cast<std::uint32_t>(m_cachedCurves.size()),
+            if (m_cachedCurves.size() + m_bwd.size() <= kCachedCurves)
+                m_cached.push_back({static_cast<std::uint32_t>(k), m_cachedCurves.add(m_bwd),
                                     static_cast<std::uint32_t>(m_bwd.size()), reach});
-                m_cachedCurves.insert(m_cachedCurves.end(), m_bwd.begin(), m_bwd.end());
-            }
         }
         m_cursor = m_cached.size();
     }
@@ -216,7 +244,8 @@ private:
         if (m_cursor == 0 || m_cached[m_cursor - 1].step != k)
             return false;
         const CachedBackward& c = m_cached[m_cursor - 1];
-        m_bwd.assign(m_cachedCurves.begin() + c.offset, m_cachedCurves.begin() + c.offset + c.count);
+        const IntegrationCurve* first = m_cachedCurves.at(c.offset);
+        m_bwd.assign(first, first + c.count);
         m_bwdReach = c.reach;
         return true;
     }
@@ -488,7 +517,7 @@ private:
     };
     static constexpr std::size_t kCachedCurves = std::size_t{1} << 18;
     std::vector<CachedBackward> m_cached; // in decreasing step order, as the backward pass runs
-    std::vector<IntegrationCurve> m_cachedCurves;
+    CurveStore m_cachedCurves;
     std::size_t m_cursor = 0;             // into m_cached, for the forward sweep
 };
 
