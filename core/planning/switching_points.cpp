@@ -49,19 +49,33 @@ std::array<PairBound, 3> pairBounds(const Vec3& qa, const Vec3& qb, const Vec3& 
     return pb;
 }
 
-// The pair bound of eq. (7) that is the VLC on a cut [c0, c1] (between consecutive zeros of the
-// P_i' and crossings of the pair bounds, so one of them throughout), x = α + βu: the least at
-// the cut's middle. False where none is finite.
-bool vlcOnCut(const Vec3& qa, const Vec3& qb, const Vec3& A, double c0, double c1, double& alpha, double& beta)
+// What the closed forms read of a cut [c0, c1] of a quadratic span (between consecutive zeros
+// of the P_i' and crossings of the pair bounds): K = |P' × P''| (constant on a span), the pair
+// bound of eq. (7) that is the VLC there, x = α + βu (one of them throughout: the least at the
+// cut's middle), and the least σ² on the cut, s2min (σ² is a parabola in u).
+struct Cut {
+    double c0 = 0.0, c1 = 0.0, K = 0.0, alpha = 0.0, beta = 0.0, s2min = 0.0;
+};
+
+// False where the cut is empty or straight, or no pair bound is finite on it.
+bool cutOf(const Vec3& qa, const Vec3& qb, const Vec3& A, double c0, double c1, Cut& cut)
 {
+    cut.c0 = c0;
+    cut.c1 = c1;
+    cut.K = qb.cross(2.0 * qa).norm();
+    if (!(cut.K > 0.0) || !(c1 > c0))
+        return false;
     const double mid = 0.5 * (c0 + c1);
     double best = std::numeric_limits<double>::infinity();
     for (const PairBound& pb : pairBounds(qa, qb, A, mid))
         if (pb.ok && pb.alpha + pb.beta * mid < best) {
             best = pb.alpha + pb.beta * mid;
-            alpha = pb.alpha;
-            beta = pb.beta;
+            cut.alpha = pb.alpha;
+            cut.beta = pb.beta;
         }
+    const double aa = qa.squaredNorm();
+    const double um = std::clamp(aa > 0.0 ? -qb.dot(qa) / (2.0 * aa) : c0, c0, c1);
+    cut.s2min = (qb + 2.0 * um * qa).squaredNorm();
     return std::isfinite(best);
 }
 
@@ -91,33 +105,29 @@ void vlcFollowInterval(const Vec3& qa, const Vec3& qb, const Vec3& A, double alp
     }
 }
 
-// Whether the chord-error cap lies above x = xAbove on all of [c0, c1] of a quadratic span
-// (|P' × P''| = K there): it is least where σ is (4(2ρδ − δ²)/(T²σ²) with ρ = σ³/K grows with
-// σ), at um with σ² = s2min there. True where the cap is off.
-bool chordCapAbove(const SpeedBounds& b, double K, double s2min, double xAbove)
+// Whether the chord-error cap lies above x = xAbove on all of a cut: it is least where σ is
+// (4(2ρδ − δ²)/(T²σ²) with ρ = σ³/K grows with σ). True where the cap is off.
+bool chordCapAbove(const SpeedBounds& b, const Cut& cut, double xAbove)
 {
     if (!(b.chordError > 0.0))
         return true;
-    const double rho = s2min * std::sqrt(s2min) / K;
-    return xAbove * b.period * b.period * s2min < chordErrorBoundT2(rho, b.chordError);
+    const double rho = cut.s2min * std::sqrt(cut.s2min) / cut.K;
+    return xAbove * b.period * b.period * cut.s2min < chordErrorBoundT2(rho, b.chordError);
 }
 
 // Where following the cap starts or stops being admissible on [c0, c1] of a quadratic span, in
 // closed form where the VLC lies below the velocity caps on all of it; false (nothing found)
 // where that is not shown. [c0, c1] lies between two consecutive zeros of the P_i' or crossings
 // of the pair bounds, so one pair bound of eq. (7), x = α + βu, is the VLC there
-// (vlcOnCut()), and the cap is followable on one interval (vlcFollowInterval()), whose ends are
+// (Cut), and the cap is followable on one interval (vlcFollowInterval()), whose ends are
 // nodes: `found`, where `anywhere` says it is not empty. The velocity caps are least where σ is
 // largest (the feed, F²/σ²), where |P_i'| is (axis velocity), and where σ is least (chord
 // error, chordCapAbove()), so the test is an inequality at the ends and at the least σ.
-bool vlcFollowChanges(const PathPiece& p, const SpeedBounds& b, const Vec3& qa, const Vec3& qb, double c0,
-                      double c1, std::array<double, 2>& found, bool& anywhere)
+bool vlcFollowChanges(const PathPiece& p, const SpeedBounds& b, const Vec3& qa, const Vec3& qb, const Cut& cut,
+                      std::array<double, 2>& found, bool& anywhere)
 {
     const Vec3& A = b.acceleration;
-    const double K = qb.cross(2.0 * qa).norm();
-    double alpha = 0.0, beta = 0.0;
-    if (!(K > 0.0) || !(c1 > c0) || !vlcOnCut(qa, qb, A, c0, c1, alpha, beta))
-        return false;
+    const double c0 = cut.c0, c1 = cut.c1, alpha = cut.alpha, beta = cut.beta;
     const double xMax = std::max(alpha + beta * c0, alpha + beta * c1) * (1.0 + 1e-9);
     const Vec3 e0 = qb + 2.0 * c0 * qa, e1 = qb + 2.0 * c1 * qa;
     if (!(xMax * std::max(e0.squaredNorm(), e1.squaredNorm()) < p.feedCap * p.feedCap))
@@ -125,9 +135,7 @@ bool vlcFollowChanges(const PathPiece& p, const SpeedBounds& b, const Vec3& qa, 
     for (int i = 0; i < 3; ++i)
         if (!(xMax * std::max(e0[i] * e0[i], e1[i] * e1[i]) < b.velocity[i] * b.velocity[i]))
             return false;
-    const double aa = qa.squaredNorm();
-    const double um = std::clamp(aa > 0.0 ? -qb.dot(qa) / (2.0 * aa) : c0, c0, c1);
-    if (!chordCapAbove(b, K, (qb + 2.0 * um * qa).squaredNorm(), xMax))
+    if (!chordCapAbove(b, cut, xMax))
         return false;
     double lo = 0.0, hi = 0.0;
     vlcFollowInterval(qa, qb, A, alpha, beta, c0, c1, lo, hi);
@@ -169,7 +177,7 @@ Poly difference(const Poly& f, const Poly& g)
 }
 
 // Where following the cap starts or stops being admissible on [c0, c1] of a quadratic span on
-// which the VLC's pair bound (vlcOnCut()), the feed and the axis velocity bounds are the caps,
+// which the VLC's pair bound (Cut), the feed and the axis velocity bounds are the caps,
 // in closed form: the chord-error cap lies above them (chordCapAbove()). False (nothing found)
 // where that is not shown. The changes are written to `out` (n of them) in increasing u, to
 // within the polynomials' rounding: callers locate each again on capFollowable() itself.
@@ -187,22 +195,19 @@ Poly difference(const Poly& f, const Poly& g)
 //   C_mi = P_m''P_i' − P_m'P_i'' constant: the test V_i²|C_mi| ≤ A_m(1 + 1e-9)|P_i'|³ is a cubic
 //   per axis (P_i' keeps its sign on a cut).
 // Between the sign changes of those polynomials the test holds or fails throughout.
-bool velocityCapFollowChanges(const PathPiece& p, const SpeedBounds& b, const Vec3& qa, const Vec3& qb, double c0,
-                              double c1, FollowChanges& out, std::size_t& n)
+bool velocityCapFollowChanges(const PathPiece& p, const SpeedBounds& b, const Vec3& qa, const Vec3& qb, const Cut& cut,
+                              FollowChanges& out, std::size_t& n)
 {
     const Vec3& A = b.acceleration;
     const Vec3 d2 = 2.0 * qa;
-    const double K = qb.cross(d2).norm();
     const double F = p.feedCap;
-    double alpha = 0.0, beta = 0.0;
-    if (!(K > 0.0) || !(c1 > c0) || !(F > 0.0) || !std::isfinite(F) || !vlcOnCut(qa, qb, A, c0, c1, alpha, beta))
+    const double c0 = cut.c0, c1 = cut.c1, alpha = cut.alpha, beta = cut.beta, s2min = cut.s2min;
+    if (!(F > 0.0) || !std::isfinite(F))
         return false;
     const double aa = qa.squaredNorm();
-    const double um = std::clamp(aa > 0.0 ? -qb.dot(qa) / (2.0 * aa) : c0, c0, c1);
-    const double s2min = (qb + 2.0 * um * qa).squaredNorm();
     const double F2 = F * F;
     const double xBelow = std::min(std::max(alpha + beta * c0, alpha + beta * c1), F2 / s2min) * (1.0 + 1e-9);
-    if (!(s2min > 0.0) || !chordCapAbove(b, K, s2min, xBelow))
+    if (!(s2min > 0.0) || !chordCapAbove(b, cut, xBelow))
         return false;
     // The caps: 0 the VLC, 1 the feed, then the axis bounds that can bind.
     struct Cap {
@@ -452,10 +457,11 @@ bool pieceNodes(const PathPiece& p, const SpeedBounds& bounds, std::vector<doubl
     // little wider than the polynomials' rounding: so the nodes are the scan's, kept on the side
     // where following the cap is as before, and changed past it. Where capFollowable() does not
     // confirm a change there, the cut is scanned.
-    auto capChanges = [&](double a, double b) {
+    auto capChanges = [&](const Cut& cut) {
+        const double a = cut.c0, b = cut.c1;
         FollowChanges changes{};
         std::size_t n = 0;
-        if (!velocityCapFollowChanges(p, bounds, qa, qb, a, b, changes, n))
+        if (!velocityCapFollowChanges(p, bounds, qa, qb, cut, changes, n))
             return false;
         std::array<double, 2 * std::tuple_size_v<FollowChanges>> located{};
         for (std::size_t i = 0; i < n; ++i) {
@@ -484,9 +490,10 @@ bool pieceNodes(const PathPiece& p, const SpeedBounds& bounds, std::vector<doubl
                 continue;
             std::array<double, 2> found{};
             bool anywhere = false;
-            if (!vlcFollowChanges(p, bounds, qa, qb, cuts[k], cuts[k + 1], found, anywhere)) {
-                if (!capChanges(cuts[k], cuts[k + 1]))
-                    scan(cuts[k], cuts[k + 1]);
+            Cut cut;
+            if (!cutOf(qa, qb, bounds.acceleration, cuts[k], cuts[k + 1], cut) ||
+                (!vlcFollowChanges(p, bounds, qa, qb, cut, found, anywhere) && !capChanges(cut))) {
+                scan(cuts[k], cuts[k + 1]);
             } else if (anywhere) {
                 add(found[0]);
                 add(found[1]);

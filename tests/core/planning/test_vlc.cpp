@@ -199,6 +199,18 @@ TEST(CapFollowable, OnASpanAgreesWithTheCapsNumericalSlope)
 }
 
 namespace {
+// A corner's blend: legs of 0.05–0.5 mm meeting at a random angle at the origin, Z moving up
+// to zScale as much as X and Y.
+PathPiece blendLikeSpan(std::mt19937& rng, double zScale)
+{
+    std::uniform_real_distribution<double> U(-1, 1);
+    PathPiece p;
+    const Vec3 a(U(rng), U(rng), zScale * U(rng)), c(U(rng), U(rng), zScale * U(rng));
+    const double s = 0.05 + 0.45 * (0.5 + 0.5 * U(rng));
+    p.bz = {s * a, Vec3(0, 0, 0), s * c};
+    return p;
+}
+
 // The changes of capFollowable() between 4,001 places of a span, each expected across one of
 // its nodes (to that spacing); returns how many there were.
 int expectFollowabilityChangesAtNodes(const PathPiece& p, const SpeedBounds& b, const std::vector<double>& nodes,
@@ -230,17 +242,12 @@ int expectFollowabilityChangesAtNodes(const PathPiece& p, const SpeedBounds& b, 
 TEST(PieceNodes, FollowabilityOnTheVlcChangesOnlyAtNodes)
 {
     std::mt19937 rng(8);
-    std::uniform_real_distribution<double> U(-1, 1);
     SpeedBounds b;
     b.acceleration = Vec3(2000, 2000, 1000);
     b.period = 0.001;
     int changes = 0, spans = 0;
     for (int k = 0; k < 300; ++k) {
-        PathPiece p;
-        // A corner's blend: legs of 0.05–0.5 mm meeting at a random angle, Z moving a little.
-        const Vec3 a(U(rng), U(rng), 0.2 * U(rng)), c(U(rng), U(rng), 0.2 * U(rng));
-        const double s = 0.05 + 0.45 * (0.5 + 0.5 * U(rng));
-        p.bz = {s * a, Vec3(0, 0, 0), s * c};
+        PathPiece p = blendLikeSpan(rng, 0.2);
         p.feedCap = 10000.0 / 60.0;
         b.chordError = k % 2 ? 0.001 : 0.0;
         constexpr int kScan = 4000;
@@ -276,10 +283,7 @@ TEST(PieceNodes, FollowabilityUnderTheFeedAndAxisBoundsChangesOnlyAtNodes)
     int changes = 0, closedForm = 0, velocityBound = 0;
     constexpr int kSpans = 300;
     for (int k = 0; k < kSpans; ++k) {
-        PathPiece p;
-        const Vec3 a(U(rng), U(rng), 0.5 * U(rng)), c(U(rng), U(rng), 0.5 * U(rng));
-        const double s = 0.05 + 0.45 * (0.5 + 0.5 * U(rng));
-        p.bz = {s * a, Vec3(0, 0, 0), s * c};
+        PathPiece p = blendLikeSpan(rng, 0.5);
         p.feedCap = 5.0 + 35.0 * (0.5 + 0.5 * U(rng));
         b.velocity = Vec3(1e9, 1e9, p.feedCap * (0.1 + 0.4 * (0.5 + 0.5 * U(rng))));
         b.chordError = k % 2 ? 0.001 : 0.0;
