@@ -359,6 +359,14 @@ json reportPlan(const PipelineResult& r, const PipelineOptions& options)
         {"corner_model", options.cornerBlend ? "blend" : "stop"},
         {"corner_tolerance_mm", options.cornerBlend ? options.planOptions().pieces.controllerBlend : 0.0},
         {"seconds", r.planSeconds},
+        {"passes",
+         {{"steps", r.plan.passes.steps},
+          {"backward_curves", r.plan.passes.backwardCurves},
+          {"forward_curves", r.plan.passes.forwardCurves},
+          {"steps_on_forward", r.plan.passes.stepsOnForward},
+          {"steps_on_backward", r.plan.passes.stepsOnBackward},
+          {"steps_on_cap", r.plan.passes.stepsOnCap},
+          {"windows_replanned", r.plan.passes.windowsReplanned}}},
         {"machine", json::parse(planning::machineProfileToJson(options.machine))},
     };
     if (r.setpointCheck) {

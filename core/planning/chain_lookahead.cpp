@@ -17,7 +17,7 @@ double arcV2(const std::vector<PathPiece>& pieces, const SpeedBounds& bounds, co
 } // namespace
 
 void planChain(const std::vector<PathPiece>& pieces, std::size_t first, std::size_t last,
-               const SpeedBounds& bounds, std::deque<ProfileArc>& arcs, double& clock)
+               const SpeedBounds& bounds, std::deque<ProfileArc>& arcs, double& clock, PassCounts& counts)
 {
     ExtraNodes extra;
     std::deque<ProfileArc> chain;
@@ -33,7 +33,7 @@ void planChain(const std::vector<PathPiece>& pieces, std::size_t first, std::siz
     // The first plan goes straight into the plan's arcs; only where it must be mended are its
     // arcs taken back out into `chain`, to be spliced with the windows' plans.
     const std::size_t start = arcs.size();
-    if (planChainOnce(pieces, first, last, bounds, arcs, clock, extra))
+    if (planChainOnce(pieces, first, last, bounds, arcs, clock, extra, counts))
         return;
     chain.assign(arcs.begin() + static_cast<std::ptrdiff_t>(start), arcs.end());
     arcs.erase(arcs.begin() + static_cast<std::ptrdiff_t>(start), arcs.end());
@@ -77,7 +77,8 @@ void planChain(const std::vector<PathPiece>& pieces, std::size_t first, std::siz
             const double oldStart = chain[a0].t0;
             const double oldEnd = a1 < chain.size() ? chain[a1].t0 : chainEnd;
             Window w{ws, we, {}, oldStart, oldEnd, oldStart};
-            planChainOnce(pieces, ws, we, bounds, w.arcs, w.newEnd, local, v0sq, vesq);
+            planChainOnce(pieces, ws, we, bounds, w.arcs, w.newEnd, local, counts, v0sq, vesq);
+            ++counts.windowsReplanned;
             // The window's plan meets the first plan's speeds at its ends (both are the
             // clipped speeds at nodes; a mismatch means the change reaches beyond).
             const double s0 = w.arcs.empty() ? v0sq : arcV2(pieces, bounds, w.arcs.front(), w.arcs.front().u0);

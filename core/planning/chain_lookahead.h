@@ -18,6 +18,6 @@ namespace sp::planning {
 /// not meet them grows. A chain may be a whole program (every join blended): planning it all
 /// again for a few places would double the planning time.
 void planChain(const std::vector<PathPiece>& pieces, std::size_t first, std::size_t last,
-               const SpeedBounds& bounds, std::deque<ProfileArc>& arcs, double& clock);
+               const SpeedBounds& bounds, std::deque<ProfileArc>& arcs, double& clock, PassCounts& counts);
 
 } // namespace sp::planning

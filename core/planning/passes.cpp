@@ -112,15 +112,17 @@ enum class Lowest : std::uint8_t { Forward, Backward, Cap };
 class ChainPlan {
 public:
     ChainPlan(const std::vector<PathPiece>& pieces, std::size_t first, std::size_t last, const SpeedBounds& bounds,
-              std::deque<ProfileArc>& arcs, double& clock, ExtraNodes& extra, double v0sq, double vesq)
+              std::deque<ProfileArc>& arcs, double& clock, ExtraNodes& extra, PassCounts& counts, double v0sq,
+              double vesq)
         : m_pieces(pieces), m_first(first), m_last(last), m_bounds(bounds), m_arcs(arcs), m_clock(clock),
-          m_extra(extra), m_v0sq(v0sq), m_vesq(vesq)
+          m_extra(extra), m_counts(counts), m_v0sq(v0sq), m_vesq(vesq)
     {
     }
 
     bool run()
     {
         makeSteps();
+        m_counts.steps += m_steps.size();
         backwardPass();
         // Steps 3-5: the planned curve is the lower envelope of the forward curves, the
         // backward curves and the cap. With a node at every switching point, the backward curve
@@ -225,6 +227,7 @@ private:
             }
             double xFar = 0.0;
             m_bwd.clear();
+            ++m_counts.backwardCurves;
             const double reach =
                 integrateExtremal(p, s.ua, s.ub, v2 / std::pow(sigmaAt(p, s.ub), 2), -1.0, m_bounds.acceleration, m_bwd, xFar);
             v2 = std::isfinite(xFar) ? xFar * std::pow(sigmaAt(p, s.ua), 2) : kInf;
@@ -258,12 +261,14 @@ private:
         const PathPiece& p = m_pieces[s.piece];
         if (flatStep(s) && atFlatCap(s, v2) && atFlatCap(s, m_bwdStart[k])) {
             pushCapArc(s.piece, s.ua, s.ub, timeAtSpeed(p, s.ua, s.ub, flatCap(s)));
+            ++m_counts.stepsOnCap;
             return kInf;
         }
         double xFar = 0.0;
         const Vec3& A = m_bounds.acceleration;
         if (!cachedBackward(k)) {
             m_bwd.clear();
+            ++m_counts.backwardCurves;
             m_bwdReach = integrateExtremal(p, s.ua, s.ub, m_bwdStart[k] / std::pow(sigmaAt(p, s.ub), 2), -1.0, A, m_bwd, xFar);
         }
         m_fwd.clear();
@@ -277,21 +282,27 @@ private:
             m_fwdReach = s.ua;
             m_fwdAbove = true;
         } else {
+            ++m_counts.forwardCurves;
             m_fwdReach = integrateExtremal(p, s.ua, s.ub, xStart, 1.0, A, m_fwd, xFar);
             m_fwdAbove = false;
             next = std::isfinite(xFar) ? xFar * std::pow(sigmaAt(p, s.ub), 2) : kInf;
         }
         const std::vector<std::pair<double, Lowest>>& runs = envelope(k, s);
+        bool on[3] = {false, false, false}; // by Lowest
         for (std::size_t r = 0; r < runs.size(); ++r) {
             const double ra = runs[r].first;
             const double rb = r + 1 < runs.size() ? runs[r + 1].first : s.ub;
             if (rb - ra <= kParamEps)
                 continue;
+            on[static_cast<int>(runs[r].second)] = true;
             if (runs[r].second == Lowest::Cap)
                 followCap(s.piece, ra, rb);
             else
                 pushCurveArcs(s.piece, runs[r].second == Lowest::Forward ? m_fwd : m_bwd, ra, rb);
         }
+        m_counts.stepsOnForward += on[static_cast<int>(Lowest::Forward)] ? 1 : 0;
+        m_counts.stepsOnBackward += on[static_cast<int>(Lowest::Backward)] ? 1 : 0;
+        m_counts.stepsOnCap += on[static_cast<int>(Lowest::Cap)] ? 1 : 0;
         return next;
     }
 
@@ -492,6 +503,7 @@ private:
     std::deque<ProfileArc>& m_arcs;
     double& m_clock;
     ExtraNodes& m_extra;
+    PassCounts& m_counts;
     const double m_v0sq, m_vesq;
     bool m_followable = true;
     StepList m_steps;
@@ -525,9 +537,9 @@ private:
 
 bool planChainOnce(const std::vector<PathPiece>& pieces, std::size_t first, std::size_t last,
                    const SpeedBounds& bounds, std::deque<ProfileArc>& arcs, double& clock,
-                   ExtraNodes& extra, double v0sq, double vesq)
+                   ExtraNodes& extra, PassCounts& counts, double v0sq, double vesq)
 {
-    return ChainPlan(pieces, first, last, bounds, arcs, clock, extra, v0sq, vesq).run();
+    return ChainPlan(pieces, first, last, bounds, arcs, clock, extra, counts, v0sq, vesq).run();
 }
 
 } // namespace sp::planning

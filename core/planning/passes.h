@@ -19,7 +19,7 @@ using ExtraNodes = std::vector<std::pair<std::uint32_t, double>>;
 /// found not followable; `extra` then holds the nodes to add before planning it again.
 bool planChainOnce(const std::vector<PathPiece>& pieces, std::size_t first, std::size_t last,
                    const SpeedBounds& bounds, std::deque<ProfileArc>& arcs, double& clock,
-                   ExtraNodes& extra, double v0sq = 0.0, double vesq = 0.0);
+                   ExtraNodes& extra, PassCounts& counts, double v0sq = 0.0, double vesq = 0.0);
 
 /// The integration curve a profile arc stores (its acceleration is the bound of its axis).
 IntegrationCurve curveOf(const SpeedBounds& bounds, const ProfileArc& arc);

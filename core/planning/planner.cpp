@@ -37,7 +37,7 @@ util::Expected<Plan> planPieces(std::vector<PathPiece> pieces, const PlanOptions
         if (cancel != nullptr && cancel->cancelled())
             return util::makeError(util::ErrorCode::Cancelled, "planning cancelled");
         const double t0 = clock;
-        planChain(plan.pieces, first, i, options.bounds, plan.arcs, clock);
+        planChain(plan.pieces, first, i, options.bounds, plan.arcs, clock, plan.passes);
         if (!plan.pieces[first].rapid)
             plan.feedTime += clock - t0;
         if (i < n)

@@ -35,6 +35,18 @@ struct PlanOptions {
     PieceOptions pieces;       ///< feeds
 };
 
+/// What the passes did, over every chain and every window planned again: how much of the work
+/// of §4 went into curves the profile is made of (the report's `plan.passes`).
+struct PassCounts {
+    std::size_t steps = 0;          ///< steps between consecutive nodes, each planned once per pass
+    std::size_t backwardCurves = 0; ///< steps on which backward extremal curves were integrated
+    std::size_t forwardCurves = 0;  ///< steps on which forward extremal curves were integrated
+    std::size_t stepsOnForward = 0; ///< steps whose planned profile is a forward curve on some of it
+    std::size_t stepsOnBackward = 0; ///< ... a backward curve on some of it
+    std::size_t stepsOnCap = 0;     ///< ... the speed cap on some of it
+    std::size_t windowsReplanned = 0; ///< windows of a chain planned again with more nodes
+};
+
 struct Plan {
     std::vector<PathPiece> pieces;
     SpeedBounds bounds;           ///< what the plan was made for (feed per piece)
@@ -44,6 +56,7 @@ struct Plan {
     double time = 0.0;            ///< whole motion [s]
     double feedTime = 0.0;        ///< cutting moves (not rapids) [s]
     std::size_t stops = 0;        ///< points inside the motion where the speed is zero
+    PassCounts passes;
 };
 
 /// When arc `i` of the plan ends [s]: the next arc's start, or the end of the motion.

@@ -48,6 +48,9 @@ TEST(Pipeline, SampleFitsWithinToleranceAndCompresses)
     EXPECT_NEAR(report["plan"]["interpolation_points"].get<double>(),
                 std::ceil(report["plan"]["motion_time_s"].get<double>() / o.machine.period) + 1, 1.0);
     EXPECT_EQ(report["plan"]["machine"]["format"], "splinepost-machine");
+    EXPECT_EQ(report["plan"]["passes"]["steps"], r->plan.passes.steps);
+    EXPECT_GE(report["plan"]["passes"]["steps"].get<std::size_t>(), r->plan.pieces.size());
+    EXPECT_EQ(report["plan"]["passes"]["forward_curves"], r->plan.passes.forwardCurves);
     EXPECT_EQ(report["plan"]["pieces"], r->plan.pieces.size());
     EXPECT_GE(report["plan"]["pieces"].get<std::size_t>(), fs.pieces + fs.lines);
 }

@@ -83,6 +83,52 @@ TEST(Planner, LineTrapezoidWithFeed)
     EXPECT_NEAR(plan->time, L / F + F / A, 1e-9);
 }
 
+// The report's `plan.passes`: on a line from rest to rest at no feed the plan is one forward
+// and one backward curve on one step; with a feed the cap joins them; on a chain of blends every
+// step's profile comes from curves the passes integrated there.
+TEST(Planner, PassCountsSayWhatTheProfileIsMadeOf)
+{
+    const double L = 100, A = 3000;
+    auto bang = planPieces({quadratic({0, 0, 0}, {L / 2, 0, 0}, {L, 0, 0})}, options({A, A, A}));
+    ASSERT_TRUE(bang.ok());
+    EXPECT_EQ(bang->passes.steps, 1u);
+    EXPECT_EQ(bang->passes.forwardCurves, 1u);
+    EXPECT_EQ(bang->passes.backwardCurves, 1u);
+    EXPECT_EQ(bang->passes.stepsOnForward, 1u);
+    EXPECT_EQ(bang->passes.stepsOnBackward, 1u);
+    EXPECT_EQ(bang->passes.stepsOnCap, 0u);
+    auto trapezoid = planPieces({quadratic({0, 0, 0}, {L / 2, 0, 0}, {L, 0, 0}, 100.0)}, options({A, A, A}));
+    ASSERT_TRUE(trapezoid.ok());
+    EXPECT_EQ(trapezoid->passes.stepsOnCap, 1u);
+    EXPECT_EQ(trapezoid->passes.stepsOnForward, 1u);
+    EXPECT_EQ(trapezoid->passes.stepsOnBackward, 1u);
+
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> U(-20, 20);
+    std::vector<PathPiece> chain;
+    for (int i = 0; i < 6; ++i) {
+        const PathPiece p = quadratic({0, 0, 0}, {U(rng), U(rng), 0.3 * U(rng)}, {U(rng), U(rng), 0.3 * U(rng)});
+        std::vector<PathPiece> quarters = splitSpan(p, 2); // C1 between them
+        quarters.front().stopBefore = true;
+        chain.insert(chain.end(), quarters.begin(), quarters.end());
+    }
+    for (PathPiece& q : chain)
+        q.feedCap = 150.0;
+    auto plan = planPieces(chain, options({2000, 2000, 1000}));
+    ASSERT_TRUE(plan.ok());
+    const PassCounts& c = plan->passes;
+    EXPECT_GE(c.steps, chain.size());
+    EXPECT_LE(c.stepsOnForward, c.forwardCurves);
+    EXPECT_LE(c.stepsOnBackward, c.backwardCurves);
+    EXPECT_LE(c.forwardCurves, c.steps);
+    EXPECT_GE(c.stepsOnForward + c.stepsOnBackward + c.stepsOnCap, c.steps);
+    EXPECT_GT(c.stepsOnForward, 0u);
+    EXPECT_GT(c.stepsOnBackward, 0u);
+    // Each of the 6 spans starts and ends at rest: its first step accelerates, its last decelerates.
+    EXPECT_GE(c.stepsOnForward, 6u);
+    EXPECT_GE(c.stepsOnBackward, 6u);
+}
+
 TEST(Planner, DiagonalLineUsesTheTangentialBound)
 {
     const double L = 50;
