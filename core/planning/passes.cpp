@@ -444,9 +444,16 @@ private:
         // for it would double the planning time).
         constexpr double kNegligibleSeconds = 1e-7;
         const double stretchTime = capTime(p, m_bounds, ra, rb);
-        bool prevOk = stretchTime < kNegligibleSeconds || capFollowable(p, ra, m_bounds);
+        // On a piece whose nodes were all found in closed form (pieceNodes()), following the cap
+        // is admissible or not all between two nodes, so [ra, rb], within one step, changes at
+        // most at its ends: where the ends and the middle are followable, so is the stretch.
+        const bool closedForm = m_closedForm[piece - m_first] != 0;
+        const bool followed = stretchTime < kNegligibleSeconds ||
+                              (closedForm && capFollowable(p, ra, m_bounds) &&
+                               capFollowable(p, 0.5 * (ra + rb), m_bounds) && capFollowable(p, rb, m_bounds));
+        bool prevOk = followed || capFollowable(p, ra, m_bounds);
         double prevU = ra;
-        for (int q = 1; q <= kFollowChecks && stretchTime >= kNegligibleSeconds; ++q) {
+        for (int q = 1; q <= kFollowChecks && !followed; ++q) {
             const double uq = ra + (rb - ra) * q / kFollowChecks;
             const bool ok = capFollowable(p, uq, m_bounds);
             if (ok != prevOk || !ok) {
