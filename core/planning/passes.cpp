@@ -74,34 +74,65 @@ double curvesX(const PathPiece& p, const std::vector<IntegrationCurve>& cs, doub
     return curveXAt(p, cs.back(), u, d1, d2);
 }
 
-// Curves kept in chunks of 1,024, each step's curves within one chunk (a step has at most
-// kMaxTransitions + 1): growing it copies nothing, where one vector grown by doubling copied
-// them again at every doubling, and touched fresh memory for each copy (on the bear that was a
-// tenth of the planning time).
-class CurveStore {
+// Values kept in chunks of 1,024 that are written as they fill: growing the store copies
+// nothing, where one vector grown by doubling copied everything again at every doubling, and
+// touched fresh memory for each copy (on the bear that was a tenth of the planning time). A run
+// of values added together stays within one chunk (add()), so it can be read in place.
+template <typename T>
+class ChunkedStore {
 public:
     static constexpr std::size_t kChunk = 1024;
-    static_assert(kMaxTransitions + 1 <= static_cast<int>(kChunk));
 
     std::size_t size() const { return m_size; }
-    // Appends the curves, returns where they start (for at()).
-    std::uint32_t add(const std::vector<IntegrationCurve>& curves)
+    // Appends n values made by make(i), i < n ≤ kChunk; returns where they start (for at()).
+    template <typename Make>
+    std::uint32_t add(std::size_t n, Make make)
     {
-        if (m_chunks.empty() || m_chunks.back().size() + curves.size() > kChunk) {
+        if (m_chunks.empty() || m_chunks.back().size() + n > kChunk) {
             m_chunks.emplace_back();
             m_chunks.back().reserve(kChunk); // written only as it fills
         }
-        std::vector<IntegrationCurve>& chunk = m_chunks.back();
+        std::vector<T>& chunk = m_chunks.back();
         const auto at = static_cast<std::uint32_t>((m_chunks.size() - 1) * kChunk + chunk.size());
-        chunk.insert(chunk.end(), curves.begin(), curves.end());
-        m_size += curves.size();
+        for (std::size_t i = 0; i < n; ++i)
+            chunk.push_back(make(i));
+        m_size += n;
         return at;
     }
-    const IntegrationCurve* at(std::uint32_t where) const { return m_chunks[where / kChunk].data() + where % kChunk; }
+    const T& at(std::uint32_t where) const { return m_chunks[where / kChunk][where % kChunk]; }
+    const T* data(std::uint32_t where) const { return m_chunks[where / kChunk].data() + where % kChunk; }
 
 private:
-    std::vector<std::vector<IntegrationCurve>> m_chunks;
+    std::vector<std::vector<T>> m_chunks;
     std::size_t m_size = 0;
+};
+
+// An integration curve as the backward-curve cache keeps it, in 40 bytes where
+// IntegrationCurve takes 64: its acceleration is always its axis's bound and its sign ±1, so
+// both are restored exactly from the axis.
+struct KeptCurve {
+    double u0, u1, uRef, h2Ref;
+    std::int8_t axis, sign;
+    bool singular;
+
+    static KeptCurve of(const IntegrationCurve& c)
+    {
+        return {c.u0, c.u1, c.uRef, c.h2Ref, static_cast<std::int8_t>(c.axis), static_cast<std::int8_t>(c.sign > 0.0 ? 1 : -1),
+                c.singular};
+    }
+    IntegrationCurve curve(const Vec3& A) const
+    {
+        IntegrationCurve c;
+        c.u0 = u0;
+        c.u1 = u1;
+        c.axis = axis;
+        c.sign = sign;
+        c.accel = A[axis];
+        c.uRef = uRef;
+        c.h2Ref = h2Ref;
+        c.singular = singular;
+        return c;
+    }
 };
 
 // The source of the planned profile at a place: the lowest of the three.
@@ -231,9 +262,11 @@ private:
             const double reach =
                 integrateExtremal(p, s.ua, s.ub, v2 / std::pow(sigmaAt(p, s.ub), 2), -1.0, m_bounds.acceleration, m_bwd, xFar);
             v2 = std::isfinite(xFar) ? xFar * std::pow(sigmaAt(p, s.ua), 2) : kInf;
-            if (m_cachedCurves.size() + m_bwd.size() <= kCachedCurves)
-                m_cached.push_back({static_cast<std::uint32_t>(k), m_cachedCurves.add(m_bwd),
-                                    static_cast<std::uint32_t>(m_bwd.size()), reach});
+            if (m_cachedCurves.size() + m_bwd.size() <= kCachedCurves) {
+                const std::uint32_t at = m_cachedCurves.add(m_bwd.size(), [&](std::size_t i) { return KeptCurve::of(m_bwd[i]); });
+                const auto where = static_cast<std::uint32_t>(at << kCountBits | m_bwd.size());
+                m_cached.add(1, [&](std::size_t) { return CachedBackward{static_cast<std::uint32_t>(k), where, reach}; });
+            }
         }
         m_cursor = m_cached.size();
     }
@@ -242,13 +275,17 @@ private:
     // m_bwdReach; false where they were not kept. Asked for in increasing k.
     bool cachedBackward(std::size_t k)
     {
-        while (m_cursor > 0 && m_cached[m_cursor - 1].step < k)
+        auto entry = [&](std::size_t i) -> const CachedBackward& { return m_cached.at(static_cast<std::uint32_t>(i)); };
+        while (m_cursor > 0 && entry(m_cursor - 1).step < k)
             --m_cursor;
-        if (m_cursor == 0 || m_cached[m_cursor - 1].step != k)
+        if (m_cursor == 0 || entry(m_cursor - 1).step != k)
             return false;
-        const CachedBackward& c = m_cached[m_cursor - 1];
-        const IntegrationCurve* first = m_cachedCurves.at(c.offset);
-        m_bwd.assign(first, first + c.count);
+        const CachedBackward& c = entry(m_cursor - 1);
+        const KeptCurve* first = m_cachedCurves.data(c.where >> kCountBits);
+        const std::uint32_t count = c.where & ((1u << kCountBits) - 1);
+        m_bwd.clear();
+        for (std::uint32_t i = 0; i < count; ++i)
+            m_bwd.push_back(first[i].curve(m_bounds.acceleration));
         m_bwdReach = c.reach;
         return true;
     }
@@ -530,13 +567,20 @@ private:
     // The backward pass's curves, kept for the forward sweep, which needs the same curves again
     // (the same integration from the same start). Kept up to a bound (16 MB), beyond which they
     // are integrated again: a chain can be a whole program.
+    // where: the curves' place in m_cachedCurves, shifted left by kCountBits, or'ed with their
+    // count (16 bytes an entry).
     struct CachedBackward {
-        std::uint32_t step, offset, count;
+        std::uint32_t step, where;
         double reach;
     };
     static constexpr std::size_t kCachedCurves = std::size_t{1} << 18;
-    std::vector<CachedBackward> m_cached; // in decreasing step order, as the backward pass runs
-    CurveStore m_cachedCurves;
+    static constexpr int kCountBits = 7;
+    static_assert(kMaxTransitions + 1 < (1 << kCountBits) && kMaxTransitions + 1 <= static_cast<int>(ChunkedStore<KeptCurve>::kChunk));
+    // A chunk is more than half full before the next is begun, so places stay below twice the
+    // curves kept plus a chunk.
+    static_assert(((2 * kCachedCurves + ChunkedStore<KeptCurve>::kChunk) << kCountBits) < (std::size_t{1} << 32));
+    ChunkedStore<CachedBackward> m_cached; // in decreasing step order, as the backward pass runs
+    ChunkedStore<KeptCurve> m_cachedCurves;
     std::size_t m_cursor = 0;             // into m_cached, for the forward sweep
 };
 
