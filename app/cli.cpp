@@ -9,6 +9,7 @@
 #include "core/export/setpoints_csv.h"
 
 #include "core/util/file_io.h"
+#include "core/util/huge_pages.h"
 #include "core/util/parallel.h"
 #include "core/util/tolerances.h"
 
@@ -18,6 +19,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <mutex>
 #include <set>
@@ -202,6 +204,7 @@ FileOutcome processFile(const FileJob& job, const CliArgs& args, const util::Pro
         struct rusage usage {};
         if (getrusage(RUSAGE_SELF, &usage) == 0)
             summary.peakRssBytes = static_cast<std::size_t>(usage.ru_maxrss) * 1024; // Linux: kB
+        summary.heapHugePages = util::heapHugePagesAsked(std::getenv("GLIBC_TUNABLES")); // main() may have set it
     }
     const std::string report = pipeline::makeReport(*result, args.options, &summary);
     o.report = nlohmann::json::parse(report);

@@ -1,14 +1,74 @@
 #include "app/cli.h"
+#include "core/util/huge_pages.h"
 #include "ui/gui_main.h"
 
 #include <QCoreApplication>
 
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
+#include <fstream>
+#include <string>
+
+#if defined(__linux__)
+#include <gnu/libc-version.h>
+#include <unistd.h>
+#endif
+
+namespace {
+
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kOwnAllocator = true; // AddressSanitizer replaces malloc: glibc's tunable does nothing
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kOwnAllocator = true;
+#else
+constexpr bool kOwnAllocator = false;
+#endif
+#else
+constexpr bool kOwnAllocator = false;
+#endif
+
+// Starts the program again with glibc's heap on transparent huge pages where that is asked for
+// on request (util::heapHugePageTunables()): a tunable is read only at start-up. Every fault on
+// a fresh 4 KiB page costs microseconds in a virtual machine, and a run touches its heap once;
+// on the bear a run takes 5,100 faults, 2,800 so. Under Valgrind the process it watches is
+// kept. Where the exec fails the run goes on as it is.
+void restartWithHugePageHeap(char** argv)
+{
+#if defined(__linux__)
+    if (kOwnAllocator)
+        return;
+    const char* preload = std::getenv("LD_PRELOAD");
+    if (preload != nullptr && std::strstr(preload, "vgpreload") != nullptr)
+        return;
+    std::ifstream modes("/sys/kernel/mm/transparent_hugepage/enabled");
+    std::string thp;
+    std::getline(modes, thp);
+    const char* before = std::getenv("GLIBC_TUNABLES");
+    const bool wasSet = before != nullptr;
+    const std::string previous = wasSet ? before : "";
+    const std::string tunables =
+        sp::util::heapHugePageTunables(before, thp, gnu_get_libc_version(), std::getenv("SPLINEPOST_HEAP_HUGE_PAGES"));
+    if (tunables.empty() || setenv("GLIBC_TUNABLES", tunables.c_str(), 1) != 0)
+        return;
+    execv("/proc/self/exe", argv);
+    // Not started again: the environment says what this process runs with (the report reads it).
+    if (wasSet)
+        setenv("GLIBC_TUNABLES", previous.c_str(), 1);
+    else
+        unsetenv("GLIBC_TUNABLES");
+#else
+    (void)argv;
+#endif
+}
+
+} // namespace
 
 int main(int argc, char** argv)
 {
+    restartWithHugePageHeap(argv);
     bool cli = false;
     for (int i = 1; i < argc; ++i)
         if (std::strcmp(argv[i], "--cli") == 0 || std::strcmp(argv[i], "--help") == 0 ||

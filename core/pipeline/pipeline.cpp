@@ -443,6 +443,7 @@ std::string makeReport(const PipelineResult& r, const PipelineOptions& options, 
         j["run"] = {{"peak_rss_bytes", output->peakRssBytes},
                     {"peak_rss_bytes_per_input_line",
                      lines ? static_cast<double>(output->peakRssBytes) / static_cast<double>(lines) : 0.0},
+                    {"heap_huge_pages", output->heapHugePages},
                     {"seconds", runSeconds(r)}};
     }
     return j.dump(2) + "\n";

@@ -166,6 +166,7 @@ struct OutputSummary {
     std::size_t knotFallbackSplines = 0;
     std::size_t splinesAsLines = 0;
     std::size_t peakRssBytes = 0; ///< the process's peak resident memory so far (0: not measured)
+    bool heapHugePages = false;   ///< the process runs with glibc's heap on huge pages (util::heapHugePageTunables())
 };
 
 /// The run report (JSON text; fields documented in the README).
