@@ -53,6 +53,13 @@ void restartWithHugePageHeap(char** argv)
         sp::util::heapHugePageTunables(before, thp, gnu_get_libc_version(), std::getenv("SPLINEPOST_HEAP_HUGE_PAGES"));
     if (tunables.empty() || setenv("GLIBC_TUNABLES", tunables.c_str(), 1) != 0)
         return;
+    // The executable by its own name (/proc/self/exe would name the process "exe" in ps and top).
+    char self[4096];
+    const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+    if (n > 0) {
+        self[n] = '\0';
+        execv(self, argv);
+    }
     execv("/proc/self/exe", argv);
     // Not started again: the environment says what this process runs with (the report reads it).
     if (wasSet)
