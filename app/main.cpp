@@ -4,12 +4,15 @@
 
 #include <QCoreApplication>
 
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <exception>
+#include <filesystem>
 #include <fstream>
 #include <string>
+#include <system_error>
 
 #if defined(__linux__)
 #include <gnu/libc-version.h>
@@ -29,6 +32,33 @@ constexpr bool kOwnAllocator = false;
 #else
 constexpr bool kOwnAllocator = false;
 #endif
+
+// The bytes of the files a command line reads: every argument naming an existing file but the
+// outputs (-o, --report). 0 for a command that names none.
+std::uintmax_t inputBytes(int argc, char** argv)
+{
+    std::uintmax_t bytes = 0;
+    for (int i = 1; i < argc; ++i) {
+        if (std::strcmp(argv[i], "-o") == 0 || std::strcmp(argv[i], "--output") == 0 ||
+            std::strcmp(argv[i], "--report") == 0) {
+            ++i;
+            continue;
+        }
+        std::error_code ec;
+        if (std::filesystem::is_regular_file(argv[i], ec)) {
+            const std::uintmax_t size = std::filesystem::file_size(argv[i], ec);
+            if (!ec)
+                bytes += size;
+        }
+    }
+    return bytes;
+}
+
+// A CLI run on less input than this is not started again: the second start costs about 15 ms
+// (loading the libraries again), more than the heap gains on a program of a few hundred
+// kilobytes (the 222 KB vase sample: 0.045 s whole, 0.061 s started again; the 889 KB relief
+// 0.228 s, 0.208 s started again).
+constexpr std::uintmax_t kRestartInputBytes = 512 * 1024;
 
 // Starts the program again with glibc's heap on transparent huge pages where that is asked for
 // on request (util::heapHugePageTunables()): a tunable is read only at start-up. Every fault on
@@ -75,13 +105,15 @@ void restartWithHugePageHeap(char** argv)
 
 int main(int argc, char** argv)
 {
-    restartWithHugePageHeap(argv);
     bool cli = false;
     for (int i = 1; i < argc; ++i)
         if (std::strcmp(argv[i], "--cli") == 0 || std::strcmp(argv[i], "--help") == 0 ||
             std::strcmp(argv[i], "-h") == 0 || std::strcmp(argv[i], "--version") == 0 ||
             std::strcmp(argv[i], "-v") == 0)
             cli = true;
+    // The window opens programs of any size, again and again: there the heap is always worth it.
+    if (!cli || inputBytes(argc, argv) >= kRestartInputBytes)
+        restartWithHugePageHeap(argv);
     try {
         if (!cli)
             return sp::ui::runGui(argc, argv);

@@ -1,10 +1,24 @@
 # The heap on huge pages (app/main.cpp): the CLI starts itself again with glibc's
 # glibc.malloc.hugetlb=1 where transparent huge pages are given on request and glibc has the
-# tunable (not under a sanitizer, whose allocator replaces glibc's: OWN_ALLOCATOR), says so in
-# its report (run.heap_huge_pages), leaves a tunable the user set alone, and writes the same
-# export either way.
+# tunable (not under a sanitizer, whose allocator replaces glibc's: OWN_ALLOCATOR) and its
+# inputs are 512 KiB or more, says so in its report (run.heap_huge_pages), leaves a tunable the
+# user set alone, and writes the same export either way. INPUT is the sample (222 KB, not
+# started again); the large input is the sample three times over.
 file(REMOVE_RECURSE ${WORK_DIR})
 file(MAKE_DIRECTORY ${WORK_DIR})
+file(STRINGS ${INPUT} lines)
+set(body "")
+foreach(line IN LISTS lines)
+  if(NOT line MATCHES "^[ \t]*(M2|M30|%)[ \t]*$")
+    string(APPEND body "${line}\n")
+  endif()
+endforeach()
+set(large ${WORK_DIR}/large.ngc)
+file(WRITE ${large} "${body}${body}${body}M2\n")
+file(SIZE ${large} large_bytes)
+if(large_bytes LESS 524288)
+  message(FATAL_ERROR "the large input is only ${large_bytes} bytes")
+endif()
 set(expect_on false)
 if(EXISTS /sys/kernel/mm/transparent_hugepage/enabled)
   file(READ /sys/kernel/mm/transparent_hugepage/enabled modes)
@@ -15,17 +29,21 @@ if(EXISTS /sys/kernel/mm/transparent_hugepage/enabled)
   endif()
 endif()
 set(failed "")
-foreach(run default optout user)
+foreach(run default optout user small)
   set(env --unset=GLIBC_TUNABLES --unset=SPLINEPOST_HEAP_HUGE_PAGES)
   set(want ${expect_on})
-  if(run STREQUAL "optout")
+  set(input ${large})
+  if(run STREQUAL "small")
+    set(input ${INPUT})
+    set(want false)
+  elseif(run STREQUAL "optout")
     list(APPEND env SPLINEPOST_HEAP_HUGE_PAGES=0)
     set(want false)
   elseif(run STREQUAL "user")
     list(APPEND env GLIBC_TUNABLES=glibc.malloc.hugetlb=0)
     set(want false)
   endif()
-  execute_process(COMMAND ${CMAKE_COMMAND} -E env ${env} ${SPLINEPOST} --cli -q ${INPUT} -o ${WORK_DIR}/${run}.nc
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env ${env} ${SPLINEPOST} --cli -q ${input} -o ${WORK_DIR}/${run}.nc
                   --format fanuc --report ${WORK_DIR}/${run}.json
                   RESULT_VARIABLE rc ERROR_VARIABLE err)
   if(NOT rc EQUAL 0)
@@ -42,7 +60,7 @@ foreach(run default optout user)
   if(NOT got STREQUAL want)
     string(APPEND failed "${run}: run.heap_huge_pages is ${got}, expected ${want}\n")
   endif()
-  if(NOT run STREQUAL "default")
+  if(run STREQUAL "optout" OR run STREQUAL "user")
     execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK_DIR}/default.nc ${WORK_DIR}/${run}.nc
                     RESULT_VARIABLE differs)
     if(differs)
