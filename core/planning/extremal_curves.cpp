@@ -6,23 +6,32 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <new>
+#include <type_traits>
 
 namespace sp::planning {
 
 namespace {
 
 /// At most six curves: one per axis, and one more per axis that stands still at a switching
-/// point. Held in place: the integration asks for them at every transition.
+/// point. Held in place: the integration asks for them at every transition, so the storage is
+/// not initialised (six curves of 64 bytes written at every transition were 2% of planning);
+/// only the first size() are ever read.
 class CurveSet {
 public:
-    void push_back(const IntegrationCurve& c) { m_curves[m_size++] = c; }
+    CurveSet() {} // NOLINT: m_raw stays uninitialised on purpose
+    void push_back(const IntegrationCurve& c) { new (&m_raw[m_size++]) IntegrationCurve(c); }
     std::size_t size() const { return m_size; }
-    IntegrationCurve& operator[](std::size_t i) { return m_curves[i]; }
-    const IntegrationCurve* begin() const { return m_curves.data(); }
-    const IntegrationCurve* end() const { return m_curves.data() + m_size; }
+    IntegrationCurve& operator[](std::size_t i) { return *std::launder(reinterpret_cast<IntegrationCurve*>(&m_raw[i])); }
+    const IntegrationCurve* begin() const { return std::launder(reinterpret_cast<const IntegrationCurve*>(&m_raw[0])); }
+    const IntegrationCurve* end() const { return begin() + m_size; }
 
 private:
-    std::array<IntegrationCurve, 6> m_curves{};
+    static_assert(std::is_trivially_destructible_v<IntegrationCurve> && std::is_trivially_copyable_v<IntegrationCurve>);
+    struct alignas(IntegrationCurve) Slot {
+        unsigned char bytes[sizeof(IntegrationCurve)];
+    };
+    Slot m_raw[6];
     std::size_t m_size = 0;
 };
 
@@ -69,7 +78,7 @@ void candidateAxes(const PathPiece& p, double u, double x, double dir, double uL
         int axis;
         double sign, bound, ahead;
     };
-    std::array<Cand, 3> cands{};
+    std::array<Cand, 3> cands; // the first n are written
     std::size_t n = 0;
     constexpr double kNotYet = std::numeric_limits<double>::quiet_NaN();
     const double step = std::max(1e-9, 1e-7 * std::abs(uLimit - u));

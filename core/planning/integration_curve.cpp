@@ -96,13 +96,19 @@ double nextEvent(const PathPiece& p, const IntegrationCurve& c, double u, double
                 continue;
             const double C = 2.0 * qa[K] * qb[H] - 2.0 * qa[H] * qb[K];
             const double aK = qa[K], bK = qb[K];
-            for (double sK : {1.0, -1.0}) {
-                const double c3 = sA * 2.0 * aK * L * L - sK * A[K] * L * L * L;
-                const double c2 = C * sA * 2.0 * qa[H] + sA * (4.0 * aK * L * M + bK * L * L) -
-                                  3.0 * sK * A[K] * L * L * M;
-                const double c1 = C * sA * 2.0 * qb[H] + sA * (2.0 * aK * M * M + 2.0 * bK * L * M) -
-                                  3.0 * sK * A[K] * L * M * M;
-                const double c0 = C * (cn + sA * 2.0 * qc[H]) + sA * bK * M * M - sK * A[K] * M * M * M;
+            // c_j = t_j − s_K·w_j: the part without s_K once for both signs (s_K = ±1 and a
+            // negation is exact, so each coefficient has the bits it had formed whole).
+            const double t3 = sA * 2.0 * aK * L * L;
+            const double t2 = C * sA * 2.0 * qa[H] + sA * (4.0 * aK * L * M + bK * L * L);
+            const double t1 = C * sA * 2.0 * qb[H] + sA * (2.0 * aK * M * M + 2.0 * bK * L * M);
+            const double t0 = C * (cn + sA * 2.0 * qc[H]) + sA * bK * M * M;
+            const double w3 = A[K] * L * L * L, w2 = 3.0 * A[K] * L * L * M, w1 = 3.0 * A[K] * L * M * M,
+                         w0 = A[K] * M * M * M;
+            for (const bool up : {true, false}) { // s_K = +1, −1
+                const double c3 = up ? t3 - w3 : t3 + w3;
+                const double c2 = up ? t2 - w2 : t2 + w2;
+                const double c1 = up ? t1 - w1 : t1 + w1;
+                const double c0 = up ? t0 - w0 : t0 + w0;
                 // Only a root between u and the nearest event so far matters: where the cubic
                 // has none there (one sign on the interval), it is not solved.
                 if (geometry::cubicRootFreeOn(c3, c2, c1, c0, std::min(u, best), std::max(u, best)))
