@@ -99,6 +99,10 @@ public:
         m_size += n;
         return at;
     }
+    std::uint32_t push_back(const T& value)
+    {
+        return add(1, [&](std::size_t) { return value; });
+    }
     const T& at(std::uint32_t where) const { return m_chunks[where / kChunk][where % kChunk]; }
     const T* data(std::uint32_t where) const { return m_chunks[where / kChunk].data() + where % kChunk; }
 
@@ -265,7 +269,7 @@ private:
             if (m_cachedCurves.size() + m_bwd.size() <= kCachedCurves) {
                 const std::uint32_t at = m_cachedCurves.add(m_bwd.size(), [&](std::size_t i) { return KeptCurve::of(m_bwd[i]); });
                 const auto where = static_cast<std::uint32_t>(at << kCountBits | m_bwd.size());
-                m_cached.add(1, [&](std::size_t) { return CachedBackward{static_cast<std::uint32_t>(k), where, reach}; });
+                m_cached.push_back({static_cast<std::uint32_t>(k), where, reach});
             }
         }
         m_cursor = m_cached.size();
@@ -484,11 +488,11 @@ private:
         // On a piece whose nodes were all found in closed form (pieceNodes()), following the cap
         // is admissible or not all between two nodes, so [ra, rb], within one step, changes at
         // most at its ends: where the ends and the middle are followable, so is the stretch.
-        const bool closedForm = m_closedForm[piece - m_first] != 0;
-        const bool followed = stretchTime < kNegligibleSeconds ||
-                              (closedForm && capFollowable(p, ra, m_bounds) &&
-                               capFollowable(p, 0.5 * (ra + rb), m_bounds) && capFollowable(p, rb, m_bounds));
-        bool prevOk = followed || capFollowable(p, ra, m_bounds);
+        const bool negligible = stretchTime < kNegligibleSeconds;
+        const bool okAtStart = negligible || capFollowable(p, ra, m_bounds);
+        const bool followed = negligible || (m_closedForm[piece - m_first] != 0 && okAtStart &&
+                                             capFollowable(p, 0.5 * (ra + rb), m_bounds) && capFollowable(p, rb, m_bounds));
+        bool prevOk = okAtStart;
         double prevU = ra;
         for (int q = 1; q <= kFollowChecks && !followed; ++q) {
             const double uq = ra + (rb - ra) * q / kFollowChecks;
