@@ -235,13 +235,15 @@ int runVerify(const CliArgs& args)
     std::printf("verify: original to exported %s%.5f mm, exported to original %s%.5f mm: %s "
                 "the tolerance %g mm\n",
                 v.capped && v.aToB >= 8 * tol ? ">=" : "", v.aToB, v.capped && v.bToA >= 8 * tol ? ">=" : "", v.bToA,
-                ok ? "within" : "NOT within", tol);
+                v.distancesWithin(tol) ? "within" : "NOT within", tol);
+    if (!v.axisProblem.empty())
+        std::printf("verify: %s\n", v.axisProblem.c_str());
     if (!args.report.empty()) {
         nlohmann::json j;
         j["verify"] = {{"original", args.inputs[0]}, {"exported", args.inputs[1]},
                        {"tolerance_mm", tol}, {"original_to_exported_mm", v.aToB},
                        {"exported_to_original_mm", v.bToA}, {"capped", v.capped},
-                       {"samples", v.samples}, {"within", ok}};
+                       {"samples", v.samples}, {"axis_problem", v.axisProblem}, {"within", ok}};
         auto w = util::writeFileAtomically(args.report, j.dump(2) + "\n", args.inputs[0]);
         if (!w) {
             std::fprintf(stderr, "%s\n", w.error().message.c_str());

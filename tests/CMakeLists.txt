@@ -46,6 +46,7 @@ add_executable(splinepost_core_tests
   core/planning/test_planner.cpp
   core/interpolation/test_interpolator.cpp
   core/export/test_gcode_writer.cpp
+  core/export/test_unknown_start.cpp
   core/export/test_path_json.cpp
   core/mesh/test_mesh.cpp
   core/pipeline/test_option_table.cpp
@@ -125,6 +126,16 @@ add_test(NAME rs274_reads_linuxcnc_exports
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/rs274
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/rs274_check.cmake)
 set_tests_properties(rs274_reads_linuxcnc_exports PROPERTIES LABELS cli SKIP_RETURN_CODE 77 TIMEOUT 900
+                     RESOURCE_LOCK rs274)
+
+# Programs that start where the tool's position is not known: the exports move as they do until
+# every axis is set (rs274's canon moves and --verify; skipped without rs274).
+add_test(NAME rs274_unknown_start_moves_as_written
+  COMMAND ${CMAKE_COMMAND} -DSPLINEPOST=$<TARGET_FILE:splinepost>
+          -DCASES=${CMAKE_CURRENT_SOURCE_DIR}/cli/unknown_start
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/unknown_start
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/unknown_start_check.cmake)
+set_tests_properties(rs274_unknown_start_moves_as_written PROPERTIES LABELS cli SKIP_RETURN_CODE 77
                      RESOURCE_LOCK rs274)
 
 # LinuxCNC's own planner and motion controller run our linuxcnc exports of the corpus at F10000

@@ -101,13 +101,26 @@ private:
         const double v = inch ? mm / util::kMmPerInch : mm;
         return util::fixedDecimals(v, exactDecimals(v, decimals(inch), m_ownDecimals), true);
     }
+    // The axis words of a position: only the axes the program has set there (m_known), so that
+    // no axis whose position is not known is written.
     std::string axes(const Vec3& p, std::uint32_t block) const
     {
         const Block& b = m_program.blocks[block];
         const bool inch = b.flags & gcode::kInchUnits;
         const Vec3 q = p - offsetAt(block);
-        return "X" + position(q.x(), inch) + " Y" + position(q.y(), inch) + " Z" + position(q.z(), inch);
+        std::string out;
+        for (int a = 0; a < 3; ++a)
+            if (m_known & (1u << a)) {
+                if (!out.empty())
+                    out += ' ';
+                out += "XYZ"[a];
+                out += position(q[a], inch);
+            }
+        return out;
     }
+    // The axes known where motion mi runs (Motion::known): those a block written anew for it
+    // names.
+    void knownAt(std::size_t mi) { m_known = m_program.motions[mi].known; }
     // The F word of an inserted motion, or nothing where that feed is in force already.
     std::string feedWord(double mmPerSecond, std::uint32_t block)
     {
@@ -235,6 +248,14 @@ private:
         return m.type != MotionType::Linear ||
                (m.end - m_program.motionStart(mi)).norm() > util::kSamePointMm;
     }
+    // The g01 format writes a G1 anew, with absolute words, where it moves on known axes and
+    // carries no words of its own; a G1 without axis words (`G1 F600`) stays as it is written.
+    bool normalisedG01(std::size_t mi) const
+    {
+        const auto& m = m_program.motions[mi];
+        return m_opt.dialect == GcodeDialect::G01 && m.type == MotionType::Linear && m.axisWords &&
+               !(m_program.blocks[m.block].flags & gcode::kExtraWords) && m_program.onKnownAxes(mi);
+    }
     bool writeSpline(const fitting::PathSegment& seg, std::uint32_t block);
     // A coordinate as the controller reads it back: rounded to the written decimals [mm].
     double asWritten(double mm, bool inch) const { return writtenCoordinate(mm, inch, decimals(inch)); }
@@ -242,7 +263,7 @@ private:
     {
         return writtenPosition(mm, inch, decimals(inch), m_ownDecimals);
     }
-    int g51Chords(const geometry::QuadraticBezier& bz, bool inch, const Vec3& off) const;
+    int g51Chords(const geometry::QuadraticBezier& bz, bool inch, const Vec3& off, double& reversal) const;
     bool writeNurbs(const geometry::QuadraticBSpline& sp, double feed, std::uint32_t block);
     geometry::QuadraticBSpline runCurve(std::size_t first, std::size_t last) const;
     // A fitted arc (XY plane): I J from the start as written, so that the controller's centre
@@ -317,6 +338,7 @@ private:
     const fitting::FittedPath& m_path;
     const GcodeWriteOptions& m_opt;
     int m_ownDecimals; // positions keep up to this many of their own decimals (ownDecimals())
+    std::uint8_t m_known = gcode::kKnownAll; // the axes axes() writes (knownAt())
     bool m_absoluteHeld = false; // a G90 of holdAbsolute() is in force in incremental code
     GcodeWriteResult m_out;
     // A motion block written, of `kind`, for the run being written (m_run).
@@ -438,21 +460,31 @@ std::string Writer::withoutPathControl(std::string_view text)
 // as two arcs (a biarc) between the span's end tangents; where the tangents as written are
 // parallel the biarc's equation has no solution (0/0): LinuxCNC then drops the move, or stops
 // with "Circular move would exceed ... limit", or its planner stalls. So:
-// - a span whose control point is within half a last digit of its chord is straight: one G1,
-//   which deviates from it by at most a quarter of a last digit (kept free in the fit, see
-//   pipeline::exportAllowance);
+// - a span whose control point is within half a last digit of the line through its ends is
+//   straight: one G1, which deviates from it by at most a quarter of a last digit (kept free in
+//   the fit, see pipeline::exportAllowance); where it runs out along that line and back (its
+//   control point beyond an end, or its ends together), two: to where it turns back
+//   (`reversal`, its parameter there), then to its end;
 // - a span whose written tangents turn by less than kMinG51Turn is written as chords, as many
 //   as keep each within a quarter of a last digit of it.
-int Writer::g51Chords(const geometry::QuadraticBezier& bz, bool inch, const Vec3& off) const
+int Writer::g51Chords(const geometry::QuadraticBezier& bz, bool inch, const Vec3& off, double& reversal) const
 {
+    reversal = 0.0;
     const double digit = lastDigitMm(inch);
     const Vec3 chord = bz.p2 - bz.p0;
     const double len = std::hypot(chord.x(), chord.y());
     const Vec3 lever = bz.p1 - bz.p0;
-    const double h = len > 0.0 ? std::abs(chord.x() * lever.y() - chord.y() * lever.x()) / len
-                               : std::hypot(lever.x(), lever.y());
-    if (h <= 0.5 * digit)
+    const double h = len > 0.5 * digit ? std::abs(chord.x() * lever.y() - chord.y() * lever.x()) / len : 0.0;
+    if (h <= 0.5 * digit) {
+        // Along the line the span's derivative is 2(1 − t)a + 2tb: it turns back where that is 0.
+        const Vec3 out = bz.p1 - bz.p0, back = bz.p2 - bz.p1;
+        const double a = out.x() * out.x() + out.y() * out.y(), b = back.x() * out.x() + back.y() * out.y();
+        if (a > 0.0 && b < 0.0) {
+            reversal = a / (a - b);
+            return 2;
+        }
         return 1;
+    }
     // The tangents LinuxCNC computes from the words: I J, and the end minus the control point.
     double ws[2], we[2], ij[2];
     for (int a = 0; a < 2; ++a) {
@@ -491,10 +523,12 @@ bool Writer::writeSpline(const fitting::PathSegment& seg, std::uint32_t block)
                 first = false;
                 return f;
             };
-            const int chords = g51Chords(bz, inch, off);
+            double reversal = 0.0;
+            const int chords = g51Chords(bz, inch, off, reversal);
             if (chords > 0) {
                 for (int k = 1; k <= chords; ++k) {
-                    line("G1 " + axes(bz.point(static_cast<double>(k) / chords), block) + feed());
+                    const double t = reversal > 0.0 && k == 1 ? reversal : static_cast<double>(k) / chords;
+                    line("G1 " + axes(bz.point(t), block) + feed());
                     counted(m_out.blocksBy.line);
                     ++m_out.g51AsLines;
                 }
@@ -641,7 +675,8 @@ void Writer::planSegments()
         const bool worthIt = m_opt.dialect != GcodeDialect::Fanuc || segmentCost(s).curveWins;
         // A spline read from the program is written in the dialect asked for, whatever its
         // length: as it is read, a G06.2 curve or G5.x block is another controller's code.
-        const bool readSpline = s.type == fitting::SegmentType::BSpline && s.run < 0;
+        const bool readSpline = s.type == fitting::SegmentType::BSpline && s.run < 0 &&
+                                m_program.onKnownAxes(s.firstMotion);
         if (readSpline || (fitted && worthIt && m_opt.dialect != GcodeDialect::G01))
             m_segmentAt[s.firstMotion] = static_cast<std::int32_t>(si);
     }
@@ -709,6 +744,7 @@ bool Writer::writeSegment(const fitting::PathSegment& seg, std::uint32_t b)
 
 bool Writer::writeFitted(std::size_t mi, std::uint32_t b)
 {
+    knownAt(mi);
     if (m_runAt[mi] >= 0) {
         const std::size_t r0 = static_cast<std::size_t>(m_runAt[mi]);
         const std::size_t r1 = m_runLast[r0];
@@ -771,9 +807,9 @@ GcodeWriteResult Writer::run()
                 skipping = true;
                 continue;
             }
-            if (m_opt.dialect == GcodeDialect::G01 && m_program.motions[mi].type == MotionType::Linear &&
-                !(blk.flags & gcode::kExtraWords)) {
+            if (normalisedG01(mi)) {
                 const auto& m = m_program.motions[mi];
+                knownAt(mi);
                 holdAbsolute(static_cast<std::uint32_t>(b));
                 line("G1 " + axes(m.end, static_cast<std::uint32_t>(b)) +
                      feedWord(m.feed, static_cast<std::uint32_t>(b)));

@@ -885,7 +885,7 @@ util::Expected<FittedPath> fitProgram(const gcode::Program& program, const FitOp
     auto fittable = [&](std::size_t mi) {
         const gcode::Motion& m = motions[mi];
         return m.type == MotionType::Linear &&
-               !(program.blocks[m.block].flags & gcode::kExtraWords);
+               !(program.blocks[m.block].flags & gcode::kExtraWords) && program.onKnownAxes(mi);
     };
     // Whether motions mi and mi+1 may share a run: same feed, and no block other than blank
     // lines between them (a comment or a modal line ends the run, so that export keeps it).

@@ -80,7 +80,17 @@ struct Motion {
     std::int32_t arc = -1;   ///< index into Program::arcs for G2/G3, into Program::splines for
                              ///< Quadratic and Nurbs
     MotionType type = MotionType::Rapid;
+    /// The axes whose position the program has set at the motion's start and at its end (bits
+    /// kKnownX, kKnownY, kKnownZ). An axis is known once a block sets it in absolute
+    /// coordinates (or G92 names it), and no longer after a move to a position the program's
+    /// frame does not tell (G28, G30, G53). The position of an unknown axis is Program::start's,
+    /// an assumption: no export writes it.
+    std::uint8_t knownBefore = 0;
+    std::uint8_t known = 0;
+    bool axisWords = false; ///< the block names an axis (a G1 alone, as `G1 F600`, names none)
 };
+
+enum KnownAxis : std::uint8_t { kKnownX = 1u << 0, kKnownY = 1u << 1, kKnownZ = 1u << 2, kKnownAll = 7 };
 
 /// A G4 dwell: the machine stands still for `seconds` at block `block`.
 struct Dwell {
@@ -115,6 +125,10 @@ struct Program {
     /// Moves read while cutter radius compensation (G41/G42, G41.1/G42.1) was on: kept as
     /// written, never fitted; their path is the programmed one (the offset is the controller's).
     std::size_t compensatedMoves = 0;
+    /// Feed moves that start where the program has not set an axis they set or move (the
+    /// tool's position before the program's first positioning moves is not known): written
+    /// as they are, never fitted (Motion::known).
+    std::size_t unknownStartMoves = 0;
     /// In a flattened program, the blocks whose words depend on parameters, as they ran: their
     /// G, M and letter words with the values they had, and their comments (ascending index).
     std::vector<std::pair<std::uint32_t, std::string>> evaluatedBlocks;
@@ -127,6 +141,20 @@ struct Program {
     /// Start point of motion i [mm].
     const Vec3& motionStart(std::size_t i) const { return i == 0 ? start : motions[i - 1].end; }
     std::uint32_t motionLine(std::size_t i) const { return blocks[motions[i].block].line; }
+    /// Whether motion i runs where the program has set every axis it moves: it makes no axis
+    /// known that was not, and moves none that stays unknown. Only such motions are fitted or
+    /// written anew; the others are written as they are.
+    bool onKnownAxes(std::size_t i) const
+    {
+        const Motion& m = motions[i];
+        if (m.knownBefore != m.known)
+            return false;
+        const Vec3& s = motionStart(i);
+        for (int a = 0; a < 3; ++a)
+            if (!(m.known & (1u << a)) && m.end[a] != s[a])
+                return false;
+        return true;
+    }
     /// The G92 offset in force at block `block` [mm]: program coordinates = positions − it.
     Vec3 offsetAt(std::uint32_t block) const
     {
@@ -163,6 +191,7 @@ struct ProgramStats {
     std::size_t splineBlocks = 0;   ///< G5.1 blocks and every block of a G06.2 curve
     double dwellSeconds = 0.0;      ///< sum of the G4 dwells
     std::size_t compensatedMoves = 0; ///< Program::compensatedMoves
+    std::size_t unknownStartMoves = 0; ///< Program::unknownStartMoves
 };
 ProgramStats computeStats(const Program& program);
 

@@ -75,6 +75,11 @@ struct ModalState {
     bool cutterComp = false;  ///< G41/G42 (or .1) in effect, until G40
     Vec3 position = Vec3::Zero(); ///< [mm], start frame
     Vec3 offset = Vec3::Zero();   ///< G92 offset [mm]: program coordinate = position − offset
+    /// The axes whose position the program has set (Motion::known): none at the start, since
+    /// the tool may be anywhere there.
+    std::uint8_t known = 0;
+    /// Axes a G92 made known where the position was not: G92.1 and G92.2 make them unknown again.
+    std::uint8_t knownByOffset = 0;
 };
 
 /// LinuxCNC's read-only named parameters the reader answers (interp_namedparams.cc), by name.
@@ -207,7 +212,11 @@ private:
     std::int64_t runStatement(std::uint32_t li, std::int32_t k);
     std::int64_t subroutineStatement(const OStatement& st, std::uint32_t li);
     std::int64_t loopStatement(const OStatement& st, std::uint32_t li, std::int32_t k);
-    bool addMotion(Block& block, MotionType type, const Vec3& end, std::int32_t arc);
+    /// Adds a motion; `curveAxes`: the axes a spline's control-point blocks set.
+    bool addMotion(Block& block, MotionType type, const Vec3& end, std::int32_t arc, std::uint8_t curveAxes = 0);
+    std::uint8_t axesSetByWords(bool absolute) const;
+    void unknownStart(const Motion& m);
+    void forgetMovedAxes(std::size_t firstMotion);
     bool arcMotion(Block& block, int code, const Vec3& target);
     /// The levels of a canned cycle's holes [mm, start frame].
     struct CycleLevels {
@@ -229,7 +238,7 @@ private:
     bool quadraticBlock(Block& block, const Vec3& target);
     bool nurbsBlock(Block& block, bool first);
     bool linuxNurbsBlock(Block& block, int code, std::uint32_t column);
-    bool addSplineCurve(Block& block, const geometry::NurbsCurve& curve, const char* code,
+    bool addSplineCurve(Block& block, const geometry::NurbsCurve& curve, std::uint8_t axes, const char* code,
                         std::uint32_t column);
     struct NurbsInProgress {
         bool active = false;
@@ -240,6 +249,7 @@ private:
         std::uint32_t firstBlock = 0;
         std::uint32_t startLine = 0;
         std::size_t closing = 0; ///< knot-only blocks seen
+        std::uint8_t axes = 0;   ///< the axes its control points set (Motion::known)
     } m_nurbs;
     struct LinuxNurbsInProgress {
         bool active = false;
@@ -247,6 +257,7 @@ private:
         std::vector<Vec3> cps;
         std::vector<double> weights;
         std::uint32_t startLine = 0;
+        std::uint8_t axes = 0; ///< the axes its control points set (Motion::known)
     } m_g52;
     Vec3 axisTarget(bool absolute) const;
 
@@ -263,7 +274,8 @@ private:
     double m_syncPitch = 0.0; ///< > 0 while a spindle-synchronised move is added [mm/rev]
     bool m_unitsSeen = false;
     bool m_warnedNoFeed = false, m_warnedHome = false, m_warnedMachine = false,
-         m_warnedExtraAxes = false, m_warnedComp = false, m_warnedSplineApprox = false;
+         m_warnedExtraAxes = false, m_warnedComp = false, m_warnedSplineApprox = false,
+         m_warnedUnknownStart = false;
 
     // O-word control flow (only where the program has statements; control_flow.h).
     struct SourceFile {
@@ -325,7 +337,7 @@ Vec3 Reader::axisTarget(bool absolute) const
     return target;
 }
 
-bool Reader::addMotion(Block& block, MotionType type, const Vec3& end, std::int32_t arc)
+bool Reader::addMotion(Block& block, MotionType type, const Vec3& end, std::int32_t arc, std::uint8_t curveAxes)
 {
     // A block may make two motions (G28 via an intermediate point): it points at its first;
     // both point back at the block.
@@ -369,9 +381,61 @@ bool Reader::addMotion(Block& block, MotionType type, const Vec3& end, std::int3
         block.flags |= kExtraWords;
         ++m_program.compensatedMoves;
     }
+    m.axisWords = m_words.has('X') || m_words.has('Y') || m_words.has('Z') || m_words.hasPolarDistance ||
+                  m_words.hasPolarAngle;
+    m.knownBefore = m_state.known;
+    m_state.known |= static_cast<std::uint8_t>(axesSetByWords(m_state.absolute) | curveAxes);
+    m.known = m_state.known;
     m_program.motions.push_back(m);
+    if (type != MotionType::Rapid && !m_program.onKnownAxes(m_program.motions.size() - 1))
+        unknownStart(m);
     m_state.position = end;
     return true;
+}
+
+// A feed move from a position the program has not set: counted, and named once.
+void Reader::unknownStart(const Motion& m)
+{
+    ++m_program.unknownStartMoves;
+    if (m_warnedUnknownStart)
+        return;
+    std::string axes;
+    for (int a = 0; a < 3; ++a)
+        if (!(m.knownBefore & (1u << a)))
+            axes += std::string(axes.empty() ? "" : ", ") + "XYZ"[a];
+    warnOnce(m_warnedUnknownStart, m_words.gCount > 0 ? m_words.gColumns[0] : 1,
+             "feed move from a position the program has not set (" + axes +
+                 " not known): such moves are written as they are and not fitted");
+}
+
+// The axes the block's words put at a position of the program's frame: those written in
+// absolute mode, and X and Y of a polar point given by both its distance and angle.
+std::uint8_t Reader::axesSetByWords(bool absolute) const
+{
+    if (!absolute)
+        return 0;
+    std::uint8_t set = 0;
+    const char axes[3] = {'X', 'Y', 'Z'};
+    for (int a = 0; a < 3; ++a)
+        if (m_words.has(axes[a]))
+            set |= static_cast<std::uint8_t>(1u << a);
+    if (m_words.hasPolarDistance && m_words.hasPolarAngle)
+        set |= kKnownX | kKnownY;
+    return set;
+}
+
+// After a move whose end the program's frame does not tell (G28, G30 to the home position,
+// G53 in machine coordinates): the axes it moved are not known any more.
+void Reader::forgetMovedAxes(std::size_t firstMotion)
+{
+    const Vec3& before = m_program.motionStart(firstMotion);
+    std::uint8_t moved = 0;
+    for (std::size_t i = firstMotion; i < m_program.motions.size(); ++i)
+        for (int a = 0; a < 3; ++a)
+            if (m_program.motions[i].end[a] != before[a])
+                moved |= static_cast<std::uint8_t>(1u << a);
+    m_state.known &= static_cast<std::uint8_t>(~moved);
+    m_program.motions.back().known = m_state.known;
 }
 
 // The cycle's words: the plane, those needed where the cycle starts, the sticky values, and
@@ -885,6 +949,7 @@ bool Reader::nurbsBlock(Block& block, bool first)
             return false;
         }
         m_nurbs.cps.push_back(first ? m_state.position : p);
+        m_nurbs.axes |= axesSetByWords(true);
         m_nurbs.weights.push_back(w);
         // Control points are not positions the tool passes through; the motion is recorded
         // when the curve closes.
@@ -905,7 +970,7 @@ bool Reader::nurbsBlock(Block& block, bool first)
     curve.knots = std::move(m_nurbs.knots);
     curve.controlPoints = std::move(m_nurbs.cps);
     curve.weights = std::move(m_nurbs.weights);
-    return addSplineCurve(block, curve, "G06.2", m_words.col('K'));
+    return addSplineCurve(block, curve, m_nurbs.axes, "G06.2", m_words.col('K'));
 }
 
 bool Reader::linuxNurbsBlock(Block& block, int code, std::uint32_t column)
@@ -933,7 +998,7 @@ bool Reader::linuxNurbsBlock(Block& block, int code, std::uint32_t column)
         curve.knots = geometry::uniformClampedKnots(m_g52.cps.size(), m_g52.order);
         curve.controlPoints = std::move(m_g52.cps);
         curve.weights = std::move(m_g52.weights);
-        return addSplineCurve(block, curve, "G5.2", column);
+        return addSplineCurve(block, curve, m_g52.axes, "G5.2", column);
     }
     const std::uint32_t col = column > 0 ? column : 1;
     if (code == 52) {
@@ -975,6 +1040,7 @@ bool Reader::linuxNurbsBlock(Block& block, int code, std::uint32_t column)
         if (code != 52 && !hasP)
             return fail('X', "a G5.2 control point needs its weight P");
         m_g52.cps.push_back(axisTarget(m_state.absolute));
+        m_g52.axes |= axesSetByWords(m_state.absolute);
         m_g52.weights.push_back(w);
     } else if (hasP) {
         if (code != 52)
@@ -984,7 +1050,7 @@ bool Reader::linuxNurbsBlock(Block& block, int code, std::uint32_t column)
     return true;
 }
 
-bool Reader::addSplineCurve(Block& block, const geometry::NurbsCurve& curve, const char* code,
+bool Reader::addSplineCurve(Block& block, const geometry::NurbsCurve& curve, std::uint8_t axes, const char* code,
                             std::uint32_t column)
 {
     const std::string problem = curve.problem();
@@ -1005,8 +1071,7 @@ bool Reader::addSplineCurve(Block& block, const geometry::NurbsCurve& curve, con
     const Vec3 end = curve.controlPoints.back();
     m_program.splines.push_back(std::move(q.spline));
     m_state.motion = -1; // after the curve, axis words need a motion code again
-    return addMotion(block, MotionType::Nurbs, end,
-                     static_cast<std::int32_t>(m_program.splines.size() - 1));
+    return addMotion(block, MotionType::Nurbs, end, static_cast<std::int32_t>(m_program.splines.size() - 1), axes);
 }
 
 // The G codes of the line, from the code table: unknown and refused codes and two codes of
@@ -1156,12 +1221,18 @@ bool Reader::nonModalBlock(Block& block, const LineCodes& codes, bool hasAxes, b
         break;
     }
     case 280: case 300:
+    {
         warnOnce(m_warnedHome, column, "G28/G30: the home position is taken as the program origin");
         if (hasAxes)
             addMotion(block, MotionType::Rapid, axisTarget(m_state.absolute), -1);
         addMotion(block, MotionType::Rapid, Vec3::Zero(), -1);
+        // The home position is the machine's: where the tool is in the program's frame after
+        // it is not known.
+        m_state.known = 0;
+        m_program.motions.back().known = 0;
         block.flags |= kExtraWords;
         break;
+    }
     case 530:
         warnOnce(m_warnedMachine, column, "G53: machine coordinates are read as program coordinates");
         if (hasAxes) {
@@ -1171,7 +1242,9 @@ bool Reader::nonModalBlock(Block& block, const LineCodes& codes, bool hasAxes, b
                 ok = false;
                 return true;
             }
+            const std::size_t first = m_program.motions.size();
             addMotion(block, mode == 0 ? MotionType::Rapid : MotionType::Linear, axisTarget(true), -1);
+            forgetMovedAxes(first);
             block.flags |= kExtraWords;
         }
         if (codes.motion >= 0)
@@ -1199,11 +1272,18 @@ void Reader::offsetBlock(int code)
             if (m_words.has(axes[a])) {
                 m_state.offset[a] = m_state.position[a] - m_words.get(axes[a]) * u;
                 any = true;
+                // The program coordinate is the word's now, wherever the tool is.
+                const auto bit = static_cast<std::uint8_t>(1u << a);
+                if (!(m_state.known & bit))
+                    m_state.knownByOffset |= bit;
+                m_state.known |= bit;
             }
         if (!any)
             return;
     } else {
         m_state.offset.setZero();
+        m_state.known &= static_cast<std::uint8_t>(~m_state.knownByOffset);
+        m_state.knownByOffset = 0;
     }
     m_program.offsetChanges.push_back({static_cast<std::uint32_t>(m_program.blocks.size()), m_state.offset});
 }
@@ -1923,6 +2003,7 @@ ProgramStats computeStats(const Program& program)
     ProgramStats s;
     s.lines = program.blocks.size();
     s.compensatedMoves = program.compensatedMoves;
+    s.unknownStartMoves = program.unknownStartMoves;
     for (const Dwell& d : program.dwells)
         s.dwellSeconds += d.seconds;
     // Every block of a G06.2 or G5.2 curve but the closing one: a motion block of no motion.

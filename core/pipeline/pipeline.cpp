@@ -265,6 +265,7 @@ json reportInput(const PipelineResult& r)
         {"g01_segments", ps.g01Segments},
         {"zero_length_g01", ps.zeroLengthG01},
         {"cutter_compensated_moves", ps.compensatedMoves},
+        {"unknown_start_moves", ps.unknownStartMoves},
         {"rapids", ps.rapids},
         {"arcs", ps.arcs},
         {"points", r.path.stats.points},

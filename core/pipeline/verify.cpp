@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <functional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -175,6 +177,53 @@ double oneSide(const std::vector<Element>& from, const ElementGrid& to, double t
     return worst;
 }
 
+// Where a program first sets an axis (Motion::known): the line, the value, and the path
+// length [mm] the tool has run before (straight from each motion's start to its end).
+struct FirstSetting {
+    bool set = false;
+    std::uint32_t line = 0;
+    double value = 0.0, before = 0.0;
+};
+
+std::array<FirstSetting, 3> firstSettings(const gcode::Program& p)
+{
+    std::array<FirstSetting, 3> out;
+    double length = 0.0;
+    for (std::size_t i = 0; i < p.motions.size(); ++i) {
+        const auto& m = p.motions[i];
+        for (int a = 0; a < 3; ++a)
+            if (!out[a].set && (m.known & (1u << a)))
+                out[a] = {true, p.motionLine(i), m.end[a], length};
+        length += (m.end - p.motionStart(i)).norm();
+    }
+    return out;
+}
+
+// The first place where `b` sets an axis otherwise than `a` does, said in words; empty: none.
+std::string axisProblem(const gcode::Program& a, const gcode::Program& b, double tolerance)
+{
+    const auto sa = firstSettings(a), sb = firstSettings(b);
+    char text[512];
+    for (int k = 0; k < 3; ++k) {
+        const char axis = "XYZ"[k];
+        if (!sb[k].set)
+            continue;
+        if (!sa[k].set) {
+            std::snprintf(text, sizeof text, "the exported program sets %c at line %u; the original never sets it",
+                          axis, sb[k].line);
+            return text;
+        }
+        if (std::abs(sa[k].value - sb[k].value) > tolerance || sb[k].before < sa[k].before - tolerance) {
+            std::snprintf(text, sizeof text,
+                          "the exported program first sets %c to %.5f mm at line %u after %.5f mm of motion; "
+                          "the original first sets it to %.5f mm at line %u after %.5f mm",
+                          axis, sb[k].value, sb[k].line, sb[k].before, sa[k].value, sa[k].line, sa[k].before);
+            return text;
+        }
+    }
+    return {};
+}
+
 } // namespace
 
 VerifyResult comparePaths(const gcode::Program& a, const gcode::Program& b, double tolerance)
@@ -185,6 +234,7 @@ VerifyResult comparePaths(const gcode::Program& a, const gcode::Program& b, doub
     const ElementGrid ga(ea, 8.0 * tolerance), gb(eb, 8.0 * tolerance);
     r.aToB = oneSide(ea, gb, tolerance, r.capped, r.samples);
     r.bToA = oneSide(eb, ga, tolerance, r.capped, r.samples);
+    r.axisProblem = axisProblem(a, b, tolerance);
     return r;
 }
 

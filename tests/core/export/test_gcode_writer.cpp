@@ -168,10 +168,10 @@ TEST(GcodeWriter, InchProgramsAreWrittenInInch)
             maxX = std::max(maxX, wordsOf(l).at('X'));
     EXPECT_NEAR(maxX, 0.8, 1e-4) << "0.8 inch, not 20.32 mm";
     // 5 decimals in inch, 4 in mm (the defaults).
-    const Exported in5 = exportProgram("G20 G90\nG1 X0.12345 Y0.5 F10\nX0.2 Y0.6\n", GcodeDialect::G01);
+    const Exported in5 = exportProgram("G20 G90\nG0 X0 Y0 Z0\nG1 X0.12345 Y0.5 F10\nX0.2 Y0.6\n", GcodeDialect::G01);
     EXPECT_NE(in5.out.text.find("X0.12345 "), std::string::npos) << in5.out.text;
     // A coordinate with more than six decimals of its own is rounded to the default four.
-    const Exported mm4 = exportProgram("G21 G90\nG1 X0.1234567 Y0.5 F10\nX0.2 Y0.6\n", GcodeDialect::G01);
+    const Exported mm4 = exportProgram("G21 G90\nG0 X0 Y0 Z0\nG1 X0.1234567 Y0.5 F10\nX0.2 Y0.6\n", GcodeDialect::G01);
     EXPECT_NE(mm4.out.text.find("X0.1235 "), std::string::npos) << mm4.out.text;
     EXPECT_NE(mm4.out.text.find(" F10\n"), std::string::npos) << "feed in the program's units per minute";
     (void)mm;
@@ -194,7 +194,7 @@ TEST(GcodeWriter, ProgramPointsKeepTheirOwnDecimals)
         << "less the G92 offset, as written";
     EXPECT_EQ(exporting::ownDecimals(read("G21 G90\nG1 X1.12345678 Y1 F100\n")), 0) << "past six: none kept";
 
-    const Exported six = exportProgram("G21 G90\nG1 X0.123456 Y0.5 F10\nX0.2 Y0.654321\n", GcodeDialect::G01);
+    const Exported six = exportProgram("G21 G90\nG0 X0 Y0 Z0\nG1 X0.123456 Y0.5 F10\nX0.2 Y0.654321\n", GcodeDialect::G01);
     EXPECT_NE(six.out.text.find("X0.123456 Y0.5 "), std::string::npos) << six.out.text;
     EXPECT_NE(six.out.text.find("X0.2 Y0.654321 "), std::string::npos) << six.out.text;
     const gcode::Program sixProgram = read("G21 G90\nG1 X0.123456 Y0.5 F10\n");
@@ -234,7 +234,7 @@ TEST(GcodeWriter, ProgramPointsKeepTheirOwnDecimals)
 // was (an arc here), so that the export moves where the program moves.
 TEST(GcodeWriter, G01InIncrementalCodeMovesWhereTheProgramMoves)
 {
-    const std::string text = "G21 G91 G17\nG0 X2 Y1 Z1\nG1 X1 Y0 F100\n(between)\nG1 X1 Y1\nG2 X1 Y-1 I1 J0\n"
+    const std::string text = "G21 G90 G17\nG0 X0 Y0 Z0\nG91\nG0 X2 Y1 Z1\nG1 X1 Y0 F100\n(between)\nG1 X1 Y1\nG2 X1 Y-1 I1 J0\n"
                              "G1 X-0.5 Y0.25\nG1 X0.25 Y0.125\nG90\nG1 X0 Y0\nG91\nG1 X0.5\nM2\n";
     const Exported e = exportProgram(text, GcodeDialect::G01);
     auto back = gcode::readProgram(e.out.text, {});
@@ -339,6 +339,27 @@ TEST(GcodeReader, SplineBlocksAndTheirErrors)
 // LinuxCNC runs a G5.1 as a biarc between the end tangents the words give; where they are
 // parallel (a straight span: lines joined to a spline by corner blends) the biarc is 0/0 and
 // LinuxCNC's motion controller drops the move or stops with a limit error. Such spans are lines.
+// A span that runs out along a line and back (the fit makes one where a G1 reverses) is
+// straight, but not its chord: LinuxCNC gets a G1 to where it turns back and one to its end.
+TEST(GcodeWriter, LinuxCncKeepsASpanThatTurnsBackAlongALine)
+{
+    std::string t = "G21 G90 G17\nG0 X20 Y0 Z0\nG1 X25 F500\nG1 X20\n";
+    for (int k = 1; k <= 120; ++k) {
+        char buf[64];
+        const double a = k * 3.14159265358979 / 120.0;
+        std::snprintf(buf, sizeof buf, "G1 X%.4f Y%.4f\n", 20.0 * std::cos(a), 20.0 * std::sin(a));
+        t += buf;
+    }
+    const Exported e = exportProgram(t + "M2\n", GcodeDialect::LinuxCnc);
+    auto back = gcode::readProgram(e.out.text, {});
+    ASSERT_TRUE(back.ok());
+    double farthest = 0.0;
+    for (const auto& m : back->motions)
+        farthest = std::max(farthest, m.end.x());
+    EXPECT_NEAR(farthest, 25.0, 0.01) << e.out.text;
+    EXPECT_LE(pipeline::comparePaths(e.program, *back, 0.01).maxDistance(), 0.01) << e.out.text;
+}
+
 TEST(GcodeWriter, LinuxCncWritesNoG51WithParallelTangents)
 {
     // A zig-zag of long, densely sampled straight passes: the fit joins them through blends
