@@ -70,6 +70,40 @@ std::string withThousands(std::size_t n)
     return s;
 }
 
+/// A file the run writes, and what it is (for messages).
+struct Written {
+    const char* what;
+    std::string path;
+};
+
+/// Refuses, before any work, a file the run writes that is one it reads or one it writes
+/// already: nothing is overwritten while it is read, and no output replaces another. Devices,
+/// FIFOs and `-` may be named more than once. 0 when none, else the usage exit code.
+int refuseCollisions(const CliArgs& args, const std::vector<Written>& written)
+{
+    std::vector<std::string> read = args.inputs;
+    if (!args.machineFile.empty())
+        read.push_back(args.machineFile);
+    for (std::size_t k = 0; k < written.size(); ++k) {
+        const Written& w = written[k];
+        if (w.path.empty() || (w.path != "-" && util::isStreamPath(w.path)))
+            continue;
+        for (const std::string& in : read)
+            if (util::sameFile(w.path, in)) {
+                std::fprintf(stderr, "splinepost: the %s %s is the input %s: refusing to overwrite it\n", w.what,
+                             w.path.c_str(), in.c_str());
+                return kExitUsage;
+            }
+        for (std::size_t j = 0; j < k; ++j)
+            if (!written[j].path.empty() && (w.path == "-" ? written[j].path == "-" : util::sameFile(w.path, written[j].path))) {
+                std::fprintf(stderr, "splinepost: the %s %s is the %s %s: each file is written once\n", w.what,
+                             w.path.c_str(), written[j].what, written[j].path.c_str());
+                return kExitUsage;
+            }
+    }
+    return 0;
+}
+
 /// One input through the pipeline to its output and report. Messages are collected, not
 /// printed, so that parallel batch runs print each file's lines together.
 struct FileJob {
@@ -222,6 +256,8 @@ FileOutcome processFile(const FileJob& job, const CliArgs& args, const util::Pro
 /// --verify: the two-sided distance between two programs' tool paths; 0 within, 1 not.
 int runVerify(const CliArgs& args)
 {
+    if (const int code = refuseCollisions(args, {{"report", args.report}}); code != 0)
+        return code;
     const double tol = args.options.tolerance;
     std::vector<gcode::Program> programs;
     for (const std::string& f : args.inputs) {
@@ -264,10 +300,14 @@ int runOne(const CliArgs& args)
                          static_cast<int>(f * 100.0 + 0.5));
             std::fflush(stderr);
         };
+    if (const int code = refuseCollisions(args, {{"output", args.output}, {"report", args.report}}); code != 0)
+        return code;
     const FileJob job{args.inputs.front(), args.output, args.report};
     const FileOutcome outcome = processFile(job, args, &progress, tty && !args.quiet, true);
     std::fputs(outcome.err.c_str(), stderr);
-    std::fputs(outcome.out.c_str(), stdout);
+    // Where the program or the report goes to standard output, the summary goes beside the
+    // messages.
+    std::fputs(outcome.out.c_str(), args.output == "-" || args.report == "-" ? stderr : stdout);
     return outcome.exitCode;
 }
 
@@ -354,6 +394,12 @@ int runBatch(const CliArgs& args)
         return kExitCantCreate;
     }
     const std::vector<FileJob> jobs = batchJobs(args);
+    std::vector<Written> written;
+    for (const FileJob& job : jobs)
+        written.push_back({"output", job.output});
+    written.push_back({"report", args.report});
+    if (const int code = refuseCollisions(args, written); code != 0)
+        return code;
     const std::vector<FileOutcome> outcomes = runJobs(jobs, args);
     int exitCode = kExitOk;
     std::string failed;
@@ -383,6 +429,7 @@ int runBatch(const CliArgs& args)
 
 int runCli()
 {
+    util::removeTemporariesOnSignals();
     CliArgs args;
     if (const int code = parseArguments(args); code >= 0)
         return code;

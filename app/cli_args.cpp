@@ -111,6 +111,7 @@ int parseArguments(CliArgs& a)
     a.output = value("output");
     a.outputDir = value("output-dir");
     a.report = value("report");
+    a.machineFile = value("machine");
     a.quiet = isSet("quiet");
     if (const std::string why = checkFiles(a); !why.empty())
         return usageError(why);

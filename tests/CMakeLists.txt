@@ -138,6 +138,13 @@ add_test(NAME rs274_unknown_start_moves_as_written
 set_tests_properties(rs274_unknown_start_moves_as_written PROPERTIES LABELS cli SKIP_RETURN_CODE 77
                      RESOURCE_LOCK rs274)
 
+# What the CLI writes and never overwrites: collisions, FIFOs, devices, symlinks, modes,
+# read-only files, standard output, and runs ended by signals (a scratch folder of copies).
+add_test(NAME cli_outputs_never_overwrite
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/outputs_check.sh $<TARGET_FILE:splinepost>
+          ${PROJECT_SOURCE_DIR}/resources/samples/vase.ngc ${CMAKE_CURRENT_BINARY_DIR}/outputs_check)
+set_tests_properties(cli_outputs_never_overwrite PROPERTIES LABELS cli TIMEOUT 300)
+
 # LinuxCNC's own planner and motion controller run our linuxcnc exports of the corpus at F10000
 # (../shared/tools/linuxcnc, in real time, one at a time; skipped without LinuxCNC or corpus).
 # Not in the sanitizer build: it tests the output, which does not change there.

@@ -3,6 +3,8 @@
 #include "ui/app_settings.h"
 #include "ui/main_window.h"
 
+#include "core/util/file_io.h"
+
 #include <QAction>
 #include <QApplication>
 #include <QCommandLineParser>
@@ -50,6 +52,7 @@ int runGui(int& argc, char** argv)
     QApplication::setAttribute(Qt::AA_EnableHighDpiScaling);
     QApplication::setAttribute(Qt::AA_UseHighDpiPixmaps);
     QApplication app(argc, argv);
+    util::removeTemporariesOnSignals();
     QApplication::setApplicationName(QStringLiteral("splinepost"));
     QApplication::setApplicationDisplayName(QStringLiteral("SplinePost"));
     QApplication::setOrganizationName(QStringLiteral("SplinePost"));
