@@ -202,6 +202,7 @@ private:
     bool motionToTarget(Block& block, bool modeChanged);
     void readLine(std::uint64_t offset, std::uint32_t length);
     std::string evaluatedText(std::string_view line) const;
+    void keepUnread(std::size_t pos);
     void finishBlock(Block& block);
     static bool mayHaveControlFlow(std::string_view text);
     bool indexLines(std::uint64_t from, std::uint32_t file);
@@ -215,6 +216,7 @@ private:
     /// Adds a motion; `curveAxes`: the axes a spline's control-point blocks set.
     bool addMotion(Block& block, MotionType type, const Vec3& end, std::int32_t arc, std::uint8_t curveAxes = 0);
     std::uint8_t axesSetByWords(bool absolute) const;
+    bool hasFeed(int mode, std::uint32_t column);
     void unknownStart(const Motion& m);
     void forgetMovedAxes(std::size_t firstMotion);
     bool arcMotion(Block& block, int code, const Vec3& target);
@@ -273,7 +275,7 @@ private:
     bool m_cancelled = false;
     double m_syncPitch = 0.0; ///< > 0 while a spindle-synchronised move is added [mm/rev]
     bool m_unitsSeen = false;
-    bool m_warnedNoFeed = false, m_warnedHome = false, m_warnedMachine = false,
+    bool m_warnedHome = false, m_warnedMachine = false,
          m_warnedExtraAxes = false, m_warnedComp = false, m_warnedSplineApprox = false,
          m_warnedUnknownStart = false;
 
@@ -285,7 +287,9 @@ private:
     static constexpr std::size_t kMaxCallDepth = 10; ///< LinuxCNC's INTERP_SUB_ROUTINE_LEVELS
     static constexpr std::uint32_t kNoLine = 0xffffffffu;
     bool m_controlFlow = false;
-    bool m_programEnd = false; ///< M2 or M30 ran (control flow: nothing after it runs)
+    bool m_programEnd = false; ///< M2, M30 or the closing % ran: nothing after it runs
+    bool m_contentSeen = false; ///< a line other than a blank one was read
+    bool m_openedWithPercent = false; ///< the first such line was %
     const std::string* m_fileName = nullptr; ///< for diagnostics: the file of the line running
     std::vector<std::pair<std::uint64_t, std::uint32_t>> m_lines; ///< offset and length of every line
     std::vector<SourceFile> m_files; ///< the program, then subroutine files as they are called
@@ -528,6 +532,11 @@ bool Reader::cycleMotion(Block& block, int code, bool modeChanged)
     int repeats = 1;
     if (!cycleWords(code, modeChanged, repeats))
         return false;
+    if (!m_state.feedSet && !m_state.inverseTime) {
+        error(m_words.has('F') ? m_words.col('F') : m_words.gCount > 0 ? m_words.gColumns[0] : 1,
+              "Cannot feed with zero feed rate");
+        return false;
+    }
     ModalState& s = m_state;
     const double u = unit();
     const std::uint32_t col = m_words.gCount > 0 ? m_words.gColumns[0] : 1;
@@ -1299,7 +1308,7 @@ bool Reader::motionWithoutAxes(Block& block, const LineCodes& codes, bool extraW
         (m_words.has('I') || m_words.has('J') || m_words.has('K'))) {
         if (extraWords)
             block.flags |= kExtraWords;
-        return arcMotion(block, code, m_state.position);
+        return hasFeed(code, codes.motionColumn) && arcMotion(block, code, m_state.position);
     }
     if (code == 20 || code == 30) {
         error(codes.motionColumn, "arc without end point (X, Y or Z)");
@@ -1312,6 +1321,8 @@ bool Reader::motionWithoutAxes(Block& block, const LineCodes& codes, bool extraW
     if (code == 0 || code == 10) {
         if (extraWords)
             block.flags |= kExtraWords;
+        if (code == 10 && !hasFeed(code, codes.motionColumn))
+            return false;
         return addMotion(block, code == 0 ? MotionType::Rapid : MotionType::Linear, m_state.position, -1);
     }
     block.kind = BlockKind::Other;
@@ -1334,15 +1345,20 @@ bool Reader::motionToTarget(Block& block, bool modeChanged)
     case 760: return threadingCycle(block, target);
     case 51: return quadraticBlock(block, target);
     case 0: return addMotion(block, MotionType::Rapid, target, -1);
-    case 10:
-        if (!m_state.feedSet)
-            warnOnce(m_warnedNoFeed, m_words.col(axis), "G1 without a feed rate: the machine's maximum feed applies");
-        return addMotion(block, MotionType::Linear, target, -1);
-    default:
-        if (!m_state.feedSet)
-            warnOnce(m_warnedNoFeed, m_words.col(axis), "arc without a feed rate: the machine's maximum feed applies");
-        return arcMotion(block, mode, target);
+    case 10: return hasFeed(mode, m_words.col(axis)) && addMotion(block, MotionType::Linear, target, -1);
+    default: return hasFeed(mode, m_words.col(axis)) && arcMotion(block, mode, target);
     }
+}
+
+// A feed move needs a feed rate other than 0, as LinuxCNC's interpreter says (with its words);
+// an F0 is named at its word, a feed never set at `column`.
+bool Reader::hasFeed(int mode, std::uint32_t column)
+{
+    if (m_state.feedSet || m_state.inverseTime)
+        return true;
+    error(m_words.has('F') ? m_words.col('F') : column,
+          mode == 10 ? "Cannot do g1 with zero feed rate" : "Cannot make arc with zero feed rate");
+    return false;
 }
 
 // One line, in RS274/NGC's order: codes and modal settings, feed and spindle, the non-modal
@@ -1437,7 +1453,12 @@ void Reader::readLine(std::uint64_t offset, std::uint32_t length)
     } else if (m_normalized.chars.empty()) {
         block.kind = m_normalized.hasComment ? BlockKind::Comment : BlockKind::Empty;
     } else if (m_normalized.chars == "%") {
+        // A program that opens with % ends at the next one (RS274/NGC, LinuxCNC).
         block.kind = BlockKind::Other;
+        if (m_contentSeen)
+            m_programEnd = m_programEnd || m_openedWithPercent;
+        else
+            m_openedWithPercent = true;
     } else {
         std::size_t start = 0;
         if (m_normalized.chars[0] == '/') {
@@ -1456,7 +1477,7 @@ void Reader::readLine(std::uint64_t offset, std::uint32_t length)
             m_params.commit();
             for (int m = 0; m < m_words.mCount; ++m)
                 if (m_words.mCodes[static_cast<std::size_t>(m)] == 2 || m_words.mCodes[static_cast<std::size_t>(m)] == 30)
-                    m_programEnd = m_controlFlow;
+                    m_programEnd = true;
             for (int g = 0; g < m_words.gCount; ++g) {
                 const int code = m_words.gCodes[static_cast<std::size_t>(g)];
                 if (code == 0 || code == 10 || code == 20 || code == 30 || code == 51 || code == 62)
@@ -1470,7 +1491,43 @@ void Reader::readLine(std::uint64_t offset, std::uint32_t length)
                     {static_cast<std::uint32_t>(m_program.blocks.size()), evaluatedText(line)});
         }
     }
+    m_contentSeen = m_contentSeen || block.kind != BlockKind::Empty;
     finishBlock(block);
+}
+
+// The lines after the program's end (M2, M30, the closing %) from `pos` on: not read, as
+// LinuxCNC reads none of them; kept as blocks of their own, written unchanged.
+void Reader::keepUnread(std::size_t pos)
+{
+    const std::string& text = m_program.text;
+    const std::uint32_t endLine = m_line;
+    std::size_t kept = 0;
+    while (pos < text.size()) {
+        std::size_t eol = text.find('\n', pos);
+        if (eol == std::string::npos)
+            eol = text.size();
+        std::size_t len = eol - pos;
+        if (len > 0 && text[pos + len - 1] == '\r')
+            --len;
+        Block block;
+        block.textOffset = pos;
+        block.textLength = static_cast<std::uint32_t>(len);
+        block.line = ++m_line;
+        const std::string_view t = std::string_view(text).substr(pos, len);
+        const std::size_t first = t.find_first_not_of(" \t");
+        const bool blank = first == std::string_view::npos;
+        block.kind = blank ? BlockKind::Empty : BlockKind::Other;
+        // The % that ends the tape after M2 or M30 is no unread line.
+        const bool tapeEnd = !blank && t[first] == '%' && t.find_first_not_of(" \t", first + 1) == std::string_view::npos;
+        kept += blank || tapeEnd ? 0 : 1;
+        m_program.blocks.push_back(block);
+        pos = eol + 1;
+    }
+    if (kept > 0) {
+        m_line = endLine + 1;
+        warning(1, std::to_string(kept) + (kept == 1 ? " line" : " lines") + " after the program's end at line " +
+                       std::to_string(endLine) + " not read (LinuxCNC runs none of them): written unchanged");
+    }
 }
 
 // The words of the line just parsed, with their values, and its comments: what the line does,
@@ -1897,6 +1954,10 @@ bool Reader::run(const util::ProgressSink* progress, const util::CancelToken* ca
             pos = eol + 1;
             if (m_errors.size() >= m_options.maxErrors)
                 return false;
+            if (m_programEnd) {
+                keepUnread(pos);
+                break;
+            }
         }
     } else {
         // Subroutines and control flow: the lines run in the order the statements say, each

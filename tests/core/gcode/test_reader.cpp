@@ -99,6 +99,27 @@ TEST(GcodeReader, InchProgramsAreConvertedOnce)
     EXPECT_EQ(p.units, Units::Inch);
 }
 
+// LinuxCNC runs nothing after M2 or M30, nor after the % that closes a program opened with %:
+// those lines are kept as blocks, unread, and named in a warning.
+TEST(GcodeReader, NothingIsReadAfterTheProgramEnds)
+{
+    const Program p = readOk("%\nG0 X0 Y0 Z1\nG1 X10 F100\n%\nG1 X100 Y100\n(after)\n");
+    ASSERT_EQ(p.motions.size(), 2u);
+    ASSERT_EQ(p.blocks.size(), 6u);
+    EXPECT_EQ(p.blocks[4].kind, BlockKind::Other);
+    EXPECT_EQ(p.blockText(4), "G1 X100 Y100");
+    EXPECT_EQ(p.blocks[4].motion, -1);
+    ASSERT_EQ(p.warnings.size(), 1u);
+    EXPECT_EQ(p.warnings[0].line, 5u);
+    EXPECT_NE(p.warnings[0].message.find("2 lines after the program's end at line 4"), std::string::npos)
+        << p.warnings[0].message;
+    const Program q = readOk("G0 X0 Y0 Z1\nG1 X10 F100\nM30\nG1 X100 Y100\n");
+    EXPECT_EQ(q.motions.size(), 2u);
+    EXPECT_EQ(q.blocks.size(), 4u);
+    const Program r = readOk("G0 X0 Y0 Z1\n%\nG1 X10 F100\n");
+    EXPECT_EQ(r.motions.size(), 2u) << "a % that opens nothing ends nothing";
+}
+
 TEST(GcodeReader, IncrementalAndG92)
 {
     const Program p = readOk("G1 X1 Y1 F100\nG91\nX1\nX1 Y-1\nG90\nG92 X0 Y0\nG1 X1\n");
@@ -241,6 +262,12 @@ INSTANTIATE_TEST_SUITE_P(
     Cases, GcodeReaderErrors,
     ::testing::Values(
         ErrorCase{"G1 X1 F100\nG1 X\n", 2, 4, "missing value after 'X'"},
+        // A feed move without a feed rate, or at F0, as LinuxCNC's interpreter refuses it.
+        ErrorCase{"G0 X0 Y0 Z1\nG1 X10\n", 2, 4, "Cannot do g1 with zero feed rate"},
+        ErrorCase{"G0 X0 Y0 Z1\nG1 X10 F0\n", 2, 8, "Cannot do g1 with zero feed rate"},
+        ErrorCase{"G1 X1 F100\nG1 F0\n", 2, 4, "Cannot do g1 with zero feed rate"},
+        ErrorCase{"G0 X0 Y0\nG2 X10 I5 J0\n", 2, 4, "Cannot make arc with zero feed rate"},
+        ErrorCase{"G0 X0 Y0 Z1\nG81 X1 Y1 Z-1 R0.5\n", 2, 1, "Cannot feed with zero feed rate"},
         ErrorCase{"G1 X1 ! F100\n", 1, 7, "unexpected character '!'"},
         ErrorCase{"G1 X1 @2 ^30 F100\n", 1, 7, "polar coordinates and X or Y"},
         ErrorCase{"G1 X1 X2 F100\n", 1, 7, "appears twice"},
