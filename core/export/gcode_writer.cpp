@@ -49,6 +49,29 @@ double writtenPosition(double mm, bool inch, int decimals, int own)
 }
 
 
+// The comments of a block's text, as written ((…) and ; to the end of the line), joined by a
+// space: what a block written anew for it keeps of it.
+std::string commentsOf(std::string_view text)
+{
+    std::string out;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        std::size_t end = i;
+        if (text[i] == '(') {
+            const std::size_t close = text.find(')', i);
+            end = close == std::string_view::npos ? text.size() : close + 1;
+        } else if (text[i] == ';') {
+            end = text.size();
+        } else {
+            continue;
+        }
+        if (!out.empty())
+            out += ' ';
+        out.append(text.substr(i, end - i));
+        i = end - 1;
+    }
+    return out;
+}
+
 // The least turn [rad] between the end tangents of a G5.1 as written for which LinuxCNC's biarc
 // is well conditioned (its quadratic's leading coefficient is 2(cos θ − 1) ≈ −θ²; spans turning
 // 1e-5 rad ran on LinuxCNC 2.9, parallel tangents did not).
@@ -80,6 +103,7 @@ private:
     void planSegments();
     void planWholeRunCurves();
     bool writeFitted(std::size_t mi, std::uint32_t b);
+    void keepComments(std::uint32_t first, std::uint32_t last, std::size_t at);
     bool writeSegment(const fitting::PathSegment& seg, std::uint32_t b);
     static constexpr std::size_t kEnd = static_cast<std::size_t>(-1);
     void header(std::size_t b); ///< the header comment, before block b (kEnd: at the end)
@@ -745,12 +769,14 @@ bool Writer::writeSegment(const fitting::PathSegment& seg, std::uint32_t b)
 bool Writer::writeFitted(std::size_t mi, std::uint32_t b)
 {
     knownAt(mi);
+    const std::size_t at = m_out.text.size();
     if (m_runAt[mi] >= 0) {
         const std::size_t r0 = static_cast<std::size_t>(m_runAt[mi]);
         const std::size_t r1 = m_runLast[r0];
         m_run = m_path.segments[r0].run;
         if (writeNurbs(runCurve(r0, r1), m_path.segments[r0].feed, b)) {
             m_skipUntilMotion = m_path.segments[r1].lastMotion + 1;
+            keepComments(m_path.segments[r0].firstMotion, m_path.segments[r1].lastMotion, at);
             return true;
         }
         // Knots collapsed at the precision: the elements one by one, below.
@@ -762,7 +788,26 @@ bool Writer::writeFitted(std::size_t mi, std::uint32_t b)
     if (!writeSegment(seg, b))
         return false;
     m_skipUntilMotion = seg.lastMotion + 1;
+    keepComments(seg.firstMotion, seg.lastMotion, at);
     return true;
+}
+
+// The comments of the blocks of motions first … last, which a fitted element written from `at`
+// on replaces: each block's on a line of its own, in order, before the element.
+void Writer::keepComments(std::uint32_t first, std::uint32_t last, std::size_t at)
+{
+    std::string kept;
+    std::uint32_t previous = static_cast<std::uint32_t>(-1);
+    for (std::uint32_t mi = first; mi <= last; ++mi) {
+        const std::uint32_t b = m_program.motions[mi].block;
+        if (b == previous || !(m_program.blocks[b].flags & gcode::kHasComment))
+            continue;
+        previous = b;
+        kept += commentsOf(m_program.blockText(b));
+        kept += '\n';
+    }
+    if (!kept.empty())
+        m_out.text.insert(at, kept); // only the element's few lines follow `at`
 }
 
 void Writer::header(std::size_t b)
@@ -811,8 +856,10 @@ GcodeWriteResult Writer::run()
                 const auto& m = m_program.motions[mi];
                 knownAt(mi);
                 holdAbsolute(static_cast<std::uint32_t>(b));
+                const std::string comments =
+                    (blk.flags & gcode::kHasComment) ? " " + commentsOf(m_program.blockText(b)) : std::string();
                 line("G1 " + axes(m.end, static_cast<std::uint32_t>(b)) +
-                     feedWord(m.feed, static_cast<std::uint32_t>(b)));
+                     feedWord(m.feed, static_cast<std::uint32_t>(b)) + comments);
                 m_run = m_runOfMotion[mi];
                 if (movesAtFeed(mi))
                     counted(m_out.blocksBy.passthrough);

@@ -39,11 +39,37 @@ constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
 
 } // namespace
 
+namespace {
+
+// Whether the comment text after `(` starts with one of LinuxCNC's active comment words: MSG,
+// DEBUG, PRINT, LOG… and PROBE…, in any case, after spaces.
+bool isExecutedComment(std::string_view c)
+{
+    const std::size_t i = c.find_first_not_of(" \t");
+    if (i == std::string_view::npos)
+        return false;
+    auto startsWith = [&](std::string_view word) {
+        if (c.size() - i < word.size())
+            return false;
+        for (std::size_t k = 0; k < word.size(); ++k) {
+            const char ch = c[i + k];
+            if ((ch >= 'a' && ch <= 'z' ? static_cast<char>(ch - 'a' + 'A') : ch) != word[k])
+                return false;
+        }
+        return true;
+    };
+    return startsWith("MSG,") || startsWith("DEBUG,") || startsWith("PRINT,") || startsWith("LOG") ||
+           startsWith("PROBEOPEN") || startsWith("PROBECLOSE");
+}
+
+} // namespace
+
 void NormalizedLine::normalize(std::string_view line)
 {
     chars.clear();
     columns.clear();
     hasComment = false;
+    executedComment = false;
     unclosedCommentColumn = 0;
     const std::size_t n = line.size();
     for (std::size_t i = 0; i < n; ++i) {
@@ -57,6 +83,7 @@ void NormalizedLine::normalize(std::string_view line)
                 unclosedCommentColumn = static_cast<std::uint32_t>(i + 1);
                 return;
             }
+            executedComment = executedComment || isExecutedComment(line.substr(i + 1, close - i - 1));
             i = close;
             continue;
         }

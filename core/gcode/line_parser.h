@@ -19,6 +19,9 @@ struct NormalizedLine {
     std::string chars;
     std::vector<std::uint32_t> columns;
     bool hasComment = false;
+    /// A comment LinuxCNC acts on: (MSG,…), (DEBUG,…), (PRINT,…), (LOG…), (PROBEOPEN …),
+    /// (PROBECLOSE). Its block runs where it is written: it is never fitted away.
+    bool executedComment = false;
     std::uint32_t unclosedCommentColumn = 0; ///< non-zero: a `(` without `)` starts here
 
     void normalize(std::string_view line);

@@ -39,7 +39,8 @@ enum class BlockKind : std::uint8_t {
 /// Block flags.
 enum BlockFlag : std::uint8_t {
     kBlockDelete = 1u << 0, ///< starts with `/`; executed (the switch is off by default)
-    kExtraWords = 1u << 1,  ///< a motion block that carries words other than G0-G3, axes, IJKR, F, N
+    kExtraWords = 1u << 1,  ///< a motion block that carries words other than G0-G3, axes, IJKR, F, N,
+                            ///< or a comment the controller acts on (NormalizedLine::executedComment)
     kHasComment = 1u << 2,  ///< the line carries a comment
     kInchUnits = 1u << 3,   ///< G20 in force after this block
     kIncremental = 1u << 4, ///< G91 in force after this block

@@ -1388,7 +1388,7 @@ bool Reader::executeLine(Block& block)
     // A rotary or extra axis moves too (its XYZ stay); so does a polar word.
     const bool hasAxes = m_words.has('X') || m_words.has('Y') || m_words.has('Z') || extraAxes || polar;
     const bool extraWords = (m_words.present & ~kPlainMotionLetters) != 0 || m_words.mCount > 0 ||
-                            codes.otherCodes || (block.flags & kBlockDelete);
+                            codes.otherCodes || (block.flags & kBlockDelete) || m_normalized.executedComment;
     if (extraAxes)
         warnOnce(m_warnedExtraAxes, m_words.col(m_words.has('A') ? 'A' : m_words.has('B') ? 'B' : 'C'),
                  "rotary or extra axis words (A B C U V W) are passed through; such blocks are "

@@ -13,6 +13,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 namespace fs = std::filesystem;
 
@@ -43,6 +45,41 @@ std::vector<fs::path> corpusPrograms()
     }
     std::sort(out.begin(), out.end());
     return out;
+}
+
+// Every comment of a text, in order: (…) groups and ; to the end of the line.
+std::vector<std::string> commentsIn(const std::string& text)
+{
+    std::vector<std::string> out;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        if (text[i] == '(') {
+            const std::size_t close = text.find_first_of(")\n", i);
+            out.push_back(text.substr(i, close - i + 1));
+            i = close;
+        } else if (text[i] == ';') {
+            const std::size_t eol = text.find('\n', i);
+            out.push_back(text.substr(i, eol - i));
+            i = eol;
+        }
+        if (i == std::string::npos)
+            break;
+    }
+    return out;
+}
+
+// The first comment of `original` that `exported` does not have in the same order, or empty.
+std::string missingComment(const std::string& original, const std::string& exported)
+{
+    const std::vector<std::string> want = commentsIn(original), got = commentsIn(exported);
+    std::size_t k = 0;
+    for (const std::string& c : want) {
+        while (k < got.size() && got[k].find(c) == std::string::npos)
+            ++k;
+        if (k == got.size())
+            return c;
+        ++k;
+    }
+    return {};
 }
 
 } // namespace
@@ -246,7 +283,8 @@ TEST(Corpus, ExportsReadBackWithinToleranceAndNoLongerThanDouglasPeucker)
                 auto back = sp::gcode::readProgram(out.text, {});
                 ASSERT_TRUE(back.ok()) << back.error().diagnostics.front().format();
                 const auto v = sp::pipeline::comparePaths(r->program, *back, o.tolerance);
-                EXPECT_TRUE(v.within(o.tolerance)) << v.maxDistance();
+                EXPECT_TRUE(v.within(o.tolerance)) << v.maxDistance() << " " << v.axisProblem;
+                EXPECT_EQ(missingComment(r->program.text, out.text), "") << "every comment kept, in order";
                 std::printf("%-24s %-8s %s blocks %6zu -> %6zu (%.2f; DP %.2f, %.3fx DP), runs as polylines "
                             "%zu/%zu, feed time %.2f s, deviation %.5f mm\n",
                             path.filename().string().c_str(), sp::pipeline::outputFormatName(format),

@@ -341,6 +341,36 @@ TEST(GcodeReader, SplineBlocksAndTheirErrors)
 // LinuxCNC's motion controller drops the move or stops with a limit error. Such spans are lines.
 // A span that runs out along a line and back (the fit makes one where a G1 reverses) is
 // straight, but not its chord: LinuxCNC gets a G1 to where it turns back and one to its end.
+// Comments on the G1 lines of a fitted run are kept in every format, in order, on lines of
+// their own before the element that replaces them (g01: on the line written for theirs); a
+// comment LinuxCNC acts on, (MSG,…), ends the run: its block is written as it is.
+TEST(GcodeWriter, EveryCommentIsKeptInOrder)
+{
+    std::string t = "G21 G90\nG0 X20 Y0 Z0\nG1 Z-1 F500 (plunge)\n";
+    const std::map<int, std::string> comments = {
+        {10, "(ten)"}, {50, "; fifty"}, {60, "(MSG, halfway)"}, {90, "(ninety) (again)"}};
+    for (int k = 1; k <= 120; ++k) {
+        char buf[64];
+        const double a = k * 3.14159265358979 / 120.0;
+        std::snprintf(buf, sizeof buf, "G1 X%.4f Y%.4f", 20.0 * std::cos(a), 20.0 * std::sin(a));
+        t += buf + (comments.count(k) ? " " + comments.at(k) : std::string()) + "\n";
+    }
+    t += "M2\n";
+    for (GcodeDialect d : {GcodeDialect::Fanuc, GcodeDialect::LinuxCnc, GcodeDialect::G01}) {
+        const Exported e = exportProgram(t, d);
+        std::size_t at = 0;
+        for (const char* c : {"(plunge)", "(ten)", "; fifty", "(MSG, halfway)", "(ninety) (again)"}) {
+            const std::size_t p = e.out.text.find(c, at);
+            ASSERT_NE(p, std::string::npos) << c << " after offset " << at << "\n" << e.out.text;
+            at = p + 1;
+        }
+        EXPECT_NE(e.out.text.find("\nG1 X0.0000 Y20.0000 (MSG, halfway)\n"), std::string::npos)
+            << "the MSG block as written\n" << e.out.text;
+        if (d != GcodeDialect::G01)
+            EXPECT_LT(e.out.motionBlocks, 40u) << "the run is still fitted on both sides of the MSG\n" << e.out.text;
+    }
+}
+
 TEST(GcodeWriter, LinuxCncKeepsASpanThatTurnsBackAlongALine)
 {
     std::string t = "G21 G90 G17\nG0 X20 Y0 Z0\nG1 X25 F500\nG1 X20\n";
