@@ -253,6 +253,24 @@ FileOutcome processFile(const FileJob& job, const CliArgs& args, const util::Pro
     return o;
 }
 
+/// processFile(), with whatever it throws (memory running out while rendering or writing) as
+/// this file's failure, exit 70: in a batch the other files go on.
+FileOutcome processFileGuarded(const FileJob& job, const CliArgs& args, const util::ProgressSink* progress,
+                               bool clearProgress, bool measureMemory)
+{
+    try {
+        return processFile(job, args, progress, clearProgress, measureMemory);
+    } catch (const std::exception& e) {
+        FileOutcome o;
+        o.error = job.input + ": " + (dynamic_cast<const std::bad_alloc*>(&e) != nullptr
+                                          ? std::string("not enough memory for this run")
+                                          : std::string("internal error: ") + e.what());
+        o.err = "splinepost: " + o.error + "\n";
+        o.exitCode = kExitInternal;
+        return o;
+    }
+}
+
 /// --verify: the two-sided distance between two programs' tool paths; 0 within, 1 not.
 int runVerify(const CliArgs& args)
 {
@@ -303,7 +321,7 @@ int runOne(const CliArgs& args)
     if (const int code = refuseCollisions(args, {{"output", args.output}, {"report", args.report}}); code != 0)
         return code;
     const FileJob job{args.inputs.front(), args.output, args.report};
-    const FileOutcome outcome = processFile(job, args, &progress, tty && !args.quiet, true);
+    const FileOutcome outcome = processFileGuarded(job, args, &progress, tty && !args.quiet, true);
     std::fputs(outcome.err.c_str(), stderr);
     // Where the program or the report goes to standard output, the summary goes beside the
     // messages.
@@ -343,7 +361,7 @@ std::vector<FileOutcome> runJobs(const std::vector<FileJob>& jobs, const CliArgs
             const std::size_t k = next.fetch_add(1);
             if (k >= jobs.size())
                 return;
-            FileOutcome outcome = processFile(jobs[k], args, nullptr, false, false);
+            FileOutcome outcome = processFileGuarded(jobs[k], args, nullptr, false, false);
             std::lock_guard<std::mutex> lock(printMutex);
             outcomes[k] = std::move(outcome);
             done[k] = 1;

@@ -23,6 +23,7 @@ add_executable(splinepost_core_tests
   core/util/test_file_io.cpp
   core/util/test_huge_pages.cpp
   core/util/test_number_text.cpp
+  core/util/test_parallel.cpp
   core/geometry/test_polynomial.cpp
   core/geometry/test_quadratic_bezier.cpp
   core/geometry/test_quadratic_bspline.cpp

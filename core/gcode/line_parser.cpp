@@ -288,11 +288,15 @@ bool LineParser::parseRealValue(double& out)
     if (c == '#')
         return parseParameterRef(out);
     if (c == '+' || c == '-') {
-        // A sign binds to the value that follows: X-#1, X-[1+2], X-.5.
+        // A sign binds to the value that follows: X-#1, X-[1+2], X-.5. Signs nest as brackets do
+        // (X----1), under the same bound.
+        if (++m_depth > kMaxExpressionDepth)
+            return fail(m_pos, "signs nested too deeply");
         ++m_pos;
         double v = 0.0;
         if (!parseRealValue(v))
             return false;
+        --m_depth;
         out = c == '-' ? -v : v;
         return true;
     }

@@ -175,6 +175,26 @@ void joinPasses(std::vector<Pass>& sampled, std::size_t passes, RasterPattern pa
     }
 }
 
+// The tool positions the first sampling of the passes takes (each pass from end to end at the
+// sample step), against kMaxRasterPositions: beyond, a reason naming the number and the part's
+// size, else empty. It is a floor: refinement adds positions where the surface bends.
+std::string tooManyPositions(const std::vector<Line>& lines, const Bounds& b, const RasterOptions& options)
+{
+    double positions = 0.0;
+    for (const Line& l : lines)
+        positions += std::hypot(l.bx - l.ax, l.by - l.ay) / options.sampleStep + 1.0;
+    if (!(positions > static_cast<double>(kMaxRasterPositions)))
+        return {};
+    char text[512];
+    const Vec3 size = b.max - b.min;
+    std::snprintf(text, sizeof text,
+                  "the raster would sample %.3g tool positions (%zu passes over a part of %.6g x %.6g mm at a "
+                  "sample step of %g mm), more than the %zu a run may take: check the mesh's size and "
+                  "--mesh-scale (or use a larger --stepover or --sample-step)",
+                  positions, lines.size(), size.x(), size.y(), options.sampleStep, kMaxRasterPositions);
+    return text;
+}
+
 } // namespace
 
 util::Expected<Toolpath> rasterToolpath(const TriangleMesh& mesh, const RasterOptions& options,
@@ -198,6 +218,8 @@ util::Expected<Toolpath> rasterToolpath(const TriangleMesh& mesh, const RasterOp
     std::size_t passes = 0;
     if (!rasterLines(b, margin, options, lines, passes))
         return util::makeError(ErrorCode::InvalidOptions, "step-over gives more than 1,000,000 passes over the part");
+    if (const std::string why = tooManyPositions(lines, b, options); !why.empty())
+        return util::makeError(ErrorCode::BadInput, why);
     const DropCutter dc(mesh, options.cutter);
     std::vector<Pass> sampled(lines.size());
     std::atomic<std::size_t> next{0}, done{0}, queries{0};

@@ -14,6 +14,11 @@ namespace sp::mesh {
 
 enum class RasterPattern : std::uint8_t { ZigZag, OneWay };
 
+/// The most tool positions a raster may sample at first (its passes at the sample step): some
+/// 4 GB of memory by the time its program is planned. A larger one is refused before any work,
+/// with the number and a hint that the mesh's scale may be wrong.
+constexpr std::size_t kMaxRasterPositions = 20000000;
+
 struct RasterOptions {
     Cutter cutter;
     double stepOver = 0.5;     ///< distance between passes [mm]

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <new>
 #include <filesystem>
 #include <cmath>
 
@@ -190,8 +191,12 @@ util::Expected<std::string> meshProgramText(const std::string& inputPath, const 
     run.importSeconds = secondsSince(ti);
     run.mesh = model->stats;
     auto toolpath = mesh::rasterToolpath(*model, options.raster, progress, cancel);
-    if (!toolpath)
-        return toolpath.takeError();
+    if (!toolpath) {
+        util::Error e = toolpath.takeError();
+        if (e.code == util::ErrorCode::BadInput && e.diagnostics.empty()) // the file it is about, in a batch
+            e.diagnostics.push_back({util::Diagnostic::Severity::Error, inputPath, 0, 0, e.message});
+        return e;
+    }
     run.points = toolpath->points;
     run.queries = toolpath->queries;
     run.toolpathSeconds = toolpath->seconds;
@@ -202,10 +207,11 @@ util::Expected<std::string> meshProgramText(const std::string& inputPath, const 
 
 } // namespace
 
-util::Expected<PipelineResult> runPipeline(const std::string& inputPath,
-                                           const PipelineOptions& options,
-                                           const util::ProgressSink* progress,
-                                           const util::CancelToken* cancel)
+namespace {
+
+util::Expected<PipelineResult> runPipelineUnguarded(const std::string& inputPath, const PipelineOptions& options,
+                                                    const util::ProgressSink* progress,
+                                                    const util::CancelToken* cancel)
 {
     if (const std::string problems = options.validate(); !problems.empty())
         return util::makeError(util::ErrorCode::InvalidOptions, problems);
@@ -244,6 +250,25 @@ util::Expected<PipelineResult> runPipeline(const std::string& inputPath,
             result->meshRun = run;
     }
     return result;
+}
+
+} // namespace
+
+util::Expected<PipelineResult> runPipeline(const std::string& inputPath,
+                                           const PipelineOptions& options,
+                                           const util::ProgressSink* progress,
+                                           const util::CancelToken* cancel)
+{
+    // A run that needs more memory than there is fails as this file's error: a batch goes on
+    // with its other files, and the window shows why.
+    try {
+        return runPipelineUnguarded(inputPath, options, progress, cancel);
+    } catch (const std::bad_alloc&) {
+        return util::makeError(util::ErrorCode::Internal, inputPath + ": not enough memory for this run",
+                               {util::Diagnostic{util::Diagnostic::Severity::Error, inputPath, 0, 0,
+                                                 "not enough memory for this run (a mesh scaled too large? "
+                                                 "check --mesh-scale)"}});
+    }
 }
 
 namespace {

@@ -101,6 +101,21 @@ TEST(GcodeReader, InchProgramsAreConvertedOnce)
 
 // LinuxCNC runs nothing after M2 or M30, nor after the % that closes a program opened with %:
 // those lines are kept as blocks, unread, and named in a warning.
+// Signs bind to the value after them, so each nests a call: 50,000 of them are an error at
+// the sign past the bound, not a stack overflow; a few are read as arithmetic.
+TEST(GcodeReader, ManySignsAreAnErrorNotACrash)
+{
+    const Program p = readOk("G0 X0 Y0 Z1\nG1 X--1 Y+-+-2 Z-+-.5 F100\n");
+    expectNear(p.motions[1].end, Vec3(1, 2, 0.5));
+    ReadOptions o;
+    o.fileName = "signs.ngc";
+    auto r = readProgram("G0 X0 Y0 Z1\nG1 X" + std::string(50000, '-') + "1 F100\n", o);
+    ASSERT_FALSE(r.ok());
+    const auto& d = r.error().diagnostics.front();
+    EXPECT_EQ(d.line, 2u);
+    EXPECT_NE(d.message.find("signs nested too deeply"), std::string::npos) << d.format();
+}
+
 TEST(GcodeReader, NothingIsReadAfterTheProgramEnds)
 {
     const Program p = readOk("%\nG0 X0 Y0 Z1\nG1 X10 F100\n%\nG1 X100 Y100\n(after)\n");

@@ -524,3 +524,23 @@ TEST(MeshCorpus, EveryMeshGivesAGougeFreePathThatFits)
                     worst);
     }
 }
+
+// A raster that would sample more tool positions than a run may take (a model in µm read as
+// mm, a triangle 10 km long) is refused before any sampling, with the number and the hint.
+TEST(Raster, ARasterTooLargeIsRefusedBeforeSampling)
+{
+    std::vector<sp::geometry::Vec3> tri = {Vec3(0, 0, 0), Vec3(1e7, 0, 0), Vec3(0, 100, 1)};
+    const TriangleMesh m = makeMesh({{tri[0], tri[1], tri[2]}});
+    RasterOptions o;
+    o.cutter = ball(1.0);
+    auto tp = rasterToolpath(m, o);
+    ASSERT_FALSE(tp.ok());
+    EXPECT_EQ(tp.error().code, sp::util::ErrorCode::BadInput);
+    EXPECT_NE(tp.error().message.find("--mesh-scale"), std::string::npos) << tp.error().message;
+    EXPECT_NE(tp.error().message.find("e+10 tool positions ("), std::string::npos) << tp.error().message;
+    o.sampleStep = 1000.0; // a few passes of 10 km sampled every metre: within the bound
+    o.stepOver = 100.0;
+    o.threads = 1;
+    auto coarse = rasterToolpath(m, o);
+    EXPECT_TRUE(coarse.ok()) << coarse.error().message;
+}
