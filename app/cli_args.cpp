@@ -9,7 +9,9 @@
 #include <QCoreApplication>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 
 namespace sp::app {
@@ -76,6 +78,19 @@ std::string checkFiles(const CliArgs& a)
     return {};
 }
 
+// The format an output's name implies where --format is not given: json for .json, setpoints for
+// .csv, the default where no single output is named (a report alone, a batch), else none (empty):
+// a G-code name does not say for which controller.
+std::string formatFromName(const CliArgs& a)
+{
+    const std::string fallback = pipeline::optionDefault(*pipeline::findOption("format"));
+    if (a.mode != CliMode::One || a.output.empty())
+        return fallback;
+    std::string ext = std::filesystem::path(a.output).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return ext == ".json" ? "json" : ext == ".csv" ? "setpoints" : std::string();
+}
+
 } // namespace
 
 int parseArguments(CliArgs& a)
@@ -123,8 +138,11 @@ int parseArguments(CliArgs& a)
     for (const pipeline::OptionSpec& s : pipeline::optionTable())
         if (parser.isSet(options.at(s.name)))
             util::appendProblems(problems, pipeline::applyOption(s, value(s.name), a.options));
-    a.format = isSet("format") ? value("format") : pipeline::optionDefault(*pipeline::findOption("format"));
-    if (!pipeline::parseOutputFormat(a.format, a.fmt))
+    a.format = isSet("format") ? value("format") : formatFromName(a);
+    if (a.format.empty())
+        util::appendProblems(problems, "-o " + a.output + ": which format? Give --format fanuc, linuxcnc, g01, json "
+                                       "or setpoints (only a .json or .csv name says it)");
+    else if (!pipeline::parseOutputFormat(a.format, a.fmt))
         util::appendProblems(problems, "unknown --format '" + a.format + "' (fanuc, linuxcnc, g01, json or setpoints)");
     if (isSet("precision")) {
         double d = 0.0;

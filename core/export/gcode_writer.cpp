@@ -822,7 +822,12 @@ void Writer::header(std::size_t b)
         if (lead)
             return;
     }
-    line("(" + m_opt.headerComment + ")");
+    // Nothing in it may end the comment or the block: `)`, and `;`, the end of a block on Fanuc
+    // controls (some DNC converters split there) and a comment's start on printers.
+    std::string text = m_opt.headerComment;
+    for (char& c : text)
+        c = c == ';' ? ',' : c == '(' ? '[' : c == ')' ? ']' : c;
+    line("(" + text + ")");
     m_headerDone = true;
 }
 

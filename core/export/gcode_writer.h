@@ -21,7 +21,9 @@ struct GcodeWriteOptions {
     /// Decimals; −1: 4 in mm, 5 in inch programs, and a position that has the decimals the
     /// program writes (ownDecimals()) keeps them: the program's own points stay exact.
     int precision = -1;
-    std::string headerComment; ///< text of the comment recording version, tolerance, machine
+    /// Text of the comment recording version, tolerance, machine; written with `;`, `(` and `)`
+    /// as `,`, `[` and `]`, so that it neither ends the block nor the comment.
+    std::string headerComment;
     /// A spline read from the program that the dialect cannot carry (a curve with Z in
     /// LinuxCNC, any curve in G01) is written as G1 blocks within half of this [mm].
     double tolerance = util::kDefaultTolerance;

@@ -1513,13 +1513,11 @@ void Reader::keepUnread(std::size_t pos)
         block.textOffset = pos;
         block.textLength = static_cast<std::uint32_t>(len);
         block.line = ++m_line;
-        const std::string_view t = std::string_view(text).substr(pos, len);
-        const std::size_t first = t.find_first_not_of(" \t");
-        const bool blank = first == std::string_view::npos;
-        block.kind = blank ? BlockKind::Empty : BlockKind::Other;
-        // The % that ends the tape after M2 or M30 is no unread line.
-        const bool tapeEnd = !blank && t[first] == '%' && t.find_first_not_of(" \t", first + 1) == std::string_view::npos;
-        kept += blank || tapeEnd ? 0 : 1;
+        m_normalized.normalize(std::string_view(text).substr(pos, len));
+        const bool words = !m_normalized.chars.empty();
+        block.kind = words ? BlockKind::Other : m_normalized.hasComment ? BlockKind::Comment : BlockKind::Empty;
+        // Comments and the % that ends the tape after M2 or M30 are no unread lines.
+        kept += words && m_normalized.chars != "%" ? 1 : 0;
         m_program.blocks.push_back(block);
         pos = eol + 1;
     }

@@ -74,7 +74,9 @@ void addFileOptions(std::vector<OptionSpec>& t)
         "--report then lists every file).");
     app(t, "format", 0, T::Word, "FORMAT",
         "Output format: fanuc (G06.2 NURBS), linuxcnc (G5.1), g01 (normalised G01), json (path JSON "
-        "with the planned speed) or setpoints (CSV t,x,y,z,speed,ax,ay,az, one row per period).",
+        "with the planned speed) or setpoints (CSV t,x,y,z,speed,ax,ay,az, one row per period). "
+        "Without it, -o NAME.json writes json, NAME.csv setpoints, any other name is refused; "
+        "a batch (-O) writes json.",
         "json");
     app(t, "report", 0, T::Word, "FILE", "Write a JSON run report to FILE.");
     app(t, "machine", 0, T::Word, "FILE",

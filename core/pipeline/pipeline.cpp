@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <cstdio>
 #include <new>
 #include <filesystem>
 #include <cmath>
@@ -109,6 +110,35 @@ util::Expected<OriginalPlans> planOriginalProgram(const PipelineResult& result, 
     return out;
 }
 
+namespace {
+
+// Programmed feeds above the machine's maximum are planned at it: said once, at the first such
+// move, with how many there are.
+void warnFeedsAboveTheMachine(gcode::Program& program, double maxFeed)
+{
+    std::size_t above = 0, first = 0;
+    for (std::size_t i = 0; i < program.motions.size(); ++i) {
+        const gcode::Motion& m = program.motions[i];
+        if (m.type != gcode::MotionType::Rapid && m.feed > maxFeed * (1.0 + 1e-9) && above++ == 0)
+            first = i;
+    }
+    if (above == 0)
+        return;
+    const bool inch = program.blocks[program.motions[first].block].flags & gcode::kInchUnits;
+    const double unit = inch ? util::kMmPerInch : 1.0;
+    char text[256];
+    std::snprintf(text, sizeof text,
+                  "F%.10g %s/min is above the machine's maximum feed of %g %s/min: this and %zu more feed moves "
+                  "are planned at the maximum (the controller caps them too)",
+                  program.motions[first].feed * util::kSecondsPerMinute / unit, inch ? "in" : "mm",
+                  maxFeed * util::kSecondsPerMinute / unit, inch ? "in" : "mm", above - 1);
+    program.warnings.push_back({util::Diagnostic::Severity::Warning, program.path,
+                                program.motionLine(first), 0, text});
+    ++program.warningCount;
+}
+
+} // namespace
+
 util::Expected<PipelineResult> runPipelineOnProgram(gcode::Program program,
                                                     const PipelineOptions& options,
                                                     const util::ProgressSink* progress,
@@ -119,6 +149,8 @@ util::Expected<PipelineResult> runPipelineOnProgram(gcode::Program program,
     PipelineResult result;
     result.program = std::move(program);
     result.programStats = gcode::computeStats(result.program);
+    if (!options.ignoreProgramFeed)
+        warnFeedsAboveTheMachine(result.program, options.machine.maxFeed);
     const auto t0 = std::chrono::steady_clock::now();
     fitting::FitOptions fo = options.fitOptions();
     if (options.exportDecimals >= 0 || options.exportDefaultDecimals) {

@@ -105,9 +105,9 @@ RenderedOutput renderOutput(const PipelineResult& result, const PipelineOptions&
         char assumption[160];
         if (options.cornerBlend)
             std::snprintf(assumption, sizeof assumption,
-                          "; planned with corners blended within %g mm: the control's smoothing assumed", cornerTol);
+                          ", planned with corners blended within %g mm: the control's smoothing assumed", cornerTol);
         else
-            std::snprintf(assumption, sizeof assumption, "; planned with a stop at every corner");
+            std::snprintf(assumption, sizeof assumption, ", planned with a stop at every corner");
         go.headerComment += assumption;
     }
     const exporting::GcodeWriteResult gw = exporting::writeGcode(result.program, result.path, go);

@@ -4,7 +4,7 @@
 #                    case folder, @WORK@ a scratch folder
 #   expected_exit    the exit status
 #   expected_stdout  (optional) exact standard output
-#   expected_stderr  (optional) exact standard error, @CASE@ substituted
+#   expected_stderr  (optional) exact standard error, @CASE@ and @WORK@ substituted
 #   expected_output  (optional) exact content of @WORK@/out; expected_output.json instead: the
 #                    same JSON, numbers within a relative 1e-9 (splinepost_json_compare), without
 #                    the keys listed in json_ignore (one per line), if that file exists
@@ -31,6 +31,7 @@ foreach(stream stdout stderr)
   if(EXISTS ${CASE_DIR}/expected_${stream})
     file(READ ${CASE_DIR}/expected_${stream} want)
     string(REPLACE "@CASE@" "${CASE_DIR}" want "${want}")
+    string(REPLACE "@WORK@" "${WORK_DIR}" want "${want}")
     if(stream STREQUAL "stdout")
       set(got "${out}")
     else()

@@ -344,6 +344,17 @@ TEST(GcodeReader, SplineBlocksAndTheirErrors)
 // Comments on the G1 lines of a fitted run are kept in every format, in order, on lines of
 // their own before the element that replaces them (g01: on the line written for theirs); a
 // comment LinuxCNC acts on, (MSG,…), ends the run: its block is written as it is.
+// The header comment neither ends the block (`;` on Fanuc, a comment on printers) nor itself.
+TEST(GcodeWriter, TheHeaderCommentHasNoSemicolonOrParenthesis)
+{
+    gcode::Program p = std::move(gcode::readProgram("G21 G90\nG0 X0 Y0 Z0\nG1 X1 F100\n", {}).value());
+    const fitting::FittedPath path = std::move(fitting::fitProgram(p, {}).value());
+    exporting::GcodeWriteOptions go;
+    go.headerComment = "a; b (c) d";
+    const std::string text = exporting::writeGcode(p, path, go).text;
+    EXPECT_EQ(text.rfind("(a, b [c] d)\n", 0), 0u) << text;
+}
+
 TEST(GcodeWriter, EveryCommentIsKeptInOrder)
 {
     std::string t = "G21 G90\nG0 X20 Y0 Z0\nG1 Z-1 F500 (plunge)\n";

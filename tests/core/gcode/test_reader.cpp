@@ -126,8 +126,9 @@ TEST(GcodeReader, NothingIsReadAfterTheProgramEnds)
     EXPECT_EQ(p.blocks[4].motion, -1);
     ASSERT_EQ(p.warnings.size(), 1u);
     EXPECT_EQ(p.warnings[0].line, 5u);
-    EXPECT_NE(p.warnings[0].message.find("2 lines after the program's end at line 4"), std::string::npos)
-        << p.warnings[0].message;
+    EXPECT_NE(p.warnings[0].message.find("1 line after the program's end at line 4"), std::string::npos)
+        << p.warnings[0].message << ": the comment after it is kept, not counted";
+    EXPECT_EQ(p.blocks[5].kind, BlockKind::Comment);
     const Program q = readOk("G0 X0 Y0 Z1\nG1 X10 F100\nM30\nG1 X100 Y100\n");
     EXPECT_EQ(q.motions.size(), 2u);
     EXPECT_EQ(q.blocks.size(), 4u);

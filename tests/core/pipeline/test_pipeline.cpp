@@ -251,3 +251,25 @@ TEST(Pipeline, TimeOnLinuxCncWritesShortSpansAtHighFeedAsThePolyline)
     EXPECT_EQ(slowBlocks.runsAsPolyline, 0u);
     EXPECT_LT(slowBlocks.chosenBlocks, fewest.chosenBlocks);
 }
+
+// A programmed feed above the machine's maximum is planned at the maximum: the run says so once,
+// at the first such move, with the cap and how many more there are.
+TEST(Pipeline, FeedsAboveTheMachineAreNamedOnce)
+{
+    auto program = sp::gcode::readProgram("G21 G90\nG0 X0 Y0 Z0\nG1 X10 F500\nG1 X20 F12000\nG1 X30\nM2\n", {});
+    ASSERT_TRUE(program.ok());
+    PipelineOptions o;
+    o.machine.maxFeed = 100.0; // 6000 mm/min
+    auto r = runPipelineOnProgram(std::move(program).value(), o);
+    ASSERT_TRUE(r.ok());
+    ASSERT_EQ(r->program.warnings.size(), 1u);
+    const auto& w = r->program.warnings.front();
+    EXPECT_EQ(w.line, 4u);
+    EXPECT_NE(w.message.find("F12000 mm/min is above the machine's maximum feed of 6000 mm/min: this and 1 more"),
+              std::string::npos)
+        << w.message;
+    o.ignoreProgramFeed = true;
+    auto quiet = runPipelineOnProgram(std::move(sp::gcode::readProgram("G0 X0 Y0 Z0\nG1 X1 F12000\n", {}).value()), o);
+    ASSERT_TRUE(quiet.ok());
+    EXPECT_TRUE(quiet->program.warnings.empty()) << "the machine's feed is asked for";
+}
