@@ -175,9 +175,41 @@ bool writeRendered(const FileJob& job, pipeline::PipelineResult& result, const p
     return true;
 }
 
-/// The summary lines of a run: the mesh stage (for meshes), then the fit and the plan.
+/// A duration as a machinist reads it: seconds, or h:mm:ss from an hour on.
+std::string duration(double seconds)
+{
+    char text[64];
+    if (seconds < 3600.0) {
+        std::snprintf(text, sizeof text, "%.2f s", seconds);
+    } else {
+        const long whole = static_cast<long>(seconds);
+        std::snprintf(text, sizeof text, "%ld:%02ld:%05.2f", whole / 3600, whole / 60 % 60,
+                      seconds - static_cast<double>(whole - whole % 60));
+    }
+    return text;
+}
+
+/// What a G-code export is written as, in the dialect's words: "857 G5.1 + 4 G1 + 1 as written".
+std::string writtenAs(const pipeline::OutputSummary& summary, pipeline::OutputFormat fmt)
+{
+    const auto& by = summary.blocksBy;
+    std::string out;
+    auto part = [&](std::size_t n, const char* what) {
+        if (n == 0)
+            return;
+        out += (out.empty() ? "" : " + ") + withThousands(n) + " " + what;
+    };
+    part(by.spline, fmt == pipeline::OutputFormat::Fanuc ? "G06.2 blocks" : "G5.1");
+    part(by.arc, "G2/G3");
+    part(by.line, "G1");
+    part(by.passthrough, "as written");
+    return out.empty() ? "no motion" : out;
+}
+
+/// The summary lines of a run: the mesh stage (for meshes), then what was written (blocks in
+/// and out, against Douglas–Peucker, as which elements, within what deviation) and the plan.
 std::string summaryLines(const std::string& input, const pipeline::PipelineResult& result,
-                         const pipeline::PipelineOptions& options)
+                         const CliArgs& args, const pipeline::OutputSummary& summary)
 {
     const auto& ps = result.programStats;
     const auto& fs = result.path.stats;
@@ -193,15 +225,35 @@ std::string summaryLines(const std::string& input, const pipeline::PipelineResul
                       m.toolpathSeconds);
         out += line;
     }
-    std::snprintf(line, sizeof line,
-                  "%s: %s G01 segments -> %s splines (%s pieces) + %s arcs + %s lines; "
-                  "compression %.2f (pieces %.2f); max deviation %.4f mm <= %.4g mm; "
-                  "cycle time %.2f s; %.3f s\n",
-                  name.c_str(), withThousands(ps.g01Segments).c_str(), withThousands(fs.splines).c_str(),
-                  withThousands(fs.pieces).c_str(), withThousands(fs.arcs).c_str(), withThousands(fs.lines).c_str(),
-                  fs.splines ? static_cast<double>(ps.g01Segments) / fs.splines : 0.0,
-                  fs.pieces ? static_cast<double>(ps.g01Segments) / fs.pieces : 0.0, fs.maxDeviation,
-                  options.tolerance, pipeline::cycleTime(result), pipeline::runSeconds(result));
+    const pipeline::PipelineOptions& options = args.options;
+    std::string written;
+    double deviation = fs.maxDeviation;
+    if (summary.written && pipeline::isGcodeFormat(args.fmt)) {
+        // The written program: its blocks, and how far it may be from the program.
+        const pipeline::Compression c = pipeline::compression(result, summary.blocks, summary.bytes);
+        char ratio[160];
+        std::snprintf(ratio, sizeof ratio, " (%.2fx; Douglas-Peucker %.2fx): ", c.blockRatio(),
+                      c.outputBlocks ? double(c.inputBlocks) / double(std::max<std::size_t>(1, c.douglasPeuckerBlocks)) : 0.0);
+        written = withThousands(c.inputBlocks) + " motion blocks -> " + withThousands(c.outputBlocks) + ratio +
+                  writtenAs(summary, args.fmt);
+        // A bound: the fitted elements' deviation, lines (a polyline may stand for a run) within
+        // the tolerance, and the rounding to the written decimals the fit left room for.
+        const bool inch = result.program.units == gcode::Units::Inch;
+        const int d = options.exportDecimals >= 0 ? options.exportDecimals : util::defaultDecimals(inch);
+        const double rounding = pipeline::exportAllowance(d, inch);
+        const auto& by = summary.blocksBy;
+        deviation = by.line > 0 ? options.tolerance : by.spline + by.arc > 0 ? fs.maxDeviation + rounding : rounding;
+    } else {
+        const std::size_t elements = fs.pieces + fs.arcs + fs.lines;
+        char ratio[64];
+        std::snprintf(ratio, sizeof ratio, " (%.2fx)", elements ? double(ps.g01Segments) / double(elements) : 0.0);
+        written = withThousands(ps.g01Segments) + " G01 segments -> " + withThousands(fs.pieces) + " spline spans + " +
+                  withThousands(fs.arcs) + " arcs + " + withThousands(fs.lines) + " lines" + ratio;
+    }
+    std::snprintf(line, sizeof line, "%s: %s; deviation %s%.4f mm (tolerance %g mm); cycle time %s; %.3f s\n",
+                  name.c_str(), written.c_str(), summary.written && pipeline::isGcodeFormat(args.fmt) ? "<= " : "",
+                  deviation, options.tolerance, duration(pipeline::cycleTime(result)).c_str(),
+                  pipeline::runSeconds(result));
     return out + line;
 }
 
@@ -249,7 +301,7 @@ FileOutcome processFile(const FileJob& job, const CliArgs& args, const util::Pro
         }
     }
     if (!args.quiet)
-        o.out += summaryLines(job.input, *result, args.options);
+        o.out += summaryLines(job.input, *result, args, summary);
     return o;
 }
 

@@ -65,8 +65,8 @@ grep -q "read-only" err.txt || fail "the refusal says why: $(cat err.txt)"
 # Standard output.
 "$sp" --cli a.ngc -o - --format fanuc >stdout.nc 2>stderr.txt || fail "-o - exit $?"
 head -c 1 stdout.nc | grep -q '%' || fail "-o - wrote no program"
-grep -q "G01 segments" stdout.nc && fail "the summary went into the program on standard output"
-grep -q "G01 segments" stderr.txt || fail "no summary on standard error"
+grep -q "motion blocks ->" stdout.nc && fail "the summary went into the program on standard output"
+grep -q "motion blocks ->" stderr.txt || fail "no summary on standard error"
 
 # Signals while the setpoint stream is written (0.7 s of writing on this sample).
 echo before > stream.csv
