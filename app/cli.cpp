@@ -265,8 +265,12 @@ FileOutcome processFile(const FileJob& job, const CliArgs& args, const util::Pro
     if (clearProgress)
         std::fprintf(stderr, "\r\033[K");
     if (!result) {
-        o.err = errorText(result.error());
-        o.error = result.error().message;
+        const util::Error& e = result.error();
+        o.err = errorText(e);
+        // The batch report's one line: the first located message, and how many more.
+        o.error = e.diagnostics.empty() ? e.message : e.diagnostics.front().format();
+        if (e.diagnostics.size() > 1)
+            o.error += " (and " + std::to_string(e.diagnostics.size() - 1) + " more)";
         o.exitCode = exitCodeFor(result.error().code);
         return o;
     }
@@ -342,6 +346,13 @@ int runVerify(const CliArgs& args)
                 "the tolerance %g mm\n",
                 v.capped && v.aToB >= 8 * tol ? ">=" : "", v.aToB, v.capped && v.bToA >= 8 * tol ? ">=" : "", v.bToA,
                 v.distancesWithin(tol) ? "within" : "NOT within", tol);
+    // Where the farther direction is farthest: a line of that program, and the point.
+    const bool aFarther = v.aToB >= v.bToA;
+    const auto& far = aFarther ? v.farthestAtoB : v.farthestBtoA;
+    if (v.maxDistance() > 0.0)
+        std::printf("verify: farthest at line %u of %s (X%.4f Y%.4f Z%.4f mm)%s\n", far.line,
+                    (aFarther ? args.inputs[0] : args.inputs[1]).c_str(), far.point.x(), far.point.y(),
+                    far.point.z(), v.capped && v.maxDistance() >= 8 * tol ? ", 8 tolerances or more from the other" : "");
     if (!v.axisProblem.empty())
         std::printf("verify: %s\n", v.axisProblem.c_str());
     if (!args.report.empty()) {

@@ -118,8 +118,8 @@ int runGui(int& argc, char** argv)
                 app.quit();
             });
         });
-        QObject::connect(&window, &MainWindow::runFailed, &app, [&]() {
-            std::fprintf(stderr, "splinepost: %s could not be processed\n", qPrintable(file));
+        QObject::connect(&window, &MainWindow::runFailed, &app, [&](const QString& reason) {
+            std::fprintf(stderr, "%ssplinepost: %s could not be processed\n", qPrintable(reason), qPrintable(file));
             code = 65;
             app.quit();
         });

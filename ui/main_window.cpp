@@ -509,7 +509,12 @@ void MainWindow::onFailed(const util::Error& error, const QString& path)
         box->show();
     }
     showStatus();
-    emit runFailed();
+    std::string reason;
+    for (const auto& d : error.diagnostics)
+        reason += d.format() + "\n";
+    if (error.diagnostics.size() != 1)
+        reason += error.message + "\n";
+    emit runFailed(QString::fromStdString(reason));
 }
 
 void MainWindow::showStatus()

@@ -64,7 +64,8 @@ public:
 
 signals:
     void runFinished();
-    void runFailed();
+    /// The run failed: its located messages, one per line (what the dialog shows).
+    void runFailed(const QString& reason);
     /// The original program of the run shown is planned and its numbers and speed shown.
     void originalPlanned();
 

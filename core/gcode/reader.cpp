@@ -2108,6 +2108,9 @@ util::Expected<Program> readProgram(std::string text, const ReadOptions& options
     Program program;
     program.path = options.fileName;
     program.text = std::move(text);
+    // A UTF-8 byte order mark, as some Windows editors write one: not part of the program.
+    if (program.text.rfind("\xEF\xBB\xBF", 0) == 0)
+        program.text.erase(0, 3);
     if (program.text.find('\0') != std::string::npos) {
         const std::size_t at = program.text.find('\0');
         std::uint32_t line = 1, col = 1;

@@ -23,6 +23,7 @@ namespace {
 struct Element {
     QuadraticBezier bz; // a line is the straight span (p1 at the midpoint)
     bool straight = false;
+    std::uint32_t line = 0; // of the motion it is part of
     double distanceTo(const Vec3& p) const
     {
         return straight ? geometry::distanceToSegment(p, bz.p0, bz.p2) : bz.distanceTo(p);
@@ -33,12 +34,14 @@ struct Element {
 std::vector<Element> elementsOf(const gcode::Program& p, double chord)
 {
     std::vector<Element> out;
+    std::uint32_t source = 0;
     auto line = [&](const Vec3& a, const Vec3& b) {
         if ((b - a).norm() > 0.0)
-            out.push_back({{a, 0.5 * (a + b), b}, true});
+            out.push_back({{a, 0.5 * (a + b), b}, true, source});
     };
     for (std::size_t i = 0; i < p.motions.size(); ++i) {
         const auto& m = p.motions[i];
+        source = p.motionLine(i);
         const Vec3 s = p.motionStart(i);
         switch (m.type) {
         case gcode::MotionType::Rapid:
@@ -65,7 +68,7 @@ std::vector<Element> elementsOf(const gcode::Program& p, double chord)
         case gcode::MotionType::Quadratic:
         case gcode::MotionType::Nurbs: {
             for (const auto& bz : p.splines[static_cast<std::size_t>(m.arc)].toBezier())
-                out.push_back({bz, false});
+                out.push_back({bz, false, source});
             break;
         }
         }
@@ -87,7 +90,7 @@ public:
                 const double s0 = static_cast<double>(k) / n, s1 = static_cast<double>(k + 1) / n;
                 const Vec3 mid = (1 - s0) * (1 - s1) * e.bz.p0 + ((1 - s0) * s1 + s0 * (1 - s1)) * e.bz.p1 +
                                  s0 * s1 * e.bz.p2;
-                m_elems.push_back({{e.bz.point(s0), mid, e.bz.point(s1)}, e.straight});
+                m_elems.push_back({{e.bz.point(s0), mid, e.bz.point(s1)}, e.straight, e.line});
             }
         }
         // Cells as one sorted array of (cell key, element): a long program has millions of
@@ -142,7 +145,7 @@ private:
 // (d_a + d_b + ℓ)/2; intervals are bisected until that bound is within the tolerance, or ℓ is
 // below tolerance/1000; the sampled maximum is returned.
 double oneSide(const std::vector<Element>& from, const ElementGrid& to, double tol, bool& capped,
-               std::size_t& samples)
+               std::size_t& samples, VerifyResult::Farthest& farthest)
 {
     double worst = 0.0;
     struct Iv {
@@ -152,10 +155,14 @@ double oneSide(const std::vector<Element>& from, const ElementGrid& to, double t
     for (const Element& e : from) {
         auto dist = [&](double u) {
             ++samples;
-            const double d = to.distance(e.bz.point(u));
+            const Vec3 q = e.bz.point(u);
+            const double d = to.distance(q);
             if (d >= 8.0 * tol)
                 capped = true;
-            worst = std::max(worst, d);
+            if (d > worst) {
+                worst = d;
+                farthest = {e.line, q};
+            }
             return d;
         };
         stack.clear();
@@ -232,8 +239,8 @@ VerifyResult comparePaths(const gcode::Program& a, const gcode::Program& b, doub
     const double chord = tolerance / 1000.0;
     const std::vector<Element> ea = elementsOf(a, chord), eb = elementsOf(b, chord);
     const ElementGrid ga(ea, 8.0 * tolerance), gb(eb, 8.0 * tolerance);
-    r.aToB = oneSide(ea, gb, tolerance, r.capped, r.samples);
-    r.bToA = oneSide(eb, ga, tolerance, r.capped, r.samples);
+    r.aToB = oneSide(ea, gb, tolerance, r.capped, r.samples, r.farthestAtoB);
+    r.bToA = oneSide(eb, ga, tolerance, r.capped, r.samples, r.farthestBtoA);
     r.axisProblem = axisProblem(a, b, tolerance);
     return r;
 }

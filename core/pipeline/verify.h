@@ -12,6 +12,13 @@ struct VerifyResult {
     double bToA = 0.0;     ///< and from B to A [mm]
     bool capped = false;   ///< some point is farther than the search radius: the value is a floor
     std::size_t samples = 0;
+    /// Where each direction's largest distance was found: the source line of the motion in
+    /// that program, and the point [mm].
+    struct Farthest {
+        std::uint32_t line = 0;
+        geometry::Vec3 point = geometry::Vec3::Zero();
+    };
+    Farthest farthestAtoB, farthestBtoA;
     /// Where the second program sets an axis the first has not set there (empty: nowhere): an
     /// axis written before the program sets it, to another value, or one it never sets.
     std::string axisProblem;

@@ -26,16 +26,22 @@ std::string MachineProfile::validate() const
 {
     std::string out;
     auto bad = [&out](const std::string& m) { out += (out.empty() ? "" : "; ") + m; };
+    // Feeds and axis velocities as the command line takes them: from 1 to 10,000,000 mm/min (a
+    // feed of 1e-7 would plan a program for years).
+    auto feed = [](double mmPerSecond) {
+        const double perMin = mmPerSecond * util::kSecondsPerMinute;
+        return perMin >= 1.0 && perMin <= util::kMaxFeed;
+    };
     for (int i = 0; i < 3; ++i) {
         if (!positive(acceleration[i]))
             bad(std::string("acceleration of axis ") + "XYZ"[i] + " must be positive");
-        if (!positive(velocity[i]))
-            bad(std::string("velocity of axis ") + "XYZ"[i] + " must be positive");
+        if (!feed(velocity[i]))
+            bad(std::string("velocity of axis ") + "XYZ"[i] + " must be from 1 to 10000000 mm/min");
     }
-    if (!positive(maxFeed))
-        bad("max feed must be positive");
-    if (!positive(rapidFeed))
-        bad("rapid feed must be positive");
+    if (!feed(maxFeed))
+        bad("max feed must be from 1 to 10000000 mm/min");
+    if (!feed(rapidFeed))
+        bad("rapid feed must be from 1 to 10000000 mm/min");
     if (!positive(period))
         bad("sampling period must be positive");
     else if (period > 1.0)
@@ -76,7 +82,7 @@ util::Expected<MachineProfile> parseMachineProfile(const std::string& text,
             const std::string& key = it.key();
             const json& v = it.value();
             auto vec3 = [&](Vec3& out, double scale) {
-                if (!v.is_array() || v.size() != 3)
+                if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() || !v[2].is_number())
                     throw std::runtime_error("'" + key + "' must be an array of three numbers");
                 for (int i = 0; i < 3; ++i)
                     out[i] = v.at(static_cast<std::size_t>(i)).get<double>() * scale;
@@ -93,6 +99,8 @@ util::Expected<MachineProfile> parseMachineProfile(const std::string& text,
                 if (v != 1)
                     throw std::runtime_error("unsupported 'version' (this build reads 1)");
             } else if (key == "name") {
+                if (!v.is_string())
+                    throw std::runtime_error("'name' must be a string");
                 p.name = v.get<std::string>();
             } else if (key == "acceleration_mm_s2") {
                 vec3(p.acceleration, 1.0);

@@ -35,6 +35,11 @@ expect_exit 64 "-o names the input through a symlink" bash -c "ln -sf a.ngc alia
 cmp -s a.ngc keep.ngc || { fail "the input was replaced through a symlink"; cp keep.ngc a.ngc; }
 expect_exit 64 "--report names the machine profile" bash -c "echo '{}' > m.json && '$sp' --cli a.ngc -o y.nc --report m.json --machine m.json"
 
+# A batch report gives a failed file's first located message.
+printf 'G21 G90\nG0 X0 Y0 Z0\nG1 X F100\n' > bad.ngc
+expect_exit 65 "a batch with a bad file" "$sp" --cli -q a.ngc bad.ngc -O batch --format fanuc --report batch.json
+grep -q '"error": "bad.ngc:3:6: error: ' batch.json || fail "the batch report's error: $(grep error batch.json)"
+
 # Special files: written straight.
 mkfifo fifo
 (timeout 30 cat fifo > fifo.read) &

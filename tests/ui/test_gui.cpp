@@ -416,6 +416,9 @@ private slots:
         QSignalSpy failed(&w, &MainWindow::runFailed);
         w.openFile(path);
         QVERIFY(waitFor(failed));
+        // The reason goes with the signal (--screenshot prints it): file, line and column.
+        const QString reason = failed.takeFirst().at(0).toString();
+        QVERIFY2(reason.contains(QStringLiteral("bad.ngc:3:")), qPrintable(reason));
         InputErrorsDialog* d = w.errorsDialog();
         QVERIFY(d && d->isVisible());
         QListWidget* list = d->list();

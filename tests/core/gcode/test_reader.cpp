@@ -116,6 +116,18 @@ TEST(GcodeReader, ManySignsAreAnErrorNotACrash)
     EXPECT_NE(d.message.find("signs nested too deeply"), std::string::npos) << d.format();
 }
 
+// A UTF-8 byte order mark before the first line is not part of the program; columns are
+// counted without it.
+TEST(GcodeReader, AByteOrderMarkIsSkipped)
+{
+    const Program p = readOk("\xEF\xBB\xBFG21 G90\nG0 X1 Y2 Z3\n");
+    expectNear(p.motions[0].end, Vec3(1, 2, 3));
+    EXPECT_EQ(p.blockText(0), "G21 G90");
+    auto r = readProgram("\xEF\xBB\xBFG21 !\n", {});
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().diagnostics.front().column, 5u);
+}
+
 TEST(GcodeReader, NothingIsReadAfterTheProgramEnds)
 {
     const Program p = readOk("%\nG0 X0 Y0 Z1\nG1 X10 F100\n%\nG1 X100 Y100\n(after)\n");

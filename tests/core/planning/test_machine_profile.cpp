@@ -60,3 +60,27 @@ TEST(MachineProfile, ANumberTooLargeForJsonIsABadInputNotACrash)
     EXPECT_EQ(p.error().code, sp::util::ErrorCode::BadInput);
     EXPECT_NE(p.error().message.find("big.json"), std::string::npos);
 }
+
+// A key given twice is refused at its second place; a value of the wrong type names its key;
+// feeds and axis velocities are taken as the command line takes them (1 to 10,000,000 mm/min).
+TEST(MachineProfile, DuplicateKeysWrongTypesAndTinyFeedsAreNamed)
+{
+    auto twice = parseMachineProfile("{\"max_feed_mm_min\": 6000,\n \"max_feed_mm_min\": 3000}", "p.json");
+    ASSERT_FALSE(twice.ok());
+    ASSERT_FALSE(twice.error().diagnostics.empty());
+    EXPECT_EQ(twice.error().diagnostics.front().line, 2u);
+    EXPECT_NE(twice.error().message.find("\"max_feed_mm_min\" is given twice"), std::string::npos)
+        << twice.error().message;
+    for (const char* text : {R"({"name": 3})", R"({"velocity_mm_min": [1000, "fast", 1000]})"}) {
+        auto typed = parseMachineProfile(text, "p.json");
+        ASSERT_FALSE(typed.ok());
+        EXPECT_EQ(typed.error().message.find("type_error"), std::string::npos) << typed.error().message;
+        EXPECT_NE(typed.error().message.find("' must be"), std::string::npos) << typed.error().message;
+    }
+    for (const char* text : {R"({"rapid_feed_mm_min": 1e-7})", R"({"velocity_mm_min": [1e-7, 6000, 6000]})",
+                             R"({"max_feed_mm_min": 2e7})"}) {
+        auto slow = parseMachineProfile(text, "p.json");
+        ASSERT_FALSE(slow.ok()) << text;
+        EXPECT_NE(slow.error().message.find("from 1 to 10000000 mm/min"), std::string::npos) << slow.error().message;
+    }
+}
