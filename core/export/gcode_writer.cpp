@@ -382,6 +382,7 @@ private:
     std::int32_t m_run = -1;                // run being written (PathSegment::run), −1: none
     std::vector<std::int32_t> m_runOfMotion; // per motion: the run fitted from it, or −1
     std::vector<std::int32_t> m_segmentAt;   // per motion: the fitted segment it starts, or −1
+    std::vector<std::uint8_t> m_fittedAt;    // per motion: 1 where a segment of a fitted run starts
     std::vector<std::int32_t> m_runAt;       // per motion: the run's first segment (one Fanuc curve), or −1
     std::vector<std::size_t> m_runLast;      // per first segment of such a run: its last
     std::size_t m_skipUntilMotion = 0;       // motions below this were written by a curve
@@ -704,6 +705,10 @@ void Writer::planSegments()
         if (readSpline || (fitted && worthIt && m_opt.dialect != GcodeDialect::G01))
             m_segmentAt[s.firstMotion] = static_cast<std::int32_t>(si);
     }
+    m_fittedAt.assign(m_program.motions.size(), 0);
+    for (const auto& seg : m_path.segments)
+        if (seg.run >= 0 && seg.firstMotion < m_fittedAt.size())
+            m_fittedAt[seg.firstMotion] = 1;
     m_runAt.assign(m_program.motions.size(), -1);
     m_runLast.assign(m_path.segments.size(), 0);
     if (m_opt.dialect == GcodeDialect::Fanuc)
@@ -857,6 +862,8 @@ GcodeWriteResult Writer::run()
                 skipping = true;
                 continue;
             }
+            if (m_fittedAt[mi])
+                m_out.fittedAsProgram.push_back(static_cast<std::uint32_t>(mi));
             if (normalisedG01(mi)) {
                 const auto& m = m_program.motions[mi];
                 knownAt(mi);

@@ -51,6 +51,10 @@ struct GcodeWriteResult {
     /// Motion blocks written for each G1 run of the fit (PathSegment::run), in run order: what
     /// a run costs as it is represented.
     std::vector<std::size_t> blocksOfRun;
+    /// The first motions of fitted segments (PathSegment::run ≥ 0) written as the program's own
+    /// blocks (their curve would cost more, or the dialect cannot carry it), ascending: what a
+    /// plan of the written program plans there is the program's lines.
+    std::vector<std::uint32_t> fittedAsProgram;
     std::size_t zFallbackSplines = 0; ///< LinuxCNC: splines with Z motion written as their G1s
     std::size_t knotFallbackSplines = 0; ///< Fanuc: splines whose knots collapse at the precision
     std::size_t splinesAsLines = 0;      ///< splines read from the program written as G1 blocks

@@ -165,6 +165,54 @@ std::size_t replaceRunsByLines(const gcode::Program& program, fitting::FittedPat
     return replaced;
 }
 
+// The fitted segments the writer writes as the program's own blocks (those starting at the
+// motions `asProgram`, in runs not replaced by polylines) become the program's lines, one per
+// motion that moves, their joins blended as the controller blends G1 joins: what is planned
+// is what is written (the same blocks plan the same in every dialect). The writer writes
+// them as it did: a line of one motion is that motion's block.
+void planAsWritten(const gcode::Program& program, fitting::FittedPath& path, const std::vector<std::uint32_t>& asProgram,
+                   const std::vector<std::uint8_t>& replacedRun)
+{
+    if (asProgram.empty())
+        return;
+    std::vector<PathSegment> out;
+    out.reserve(path.segments.size());
+    std::int32_t linesOfRun = -1; // the run whose lines were pushed last, −1: none
+    for (const PathSegment& seg : path.segments) {
+        const bool kept = seg.run >= 0 && !(static_cast<std::size_t>(seg.run) < replacedRun.size() &&
+                                            replacedRun[static_cast<std::size_t>(seg.run)]);
+        if (!kept || seg.lastMotion == seg.firstMotion ||
+            !std::binary_search(asProgram.begin(), asProgram.end(), seg.firstMotion)) {
+            out.push_back(seg);
+            // The join of the program's lines with the element after them is a G1 join too.
+            out.back().blendIn = seg.blendIn || (seg.run >= 0 && seg.run == linesOfRun);
+            linesOfRun = -1;
+            continue;
+        }
+        // ... and so is the join with the element before them in the run.
+        bool first = !(out.size() > 0 && out.back().run == seg.run);
+        for (std::uint32_t mi = seg.firstMotion; mi <= seg.lastMotion; ++mi) {
+            const Vec3& a = program.motionStart(mi);
+            const Vec3& b = program.motions[mi].end;
+            if (!((b - a).norm() > util::kSamePointMm))
+                continue;
+            PathSegment line;
+            line.type = SegmentType::Line;
+            line.start = a;
+            line.end = b;
+            line.feed = seg.feed;
+            line.run = seg.run;
+            line.firstMotion = line.lastMotion = mi;
+            line.firstLine = line.lastLine = program.motionLine(mi);
+            line.blendIn = first ? seg.blendIn : true;
+            first = false;
+            out.push_back(line);
+        }
+        linesOfRun = seg.run;
+    }
+    path.segments = std::move(out);
+}
+
 // The feed a run is cut at [mm/s].
 double runFeed(double programmed, const RepresentationOptions& o)
 {
@@ -255,7 +303,9 @@ RepresentationStats chooseRepresentation(const gcode::Program& program, fitting:
     go.dialect = options.dialect;
     go.precision = options.precision;
     go.tolerance = options.tolerance;
-    const std::vector<std::size_t> fitCost = exporting::writeGcode(program, path, go).blocksOfRun;
+    const exporting::GcodeWriteResult fitted = exporting::writeGcode(program, path, go);
+    const std::vector<std::size_t>& fitCost = fitted.blocksOfRun;
+    std::vector<std::uint8_t> replacedRun(fitCost.size(), 0);
     const int own = options.precision < 0 ? exporting::ownDecimals(program) : 0;
     // On LinuxCNC: what its least move times add to each run as fitted, against what they add
     // to the polyline (both move along about the same length at the same feed, and where
@@ -330,8 +380,11 @@ RepresentationStats chooseRepresentation(const gcode::Program& program, fitting:
         stats.runsAsLinuxCncMerge += polyline && merged ? 1 : 0;
         if (!polyline)
             keep.clear();
+        else if (r < replacedRun.size())
+            replacedRun[r] = 1;
         return keep;
     });
+    planAsWritten(program, path, fitted.fittedAsProgram, replacedRun);
     return stats;
 }
 

@@ -47,6 +47,21 @@ std::vector<fs::path> corpusPrograms()
     return out;
 }
 
+// An export without its header comment and LinuxCNC's G64 line: the blocks that move.
+std::string withoutHeaderAndPathControl(const std::string& text)
+{
+    std::string out;
+    for (std::size_t at = 0; at < text.size();) {
+        std::size_t eol = text.find('\n', at);
+        eol = eol == std::string::npos ? text.size() : eol + 1;
+        const std::string line = text.substr(at, eol - at);
+        if (line.rfind("(SplinePost", 0) != 0 && line.rfind("G64 P", 0) != 0)
+            out += line;
+        at = eol;
+    }
+    return out;
+}
+
 // Every comment of a text, in order: (…) groups and ; to the end of the line.
 std::vector<std::string> commentsIn(const std::string& text)
 {
@@ -265,6 +280,8 @@ TEST(Corpus, ExportsReadBackWithinToleranceAndNoLongerThanDouglasPeucker)
     for (int machine = 0; machine < 2; ++machine)
         for (const auto& path : programs) {
             SCOPED_TRACE(path.string() + (machine ? " at F10000" : ""));
+            std::string fanucMotion; // the fanuc export without its header, and its cycle time
+            double fanucTime = 0.0;
             for (auto format : {sp::pipeline::OutputFormat::Fanuc, sp::pipeline::OutputFormat::LinuxCnc}) {
                 sp::pipeline::PipelineOptions base;
                 if (machine == 1) {
@@ -285,6 +302,15 @@ TEST(Corpus, ExportsReadBackWithinToleranceAndNoLongerThanDouglasPeucker)
                 const auto v = sp::pipeline::comparePaths(r->program, *back, o.tolerance);
                 EXPECT_TRUE(v.within(o.tolerance)) << v.maxDistance() << " " << v.axisProblem;
                 EXPECT_EQ(missingComment(r->program.text, out.text), "") << "every comment kept, in order";
+                // The same blocks plan the same, whatever the dialect's name (the corner model
+                // of both is the blend within the corner tolerance).
+                const std::string motion = withoutHeaderAndPathControl(out.text);
+                if (format == sp::pipeline::OutputFormat::Fanuc) {
+                    fanucMotion = motion;
+                    fanucTime = r->plan.time;
+                } else if (motion == fanucMotion) {
+                    EXPECT_NEAR(r->plan.time, fanucTime, 1e-9 * fanucTime) << "the same blocks as fanuc";
+                }
                 std::printf("%-24s %-8s %s blocks %6zu -> %6zu (%.2f; DP %.2f, %.3fx DP), runs as polylines "
                             "%zu/%zu, feed time %.2f s, deviation %.5f mm\n",
                             path.filename().string().c_str(), sp::pipeline::outputFormatName(format),
