@@ -986,8 +986,8 @@
     </message>
     <message>
         <location line="-66"/>
-        <source>speed [mm/s]</source>
-        <translation>Geschwindigkeit [mm/s]</translation>
+        <source>speed [%1]</source>
+        <translation>Geschwindigkeit [%1]</translation>
     </message>
     <message>
         <location line="+7"/>

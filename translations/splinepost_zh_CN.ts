@@ -986,8 +986,8 @@
     </message>
     <message>
         <location line="-66"/>
-        <source>speed [mm/s]</source>
-        <translation>速度 [毫米/秒]</translation>
+        <source>speed [%1]</source>
+        <translation>速度 [%1]</translation>
     </message>
     <message>
         <location line="+7"/>

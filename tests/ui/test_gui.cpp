@@ -249,6 +249,46 @@ private slots:
         QVERIFY(!cancel->isEnabled());
     }
 
+    // At 1600 x 1000 every legend entry of both plots is shown whole (Qt's own legend cut them
+    // to "VLC (a…"), and speeds are in the unit the program writes its feeds in.
+    void plotLegendsAreWholeAndSpeedsInFeedUnits()
+    {
+        MainWindow w;
+        w.resize(1600, 1000);
+        w.show();
+        QSignalSpy done(&w, &MainWindow::runFinished);
+        w.openFile(MainWindow::samplePath());
+        QVERIFY(waitFor(done));
+        PlotsPanel* plots = w.plotsPanel();
+        for (const char* name : {"velocityLegend", "accelerationLegend"}) {
+            plots->tabs()->setCurrentIndex(QLatin1String(name) == QLatin1String("velocityLegend") ? 0 : 1);
+            QApplication::processEvents();
+            auto* legend = plots->findChild<QLabel*>(QLatin1String(name));
+            QVERIFY2(legend, name);
+            QVERIFY2(legend->isVisible(), name);
+            QVERIFY2(legend->heightForWidth(legend->width()) <= legend->height(),
+                     qPrintable(QStringLiteral("%1: %2 px of text in %3 px").arg(QLatin1String(name))
+                                    .arg(legend->heightForWidth(legend->width())).arg(legend->height())));
+            QVERIFY(!legend->text().contains(QChar(0x2026)));
+        }
+        const QString velocity = plots->findChild<QLabel*>(QStringLiteral("velocityLegend"))->text();
+        for (const char* series : {"vlcSeries", "capSeries", "plannedSeries", "interpolatedSeries", "originalSeries"}) {
+            const QString n = plots->series(QLatin1String(series))->name().toHtmlEscaped().replace(
+                QLatin1Char(' '), QStringLiteral("&nbsp;"));
+            QVERIFY2(velocity.contains(n), qPrintable(n));
+        }
+        auto* vAxis = qobject_cast<QtCharts::QValueAxis*>(plots->velocityView()->chart()->axes(Qt::Vertical).value(0));
+        QVERIFY(vAxis);
+        QVERIFY2(vAxis->titleText().contains(QStringLiteral("mm/min")), qPrintable(vAxis->titleText()));
+        plots->setSpan(PlotsPanel::Span::Whole);
+        double top = 0.0, shown = 0.0;
+        for (double v : w.outcome()->inspection.profile.v)
+            top = std::max(top, v);
+        for (const QPointF& p : plots->series(QStringLiteral("plannedSeries"))->points())
+            shown = std::max(shown, p.y());
+        QVERIFY2(std::abs(shown - 60.0 * top) <= 1e-9 * shown, qPrintable(QString::number(shown))); // mm/s → mm/min
+    }
+
     void chartsHoldDecimatedSeries()
     {
         MainWindow w;

@@ -58,6 +58,47 @@ QLineSeries* makeSeries(QChart* chart, const QString& name, const QString& objec
     return s;
 }
 
+// A chart's legend as a label above it that wraps instead of eliding its entries (Qt's legend
+// cuts "VLC (axis accelerations)" to "VLC (a…" in a plot a few hundred pixels wide): a coloured
+// square and the series' name per entry, entries kept whole.
+QLabel* legendLabel(QChart* chart, const QList<QLineSeries*>& series, QWidget* parent, const QString& name)
+{
+    chart->legend()->hide();
+    QStringList entries;
+    for (QLineSeries* s : series)
+        if (!s->name().isEmpty())
+            entries << QStringLiteral("<span style=\"color:%1\">&#9632;</span>&nbsp;%2")
+                           .arg(s->pen().color().name(), s->name().toHtmlEscaped().replace(QLatin1Char(' '), QStringLiteral("&nbsp;")));
+    auto* label = new QLabel(entries.join(QStringLiteral(" &nbsp; ")), parent);
+    label->setObjectName(name);
+    label->setTextFormat(Qt::RichText);
+    label->setWordWrap(true);
+    label->setAlignment(Qt::AlignHCenter);
+    return label;
+}
+
+// A tab page: the legend above its chart.
+QWidget* chartPage(QLabel* legend, QChartView* view, QWidget* parent)
+{
+    auto* page = new QWidget(parent);
+    auto* layout = new QVBoxLayout(page);
+    layout->setContentsMargins(0, 2, 0, 0);
+    layout->setSpacing(0);
+    legend->setParent(page);
+    view->setParent(page);
+    layout->addWidget(legend);
+    layout->addWidget(view, 1);
+    return page;
+}
+
+// The decimated speeds [mm/s] in the plot's unit (QVector's y times `scale`).
+QVector<QPointF> scaledY(QVector<QPointF> points, double scale)
+{
+    for (QPointF& p : points)
+        p.setY(p.y() * scale);
+    return points;
+}
+
 ClickableChartView* makeView(QChart* chart, QWidget* parent, const QString& name)
 {
     auto* v = new ClickableChartView(chart, parent);
@@ -146,7 +187,7 @@ void PlotsPanel::buildVelocityChart()
     m_sAxis = new QValueAxis(vc);
     m_sAxis->setTitleText(tr("arc length [mm]"));
     m_vAxis = new QValueAxis(vc);
-    m_vAxis->setTitleText(tr("speed [mm/s]"));
+    m_vAxis->setTitleText(tr("speed [%1]").arg(QStringLiteral("mm/min")));
     vc->addAxis(m_sAxis, Qt::AlignBottom);
     vc->addAxis(m_vAxis, Qt::AlignLeft);
     for (QLineSeries* s : {m_vlc, m_cap, m_planned, m_interpolated, m_original}) {
@@ -156,13 +197,11 @@ void PlotsPanel::buildVelocityChart()
     m_selection = makeSeries(vc, tr("Selected place"), QStringLiteral("selectionSeries"), QColor(230, 110, 0), 1.5);
     m_selection->attachAxis(m_sAxis);
     m_selection->attachAxis(m_vAxis);
-    vc->legend()->setAlignment(Qt::AlignTop); // the plot keeps the width
-    QFont small = vc->legend()->font();
-    small.setPointSizeF(small.pointSizeF() * 0.85);
-    vc->legend()->setFont(small);
     vc->setMargins(QMargins(4, 4, 4, 4));
+    QLabel* legend = legendLabel(vc, {m_vlc, m_cap, m_planned, m_interpolated, m_original, m_selection}, this,
+                                 QStringLiteral("velocityLegend"));
     m_velocityView = makeView(vc, this, QStringLiteral("velocityChart"));
-    m_tabs->addTab(m_velocityView, tr("Velocity"));
+    m_tabs->addTab(chartPage(legend, m_velocityView, this), tr("Velocity"));
 }
 
 void PlotsPanel::buildAccelerationChart()
@@ -201,13 +240,11 @@ void PlotsPanel::buildAccelerationChart()
     m_selectionTime = makeSeries(ac, QString(), QStringLiteral("selectionTimeSeries"), QColor(230, 110, 0), 1.5);
     m_selectionTime->attachAxis(m_tAxis);
     m_selectionTime->attachAxis(m_aAxis);
-    for (int i = 1; i < 6; i += 2)
-        ac->legend()->markers(m_bounds[i]).value(0)->setVisible(false);
-    ac->legend()->markers(m_selectionTime).value(0)->setVisible(false);
-    ac->legend()->setAlignment(Qt::AlignTop);
     ac->setMargins(QMargins(4, 4, 4, 4));
+    QLabel* legend = legendLabel(ac, {m_acc[0], m_acc[1], m_acc[2], m_bounds[0], m_bounds[2], m_bounds[4]}, this,
+                                 QStringLiteral("accelerationLegend"));
     m_accelView = makeView(ac, this, QStringLiteral("accelerationChart"));
-    m_tabs->addTab(m_accelView, tr("Accelerations"));
+    m_tabs->addTab(chartPage(legend, m_accelView, this), tr("Accelerations"));
 }
 
 QLineSeries* PlotsPanel::series(const QString& name) const
@@ -245,6 +282,10 @@ void PlotsPanel::setOutcome(RunOutcomePtr outcome)
     const auto& in = m_outcome->inspection;
     const double tMax = in.setpoints.t.empty() ? 1.0 : std::max(1e-9, in.setpoints.t.back());
     const geometry::Vec3 A = in.setpoints.bounds;
+    // Speeds in the unit the program writes its feeds in.
+    const bool inch = m_outcome->result.program.units == gcode::Units::Inch;
+    m_speedScale = 60.0 / (inch ? 25.4 : 1.0);
+    m_vAxis->setTitleText(tr("speed [%1]").arg(inch ? QStringLiteral("in/min") : QStringLiteral("mm/min")));
     const double aTop = 1.15 * std::max({A.x(), A.y(), A.z(), 1.0});
     m_updating = true;
     m_aAxis->setRange(-aTop, aTop);
@@ -339,7 +380,7 @@ void PlotsPanel::applyWindow()
         m_sAxis->setRange(t0, t1);
     else
         m_sAxis->setRange(s0, s1);
-    m_vAxis->setRange(0.0, 1.3 * vTop);
+    m_vAxis->setRange(0.0, 1.3 * vTop * m_speedScale);
     m_tAxis->setRange(t0, t1);
     m_updating = false;
     m_overview->setWindow(s0, s1);
@@ -365,14 +406,15 @@ void PlotsPanel::redecimateVelocity()
     const auto& in = m_outcome->inspection;
     const double x0 = m_sAxis->min(), x1 = m_sAxis->max();
     const int n = buckets(m_velocityView);
-    const double clip = 1.1 * m_vAxis->max();
+    const double k = m_speedScale, clip = 1.1 * m_vAxis->max() / k; // speeds are kept in mm/s
     // The profile has one sample per vertex of the fitted path, so its times are the path's.
     const bool time = againstTime();
     const std::vector<double>& x = time ? in.fitted.t : in.profile.s;
-    m_vlc->replace(decimateMinMax(x, in.profile.vlc, x0, x1, n, clip));
-    m_cap->replace(decimateMinMax(x, in.profile.cap, x0, x1, n, clip));
-    m_planned->replace(decimateMinMax(x, in.profile.v, x0, x1, n, clip));
-    m_interpolated->replace(decimateMinMax(time ? in.setpoints.t : in.setpoints.s, in.setpoints.v, x0, x1, n, clip));
+    m_vlc->replace(scaledY(decimateMinMax(x, in.profile.vlc, x0, x1, n, clip), k));
+    m_cap->replace(scaledY(decimateMinMax(x, in.profile.cap, x0, x1, n, clip), k));
+    m_planned->replace(scaledY(decimateMinMax(x, in.profile.v, x0, x1, n, clip), k));
+    m_interpolated->replace(
+        scaledY(decimateMinMax(time ? in.setpoints.t : in.setpoints.s, in.setpoints.v, x0, x1, n, clip), k));
     const pipeline::VelocityProfile& op = m_originalOutcome ? m_originalOutcome->profile : in.originalProfile;
     if (time && m_originalT.size() != op.s.size()) {
         // The original's samples at the fitted path's time where it has their arc length.
@@ -381,7 +423,7 @@ void PlotsPanel::redecimateVelocity()
         for (std::size_t k = 0; k < op.s.size(); ++k)
             m_originalT[k] = f.t.empty() ? 0.0 : f.t[pipeline::nearestByArcLength(f, op.s[k])];
     }
-    m_original->replace(decimateMinMax(time ? m_originalT : op.s, op.v, x0, x1, n, clip));
+    m_original->replace(scaledY(decimateMinMax(time ? m_originalT : op.s, op.v, x0, x1, n, clip), k));
 }
 
 void PlotsPanel::redecimateAcceleration()

@@ -113,6 +113,7 @@ private:
     QtCharts::QLineSeries* m_selection;
     QtCharts::QLineSeries* m_selectionTime;
     bool m_updating = false;
+    double m_speedScale = 60.0; ///< plotted speed per mm/s: mm/min, or in/min for inch programs
 };
 
 } // namespace sp::ui
