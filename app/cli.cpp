@@ -233,7 +233,7 @@ std::string summaryLines(const std::string& input, const pipeline::PipelineResul
         const pipeline::Compression c = pipeline::compression(result, summary.blocks, summary.bytes);
         char ratio[160];
         std::snprintf(ratio, sizeof ratio, " (%.2fx; Douglas-Peucker %.2fx): ", c.blockRatio(),
-                      c.outputBlocks ? double(c.inputBlocks) / double(std::max<std::size_t>(1, c.douglasPeuckerBlocks)) : 0.0);
+                      double(c.inputBlocks) / double(std::max<std::size_t>(1, c.douglasPeuckerBlocks)));
         written = withThousands(c.inputBlocks) + " motion blocks -> " + withThousands(c.outputBlocks) + ratio +
                   writtenAs(summary, args.fmt);
         // A bound: the fitted elements' deviation, lines (a polyline may stand for a run) within

@@ -79,18 +79,18 @@ constexpr std::size_t kSlotBytes = 4096;
 char g_temporaries[kTemporarySlots][kSlotBytes];
 std::atomic<bool> g_slotUsed[kTemporarySlots];
 
-int holdTemporary(const std::string& name)
+// Where all slots are taken (or the name is too long) the file is only removed by its writer.
+void holdTemporary(const std::string& name)
 {
     if (name.size() >= kSlotBytes)
-        return -1;
+        return;
     for (int k = 0; k < kTemporarySlots; ++k) {
         bool expected = false;
         if (g_slotUsed[k].compare_exchange_strong(expected, true)) {
             std::memcpy(g_temporaries[k], name.c_str(), name.size() + 1);
-            return k;
+            return;
         }
     }
-    return -1;
 }
 
 void releaseTemporary(const std::string& name)
