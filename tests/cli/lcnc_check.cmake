@@ -63,7 +63,11 @@ foreach(p ${programs})
   # The program at F10000, without stops for the operator (the harness would wait at M0/M1)
   # and tool changes (the harness has no tool table).
   set(fast ${WORK_DIR}/${name}.f10000.ngc)
-  execute_process(COMMAND ${PREPARE} ${p} ${fast} --feed 10000 --no-operator RESULT_VARIABLE rc)
+  # The harness starts LinuxCNC with the tool at X0 Y0 Z0, and LinuxCNC runs a program that moves
+  # before it sets an axis (the locket feeds from an unset Y) from there; the export never
+  # assumes that place (its moves from an unset axis are written as they are). Both are timed
+  # from the place stated (--start-at-zero): the same motion as LinuxCNC makes of the original.
+  execute_process(COMMAND ${PREPARE} ${p} ${fast} --feed 10000 --no-operator --start-at-zero RESULT_VARIABLE rc)
   if(NOT rc EQUAL 0)
     string(APPEND failed "${name}: cannot prepare it (exit ${rc})\n")
     continue()
@@ -88,7 +92,7 @@ foreach(p ${programs})
     endif()
   endif()
   set(prefix ${WORK_DIR}/${name}.prefix.ngc)
-  execute_process(COMMAND ${PREPARE} ${p} ${prefix} --feed 10000 --no-operator --lines ${keep})
+  execute_process(COMMAND ${PREPARE} ${p} ${prefix} --feed 10000 --no-operator --start-at-zero --lines ${keep})
   # The original prefix: a program LinuxCNC refuses itself says nothing about our export.
   execute_process(COMMAND ${HARNESS} ${prefix} ${limits} 0.01 --strip-blend
                   RESULT_VARIABLE orc OUTPUT_VARIABLE ojson ERROR_QUIET TIMEOUT 300)

@@ -1,8 +1,10 @@
 // Writes a copy of a G-code program for running on a real controller in a test:
-//   splinepost_prepare_program IN OUT [--feed F] [--lines N] [--no-operator]
+//   splinepost_prepare_program IN OUT [--feed F] [--lines N] [--no-operator] [--start-at-zero]
 // --feed F sets every F word to F; --lines N keeps the first N lines and ends the program
 // with M2; --no-operator drops what waits for the operator or a tool table (M0, M1, M6, T
-// words). Comments are kept as they are.
+// words); --start-at-zero states where a controller started fresh has the tool, X0 Y0 Z0, in
+// a first block (after a leading %), so that a program that moves before it sets every axis
+// is a program from a known place. Comments are kept as they are.
 #include <cctype>
 #include <cstdio>
 #include <cstdlib>
@@ -72,12 +74,12 @@ std::string prepare(const std::string& line, const char* feed, bool noOperator)
 int main(int argc, char** argv)
 {
     if (argc < 3) {
-        std::fprintf(stderr, "usage: %s IN OUT [--feed F] [--lines N] [--no-operator]\n", argv[0]);
+        std::fprintf(stderr, "usage: %s IN OUT [--feed F] [--lines N] [--no-operator] [--start-at-zero]\n", argv[0]);
         return 64;
     }
     const char* feed = nullptr;
     long keep = -1;
-    bool noOperator = false;
+    bool noOperator = false, startAtZero = false;
     for (int i = 3; i < argc; ++i) {
         if (std::strcmp(argv[i], "--feed") == 0 && i + 1 < argc)
             feed = argv[++i];
@@ -85,6 +87,8 @@ int main(int argc, char** argv)
             keep = std::strtol(argv[++i], nullptr, 10);
         else if (std::strcmp(argv[i], "--no-operator") == 0)
             noOperator = true;
+        else if (std::strcmp(argv[i], "--start-at-zero") == 0)
+            startAtZero = true;
         else
             return 64;
     }
@@ -103,9 +107,13 @@ int main(int argc, char** argv)
         if (!line.empty() && line.back() == '\r')
             line.pop_back();
         const std::string p = prepare(line, feed, noOperator);
+        if (startAtZero && n == 0 && p.find('%') != 0)
+            out << "G0 X0 Y0 Z0 (where the controller starts)\n";
         // A cut program must not end on the closing % of a block it does not have.
         if (!(keep >= 0 && n > 0 && p.find('%') == 0))
             out << p << '\n';
+        if (startAtZero && n == 0 && p.find('%') == 0)
+            out << "G0 X0 Y0 Z0 (where the controller starts)\n";
         ++n;
     }
     if (cut)
