@@ -54,6 +54,22 @@ bool isFirmwareMCode(const std::string& chars, std::size_t i)
     return code == 17 || code == 18 || code == 84 || code >= 100;
 }
 
+// The line of `text` that starts at `pos`: its length without the terminator (\n or \r\n) and
+// where the next line starts.
+struct LineSpan {
+    std::size_t length, next;
+};
+LineSpan lineAt(const std::string& text, std::size_t pos)
+{
+    std::size_t eol = text.find('\n', pos);
+    if (eol == std::string::npos)
+        eol = text.size();
+    std::size_t len = eol - pos;
+    if (len > 0 && text[pos + len - 1] == '\r')
+        --len;
+    return {len, eol + 1};
+}
+
 struct ModalState {
     int motion = -1; ///< G code × 10 of the active motion mode, −1 none yet
     Plane plane = Plane::XY;
@@ -532,11 +548,8 @@ bool Reader::cycleMotion(Block& block, int code, bool modeChanged)
     int repeats = 1;
     if (!cycleWords(code, modeChanged, repeats))
         return false;
-    if (!m_state.feedSet && !m_state.inverseTime) {
-        error(m_words.has('F') ? m_words.col('F') : m_words.gCount > 0 ? m_words.gColumns[0] : 1,
-              "Cannot feed with zero feed rate");
+    if (!hasFeed(code, m_words.gCount > 0 ? m_words.gColumns[0] : 1))
         return false;
-    }
     ModalState& s = m_state;
     const double u = unit();
     const std::uint32_t col = m_words.gCount > 0 ? m_words.gColumns[0] : 1;
@@ -1350,14 +1363,17 @@ bool Reader::motionToTarget(Block& block, bool modeChanged)
     }
 }
 
-// A feed move needs a feed rate other than 0, as LinuxCNC's interpreter says (with its words);
-// an F0 is named at its word, a feed never set at `column`.
+// A feed move (G1, an arc, a canned cycle: `mode`, its G code × 10) needs a feed rate other
+// than 0, as LinuxCNC's interpreter says (with its words); an F0 is named at its word, a feed
+// never set at `column`.
 bool Reader::hasFeed(int mode, std::uint32_t column)
 {
     if (m_state.feedSet || m_state.inverseTime)
         return true;
     error(m_words.has('F') ? m_words.col('F') : column,
-          mode == 10 ? "Cannot do g1 with zero feed rate" : "Cannot make arc with zero feed rate");
+          mode == 10                ? "Cannot do g1 with zero feed rate"
+          : mode == 20 || mode == 30 ? "Cannot make arc with zero feed rate"
+                                     : "Cannot feed with zero feed rate");
     return false;
 }
 
@@ -1503,23 +1519,18 @@ void Reader::keepUnread(std::size_t pos)
     const std::uint32_t endLine = m_line;
     std::size_t kept = 0;
     while (pos < text.size()) {
-        std::size_t eol = text.find('\n', pos);
-        if (eol == std::string::npos)
-            eol = text.size();
-        std::size_t len = eol - pos;
-        if (len > 0 && text[pos + len - 1] == '\r')
-            --len;
+        const LineSpan l = lineAt(text, pos);
         Block block;
         block.textOffset = pos;
-        block.textLength = static_cast<std::uint32_t>(len);
+        block.textLength = static_cast<std::uint32_t>(l.length);
         block.line = ++m_line;
-        m_normalized.normalize(std::string_view(text).substr(pos, len));
+        m_normalized.normalize(std::string_view(text).substr(pos, l.length));
         const bool words = !m_normalized.chars.empty();
         block.kind = words ? BlockKind::Other : m_normalized.hasComment ? BlockKind::Comment : BlockKind::Empty;
         // Comments and the % that ends the tape after M2 or M30 are no unread lines.
         kept += words && m_normalized.chars != "%" ? 1 : 0;
         m_program.blocks.push_back(block);
-        pos = eol + 1;
+        pos = l.next;
     }
     if (kept > 0) {
         m_line = endLine + 1;
@@ -1623,14 +1634,9 @@ bool Reader::indexLines(std::uint64_t from, std::uint32_t file)
     m_files[file].firstLine = firstLine;
     std::uint64_t pos = from;
     while (pos < text.size()) {
-        std::size_t eol = text.find('\n', pos);
-        if (eol == std::string::npos)
-            eol = text.size();
-        std::uint32_t len = static_cast<std::uint32_t>(eol - pos);
-        if (len > 0 && text[pos + len - 1] == '\r')
-            --len;
-        m_lines.push_back({pos, len});
-        pos = eol + 1;
+        const LineSpan l = lineAt(text, pos);
+        m_lines.push_back({pos, static_cast<std::uint32_t>(l.length)});
+        pos = l.next;
     }
     m_files[file].endLine = static_cast<std::uint32_t>(m_lines.size());
     m_controlAt.resize(m_lines.size(), -1);
@@ -1934,12 +1940,7 @@ bool Reader::run(const util::ProgressSink* progress, const util::CancelToken* ca
         m_program.motions.reserve(lineCount);
         std::size_t pos = 0;
         while (pos < n) {
-            std::size_t eol = text.find('\n', pos);
-            if (eol == std::string::npos)
-                eol = n;
-            std::size_t len = eol - pos;
-            if (len > 0 && text[pos + len - 1] == '\r')
-                --len;
+            const LineSpan l = lineAt(text, pos);
             ++m_line;
             if ((m_line & 0x3fffu) == 0) {
                 if (cancel != nullptr && cancel->cancelled()) {
@@ -1948,8 +1949,8 @@ bool Reader::run(const util::ProgressSink* progress, const util::CancelToken* ca
                 }
                 throttle.report(static_cast<double>(pos) / static_cast<double>(n));
             }
-            readLine(pos, static_cast<std::uint32_t>(len));
-            pos = eol + 1;
+            readLine(pos, static_cast<std::uint32_t>(l.length));
+            pos = l.next;
             if (m_errors.size() >= m_options.maxErrors)
                 return false;
             if (m_programEnd) {
