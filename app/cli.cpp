@@ -6,6 +6,8 @@
 #include "core/pipeline/pipeline.h"
 #include "core/pipeline/render_output.h"
 #include "core/pipeline/verify.h"
+#include "core/export/dialect.h"
+#include "core/export/fanuc_check.h"
 #include "core/export/setpoints_csv.h"
 
 #include "core/util/file_io.h"
@@ -199,7 +201,7 @@ std::string writtenAs(const pipeline::OutputSummary& summary, pipeline::OutputFo
             return;
         out += (out.empty() ? "" : " + ") + withThousands(n) + " " + what;
     };
-    part(by.spline, fmt == pipeline::OutputFormat::Fanuc ? "G06.2 blocks" : "G5.1");
+    part(by.spline, pipeline::isGcodeFormat(fmt) ? exporting::dialect(pipeline::dialectOf(fmt)).curveName : "");
     part(by.arc, "G2/G3");
     part(by.line, "G1");
     part(by.passthrough, "as written");
@@ -239,8 +241,7 @@ std::string summaryLines(const std::string& input, const pipeline::PipelineResul
         // A bound: the fitted elements' deviation, lines (a polyline may stand for a run) within
         // the tolerance, and the rounding to the written decimals the fit left room for.
         const bool inch = result.program.units == gcode::Units::Inch;
-        const int d = options.exportDecimals >= 0 ? options.exportDecimals : util::defaultDecimals(inch);
-        const double rounding = pipeline::exportAllowance(d, inch);
+        const double rounding = pipeline::exportAllowance(options.writtenDecimals(inch), inch);
         const auto& by = summary.blocksBy;
         deviation = by.line > 0 ? options.tolerance : by.spline + by.arc > 0 ? fs.maxDeviation + rounding : rounding;
     } else {
@@ -341,7 +342,11 @@ int runVerify(const CliArgs& args)
         programs.push_back(std::move(p).value());
     }
     const pipeline::VerifyResult v = pipeline::comparePaths(programs[0], programs[1], tol);
-    const bool ok = v.within(tol);
+    // An exported program with G06.2 curves: the alarms a Fanuc control would raise on them.
+    exporting::FanucCheck alarms;
+    if (programs[1].text.find("G06.2") != std::string::npos)
+        alarms = exporting::checkFanucProgram(programs[1].text, {});
+    const bool ok = v.within(tol) && alarms.findings.empty();
     std::printf("verify: original to exported %s%.5f mm, exported to original %s%.5f mm: %s "
                 "the tolerance %g mm\n",
                 v.capped && v.aToB >= 8 * tol ? ">=" : "", v.aToB, v.capped && v.bToA >= 8 * tol ? ">=" : "", v.bToA,
@@ -355,12 +360,18 @@ int runVerify(const CliArgs& args)
                     far.point.z(), v.capped && v.maxDistance() >= 8 * tol ? ", 8 tolerances or more from the other" : "");
     if (!v.axisProblem.empty())
         std::printf("verify: %s\n", v.axisProblem.c_str());
+    for (std::size_t i = 0; i < alarms.findings.size() && i < 10; ++i)
+        std::printf("verify: %s:%zu: Fanuc alarm %s: %s\n", args.inputs[1].c_str(), alarms.findings[i].line,
+                    alarms.findings[i].alarm.c_str(), alarms.findings[i].what.c_str());
+    if (alarms.findings.size() > 10)
+        std::printf("verify: %zu more Fanuc alarms\n", alarms.findings.size() - 10);
     if (!args.report.empty()) {
         nlohmann::json j;
         j["verify"] = {{"original", args.inputs[0]}, {"exported", args.inputs[1]},
                        {"tolerance_mm", tol}, {"original_to_exported_mm", v.aToB},
                        {"exported_to_original_mm", v.bToA}, {"capped", v.capped},
-                       {"samples", v.samples}, {"axis_problem", v.axisProblem}, {"within", ok}};
+                       {"samples", v.samples}, {"axis_problem", v.axisProblem},
+                       {"fanuc_curves", alarms.curves}, {"fanuc_alarms", alarms.findings.size()}, {"within", ok}};
         auto w = util::writeFileAtomically(args.report, j.dump(2) + "\n", args.inputs[0]);
         if (!w) {
             std::fprintf(stderr, "%s\n", w.error().message.c_str());

@@ -140,10 +140,10 @@ int parseArguments(CliArgs& a)
             util::appendProblems(problems, pipeline::applyOption(s, value(s.name), a.options));
     a.format = isSet("format") ? value("format") : formatFromName(a);
     if (a.format.empty())
-        util::appendProblems(problems, "-o " + a.output + ": which format? Give --format fanuc, linuxcnc, g01, json "
-                                       "or setpoints (only a .json or .csv name says it)");
+        util::appendProblems(problems, "-o " + a.output + ": which format? Give --format " + pipeline::outputFormatNames() +
+                                           " (only a .json or .csv name says it)");
     else if (!pipeline::parseOutputFormat(a.format, a.fmt))
-        util::appendProblems(problems, "unknown --format '" + a.format + "' (fanuc, linuxcnc, g01, json or setpoints)");
+        util::appendProblems(problems, "unknown --format '" + a.format + "' (" + pipeline::outputFormatNames() + ")");
     if (isSet("precision")) {
         double d = 0.0;
         std::string why = pipeline::parseOptionNumber(*pipeline::findOption("precision"), value("precision"), d);

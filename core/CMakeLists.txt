@@ -14,6 +14,7 @@ add_library(splinepost_core STATIC
   gcode/line_parser.cpp
   gcode/control_flow.cpp
   gcode/code_table.cpp
+  gcode/siemens_poly.cpp
   gcode/reader.cpp
   fitting/fit_options.cpp
   fitting/curvature.cpp
@@ -37,7 +38,15 @@ add_library(splinepost_core STATIC
   interpolation/interpolator.cpp
   export/path_json.cpp
   export/setpoints_csv.cpp
+  export/dialect.cpp
+  export/fanuc.cpp
+  export/linuxcnc.cpp
+  export/g01.cpp
+  export/grbl.cpp
+  export/printer.cpp
+  export/siemens.cpp
   export/gcode_writer.cpp
+  export/fanuc_check.cpp
   mesh/mesh_import.cpp
   mesh/drop_cutter.cpp
   mesh/raster.cpp

@@ -48,6 +48,8 @@ add_executable(splinepost_core_tests
   core/interpolation/test_interpolator.cpp
   core/export/test_gcode_writer.cpp
   core/export/test_unknown_start.cpp
+  core/export/test_fanuc_check.cpp
+  core/export/test_dialects.cpp
   core/export/test_path_json.cpp
   core/mesh/test_mesh.cpp
   core/pipeline/test_option_table.cpp

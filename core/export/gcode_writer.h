@@ -2,6 +2,7 @@
 /// @file The whole program rewritten for a controller: fitted G1 runs replaced by their splines,
 /// every other block kept in its original order and text.
 
+#include "core/export/dialect.h"
 #include "core/fitting/fitted_path.h"
 #include "core/util/defaults.h"
 #include "core/gcode/program.h"
@@ -10,17 +11,17 @@
 
 namespace sp::exporting {
 
-enum class GcodeDialect {
-    Fanuc,    ///< G06.2 P3 quadratic NURBS (Fanuc 15i/30i)
-    LinuxCnc, ///< G5.1 quadratic Bézier spans (XY only; spans with Z keep their G1 blocks)
-    G01,      ///< the G01 program itself, normalised (absolute X Y Z on every motion)
-};
 
 struct GcodeWriteOptions {
     GcodeDialect dialect = GcodeDialect::Fanuc;
-    /// Decimals; −1: 4 in mm, 5 in inch programs, and a position that has the decimals the
-    /// program writes (ownDecimals()) keeps them: the program's own points stay exact.
+    DialectOptions dialectOptions; ///< the dialect's own rules (Fanuc's mode and increment, …)
+    /// Decimals; −1: the dialect's (dialectDecimals(): Fanuc its increment's, the others 4 in
+    /// mm, 5 in inch programs, and a position that has the decimals the program writes
+    /// (ownDecimals()) keeps them: the program's own points stay exact).
     int precision = -1;
+    /// Count the blocks only (GcodeWriteResult's counts), without the text: what the choice of
+    /// representation asks.
+    bool countOnly = false;
     /// Text of the comment recording version, tolerance, machine; written with `;`, `(` and `)`
     /// as `,`, `[` and `]`, so that it neither ends the block nor the comment.
     std::string headerComment;
@@ -75,6 +76,10 @@ GcodeWriteResult writeGcode(const gcode::Program& program, const fitting::Fitted
 /// (GcodeWriteOptions::precision; `own` from ownDecimals()).
 geometry::Vec3 asWritten(const gcode::Program& program, std::uint32_t block, const geometry::Vec3& p, int precision,
                          int own);
+
+/// The same as the dialect writes it (dialectDecimals(), and own decimals only where it keeps them).
+geometry::Vec3 asWritten(const gcode::Program& program, std::uint32_t block, const geometry::Vec3& p, const Dialect& d,
+                         const DialectOptions& o, int precision, int own);
 
 /// The most decimals, up to util::kMaxOwnDecimals, with which the program writes the end of a
 /// motion (in its units, less its G92 offsets): 6 for a program written to the micrometre's

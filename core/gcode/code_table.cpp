@@ -50,6 +50,9 @@ constexpr GCodeInfo kGCodes[] = {
     {40, 0, R::NonModal, "dwell"},
     {100, 0, R::NonModal, "set offsets and tool data"},
     {280, 0, R::NonModal, "go to the home position"},
+    {290, -1, R::Setting, "bed levelling (printer firmware)"},
+    {600, -1, R::Setting, "exact stop (Sinumerik)"},
+    {6420, -1, R::Setting, "continuous path within the axis tolerances (Sinumerik)"},
     {281, 0, R::NonModal, "store the home position"},
     {300, 0, R::NonModal, "go to the second home position"},
     {301, 0, R::NonModal, "store the second home position"},
@@ -104,7 +107,7 @@ constexpr GCodeInfo kGCodes[] = {
     {690, -1, R::Refused, "mode"},
 };
 
-constexpr int kMaxCode = 1000; // G99.9
+constexpr int kMaxCode = 6430; // G642 (Sinumerik), above G99.9
 
 /// Where each code is in kGCodes (+1; 0: not there), for a lookup in one step.
 std::array<unsigned char, kMaxCode> makeIndex()

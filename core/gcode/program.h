@@ -49,10 +49,16 @@ enum BlockFlag : std::uint8_t {
     kPathControl = 1u << 7,  ///< the block sets the path control mode (G61, G61.1, G64)
 };
 
-/// Modal state after a block, for writers that insert blocks of their own.
+/// Modal state after a block, for writers that insert blocks of their own (two bytes, so that a
+/// Block stays 24).
 struct BlockModal {
-    std::uint8_t plane = 0;  ///< Plane as integer
-    std::uint8_t motion = 0; ///< 0 none, 1 G0, 2 G1, 3 G2, 4 G3
+    BlockModal() : plane(0), motion(0), noCurves(0) {}
+    std::uint8_t plane;       ///< Plane as integer
+    std::uint8_t motion : 7;  ///< 0 none, 1 G0, 2 G1, 3 G2, 4 G3
+    /// Cutter radius compensation (G41/G42), inverse-time feed (G93) or feed per revolution
+    /// (G95) in force: no curve block may be written here (Fanuc raises PS1006 for G06.2,
+    /// LinuxCNC refuses G5.x under compensation), only G1/G2/G3.
+    std::uint8_t noCurves : 1;
 };
 
 /// One source line.
@@ -65,6 +71,7 @@ struct Block {
     std::uint8_t flags = 0; ///< BlockFlag bits
     BlockModal modal;       ///< plane and motion mode in force after the block
 };
+static_assert(sizeof(Block) == 24, "a Block per source line: keep it small");
 
 /// Arc geometry of a G2/G3 motion.
 struct ArcData {

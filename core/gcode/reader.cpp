@@ -1,4 +1,5 @@
 #include "core/gcode/reader.h"
+#include "core/gcode/siemens_poly.h"
 
 #include "core/gcode/code_table.h"
 
@@ -210,6 +211,8 @@ private:
     };
     bool executeLine(Block& block);
     bool classifyCodes(Block& block, LineCodes& codes);
+    bool isSmoothingModeWord(int g) const;
+    bool polyBlock(Block& block, std::size_t start);
     void applySetting(Block& block, int g, LineCodes& codes);
     bool feedAndSpindle();
     bool nonModalBlock(Block& block, const LineCodes& codes, bool hasAxes, bool& ok);
@@ -293,7 +296,7 @@ private:
     bool m_unitsSeen = false;
     bool m_warnedHome = false, m_warnedMachine = false,
          m_warnedExtraAxes = false, m_warnedComp = false, m_warnedSplineApprox = false,
-         m_warnedUnknownStart = false;
+         m_warnedUnknownStart = false, m_warnedPrinterCode = false;
 
     // O-word control flow (only where the program has statements; control_flow.h).
     struct SourceFile {
@@ -908,6 +911,59 @@ bool Reader::quadraticBlock(Block& block, const Vec3& target)
                      static_cast<std::int32_t>(m_program.splines.size() - 1));
 }
 
+// Sinumerik POLY (siemens_poly.h): one quadratic span per block, read as the quadratic Bézier
+// through its start, control point and end; a cubic coefficient is not read.
+bool Reader::polyBlock(Block& block, std::size_t start)
+{
+    PolyWords pw;
+    std::string why;
+    std::uint32_t col = 1;
+    bool comment = false;
+    const std::string_view text(m_program.text.data() + block.textOffset, block.textLength);
+    const bool ok = parsePolyBlock(text, pw, why, col, comment);
+    block.flags = static_cast<std::uint8_t>(comment ? block.flags | kHasComment : block.flags & ~kHasComment);
+    if (!ok) {
+        error(col, why);
+        return false;
+    }
+    col = m_normalized.columnAt(start);
+    for (double a3 : pw.a3)
+        if (a3 != 0.0) {
+            error(col, "POLY with a cubic coefficient (a3) is not read");
+            return false;
+        }
+    m_words.clear();
+    const auto set = [&](char letter, double v, std::uint32_t at) {
+        const std::size_t k = static_cast<std::size_t>(letter - 'A');
+        m_words.present |= 1u << k;
+        m_words.value[k] = v;
+        m_words.column[k] = at;
+    };
+    if (pw.hasFeed)
+        set('F', pw.feed, pw.feedColumn);
+    if (!feedAndSpindle() || !hasFeed(10, col))
+        return false;
+    for (int a = 0; a < 3; ++a)
+        if (pw.axis[a])
+            set("XYZ"[a], pw.end[a], col);
+    const Vec3 p0 = m_state.position;
+    const Vec3 target = axisTarget(m_state.absolute);
+    // x(p) = a0 + a1 p + a2 p² over p in [0, PL]: in t = p / PL the t² coefficient is a2 PL²,
+    // and a Bézier's is p0 − 2 p1 + p2.
+    Vec3 a2 = Vec3::Zero();
+    for (int a = 0; a < 3; ++a)
+        a2[a] = pw.axis[a] ? pw.a2[a] * unit() * pw.pl * pw.pl : 0.0;
+    const Vec3 ctrl = 0.5 * (p0 + target - a2);
+    SplineData sd;
+    const double len = (ctrl - p0).norm() + (target - ctrl).norm();
+    sd.knots = {0.0, 0.0, 0.0, len, len, len};
+    sd.controlPoints = {p0, ctrl, target};
+    m_program.splines.push_back(std::move(sd));
+    block.flags |= kExplicitMotion;
+    m_state.motion = -1; // the next block names its motion (G1, POLY, …)
+    return addMotion(block, MotionType::Quadratic, target, static_cast<std::int32_t>(m_program.splines.size() - 1));
+}
+
 bool Reader::nurbsBlock(Block& block, bool first)
 {
     // Fanuc G06.2: the first block carries P (order, default 4), a knot and the first control
@@ -1112,6 +1168,10 @@ bool Reader::classifyCodes(Block& block, LineCodes& codes)
             error(col, "unknown G code " + gCodeName(g));
             continue;
         }
+        if (isSmoothingModeWord(g)) {
+            codes.otherCodes = true; // Fanuc's G05 P10000 / G05.1 Q1: passed through
+            continue;
+        }
         if (info->role == GRole::Refused) {
             error(col, gCodeName(g) + " (" + info->what + ") is not supported");
             continue;
@@ -1140,6 +1200,21 @@ bool Reader::classifyCodes(Block& block, LineCodes& codes)
         }
     }
     return m_errors.size() == errorsBefore;
+}
+
+// Fanuc's and Mitsubishi's smoothing-mode words, which the export writes around its G06.2
+// curves: G05 P10000 / G05 P0 (high-precision contour control), G05.1 Q1 / Q0 (AI contour
+// control). A line with G5 and P alone, or G5.1 and Q alone, moves nothing: LinuxCNC's G5
+// and G5.1 need I J (and P Q) and an end point.
+bool Reader::isSmoothingModeWord(int g) const
+{
+    const auto only = [&](char letter) {
+        for (char c = 'A'; c <= 'Z'; ++c)
+            if (c != letter && c != 'G' && c != 'N' && m_words.has(c))
+                return false;
+        return m_words.has(letter);
+    };
+    return (g == 50 && only('P')) || (g == 51 && only('Q'));
 }
 
 // A modal setting of the line (GRole::Setting).
@@ -1171,6 +1246,11 @@ void Reader::applySetting(Block& block, int g, LineCodes& codes)
         m_state.cutterComp = true;
         break;
     case 610: case 611: case 640: block.flags |= kPathControl; break;
+    case 290:
+        // A printer's bed levelling: it probes, then moves to where it started; the program's
+        // motion goes on from there.
+        warnOnce(m_warnedPrinterCode, 1, "G29 (bed levelling) is a printer firmware code: passed through as written");
+        break;
     case 800: m_state.motion = -1; break;
     case 980: m_state.retractToR = false; break;
     case 990: m_state.retractToR = true; break;
@@ -1482,7 +1562,10 @@ void Reader::readLine(std::uint64_t offset, std::uint32_t length)
             start = 1;
         }
         const bool firmware = isFirmwareMCode(m_normalized.chars, start);
-        if (!m_parser.parse(m_normalized, start, m_words, firmware)) {
+        if (isPolyBlock(m_normalized, start)) {
+            if (!polyBlock(block, start))
+                m_params.discardPending();
+        } else if (!m_parser.parse(m_normalized, start, m_words, firmware)) {
             error(m_parser.errorColumn(), m_parser.errorMessage());
             m_params.discardPending();
         } else {
@@ -1590,6 +1673,7 @@ void Reader::finishBlock(Block& block)
         block.flags |= kArcCentersAbsolute;
     block.modal.plane = static_cast<std::uint8_t>(m_state.plane);
     block.modal.motion = static_cast<std::uint8_t>(m_state.motion < 0 ? 0 : m_state.motion / 10 + 1);
+    block.modal.noCurves = (m_state.cutterComp || m_state.inverseTime || m_state.feedPerRev) ? 1 : 0;
     m_program.blocks.push_back(block);
 }
 

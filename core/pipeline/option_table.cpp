@@ -1,5 +1,7 @@
 #include "core/pipeline/option_table.h"
 
+#include "core/pipeline/render_output.h"
+
 #include "core/util/error.h"
 #include "core/util/tolerances.h"
 
@@ -72,12 +74,11 @@ void addFileOptions(std::vector<OptionSpec>& t)
     app(t, "output-dir", 'O', T::Word, "DIR",
         "Batch: write each INPUT's output into DIR (INPUT may be several files, run on every core; "
         "--report then lists every file).");
-    app(t, "format", 0, T::Word, "FORMAT",
-        "Output format: fanuc (G06.2 NURBS), linuxcnc (G5.1), g01 (normalised G01), json (path JSON "
-        "with the planned speed) or setpoints (CSV t,x,y,z,speed,ax,ay,az, one row per period). "
-        "Without it, -o NAME.json writes json, NAME.csv setpoints, any other name is refused; "
-        "a batch (-O) writes json.",
-        "json");
+    static const std::string formatHelp =
+        "Output format: " + outputFormatList() +
+        ". Without it, -o NAME.json writes json, NAME.csv setpoints, any other name is refused; "
+        "a batch (-O) writes json.";
+    app(t, "format", 0, T::Word, "FORMAT", formatHelp.c_str(), "json");
     app(t, "report", 0, T::Word, "FILE", "Write a JSON run report to FILE.");
     app(t, "machine", 0, T::Word, "FILE",
         "Machine profile JSON (format splinepost-machine, see README); the options below override it.");
@@ -125,6 +126,29 @@ void addFitPlanOptions(std::vector<OptionSpec>& t)
     number(t, "corner-tolerance", "MM", 0.0, 10.0, "mm",
            "Largest deviation of a corner blend in mm, at most the tolerance.",
            [](P& o) { return &o.cornerTolerance; }, 1.0, "the tolerance");
+    word(t, "fanuc-mode", "none|hpcc|aicc",
+         "Fanuc output: the smoothing mode G06.2 runs in, turned on before the first curve and off after the "
+         "last: hpcc (high-precision contour control, G05 P10000 ... G05 P0; 16i/18i, Mitsubishi), aicc "
+         "(AI contour control, G05.1 Q1 ... G05.1 Q0; 30i) or none.",
+         "hpcc", [](P& o, const std::string& v) -> std::string {
+             if (v != "none" && v != "hpcc" && v != "aicc")
+                 return "unknown --fanuc-mode '" + v + "' (none, hpcc or aicc)";
+             o.machine.fanucMode = v;
+             return {};
+         });
+    word(t, "increment", "IS-B|IS-C",
+         "Fanuc output: the control's least input increment: IS-B writes positions, I J K and knots with 3 "
+         "decimals in mm and 4 in inch, IS-C one more. --precision may only lower it.",
+         "IS-B", [](P& o, const std::string& v) -> std::string {
+             if (v != "IS-B" && v != "IS-C")
+                 return "unknown --increment '" + v + "' (IS-B or IS-C)";
+             o.machine.increment = v;
+             return {};
+         });
+    number(t, "arc-segment-mm", "MM", 0.001, 100.0, "mm",
+           "Marlin output: the chord length the firmware cuts arcs into (MM_PER_ARC_SEGMENT); an arc is "
+           "written only where those chords stay within half the tolerance.",
+           [](P& o) { return &o.machine.arcSegmentMm; });
     number(t, "period", "MS", 0.01, 1000.0, "ms", "Interpolation sampling period.",
            [](P& o) { return &o.machine.period; }, kMilli);
     number(t, "chord-error", "MM", 0.0, 10.0, "mm", "Interpolation chord tolerance; 0 turns that bound off.",
@@ -229,6 +253,7 @@ std::vector<OptionSpec> makeTable()
     const std::pair<const char*, const char*> profileKeys[] = {
         {"acc", "acceleration_mm_s2"}, {"feed", "max_feed_mm_min"},  {"period", "sampling_period_ms"},
         {"chord-error", "chord_error_mm"}, {"alpha", "alpha"}, {"break-length", "break_length_mm"},
+        {"arc-segment-mm", "arc_segment_mm"},
     };
     for (const auto& [option, key] : profileKeys)
         for (OptionSpec& s : t)

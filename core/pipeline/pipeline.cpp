@@ -30,6 +30,24 @@ double exportAllowance(int decimals, bool inch)
     return (0.5 * std::sqrt(3.0) + 0.25) * digit;
 }
 
+int PipelineOptions::writtenDecimals(bool inch) const
+{
+    if (representFor)
+        return exporting::dialectDecimals(exporting::dialect(*representFor), dialectOptions(), exportDecimals, inch);
+    return exportDecimals >= 0 ? exportDecimals : util::defaultDecimals(inch);
+}
+
+exporting::DialectOptions PipelineOptions::dialectOptions() const
+{
+    exporting::DialectOptions d;
+    d.fanucMode = machine.fanucMode == "none"   ? exporting::FanucMode::None
+                  : machine.fanucMode == "aicc" ? exporting::FanucMode::Aicc
+                                                : exporting::FanucMode::Hpcc;
+    d.increment = machine.increment == "IS-C" ? exporting::Increment::IsC : exporting::Increment::IsB;
+    d.arcSegmentMm = machine.arcSegmentMm;
+    return d;
+}
+
 fitting::FitOptions PipelineOptions::fitOptions() const
 {
     fitting::FitOptions f;
@@ -155,7 +173,7 @@ util::Expected<PipelineResult> runPipelineOnProgram(gcode::Program program,
     fitting::FitOptions fo = options.fitOptions();
     if (options.exportDecimals >= 0 || options.exportDefaultDecimals) {
         const bool inch = result.program.units == gcode::Units::Inch;
-        const int d = options.exportDecimals >= 0 ? options.exportDecimals : util::defaultDecimals(inch);
+        const int d = options.writtenDecimals(inch);
         const double allowance = exportAllowance(d, inch);
         if (!(allowance < 0.5 * fo.tolerance))
             return util::makeError(util::ErrorCode::InvalidOptions,
@@ -169,9 +187,10 @@ util::Expected<PipelineResult> runPipelineOnProgram(gcode::Program program,
     if (!fitted)
         return fitted.takeError();
     result.path = std::move(fitted).value();
-    if (options.representFor) {
+    if (options.representFor && exporting::dialect(*options.representFor).writesFit) {
         RepresentationOptions ro;
         ro.dialect = *options.representFor;
+        ro.dialectOptions = options.dialectOptions();
         ro.precision = options.exportDecimals;
         ro.tolerance = fo.tolerance;
         ro.optimize = options.optimize;

@@ -38,8 +38,9 @@ struct PipelineOptions {
     /// written program still meets it (exportAllowance()).
     int exportDecimals = -1;
     bool exportDefaultDecimals = false; ///< 4 in mm programs, 5 in inch, decided once read
-    /// For a G-code export: what each fitted run is written as (representation.h), decided
-    /// before planning so that the plan is of what is written. Empty: the fit as it is.
+    /// For a G-code export: the dialect, and what each fitted run is written as
+    /// (representation.h), decided before planning so that the plan is of what is written.
+    /// Empty: the fit as it is.
     std::optional<exporting::GcodeDialect> representFor;
     Optimize optimize = Optimize::Blocks;
 
@@ -68,6 +69,11 @@ struct PipelineOptions {
 
     /// The fitting options this profile and tolerance imply.
     fitting::FitOptions fitOptions() const;
+    /// The controller's rules of the G-code export, from the machine profile.
+    exporting::DialectOptions dialectOptions() const;
+    /// The decimals the G-code export writes positions with in mm or inch programs
+    /// (exportDecimals, or the dialect's: exporting::dialectDecimals()).
+    int writtenDecimals(bool inch) const;
     std::string validate() const;
 };
 

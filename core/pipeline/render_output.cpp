@@ -9,46 +9,49 @@
 
 namespace sp::pipeline {
 
-namespace {
-struct Named {
-    const char* name;
-    OutputFormat format;
-};
-constexpr Named kFormats[] = {{"json", OutputFormat::Json},
-                              {"setpoints", OutputFormat::Setpoints},
-                              {"fanuc", OutputFormat::Fanuc},
-                              {"linuxcnc", OutputFormat::LinuxCnc},
-                              {"g01", OutputFormat::G01}};
-} // namespace
+static_assert(formatOf(exporting::GcodeDialect::Siemens) == OutputFormat::Siemens &&
+                  formatOf(exporting::GcodeDialect::G01) == OutputFormat::G01,
+              "OutputFormat lists the dialects in GcodeDialect's order");
 
 bool parseOutputFormat(const std::string& name, OutputFormat& out)
 {
-    for (const Named& n : kFormats)
-        if (name == n.name) {
-            out = n.format;
-            return true;
-        }
-    return false;
+    if (name == "json" || name == "setpoints") {
+        out = name == "json" ? OutputFormat::Json : OutputFormat::Setpoints;
+        return true;
+    }
+    const exporting::Dialect* d = exporting::findDialect(name);
+    if (d == nullptr)
+        return false;
+    out = formatOf(d->id);
+    return true;
 }
 
 const char* outputFormatName(OutputFormat format)
 {
-    for (const Named& n : kFormats)
-        if (n.format == format)
-            return n.name;
-    return "json";
+    if (format == OutputFormat::Setpoints)
+        return "setpoints";
+    return isGcodeFormat(format) ? exporting::dialect(dialectOf(format)).name : "json";
 }
 
 const char* outputSuffix(OutputFormat format)
 {
-    switch (format) {
-    case OutputFormat::Json: return ".path.json";
-    case OutputFormat::Setpoints: return ".setpoints.csv";
-    case OutputFormat::Fanuc: return ".fanuc.nc";
-    case OutputFormat::LinuxCnc: return ".linuxcnc.ngc";
-    case OutputFormat::G01: return ".g01.ngc";
-    }
-    return ".out";
+    if (format == OutputFormat::Setpoints)
+        return ".setpoints.csv";
+    return isGcodeFormat(format) ? exporting::dialect(dialectOf(format)).suffix : ".path.json";
+}
+
+std::string outputFormatList()
+{
+    return exporting::dialectList() +
+           ", json (path JSON with the planned speed) or setpoints (CSV t,x,y,z,speed,ax,ay,az, one row per period)";
+}
+
+std::string outputFormatNames()
+{
+    std::string out;
+    for (const exporting::Dialect& d : exporting::dialects())
+        out += std::string(d.name) + ", ";
+    return out + "json or setpoints";
 }
 
 PipelineOptions optionsForExport(PipelineOptions options, OutputFormat format, int precision)
@@ -56,12 +59,7 @@ PipelineOptions optionsForExport(PipelineOptions options, OutputFormat format, i
     if (isGcodeFormat(format)) {
         options.exportDecimals = precision;
         options.exportDefaultDecimals = precision < 0;
-        if (format == OutputFormat::Fanuc)
-            options.representFor = exporting::GcodeDialect::Fanuc;
-        else if (format == OutputFormat::LinuxCnc)
-            options.representFor = exporting::GcodeDialect::LinuxCnc;
-        else
-            options.representFor.reset();
+        options.representFor = dialectOf(format);
     } else {
         options.representFor.reset();
         options.exportDecimals = -1;
@@ -83,9 +81,8 @@ RenderedOutput renderOutput(const PipelineResult& result, const PipelineOptions&
         return out;
     }
     exporting::GcodeWriteOptions go;
-    go.dialect = format == OutputFormat::Fanuc      ? exporting::GcodeDialect::Fanuc
-                 : format == OutputFormat::LinuxCnc ? exporting::GcodeDialect::LinuxCnc
-                                                    : exporting::GcodeDialect::G01;
+    go.dialect = dialectOf(format);
+    go.dialectOptions = options.dialectOptions();
     go.precision = precision;
     go.tolerance = options.tolerance;
     const double cornerTol = options.cornerTolerance > 0.0 ? options.cornerTolerance : options.tolerance;
@@ -109,6 +106,7 @@ RenderedOutput renderOutput(const PipelineResult& result, const PipelineOptions&
         else
             std::snprintf(assumption, sizeof assumption, ", planned with a stop at every corner");
         go.headerComment += assumption;
+        go.headerComment += ", smoothing mode " + options.machine.fanucMode + ", increment " + options.machine.increment;
     }
     const exporting::GcodeWriteResult gw = exporting::writeGcode(result.program, result.path, go);
     out.text = gw.text;

@@ -8,18 +8,34 @@
 
 namespace sp::pipeline {
 
-enum class OutputFormat { Json, Setpoints, Fanuc, LinuxCnc, G01 };
+/// What an export writes: path JSON, setpoints, or G-code in one of the dialects
+/// (exporting::dialects(), in their order from Fanuc on).
+enum class OutputFormat : std::uint8_t {
+    Json, Setpoints, Fanuc, LinuxCnc, G01, Grbl, Marlin, RepRapFirmware, Klipper, Siemens
+};
+inline constexpr int kFirstGcodeFormat = static_cast<int>(OutputFormat::Fanuc);
 
-/// "json", "setpoints", "fanuc", "linuxcnc", "g01" ↔ OutputFormat; false when unknown.
+/// The format's name ("json", "setpoints", or the dialect's --format word) ↔ OutputFormat;
+/// false when unknown.
 bool parseOutputFormat(const std::string& name, OutputFormat& out);
 const char* outputFormatName(OutputFormat format);
 /// The file-name ending an output in `format` gets (batch outputs, the export dialog's suggestion):
-/// ".fanuc.nc", ".linuxcnc.ngc", ".g01.ngc", ".path.json", ".setpoints.csv".
+/// ".path.json", ".setpoints.csv", or the dialect's (".fanuc.nc", ".linuxcnc.ngc", …).
 const char* outputSuffix(OutputFormat format);
-inline bool isGcodeFormat(OutputFormat f)
+constexpr bool isGcodeFormat(OutputFormat f) { return static_cast<int>(f) >= kFirstGcodeFormat; }
+/// The dialect of a G-code format, and the format of a dialect.
+constexpr exporting::GcodeDialect dialectOf(OutputFormat f)
 {
-    return f == OutputFormat::Fanuc || f == OutputFormat::LinuxCnc || f == OutputFormat::G01;
+    return static_cast<exporting::GcodeDialect>(static_cast<int>(f) - kFirstGcodeFormat);
 }
+constexpr OutputFormat formatOf(exporting::GcodeDialect d)
+{
+    return static_cast<OutputFormat>(static_cast<int>(d) + kFirstGcodeFormat);
+}
+/// Every format's name, as --help lists them: "fanuc (G06.2 NURBS), …, json (…) or setpoints (…)".
+std::string outputFormatList();
+/// The names alone: "fanuc, linuxcnc, …, json or setpoints".
+std::string outputFormatNames();
 
 /// The options a run for this export needs: G-code formats fit with room for the rounding of
 /// `precision` decimals (−1: the default, 4 in mm, 5 in inch); the others keep full precision.

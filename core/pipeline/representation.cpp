@@ -9,6 +9,9 @@
 
 namespace sp::pipeline {
 
+using exporting::linuxCncMergedPolyline;
+using exporting::linuxCncSeconds;
+
 using fitting::PathSegment;
 using fitting::SegmentType;
 using geometry::Vec3;
@@ -20,46 +23,6 @@ std::vector<std::size_t> runPolyline(const std::vector<Vec3>& points, double tol
     // its radius around the points it replaces, and their polyline runs from the chord's start
     // to its end, so each point of the chord has one of them at its foot.
     return geometry::douglasPeucker(points, tolerance);
-}
-
-std::vector<std::size_t> linuxCncMergedPolyline(const std::vector<Vec3>& points, double tolerance,
-                                                const std::vector<double>* rounding)
-{
-    // The chain is points (start, k]; LinuxCNC checks the whole chain against each new end.
-    constexpr std::size_t kMaxChain = 101;
-    std::vector<std::size_t> keep;
-    if (points.empty())
-        return keep;
-    keep.push_back(0);
-    std::size_t start = 0;
-    auto linkable = [&](std::size_t end) {
-        if (end - start > kMaxChain)
-            return false;
-        const Vec3& a = points[start];
-        const Vec3 m = points[end] - a;
-        const double mm = m.squaredNorm();
-        if (!(mm > 0.0))
-            return false;
-        // The line as written moves by at most the larger rounding of its ends.
-        const double within =
-            rounding != nullptr ? tolerance - std::max((*rounding)[start], (*rounding)[end]) : tolerance;
-        // As LinuxCNC computes it, so that a point at the tolerance exactly (programs written
-        // to two decimals have them) is decided the same way.
-        for (std::size_t i = start + 1; i < end; ++i) {
-            const double t = std::clamp(m.dot(points[i] - a) / mm, 0.0, 1.0);
-            if ((points[i] - (a + t * m)).norm() > within)
-                return false;
-        }
-        return true;
-    };
-    for (std::size_t k = 2; k < points.size(); ++k)
-        if (!linkable(k)) {
-            start = k - 1;
-            keep.push_back(start);
-        }
-    if (points.size() > 1)
-        keep.push_back(points.size() - 1);
-    return keep;
 }
 
 namespace {
@@ -290,32 +253,31 @@ double polylinePlanSeconds(const std::vector<Vec3>& pts, const std::vector<std::
 
 } // namespace
 
-double linuxCncSeconds(double length, bool g51, double feed, double servoPeriod)
-{
-    return std::max(length / feed, (g51 ? kLinuxCncG51Periods : kLinuxCncMovePeriods) * servoPeriod);
-}
 
 RepresentationStats chooseRepresentation(const gcode::Program& program, fitting::FittedPath& path,
                                          const RepresentationOptions& options)
 {
     RepresentationStats stats;
+    const exporting::Dialect& dialect = exporting::dialect(options.dialect);
     exporting::GcodeWriteOptions go;
     go.dialect = options.dialect;
+    go.dialectOptions = options.dialectOptions;
     go.precision = options.precision;
     go.tolerance = options.tolerance;
+    go.countOnly = true;
     const exporting::GcodeWriteResult fitted = exporting::writeGcode(program, path, go);
     const std::vector<std::size_t>& fitCost = fitted.blocksOfRun;
     std::vector<std::uint8_t> replacedRun(fitCost.size(), 0);
-    const int own = options.precision < 0 ? exporting::ownDecimals(program) : 0;
+    const int own = options.precision < 0 && dialect.keepsOwnDecimals ? exporting::ownDecimals(program) : 0;
     // On LinuxCNC: what its least move times add to each run as fitted, against what they add
     // to the polyline (both move along about the same length at the same feed, and where
     // neither is held back the fit, smoother, stays).
-    const bool linuxCnc = options.dialect == exporting::GcodeDialect::LinuxCnc;
+    const bool linuxCnc = dialect.curvePeriods > 0.0;
     const std::vector<LinuxCncRun> onLinuxCnc = linuxCnc ? linuxCncFitRuns(path, options) : std::vector<LinuxCncRun>{};
     // What LinuxCNC's time resolves: each of its moves lasts whole servo periods, at least
     // kLinuxCncMovePeriods of them, so a difference of fewer planned periods than that between
     // two forms of a run says nothing about which LinuxCNC runs faster.
-    const double resolution = kLinuxCncMovePeriods * options.servoPeriod;
+    const double resolution = dialect.movePeriods * options.servoPeriod;
     stats.runsAsPolyline = replaceRunsByLines(program, path, true, [&](std::int32_t run, const RunPoints& rp) {
         const std::vector<Vec3>& pts = rp.points;
         ++stats.runs;
@@ -331,12 +293,15 @@ RepresentationStats chooseRepresentation(const gcode::Program& program, fitting:
         auto linuxCncMerge = [&]() {
             std::vector<double> rounding(pts.size());
             for (std::size_t i = 0; i < pts.size(); ++i)
-                rounding[i] = (exporting::asWritten(program, program.motions[rp.motion[i]].block, pts[i],
-                                                    options.precision, own) - pts[i]).norm();
+                rounding[i] = (exporting::asWritten(program, program.motions[rp.motion[i]].block, pts[i], dialect,
+                                                    options.dialectOptions, options.precision, own) - pts[i]).norm();
             return linuxCncMergedPolyline(pts, options.fullTolerance, &rounding);
         };
         bool slowerOnLinuxCnc = false, merged = false;
-        if (options.optimize == Optimize::Blocks && !keep.empty()) {
+        if (program.blocks[program.motions[rp.motion.front()].block].modal.noCurves) {
+            // Under compensation or inverse time the writer keeps the program's blocks.
+            keep.clear();
+        } else if (options.optimize == Optimize::Blocks && !keep.empty()) {
             // Of the two polylines the one with fewer lines (ties: Douglas–Peucker's).
             std::vector<std::size_t> lc = linuxCncMerge();
             if (lc.size() < keep.size()) {

@@ -56,6 +56,12 @@ std::string MachineProfile::validate() const
         bad("arc spiral tolerance (mm) must be positive, at most 10 mm");
     if (!positive(arcSpiralToleranceInch) || arcSpiralToleranceInch > 0.4)
         bad("arc spiral tolerance (inch) must be positive, at most 0.4 in");
+    if (fanucMode != "none" && fanucMode != "hpcc" && fanucMode != "aicc")
+        bad("fanuc mode must be none, hpcc or aicc");
+    if (increment != "IS-B" && increment != "IS-C")
+        bad("increment must be IS-B or IS-C");
+    if (!positive(arcSegmentMm) || arcSegmentMm > 100.0)
+        bad("arc segment must be positive, at most 100 mm");
     return out;
 }
 
@@ -122,6 +128,12 @@ util::Expected<MachineProfile> parseMachineProfile(const std::string& text,
                 num(p.arcSpiralToleranceMm, 1.0);
             } else if (key == "arc_spiral_tolerance_inch") {
                 num(p.arcSpiralToleranceInch, 1.0);
+            } else if (key == "fanuc_mode" || key == "increment") {
+                if (!v.is_string())
+                    throw std::runtime_error("'" + key + "' must be a string");
+                (key == "fanuc_mode" ? p.fanucMode : p.increment) = v.get<std::string>();
+            } else if (key == "arc_segment_mm") {
+                num(p.arcSegmentMm, 1.0);
             } else {
                 throw std::runtime_error("unknown field '" + key + "'");
             }
@@ -160,6 +172,9 @@ std::string machineProfileToJson(const MachineProfile& p)
     j["break_length_mm"] = p.breakLength;
     j["arc_spiral_tolerance_mm"] = p.arcSpiralToleranceMm;
     j["arc_spiral_tolerance_inch"] = p.arcSpiralToleranceInch;
+    j["fanuc_mode"] = p.fanucMode;
+    j["increment"] = p.increment;
+    j["arc_segment_mm"] = p.arcSegmentMm;
     return j.dump(2);
 }
 

@@ -28,6 +28,12 @@ struct MachineProfile {
     /// _INCH, each in its program unit [mm] and [in].
     double arcSpiralToleranceMm = util::kArcSpiralToleranceMm;
     double arcSpiralToleranceInch = util::kArcSpiralToleranceInch;
+    /// The controller's own rules for its G-code (exporting::DialectOptions): Fanuc's smoothing
+    /// mode ("none", "hpcc", "aicc") and least input increment ("IS-B", "IS-C"), and the chord
+    /// length Marlin cuts arcs into [mm].
+    std::string fanucMode = "hpcc";
+    std::string increment = "IS-B";
+    double arcSegmentMm = 1.0;
 
     /// Empty when valid, else "; "-separated messages naming each field.
     std::string validate() const;

@@ -25,6 +25,8 @@ string(SUBSTRING "${man}" ${from} ${length} man)
 string(REGEX MATCHALL "\n\\.BI? \"?[^\n]*" heads "${man}")
 set(man_options "")
 foreach(h ${heads})
+  # The option names are the quoted part of a .BI head; the value after it (IS\-B) is not one.
+  string(REGEX REPLACE "^\n\\.BI? \"([^\"]*)\".*" "\\1" h "${h}")
   string(REGEX MATCHALL "\\\\-(\\\\-[a-z][a-z\\\\-]*|[A-Za-z])" names "${h}")
   foreach(n ${names})
     string(REPLACE "\\" "" n "${n}")

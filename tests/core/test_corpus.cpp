@@ -3,6 +3,7 @@
 // absent.
 #include "core/fitting/fitter.h"
 #include "core/gcode/reader.h"
+#include "core/export/fanuc_check.h"
 #include "core/pipeline/pipeline.h"
 
 #include "tests/core/fit_checker.h"
@@ -322,6 +323,56 @@ TEST(Corpus, ExportsReadBackWithinToleranceAndNoLongerThanDouglasPeucker)
                             v.maxDistance());
             }
         }
+}
+
+// Every fanuc export of the corpus, in each smoothing mode and increment system, raises none of
+// the alarms the Fanuc manuals list (the checker reads the text alone, apart from the writer),
+// has no position, I J K or R word with more decimals than the increment, and reads back within
+// the tolerance.
+TEST(Corpus, FanucExportsRaiseNoAlarmInAnyModeOrIncrement)
+{
+    const auto programs = corpusPrograms();
+    if (programs.empty())
+        GTEST_SKIP() << "no G-code corpus at " << testdataDir();
+    std::size_t curves = 0, startsChecked = 0;
+    for (const auto& path : programs)
+        for (const char* increment : {"IS-B", "IS-C"}) {
+            SCOPED_TRACE(path.string() + " " + increment);
+            sp::pipeline::PipelineOptions base;
+            base.machine.increment = increment;
+            const auto o = sp::pipeline::optionsForExport(base, sp::pipeline::OutputFormat::Fanuc, -1);
+            auto r = sp::pipeline::runPipeline(path.string(), o);
+            ASSERT_TRUE(r.ok());
+            for (const char* mode : {"none", "hpcc", "aicc"}) {
+                SCOPED_TRACE(mode);
+                auto om = o;
+                om.machine.fanucMode = mode;
+                const auto out = sp::pipeline::renderOutput(*r, om, sp::pipeline::OutputFormat::Fanuc, -1);
+                sp::exporting::FanucCheckOptions co;
+                co.mode = om.dialectOptions().fanucMode;
+                co.mmDecimals = om.writtenDecimals(false);
+                co.inchDecimals = om.writtenDecimals(true);
+                const auto check = sp::exporting::checkFanucProgram(out.text, co);
+                for (std::size_t i = 0; i < check.findings.size() && i < 5; ++i)
+                    ADD_FAILURE() << "line " << check.findings[i].line << ": " << check.findings[i].alarm << " "
+                                  << check.findings[i].what;
+                EXPECT_EQ(check.findings.size(), 0u);
+                const bool modeWords = out.text.find("G05 P10000\n") != std::string::npos ||
+                                       out.text.find("G05.1 Q1\n") != std::string::npos;
+                EXPECT_EQ(modeWords, check.curves > 0 && std::string(mode) != "none");
+                curves += check.curves;
+                startsChecked += check.startsChecked;
+                if (std::string(mode) != "hpcc")
+                    continue;
+                auto back = sp::gcode::readProgram(out.text, {});
+                ASSERT_TRUE(back.ok()) << back.error().diagnostics.front().format();
+                const auto v = sp::pipeline::comparePaths(r->program, *back, o.tolerance);
+                EXPECT_TRUE(v.within(o.tolerance)) << v.maxDistance() << " " << v.axisProblem;
+            }
+        }
+    std::printf("fanuc checker: %zu curves, %zu of them with their start checked (PS1009)\n", curves, startsChecked);
+    EXPECT_GT(curves, 0u) << "the corpus has curves to check";
+    EXPECT_GT(startsChecked, 0u);
 }
 
 #include "core/planning/reachability.h"

@@ -1,5 +1,7 @@
 #include "ui/dialogs/export_dialog.h"
 
+#include "core/export/dialect.h"
+
 #include "core/util/file_io.h"
 
 #include <QComboBox>
@@ -48,9 +50,8 @@ ExportDialog::ExportDialog(RunOutcomePtr outcome, QWidget* parent) : QDialog(par
     auto* form = new QFormLayout;
     m_format = new QComboBox(this);
     m_format->setObjectName(QStringLiteral("formatCombo"));
-    m_format->addItem(tr("Fanuc G06.2 NURBS"), static_cast<int>(pipeline::OutputFormat::Fanuc));
-    m_format->addItem(tr("LinuxCNC G5.1"), static_cast<int>(pipeline::OutputFormat::LinuxCnc));
-    m_format->addItem(tr("G01 (normalised)"), static_cast<int>(pipeline::OutputFormat::G01));
+    for (const exporting::Dialect& d : exporting::dialects())
+        m_format->addItem(tr(d.label), static_cast<int>(pipeline::formatOf(d.id)));
     m_format->addItem(tr("Path JSON with the plan"), static_cast<int>(pipeline::OutputFormat::Json));
     m_format->addItem(tr("Setpoint stream (CSV)"), static_cast<int>(pipeline::OutputFormat::Setpoints));
     form->addRow(tr("Format"), m_format);

@@ -1,5 +1,7 @@
 #include "ui/panels/fitting_panel.h"
 
+#include "core/export/dialect.h"
+
 #include "ui/option_ranges.h"
 #include "core/util/defaults.h"
 
@@ -72,9 +74,9 @@ FittingPanel::FittingPanel(QWidget* parent) : QWidget(parent)
     form->addRow(QString(), m_arcs);
     m_format = new QComboBox(settings);
     m_format->setObjectName(QStringLiteral("exportFormatCombo"));
-    m_format->addItem(tr("Fanuc G06.2 NURBS"), QStringLiteral("fanuc"));
-    m_format->addItem(tr("LinuxCNC G5.1"), QStringLiteral("linuxcnc"));
-    m_format->addItem(tr("G01 (normalised)"), QStringLiteral("g01"));
+    // Every dialect of the export, from its entry (labels translated where the .ts has them).
+    for (const exporting::Dialect& d : exporting::dialects())
+        m_format->addItem(tr(d.label), QString::fromLatin1(d.name));
     m_format->setToolTip(tr("The G-code the statistics describe: where the fit would cost more blocks than the program's own lines in this format, the export keeps the lines, and the plan is made of what is written."));
     form->addRow(tr("Export as"), m_format);
     layout->addWidget(settings);

@@ -375,10 +375,13 @@ TEST(GcodeWriter, EveryCommentIsKeptInOrder)
             ASSERT_NE(p, std::string::npos) << c << " after offset " << at << "\n" << e.out.text;
             at = p + 1;
         }
-        EXPECT_NE(e.out.text.find("\nG1 X0.0000 Y20.0000 (MSG, halfway)\n"), std::string::npos)
-            << "the MSG block as written\n" << e.out.text;
-        if (d != GcodeDialect::G01)
+        // As written; in Fanuc IS-B at its 3 decimals, the most the control takes.
+        const char* msg = d == GcodeDialect::Fanuc ? "\nG1 X0. Y20. (MSG, halfway)\n"
+                                                   : "\nG1 X0.0000 Y20.0000 (MSG, halfway)\n";
+        EXPECT_NE(e.out.text.find(msg), std::string::npos) << "the MSG block as written\n" << e.out.text;
+        if (d != GcodeDialect::G01) {
             EXPECT_LT(e.out.motionBlocks, 40u) << "the run is still fitted on both sides of the MSG\n" << e.out.text;
+        }
     }
 }
 

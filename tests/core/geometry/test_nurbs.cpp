@@ -367,14 +367,15 @@ TEST(SplineWriting, ReadCurvesAreWrittenOnceInTheDialectAskedFor)
             EXPECT_EQ(count(out, "G06.2"), d == GcodeDialect::Fanuc ? 1u : 0u) << ctx;
             EXPECT_EQ(count(out, "(c1)") + count(out, "(c2)"), 1u) << ctx;
             // What was written reads back as the same path (within the tolerance written for
-            // lines, the conversion of the read curve, and the 4 decimals).
+            // lines, the conversion of the read curve, and the decimals: 4, 3 in Fanuc IS-B).
             const gcode::Program a = read(in);
             const gcode::Program b = read(out);
             ASSERT_FALSE(b.motions.empty()) << ctx;
-            EXPECT_LT((a.motions.back().end - b.motions.back().end).norm(), 1e-4) << ctx;
+            const double digits = d == GcodeDialect::Fanuc ? 1e-3 : 1e-4;
+            EXPECT_LT((a.motions.back().end - b.motions.back().end).norm(), digits) << ctx;
             const bool flat = which == 0;
             const bool asLines = d == GcodeDialect::G01 || (d == GcodeDialect::LinuxCnc && !flat);
-            EXPECT_LE(pipeline::comparePaths(a, b, 0.01).maxDistance(), (asLines ? 0.005 : 0.0) + 1e-4)
+            EXPECT_LE(pipeline::comparePaths(a, b, 0.01).maxDistance(), (asLines ? 0.005 : 0.0) + digits)
                 << ctx;
             if (d == GcodeDialect::LinuxCnc && flat) {
                 EXPECT_GT(count(out, "G5.1"), 0u) << ctx;

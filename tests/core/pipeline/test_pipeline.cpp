@@ -213,9 +213,9 @@ TEST(Pipeline, TimeOnLinuxCncWritesShortSpansAtHighFeedAsThePolyline)
     text += "G0 Z1\nM2\n";
     auto program = sp::gcode::readProgram(text, {});
     ASSERT_TRUE(program.ok());
-    EXPECT_EQ(linuxCncSeconds(0.3, true, 1000.0, 0.001), kLinuxCncG51Periods * 0.001);
-    EXPECT_EQ(linuxCncSeconds(0.3, false, 1000.0, 0.001), kLinuxCncMovePeriods * 0.001);
-    EXPECT_EQ(linuxCncSeconds(3.0, true, 10.0, 0.001), 0.3);
+    EXPECT_EQ(sp::exporting::linuxCncSeconds(0.3, true, 1000.0, 0.001), sp::exporting::kLinuxCncG51Periods * 0.001);
+    EXPECT_EQ(sp::exporting::linuxCncSeconds(0.3, false, 1000.0, 0.001), sp::exporting::kLinuxCncMovePeriods * 0.001);
+    EXPECT_EQ(sp::exporting::linuxCncSeconds(3.0, true, 10.0, 0.001), 0.3);
     auto run = [&](double feed, bool ignoreProgramFeed, Optimize optimize) {
         PipelineOptions o;
         o.machine.maxFeed = feed;

@@ -11,6 +11,7 @@
 #include <vector>
 
 using namespace sp::pipeline;
+using sp::exporting::linuxCncMergedPolyline;
 using sp::geometry::Vec3;
 
 namespace {

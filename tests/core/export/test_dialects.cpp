@@ -1,0 +1,268 @@
+// Each controller's entry (dialect.h) and what its export writes: the registry the CLI and the
+// window list, Fanuc's mode words and increment, grbl's and the printers' arcs, Siemens' POLY
+// blocks read back by the reader.
+#include "core/export/dialect.h"
+#include "core/export/gcode_writer.h"
+#include "core/gcode/reader.h"
+#include "core/pipeline/pipeline.h"
+#include "core/pipeline/render_output.h"
+#include "core/pipeline/verify.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <set>
+#include <string>
+
+using namespace sp;
+using exporting::GcodeDialect;
+using pipeline::OutputFormat;
+
+namespace {
+
+// A program of G1 points along a circle of radius r about (cx, 0) from angle 0 to `sweep`
+// [rad], with Z falling by `dz` per point (a helix), optionally in G91.
+std::string circleProgram(double r, double sweep, int n, double dz = 0.0, bool incremental = false,
+                          const char* preamble = "")
+{
+    std::string t = std::string("G21 G90 G17\nG0 X") + std::to_string(r) + " Y0 Z0\n" + preamble + "G1 F1200\n";
+    if (incremental)
+        t += "G91\n";
+    double px = r, py = 0.0, pz = 0.0;
+    for (int k = 1; k <= n; ++k) {
+        const double a = sweep * k / n;
+        const double x = std::round(r * std::cos(a) * 1e4) / 1e4, y = std::round(r * std::sin(a) * 1e4) / 1e4,
+                     z = std::round(-dz * k * 1e4) / 1e4;
+        char line[128];
+        std::snprintf(line, sizeof line, "G1 X%.4f Y%.4f Z%.4f\n", incremental ? x - px : x, incremental ? y - py : y,
+                      incremental ? z - pz : z);
+        t += line;
+        px = x, py = y, pz = z;
+    }
+    return t + (incremental ? "G90\n" : "") + "M2\n";
+}
+
+struct Export {
+    pipeline::PipelineResult result;
+    pipeline::RenderedOutput out;
+    pipeline::PipelineOptions options;
+};
+
+Export exportAs(const std::string& text, OutputFormat f, void (*adjust)(pipeline::PipelineOptions&) = nullptr)
+{
+    pipeline::PipelineOptions base;
+    if (adjust)
+        adjust(base);
+    Export e;
+    e.options = pipeline::optionsForExport(base, f, -1);
+    auto program = gcode::readProgram(text, {});
+    EXPECT_TRUE(program.ok()) << text;
+    auto r = pipeline::runPipelineOnProgram(std::move(program).value(), e.options, nullptr, nullptr);
+    EXPECT_TRUE(r.ok());
+    e.result = std::move(r).value();
+    e.out = pipeline::renderOutput(e.result, e.options, f, -1);
+    return e;
+}
+
+// Reads the export back and measures it against the program.
+bool readsBackWithin(const Export& e)
+{
+    auto back = gcode::readProgram(e.out.text, {});
+    if (!back.ok()) {
+        ADD_FAILURE() << back.error().diagnostics.front().format() << "\n" << e.out.text;
+        return false;
+    }
+    const auto v = pipeline::comparePaths(e.result.program, *back, e.options.tolerance);
+    EXPECT_TRUE(v.within(e.options.tolerance)) << v.maxDistance() << " " << v.axisProblem << "\n" << e.out.text;
+    return v.within(e.options.tolerance);
+}
+
+std::size_t count(const std::string& text, const std::string& what)
+{
+    std::size_t n = 0;
+    for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1))
+        ++n;
+    return n;
+}
+
+} // namespace
+
+TEST(Dialects, EachHasOneNameAndSuffixAndIsAFormat)
+{
+    std::set<std::string> names, suffixes;
+    for (const exporting::Dialect& d : exporting::dialects()) {
+        EXPECT_TRUE(names.insert(d.name).second) << d.name;
+        EXPECT_TRUE(suffixes.insert(d.suffix).second) << d.suffix;
+        EXPECT_EQ(exporting::findDialect(d.name), &exporting::dialect(d.id));
+        OutputFormat f = OutputFormat::Json;
+        ASSERT_TRUE(pipeline::parseOutputFormat(d.name, f)) << d.name;
+        EXPECT_EQ(pipeline::dialectOf(f), d.id);
+        EXPECT_STREQ(pipeline::outputFormatName(f), d.name);
+        EXPECT_STREQ(pipeline::outputSuffix(f), d.suffix);
+        EXPECT_NE(pipeline::outputFormatList().find(std::string(d.name) + " ("), std::string::npos);
+    }
+    EXPECT_EQ(exporting::findDialect("heidenhain"), nullptr);
+}
+
+TEST(Dialects, FanucWritesItsModeWordsAroundTheCurves)
+{
+    const std::string program = circleProgram(20.0, 2.5, 120, 0.01);
+    for (const char* mode : {"hpcc", "aicc", "none"}) {
+        static std::string current;
+        current = mode;
+        const Export e = exportAs(program, OutputFormat::Fanuc, [](pipeline::PipelineOptions& o) { o.machine.fanucMode = current; });
+        const std::string& t = e.out.text;
+        ASSERT_GT(count(t, "G06.2"), 0u) << t;
+        const std::size_t firstCurve = t.find("G06.2"), lastKnots = t.rfind("\nK");
+        const char* on = current == "hpcc" ? "G05 P10000\n" : "G05.1 Q1\n";
+        const char* off = current == "hpcc" ? "G05 P0\n" : "G05.1 Q0\n";
+        if (current == "none") {
+            EXPECT_EQ(count(t, "G05"), 0u) << t;
+            continue;
+        }
+        EXPECT_EQ(count(t, on), 1u) << t;
+        EXPECT_EQ(count(t, off), 1u) << t;
+        EXPECT_LT(t.find(on), firstCurve) << t;
+        EXPECT_GT(t.find(off), lastKnots) << t;
+        readsBackWithin(e);
+    }
+}
+
+TEST(Dialects, FanucWritesAtItsIncrement)
+{
+    const std::string program = circleProgram(20.0, 2.5, 120, 0.01);
+    for (const char* inc : {"IS-B", "IS-C"}) {
+        static std::string current;
+        current = inc;
+        const Export e = exportAs(program, OutputFormat::Fanuc, [](pipeline::PipelineOptions& o) { o.machine.increment = current; });
+        // The longest run of decimals after a point in any word.
+        int most = 0;
+        const std::string& t = e.out.text;
+        for (std::size_t i = t.find("\nG06.2"); i < t.size(); ++i)
+            if (t[i] == '.') {
+                int d = 0;
+                while (i + 1 < t.size() && std::isdigit(static_cast<unsigned char>(t[i + 1])))
+                    ++d, ++i;
+                most = std::max(most, d);
+            }
+        EXPECT_EQ(most, current == "IS-B" ? 3 : 4) << t;
+        readsBackWithin(e);
+    }
+}
+
+TEST(Dialects, NoCurveUnderCompensationOrInverseTime)
+{
+    for (const char* pre : {"G41 D1\n", "G93\n"}) {
+        std::string program = circleProgram(20.0, 2.5, 120, 0.0, false, pre);
+        if (std::string(pre) == "G93\n") {
+            // Each G93 move needs its own F.
+            std::string withF;
+            for (std::size_t at = 0; at < program.size();) {
+                const std::size_t eol = program.find('\n', at);
+                std::string l = program.substr(at, eol - at);
+                if (l.rfind("G1 X", 0) == 0)
+                    l += " F600";
+                withF += l + "\n";
+                at = eol + 1;
+            }
+            program = withF;
+        }
+        for (OutputFormat f : {OutputFormat::Fanuc, OutputFormat::LinuxCnc, OutputFormat::Siemens}) {
+            SCOPED_TRACE(std::string(pre) + pipeline::outputFormatName(f));
+            const Export e = exportAs(program, f);
+            EXPECT_EQ(count(e.out.text, "G06.2") + count(e.out.text, "G5.1") + count(e.out.text, "POLY"), 0u) << e.out.text;
+            EXPECT_EQ(e.out.blocks, e.result.programStats.motionBlocks) << "the program's blocks, as written";
+        }
+    }
+}
+
+TEST(Dialects, GrblAndRepRapFirmwareWriteArcsAndNoSplines)
+{
+    for (OutputFormat f : {OutputFormat::Grbl, OutputFormat::RepRapFirmware}) {
+        const Export e = exportAs(circleProgram(8.0, 3.0, 150), f);
+        const std::string& t = e.out.text;
+        EXPECT_GT(count(t, "\nG2 ") + count(t, "\nG3 "), 0u) << t;
+        for (const char* code : {"G06.2", "G5", "POLY", "G64"})
+            EXPECT_EQ(count(t, code), 0u) << code << "\n" << t;
+        EXPECT_EQ(e.out.blocksBy.spline, 0u);
+        EXPECT_LT(e.out.blocks, 20u) << t;
+        readsBackWithin(e);
+    }
+}
+
+TEST(Dialects, PrintersWriteSemicolonCommentsAndKeepArcsWithinTheirChords)
+{
+    // Klipper and Marlin cut arcs into 1 mm chords: a radius of 5 mm leaves them by 0.025 mm,
+    // more than the tolerance; at 60 mm by 0.002 mm.
+    for (OutputFormat f : {OutputFormat::Marlin, OutputFormat::Klipper}) {
+        SCOPED_TRACE(pipeline::outputFormatName(f));
+        const Export small = exportAs(circleProgram(5.0, 3.0, 150), f);
+        EXPECT_EQ(small.out.text.rfind("; SplinePost", 0), 0u) << small.out.text;
+        EXPECT_EQ(count(small.out.text, "(SplinePost"), 0u);
+        EXPECT_EQ(small.out.blocksBy.arc, 0u) << small.out.text;
+        readsBackWithin(small);
+        const Export large = exportAs(circleProgram(60.0, 1.0, 150), f);
+        EXPECT_GT(large.out.blocksBy.arc, 0u) << large.out.text;
+        readsBackWithin(large);
+    }
+    // Klipper refuses G2/G3 in G91.
+    const Export g91 = exportAs(circleProgram(60.0, 1.0, 150, 0.0, true), OutputFormat::Klipper);
+    EXPECT_EQ(g91.out.blocksBy.arc, 0u) << g91.out.text;
+    const Export marlin = exportAs(circleProgram(60.0, 1.0, 150, 0.0, true), OutputFormat::Marlin);
+    EXPECT_GT(marlin.out.blocksBy.arc, 0u) << marlin.out.text;
+}
+
+TEST(Dialects, SiemensWritesPolySpansThatReadBack)
+{
+    const Export e = exportAs(circleProgram(20.0, 2.5, 120, 0.02), OutputFormat::Siemens);
+    const std::string& t = e.out.text;
+    EXPECT_GT(count(t, "\nPOLY PO[X]=("), 0u) << t;
+    EXPECT_GT(count(t, "PO[Z]=("), 0u) << "a helix moves Z in its spans\n" << t;
+    EXPECT_EQ(count(t, "\nG642\n"), 1u) << t;
+    EXPECT_LT(t.find("\nG642\n"), t.find("\nG1")) << "before the first motion";
+    EXPECT_EQ(e.out.blocksBy.spline, count(t, "\nPOLY"));
+    EXPECT_LT(e.out.blocks, 30u) << t;
+    readsBackWithin(e);
+}
+
+TEST(Dialects, ThePolyBlockReadsAsTheQuadraticItWrites)
+{
+    // x(p) = a0 + a1 p + a2 p², end given: the control point is (p0 + p2 − a2 PL²) / 2.
+    auto p = gcode::readProgram("G21 G90\nG0 X0 Y0 Z0\nPOLY PO[X]=(10,-2) PO[Y]=(5,3) F600 ; c\n"
+                                "POLY PO[X]=(20,0) PO[Y]=(0,1) PO[Z]=(-1,0.5) PL=2\nG1 X30\nM30\n",
+                                {});
+    ASSERT_TRUE(p.ok()) << p.error().diagnostics.front().format();
+    ASSERT_EQ(p->splines.size(), 2u);
+    const auto& a = p->splines[0].controlPoints;
+    EXPECT_NEAR((a[1] - geometry::Vec3(6, 1, 0)).norm(), 0.0, 1e-12);
+    EXPECT_NEAR((a[2] - geometry::Vec3(10, 5, 0)).norm(), 0.0, 1e-12);
+    const auto& b = p->splines[1].controlPoints;
+    EXPECT_NEAR((b[1] - geometry::Vec3(15, 0.5, -1.5)).norm(), 0.0, 1e-12);
+    EXPECT_TRUE(p->blocks[2].flags & gcode::kHasComment) << "the ; comment, not the coefficients";
+    EXPECT_FALSE(p->blocks[3].flags & gcode::kHasComment);
+    auto bad = gcode::readProgram("G21 G90\nG0 X0 Y0\nPOLY PO[X]=(10,1,2) F600\n", {});
+    ASSERT_FALSE(bad.ok());
+    EXPECT_NE(bad.error().diagnostics.front().format().find("cubic"), std::string::npos);
+    auto noFeed = gcode::readProgram("G21 G90\nG0 X0 Y0\nPOLY PO[X]=(10,1)\n", {});
+    EXPECT_FALSE(noFeed.ok());
+}
+
+TEST(Dialects, TheCountingPassCountsWhatIsWritten)
+{
+    const std::string text = circleProgram(20.0, 2.5, 120, 0.01);
+    auto program = gcode::readProgram(text, {});
+    ASSERT_TRUE(program.ok());
+    auto path = fitting::fitProgram(*program, {});
+    ASSERT_TRUE(path.ok());
+    for (const exporting::Dialect& d : exporting::dialects()) {
+        exporting::GcodeWriteOptions go;
+        go.dialect = d.id;
+        const auto full = exporting::writeGcode(*program, *path, go);
+        go.countOnly = true;
+        const auto counted = exporting::writeGcode(*program, *path, go);
+        EXPECT_TRUE(counted.text.empty()) << d.name;
+        EXPECT_EQ(counted.motionBlocks, full.motionBlocks) << d.name;
+        EXPECT_EQ(counted.blocksOfRun, full.blocksOfRun) << d.name;
+    }
+}
