@@ -148,6 +148,18 @@ add_test(NAME cli_outputs_never_overwrite
           ${PROJECT_SOURCE_DIR}/resources/samples/vase.ngc ${CMAKE_CURRENT_BINARY_DIR}/outputs_check)
 set_tests_properties(cli_outputs_never_overwrite PROPERTIES LABELS cli TIMEOUT 300)
 
+# The dialects no controller in the tests runs read back within the tolerance on the corpus and
+# the prints (printer_* folders, too large for the sanitizer build's budget; the output does not
+# change there).
+if(_asan_at EQUAL -1)
+  add_test(NAME formats_read_back_on_the_corpus
+    COMMAND ${CMAKE_COMMAND} -DSPLINEPOST=$<TARGET_FILE:splinepost>
+            -DTESTDATA=${PROJECT_SOURCE_DIR}/../shared/testdata
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/formats
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/formats_check.cmake)
+  set_tests_properties(formats_read_back_on_the_corpus PROPERTIES LABELS cli SKIP_RETURN_CODE 77 TIMEOUT 900)
+endif()
+
 # LinuxCNC's own planner and motion controller run our linuxcnc exports of the corpus at F10000
 # (../shared/tools/linuxcnc, in real time, one at a time; skipped without LinuxCNC or corpus).
 # Not in the sanitizer build: it tests the output, which does not change there.
