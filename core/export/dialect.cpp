@@ -56,7 +56,7 @@ std::string dialectList()
 
 int dialectDecimals(const Dialect& d, const DialectOptions& o, int precision, bool inch)
 {
-    if (d.id != GcodeDialect::Fanuc)
+    if (!d.atIncrement)
         return precision >= 0 ? precision : util::defaultDecimals(inch);
     const int increment = (o.increment == Increment::IsB ? 3 : 4) + (inch ? 1 : 0);
     return precision >= 0 ? std::min(precision, increment) : increment;

@@ -79,9 +79,10 @@ struct Dialect {
     /// Knows G90.1/G91.1 (arc centres absolute or incremental): the fit's arcs are written with
     /// incremental I J under G91.1 where the program is in G90.1.
     bool arcCentreModes = false;
-    /// The program's positions keep up to 6 of their own decimals (ownDecimals()); false: every
-    /// position at the dialect's decimals (a Fanuc control takes no more than its increment).
-    bool keepsOwnDecimals = true;
+    /// Writes every position, I J K, R and knot at the least input increment's decimals
+    /// (DialectOptions::increment), the program's own words too: a Fanuc control takes no more.
+    /// Otherwise positions keep up to 6 of the program's own decimals (ownDecimals()).
+    bool atIncrement = false;
     /// Comments it writes of its own: ";" (printers: Marlin reads "(" only when built so), or "(".
     bool semicolonComments = false;
     /// Arcs only where the firmware, cutting them into chords of this length [mm], stays within
@@ -112,7 +113,7 @@ std::string dialectList();
 
 /// The decimals a dialect writes positions with in mm or inch programs, `precision` asked for
 /// (−1: none): Fanuc at its least input increment (a precision asked for may only lower it),
-/// the others at the precision, or 4 in mm and 5 in inch.
+/// the others at the precision, or 4 in mm and 5 in inch (Dialect::atIncrement).
 int dialectDecimals(const Dialect& d, const DialectOptions& o, int precision, bool inch);
 
 /// Each controller's entry, defined in its own file.

@@ -13,7 +13,7 @@ const Dialect& fanucDialect()
         Dialect f = namedDialect(GcodeDialect::Fanuc, "fanuc", "Fanuc G06.2 NURBS", "G06.2 NURBS", ".fanuc.nc", "G06.2 blocks");
         f.curve = CurveBlock::Nurbs;
         f.wholeRunCurves = true;
-        f.keepsOwnDecimals = false;
+        f.atIncrement = true;
         f.arcCentreModes = true;
         return f;
     }();

@@ -381,7 +381,7 @@ Vec3 asWritten(const gcode::Program& program, std::uint32_t block, const Vec3& p
 {
     const bool inch = program.blocks[block].flags & gcode::kInchUnits;
     const int d = dialectDecimals(dl, o, precision, inch);
-    const bool keepOwn = precision < 0 && dl.keepsOwnDecimals;
+    const bool keepOwn = precision < 0 && !dl.atIncrement;
     const Vec3 off = program.offsetAt(block);
     Vec3 q;
     for (int a = 0; a < 3; ++a)

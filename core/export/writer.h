@@ -58,7 +58,7 @@ public:
     Writer(const gcode::Program& program, const fitting::FittedPath& path,
            const GcodeWriteOptions& options)
         : m_program(program), m_path(path), m_opt(options), m_d(dialect(options.dialect)),
-          m_ownDecimals(options.precision < 0 && m_d.keepsOwnDecimals ? ownDecimals(program) : 0)
+          m_ownDecimals(options.precision < 0 && !m_d.atIncrement ? ownDecimals(program) : 0)
     {
     }
 
@@ -210,7 +210,7 @@ private:
             const std::string kept = withoutPathControl(text);
             if (kept.find_first_not_of(" \t") != std::string::npos)
                 line(prefix + kept);
-        } else if (!m_d.keepsOwnDecimals) {
+        } else if (m_d.atIncrement) {
             line(prefix + atIncrement(text, blk));
         } else {
             line(prefix + std::string(text));

@@ -9,7 +9,7 @@
 
 namespace sp::pipeline {
 
-static_assert(formatOf(exporting::GcodeDialect::Siemens) == OutputFormat::Siemens &&
+static_assert(formatOf(exporting::GcodeDialect::LinuxCnc) == OutputFormat::LinuxCnc &&
                   formatOf(exporting::GcodeDialect::G01) == OutputFormat::G01,
               "OutputFormat lists the dialects in GcodeDialect's order");
 

@@ -9,10 +9,10 @@
 namespace sp::pipeline {
 
 /// What an export writes: path JSON, setpoints, or G-code in one of the dialects
-/// (exporting::dialects(), in their order from Fanuc on).
-enum class OutputFormat : std::uint8_t {
-    Json, Setpoints, Fanuc, LinuxCnc, G01, Grbl, Marlin, RepRapFirmware, Klipper, Siemens
-};
+/// (exporting::dialects()).
+/// A dialect's format is formatOf() its GcodeDialect: the first three are named here for the
+/// code that picks them, the others follow G01 in GcodeDialect's order.
+enum class OutputFormat : std::uint8_t { Json, Setpoints, Fanuc, LinuxCnc, G01 };
 inline constexpr int kFirstGcodeFormat = static_cast<int>(OutputFormat::Fanuc);
 
 /// The format's name ("json", "setpoints", or the dialect's --format word) ↔ OutputFormat;

@@ -268,7 +268,7 @@ RepresentationStats chooseRepresentation(const gcode::Program& program, fitting:
     const exporting::GcodeWriteResult fitted = exporting::writeGcode(program, path, go);
     const std::vector<std::size_t>& fitCost = fitted.blocksOfRun;
     std::vector<std::uint8_t> replacedRun(fitCost.size(), 0);
-    const int own = options.precision < 0 && dialect.keepsOwnDecimals ? exporting::ownDecimals(program) : 0;
+    const int own = options.precision < 0 && !dialect.atIncrement ? exporting::ownDecimals(program) : 0;
     // On LinuxCNC: what its least move times add to each run as fitted, against what they add
     // to the polyline (both move along about the same length at the same feed, and where
     // neither is held back the fit, smoother, stays).

@@ -50,10 +50,9 @@ int gcodeReader(const std::uint8_t* data, std::size_t size)
         if (path) {
             check(!(path->stats.maxDeviation > fo.tolerance * (1 + 1e-9)));
             // And the writers, for every dialect (read curves, kept blocks, modal restores).
-            for (auto d : {exporting::GcodeDialect::Fanuc, exporting::GcodeDialect::LinuxCnc,
-                           exporting::GcodeDialect::G01}) {
+            for (const exporting::Dialect& d : exporting::dialects()) {
                 exporting::GcodeWriteOptions wo;
-                wo.dialect = d;
+                wo.dialect = d.id;
                 const auto out = exporting::writeGcode(*program, *path, wo);
                 check(!out.text.empty() || program->blocks.empty());
             }
@@ -77,6 +76,8 @@ int machineProfile(const std::uint8_t* data, std::size_t size)
         check(same(again->maxFeed, p->maxFeed) && same(again->rapidFeed, p->rapidFeed) &&
               same(again->period, p->period) && same(again->chordError, p->chordError) &&
               same(again->alpha, p->alpha) && same(again->breakLength, p->breakLength));
+        check(again->fanucMode == p->fanucMode && again->increment == p->increment &&
+              same(again->arcSegmentMm, p->arcSegmentMm));
     }
     return 0;
 }

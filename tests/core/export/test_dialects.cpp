@@ -168,7 +168,7 @@ TEST(Dialects, NoCurveUnderCompensationOrInverseTime)
             }
             program = withF;
         }
-        for (OutputFormat f : {OutputFormat::Fanuc, OutputFormat::LinuxCnc, OutputFormat::Siemens}) {
+        for (OutputFormat f : {OutputFormat::Fanuc, OutputFormat::LinuxCnc, pipeline::formatOf(GcodeDialect::Siemens)}) {
             SCOPED_TRACE(std::string(pre) + pipeline::outputFormatName(f));
             const Export e = exportAs(program, f);
             EXPECT_EQ(count(e.out.text, "G06.2") + count(e.out.text, "G5.1") + count(e.out.text, "POLY"), 0u) << e.out.text;
@@ -179,7 +179,7 @@ TEST(Dialects, NoCurveUnderCompensationOrInverseTime)
 
 TEST(Dialects, GrblAndRepRapFirmwareWriteArcsAndNoSplines)
 {
-    for (OutputFormat f : {OutputFormat::Grbl, OutputFormat::RepRapFirmware}) {
+    for (OutputFormat f : {pipeline::formatOf(GcodeDialect::Grbl), pipeline::formatOf(GcodeDialect::RepRapFirmware)}) {
         const Export e = exportAs(circleProgram(8.0, 3.0, 150), f);
         const std::string& t = e.out.text;
         EXPECT_GT(count(t, "\nG2 ") + count(t, "\nG3 "), 0u) << t;
@@ -195,7 +195,7 @@ TEST(Dialects, PrintersWriteSemicolonCommentsAndKeepArcsWithinTheirChords)
 {
     // Klipper and Marlin cut arcs into 1 mm chords: a radius of 5 mm leaves them by 0.025 mm,
     // more than the tolerance; at 60 mm by 0.002 mm.
-    for (OutputFormat f : {OutputFormat::Marlin, OutputFormat::Klipper}) {
+    for (OutputFormat f : {pipeline::formatOf(GcodeDialect::Marlin), pipeline::formatOf(GcodeDialect::Klipper)}) {
         SCOPED_TRACE(pipeline::outputFormatName(f));
         const Export small = exportAs(circleProgram(5.0, 3.0, 150), f);
         EXPECT_EQ(small.out.text.rfind("; SplinePost", 0), 0u) << small.out.text;
@@ -207,15 +207,15 @@ TEST(Dialects, PrintersWriteSemicolonCommentsAndKeepArcsWithinTheirChords)
         readsBackWithin(large);
     }
     // Klipper refuses G2/G3 in G91.
-    const Export g91 = exportAs(circleProgram(60.0, 1.0, 150, 0.0, true), OutputFormat::Klipper);
+    const Export g91 = exportAs(circleProgram(60.0, 1.0, 150, 0.0, true), pipeline::formatOf(GcodeDialect::Klipper));
     EXPECT_EQ(g91.out.blocksBy.arc, 0u) << g91.out.text;
-    const Export marlin = exportAs(circleProgram(60.0, 1.0, 150, 0.0, true), OutputFormat::Marlin);
+    const Export marlin = exportAs(circleProgram(60.0, 1.0, 150, 0.0, true), pipeline::formatOf(GcodeDialect::Marlin));
     EXPECT_GT(marlin.out.blocksBy.arc, 0u) << marlin.out.text;
 }
 
 TEST(Dialects, SiemensWritesPolySpansThatReadBack)
 {
-    const Export e = exportAs(circleProgram(20.0, 2.5, 120, 0.02), OutputFormat::Siemens);
+    const Export e = exportAs(circleProgram(20.0, 2.5, 120, 0.02), pipeline::formatOf(GcodeDialect::Siemens));
     const std::string& t = e.out.text;
     EXPECT_GT(count(t, "\nPOLY PO[X]=("), 0u) << t;
     EXPECT_GT(count(t, "PO[Z]=("), 0u) << "a helix moves Z in its spans\n" << t;
