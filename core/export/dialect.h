@@ -63,8 +63,10 @@ struct Dialect {
     CurveBlock curve = CurveBlock::None;
     /// Writes the fit at all; false: the program itself, normalised (g01).
     bool writesFit = true;
-    /// Writes the fit's arcs as G2/G3.
+    /// Writes the fit's arcs as G2/G3, in the planes of `arcPlanes` (bits: 1 G17, 2 G18, 4 G19;
+    /// the fit makes arcs only there, fitting::FitOptions::arcPlanes).
     bool arcs = true;
+    std::uint8_t arcPlanes = 7;
     /// A curve is written where it costs no more blocks than the G1 it replaces (LinuxCNC:
     /// the smoother path at the same count); false: only where it costs fewer (Fanuc).
     bool curveOnTie = false;

@@ -10,6 +10,7 @@ const Dialect& g01Dialect()
         Dialect g = namedDialect(GcodeDialect::G01, "g01", "G01 (normalised)", "normalised G01", ".g01.ngc");
         g.writesFit = false;
         g.arcs = false;
+        g.arcPlanes = 1; // the fit it reports on, as before arcs in G18/G19 were fitted
         return g;
     }();
     return d;

@@ -93,7 +93,9 @@ bool Writer::writtenAnew(const fitting::PathSegment& s) const
 
 bool Writer::arcWritable(const fitting::PathSegment& seg, std::uint32_t block) const
 {
-    if (!m_d.arcs || (m_d.arcsAbsoluteOnly && (m_program.blocks[block].flags & gcode::kIncremental)))
+    const auto& arc = m_path.arcs[static_cast<std::size_t>(seg.arc)];
+    if (!m_d.arcs || !(m_d.arcPlanes & (1u << static_cast<unsigned>(arc.plane))) ||
+        (m_d.arcsAbsoluteOnly && (m_program.blocks[block].flags & gcode::kIncremental)))
         return false;
     const double chord = m_d.arcSegmentFromOptions ? m_opt.dialectOptions.arcSegmentMm : m_d.arcChordMm;
     if (!(chord > 0.0))
@@ -102,16 +104,8 @@ bool Writer::arcWritable(const fitting::PathSegment& seg, std::uint32_t block) c
     // Klipper's rule); each may leave the arc by its sagitta, which must stay within half the
     // tolerance, as a spline written as lines does. (The fit's two-sided bound is for the arc:
     // the chords are checked one way, against the program's points.)
-    const auto& arc = m_path.arcs[static_cast<std::size_t>(seg.arc)];
-    const Vec3 a = seg.start - arc.center, b = seg.end - arc.center;
-    const double r = std::hypot(a.x(), a.y());
-    double sweep = std::atan2(a.x() * b.y() - a.y() * b.x(), a.x() * b.x() + a.y() * b.y());
-    constexpr double kTurn = 6.283185307179586;
-    if (seg.clockwise ? sweep > 0.0 : sweep < 0.0)
-        sweep += seg.clockwise ? -kTurn : kTurn;
-    sweep = std::abs(sweep);
-    if (!(sweep > 0.0))
-        sweep = kTurn; // a full circle
+    const gcode::ArcGeometry g = gcode::arcGeometry(arc, seg.start, seg.end, seg.clockwise);
+    const double r = g.r0, sweep = std::abs(g.sweep);
     const double chords = std::max(1.0, std::floor(r * sweep / chord));
     const double sagitta = r * (1.0 - std::cos(0.5 * sweep / chords));
     if (sagitta > 0.5 * m_opt.tolerance)
@@ -121,7 +115,7 @@ bool Writer::arcWritable(const fitting::PathSegment& seg, std::uint32_t block) c
     double dev = 0.0;
     for (std::uint32_t mi = seg.firstMotion; mi <= seg.lastMotion; ++mi) {
         const Vec3 q = m_program.motions[mi].end - arc.center;
-        dev = std::max(dev, std::abs(std::hypot(q.x(), q.y()) - r));
+        dev = std::max(dev, std::abs(std::hypot(q[g.a0], q[g.a1]) - r));
     }
     const bool inch = m_program.blocks[block].flags & gcode::kInchUnits;
     return dev + sagitta + lastDigitMm(inch) <= m_opt.tolerance;

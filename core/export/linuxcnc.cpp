@@ -17,6 +17,9 @@ const Dialect& linuxCncDialect()
         l.blendWord = "G64 P%s Q0";
         l.exactStopWord = "G61";
         l.arcCentreModes = true;
+        // Arcs in G17 only, as before arcs in G18/G19 were fitted: whether LinuxCNC's motion
+        // controller runs raster passes as arcs no slower than as lines is not measured yet.
+        l.arcPlanes = 1;
         l.curvePeriods = kLinuxCncG51Periods;
         l.movePeriods = kLinuxCncMovePeriods;
         l.mergesLines = true;

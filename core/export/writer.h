@@ -277,14 +277,15 @@ private:
     // G90 only where the firmware takes no other, chords within the tolerance).
     bool arcWritable(const fitting::PathSegment& seg, std::uint32_t block) const;
     geometry::QuadraticBSpline runCurve(std::size_t first, std::size_t last) const;
-    // A fitted arc (XY plane): I J from the start as written, so that the controller's centre
-    // has only the rounding of I J in it.
+    // A fitted arc, in its plane (G17 I J, G18 I K, G19 J K): the centre from the start as
+    // written, so that the controller's centre has only the rounding of those words in it.
     void writeArc(const fitting::PathSegment& seg, std::uint32_t block)
     {
         const auto& arc = m_path.arcs[static_cast<std::size_t>(seg.arc)];
         const Block& b = m_program.blocks[block];
         const bool inch = b.flags & gcode::kInchUnits;
-        enterAbsolute(block, true);
+        const int plane = static_cast<int>(arc.plane);
+        enterAbsolute(block, plane);
         if ((b.flags & gcode::kArcCentersAbsolute) && m_d.arcCentreModes) {
             line("G91.1");
             m_restore += "G90.1\n";
@@ -294,8 +295,11 @@ private:
         for (int a = 0; a < 3; ++a)
             start[a] = positionAsWritten(start[a], inch);
         const Vec3 ij = arc.center - off - start;
-        line(std::string(seg.clockwise ? "G2 " : "G3 ") + axes(seg.end, block) + " I" + number(ij.x(), inch) +
-             " J" + number(ij.y(), inch) + feedWord(seg.feed, block));
+        static const char* kWords[3][2] = {{" I", " J"}, {" I", " K"}, {" J", " K"}};
+        static const int kAxes[3][2] = {{0, 1}, {0, 2}, {1, 2}};
+        line(std::string(seg.clockwise ? "G2 " : "G3 ") + axes(seg.end, block) + kWords[plane][0] +
+             number(ij[kAxes[plane][0]], inch) + kWords[plane][1] + number(ij[kAxes[plane][1]], inch) +
+             feedWord(seg.feed, block));
         counted(m_out.blocksBy.arc);
         leaveAbsolute();
         m_modalLost = true;
@@ -325,8 +329,10 @@ private:
             line("G91");
         m_absoluteHeld = false;
     }
-    // Wrap an inserted block so it is read in absolute G17 coordinates, as written.
-    void enterAbsolute(std::uint32_t block, bool needXY)
+    // Wrap an inserted block so it is read in absolute coordinates, as written, and in
+    // `plane` (G17, G18, G19) where it needs one.
+    void enterAbsolute(std::uint32_t block, bool needXY) { enterAbsolute(block, needXY ? 0 : -1); }
+    void enterAbsolute(std::uint32_t block, int plane)
     {
         const Block& b = m_program.blocks[block];
         const bool held = m_absoluteHeld; // G90 in force already (holdAbsolute())
@@ -337,9 +343,9 @@ private:
                 line("G90");
             m_restore += "G91\n";
         }
-        if (needXY && b.modal.plane != static_cast<std::uint8_t>(gcode::Plane::XY)) {
-            line("G17");
-            static const char* kPlanes[] = {"G17", "G18", "G19"};
+        static const char* kPlanes[] = {"G17", "G18", "G19"};
+        if (plane >= 0 && b.modal.plane != plane) {
+            line(kPlanes[plane]);
             m_restore += std::string(kPlanes[b.modal.plane]) + "\n";
         }
     }

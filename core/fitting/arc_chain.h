@@ -20,6 +20,10 @@ struct ChainArc {
     bool line = false;      ///< a straight element from point first to point last
     Vec3 center = Vec3::Zero(); ///< arcs: [mm], at the run's Z
     bool clockwise = false; ///< arcs: seen from +Z (G2)
+    /// The axis normal to the arc's plane (2: XY, 1: ZX, 0: YZ), where the fitter fitted it in
+    /// that plane's coordinates (fitter.cpp): center and clockwise are then in the plane's
+    /// own sense (G18 seen from +Y, G19 from +X).
+    int normal = 2;
     std::size_t first = 0, last = 0; ///< polyline points covered (inclusive)
     /// Starts in the end direction of the element before (to util::kCornerAngleRad, where the
     /// planner would stop otherwise); false for the first element.

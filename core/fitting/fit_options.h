@@ -5,6 +5,7 @@
 #include "core/util/defaults.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <string>
 
 namespace sp::fitting {
@@ -38,6 +39,16 @@ struct FitOptions {
     /// Runs at constant Z are also fitted by circular arcs and lines (arc_chain.h); the arcs
     /// are kept where they make fewer elements than the splines (G2/G3 in the XY plane).
     bool arcs = true;
+    /// The planes arcs may lie in (bits: 1 XY, 2 ZX, 4 YZ): a run whose segments all lie in
+    /// one of them or run along its normal (a raster pass and its step-overs) is fitted by
+    /// arcs in that plane too; XY is tried first. The dialect's (exporting::Dialect::arcPlanes).
+    std::uint8_t arcPlanes = 7;
+    /// The arcs of a stretch may make the tool stop where the splines would not (arcs are not
+    /// blended): they are kept only when those extra stops cost at most this fraction of the
+    /// stretch's machining time, estimated at its feed (a stop from speed v and back costs v/A
+    /// more than passing at v). Infinite: arcs wherever they make fewer elements.
+    double arcStopBudget = kDefaultArcStopBudget;
+    static constexpr double kDefaultArcStopBudget = 0.05;
     /// Also count what a Douglas–Peucker simplifier keeps (FitStats::douglasPeuckerSegments),
     /// the baseline the report compares with. Costs about a quarter of the fitting time.
     bool douglasPeuckerBaseline = true;

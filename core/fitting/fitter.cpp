@@ -673,17 +673,26 @@ std::vector<RunElement> fitPolylineLive(const std::vector<Vec3>& points, const F
 
 namespace {
 
-// The arcs of a stretch may make the tool stop where the splines would not (arcs are not
-// blended): they are kept only when those extra stops cost at most this fraction of the
-// stretch's machining time, estimated at its feed (a stop from speed v and back costs v/A more
-// than passing at v).
-constexpr double kArcStopBudget = 0.05;
 
-// One stretch of a run: splines, or for a stretch at constant Z arcs and lines where they make
-// fewer elements (each is one block in every dialect, as a span is at best) and their stops
-// stay within kArcStopBudget. Elements are appended with their point indices shifted by
-// `offset`. `feed`: the run's programmed feed [mm/s], 0 for the machine's maximum.
-void fitStretch(const std::vector<Vec3>& pts, std::size_t offset, bool flat, double feed,
+// A point in the coordinates of the plane normal to axis `normal` (2: XY, 1: ZX, 0: YZ): its
+// in-plane axes as X and Y, in the order G18 (Z, X) and G19 (Y, Z) take them, so that a
+// clockwise arc there is the plane's G2; the normal as Z. A cyclic permutation: no mirror.
+Vec3 toPlane(const Vec3& p, int normal)
+{
+    return normal == 2 ? p : normal == 1 ? Vec3(p.z(), p.x(), p.y()) : Vec3(p.y(), p.z(), p.x());
+}
+Vec3 fromPlane(const Vec3& q, int normal)
+{
+    return normal == 2 ? q : normal == 1 ? Vec3(q.y(), q.z(), q.x()) : Vec3(q.z(), q.x(), q.y());
+}
+std::uint8_t planeBit(int normal) { return normal == 2 ? 1 : normal == 1 ? 2 : 4; }
+
+// One stretch of a run: splines, or for a stretch in one principal plane (`normal`, the axis
+// normal to it: 2 at constant Z; −1: none) arcs and lines where they make fewer elements (each
+// is one block in every dialect, as a span is at best) and their stops stay within
+// FitOptions::arcStopBudget. Elements are appended with their point indices shifted by `offset`. `feed`:
+// the run's programmed feed [mm/s], 0 for the machine's maximum.
+void fitStretch(const std::vector<Vec3>& pts, std::size_t offset, int normal, double feed,
                 const FitOptions& options, FittedPath& path, LivePublisher* live,
                 std::vector<RunElement>& elems, std::vector<std::optional<ChainArc>>& arcOf)
 {
@@ -692,14 +701,19 @@ void fitStretch(const std::vector<Vec3>& pts, std::size_t offset, bool flat, dou
     std::size_t arcStops = 0;
     double v = 0.0, a = 0.0, length = 0.0;
     auto affordable = [&](std::size_t extraStops) {
-        return static_cast<double>(extraStops) * v / a <= kArcStopBudget * length / v;
+        return static_cast<double>(extraStops) * v / a <= options.arcStopBudget * length / v;
     };
-    if (flat && pts.size() >= 3) {
-        ac = fitArcChain(pts, 0, pts.size() - 1, options.tolerance);
+    if (normal >= 0 && pts.size() >= 3) {
+        std::vector<Vec3> inPlane;
+        if (normal != 2)
+            for (const Vec3& p : pts)
+                inPlane.push_back(toPlane(p, normal));
+        ac = fitArcChain(normal != 2 ? inPlane : pts, 0, pts.size() - 1, options.tolerance);
         for (std::size_t k = 1; k < ac->elements.size(); ++k)
             arcStops += !ac->elements[k].tangentToPrevious;
         v = feed > 0.0 ? std::min(feed, options.maxFeed) : options.maxFeed;
-        a = std::min(options.acceleration.x(), options.acceleration.y());
+        const Vec3 acc = toPlane(options.acceleration, normal);
+        a = std::min(acc.x(), acc.y());
         for (std::size_t k = 1; k < pts.size(); ++k)
             length += (pts[k] - pts[k - 1]).norm();
     }
@@ -728,6 +742,8 @@ void fitStretch(const std::vector<Vec3>& pts, std::size_t offset, bool flat, dou
                 ChainArc shifted = ce;
                 shifted.first += offset;
                 shifted.last += offset;
+                shifted.center = fromPlane(ce.center, normal);
+                shifted.normal = normal;
                 arcOf.push_back(shifted);
                 if (ce.line)
                     ++st.lines;
@@ -749,20 +765,41 @@ void fitStretch(const std::vector<Vec3>& pts, std::size_t offset, bool flat, dou
 }
 
 // A run, as splines; or, with arcs on and a 2.5D run (every segment at constant Z or along Z
-// only, as engraving and contour programs are), stretch by stretch, so that each stretch at
-// constant Z can become arcs. The joins between stretches are plunges or retracts meeting a
-// cut, where the tool stops anyway (the plunge rule of the joiner, counted the same way).
+// only, as engraving and contour programs are; or the same in the ZX or YZ plane, as the
+// passes of a raster finishing program at constant Y or X and their step-overs are), stretch
+// by stretch, so that each stretch in the plane can become arcs. The joins between stretches
+// are plunges, retracts or step-overs meeting a cut, where the tool stops anyway (the plunge
+// rule of the joiner, counted the same way).
 void fitRun(const std::vector<Vec3>& pts, double feed, const FitOptions& options, FittedPath& path,
             LivePublisher* live, std::vector<RunElement>& elems,
             std::vector<std::optional<ChainArc>>& arcOf)
 {
     const std::size_t n = pts.size();
-    auto flatSeg = [&](std::size_t k) { return std::abs(pts[k + 1].z() - pts[k].z()) <= util::kSamePointMm; };
-    bool twoAndAHalf = options.arcs && n >= 3;
-    for (std::size_t k = 0; twoAndAHalf && k + 1 < n; ++k) {
-        const Vec3 d = pts[k + 1] - pts[k];
-        twoAndAHalf = flatSeg(k) || std::hypot(d.x(), d.y()) <= util::kSamePointMm;
+    // The axis normal to the run's plane: Z where every segment is at constant Z or along Z;
+    // else Y or X where most of the run's length lies at constant Y or X (raster passes, their
+    // step-overs and links between them, which are fitted by splines).
+    int normal = -1;
+    for (int axis : {2, 1, 0}) {
+        if (!options.arcs || n < 3 || !(options.arcPlanes & planeBit(axis)))
+            continue;
+        bool planar = true;
+        double inPlane = 0.0, total = 0.0;
+        for (std::size_t k = 0; k + 1 < n; ++k) {
+            const Vec3 d = toPlane(pts[k + 1] - pts[k], axis);
+            const bool flat = std::abs(d.z()) <= util::kSamePointMm;
+            planar = planar && (flat || std::hypot(d.x(), d.y()) <= util::kSamePointMm);
+            total += d.norm();
+            inPlane += flat ? d.norm() : 0.0;
+        }
+        if (planar || (axis != 2 && inPlane > 0.5 * total)) {
+            normal = axis;
+            break;
+        }
     }
+    auto flatSeg = [&](std::size_t k) {
+        return std::abs(pts[k + 1][normal] - pts[k][normal]) <= util::kSamePointMm;
+    };
+    const bool twoAndAHalf = normal >= 0;
     auto whole = [&] {
         elems = fitPolylineLive(pts, options, path, live);
         arcOf.assign(elems.size(), std::nullopt);
@@ -779,7 +816,7 @@ void fitRun(const std::vector<Vec3>& pts, double feed, const FitOptions& options
         if (s > 0)
             ++path.stats.c0Plunges;
         sub.assign(pts.begin() + static_cast<std::ptrdiff_t>(s), pts.begin() + static_cast<std::ptrdiff_t>(e) + 1);
-        fitStretch(sub, s, flat, feed, options, path, live, elems, arcOf);
+        fitStretch(sub, s, flat ? normal : -1, feed, options, path, live, elems, arcOf);
         s = e;
     }
     if (path.stats.arcRuns == mark.stats.arcRuns) {
@@ -847,7 +884,9 @@ void addRunSegments(const gcode::Program& program, std::size_t i, std::size_t j,
             seg.arc = static_cast<std::int32_t>(path.arcs.size());
             gcode::ArcData ad;
             ad.center = arcOf[e]->center;
-            ad.plane = gcode::Plane::XY;
+            ad.plane = arcOf[e]->normal == 2   ? gcode::Plane::XY
+                       : arcOf[e]->normal == 1 ? gcode::Plane::ZX
+                                               : gcode::Plane::YZ;
             path.arcs.push_back(ad);
         }
         seg.start = pts[el.first];

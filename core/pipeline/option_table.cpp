@@ -123,6 +123,13 @@ void addFitPlanOptions(std::vector<OptionSpec>& t)
          "Fit runs at constant Z by circular arcs and lines too, and keep them where they make fewer "
          "elements than splines (on), or splines only (off).",
          "on", [](P& o, const std::string& v) { return onOff(o.arcs, v, "arcs"); });
+    number(t, "arc-stop-budget", "FRACTION", 0.0, 1e9, "",
+           "Arcs stop the tool where they meet at an angle (the plan blends no arc corner yet): a "
+           "stretch is written as arcs only where those extra stops cost at most this fraction of its "
+           "machining time. Above the default, raster passes at constant Y or X are fitted by arcs in "
+           "G18 or G19 too; a large value (1e9) writes arcs wherever they take fewer blocks: on raster "
+           "finishing programs about half as many, with a longer planned cycle time.",
+           [](P& o) { return &o.arcStopBudget; });
     number(t, "corner-tolerance", "MM", 0.0, 10.0, "mm",
            "Largest deviation of a corner blend in mm, at most the tolerance.",
            [](P& o) { return &o.cornerTolerance; }, 1.0, "the tolerance");

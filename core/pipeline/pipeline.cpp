@@ -55,6 +55,12 @@ fitting::FitOptions PipelineOptions::fitOptions() const
     f.method = fitMethod;
     f.cornerBlend = cornerBlend;
     f.arcs = arcs;
+    // Arcs in G18 and G19 (raster passes, whose arcs meet at an angle on every pass) only where
+    // the budget lets arcs stop more than by default: with it they seldom pay, and trying them
+    // takes the fit about three times as long on raster programs (the bear: 0.04 s to 0.11 s).
+    const std::uint8_t planes = arcStopBudget > fitting::FitOptions::kDefaultArcStopBudget ? 7 : 1;
+    f.arcPlanes = representFor ? exporting::dialect(*representFor).arcPlanes & planes : planes;
+    f.arcStopBudget = arcStopBudget;
     f.cornerTolerance = cornerTolerance;
     f.alpha = machine.alpha;
     f.acceleration = machine.acceleration;
