@@ -92,6 +92,9 @@ struct Dialect {
     /// where the dialect takes it from the options (arcSegmentFromOptions).
     double arcChordMm = 0.0;
     bool arcSegmentFromOptions = false;
+    /// Writes E: a printer's extruding moves are fitted too, each element with the E of the
+    /// moves it replaces (fitting::FitOptions::extrusion).
+    bool carriesE = false;
     /// Arcs only in G90 (Klipper refuses G2/G3 in G91).
     bool arcsAbsoluteOnly = false;
     /// LinuxCNC's least time of a block, in servo periods (0: none known): its planner runs a

@@ -10,6 +10,7 @@ Dialect printer(GcodeDialect id, const char* name, const char* label, const char
 {
     Dialect p = namedDialect(id, name, label, help, suffix);
     p.semicolonComments = true;
+    p.carriesE = true;
     p.arcPlanes = 1; // G17 only: Marlin takes G18/G19 only when built with CNC_WORKSPACE_PLANES
     return p;
 }

@@ -299,15 +299,32 @@ private:
         static const int kAxes[3][2] = {{0, 1}, {0, 2}, {1, 2}};
         line(std::string(seg.clockwise ? "G2 " : "G3 ") + axes(seg.end, block) + kWords[plane][0] +
              number(ij[kAxes[plane][0]], inch) + kWords[plane][1] + number(ij[kAxes[plane][1]], inch) +
-             feedWord(seg.feed, block));
+             extrusionWord(seg) + feedWord(seg.feed, block));
         counted(m_out.blocksBy.arc);
         leaveAbsolute();
         m_modalLost = true;
     }
+    // The E word of an element that replaces a printer's extruding moves: in M83 the filament
+    // they move together, in M82 the position the last reaches; at the program's E decimals, so
+    // that what is extruded adds up to the program's. Nothing for moves without E.
+    std::string extrusionWord(const fitting::PathSegment& seg) const
+    {
+        const gcode::Extrusion* last = m_program.extrusionOf(seg.lastMotion);
+        if (!m_d.carriesE || last == nullptr)
+            return {};
+        double e = last->word;
+        if (last->relative) {
+            e = 0.0;
+            for (std::uint32_t mi = seg.firstMotion; mi <= seg.lastMotion; ++mi)
+                if (const gcode::Extrusion* x = m_program.extrusionOf(mi))
+                    e += x->delta;
+        }
+        return " E" + util::fixedDecimals(e, std::max(1, m_program.extrusionDecimals), false);
+    }
     void writeLine(const fitting::PathSegment& seg, std::uint32_t block)
     {
         holdAbsolute(block);
-        line("G1 " + axes(seg.end, block) + feedWord(seg.feed, block));
+        line("G1 " + axes(seg.end, block) + extrusionWord(seg) + feedWord(seg.feed, block));
         counted(m_out.blocksBy.line);
         m_modalLost = false;
     }

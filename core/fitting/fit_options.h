@@ -48,6 +48,15 @@ struct FitOptions {
     /// stretch's machining time, estimated at its feed (a stop from speed v and back costs v/A
     /// more than passing at v). Infinite: arcs wherever they make fewer elements.
     double arcStopBudget = kDefaultArcStopBudget;
+    /// A printer's G1 moves that extrude (E, and no other extra word) are fitted too, in runs
+    /// that neither mix them with travel moves nor change the extrusion per mm by more than
+    /// kExtrusionRatioSpread either way; each element written carries the E of the moves it
+    /// replaces (the dialect writes E: exporting::Dialect::carriesE).
+    bool extrusion = false;
+    /// The dialect writes splines (G06.2, G5.1, POLY); false: only arcs and lines, so a stretch
+    /// is weighed against its G1 segments, which its splines would be written as.
+    bool splineBlocks = true;
+    static constexpr double kExtrusionRatioSpread = 0.0045;
     static constexpr double kDefaultArcStopBudget = 0.05;
     /// Also count what a Douglas–Peucker simplifier keeps (FitStats::douglasPeuckerSegments),
     /// the baseline the report compares with. Costs about a quarter of the fitting time.

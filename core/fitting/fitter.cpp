@@ -719,13 +719,17 @@ void fitStretch(const std::vector<Vec3>& pts, std::size_t offset, int normal, do
     }
     // Where the arcs' stops are affordable even if the splines had none, the arcs win as soon
     // as the splines need more elements than they: the spline fit stops there.
-    const std::size_t budget = ac && affordable(arcStops) ? ac->elements.size() : static_cast<std::size_t>(-1);
+    // Where the dialect has no spline block (grbl, printers) a spline costs the G1 blocks it
+    // stands for: the arcs win where they are fewer than the stretch's segments.
+    const std::size_t budget = ac && affordable(arcStops) && options.splineBlocks ? ac->elements.size()
+                                                                                   : static_cast<std::size_t>(-1);
     bool overBudget = false;
     std::vector<RunElement> fitted = fitPolylineLive(pts, options, path, live, budget, &overBudget);
     if (ac) {
-        std::size_t splineCost = 0;
+        std::size_t splineCost = options.splineBlocks ? 0 : pts.size() - 1;
         for (const RunElement& el : fitted)
-            splineCost += el.spline ? path.splines[static_cast<std::size_t>(el.splineIndex)].spanCount() : 1;
+            if (options.splineBlocks)
+                splineCost += el.spline ? path.splines[static_cast<std::size_t>(el.splineIndex)].spanCount() : 1;
         const std::size_t splineStops = path.stats.c0Joins() - mark.stats.c0Joins();
         const std::size_t extraStops = arcStops > splineStops ? arcStops - splineStops : 0;
         if (overBudget || (ac->elements.size() < splineCost && affordable(extraStops))) {
@@ -921,10 +925,31 @@ util::Expected<FittedPath> fitProgram(const gcode::Program& program, const FitOp
     util::ProgressThrottle throttle(progress, "fit");
     LivePublisher publish(liveStats);
 
+    // The filament a printer's G1 extrudes per mm of its motion, or 0 for a move without E.
+    auto extrusionRatio = [&](std::size_t mi) {
+        const gcode::Extrusion* x = program.extrusionOf(mi);
+        if (x == nullptr)
+            return 0.0;
+        const double length = (motions[mi].end - program.motionStart(mi)).norm();
+        return length > util::kSamePointMm && x->delta > 0.0 ? x->delta / length : -1.0;
+    };
     auto fittable = [&](std::size_t mi) {
         const gcode::Motion& m = motions[mi];
-        return m.type == MotionType::Linear &&
-               !(program.blocks[m.block].flags & gcode::kExtraWords) && program.onKnownAxes(mi);
+        if (m.type != MotionType::Linear || !program.onKnownAxes(mi))
+            return false;
+        if (!(program.blocks[m.block].flags & gcode::kExtraWords))
+            return true;
+        const gcode::Extrusion* x = program.extrusionOf(mi);
+        return options.extrusion && x != nullptr && x->onlyE && extrusionRatio(mi) > 0.0;
+    };
+    // Whether motion k extrudes as the run from motion i does: both not at all, or at the same
+    // rate per mm (kExtrusionRatioSpread), in the same E mode.
+    auto extrudesAlike = [&](std::size_t i, std::size_t k) {
+        const double r0 = extrusionRatio(i), r1 = extrusionRatio(k);
+        if (r0 == 0.0 || r1 == 0.0)
+            return r0 == r1;
+        return program.extrusionOf(i)->relative == program.extrusionOf(k)->relative &&
+               std::abs(r1 - r0) <= FitOptions::kExtrusionRatioSpread * r0;
     };
     // Whether motions mi and mi+1 may share a run: same feed, and no block other than blank
     // lines between them (a comment or a modal line ends the run, so that export keeps it).
@@ -963,7 +988,7 @@ util::Expected<FittedPath> fitProgram(const gcode::Program& program, const FitOp
         const Vec3& start = program.motionStart(i);
         // A G1 run: i … j.
         std::size_t j = i;
-        while (j + 1 < nm && fittable(j + 1) && continues(j))
+        while (j + 1 < nm && fittable(j + 1) && continues(j) && extrudesAlike(i, j + 1))
             ++j;
         pts.clear();
         ptMotion.clear();

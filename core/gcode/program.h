@@ -98,6 +98,17 @@ struct Motion {
     bool axisWords = false; ///< the block names an axis (a G1 alone, as `G1 F600`, names none)
 };
 
+/// The E word of a printer's G1 (Program::extrusions): the filament it moves along the motion.
+struct Extrusion {
+    bool hasE = false;
+    /// The block's only word beyond a plain G1's (G, N, X Y Z, F) is E: in a dialect that
+    /// carries E it may be fitted like a plain G1, its E given to the element that replaces it.
+    bool onlyE = false;
+    bool relative = false; ///< M83 (or G91) in force: E is the filament moved, else its position
+    double word = 0.0;     ///< E as written [the program's units]
+    double delta = 0.0;    ///< the filament moved along the motion [the program's units]
+};
+
 enum KnownAxis : std::uint8_t { kKnownX = 1u << 0, kKnownY = 1u << 1, kKnownZ = 1u << 2, kKnownAll = 7 };
 
 /// A G4 dwell: the machine stands still for `seconds` at block `block`.
@@ -116,7 +127,16 @@ struct Program {
     std::string path;                 ///< file name used in diagnostics
     std::string text;                 ///< the whole source
     std::vector<Block> blocks;        ///< one per source line, in order
-    std::vector<Motion> motions;      ///< in order
+    std::vector<Motion> motions;
+    /// Per motion, its E word (printer programs; empty where the program has none, shorter than
+    /// `motions` where its last motions have none): extrusionOf().
+    std::vector<Extrusion> extrusions;
+    /// The most decimals of the program's E words (written back with as many).
+    int extrusionDecimals = 0;
+    const Extrusion* extrusionOf(std::size_t motion) const
+    {
+        return motion < extrusions.size() && extrusions[motion].hasE ? &extrusions[motion] : nullptr;
+    }      ///< in order
     std::vector<ArcData> arcs;
     std::vector<SplineData> splines; ///< G5.1 spans and G06.2 curves
     std::vector<OffsetChange> offsetChanges;

@@ -77,6 +77,10 @@ struct ModalState {
     bool inch = false;
     bool absolute = true;
     bool arcAbsolute = false; ///< G90.1
+    /// A printer's E: relative (M83, or G91 as Marlin takes it) or absolute (M82, G90), and the
+    /// E position the program has reached (G92 E sets it) [the program's units].
+    bool eRelative = false;
+    double ePosition = 0.0;
     bool inverseTime = false; ///< G93: F is the inverse of each move's duration [1/min]
     bool feedPerRev = false;  ///< G95: F is per revolution of the spindle
     // Canned cycles (G73, G74, G81–G86, G89), as LinuxCNC keeps them between blocks.
@@ -213,6 +217,7 @@ private:
     bool classifyCodes(Block& block, LineCodes& codes);
     bool isSmoothingModeWord(int g) const;
     bool polyBlock(Block& block, std::size_t start);
+    void noteExtrusion(const Block& block);
     void applySetting(Block& block, int g, LineCodes& codes);
     bool feedAndSpindle();
     bool nonModalBlock(Block& block, const LineCodes& codes, bool hasAxes, bool& ok);
@@ -1217,6 +1222,44 @@ bool Reader::isSmoothingModeWord(int g) const
     return (g == 50 && only('P')) || (g == 51 && only('Q'));
 }
 
+// A printer's E word on a line that ran: the E position it reaches and, on a G1, G2 or G3 that
+// made one motion, what it extrudes along it (Program::extrusions). G92 E is an offset.
+void Reader::noteExtrusion(const Block& block)
+{
+    for (int g = 0; g < m_words.gCount; ++g)
+        if (m_words.gCodes[static_cast<std::size_t>(g)] == 920)
+            return;
+    const double e = m_words.get('E');
+    const double delta = m_state.eRelative ? e : e - m_state.ePosition;
+    m_state.ePosition = m_state.eRelative ? m_state.ePosition + e : e;
+    int decimals = 0;
+    while (decimals < 6 && std::abs(std::round(e * std::pow(10.0, decimals)) / std::pow(10.0, decimals) - e) > 1e-9)
+        ++decimals;
+    m_program.extrusionDecimals = std::max(m_program.extrusionDecimals, decimals);
+    const std::size_t mi = m_program.motions.size() - 1;
+    if (block.motion < 0 || static_cast<std::size_t>(block.motion) != mi)
+        return; // no motion, or several (a cycle): its E is the position's only
+    const MotionType type = m_program.motions[mi].type;
+    if (type != MotionType::Linear && type != MotionType::ArcCW && type != MotionType::ArcCCW)
+        return;
+    bool plainCodes = true;
+    for (int g = 0; g < m_words.gCount; ++g) {
+        const int c = m_words.gCodes[static_cast<std::size_t>(g)];
+        plainCodes = plainCodes && (c == 0 || c == 10 || c == 20 || c == 30);
+    }
+    Extrusion x;
+    x.hasE = true;
+    x.onlyE = type == MotionType::Linear && plainCodes && m_words.mCount == 0 &&
+              (m_words.present & ~(kPlainMotionLetters | letterBit('E'))) == 0 && !(block.flags & kBlockDelete) &&
+              !m_normalized.executedComment;
+    x.relative = m_state.eRelative;
+    x.word = e;
+    x.delta = delta;
+    if (m_program.extrusions.size() <= mi)
+        m_program.extrusions.resize(mi + 1);
+    m_program.extrusions[mi] = x;
+}
+
 // A modal setting of the line (GRole::Setting).
 void Reader::applySetting(Block& block, int g, LineCodes& codes)
 {
@@ -1227,8 +1270,8 @@ void Reader::applySetting(Block& block, int g, LineCodes& codes)
     case 190: m_state.plane = Plane::YZ; break;
     case 200: setUnits(true); break;
     case 210: setUnits(false); break;
-    case 900: m_state.absolute = true; break;
-    case 910: m_state.absolute = false; break;
+    case 900: m_state.absolute = true; m_state.eRelative = false; break;
+    case 910: m_state.absolute = false; m_state.eRelative = true; break;
     case 901: m_state.arcAbsolute = true; break;
     case 911: m_state.arcAbsolute = false; break;
     case 940: case 930: case 950:
@@ -1292,6 +1335,8 @@ bool Reader::feedAndSpindle()
             }
             groupCode[group] = mc;
         }
+        if (mc == 82 || mc == 83)
+            m_state.eRelative = mc == 83; // a printer's E mode
         if (mc == 3 || mc == 4)
             m_state.spindleTurning = true;
         else if (mc == 5 || mc == 2 || mc == 30)
@@ -1366,6 +1411,8 @@ bool Reader::nonModalBlock(Block& block, const LineCodes& codes, bool hasAxes, b
 // G92 sets the offset so that the tool is where the axis words say; G92.1 and G92.2 clear it.
 void Reader::offsetBlock(int code)
 {
+    if (code == 920 && m_words.has('E'))
+        m_state.ePosition = m_words.get('E'); // a printer's E position, which no offset holds
     if (code == 920) {
         const double u = unit();
         const char axes[3] = {'X', 'Y', 'Z'};
@@ -1573,6 +1620,8 @@ void Reader::readLine(std::uint64_t offset, std::uint32_t length)
                 block.kind = BlockKind::Other; // its words are the M code's parameters
             else if (!executeLine(block))
                 m_params.discardPending();
+            else if (m_words.has('E'))
+                noteExtrusion(block);
             m_params.commit();
             for (int m = 0; m < m_words.mCount; ++m)
                 if (m_words.mCodes[static_cast<std::size_t>(m)] == 2 || m_words.mCodes[static_cast<std::size_t>(m)] == 30)

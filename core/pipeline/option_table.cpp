@@ -129,7 +129,7 @@ void addFitPlanOptions(std::vector<OptionSpec>& t)
            "machining time. Above the default, raster passes at constant Y or X are fitted by arcs in "
            "G18 or G19 too; a large value (1e9) writes arcs wherever they take fewer blocks: on raster "
            "finishing programs about half as many, with a longer planned cycle time.",
-           [](P& o) { return &o.arcStopBudget; });
+           [](P& o) { return &o.arcStopBudget; }, 1.0, "0.05; printers: no limit");
     number(t, "corner-tolerance", "MM", 0.0, 10.0, "mm",
            "Largest deviation of a corner blend in mm, at most the tolerance.",
            [](P& o) { return &o.cornerTolerance; }, 1.0, "the tolerance");

@@ -14,6 +14,7 @@
 #include <new>
 #include <filesystem>
 #include <cmath>
+#include <limits>
 
 namespace sp::pipeline {
 
@@ -61,6 +62,12 @@ fitting::FitOptions PipelineOptions::fitOptions() const
     const std::uint8_t planes = arcStopBudget > fitting::FitOptions::kDefaultArcStopBudget ? 7 : 1;
     f.arcPlanes = representFor ? exporting::dialect(*representFor).arcPlanes & planes : planes;
     f.arcStopBudget = arcStopBudget;
+    f.extrusion = representFor && exporting::dialect(*representFor).carriesE;
+    f.splineBlocks = !representFor || exporting::dialect(*representFor).curve != exporting::CurveBlock::None;
+    // A printer's firmware blends the joins of arcs as of lines (its junction deviation): the
+    // plan's stops at arc corners are no reason to keep a print's G1 blocks.
+    if (arcStopBudget < 0.0)
+        f.arcStopBudget = f.extrusion ? std::numeric_limits<double>::infinity() : fitting::FitOptions::kDefaultArcStopBudget;
     f.cornerTolerance = cornerTolerance;
     f.alpha = machine.alpha;
     f.acceleration = machine.acceleration;

@@ -29,7 +29,8 @@ struct PipelineOptions {
     fitting::FitMethod fitMethod = fitting::FitMethod::Approximate;
     bool cornerBlend = true;      ///< fitting::FitOptions::cornerBlend
     bool arcs = true;             ///< fitting::FitOptions::arcs
-    double arcStopBudget = fitting::FitOptions::kDefaultArcStopBudget; ///< fitting::FitOptions::arcStopBudget
+    /// fitting::FitOptions::arcStopBudget; −1: the dialect's (printers none, else the default).
+    double arcStopBudget = -1.0;
     double cornerTolerance = 0.0; ///< [mm]; 0 = the tolerance (fitting::FitOptions)
     /// Plan every cutting move at the machine's maximum feed (programs whose F words are
     /// placeholders); otherwise a lower programmed feed bounds the speed of its block.

@@ -375,6 +375,44 @@ TEST(Corpus, FanucExportsRaiseNoAlarmInAnyModeOrIncrement)
     EXPECT_GT(startsChecked, 0u);
 }
 
+#include "tests/core/extrusion_check.h"
+
+// The prints of the corpus (gcode_printer_* and printer_*), fitted with their E in the printer
+// dialects: wherever the export goes, it has extruded what the program has there (at its written
+// decimals). (That each reads back within the tolerance is formats_read_back_on_the_corpus'.)
+TEST(Corpus, PrintsKeepEveryLayersExtrusion)
+{
+    std::vector<fs::path> prints;
+    std::error_code ec;
+    if (fs::is_directory(testdataDir(), ec))
+        for (const auto& caseDir : fs::directory_iterator(testdataDir())) {
+            const std::string name = caseDir.path().filename().string();
+            if (caseDir.is_directory() && (name.rfind("printer_", 0) == 0 || name.rfind("gcode_printer_", 0) == 0))
+                for (const auto& f : fs::directory_iterator(caseDir.path()))
+                    if (f.path().extension() == ".gcode")
+                        prints.push_back(f.path());
+        }
+    if (prints.empty())
+        GTEST_SKIP() << "no prints at " << testdataDir();
+    std::sort(prints.begin(), prints.end());
+    for (const auto& path : prints)
+        for (auto dialect : {sp::exporting::GcodeDialect::RepRapFirmware, sp::exporting::GcodeDialect::Marlin}) {
+            const auto format = sp::pipeline::formatOf(dialect);
+            SCOPED_TRACE(path.string() + " " + sp::pipeline::outputFormatName(format));
+            const auto o = sp::pipeline::optionsForExport({}, format, -1);
+            auto r = sp::pipeline::runPipeline(path.string(), o);
+            ASSERT_TRUE(r.ok());
+            const auto out = sp::pipeline::renderOutput(*r, o, format, -1);
+            // At every point the export passes through, the filament extruded so far is the
+            // program's there: every layer's, and a spiral's every turn.
+            EXPECT_EQ(sp::test::filamentMismatches(r->program.text, out.text), 0u);
+            const auto want = sp::test::extrusionByLayer(r->program.text);
+            std::printf("%-20s %-15s %6zu -> %6zu blocks (%zu arcs), %zu layers\n", path.filename().string().c_str(),
+                        sp::pipeline::outputFormatName(format), r->programStats.motionBlocks, out.blocks,
+                        out.blocksBy.arc, want.size());
+        }
+}
+
 #include "core/planning/reachability.h"
 
 // On real data the closed-form planner is the time optimum: a stretch of the bear's fitted path
