@@ -908,6 +908,58 @@ void addRunSegments(const gcode::Program& program, std::size_t i, std::size_t j,
     }
 }
 
+// Which motions make a G1 run (paper §3.1's groups before breaking).
+struct RunRules {
+    const gcode::Program& program;
+    const FitOptions& options;
+
+    // The filament a printer's G1 extrudes per mm of its motion, 0 for a move without E, −1 for
+    // one that extrudes nothing forward or moves nowhere.
+    double extrusionRatio(std::size_t mi) const
+    {
+        const gcode::Extrusion* x = program.extrusionOf(mi);
+        if (x == nullptr)
+            return 0.0;
+        const double length = (program.motions[mi].end - program.motionStart(mi)).norm();
+        return length > util::kSamePointMm && x->delta > 0.0 ? x->delta / length : -1.0;
+    }
+    // A plain G1 on known axes; with FitOptions::extrusion also one whose only extra word is E.
+    bool fittable(std::size_t mi) const
+    {
+        const gcode::Motion& m = program.motions[mi];
+        if (m.type != gcode::MotionType::Linear || !program.onKnownAxes(mi))
+            return false;
+        if (!(program.blocks[m.block].flags & gcode::kExtraWords))
+            return true;
+        const gcode::Extrusion* x = program.extrusionOf(mi);
+        return options.extrusion && x != nullptr && x->onlyE && extrusionRatio(mi) > 0.0;
+    }
+    // Whether motions mi and mi+1 may share a run: same feed, and no block other than blank
+    // lines between them (a comment or a modal line ends the run, so that export keeps it).
+    bool continues(std::size_t mi) const
+    {
+        const gcode::Motion& m0 = program.motions[mi];
+        const gcode::Motion& m1 = program.motions[mi + 1];
+        if (std::abs(m0.feed - m1.feed) > util::kRelativeEps * std::max(m0.feed, m1.feed))
+            return false;
+        // (O-word statements are not written: they do not end a run either.)
+        for (std::uint32_t b = m0.block + 1; b < m1.block; ++b)
+            if (program.blocks[b].kind != gcode::BlockKind::Empty && program.blocks[b].kind != gcode::BlockKind::Control)
+                return false;
+        return m1.block != m0.block;
+    }
+    // Whether motion k extrudes as the run from motion i does: both not at all, or at the same
+    // rate per mm (FitOptions::kExtrusionRatioSpread), in the same E mode.
+    bool extrudesAlike(std::size_t i, std::size_t k) const
+    {
+        const double r0 = extrusionRatio(i), r1 = extrusionRatio(k);
+        if (r0 == 0.0 || r1 == 0.0)
+            return r0 == r1;
+        return program.extrusionOf(i)->relative == program.extrusionOf(k)->relative &&
+               std::abs(r1 - r0) <= FitOptions::kExtrusionRatioSpread * r0;
+    }
+};
+
 } // namespace
 
 util::Expected<FittedPath> fitProgram(const gcode::Program& program, const FitOptions& options,
@@ -925,46 +977,7 @@ util::Expected<FittedPath> fitProgram(const gcode::Program& program, const FitOp
     util::ProgressThrottle throttle(progress, "fit");
     LivePublisher publish(liveStats);
 
-    // The filament a printer's G1 extrudes per mm of its motion, or 0 for a move without E.
-    auto extrusionRatio = [&](std::size_t mi) {
-        const gcode::Extrusion* x = program.extrusionOf(mi);
-        if (x == nullptr)
-            return 0.0;
-        const double length = (motions[mi].end - program.motionStart(mi)).norm();
-        return length > util::kSamePointMm && x->delta > 0.0 ? x->delta / length : -1.0;
-    };
-    auto fittable = [&](std::size_t mi) {
-        const gcode::Motion& m = motions[mi];
-        if (m.type != MotionType::Linear || !program.onKnownAxes(mi))
-            return false;
-        if (!(program.blocks[m.block].flags & gcode::kExtraWords))
-            return true;
-        const gcode::Extrusion* x = program.extrusionOf(mi);
-        return options.extrusion && x != nullptr && x->onlyE && extrusionRatio(mi) > 0.0;
-    };
-    // Whether motion k extrudes as the run from motion i does: both not at all, or at the same
-    // rate per mm (kExtrusionRatioSpread), in the same E mode.
-    auto extrudesAlike = [&](std::size_t i, std::size_t k) {
-        const double r0 = extrusionRatio(i), r1 = extrusionRatio(k);
-        if (r0 == 0.0 || r1 == 0.0)
-            return r0 == r1;
-        return program.extrusionOf(i)->relative == program.extrusionOf(k)->relative &&
-               std::abs(r1 - r0) <= FitOptions::kExtrusionRatioSpread * r0;
-    };
-    // Whether motions mi and mi+1 may share a run: same feed, and no block other than blank
-    // lines between them (a comment or a modal line ends the run, so that export keeps it).
-    auto continues = [&](std::size_t mi) {
-        const gcode::Motion& m0 = motions[mi];
-        const gcode::Motion& m1 = motions[mi + 1];
-        if (std::abs(m0.feed - m1.feed) > util::kRelativeEps * std::max(m0.feed, m1.feed))
-            return false;
-        // (O-word statements are not written: they do not end a run either.)
-        for (std::uint32_t b = m0.block + 1; b < m1.block; ++b)
-            if (program.blocks[b].kind != BlockKind::Empty && program.blocks[b].kind != BlockKind::Control)
-                return false;
-        return m1.block != m0.block;
-    };
-
+    const RunRules rules{program, options};
     std::vector<Vec3> pts;
     std::vector<std::uint32_t> ptMotion; // motion whose end is the point
     if (options.douglasPeuckerBaseline)
@@ -979,7 +992,7 @@ util::Expected<FittedPath> fitProgram(const gcode::Program& program, const FitOp
             publish(path.stats);
             nextLive = i + std::max<std::size_t>(1, nm / 100);
         }
-        if (!fittable(i)) {
+        if (!rules.fittable(i)) {
             addUnfitted(program, i, path);
             ++i;
             continue;
@@ -988,7 +1001,7 @@ util::Expected<FittedPath> fitProgram(const gcode::Program& program, const FitOp
         const Vec3& start = program.motionStart(i);
         // A G1 run: i … j.
         std::size_t j = i;
-        while (j + 1 < nm && fittable(j + 1) && continues(j) && extrudesAlike(i, j + 1))
+        while (j + 1 < nm && rules.fittable(j + 1) && rules.continues(j) && rules.extrudesAlike(i, j + 1))
             ++j;
         pts.clear();
         ptMotion.clear();

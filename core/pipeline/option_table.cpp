@@ -92,10 +92,37 @@ void addFileOptions(std::vector<OptionSpec>& t)
     app(t, "quiet", 'q', T::Flag, "", "No summary line, no progress.");
 }
 
+/// What the controllers' own rules need (exporting::DialectOptions).
+void addControllerOptions(std::vector<OptionSpec>& t)
+{
+    word(t, "fanuc-mode", "none|hpcc|aicc",
+         "Fanuc output: the smoothing mode G06.2 runs in, turned on before the first curve and off after the "
+         "last: hpcc (high-precision contour control, G05 P10000 ... G05 P0; 16i/18i, Mitsubishi), aicc "
+         "(AI contour control, G05.1 Q1 ... G05.1 Q0; 30i) or none.",
+         "hpcc", [](P& o, const std::string& v) -> std::string {
+             if (v != "none" && v != "hpcc" && v != "aicc")
+                 return "unknown --fanuc-mode '" + v + "' (none, hpcc or aicc)";
+             o.machine.fanucMode = v;
+             return {};
+         });
+    word(t, "increment", "IS-B|IS-C",
+         "Fanuc output: the control's least input increment: IS-B writes positions, I J K and knots with 3 "
+         "decimals in mm and 4 in inch, IS-C one more. --precision may only lower it.",
+         "IS-B", [](P& o, const std::string& v) -> std::string {
+             if (v != "IS-B" && v != "IS-C")
+                 return "unknown --increment '" + v + "' (IS-B or IS-C)";
+             o.machine.increment = v;
+             return {};
+         });
+    number(t, "arc-segment-mm", "MM", 0.001, 100.0, "mm",
+           "Marlin output: the chord length the firmware cuts arcs into (MM_PER_ARC_SEGMENT); an arc is "
+           "written only where those chords stay within half the tolerance.",
+           [](P& o) { return &o.machine.arcSegmentMm; });
+}
+
 /// The machine, the fit and the plan.
 void addFitPlanOptions(std::vector<OptionSpec>& t)
 {
-
     number(t, "tolerance", "MM", 0.0001, 10.0, "mm", "Two-sided fitting tolerance.",
            [](P& o) { return &o.tolerance; });
     t.push_back({"acc", 0, T::Triple, "AX,AY,AZ", 1.0, 1e6, "mm/s^2", "Axis acceleration bounds.", "",
@@ -133,29 +160,6 @@ void addFitPlanOptions(std::vector<OptionSpec>& t)
     number(t, "corner-tolerance", "MM", 0.0, 10.0, "mm",
            "Largest deviation of a corner blend in mm, at most the tolerance.",
            [](P& o) { return &o.cornerTolerance; }, 1.0, "the tolerance");
-    word(t, "fanuc-mode", "none|hpcc|aicc",
-         "Fanuc output: the smoothing mode G06.2 runs in, turned on before the first curve and off after the "
-         "last: hpcc (high-precision contour control, G05 P10000 ... G05 P0; 16i/18i, Mitsubishi), aicc "
-         "(AI contour control, G05.1 Q1 ... G05.1 Q0; 30i) or none.",
-         "hpcc", [](P& o, const std::string& v) -> std::string {
-             if (v != "none" && v != "hpcc" && v != "aicc")
-                 return "unknown --fanuc-mode '" + v + "' (none, hpcc or aicc)";
-             o.machine.fanucMode = v;
-             return {};
-         });
-    word(t, "increment", "IS-B|IS-C",
-         "Fanuc output: the control's least input increment: IS-B writes positions, I J K and knots with 3 "
-         "decimals in mm and 4 in inch, IS-C one more. --precision may only lower it.",
-         "IS-B", [](P& o, const std::string& v) -> std::string {
-             if (v != "IS-B" && v != "IS-C")
-                 return "unknown --increment '" + v + "' (IS-B or IS-C)";
-             o.machine.increment = v;
-             return {};
-         });
-    number(t, "arc-segment-mm", "MM", 0.001, 100.0, "mm",
-           "Marlin output: the chord length the firmware cuts arcs into (MM_PER_ARC_SEGMENT); an arc is "
-           "written only where those chords stay within half the tolerance.",
-           [](P& o) { return &o.machine.arcSegmentMm; });
     number(t, "period", "MS", 0.01, 1000.0, "ms", "Interpolation sampling period.",
            [](P& o) { return &o.machine.period; }, kMilli);
     number(t, "chord-error", "MM", 0.0, 10.0, "mm", "Interpolation chord tolerance; 0 turns that bound off.",
@@ -255,6 +259,7 @@ std::vector<OptionSpec> makeTable()
     std::vector<OptionSpec> t;
     addFileOptions(t);
     addFitPlanOptions(t);
+    addControllerOptions(t);
     addMeshOptions(t);
     // The options the machine profile holds too, by their JSON keys.
     const std::pair<const char*, const char*> profileKeys[] = {
