@@ -295,7 +295,7 @@ FileOutcome processFile(const FileJob& job, const CliArgs& args, const util::Pro
         struct rusage usage {};
         if (getrusage(RUSAGE_SELF, &usage) == 0)
             summary.peakRssBytes = static_cast<std::size_t>(usage.ru_maxrss) * 1024; // Linux: kB
-        summary.heapHugePages = util::heapHugePagesAsked(std::getenv("GLIBC_TUNABLES")); // main() may have set it
+        summary.heapHugePages = util::heapHugePagesAsked(std::getenv("GLIBC_TUNABLES")); // as the user started it
     }
     const std::string report = pipeline::makeReport(*result, args.options, &summary);
     o.report = nlohmann::json::parse(report);

@@ -92,16 +92,9 @@ add_test(NAME man_page_lists_the_help_options
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/man_options_check.cmake)
 set_tests_properties(man_page_lists_the_help_options PROPERTIES LABELS cli)
 
-# The CLI's heap on huge pages: reported, the user's tunable kept, the same export either way.
-# (A sanitizer's allocator replaces glibc's, and the program does not start again there.)
-string(FIND "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELWITHDEBINFO} ${CMAKE_EXE_LINKER_FLAGS}" "-fsanitize=address" _asan_at)
-if(_asan_at GREATER -1)
-  set(_own_allocator 1)
-else()
-  set(_own_allocator 0)
-endif()
+# The CLI's heap on huge pages: the user's tunable reported, the same export either way.
 add_test(NAME cli_heap_on_huge_pages
-  COMMAND ${CMAKE_COMMAND} -DSPLINEPOST=$<TARGET_FILE:splinepost> -DOWN_ALLOCATOR=${_own_allocator}
+  COMMAND ${CMAKE_COMMAND} -DSPLINEPOST=$<TARGET_FILE:splinepost>
           -DINPUT=${PROJECT_SOURCE_DIR}/resources/samples/vase.ngc
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/heap_check
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/heap_check.cmake)

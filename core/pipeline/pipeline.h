@@ -174,7 +174,7 @@ struct OutputSummary {
     std::size_t knotFallbackSplines = 0;
     std::size_t splinesAsLines = 0;
     std::size_t peakRssBytes = 0; ///< the process's peak resident memory so far (0: not measured)
-    bool heapHugePages = false;   ///< the process runs with glibc's heap on huge pages (util::heapHugePageTunables())
+    bool heapHugePages = false;   ///< GLIBC_TUNABLES asks for glibc's heap on huge pages (util::heapHugePagesAsked())
 };
 
 /// The run report (JSON text; fields documented in the README).

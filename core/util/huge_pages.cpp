@@ -1,7 +1,6 @@
 #include "core/util/huge_pages.h"
 
 #include <cstdint>
-#include <cstdio>
 #include <cstring>
 
 #if defined(__linux__)
@@ -34,24 +33,6 @@ bool heapHugePagesAsked(const char* tunables)
     constexpr const char* kSet = "glibc.malloc.hugetlb=";
     const char* at = std::strstr(tunables, kSet);
     return at != nullptr && at[std::strlen(kSet)] != '\0' && at[std::strlen(kSet)] != '0';
-}
-
-std::string heapHugePageTunables(const char* current, const std::string& thpEnabled, const std::string& glibcVersion,
-                                 const char* optOut)
-{
-    if (optOut != nullptr && std::strcmp(optOut, "0") == 0)
-        return {};
-    if (thpEnabled.find("[madvise]") == std::string::npos)
-        return {};
-    int major = 0, minor = 0;
-    if (std::sscanf(glibcVersion.c_str(), "%d.%d", &major, &minor) != 2 || major < 2 || (major == 2 && minor < 35))
-        return {};
-    constexpr const char* kTunable = "glibc.malloc.hugetlb";
-    if (current == nullptr || *current == '\0')
-        return std::string(kTunable) + "=1";
-    if (std::strstr(current, kTunable) != nullptr)
-        return {};
-    return std::string(current) + ":" + kTunable + "=1"; // tunables are separated by colons
 }
 
 } // namespace sp::util

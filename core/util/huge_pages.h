@@ -10,7 +10,6 @@
 /// nothing.
 
 #include <cstddef>
-#include <string>
 
 namespace sp::util {
 
@@ -26,22 +25,10 @@ void adviseHugePagesFor(Vector& v)
     adviseHugePages(static_cast<void*>(v.data()), v.capacity() * sizeof(typename Vector::value_type));
 }
 
-/// The whole heap on huge pages: glibc's malloc does it when started with
-/// GLIBC_TUNABLES=glibc.malloc.hugetlb=1 (glibc 2.35 and later; it then advises every part of
-/// the heap it maps). On this project's machine that halves the page faults of a run and makes
-/// the bear's planning a quarter faster. A tunable is read only when a program starts, so the
-/// program starts itself again with it (main()). This says with what GLIBC_TUNABLES value, from
-/// its present value `current` (nullptr: unset), the first line of
-/// /sys/kernel/mm/transparent_hugepage/enabled `thpEnabled`, glibc's version ("2.36") and the
-/// opt-out SPLINEPOST_HEAP_HUGE_PAGES (nullptr: unset); empty where the heap is left as it is:
-/// huge pages not given on request (under "always" the heap has them already, under "never"
-/// it cannot), a glibc without the tunable, the tunable set already (the user's choice stands,
-/// and a program started again does not start again), or the opt-out "0".
-/// Whether GLIBC_TUNABLES (nullptr: unset) asks for the heap on huge pages (glibc.malloc.hugetlb
-/// set to anything but 0).
+/// Whether GLIBC_TUNABLES (nullptr: unset) asks for glibc's heap on huge pages
+/// (glibc.malloc.hugetlb set to anything but 0; glibc 2.35 and later then advise every part of
+/// the heap they map). A tunable is read only when a program starts, so it is the user's to set
+/// (the man page says how); the report says whether it was.
 bool heapHugePagesAsked(const char* tunables);
-
-std::string heapHugePageTunables(const char* current, const std::string& thpEnabled, const std::string& glibcVersion,
-                                 const char* optOut);
 
 } // namespace sp::util

@@ -63,30 +63,9 @@ TEST(HugePages, AdvisesLargeBuffersAndKeepsTheirContents)
     EXPECT_EQ(small[999], 7u);
 }
 
-// Whether the program starts itself again with glibc's heap on huge pages, and with what.
-TEST(HugePages, HeapTunableOnlyWhereAskedOnRequestAndNotSetAlready)
+// Whether the tunable the user started the program with asks for the heap on huge pages.
+TEST(HugePages, HeapAskedOnlyByATunableOtherThanZero)
 {
-    using sp::util::heapHugePageTunables;
-    const std::string onRequest = "always [madvise] never";
-    EXPECT_EQ(heapHugePageTunables(nullptr, onRequest, "2.36", nullptr), "glibc.malloc.hugetlb=1");
-    EXPECT_EQ(heapHugePageTunables("", onRequest, "2.35", nullptr), "glibc.malloc.hugetlb=1");
-    // Other tunables are kept, colon-separated.
-    EXPECT_EQ(heapHugePageTunables("glibc.malloc.trim_threshold=1024", onRequest, "2.36", nullptr),
-              "glibc.malloc.trim_threshold=1024:glibc.malloc.hugetlb=1");
-    // Set already, to anything: the user's choice, or the program started again.
-    EXPECT_EQ(heapHugePageTunables("glibc.malloc.hugetlb=0", onRequest, "2.36", nullptr), "");
-    EXPECT_EQ(heapHugePageTunables("a=1:glibc.malloc.hugetlb=1", onRequest, "2.36", nullptr), "");
-    // Huge pages always (the heap has them) or never (it cannot), an older glibc, the opt-out.
-    EXPECT_EQ(heapHugePageTunables(nullptr, "[always] madvise never", "2.36", nullptr), "");
-    EXPECT_EQ(heapHugePageTunables(nullptr, "always madvise [never]", "2.36", nullptr), "");
-    EXPECT_EQ(heapHugePageTunables(nullptr, "", "2.36", nullptr), "");
-    EXPECT_EQ(heapHugePageTunables(nullptr, onRequest, "2.34", nullptr), "");
-    EXPECT_EQ(heapHugePageTunables(nullptr, onRequest, "1.99", nullptr), "");
-    EXPECT_EQ(heapHugePageTunables(nullptr, onRequest, "3.0", nullptr), "glibc.malloc.hugetlb=1");
-    EXPECT_EQ(heapHugePageTunables(nullptr, onRequest, "unknown", nullptr), "");
-    EXPECT_EQ(heapHugePageTunables(nullptr, onRequest, "2.36", "0"), "");
-    EXPECT_EQ(heapHugePageTunables(nullptr, onRequest, "2.36", "1"), "glibc.malloc.hugetlb=1");
-
     using sp::util::heapHugePagesAsked;
     EXPECT_TRUE(heapHugePagesAsked("glibc.malloc.hugetlb=1"));
     EXPECT_TRUE(heapHugePagesAsked("x=2:glibc.malloc.hugetlb=2"));
