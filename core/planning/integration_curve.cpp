@@ -56,71 +56,77 @@ double curveTime(const PathPiece& p, const IntegrationCurve& c, double ua, doubl
 /// a_K = s_K A_K multiplied by H'³ reads (n + 2sA_H H)(P_K''H' − P_K'H'') + sA_H P_K' H'² −
 /// s_K A_K H'³ = 0, where P_K''H' − P_K'H'' is constant. On an arc, the same conditions are
 /// located by sampling and bisection.
-double nextEvent(const PathPiece& p, const IntegrationCurve& c, double u, double dir, double uEnd,
-                 const Vec3& A)
-{
-    // On a quadratic, a singular curve has x constant and ü = 0 (see curveX): every axis
-    // acceleration P_K''x is constant along it, so nothing can happen before the step's end.
-    if (c.singular && p.kind == PathPiece::Kind::Quadratic)
-        return uEnd;
-    // A singular start is itself a (double) root of every condition: look past it.
-    const double skip = c.singular ? kSingularSkip : kParamEps;
-    auto ahead = [&](double r) {
-        return dir > 0 ? (r > u + skip && r < uEnd) : (r < u - skip && r > uEnd);
-    };
-    double best = uEnd;
-    auto consider = [&](double r) {
-        if (ahead(r) && (dir > 0 ? r < best : r > best))
+namespace {
+
+// The nearest event ahead of u, in the direction dir, before uEnd: events closer to u than
+// `skip` are not ahead.
+struct NearestAhead {
+    double u, dir, uEnd, skip;
+    double best;
+
+    void consider(double r)
+    {
+        const bool ahead = dir > 0 ? (r > u + skip && r < uEnd) : (r < u - skip && r > uEnd);
+        if (ahead && (dir > 0 ? r < best : r > best))
             best = r;
-    };
+    }
+};
+
+// nextEvent() on a quadratic: the roots of H' and of the quadratic and cubics of the axes.
+double nextEventOnQuadratic(const PathPiece& p, const IntegrationCurve& c, NearestAhead& next, const Vec3& A)
+{
     const int H = c.axis;
     const double sA = c.sign * c.accel;
-    if (p.kind == PathPiece::Kind::Quadratic) {
-        // n of eq. (6), from the control axis's coordinate alone (as QuadraticBezier::point()
-        // computes it).
-        const double w = 1.0 - c.uRef;
-        const double hRef = w * w * p.bz.p0[H] + 2.0 * c.uRef * w * p.bz.p1[H] + c.uRef * c.uRef * p.bz.p2[H];
-        const double cn = c.h2Ref - 2.0 * sA * hRef;
-        const Vec3 qa = p.bz.p0 - 2.0 * p.bz.p1 + p.bz.p2; // P = qa u² + qb u + qc
-        const Vec3 qb = 2.0 * (p.bz.p1 - p.bz.p0);
-        const Vec3 qc = p.bz.p0;
-        const double L = 2.0 * qa[H], M = qb[H]; // H' = L u + M
-        std::array<double, 3> roots{};
-        if (L != 0.0)
-            consider(-M / L);
-        const int nq = geometry::solveQuadratic(sA * 2.0 * qa[H], sA * 2.0 * qb[H], cn + sA * 2.0 * qc[H], roots);
-        for (int i = 0; i < nq; ++i)
-            consider(roots[i]);
-        for (int K = 0; K < 3; ++K) {
-            if (K == H)
+    const double u = next.u;
+    // n of eq. (6), from the control axis's coordinate alone (as QuadraticBezier::point()
+    // computes it).
+    const double w = 1.0 - c.uRef;
+    const double hRef = w * w * p.bz.p0[H] + 2.0 * c.uRef * w * p.bz.p1[H] + c.uRef * c.uRef * p.bz.p2[H];
+    const double cn = c.h2Ref - 2.0 * sA * hRef;
+    const Vec3 qa = p.bz.p0 - 2.0 * p.bz.p1 + p.bz.p2; // P = qa u² + qb u + qc
+    const Vec3 qb = 2.0 * (p.bz.p1 - p.bz.p0);
+    const Vec3 qc = p.bz.p0;
+    const double L = 2.0 * qa[H], M = qb[H]; // H' = L u + M
+    std::array<double, 3> roots{};
+    if (L != 0.0)
+        next.consider(-M / L);
+    const int nq = geometry::solveQuadratic(sA * 2.0 * qa[H], sA * 2.0 * qb[H], cn + sA * 2.0 * qc[H], roots);
+    for (int i = 0; i < nq; ++i)
+        next.consider(roots[i]);
+    for (int K = 0; K < 3; ++K) {
+        if (K == H)
+            continue;
+        const double C = 2.0 * qa[K] * qb[H] - 2.0 * qa[H] * qb[K];
+        const double aK = qa[K], bK = qb[K];
+        // c_j = t_j − s_K·w_j: the part without s_K once for both signs (s_K = ±1 and a
+        // negation is exact, so each coefficient has the bits it had formed whole).
+        const double t3 = sA * 2.0 * aK * L * L;
+        const double t2 = C * sA * 2.0 * qa[H] + sA * (4.0 * aK * L * M + bK * L * L);
+        const double t1 = C * sA * 2.0 * qb[H] + sA * (2.0 * aK * M * M + 2.0 * bK * L * M);
+        const double t0 = C * (cn + sA * 2.0 * qc[H]) + sA * bK * M * M;
+        const double w3 = A[K] * L * L * L, w2 = 3.0 * A[K] * L * L * M, w1 = 3.0 * A[K] * L * M * M,
+                     w0 = A[K] * M * M * M;
+        for (const bool up : {true, false}) { // s_K = +1, −1
+            const double c3 = up ? t3 - w3 : t3 + w3;
+            const double c2 = up ? t2 - w2 : t2 + w2;
+            const double c1 = up ? t1 - w1 : t1 + w1;
+            const double c0 = up ? t0 - w0 : t0 + w0;
+            // Only a root between u and the nearest event so far matters: where the cubic
+            // has none there (one sign on the interval), it is not solved.
+            if (geometry::cubicRootFreeOn(c3, c2, c1, c0, std::min(u, next.best), std::max(u, next.best)))
                 continue;
-            const double C = 2.0 * qa[K] * qb[H] - 2.0 * qa[H] * qb[K];
-            const double aK = qa[K], bK = qb[K];
-            // c_j = t_j − s_K·w_j: the part without s_K once for both signs (s_K = ±1 and a
-            // negation is exact, so each coefficient has the bits it had formed whole).
-            const double t3 = sA * 2.0 * aK * L * L;
-            const double t2 = C * sA * 2.0 * qa[H] + sA * (4.0 * aK * L * M + bK * L * L);
-            const double t1 = C * sA * 2.0 * qb[H] + sA * (2.0 * aK * M * M + 2.0 * bK * L * M);
-            const double t0 = C * (cn + sA * 2.0 * qc[H]) + sA * bK * M * M;
-            const double w3 = A[K] * L * L * L, w2 = 3.0 * A[K] * L * L * M, w1 = 3.0 * A[K] * L * M * M,
-                         w0 = A[K] * M * M * M;
-            for (const bool up : {true, false}) { // s_K = +1, −1
-                const double c3 = up ? t3 - w3 : t3 + w3;
-                const double c2 = up ? t2 - w2 : t2 + w2;
-                const double c1 = up ? t1 - w1 : t1 + w1;
-                const double c0 = up ? t0 - w0 : t0 + w0;
-                // Only a root between u and the nearest event so far matters: where the cubic
-                // has none there (one sign on the interval), it is not solved.
-                if (geometry::cubicRootFreeOn(c3, c2, c1, c0, std::min(u, best), std::max(u, best)))
-                    continue;
-                const int n = geometry::solveCubic(c3, c2, c1, c0, roots);
-                for (int i = 0; i < n; ++i)
-                    consider(roots[i]);
-            }
+            const int n = geometry::solveCubic(c3, c2, c1, c0, roots);
+            for (int i = 0; i < n; ++i)
+                next.consider(roots[i]);
         }
-        return best;
     }
-    // Arc: sample, then bisect the first sign change of the violation measure.
+    return next.best;
+}
+
+// nextEvent() on an arc: sample, then bisect the first sign change of the violation measure.
+double nextEventOnArc(const PathPiece& p, const IntegrationCurve& c, double u, double uEnd, const Vec3& A)
+{
+    const int H = c.axis;
     auto violation = [&](double v) {
         Vec3 d1, d2;
         p.derivatives(v, d1, d2);
@@ -160,6 +166,22 @@ double nextEvent(const PathPiece& p, const IntegrationCurve& c, double u, double
         prev = v;
     }
     return uEnd;
+}
+
+} // namespace
+
+double nextEvent(const PathPiece& p, const IntegrationCurve& c, double u, double dir, double uEnd,
+                 const Vec3& A)
+{
+    // On a quadratic, a singular curve has x constant and ü = 0 (see curveX): every axis
+    // acceleration P_K''x is constant along it, so nothing can happen before the step's end.
+    if (c.singular && p.kind == PathPiece::Kind::Quadratic)
+        return uEnd;
+    if (p.kind != PathPiece::Kind::Quadratic)
+        return nextEventOnArc(p, c, u, uEnd, A);
+    // A singular start is itself a (double) root of every condition: look past it.
+    NearestAhead next{u, dir, uEnd, c.singular ? kSingularSkip : kParamEps, uEnd};
+    return nextEventOnQuadratic(p, c, next, A);
 }
 
 } // namespace sp::planning

@@ -356,7 +356,7 @@ private:
         if (m_bwd.empty() || m_bwdReach > s.ua || !std::isfinite(xStart))
             return false;
         const double xb = curvesX(p, m_bwd, s.ua, m_bwdReach, s.ub, d1, d2);
-        return std::isfinite(xb) && xStart > xb * (1.0 + 1e-9);
+        return std::isfinite(xb) && xStart > xb * kBoundSlack;
     }
 
     // Which of the forward curves, the backward curves and the cap is lowest at u; capX: the

@@ -35,5 +35,8 @@ inline constexpr int kMaxStalls = 3;
 // An event closer than this to the start of its curve [parameter] makes the other candidate
 // axes worth trying.
 inline constexpr double kTinyProgress = 1e-9;
+// A bound counts as held up to this factor: what the closed forms and the tests of the caps
+// may differ by through rounding.
+inline constexpr double kBoundSlack = 1.0 + 1e-9;
 
 } // namespace sp::planning

@@ -128,7 +128,7 @@ bool vlcFollowChanges(const PathPiece& p, const SpeedBounds& b, const Vec3& qa, 
 {
     const Vec3& A = b.acceleration;
     const double c0 = cut.c0, c1 = cut.c1, alpha = cut.alpha, beta = cut.beta;
-    const double xMax = std::max(alpha + beta * c0, alpha + beta * c1) * (1.0 + 1e-9);
+    const double xMax = std::max(alpha + beta * c0, alpha + beta * c1) * kBoundSlack;
     const Vec3 e0 = qb + 2.0 * c0 * qa, e1 = qb + 2.0 * c1 * qa;
     if (!(xMax * std::max(e0.squaredNorm(), e1.squaredNorm()) < p.feedCap * p.feedCap))
         return false;
@@ -176,6 +176,191 @@ Poly difference(const Poly& f, const Poly& g)
     return h;
 }
 
+// A velocity cap x = num/den on a span; axis is that of an axis velocity bound, else −1.
+struct Cap {
+    Poly num, den;
+    int axis = -1;
+};
+
+double capXOf(const Cap& c, double u)
+{
+    double num = 0.0, den = 0.0;
+    for (int k = c.num.degree; k >= 0; --k)
+        num = num * u + c.num.c[static_cast<std::size_t>(k)];
+    for (int k = c.den.degree; k >= 0; --k)
+        den = den * u + c.den.c[static_cast<std::size_t>(k)];
+    return den > 0.0 ? num / den : kInf;
+}
+
+// Places in u found on a cut, with how many there are.
+constexpr std::size_t kMaxPlaces = 40;
+using Places = std::array<double, kMaxPlaces>;
+
+// Adds the sign changes of f on [lo, hi] to `at` (na of them so far); false where they cannot
+// be told or do not fit.
+bool addChangesOf(const Poly& f, double lo, double hi, Places& at, std::size_t& na)
+{
+    std::array<geometry::SignChange, 4> ch{};
+    const int k = geometry::signChangesOn(f.c, f.degree, lo, hi, kSearchResolution, ch);
+    if (k < 0 || na + static_cast<std::size_t>(k) > at.size())
+        return false;
+    for (int i = 0; i < k; ++i)
+        at[na++] = 0.5 * (ch[static_cast<std::size_t>(i)].kept + ch[static_cast<std::size_t>(i)].changed);
+    return true;
+}
+
+// The caps of a cut of a quadratic span (0 the VLC, 1 the feed, then the axis velocity bounds
+// that can bind) and the test of following each, as velocityCapFollowChanges() reads them.
+struct CapSet {
+    Vec3 A, qa, qb, d2, velocity;
+    double F2 = 0.0, aa = 0.0;
+    Poly sigma2;
+    std::array<Cap, 5> caps{};
+    std::size_t nc = 0;
+    double vlo = 0.0, vhi = 0.0; ///< where the VLC is followable (vlcFollowInterval())
+
+    CapSet(const PathPiece& p, const SpeedBounds& b, const Vec3& qa_, const Vec3& qb_, const Cut& cut)
+        : A(b.acceleration), qa(qa_), qb(qb_), d2(2.0 * qa_), velocity(b.velocity), F2(p.feedCap * p.feedCap),
+          aa(qa_.squaredNorm()), sigma2{{qb_.squaredNorm(), 4.0 * qa_.dot(qb_), 4.0 * aa}, 2}
+    {
+        const double F = p.feedCap;
+        caps[nc++] = {{{cut.alpha, cut.beta}, 1}, {{1.0}, 0}, -1};
+        caps[nc++] = {{{F2}, 0}, sigma2, -1};
+        const Vec3 e0 = qb + 2.0 * cut.c0 * qa, e1 = qb + 2.0 * cut.c1 * qa;
+        for (int i = 0; i < 3; ++i) {
+            const Vec3 one = Vec3::Unit(i);
+            if (axisVelocitiesWithinFeed(one.cwiseProduct(e0), one.cwiseProduct(e1), cut.s2min, F, b.velocity))
+                continue;
+            const double V2 = b.velocity[i] * b.velocity[i];
+            caps[nc++] = {{{V2}, 0}, {{qb[i] * qb[i], 4.0 * qa[i] * qb[i], 4.0 * qa[i] * qa[i]}, 2}, i};
+        }
+        vlcFollowInterval(qa, qb, A, cut.alpha, cut.beta, cut.c0, cut.c1, vlo, vhi);
+    }
+
+    bool feedFollowable(double u) const
+    {
+        const Vec3 d1 = qb + 2.0 * u * qa;
+        const double sq = d1.squaredNorm(), dd = d1.dot(d2);
+        for (int m = 0; m < 3; ++m)
+            if (std::abs(F2 * (d2[m] * sq - d1[m] * dd)) > A[m] * kBoundSlack * sq * sq)
+                return false;
+        return true;
+    }
+
+    bool axisFollowable(int i, double u) const
+    {
+        const double hp = std::abs(qb[i] + 2.0 * u * qa[i]);
+        const double V2 = velocity[i] * velocity[i];
+        for (int m = 0; m < 3; ++m)
+            if (V2 * std::abs(d2[m] * qb[i] - d2[i] * qb[m]) > A[m] * kBoundSlack * hp * hp * hp)
+                return false;
+        return true;
+    }
+
+    bool followable(std::size_t cap, double u) const
+    {
+        if (cap == 0)
+            return u >= vlo && u <= vhi;
+        return cap == 1 ? feedFollowable(u) : axisFollowable(caps[cap].axis, u);
+    }
+
+    // The cap at u: the least of them.
+    std::size_t capAt(double u) const
+    {
+        std::size_t cap = 0;
+        double least = kInf;
+        for (std::size_t c = 0; c < nc; ++c)
+            if (const double x = capXOf(caps[c], u); x < least) {
+                least = x;
+                cap = c;
+            }
+        return cap;
+    }
+
+    // Where one cap may give way to another on [c0, c1]: c0, the roots of num_c·den_d −
+    // num_d·den_c in increasing u, c1.
+    bool capChangePlaces(double c0, double c1, Places& at, std::size_t& na) const
+    {
+        at[0] = c0;
+        na = 1;
+        for (std::size_t c = 0; c < nc; ++c)
+            for (std::size_t d = c + 1; d < nc; ++d)
+                if (!addChangesOf(difference(product(caps[c].num, caps[d].den), product(caps[d].num, caps[c].den)),
+                                  c0, c1, at, na))
+                    return false;
+        sortFew(at.data() + 1, na - 1);
+        at[na++] = c1;
+        return true;
+    }
+
+    // Where the test of following `cap` may change on [sa, sb] (mid inside): its quartics (the
+    // feed) or cubics (an axis bound) or the VLC's interval ends, added to `at`.
+    bool testChangePlaces(std::size_t cap, double sa, double sb, double mid, Places& at, std::size_t& na) const
+    {
+        if (cap == 0) {
+            for (double v : {vlo, vhi})
+                if (v > sa && v < sb)
+                    at[na++] = v;
+            return true;
+        }
+        if (cap == 1) {
+            const Poly sigma4 = product(sigma2, sigma2);
+            for (int m = 0; m < 3; ++m) {
+                const double n0 = d2[m] * sigma2.c[0] - qb[m] * qb.dot(d2);
+                const double n1 = 4.0 * qa[m] * qa.dot(qb) - 4.0 * qb[m] * aa;
+                const double Am = A[m] * kBoundSlack;
+                for (double sign : {1.0, -1.0}) {
+                    Poly q = sigma4;
+                    for (double& v : q.c)
+                        v *= Am;
+                    q.c[0] -= sign * F2 * n0;
+                    q.c[1] -= sign * F2 * n1;
+                    if (!addChangesOf(q, sa, sb, at, na))
+                        return false;
+                }
+            }
+            return true;
+        }
+        const int i = caps[cap].axis;
+        const double V2 = velocity[i] * velocity[i];
+        const double si = qb[i] + 2.0 * mid * qa[i] >= 0.0 ? 1.0 : -1.0;
+        const double h0 = qb[i], h1 = 2.0 * qa[i]; // P_i' = h0 + h1·u
+        for (int m = 0; m < 3; ++m) {
+            if (m == i)
+                continue;
+            const double Am = A[m] * kBoundSlack * si;
+            const Poly q{{Am * h0 * h0 * h0 - V2 * std::abs(d2[m] * qb[i] - d2[i] * qb[m]), Am * 3.0 * h0 * h0 * h1,
+                          Am * 3.0 * h0 * h1 * h1, Am * h1 * h1 * h1},
+                         3};
+            if (!addChangesOf(q, sa, sb, at, na))
+                return false;
+        }
+        return true;
+    }
+};
+
+// The changes of whether a test holds, from the stretches it was read on in increasing u:
+// one where a stretch reads otherwise than the one before.
+struct ChangeList {
+    FollowChanges& out;
+    std::size_t& n;
+    bool havePrev = false, prevOk = false;
+
+    bool stretch(double from, double to, bool ok)
+    {
+        if (!(to > from))
+            return true;
+        if (havePrev && ok != prevOk) {
+            if (n == out.size())
+                return false;
+            out[n++] = {from, prevOk};
+        }
+        havePrev = true;
+        prevOk = ok;
+        return true;
+    }
+};
+
 // Where following the cap starts or stops being admissible on [c0, c1] of a quadratic span on
 // which the VLC's pair bound (Cut), the feed and the axis velocity bounds are the caps,
 // in closed form: the chord-error cap lies above them (chordCapAbove()). False (nothing found)
@@ -189,172 +374,170 @@ Poly difference(const Poly& f, const Poly& g)
 // - on the VLC, following it is vlcFollowInterval()'s linear test;
 // - on the feed, x = F²/σ² and ü = x'/2 = −F²(P'·P'')/σ⁴, so axis m's acceleration
 //   P_m''x + P_m'ü is F²N_m/σ⁴ with N = P''σ² − P'(P'·P'') = P' × (P'' × P'), linear in u
-//   (P'' × P' is constant on a span): the test |F²N_m| ≤ A_m(1 + 1e-9)σ⁴ (capFollowable()'s
+//   (P'' × P' is constant on a span): the test |F²N_m| ≤ A_m·kBoundSlack·σ⁴ (capFollowable()'s
 //   slack where a velocity cap binds) is two quartics per axis;
 // - on axis i's bound, x = V_i²/P_i'² and ü = −V_i²P_i''/P_i'³, so a_m = V_i²C_mi/P_i'³ with
-//   C_mi = P_m''P_i' − P_m'P_i'' constant: the test V_i²|C_mi| ≤ A_m(1 + 1e-9)|P_i'|³ is a cubic
+//   C_mi = P_m''P_i' − P_m'P_i'' constant: the test V_i²|C_mi| ≤ A_m·kBoundSlack·|P_i'|³ is a cubic
 //   per axis (P_i' keeps its sign on a cut).
 // Between the sign changes of those polynomials the test holds or fails throughout.
 bool velocityCapFollowChanges(const PathPiece& p, const SpeedBounds& b, const Vec3& qa, const Vec3& qb, const Cut& cut,
                               FollowChanges& out, std::size_t& n)
 {
-    const Vec3& A = b.acceleration;
-    const Vec3 d2 = 2.0 * qa;
     const double F = p.feedCap;
-    const double c0 = cut.c0, c1 = cut.c1, alpha = cut.alpha, beta = cut.beta, s2min = cut.s2min;
     if (!(F > 0.0) || !std::isfinite(F))
         return false;
-    const double aa = qa.squaredNorm();
-    const double F2 = F * F;
-    const double xBelow = std::min(std::max(alpha + beta * c0, alpha + beta * c1), F2 / s2min) * (1.0 + 1e-9);
-    if (!(s2min > 0.0) || !chordCapAbove(b, cut, xBelow))
+    const double xBelow = std::min(std::max(cut.alpha + cut.beta * cut.c0, cut.alpha + cut.beta * cut.c1),
+                                   F * F / cut.s2min) *
+                          kBoundSlack;
+    if (!(cut.s2min > 0.0) || !chordCapAbove(b, cut, xBelow))
         return false;
-    // The caps: 0 the VLC, 1 the feed, then the axis bounds that can bind.
-    struct Cap {
-        Poly num, den;
-        int axis = -1; // an axis velocity bound's axis
-    };
-    std::array<Cap, 5> caps{};
-    std::size_t nc = 0;
-    caps[nc++] = {{{alpha, beta}, 1}, {{1.0}, 0}, -1};
-    const Poly sigma2{{qb.squaredNorm(), 4.0 * qa.dot(qb), 4.0 * aa}, 2};
-    caps[nc++] = {{{F2}, 0}, sigma2, -1};
-    const Vec3 e0 = qb + 2.0 * c0 * qa, e1 = qb + 2.0 * c1 * qa;
-    for (int i = 0; i < 3; ++i) {
-        const Vec3 one = Vec3::Unit(i);
-        if (axisVelocitiesWithinFeed(one.cwiseProduct(e0), one.cwiseProduct(e1), s2min, F, b.velocity))
-            continue;
-        const double V2 = b.velocity[i] * b.velocity[i];
-        caps[nc++] = {{{V2}, 0}, {{qb[i] * qb[i], 4.0 * qa[i] * qb[i], 4.0 * qa[i] * qa[i]}, 2}, i};
-    }
-    auto capXOf = [&](const Cap& c, double u) {
-        double num = 0.0, den = 0.0;
-        for (int k = c.num.degree; k >= 0; --k)
-            num = num * u + c.num.c[static_cast<std::size_t>(k)];
-        for (int k = c.den.degree; k >= 0; --k)
-            den = den * u + c.den.c[static_cast<std::size_t>(k)];
-        return den > 0.0 ? num / den : kInf;
-    };
-    // The tests at u, each on its own cap.
-    auto feedFollowable = [&](double u) {
-        const Vec3 d1 = qb + 2.0 * u * qa;
-        const double sq = d1.squaredNorm(), dd = d1.dot(d2);
-        for (int m = 0; m < 3; ++m)
-            if (std::abs(F2 * (d2[m] * sq - d1[m] * dd)) > A[m] * (1.0 + 1e-9) * sq * sq)
-                return false;
-        return true;
-    };
-    auto axisFollowable = [&](int i, double u) {
-        const double hp = std::abs(qb[i] + 2.0 * u * qa[i]);
-        const double V2 = b.velocity[i] * b.velocity[i];
-        for (int m = 0; m < 3; ++m)
-            if (V2 * std::abs(d2[m] * qb[i] - d2[i] * qb[m]) > A[m] * (1.0 + 1e-9) * hp * hp * hp)
-                return false;
-        return true;
-    };
-    double vlo = 0.0, vhi = 0.0;
-    vlcFollowInterval(qa, qb, A, alpha, beta, c0, c1, vlo, vhi);
-    auto followable = [&](std::size_t cap, double u) {
-        if (cap == 0)
-            return u >= vlo && u <= vhi;
-        return cap == 1 ? feedFollowable(u) : axisFollowable(caps[cap].axis, u);
-    };
-    // Where one cap gives way to another, to add `found` sign changes of f on [lo, hi] to `at`.
-    constexpr std::size_t kMaxPlaces = 40;
-    auto changesOf = [&](const Poly& f, double lo, double hi, std::array<double, kMaxPlaces>& at, std::size_t& na) {
-        std::array<geometry::SignChange, 4> ch{};
-        const int k = geometry::signChangesOn(f.c, f.degree, lo, hi, kSearchResolution, ch);
-        if (k < 0 || na + static_cast<std::size_t>(k) > at.size())
-            return false;
-        for (int i = 0; i < k; ++i)
-            at[na++] = 0.5 * (ch[static_cast<std::size_t>(i)].kept + ch[static_cast<std::size_t>(i)].changed);
-        return true;
-    };
-    std::array<double, kMaxPlaces> bounds{c0};
-    std::size_t nb = 1;
-    for (std::size_t c = 0; c < nc; ++c)
-        for (std::size_t d = c + 1; d < nc; ++d)
-            if (!changesOf(difference(product(caps[c].num, caps[d].den), product(caps[d].num, caps[c].den)), c0, c1,
-                           bounds, nb))
-                return false;
-    sortFew(bounds.data() + 1, nb - 1);
-    bounds[nb++] = c1;
+    const CapSet caps(p, b, qa, qb, cut);
+    Places bounds{};
+    std::size_t nb = 0;
+    if (!caps.capChangePlaces(cut.c0, cut.c1, bounds, nb))
+        return false;
     // Each stretch between those places cut again where its cap's test may change, and the test
     // read between those places.
     n = 0;
-    bool havePrev = false, prevOk = false;
-    auto emit = [&](double from, double to, bool ok) {
-        if (!(to > from))
-            return true;
-        if (havePrev && ok != prevOk) {
-            if (n == out.size())
-                return false;
-            out[n++] = {from, prevOk};
-        }
-        havePrev = true;
-        prevOk = ok;
-        return true;
-    };
+    ChangeList changes{out, n};
     for (std::size_t s = 0; s + 1 < nb; ++s) {
         const double sa = bounds[s], sb = bounds[s + 1];
         if (!(sb > sa))
             continue;
         const double mid = 0.5 * (sa + sb);
-        std::size_t cap = 0;
-        double least = kInf;
-        for (std::size_t c = 0; c < nc; ++c)
-            if (const double x = capXOf(caps[c], mid); x < least) {
-                least = x;
-                cap = c;
-            }
-        std::array<double, kMaxPlaces> at{sa};
+        const std::size_t cap = caps.capAt(mid);
+        Places at{sa};
         std::size_t na = 1;
-        if (cap == 0) {
-            for (double v : {vlo, vhi})
-                if (v > sa && v < sb)
-                    at[na++] = v;
-        } else if (cap == 1) {
-            const Poly sigma4 = product(sigma2, sigma2);
-            for (int m = 0; m < 3; ++m) {
-                const double n0 = d2[m] * sigma2.c[0] - qb[m] * qb.dot(d2);
-                const double n1 = 4.0 * qa[m] * qa.dot(qb) - 4.0 * qb[m] * aa;
-                const double Am = A[m] * (1.0 + 1e-9);
-                for (double sign : {1.0, -1.0}) {
-                    Poly q = sigma4;
-                    for (double& v : q.c)
-                        v *= Am;
-                    q.c[0] -= sign * F2 * n0;
-                    q.c[1] -= sign * F2 * n1;
-                    if (!changesOf(q, sa, sb, at, na))
-                        return false;
-                }
-            }
-        } else {
-            const int i = caps[cap].axis;
-            const double V2 = b.velocity[i] * b.velocity[i];
-            const double si = qb[i] + 2.0 * mid * qa[i] >= 0.0 ? 1.0 : -1.0;
-            const double h0 = qb[i], h1 = 2.0 * qa[i]; // P_i' = h0 + h1·u
-            for (int m = 0; m < 3; ++m) {
-                if (m == i)
-                    continue;
-                const double Am = A[m] * (1.0 + 1e-9) * si;
-                const Poly q{{Am * h0 * h0 * h0 - V2 * std::abs(d2[m] * qb[i] - d2[i] * qb[m]), Am * 3.0 * h0 * h0 * h1,
-                              Am * 3.0 * h0 * h1 * h1, Am * h1 * h1 * h1},
-                             3};
-                if (!changesOf(q, sa, sb, at, na))
-                    return false;
-            }
-        }
+        if (!caps.testChangePlaces(cap, sa, sb, mid, at, na))
+            return false;
         sortFew(at.data() + 1, na - 1);
         if (na == at.size())
             return false;
         at[na++] = sb;
         for (std::size_t k = 0; k + 1 < na; ++k)
-            if (!emit(at[k], at[k + 1], followable(cap, 0.5 * (at[k] + at[k + 1]))))
+            if (!changes.stretch(at[k], at[k + 1], caps.followable(cap, 0.5 * (at[k] + at[k + 1]))))
                 return false;
     }
     return true;
 }
+
+// The nodes of a piece as they are found; only those inside (0, 1) are kept.
+struct NodeList {
+    std::vector<double>& nodes;
+
+    void add(double u)
+    {
+        if (u > 1e-9 && u < 1.0 - 1e-9 && std::isfinite(u))
+            nodes.push_back(u);
+    }
+};
+
+// A span's switching points as nodes: the zeros of the P_i', the crossings of the pair bounds
+// between them, the curvature maximum (vertex of the parabola, where a chord-error cap is
+// lowest). The places that cut the span into stretches of one pair bound (the ends, the zeros,
+// the crossings: at most 3 + 3 · 4) go to `cuts`; returns how many.
+std::size_t spanCuts(const Vec3& qa, const Vec3& qb, const Vec3& A, NodeList& nodes, std::array<double, 17>& cuts)
+{
+    std::array<double, 5> kinks{0.0, 1.0};
+    std::size_t nKinks = 2;
+    for (int i = 0; i < 3; ++i)
+        if (qa[i] != 0.0) {
+            const double r = -qb[i] / (2.0 * qa[i]);
+            nodes.add(r);
+            if (r > 0.0 && r < 1.0)
+                kinks[nKinks++] = r;
+        }
+    sortFew(kinks.data(), nKinks);
+    std::copy(kinks.begin(), kinks.begin() + nKinks, cuts.begin());
+    std::size_t nCuts = nKinks;
+    // Pair bounds as linear functions α + βu on each sub-interval between kinks.
+    for (std::size_t k = 0; k + 1 < nKinks; ++k) {
+        const std::array<PairBound, 3> pb = pairBounds(qa, qb, A, 0.5 * (kinks[k] + kinks[k + 1]));
+        for (int m = 0; m < 3; ++m)
+            for (int q = m + 1; q < 3; ++q)
+                if (pb[m].ok && pb[q].ok && pb[m].beta != pb[q].beta) {
+                    const double r = (pb[q].alpha - pb[m].alpha) / (pb[m].beta - pb[q].beta);
+                    if (r > kinks[k] && r < kinks[k + 1]) {
+                        nodes.add(r);
+                        cuts[nCuts++] = r;
+                    }
+                }
+    }
+    const double aa = qa.squaredNorm();
+    if (aa > 0.0)
+        nodes.add(-qb.dot(qa) / (2.0 * aa));
+    return nCuts;
+}
+
+// An arc's nodes: the zeros of each axis velocity component (θ at multiples of π/2 in the
+// plane) and a node at least every π/8, where the VLC is evaluated exactly.
+void arcNodes(const PathPiece& p, NodeList& nodes)
+{
+    const double sweep = std::abs(p.sweep);
+    const int parts = std::max(2, static_cast<int>(std::ceil(sweep / (kPi / 8.0))));
+    for (int k = 1; k < parts; ++k)
+        nodes.add(static_cast<double>(k) / parts);
+    const double lo = std::min(p.theta0, p.theta0 + p.sweep), hi = std::max(p.theta0, p.theta0 + p.sweep);
+    for (double th = std::ceil(lo / (kPi / 2.0)) * (kPi / 2.0); th < hi; th += kPi / 2.0)
+        nodes.add((th - p.theta0) / p.sweep);
+}
+
+// Where following the cap changes on [a, b], by a scan: capFollowable() read at the multiples
+// of 1/kScan within [a, b] and at its ends, each change bisected (both sides are nodes).
+void scanCapChanges(const PathPiece& p, const SpeedBounds& bounds, double a, double b, NodeList& nodes)
+{
+    constexpr int kScan = 32;
+    bool prevOk = capFollowable(p, a, bounds);
+    double prevU = a;
+    for (int k = static_cast<int>(std::floor(a * kScan)) + 1;; ++k) {
+        const double u = std::min(b, static_cast<double>(k) / kScan);
+        const bool ok = capFollowable(p, u, bounds);
+        if (ok != prevOk) {
+            const Change c = firstChange([&](double w) { return capFollowable(p, w, bounds); }, prevU, u, prevOk);
+            nodes.add(c.kept);
+            nodes.add(c.changed);
+        }
+        prevOk = ok;
+        prevU = u;
+        if (u >= b)
+            break;
+    }
+}
+
+// Where the VLC, the feed and the axis velocity bounds are the caps, the changes are found in
+// closed form (velocityCapFollowChanges()) and each is then located on capFollowable() itself,
+// from a bracket a little wider than the polynomials' rounding: so the nodes are the scan's,
+// kept on the side where following the cap is as before, and changed past it. False (no node
+// added) where capFollowable() does not confirm a change there: the cut is then scanned.
+bool locateCapChanges(const PathPiece& p, const SpeedBounds& bounds, const Vec3& qa, const Vec3& qb, const Cut& cut,
+                      NodeList& nodes)
+{
+    const double a = cut.c0, b = cut.c1;
+    FollowChanges changes{};
+    std::size_t n = 0;
+    if (!velocityCapFollowChanges(p, bounds, qa, qb, cut, changes, n))
+        return false;
+    std::array<double, 2 * std::tuple_size_v<FollowChanges>> located{};
+    for (std::size_t i = 0; i < n; ++i) {
+        const FollowChange& c = changes[i];
+        bool confirmed = false;
+        for (double h = 1e-11; h <= 1e-7 && !confirmed; h *= 100.0) {
+            const double lo = std::max(a, c.u - h), hi = std::min(b, c.u + h);
+            if (capFollowable(p, lo, bounds) != c.before || capFollowable(p, hi, bounds) == c.before)
+                continue;
+            const Change ch = firstChange([&](double w) { return capFollowable(p, w, bounds); }, lo, hi, c.before);
+            located[2 * i] = ch.kept;
+            located[2 * i + 1] = ch.changed;
+            confirmed = true;
+        }
+        if (!confirmed)
+            return false;
+    }
+    for (std::size_t i = 0; i < 2 * n; ++i)
+        nodes.add(located[i]);
+    return true;
+}
+
 } // namespace
 
 // On a quadratic span P' is linear and P'' constant, so each pair bound of eq. (7) in
@@ -369,121 +552,23 @@ bool velocityCapFollowChanges(const PathPiece& p, const SpeedBounds& b, const Ve
 // needs (§4.1 places nodes at switching points only): fixed nodes at u = 1/3 and 2/3, kept
 // from the first planner, changed no corpus cycle time by more than 2e-11 (relative) and cost
 // a third of the bear's planning time.
+//
+// The velocity caps (feed, axis velocity, chord error) can be followed only where the ü they
+// need is admissible; where that changes, the profile must leave or join them, and the passes
+// need a node there (the velocity-limit analogue of the tangency points). Between a span's cuts
+// this is found in closed form where the VLC is the cap (vlcFollowChanges()) or where it, the
+// feed and the axis velocity bounds are (locateCapChanges()); elsewhere (the chord-error cap,
+// arcs) by a scan.
 bool pieceNodes(const PathPiece& p, const SpeedBounds& bounds, std::vector<double>& nodes)
 {
-    const Vec3& A = bounds.acceleration;
     nodes.assign({0.0, 1.0});
+    NodeList list{nodes};
     bool closedForm = true;
-    // On a span: the zeros of the P_i' (at most three) and the pair bounds' crossings (at most
-    // three on each of the four intervals between them), with the ends.
-    std::array<double, 17> cuts{};
-    std::size_t nCuts = 0;
-    Vec3 qa = Vec3::Zero(), qb = Vec3::Zero();
-    auto add = [&](double u) {
-        if (u > 1e-9 && u < 1.0 - 1e-9 && std::isfinite(u))
-            nodes.push_back(u);
-    };
     if (p.kind == PathPiece::Kind::Quadratic) {
-        qa = p.bz.p0 - 2.0 * p.bz.p1 + p.bz.p2;
-        qb = 2.0 * (p.bz.p1 - p.bz.p0);
-        std::array<double, 5> kinks{0.0, 1.0};
-        std::size_t nKinks = 2;
-        for (int i = 0; i < 3; ++i)
-            if (qa[i] != 0.0) {
-                const double r = -qb[i] / (2.0 * qa[i]);
-                add(r);
-                if (r > 0.0 && r < 1.0)
-                    kinks[nKinks++] = r;
-            }
-        sortFew(kinks.data(), nKinks);
-        std::copy(kinks.begin(), kinks.begin() + nKinks, cuts.begin());
-        nCuts = nKinks;
-        // Pair bounds as linear functions α + βu on each sub-interval between kinks.
-        for (std::size_t k = 0; k + 1 < nKinks; ++k) {
-            const std::array<PairBound, 3> pb = pairBounds(qa, qb, A, 0.5 * (kinks[k] + kinks[k + 1]));
-            for (int m = 0; m < 3; ++m)
-                for (int q = m + 1; q < 3; ++q)
-                    if (pb[m].ok && pb[q].ok && pb[m].beta != pb[q].beta) {
-                        const double r = (pb[q].alpha - pb[m].alpha) / (pb[m].beta - pb[q].beta);
-                        if (r > kinks[k] && r < kinks[k + 1]) {
-                            add(r);
-                            cuts[nCuts++] = r;
-                        }
-                    }
-        }
-        // Curvature maximum (vertex of the parabola), where a chord-error cap is lowest.
-        const double aa = qa.squaredNorm();
-        if (aa > 0.0)
-            add(-qb.dot(qa) / (2.0 * aa));
-    } else {
-        // Arcs: the zeros of each axis velocity component (θ at multiples of π/2 in the plane)
-        // and a node at least every π/8, where the VLC is evaluated exactly.
-        const double sweep = std::abs(p.sweep);
-        const int parts = std::max(2, static_cast<int>(std::ceil(sweep / (kPi / 8.0))));
-        for (int k = 1; k < parts; ++k)
-            add(static_cast<double>(k) / parts);
-        const double lo = std::min(p.theta0, p.theta0 + p.sweep), hi = std::max(p.theta0, p.theta0 + p.sweep);
-        for (double th = std::ceil(lo / (kPi / 2.0)) * (kPi / 2.0); th < hi; th += kPi / 2.0)
-            add((th - p.theta0) / p.sweep);
-    }
-    // The velocity caps (feed, axis velocity, chord error) can be followed only where the ü
-    // they need is admissible; where that changes, the profile must leave or join them, and
-    // the passes need a node there (the velocity-limit analogue of the tangency points). Between
-    // a span's cuts this is found in closed form where the VLC is the cap
-    // (vlcFollowChanges()) or where it, the feed and the axis velocity bounds are
-    // (velocityCapFollowChanges()); elsewhere (the chord-error cap, arcs) by a scan.
-    constexpr int kScan = 32;
-    // Scanned at the multiples of 1/kScan within [a, b] and at its ends, each change bisected.
-    auto scan = [&](double a, double b) {
-        closedForm = false;
-        bool prevOk = capFollowable(p, a, bounds);
-        double prevU = a;
-        for (int k = static_cast<int>(std::floor(a * kScan)) + 1;; ++k) {
-            const double u = std::min(b, static_cast<double>(k) / kScan);
-            const bool ok = capFollowable(p, u, bounds);
-            if (ok != prevOk) {
-                const Change c = firstChange([&](double w) { return capFollowable(p, w, bounds); }, prevU, u, prevOk);
-                add(c.kept);
-                add(c.changed);
-            }
-            prevOk = ok;
-            prevU = u;
-            if (u >= b)
-                break;
-        }
-    };
-    // Where the VLC, the feed and the axis velocity bounds are the caps, the changes are found in closed form
-    // (velocityCapFollowChanges()) and each is then located on capFollowable() itself, from a bracket a
-    // little wider than the polynomials' rounding: so the nodes are the scan's, kept on the side
-    // where following the cap is as before, and changed past it. Where capFollowable() does not
-    // confirm a change there, the cut is scanned.
-    auto capChanges = [&](const Cut& cut) {
-        const double a = cut.c0, b = cut.c1;
-        FollowChanges changes{};
-        std::size_t n = 0;
-        if (!velocityCapFollowChanges(p, bounds, qa, qb, cut, changes, n))
-            return false;
-        std::array<double, 2 * std::tuple_size_v<FollowChanges>> located{};
-        for (std::size_t i = 0; i < n; ++i) {
-            const FollowChange& c = changes[i];
-            bool confirmed = false;
-            for (double h = 1e-11; h <= 1e-7 && !confirmed; h *= 100.0) {
-                const double lo = std::max(a, c.u - h), hi = std::min(b, c.u + h);
-                if (capFollowable(p, lo, bounds) != c.before || capFollowable(p, hi, bounds) == c.before)
-                    continue;
-                const Change ch = firstChange([&](double w) { return capFollowable(p, w, bounds); }, lo, hi, c.before);
-                located[2 * i] = ch.kept;
-                located[2 * i + 1] = ch.changed;
-                confirmed = true;
-            }
-            if (!confirmed)
-                return false;
-        }
-        for (std::size_t i = 0; i < 2 * n; ++i)
-            add(located[i]);
-        return true;
-    };
-    if (p.kind == PathPiece::Kind::Quadratic) {
+        const Vec3 qa = p.bz.p0 - 2.0 * p.bz.p1 + p.bz.p2;
+        const Vec3 qb = 2.0 * (p.bz.p1 - p.bz.p0);
+        std::array<double, 17> cuts{};
+        const std::size_t nCuts = spanCuts(qa, qb, bounds.acceleration, list, cuts);
         sortFew(cuts.data(), nCuts);
         for (std::size_t k = 0; k + 1 < nCuts; ++k) {
             if (!(cuts[k + 1] > cuts[k]))
@@ -492,15 +577,19 @@ bool pieceNodes(const PathPiece& p, const SpeedBounds& bounds, std::vector<doubl
             bool anywhere = false;
             Cut cut;
             if (!cutOf(qa, qb, bounds.acceleration, cuts[k], cuts[k + 1], cut) ||
-                (!vlcFollowChanges(p, bounds, qa, qb, cut, found, anywhere) && !capChanges(cut))) {
-                scan(cuts[k], cuts[k + 1]);
+                (!vlcFollowChanges(p, bounds, qa, qb, cut, found, anywhere) &&
+                 !locateCapChanges(p, bounds, qa, qb, cut, list))) {
+                closedForm = false;
+                scanCapChanges(p, bounds, cuts[k], cuts[k + 1], list);
             } else if (anywhere) {
-                add(found[0]);
-                add(found[1]);
+                list.add(found[0]);
+                list.add(found[1]);
             }
         }
     } else {
-        scan(0.0, 1.0);
+        arcNodes(p, list);
+        closedForm = false;
+        scanCapChanges(p, bounds, 0.0, 1.0, list);
     }
     std::sort(nodes.begin(), nodes.end());
     nodes.erase(std::unique(nodes.begin(), nodes.end(),

@@ -63,7 +63,7 @@ double constantCapOn(const PathPiece& p, const SpeedBounds& b, double u0, double
             *maxCurvature = 0.0;
         return v;
     }
-    const double xMax = v * v / s2min * (1.0 + 1e-9);
+    const double xMax = v * v / s2min * kBoundSlack;
     auto vlcAbove = [&](double u) {
         return accelerationLimitX(bv + 2.0 * u * a, 2.0 * a, b.acceleration) > xMax;
     };
@@ -78,7 +78,7 @@ double constantCapOn(const PathPiece& p, const SpeedBounds& b, double u0, double
     const double cross = dm.cross(2.0 * a).norm();
     const double rho = cross > 0.0 ? s2min * std::sqrt(s2min) / cross : 0.0;
     if (rho > 0.0 && b.chordError > 0.0 &&
-        !(chordErrorBoundT2(rho, b.chordError) / (b.period * b.period) > v * v * (1.0 + 1e-9)))
+        !(chordErrorBoundT2(rho, b.chordError) / (b.period * b.period) > v * v * kBoundSlack))
         return 0.0;
     if (maxCurvature)
         *maxCurvature = rho > 0.0 ? 1.0 / rho : 0.0;
