@@ -24,6 +24,9 @@ add_library(splinepost_core STATIC
   fitting/span_chain.cpp
   fitting/arc_chain.cpp
   fitting/corner_blend.cpp
+  fitting/breaking_points.cpp
+  fitting/element_joiner.cpp
+  fitting/fit_program.cpp
   fitting/fitter.cpp
   planning/machine_profile.cpp
   planning/reachability.cpp
