@@ -41,8 +41,11 @@ struct FitOptions {
     bool arcs = true;
     /// The planes arcs may lie in (bits: 1 XY, 2 ZX, 4 YZ): a run whose segments all lie in
     /// one of them or run along its normal (a raster pass and its step-overs) is fitted by
-    /// arcs in that plane too; XY is tried first. The dialect's (exporting::Dialect::arcPlanes).
-    std::uint8_t arcPlanes = 7;
+    /// arcs in that plane too; XY is tried first. XY alone by default, as the pipeline asks
+    /// (PipelineOptions::fitOptions(): ZX and YZ only with a larger arcStopBudget, and only
+    /// those of the dialect, exporting::Dialect::arcPlanes): trying them takes the fit of a
+    /// raster program about three times as long.
+    std::uint8_t arcPlanes = 1;
     /// The arcs of a stretch may make the tool stop where the splines would not (arcs are not
     /// blended): they are kept only when those extra stops cost at most this fraction of the
     /// stretch's machining time, estimated at its feed (a stop from speed v and back costs v/A

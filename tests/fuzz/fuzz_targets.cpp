@@ -46,6 +46,7 @@ int gcodeReader(const std::uint8_t* data, std::size_t size)
     if (program->motions.size() <= 64) {
         fitting::FitOptions fo;
         fo.tolerance = 0.01;
+        fo.arcPlanes = 7; // arcs in every plane, for the writers below
         auto path = fitting::fitProgram(*program, fo);
         if (path) {
             check(!(path->stats.maxDeviation > fo.tolerance * (1 + 1e-9)));
