@@ -29,7 +29,6 @@ add_library(splinepost_core STATIC
   fitting/fit_program.cpp
   fitting/fitter.cpp
   planning/machine_profile.cpp
-  planning/reachability.cpp
   planning/vlc.cpp
   planning/integration_curve.cpp
   planning/path_piece.cpp
@@ -37,6 +36,7 @@ add_library(splinepost_core STATIC
   planning/switching_points.cpp
   planning/extremal_curves.cpp
   planning/passes.cpp
+  planning/profile_arc.cpp
   planning/chain_lookahead.cpp
   interpolation/interpolator.cpp
   export/path_json.cpp

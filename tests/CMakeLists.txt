@@ -7,6 +7,13 @@ target_include_directories(splinepost_testgen PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(splinepost_testgen PUBLIC Eigen3::Eigen)
 target_link_libraries(splinepost_testgen PRIVATE splinepost_warnings)
 
+# The tests' own reference implementations: the numerical planner the closed-form one is
+# checked against (reachability analysis).
+add_library(splinepost_oracle STATIC support/reachability.cpp)
+target_include_directories(splinepost_oracle PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(splinepost_oracle PUBLIC splinepost_core)
+target_link_libraries(splinepost_oracle PRIVATE splinepost_warnings)
+
 add_executable(splinepost_json_compare tools/json_compare.cpp)
 target_link_libraries(splinepost_json_compare PRIVATE nlohmann_json::nlohmann_json splinepost_warnings)
 
@@ -38,12 +45,21 @@ add_executable(splinepost_core_tests
   core/fitting/test_span_chain.cpp
   core/fitting/test_arc_chain.cpp
   core/fitting/test_corner_blend.cpp
+  core/fitting/test_breaking_points.cpp
+  core/fitting/test_element_joiner.cpp
   core/fitting/test_fitter.cpp
+  core/fitting/test_fit_program.cpp
   core/planning/test_machine_profile.cpp
   core/planning/test_reachability.cpp
   core/planning/test_vlc.cpp
   core/planning/test_integration_curve.cpp
   core/planning/test_first_change.cpp
+  core/planning/test_switching_points.cpp
+  core/planning/test_extremal_curves.cpp
+  core/planning/test_path_piece.cpp
+  core/planning/test_profile_arc.cpp
+  core/planning/test_passes.cpp
+  core/planning/test_chain_lookahead.cpp
   core/planning/test_planner.cpp
   core/interpolation/test_interpolator.cpp
   core/export/test_gcode_writer.cpp
@@ -58,7 +74,7 @@ add_executable(splinepost_core_tests
   core/pipeline/test_representation.cpp
   core/test_corpus.cpp
 )
-target_link_libraries(splinepost_core_tests PRIVATE splinepost_core splinepost_testgen GTest::gtest
+target_link_libraries(splinepost_core_tests PRIVATE splinepost_core splinepost_testgen splinepost_oracle GTest::gtest
                       splinepost_warnings)
 # Real programs written by others live beside the project; tests skip with a message without them.
 target_compile_definitions(splinepost_core_tests PRIVATE

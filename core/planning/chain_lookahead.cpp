@@ -19,7 +19,6 @@ double arcV2(const std::vector<PathPiece>& pieces, const SpeedBounds& bounds, co
 void planChain(const std::vector<PathPiece>& pieces, std::size_t first, std::size_t last,
                const SpeedBounds& bounds, std::deque<ProfileArc>& arcs, double& clock, PassCounts& counts)
 {
-    ExtraNodes extra;
     std::deque<ProfileArc> chain;
     // Moves the arcs of `from` on pieces below `below` to the plan, `shift` later.
     auto append = [&](std::deque<ProfileArc>& from, double shift,
@@ -33,8 +32,12 @@ void planChain(const std::vector<PathPiece>& pieces, std::size_t first, std::siz
     // The first plan goes straight into the plan's arcs; only where it must be mended are its
     // arcs taken back out into `chain`, to be spliced with the windows' plans.
     const std::size_t start = arcs.size();
-    if (planChainOnce(pieces, first, last, bounds, arcs, clock, extra, counts))
+    ChainOutcome whole = planChainOnce({pieces, first, last, bounds, clock}, arcs);
+    counts += whole.counts;
+    clock = whole.endTime;
+    if (whole.followable)
         return;
+    ExtraNodes& extra = whole.extra;
     chain.assign(arcs.begin() + static_cast<std::ptrdiff_t>(start), arcs.end());
     arcs.erase(arcs.begin() + static_cast<std::ptrdiff_t>(start), arcs.end());
     const double chainEnd = clock;
@@ -64,7 +67,8 @@ void planChain(const std::vector<PathPiece>& pieces, std::size_t first, std::siz
                 ws = windows.back().ws;
                 windows.pop_back();
             }
-            ExtraNodes local;
+            ChainRequest window{pieces, ws, we, bounds};
+            ExtraNodes& local = window.nodes;
             std::size_t f = 0;
             while (f < extra.size() && extra[f].first < ws)
                 ++f;
@@ -77,7 +81,12 @@ void planChain(const std::vector<PathPiece>& pieces, std::size_t first, std::siz
             const double oldStart = chain[a0].t0;
             const double oldEnd = a1 < chain.size() ? chain[a1].t0 : chainEnd;
             Window w{ws, we, {}, oldStart, oldEnd, oldStart};
-            planChainOnce(pieces, ws, we, bounds, w.arcs, w.newEnd, local, counts, v0sq, vesq);
+            window.startTime = oldStart;
+            window.v0sq = v0sq;
+            window.vesq = vesq;
+            const ChainOutcome planned = planChainOnce(window, w.arcs);
+            w.newEnd = planned.endTime;
+            counts += planned.counts;
             ++counts.windowsReplanned;
             // The window's plan meets the first plan's speeds at its ends (both are the
             // clipped speeds at nodes; a mismatch means the change reaches beyond).

@@ -1,6 +1,6 @@
 #pragma once
 /// @file The machine: axis bounds, feeds, sampling period, tolerances. One JSON file format
-/// (documented in the README), built-in defaults, validation with precise messages.
+/// (documented in docs/formats.md), built-in defaults, validation with precise messages.
 
 #include "core/geometry/vec3.h"
 #include "core/util/defaults.h"

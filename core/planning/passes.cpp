@@ -11,24 +11,6 @@
 
 namespace sp::planning {
 
-IntegrationCurve curveOf(const SpeedBounds& bounds, const ProfileArc& arc)
-{
-    IntegrationCurve c;
-    c.axis = arc.axis;
-    c.sign = arc.sign;
-    c.accel = bounds.acceleration[arc.axis];
-    c.uRef = arc.uRef;
-    c.h2Ref = arc.h2Ref;
-    c.singular = arc.singular;
-    return c;
-}
-
-double arcXOn(const std::vector<PathPiece>& pieces, const SpeedBounds& bounds, const ProfileArc& arc, double u)
-{
-    const PathPiece& p = pieces[arc.piece];
-    return arc.axis < 0 ? capX(p, u, bounds) : curveX(p, curveOf(bounds, arc), u);
-}
-
 namespace {
 
 // One step between consecutive nodes of a chain. A chain can be a whole program (every
@@ -146,15 +128,13 @@ enum class Lowest : std::uint8_t { Forward, Backward, Cap };
 // (planChainOnce()).
 class ChainPlan {
 public:
-    ChainPlan(const std::vector<PathPiece>& pieces, std::size_t first, std::size_t last, const SpeedBounds& bounds,
-              std::deque<ProfileArc>& arcs, double& clock, ExtraNodes& extra, PassCounts& counts, double v0sq,
-              double vesq)
-        : m_pieces(pieces), m_first(first), m_last(last), m_bounds(bounds), m_arcs(arcs), m_clock(clock),
-          m_extra(extra), m_counts(counts), m_v0sq(v0sq), m_vesq(vesq)
+    ChainPlan(const ChainRequest& r, std::deque<ProfileArc>& arcs)
+        : m_pieces(r.pieces), m_first(r.first), m_last(r.last), m_bounds(r.bounds), m_arcs(arcs),
+          m_clock(r.startTime), m_nodesIn(r.nodes), m_v0sq(r.v0sq), m_vesq(r.vesq)
     {
     }
 
-    bool run()
+    ChainOutcome run()
     {
         makeSteps();
         m_counts.steps += m_steps.size();
@@ -167,7 +147,7 @@ public:
         double v2 = kInf; // clipped to v0² at the first node
         for (std::size_t k = 0; k < m_steps.size(); ++k)
             v2 = forwardStep(k, std::min(v2, k == 0 ? capV2(0) : m_nodeCap[k - 1]));
-        return m_followable;
+        return {m_clock, m_followable, std::move(m_extra), m_counts};
     }
 
 private:
@@ -175,8 +155,8 @@ private:
     // nodes of an earlier attempt.
     void makeSteps()
     {
-        std::sort(m_extra.begin(), m_extra.end());
-        std::size_t next = 0; // into extra
+        std::sort(m_nodesIn.begin(), m_nodesIn.end());
+        std::size_t next = 0; // into m_nodesIn
         m_flatCap.assign(m_last - m_first, 0.0);
         m_closedForm.assign(m_last - m_first, 0);
         for (std::size_t pi = m_first; pi < m_last; ++pi) {
@@ -189,10 +169,10 @@ private:
                 nodes.assign({0.0, 1.0});
             else
                 closedForm = pieceNodes(m_pieces[pi], m_bounds, nodes);
-            if (next < m_extra.size() && m_extra[next].first == pi) {
+            if (next < m_nodesIn.size() && m_nodesIn[next].first == pi) {
                 closedForm = false; // an earlier attempt found a change between its nodes
-                for (; next < m_extra.size() && m_extra[next].first == pi; ++next)
-                    nodes.push_back(m_extra[next].second);
+                for (; next < m_nodesIn.size() && m_nodesIn[next].first == pi; ++next)
+                    nodes.push_back(m_nodesIn[next].second);
                 std::sort(nodes.begin(), nodes.end());
                 nodes.erase(std::unique(nodes.begin(), nodes.end(),
                                         [](double a, double b) { return std::abs(a - b) < 1e-12; }),
@@ -549,9 +529,10 @@ private:
     const std::size_t m_first, m_last;
     const SpeedBounds& m_bounds;
     std::deque<ProfileArc>& m_arcs;
-    double& m_clock;
-    ExtraNodes& m_extra;
-    PassCounts& m_counts;
+    double m_clock;          // when the next arc starts
+    ExtraNodes m_nodesIn;    // the request's nodes, sorted
+    ExtraNodes m_extra;      // nodes found where a followed stretch is not followable
+    PassCounts m_counts;
     const double m_v0sq, m_vesq;
     bool m_followable = true;
     StepList m_steps;
@@ -590,11 +571,9 @@ private:
 
 } // namespace
 
-bool planChainOnce(const std::vector<PathPiece>& pieces, std::size_t first, std::size_t last,
-                   const SpeedBounds& bounds, std::deque<ProfileArc>& arcs, double& clock,
-                   ExtraNodes& extra, PassCounts& counts, double v0sq, double vesq)
+ChainOutcome planChainOnce(const ChainRequest& request, std::deque<ProfileArc>& arcs)
 {
-    return ChainPlan(pieces, first, last, bounds, arcs, clock, extra, counts, v0sq, vesq).run();
+    return ChainPlan(request, arcs).run();
 }
 
 } // namespace sp::planning

@@ -3,6 +3,7 @@
 /// Algorithm 3), over the whole program with junction look-ahead.
 
 #include "core/planning/path_piece.h"
+#include "core/planning/profile_arc.h"
 #include "core/planning/vlc.h"
 #include "core/util/cancel.h"
 #include "core/util/expected.h"
@@ -11,24 +12,6 @@
 #include <vector>
 
 namespace sp::planning {
-
-/// One stretch of the planned motion on one piece, in closed form.
-///
-/// axis ≥ 0: an integration curve of eq. (6): the control axis H = axis is held at acceleration
-/// sign·A_axis (the plan's bound), and x(u) = u̇² = (n + 2·sign·A·H(u)) / H'(u)² with n = h2Ref −
-/// 2·sign·A·H(uRef) (ḣ² = h2Ref at uRef; stored so, x is evaluated without cancellation).
-/// axis = −1: the motion follows the speed cap (feed, axis velocity or chord-error bound).
-/// 48 bytes: a million-line program has about a million arcs. Arcs are contiguous in time, so
-/// an arc ends when the next begins (arcEndTime()).
-struct ProfileArc {
-    std::uint32_t piece = 0;
-    std::int8_t axis = -1;
-    bool singular = false; ///< starts where H' = 0 with ḣ = 0 (x = sA/H'' on a quadratic)
-    std::int8_t sign = 1;  ///< ±1
-    double u0 = 0.0, u1 = 0.0; ///< parameter range on the piece
-    double t0 = 0.0;           ///< start time [s]
-    double uRef = 0.0, h2Ref = 0.0;
-};
 
 struct PlanOptions {
     SpeedBounds bounds;        ///< acceleration, axis velocity, period, chord error (feed per piece)
@@ -45,6 +28,18 @@ struct PassCounts {
     std::size_t stepsOnBackward = 0; ///< ... a backward curve on some of it
     std::size_t stepsOnCap = 0;     ///< ... the speed cap on some of it
     std::size_t windowsReplanned = 0; ///< windows of a chain planned again with more nodes
+
+    PassCounts& operator+=(const PassCounts& o)
+    {
+        steps += o.steps;
+        backwardCurves += o.backwardCurves;
+        forwardCurves += o.forwardCurves;
+        stepsOnForward += o.stepsOnForward;
+        stepsOnBackward += o.stepsOnBackward;
+        stepsOnCap += o.stepsOnCap;
+        windowsReplanned += o.windowsReplanned;
+        return *this;
+    }
 };
 
 struct Plan {

@@ -413,7 +413,7 @@ TEST(Corpus, PrintsKeepEveryLayersExtrusion)
         }
 }
 
-#include "core/planning/reachability.h"
+#include "tests/support/reachability.h"
 
 // On real data the closed-form planner is the time optimum: a stretch of the bear's fitted path
 // (blended, so no stops inside it) against the reachability oracle. The pieces are joined in one

@@ -1,5 +1,5 @@
 #include "core/planning/planner.h"
-#include "core/planning/reachability.h"
+#include "tests/support/reachability.h"
 #include "core/planning/switching_points.h"
 #include "tests/core/plan_checks.h"
 #include "tests/core/planning/pieces.h"

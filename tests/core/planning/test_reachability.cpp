@@ -1,7 +1,7 @@
 // The reachability planner is the oracle the closed-form planner will be tested against; here it
 // is itself checked against closed forms (a line's bang-bang and trapezoid motions, a circle
 // under its velocity limit curve).
-#include "core/planning/reachability.h"
+#include "tests/support/reachability.h"
 
 #include <gtest/gtest.h>
 

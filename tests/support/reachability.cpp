@@ -1,4 +1,4 @@
-#include "core/planning/reachability.h"
+#include "tests/support/reachability.h"
 
 #include <algorithm>
 #include <cmath>
