@@ -16,6 +16,7 @@
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QResizeEvent>
 #include <QCoreApplication>
 #include <QDir>
 #include <QDockWidget>
@@ -88,6 +89,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     m_splitters = {centre, right};
     for (QSplitter* s : m_splitters)
         m_splitterRestored = s->restoreState(m_settings.splitterState(s->objectName())) || m_splitterRestored;
+    connect(centre, &QSplitter::splitterMoved, this, [this] { m_splitterRestored = true; });
     auto* dock = new QDockWidget(tr("Fitting and planning"), this);
     dock->setObjectName(QStringLiteral("fittingDock"));
     dock->setWidget(m_fitting);
@@ -560,12 +562,25 @@ void MainWindow::editMachineProfile()
 void MainWindow::showEvent(QShowEvent* e)
 {
     QMainWindow::showEvent(e);
+    fitProgramPanel();
+}
+
+void MainWindow::resizeEvent(QResizeEvent* e)
+{
+    QMainWindow::resizeEvent(e);
+    // The window may get its size only after it is shown (a window manager, or a screen smaller
+    // than the window asked for): the panel is fitted again until the user drags it.
+    if (isVisible())
+        fitProgramPanel();
+}
+
+// The program panel shows a CAM line of 48 characters whole at first (as in "G1 X-123.4567
+// Y-123.4567 Z-12.3456 F12000"), as long as that leaves the views more than half the width;
+// wider or narrower as the user drags it, kept across restarts (longer lines scroll).
+void MainWindow::fitProgramPanel()
+{
     if (m_splitterRestored)
         return;
-    // The program panel shows a CAM line of 48 characters whole at first (as in "G1 X-123.4567
-    // Y-123.4567 Z-12.3456 F12000"), as long as that leaves the views more than half the width;
-    // wider or narrower as the user drags it, kept across restarts (longer lines scroll).
-    m_splitterRestored = true;
     QSplitter* centre = m_splitters.front();
     if (layout() != nullptr)
         layout()->activate(); // the central splitter's width in the window as shown

@@ -71,6 +71,7 @@ signals:
 
 protected:
     void showEvent(QShowEvent* e) override;
+    void resizeEvent(QResizeEvent* e) override;
     void closeEvent(QCloseEvent* e) override;
     void dragEnterEvent(QDragEnterEvent* e) override;
     void dropEvent(QDropEvent* e) override;
@@ -100,7 +101,8 @@ private:
     FittingPanel* m_fitting;
     PlotsPanel* m_plots;
     QList<QSplitter*> m_splitters; ///< their sizes are kept in the settings
-    bool m_splitterRestored = false; ///< sizes from the settings (else set when first shown)
+    bool m_splitterRestored = false; ///< sizes from the settings, or dragged (else fitted to the window)
+    void fitProgramPanel();
     ProgramView* m_program;
     ToolpathView* m_view;
     InputErrorsDialog* m_errors = nullptr;

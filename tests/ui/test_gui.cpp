@@ -15,6 +15,7 @@
 #include "ui/views/program_view.h"
 #include "ui/views/toolpath_view.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <QAction>
@@ -395,9 +396,16 @@ private slots:
             QVERIFY(QTest::qWaitForWindowExposed(&w));
             auto* centre = w.findChild<QSplitter*>(QStringLiteral("centralSplitter"));
             QVERIFY(centre != nullptr);
-            // At first a CAM line of 48 characters fits (the panel cut them at about 30).
+            // At first a CAM line of 48 characters fits (the panel cut them at about 30), in the
+            // display's own font, as long as that leaves the views more than half the width and
+            // the room they need at least (on a small screen, or with large fonts, less shows).
             const int line = w.programView()->fontMetrics().horizontalAdvance(QString(48, QLatin1Char('0')));
-            QVERIFY2(centre->sizes().at(0) >= line, qPrintable(QString::number(centre->sizes().at(0))));
+            const int total = centre->width() - centre->handleWidth();
+            const int views = centre->widget(1)->minimumSizeHint().width();
+            const int want = std::min({line, total * 45 / 100, total - views});
+            QVERIFY2(centre->sizes().at(0) >= want,
+                     qPrintable(QStringLiteral("%1 of %2, a line takes %3")
+                                    .arg(centre->sizes().at(0)).arg(total).arg(line)));
             // Dragged wider, and the window closed.
             wider = centre->sizes().at(0) + 150;
             centre->setSizes({wider, centre->sizes().at(1) - 150});
