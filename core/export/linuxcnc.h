@@ -12,8 +12,7 @@ namespace sp::exporting {
 
 /// LinuxCNC 2.9's least time for a G5.1, in servo periods: it runs one as about a dozen
 /// internal moves of two periods each, whatever its length (measured with its own planner and
-/// motion controller on 0.08 mm to 1.3 mm spans: 24–25 periods each; README, "On LinuxCNC's
-/// own motion controller").
+/// motion controller on 0.08 mm to 1.3 mm spans: 24–25 periods each; docs/linuxcnc.md).
 inline constexpr double kLinuxCncG51Periods = 24.0;
 /// The least time of any other move, in servo periods (LinuxCNC: at least 1.02, so two).
 inline constexpr double kLinuxCncMovePeriods = 2.0;

@@ -1,5 +1,5 @@
 #pragma once
-/// @file The path JSON format "splinepost-path", version 1 (documented in the README).
+/// @file The path JSON format "splinepost-path", version 1 (documented in docs/formats.md).
 
 #include "core/fitting/fitted_path.h"
 #include "core/gcode/program.h"

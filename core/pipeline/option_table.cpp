@@ -81,7 +81,7 @@ void addFileOptions(std::vector<OptionSpec>& t)
     app(t, "format", 0, T::Word, "FORMAT", formatHelp.c_str(), "json");
     app(t, "report", 0, T::Word, "FILE", "Write a JSON run report to FILE.");
     app(t, "machine", 0, T::Word, "FILE",
-        "Machine profile JSON (format splinepost-machine, see README); the options below override it.");
+        "Machine profile JSON (format splinepost-machine, see docs/formats.md); the options below override it.");
     app(t, "precision", 0, T::Number, "N", "Decimals of G-code output, from 0 to 9.",
         "4 in mm programs, 5 in inch; up to 6 where the program wrote a point so");
     t.back().min = 0;

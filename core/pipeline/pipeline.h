@@ -1,6 +1,7 @@
 #pragma once
-/// @file The one entry point GUI and CLI share: read → fit (→ plan → interpolate → export in
-/// later stages).
+/// @file The one entry point GUI and CLI share: read (or make a mesh's toolpath) → fit →
+/// choose what the export writes → plan, with the setpoint check and the original program's
+/// plans on request; the report of a run.
 
 #include "core/fitting/fit_options.h"
 #include "core/util/defaults.h"
@@ -177,7 +178,7 @@ struct OutputSummary {
     bool heapHugePages = false;   ///< GLIBC_TUNABLES asks for glibc's heap on huge pages (util::heapHugePagesAsked())
 };
 
-/// The run report (JSON text; fields documented in the README).
+/// The run report (JSON text; fields documented in docs/formats.md).
 std::string makeReport(const PipelineResult& result, const PipelineOptions& options,
                        const OutputSummary* output = nullptr);
 

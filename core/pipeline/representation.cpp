@@ -315,8 +315,7 @@ RepresentationStats chooseRepresentation(const gcode::Program& program, fitting:
             // the joins as LinuxCNC's G64 P does, ranks them as LinuxCNC does where they differ by
             // more than LinuxCNC resolves; within that the merge, the original's own motion, is
             // written (on the corpus the planner ranked Douglas–Peucker up to 1.03 ms faster on
-            // runs of LHchips4 and vcarve that LinuxCNC ran more slowly: README, "On LinuxCNC's
-            // own motion controller").
+            // runs of LHchips4 and vcarve that LinuxCNC ran more slowly: docs/linuxcnc.md).
             const double f = onLinuxCnc[r].feed;
             std::vector<std::size_t> lc = linuxCncMerge();
             if (lc != keep &&

@@ -4,7 +4,7 @@
 # time (HARNESS: ../shared/tools/linuxcnc/lcnc_cycle_time.sh). Any LinuxCNC error fails the test.
 # The original prefix is run too, under G64 P0.01 (its own G61/G64 words removed), and so is the
 # --optimize time export where it differs; neither export may run longer than the original
-# (check_not_slower); the cycle times are printed: the README's table comes from this output.
+# (check_not_slower); the cycle times are printed: docs/linuxcnc.md's table comes from this output.
 # Exits with 77 (skipped) where the harness, LinuxCNC or the corpus is missing.
 if(NOT EXISTS "${HARNESS}")
   message("no LinuxCNC harness at ${HARNESS}: skipped")

@@ -22,7 +22,7 @@ endforeach()
 option(SPLINEPOST_FUZZ "Build the libFuzzer executables (needs clang)" OFF)
 # Each fuzzer makes a fixed number of runs from a fixed seed (the G-code target, which also
 # fits, writes every dialect and converts spline curves, costs several times the others per
-# run; the README's table says how long each takes): the time is bounded, though the inputs
+# run; docs/development.md says how long each takes): the time is bounded, though the inputs
 # reached can differ between checkouts (seed folders are read in directory order). For open-ended fuzzing run the executable by hand with
 # -max_total_time.
 set(SPLINEPOST_FUZZ_RUNS_gcode 150000 CACHE STRING "Runs of the G-code reader fuzzer under CTest")
