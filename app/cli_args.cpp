@@ -2,7 +2,7 @@
 
 #include "app/cli.h"
 #include "core/pipeline/option_table.h"
-#include "core/planning/machine_profile.h"
+#include "core/machine/machine_profile.h"
 #include "core/util/tolerances.h"
 
 #include <QCommandLineParser>

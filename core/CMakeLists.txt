@@ -28,7 +28,7 @@ add_library(splinepost_core STATIC
   fitting/element_joiner.cpp
   fitting/fit_program.cpp
   fitting/fitter.cpp
-  planning/machine_profile.cpp
+  machine/machine_profile.cpp
   planning/vlc.cpp
   planning/integration_curve.cpp
   planning/path_piece.cpp

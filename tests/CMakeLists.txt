@@ -49,7 +49,7 @@ add_executable(splinepost_core_tests
   core/fitting/test_element_joiner.cpp
   core/fitting/test_fitter.cpp
   core/fitting/test_fit_program.cpp
-  core/planning/test_machine_profile.cpp
+  core/machine/test_machine_profile.cpp
   core/planning/test_reachability.cpp
   core/planning/test_vlc.cpp
   core/planning/test_integration_curve.cpp

@@ -51,7 +51,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     setWindowTitle(tr("SplinePost"));
     setAcceptDrops(true);
     if (const QString json = m_settings.machineProfileJson(); !json.isEmpty()) {
-        auto p = planning::parseMachineProfile(json.toStdString(), "settings");
+        auto p = machine::parseMachineProfile(json.toStdString(), "settings");
         if (p)
             m_profile = *p;
     }
@@ -426,11 +426,11 @@ pipeline::PipelineOptions MainWindow::currentOptions() const
     return pipeline::optionsForExport(o, m_fitting->exportFormat(), -1);
 }
 
-void MainWindow::setMachineProfile(const planning::MachineProfile& profile)
+void MainWindow::setMachineProfile(const machine::MachineProfile& profile)
 {
     m_profile = profile;
     m_fitting->setFromProfile(profile);
-    m_settings.setMachineProfileJson(QString::fromStdString(planning::machineProfileToJson(profile)));
+    m_settings.setMachineProfileJson(QString::fromStdString(machine::machineProfileToJson(profile)));
 }
 
 void MainWindow::openFile(const QString& path)

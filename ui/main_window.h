@@ -42,8 +42,8 @@ public:
     ProgramView* programView() const { return m_program; }
     ToolpathView* toolpathView() const { return m_view; }
     InputErrorsDialog* errorsDialog() const { return m_errors; }
-    const planning::MachineProfile& machineProfile() const { return m_profile; }
-    void setMachineProfile(const planning::MachineProfile& profile);
+    const machine::MachineProfile& machineProfile() const { return m_profile; }
+    void setMachineProfile(const machine::MachineProfile& profile);
     /// The pipeline options the window runs with (the CLI's defaults plus the panel and profile).
     pipeline::PipelineOptions currentOptions() const;
 
@@ -90,7 +90,7 @@ private:
     void showPlace(std::size_t i);
 
     AppSettings m_settings;
-    planning::MachineProfile m_profile;
+    machine::MachineProfile m_profile;
     QString m_path;
     QString m_cameraPath; ///< the file the 3D camera was last set up for
     std::size_t m_selected = static_cast<std::size_t>(-1);

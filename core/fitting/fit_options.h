@@ -20,6 +20,13 @@ enum class FitMethod {
     Paper,
 };
 
+/// The corner tolerance in force [mm]: `cornerTolerance` where one is given (above 0), at most
+/// the fitting tolerance `tolerance`; else the fitting tolerance.
+inline double effectiveCornerTolerance(double cornerTolerance, double tolerance)
+{
+    return cornerTolerance > 0.0 ? std::min(cornerTolerance, tolerance) : tolerance;
+}
+
 struct FitOptions {
     FitMethod method = FitMethod::Approximate;
     double tolerance = util::kDefaultTolerance; ///< two-sided fitting tolerance [mm]
@@ -68,10 +75,7 @@ struct FitOptions {
     /// eq. (2): κmax = α·amax/F², with amax the combined acceleration of all axes, read as the
     /// Euclidean norm of the axis bounds [1/mm].
     double kappaMax() const { return alpha * acceleration.norm() / (maxFeed * maxFeed); }
-    double blendTolerance() const
-    {
-        return cornerTolerance > 0.0 ? std::min(cornerTolerance, tolerance) : tolerance;
-    }
+    double blendTolerance() const { return effectiveCornerTolerance(cornerTolerance, tolerance); }
     double window() const { return curvatureWindow > 0.0 ? curvatureWindow : 10.0 * tolerance; }
 
     /// Empty when valid, else one message per problem, naming the option.

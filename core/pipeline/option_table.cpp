@@ -15,8 +15,6 @@ namespace sp::pipeline {
 namespace {
 
 constexpr double kNone = 0.0;
-constexpr double kPerMinute = 1.0 / util::kSecondsPerMinute; // mm/min → mm/s
-constexpr double kMilli = 1e-3;                              // ms → s
 
 std::string onOff(bool& target, const std::string& value, const char* name)
 {
@@ -50,6 +48,16 @@ void number(std::vector<OptionSpec>& t, const char* name, const char* valueName,
             const char* defaultText = "")
 {
     t.push_back({name, 0, T::Number, valueName, min, max, unit, help, defaultText, field, scale, nullptr});
+}
+
+// A number or triple the machine profile holds: its place, unit and key from the profile's
+// field `key`.
+void machineNumber(std::vector<OptionSpec>& t, const char* name, const char* valueName, double min, double max,
+                   const char* unit, const char* help, const char* key)
+{
+    const machine::ProfileField* f = machine::findProfileField(key);
+    const T type = f->type == machine::ProfileField::Type::Triple ? T::Triple : T::Number;
+    t.push_back({name, 0, type, valueName, min, max, unit, help, "", nullptr, f->scale, nullptr, f});
 }
 
 void word(std::vector<OptionSpec>& t, const char* name, const char* valueName, const char* help,
@@ -105,6 +113,7 @@ void addControllerOptions(std::vector<OptionSpec>& t)
              o.machine.fanucMode = v;
              return {};
          });
+    t.back().profile = machine::findProfileField("fanuc_mode");
     word(t, "increment", "IS-B|IS-C",
          "Fanuc output: the control's least input increment: IS-B writes positions, I J K and knots with 3 "
          "decimals in mm and 4 in inch, IS-C one more. --precision may only lower it.",
@@ -114,10 +123,11 @@ void addControllerOptions(std::vector<OptionSpec>& t)
              o.machine.increment = v;
              return {};
          });
-    number(t, "arc-segment-mm", "MM", 0.001, 100.0, "mm",
-           "Marlin output: the chord length the firmware cuts arcs into (MM_PER_ARC_SEGMENT); an arc is "
-           "written only where those chords stay within half the tolerance.",
-           [](P& o) { return &o.machine.arcSegmentMm; });
+    t.back().profile = machine::findProfileField("increment");
+    machineNumber(t, "arc-segment-mm", "MM", 0.001, 100.0, "mm",
+                  "Marlin output: the chord length the firmware cuts arcs into (MM_PER_ARC_SEGMENT); an arc is "
+                  "written only where those chords stay within half the tolerance.",
+                  "arc_segment_mm");
 }
 
 /// The machine, the fit and the plan.
@@ -125,14 +135,11 @@ void addFitPlanOptions(std::vector<OptionSpec>& t)
 {
     number(t, "tolerance", "MM", 0.0001, 10.0, "mm", "Two-sided fitting tolerance.",
            [](P& o) { return &o.tolerance; });
-    t.push_back({"acc", 0, T::Triple, "AX,AY,AZ", 1.0, 1e6, "mm/s^2", "Axis acceleration bounds.", "",
-                 [](P& o) { return o.machine.acceleration.data(); }, 1.0, nullptr});
-    number(t, "feed", "F", 1.0, util::kMaxFeed, "mm/min", "Maximum feed.",
-           [](P& o) { return &o.machine.maxFeed; }, kPerMinute);
-    number(t, "alpha", "A", 0.1, 100.0, "", "Curvature breaking coefficient (eq. 2).",
-           [](P& o) { return &o.machine.alpha; });
-    number(t, "break-length", "MM", 0.01, 1e4, "mm", "G01 segments longer than this stay lines.",
-           [](P& o) { return &o.machine.breakLength; });
+    machineNumber(t, "acc", "AX,AY,AZ", 1.0, 1e6, "mm/s^2", "Axis acceleration bounds.", "acceleration_mm_s2");
+    machineNumber(t, "feed", "F", 1.0, util::kMaxFeed, "mm/min", "Maximum feed.", "max_feed_mm_min");
+    machineNumber(t, "alpha", "A", 0.1, 100.0, "", "Curvature breaking coefficient (eq. 2).", "alpha");
+    machineNumber(t, "break-length", "MM", 0.01, 1e4, "mm", "G01 segments longer than this stay lines.",
+                  "break_length_mm");
     word(t, "method", "METHOD",
          "Fitting method: approximate (least-squares span chain) or paper (Algorithm 1 feature points "
          "and B-spline interpolation).",
@@ -160,10 +167,9 @@ void addFitPlanOptions(std::vector<OptionSpec>& t)
     number(t, "corner-tolerance", "MM", 0.0, 10.0, "mm",
            "Largest deviation of a corner blend in mm, at most the tolerance.",
            [](P& o) { return &o.cornerTolerance; }, 1.0, "the tolerance");
-    number(t, "period", "MS", 0.01, 1000.0, "ms", "Interpolation sampling period.",
-           [](P& o) { return &o.machine.period; }, kMilli);
-    number(t, "chord-error", "MM", 0.0, 10.0, "mm", "Interpolation chord tolerance; 0 turns that bound off.",
-           [](P& o) { return &o.machine.chordError; });
+    machineNumber(t, "period", "MS", 0.01, 1000.0, "ms", "Interpolation sampling period.", "sampling_period_ms");
+    machineNumber(t, "chord-error", "MM", 0.0, 10.0, "mm", "Interpolation chord tolerance; 0 turns that bound off.",
+                  "chord_error_mm");
     flag(t, "ignore-program-feed",
          "Plan every cutting move at the machine's maximum feed (for programs whose F words are placeholders).",
          [](P& o, const std::string&) -> std::string {
@@ -261,17 +267,17 @@ std::vector<OptionSpec> makeTable()
     addFitPlanOptions(t);
     addControllerOptions(t);
     addMeshOptions(t);
-    // The options the machine profile holds too, by their JSON keys.
-    const std::pair<const char*, const char*> profileKeys[] = {
-        {"acc", "acceleration_mm_s2"}, {"feed", "max_feed_mm_min"},  {"period", "sampling_period_ms"},
-        {"chord-error", "chord_error_mm"}, {"alpha", "alpha"}, {"break-length", "break_length_mm"},
-        {"arc-segment-mm", "arc_segment_mm"},
-    };
-    for (const auto& [option, key] : profileKeys)
-        for (OptionSpec& s : t)
-            if (std::string_view(s.name) == option)
-                s.profileKey = key;
     return t;
+}
+
+// Where a number or triple option's value goes: its field, or the machine profile's.
+double* numberTarget(const OptionSpec& spec, PipelineOptions& o)
+{
+    if (spec.field)
+        return spec.field(o);
+    if (spec.profile && spec.profile->number)
+        return spec.profile->number(o.machine);
+    return nullptr;
 }
 
 } // namespace
@@ -308,9 +314,9 @@ std::string applyOption(const OptionSpec& spec, const std::string& value, Pipeli
 {
     if (spec.parse)
         return spec.parse(options, value);
-    if (!spec.field)
+    double* target = numberTarget(spec, options);
+    if (target == nullptr)
         return {};
-    double* target = spec.field(options);
     if (spec.type == OptionType::Number) {
         double v = 0.0;
         std::string why = parseOptionNumber(spec, value, v);
@@ -338,10 +344,10 @@ std::string applyOption(const OptionSpec& spec, const std::string& value, Pipeli
 
 std::string optionDefault(const OptionSpec& spec)
 {
-    if (*spec.defaultText || !spec.field)
-        return spec.defaultText;
     PipelineOptions defaults;
-    const double* v = spec.field(defaults);
+    const double* v = numberTarget(spec, defaults);
+    if (*spec.defaultText || v == nullptr)
+        return spec.defaultText;
     if (spec.type == OptionType::Triple)
         return formatNumber(v[0] / spec.scale) + "," + formatNumber(v[1] / spec.scale) + "," +
                formatNumber(v[2] / spec.scale);
@@ -361,19 +367,19 @@ std::string optionHelp(const OptionSpec& spec)
     return text;
 }
 
-std::string machineProfileProblems(const planning::MachineProfile& profile)
+std::string machineProfileProblems(const machine::MachineProfile& profile)
 {
     PipelineOptions o;
     o.machine = profile;
     std::string out;
     for (const OptionSpec& s : optionTable()) {
-        if (!s.profileKey || !s.field)
+        const double* v = s.profile ? numberTarget(s, o) : nullptr;
+        if (v == nullptr)
             continue;
-        const double* v = s.field(o);
         for (int i = 0; i < (s.type == OptionType::Triple ? 3 : 1); ++i) {
             const double x = v[i] / s.scale;
             if (!(x >= s.min && x <= s.max))
-                util::appendProblems(out, std::string(s.profileKey) + " " + formatNumber(x) + " is outside " +
+                util::appendProblems(out, std::string(s.profile->key) + " " + formatNumber(x) + " is outside " +
                                               formatNumber(s.min) + " to " + formatNumber(s.max) +
                                               (*s.unit ? std::string(" ") + s.unit : std::string()));
         }
@@ -381,9 +387,9 @@ std::string machineProfileProblems(const planning::MachineProfile& profile)
     return out;
 }
 
-util::Expected<planning::MachineProfile> readCheckedMachineProfile(const std::string& path)
+util::Expected<machine::MachineProfile> readCheckedMachineProfile(const std::string& path)
 {
-    auto profile = planning::readMachineProfile(path);
+    auto profile = machine::readMachineProfile(path);
     if (!profile)
         return profile;
     if (const std::string problems = machineProfileProblems(*profile); !problems.empty())

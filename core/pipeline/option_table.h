@@ -4,6 +4,7 @@
 /// option list is written from it (packaging/make_manpage.cpp), and the window's spin boxes
 /// take their ranges from it, so the three cannot drift apart.
 
+#include "core/machine/machine_profile.h"
 #include "core/pipeline/pipeline.h"
 
 #include <string>
@@ -36,8 +37,10 @@ struct OptionSpec {
     double scale;
     /// Other types: sets the options from the value, returns the problem ("" when valid).
     std::string (*parse)(PipelineOptions&, const std::string& value);
-    /// The same value's key in the machine profile JSON (in the same unit), or null.
-    const char* profileKey = nullptr;
+    /// The field of the machine profile this option sets (machine::profileFields(): its JSON
+    /// key, its place in the record, and the unit, which the option takes too), or null. A
+    /// number's `field` is then null and `scale` is the field's.
+    const machine::ProfileField* profile = nullptr;
 };
 
 /// Every option, in the order of `--help` and the man page.
@@ -62,11 +65,11 @@ std::string optionHelp(const OptionSpec& spec);
 
 /// The machine profile's values outside the ranges of their options, "; "-separated (each
 /// named by its JSON key, with the range), or "".
-std::string machineProfileProblems(const planning::MachineProfile& profile);
+std::string machineProfileProblems(const machine::MachineProfile& profile);
 
-/// Reads a machine profile (planning::readMachineProfile) and checks its values against the
+/// Reads a machine profile (machine::readMachineProfile) and checks its values against the
 /// options' ranges: InvalidOptions naming each value outside.
-util::Expected<planning::MachineProfile> readCheckedMachineProfile(const std::string& path);
+util::Expected<machine::MachineProfile> readCheckedMachineProfile(const std::string& path);
 
 /// The option list of the man page (troff, one .TP paragraph per option).
 std::string manPageOptions();

@@ -95,7 +95,7 @@ planning::PlanOptions PipelineOptions::planOptions() const
     p.pieces.rapidFeed = machine.rapidFeed;
     p.pieces.ignoreProgramFeed = ignoreProgramFeed;
     if (cornerBlend)
-        p.pieces.controllerBlend = cornerTolerance > 0.0 ? cornerTolerance : tolerance;
+        p.pieces.controllerBlend = effectiveCornerTolerance();
     return p;
 }
 
@@ -115,7 +115,7 @@ util::Expected<OriginalPlans> planOriginalProgram(const PipelineResult& result, 
 {
     const auto t0 = std::chrono::steady_clock::now();
     OriginalPlans out;
-    out.cornerTolerance = options.cornerTolerance > 0.0 ? options.cornerTolerance : options.tolerance;
+    out.cornerTolerance = options.effectiveCornerTolerance();
     // One path for both plans: the planner blends a join marked blendIn only where the
     // controller blend is set, so without it the same path stops at every corner (G61).
     const fitting::FittedPath path = originalPath(result.program, result.path, true);
@@ -415,7 +415,7 @@ json reportFit(const PipelineResult& r, const PipelineOptions& options)
         {"feature_points", fs.featurePoints},
         {"corner_blend", options.cornerBlend},
         {"arc_fitting", options.arcs},
-        {"corner_tolerance_mm", options.cornerTolerance > 0.0 ? options.cornerTolerance : options.tolerance},
+        {"corner_tolerance_mm", options.effectiveCornerTolerance()},
         {"c1_joins", fs.c1Joins},
         {"blended_corners", fs.blendedCorners},
         {"c0_joins", fs.c0Joins()},
@@ -457,7 +457,7 @@ json reportPlan(const PipelineResult& r, const PipelineOptions& options)
           {"steps_on_backward", r.plan.passes.stepsOnBackward},
           {"steps_on_cap", r.plan.passes.stepsOnCap},
           {"windows_replanned", r.plan.passes.windowsReplanned}}},
-        {"machine", json::parse(planning::machineProfileToJson(options.machine))},
+        {"machine", json::parse(machine::machineProfileToJson(options.machine))},
     };
     if (r.setpointCheck) {
         const auto& c = *r.setpointCheck;

@@ -13,7 +13,7 @@
 #include "core/mesh/mesh_import.h"
 #include "core/mesh/raster.h"
 #include "core/planning/planner.h"
-#include "core/planning/machine_profile.h"
+#include "core/machine/machine_profile.h"
 #include "core/pipeline/representation.h"
 #include "core/util/cancel.h"
 #include "core/util/expected.h"
@@ -25,14 +25,14 @@
 namespace sp::pipeline {
 
 struct PipelineOptions {
-    planning::MachineProfile machine;
+    machine::MachineProfile machine;
     double tolerance = util::kDefaultTolerance; ///< fitting tolerance [mm]
     fitting::FitMethod fitMethod = fitting::FitMethod::Approximate;
     bool cornerBlend = true;      ///< fitting::FitOptions::cornerBlend
     bool arcs = true;             ///< fitting::FitOptions::arcs
     /// fitting::FitOptions::arcStopBudget; −1: the dialect's (printers none, else the default).
     double arcStopBudget = -1.0;
-    double cornerTolerance = 0.0; ///< [mm]; 0 = the tolerance (fitting::FitOptions)
+    double cornerTolerance = 0.0; ///< [mm]; 0 = the tolerance (effectiveCornerTolerance())
     /// Plan every cutting move at the machine's maximum feed (programs whose F words are
     /// placeholders); otherwise a lower programmed feed bounds the speed of its block.
     bool ignoreProgramFeed = false;
@@ -63,6 +63,9 @@ struct PipelineOptions {
 
     /// Receives the fitting statistics while the fit runs (GUI live statistics); may be empty.
     fitting::FitStatsSink liveFitStats;
+
+    /// The corner tolerance in force [mm] (fitting::effectiveCornerTolerance()).
+    double effectiveCornerTolerance() const { return fitting::effectiveCornerTolerance(cornerTolerance, tolerance); }
 
     /// How programs are read under this profile (the arc tolerances).
     gcode::ReadOptions readOptions() const;

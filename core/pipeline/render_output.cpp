@@ -85,7 +85,7 @@ RenderedOutput renderOutput(const PipelineResult& result, const PipelineOptions&
     go.dialectOptions = options.dialectOptions();
     go.precision = precision;
     go.tolerance = options.tolerance;
-    const double cornerTol = options.cornerTolerance > 0.0 ? options.cornerTolerance : options.tolerance;
+    const double cornerTol = options.effectiveCornerTolerance();
     if (options.cornerBlend)
         go.cornerTolerance = cornerTol;
     else

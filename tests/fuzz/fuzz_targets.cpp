@@ -4,7 +4,7 @@
 #include "core/fitting/fitter.h"
 #include "core/export/gcode_writer.h"
 #include "core/gcode/reader.h"
-#include "core/planning/machine_profile.h"
+#include "core/machine/machine_profile.h"
 
 #include <algorithm>
 #include <cmath>
@@ -64,12 +64,12 @@ int gcodeReader(const std::uint8_t* data, std::size_t size)
 
 int machineProfile(const std::uint8_t* data, std::size_t size)
 {
-    auto p = planning::parseMachineProfile(text(data, size), "fuzz.json");
+    auto p = machine::parseMachineProfile(text(data, size), "fuzz.json");
     if (p) {
         check(p->validate().empty());
         // What is written reads back the same, to rounding: feeds are stored per second and
         // written per minute, so x / 60 · 60 may differ from x in the last bit (found by fuzzing).
-        auto again = planning::parseMachineProfile(planning::machineProfileToJson(*p), "again.json");
+        auto again = machine::parseMachineProfile(machine::machineProfileToJson(*p), "again.json");
         check(again.ok());
         auto same = [](double a, double b) { return std::abs(a - b) <= 1e-12 * std::max(std::abs(a), std::abs(b)); };
         for (int i = 0; i < 3; ++i)

@@ -479,14 +479,14 @@ private slots:
     void machineProfileDialogPresetsAndFiles()
     {
         QTemporaryDir dir;
-        MachineProfileDialog d(sp::planning::MachineProfile{});
+        MachineProfileDialog d(sp::machine::MachineProfile{});
         const auto presets = MachineProfileDialog::presets();
         QVERIFY(presets.size() >= 3);
         d.setProfile(presets[2]);
         const QString path = dir.filePath(QStringLiteral("m.json"));
         QString error;
         QVERIFY2(d.saveFile(path, &error), qPrintable(error));
-        MachineProfileDialog e(sp::planning::MachineProfile{});
+        MachineProfileDialog e(sp::machine::MachineProfile{});
         QVERIFY2(e.loadFile(path, &error), qPrintable(error));
         QCOMPARE(e.profile().acceleration.x(), presets[2].acceleration.x());
         QCOMPARE(e.profile().name, presets[2].name);

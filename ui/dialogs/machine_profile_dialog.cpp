@@ -20,19 +20,19 @@
 
 namespace sp::ui {
 
-std::vector<planning::MachineProfile> MachineProfileDialog::presets()
+std::vector<machine::MachineProfile> MachineProfileDialog::presets()
 {
-    std::vector<planning::MachineProfile> out;
-    planning::MachineProfile mill; // the defaults
+    std::vector<machine::MachineProfile> out;
+    machine::MachineProfile mill; // the defaults
     out.push_back(mill);
-    planning::MachineProfile router;
+    machine::MachineProfile router;
     router.name = "hobby router";
     router.acceleration = {800.0, 800.0, 400.0};
     router.velocity = {100.0, 100.0, 50.0};
     router.maxFeed = 3000.0 / util::kSecondsPerMinute;
     router.rapidFeed = 5000.0 / util::kSecondsPerMinute;
     out.push_back(router);
-    planning::MachineProfile hsc;
+    machine::MachineProfile hsc;
     hsc.name = "high-speed mill";
     hsc.acceleration = {8000.0, 8000.0, 5000.0};
     hsc.velocity = {500.0, 500.0, 400.0};
@@ -53,7 +53,7 @@ QDoubleSpinBox* MachineProfileDialog::spin(const QString& name, double min, doub
     return s;
 }
 
-MachineProfileDialog::MachineProfileDialog(const planning::MachineProfile& profile, QWidget* parent)
+MachineProfileDialog::MachineProfileDialog(const machine::MachineProfile& profile, QWidget* parent)
     : QDialog(parent)
 {
     setObjectName(QStringLiteral("machineProfileDialog"));
@@ -139,7 +139,7 @@ MachineProfileDialog::MachineProfileDialog(const planning::MachineProfile& profi
     setProfile(profile);
 }
 
-void MachineProfileDialog::setProfile(const planning::MachineProfile& p)
+void MachineProfileDialog::setProfile(const machine::MachineProfile& p)
 {
     m_name->setText(QString::fromStdString(p.name));
     for (int i = 0; i < 3; ++i) {
@@ -155,9 +155,9 @@ void MachineProfileDialog::setProfile(const planning::MachineProfile& p)
     m_problem->clear();
 }
 
-planning::MachineProfile MachineProfileDialog::profile() const
+machine::MachineProfile MachineProfileDialog::profile() const
 {
-    planning::MachineProfile p;
+    machine::MachineProfile p;
     p.name = m_name->text().toStdString();
     for (int i = 0; i < 3; ++i) {
         p.acceleration[i] = m_acc[i]->value();
@@ -190,7 +190,7 @@ bool MachineProfileDialog::loadFile(const QString& path, QString* error)
 
 bool MachineProfileDialog::saveFile(const QString& path, QString* error) const
 {
-    auto w = util::writeFileAtomically(path.toStdString(), planning::machineProfileToJson(profile()));
+    auto w = util::writeFileAtomically(path.toStdString(), machine::machineProfileToJson(profile()));
     if (!w && error)
         *error = QString::fromStdString(w.error().message);
     return w.ok();

@@ -2,7 +2,7 @@
 /// @file Machine profile editor: per-axis bounds, feeds, period, tolerances; built-in presets;
 /// load and save the profile JSON (format "splinepost-machine").
 
-#include "core/planning/machine_profile.h"
+#include "core/machine/machine_profile.h"
 
 #include <QDialog>
 
@@ -16,13 +16,13 @@ namespace sp::ui {
 class MachineProfileDialog : public QDialog {
     Q_OBJECT
 public:
-    explicit MachineProfileDialog(const planning::MachineProfile& profile, QWidget* parent = nullptr);
+    explicit MachineProfileDialog(const machine::MachineProfile& profile, QWidget* parent = nullptr);
 
-    planning::MachineProfile profile() const;
-    void setProfile(const planning::MachineProfile& profile);
+    machine::MachineProfile profile() const;
+    void setProfile(const machine::MachineProfile& profile);
 
     /// The built-in presets, by name.
-    static std::vector<planning::MachineProfile> presets();
+    static std::vector<machine::MachineProfile> presets();
 
     /// Loads a profile file into the fields; false (and the message in `error`) when it fails.
     bool loadFile(const QString& path, QString* error);

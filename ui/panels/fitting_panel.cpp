@@ -167,7 +167,7 @@ void FittingPanel::applyTo(pipeline::PipelineOptions& options) const
     options.machine.breakLength = breakLength();
 }
 
-void FittingPanel::setFromProfile(const planning::MachineProfile& profile)
+void FittingPanel::setFromProfile(const machine::MachineProfile& profile)
 {
     const QSignalBlocker a(m_alpha), b(m_breakLength);
     m_alpha->setValue(profile.alpha);

@@ -41,7 +41,7 @@ public:
     fitting::FitMethod method() const;
     /// Writes α and the break length into the profile (they live there) and the rest into options.
     void applyTo(pipeline::PipelineOptions& options) const;
-    void setFromProfile(const planning::MachineProfile& profile);
+    void setFromProfile(const machine::MachineProfile& profile);
 
     void setRunning(bool running);
     void showProgress(const QString& stage, double fraction);

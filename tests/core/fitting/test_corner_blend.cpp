@@ -36,7 +36,7 @@ std::string g1(const std::vector<Vec3>& pts, double feedMmMin = 6000)
     return s;
 }
 
-pipeline::PipelineOptions machine(bool blend)
+pipeline::PipelineOptions machineOptions(bool blend)
 {
     pipeline::PipelineOptions o;
     o.tolerance = 0.01;
@@ -52,7 +52,7 @@ util::Expected<pipeline::PipelineResult> run(const std::vector<Vec3>& pts, bool 
 {
     auto prog = gcode::readProgram(g1(pts), {});
     EXPECT_TRUE(prog.ok());
-    return pipeline::runPipelineOnProgram(std::move(prog).value(), machine(blend));
+    return pipeline::runPipelineOnProgram(std::move(prog).value(), machineOptions(blend));
 }
 
 // The polyline of the fitted run's points (the G1 run starting after the rapid).
@@ -85,7 +85,7 @@ TEST(CornerBlend, NinetyDegreeCornerIsBlendedWithinToleranceAndPassedAtItsVlc)
     EXPECT_EQ(r->path.stats.c0Joins(), 0u);
     // Two-sided, by the independent brute-force checker, on the fitted run.
     fitting::FittedPath fp;
-    fitting::FitOptions fo = machine(true).fitOptions();
+    fitting::FitOptions fo = machineOptions(true).fitOptions();
     const auto elems = fitting::fitPolyline(pts, fo, fp);
     ASSERT_EQ(elems.size(), 1u); // line, blend, line: one tangent-continuous spline
     EXPECT_LE(sp::testing::twoSidedDistance(pts, sp::testing::curveOf(pts, elems, fp), 256), fo.tolerance * (1 + 1e-9));

@@ -126,7 +126,7 @@ TEST(PipelineOptions, EachProblemIsNamedOnce)
 
 TEST(OptionTable, MachineProfileValuesAreCheckedAgainstTheOptionsRanges)
 {
-    sp::planning::MachineProfile m;
+    sp::machine::MachineProfile m;
     EXPECT_EQ(pipeline::machineProfileProblems(m), "") << "the built-in profile is within every range";
     m.acceleration.y() = 0.5;
     m.maxFeed = 2e7 / 60.0;
@@ -149,4 +149,35 @@ TEST(OptionTable, MachineProfileValuesAreCheckedAgainstTheOptionsRanges)
     EXPECT_EQ(r.error().code, sp::util::ErrorCode::InvalidOptions);
     EXPECT_NE(r.error().message.find("alpha 500 is outside 0.1 to 100"), std::string::npos) << r.error().message;
     std::remove(path.c_str());
+}
+
+// An option of the machine profile and its JSON key are one field: the value given to the
+// option and the same number under the key in a profile file set the same record, in the unit
+// both take, and every key an option names is a field of the profile.
+TEST(OptionTable, AMachineOptionAndItsProfileKeySetTheSameField)
+{
+    int checked = 0;
+    for (const OptionSpec& s : pipeline::optionTable()) {
+        if (s.profile == nullptr)
+            continue;
+        ASSERT_EQ(machine::findProfileField(s.profile->key), s.profile) << s.name;
+        if (s.type == OptionType::Word)
+            continue;
+        const double x = s.min + 0.37 * (std::min(s.max, s.min + 100.0) - s.min);
+        char number[64];
+        std::snprintf(number, sizeof number, "%.17g", x);
+        const std::string value = s.type == OptionType::Triple ? std::string(number) + "," + number + "," + number
+                                                                : std::string(number);
+        pipeline::PipelineOptions byOption;
+        ASSERT_EQ(pipeline::applyOption(s, value, byOption), "") << s.name;
+        const std::string json = std::string(R"({"format": "splinepost-machine", "version": 1, ")") + s.profile->key +
+                                 "\": " + (s.type == OptionType::Triple ? "[" + value + "]" : value) + "}";
+        auto byKey = machine::parseMachineProfile(json, "p.json");
+        ASSERT_TRUE(byKey.ok()) << s.name << ": " << byKey.error().message;
+        EXPECT_EQ(machine::machineProfileToJson(*byKey), machine::machineProfileToJson(byOption.machine)) << s.name;
+        EXPECT_NE(machine::machineProfileToJson(*byKey), machine::machineProfileToJson(machine::MachineProfile{}))
+            << s.name;
+        ++checked;
+    }
+    EXPECT_GE(checked, 7); // acc, feed, alpha, break-length, period, chord-error, arc-segment-mm
 }

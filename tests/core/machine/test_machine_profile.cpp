@@ -1,8 +1,8 @@
-#include "core/planning/machine_profile.h"
+#include "core/machine/machine_profile.h"
 
 #include <gtest/gtest.h>
 
-using namespace sp::planning;
+using namespace sp::machine;
 
 TEST(MachineProfile, DefaultsAreValidAndRoundTrip)
 {
@@ -55,7 +55,7 @@ TEST(MachineProfile, UnknownFieldsAndBadValuesAreErrors)
 TEST(MachineProfile, ANumberTooLargeForJsonIsABadInputNotACrash)
 {
     // Found by fuzzing: nlohmann throws out_of_range, not parse_error, for this.
-    auto p = sp::planning::parseMachineProfile("{\"alpha\": 1E1111111111}", "big.json");
+    auto p = sp::machine::parseMachineProfile("{\"alpha\": 1E1111111111}", "big.json");
     ASSERT_FALSE(p.ok());
     EXPECT_EQ(p.error().code, sp::util::ErrorCode::BadInput);
     EXPECT_NE(p.error().message.find("big.json"), std::string::npos);

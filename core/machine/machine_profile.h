@@ -1,15 +1,20 @@
 #pragma once
-/// @file The machine: axis bounds, feeds, sampling period, tolerances. One JSON file format
-/// (documented in docs/formats.md), built-in defaults, validation with precise messages.
+/// @file The machine: axis bounds, feeds, sampling period, the fit's curvature rule, the
+/// reader's arc tolerances and the controller's rules for its G-code. One record below the
+/// reader, the fit, the plan and the export, read and written as JSON (docs/formats.md) from
+/// one table of its fields, which the option table names by their keys.
 
 #include "core/geometry/vec3.h"
 #include "core/util/defaults.h"
 #include "core/util/expected.h"
 #include "core/util/tolerances.h"
 
+#include <cstdint>
 #include <string>
+#include <string_view>
+#include <vector>
 
-namespace sp::planning {
+namespace sp::machine {
 
 using geometry::Vec3;
 
@@ -39,15 +44,32 @@ struct MachineProfile {
     std::string validate() const;
 };
 
+/// One field of the profile as the JSON file has it: its key, and where its value lives in the
+/// record, `scale` times the file's number (a key in mm/min to mm/s: 1/60), written back as
+/// `toFile` times the record's (60: the two are each other's inverse, both kept exact).
+struct ProfileField {
+    enum class Type : std::uint8_t { Text, Number, Triple };
+    const char* key;
+    Type type;
+    double scale, toFile;
+    double* (*number)(MachineProfile&);    ///< Number and Triple (its first of three)
+    std::string* (*text)(MachineProfile&); ///< Text
+};
+
+/// Every field, in the order the JSON is written.
+const std::vector<ProfileField>& profileFields();
+
+/// The field of JSON key `key`, or null.
+const ProfileField* findProfileField(std::string_view key);
+
 /// Reads a profile from JSON text (format "splinepost-machine", version 1). Fields that are
 /// absent keep their defaults; unknown fields are an error (a misspelt key must not be
 /// silently ignored). Errors: BadInput with the file, line and column of a JSON syntax error,
 /// or the field at fault; InvalidOptions when the values fail validate().
-util::Expected<MachineProfile> parseMachineProfile(const std::string& text,
-                                                   const std::string& fileName);
+util::Expected<MachineProfile> parseMachineProfile(const std::string& text, const std::string& fileName);
 util::Expected<MachineProfile> readMachineProfile(const std::string& path);
 
 /// The profile as JSON text (the same format parseMachineProfile() reads).
 std::string machineProfileToJson(const MachineProfile& profile);
 
-} // namespace sp::planning
+} // namespace sp::machine

@@ -1,4 +1,4 @@
-#include "core/planning/machine_profile.h"
+#include "core/machine/machine_profile.h"
 
 #include "core/util/file_io.h"
 #include "core/util/tolerances.h"
@@ -9,7 +9,7 @@
 
 #include <cmath>
 
-namespace sp::planning {
+namespace sp::machine {
 
 using nlohmann::json;
 using util::Diagnostic;
@@ -20,7 +20,72 @@ constexpr const char* kFormat = "splinepost-machine";
 
 bool positive(double v) { return v > 0.0 && std::isfinite(v); }
 
+constexpr double kPerMinute = 1.0 / util::kSecondsPerMinute; // mm/min → mm/s
+using P = MachineProfile;
+using T = ProfileField::Type;
+
+std::vector<ProfileField> makeFields()
+{
+    return {
+        {"name", T::Text, 1.0, 1.0, nullptr, [](P& m) { return &m.name; }},
+        {"acceleration_mm_s2", T::Triple, 1.0, 1.0, [](P& m) { return m.acceleration.data(); }, nullptr},
+        {"velocity_mm_min", T::Triple, kPerMinute, util::kSecondsPerMinute, [](P& m) { return m.velocity.data(); }, nullptr},
+        {"max_feed_mm_min", T::Number, kPerMinute, util::kSecondsPerMinute, [](P& m) { return &m.maxFeed; }, nullptr},
+        {"rapid_feed_mm_min", T::Number, kPerMinute, util::kSecondsPerMinute, [](P& m) { return &m.rapidFeed; }, nullptr},
+        {"sampling_period_ms", T::Number, 1e-3, 1e3, [](P& m) { return &m.period; }, nullptr},
+        {"chord_error_mm", T::Number, 1.0, 1.0, [](P& m) { return &m.chordError; }, nullptr},
+        {"alpha", T::Number, 1.0, 1.0, [](P& m) { return &m.alpha; }, nullptr},
+        {"break_length_mm", T::Number, 1.0, 1.0, [](P& m) { return &m.breakLength; }, nullptr},
+        {"arc_spiral_tolerance_mm", T::Number, 1.0, 1.0, [](P& m) { return &m.arcSpiralToleranceMm; }, nullptr},
+        {"arc_spiral_tolerance_inch", T::Number, 1.0, 1.0, [](P& m) { return &m.arcSpiralToleranceInch; }, nullptr},
+        {"fanuc_mode", T::Text, 1.0, 1.0, nullptr, [](P& m) { return &m.fanucMode; }},
+        {"increment", T::Text, 1.0, 1.0, nullptr, [](P& m) { return &m.increment; }},
+        {"arc_segment_mm", T::Number, 1.0, 1.0, [](P& m) { return &m.arcSegmentMm; }, nullptr},
+    };
+}
+
+// Reads the value `v` of field `f` into the profile; throws with the key where it has the
+// wrong type.
+void readField(const ProfileField& f, const json& v, MachineProfile& p)
+{
+    const std::string key = f.key;
+    switch (f.type) {
+    case T::Text:
+        if (!v.is_string())
+            throw std::runtime_error("'" + key + "' must be a string");
+        *f.text(p) = v.get<std::string>();
+        return;
+    case T::Number:
+        if (!v.is_number())
+            throw std::runtime_error("'" + key + "' must be a number");
+        *f.number(p) = v.get<double>() * f.scale;
+        return;
+    case T::Triple: {
+        if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() || !v[2].is_number())
+            throw std::runtime_error("'" + key + "' must be an array of three numbers");
+        double* out = f.number(p);
+        for (std::size_t i = 0; i < 3; ++i)
+            out[i] = v.at(i).get<double>() * f.scale;
+        return;
+    }
+    }
+}
+
 } // namespace
+
+const std::vector<ProfileField>& profileFields()
+{
+    static const std::vector<ProfileField> fields = makeFields();
+    return fields;
+}
+
+const ProfileField* findProfileField(std::string_view key)
+{
+    for (const ProfileField& f : profileFields())
+        if (key == f.key)
+            return &f;
+    return nullptr;
+}
 
 std::string MachineProfile::validate() const
 {
@@ -82,58 +147,18 @@ util::Expected<MachineProfile> parseMachineProfile(const std::string& text,
     if (!j.is_object())
         return fail(std::string::npos, "a machine profile is a JSON object");
     MachineProfile p;
-    const double perMin = 1.0 / util::kSecondsPerMinute;
     try {
         for (auto it = j.begin(); it != j.end(); ++it) {
             const std::string& key = it.key();
             const json& v = it.value();
-            auto vec3 = [&](Vec3& out, double scale) {
-                if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() || !v[2].is_number())
-                    throw std::runtime_error("'" + key + "' must be an array of three numbers");
-                for (int i = 0; i < 3; ++i)
-                    out[i] = v.at(static_cast<std::size_t>(i)).get<double>() * scale;
-            };
-            auto num = [&](double& out, double scale) {
-                if (!v.is_number())
-                    throw std::runtime_error("'" + key + "' must be a number");
-                out = v.get<double>() * scale;
-            };
             if (key == "format") {
                 if (v != kFormat)
                     throw std::runtime_error("'format' must be \"splinepost-machine\"");
             } else if (key == "version") {
                 if (v != 1)
                     throw std::runtime_error("unsupported 'version' (this build reads 1)");
-            } else if (key == "name") {
-                if (!v.is_string())
-                    throw std::runtime_error("'name' must be a string");
-                p.name = v.get<std::string>();
-            } else if (key == "acceleration_mm_s2") {
-                vec3(p.acceleration, 1.0);
-            } else if (key == "velocity_mm_min") {
-                vec3(p.velocity, perMin);
-            } else if (key == "max_feed_mm_min") {
-                num(p.maxFeed, perMin);
-            } else if (key == "rapid_feed_mm_min") {
-                num(p.rapidFeed, perMin);
-            } else if (key == "sampling_period_ms") {
-                num(p.period, 1e-3);
-            } else if (key == "chord_error_mm") {
-                num(p.chordError, 1.0);
-            } else if (key == "alpha") {
-                num(p.alpha, 1.0);
-            } else if (key == "break_length_mm") {
-                num(p.breakLength, 1.0);
-            } else if (key == "arc_spiral_tolerance_mm") {
-                num(p.arcSpiralToleranceMm, 1.0);
-            } else if (key == "arc_spiral_tolerance_inch") {
-                num(p.arcSpiralToleranceInch, 1.0);
-            } else if (key == "fanuc_mode" || key == "increment") {
-                if (!v.is_string())
-                    throw std::runtime_error("'" + key + "' must be a string");
-                (key == "fanuc_mode" ? p.fanucMode : p.increment) = v.get<std::string>();
-            } else if (key == "arc_segment_mm") {
-                num(p.arcSegmentMm, 1.0);
+            } else if (const ProfileField* f = findProfileField(key)) {
+                readField(*f, v, p);
             } else {
                 throw std::runtime_error("unknown field '" + key + "'");
             }
@@ -154,28 +179,23 @@ util::Expected<MachineProfile> readMachineProfile(const std::string& path)
     return parseMachineProfile(*text, path);
 }
 
-std::string machineProfileToJson(const MachineProfile& p)
+std::string machineProfileToJson(const MachineProfile& profile)
 {
-    const double perMin = util::kSecondsPerMinute;
+    MachineProfile p = profile; // the fields' accessors take a record they may write
     json j;
     j["format"] = kFormat;
     j["version"] = 1;
-    j["name"] = p.name;
-    j["acceleration_mm_s2"] = {p.acceleration.x(), p.acceleration.y(), p.acceleration.z()};
-    j["velocity_mm_min"] = {p.velocity.x() * perMin, p.velocity.y() * perMin,
-                            p.velocity.z() * perMin};
-    j["max_feed_mm_min"] = p.maxFeed * perMin;
-    j["rapid_feed_mm_min"] = p.rapidFeed * perMin;
-    j["sampling_period_ms"] = p.period * 1e3;
-    j["chord_error_mm"] = p.chordError;
-    j["alpha"] = p.alpha;
-    j["break_length_mm"] = p.breakLength;
-    j["arc_spiral_tolerance_mm"] = p.arcSpiralToleranceMm;
-    j["arc_spiral_tolerance_inch"] = p.arcSpiralToleranceInch;
-    j["fanuc_mode"] = p.fanucMode;
-    j["increment"] = p.increment;
-    j["arc_segment_mm"] = p.arcSegmentMm;
+    for (const ProfileField& f : profileFields()) {
+        if (f.type == T::Text) {
+            j[f.key] = *f.text(p);
+        } else if (f.type == T::Number) {
+            j[f.key] = *f.number(p) * f.toFile;
+        } else {
+            const double* v = f.number(p);
+            j[f.key] = {v[0] * f.toFile, v[1] * f.toFile, v[2] * f.toFile};
+        }
+    }
     return j.dump(2);
 }
 
-} // namespace sp::planning
+} // namespace sp::machine
