@@ -14,21 +14,48 @@ double arcV2(const std::vector<PathPiece>& pieces, const SpeedBounds& bounds, co
 {
     return arcXOn(pieces, bounds, arc, u) * std::pow(sigmaAt(pieces[arc.piece], u), 2);
 }
+// A window of pieces [ws, we) planned again: its arcs, and when the first plan had it start
+// and end and the new one ends.
+struct Window {
+    std::size_t ws, we;
+    std::deque<ProfileArc> arcs;
+    double oldStart, oldEnd, newEnd;
+};
+
+// Moves the arcs of `from` on pieces below `below` to `arcs`, `shift` later.
+void append(std::deque<ProfileArc>& from, double shift, std::deque<ProfileArc>& arcs,
+            std::size_t below = std::numeric_limits<std::size_t>::max())
+{
+    for (; !from.empty() && from.front().piece < below; from.pop_front()) {
+        ProfileArc a = from.front();
+        a.t0 += shift;
+        arcs.push_back(a);
+    }
+}
+
+// Splices the first plan's arcs outside the windows, shifted by the time the windows before
+// them gained or lost, and the windows' arcs into `arcs`; returns when the chain now ends.
+double splice(std::deque<ProfileArc>& chain, std::vector<Window>& windows, double chainEnd,
+              std::deque<ProfileArc>& arcs)
+{
+    double shift = 0.0;
+    for (Window& w : windows) {
+        append(chain, shift, arcs, w.ws);
+        while (!chain.empty() && chain.front().piece < w.we)
+            chain.pop_front();
+        append(w.arcs, shift, arcs);
+        shift += w.newEnd - w.oldEnd;
+    }
+    append(chain, shift, arcs);
+    return chainEnd + shift;
+}
+
 } // namespace
 
 void planChain(const std::vector<PathPiece>& pieces, std::size_t first, std::size_t last,
                const SpeedBounds& bounds, std::deque<ProfileArc>& arcs, double& clock, PassCounts& counts)
 {
     std::deque<ProfileArc> chain;
-    // Moves the arcs of `from` on pieces below `below` to the plan, `shift` later.
-    auto append = [&](std::deque<ProfileArc>& from, double shift,
-                      std::size_t below = std::numeric_limits<std::size_t>::max()) {
-        for (; !from.empty() && from.front().piece < below; from.pop_front()) {
-            ProfileArc a = from.front();
-            a.t0 += shift;
-            arcs.push_back(a);
-        }
-    };
     // The first plan goes straight into the plan's arcs; only where it must be mended are its
     // arcs taken back out into `chain`, to be spliced with the windows' plans.
     const std::size_t start = arcs.size();
@@ -48,11 +75,6 @@ void planChain(const std::vector<PathPiece>& pieces, std::size_t first, std::siz
             std::lower_bound(chain.begin(), chain.end(), piece,
                              [](const ProfileArc& a, std::size_t pc) { return a.piece < pc; }) -
             chain.begin());
-    };
-    struct Window {
-        std::size_t ws, we;
-        std::deque<ProfileArc> arcs;
-        double oldStart, oldEnd, newEnd;
     };
     std::vector<Window> windows;
     constexpr std::size_t kInitialWindow = 4;
@@ -107,18 +129,7 @@ void planChain(const std::vector<PathPiece>& pieces, std::size_t first, std::siz
             half *= 4;
         }
     }
-    // Splice: the first plan's arcs outside the windows, shifted by the time the windows
-    // before them gained or lost, and the windows' arcs.
-    double shift = 0.0;
-    for (Window& w : windows) {
-        append(chain, shift, w.ws);
-        while (!chain.empty() && chain.front().piece < w.we)
-            chain.pop_front();
-        append(w.arcs, shift);
-        shift += w.newEnd - w.oldEnd;
-    }
-    append(chain, shift);
-    clock = chainEnd + shift;
+    clock = splice(chain, windows, chainEnd, arcs);
 }
 
 } // namespace sp::planning
