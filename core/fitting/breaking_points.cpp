@@ -26,12 +26,13 @@ bool absorbableTurn(const std::vector<Vec3>& points, std::size_t a, std::size_t 
 }
 
 BreakingPoints findBreakingPoints(const std::vector<Vec3>& points, const std::vector<double>& s,
-                                  const std::vector<double>& kappa, const FitOptions& options, FittedPath& path)
+                                  const std::vector<double>& kappa, const machine::MachineProfile& machine,
+                                  const FitOptions& options, FittedPath& path)
 {
     const std::size_t n = points.size();
     if (n < 2)
         return {};
-    const double kappaMax = options.kappaMax();
+    const double kMax = kappaMax(machine);
 
     BreakingPoints out;
     std::vector<char>& brk = out.point;
@@ -40,7 +41,7 @@ BreakingPoints findBreakingPoints(const std::vector<Vec3>& points, const std::ve
     std::vector<char>& longSeg = out.longSegment;
     longSeg.assign(n, 0);
     for (std::size_t k = 0; k + 1 < n; ++k) {
-        if (s[k + 1] - s[k] > options.breakLength) {
+        if (s[k + 1] - s[k] > machine.breakLength) {
             longSeg[k] = 1;
             for (std::size_t e : {k, k + 1})
                 if (!brk[e]) {
@@ -63,7 +64,7 @@ BreakingPoints findBreakingPoints(const std::vector<Vec3>& points, const std::ve
             hi = k;
         while (hi + 1 < n && s[hi + 1] - s[k] <= window)
             ++hi;
-        if (brk[k] || !(kappa[k] > kappaMax))
+        if (brk[k] || !(kappa[k] > kMax))
             continue;
         if (absorbableTurn(points, lo > 0 ? lo - 1 : 0, k, std::min(hi + 1, n - 1), options.tolerance))
             continue;

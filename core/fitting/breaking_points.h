@@ -17,10 +17,11 @@ struct BreakingPoints {
 };
 
 /// The breaking points of the run `points` with arc lengths `s` and discrete curvature `kappa`
-/// (curvature.h). Each is counted in path.stats (distanceBreaks, curvatureBreaks) and its
+/// (curvature.h), κmax and the break length from the machine. Each is counted in path.stats (distanceBreaks, curvatureBreaks) and its
 /// position added to path.breakingPoints. A run of fewer than two points has none.
 BreakingPoints findBreakingPoints(const std::vector<Vec3>& points, const std::vector<double>& s,
-                                  const std::vector<double>& kappa, const FitOptions& options, FittedPath& path);
+                                  const std::vector<double>& kappa, const machine::MachineProfile& machine,
+                                  const FitOptions& options, FittedPath& path);
 
 /// Whether the turn at point k, between the legs from point a and to point b, is no corner at
 /// the tolerance: a tangent curve through it stays within half of it (the spline chain then

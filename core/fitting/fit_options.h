@@ -2,6 +2,7 @@
 /// @file Options of the fitting stage (paper §3).
 
 #include "core/geometry/vec3.h"
+#include "core/machine/machine_profile.h"
 #include "core/util/defaults.h"
 
 #include <algorithm>
@@ -30,10 +31,6 @@ inline double effectiveCornerTolerance(double cornerTolerance, double tolerance)
 struct FitOptions {
     FitMethod method = FitMethod::Approximate;
     double tolerance = util::kDefaultTolerance; ///< two-sided fitting tolerance [mm]
-    double alpha = util::kDefaultAlpha; ///< eq. (2) coefficient [1]; the paper uses 4 or 9
-    geometry::Vec3 acceleration{util::kDefaultAccelerationXY, util::kDefaultAccelerationXY, util::kDefaultAccelerationZ}; ///< axis bounds Ax, Ay, Az [mm/s²]
-    double maxFeed = util::kDefaultMaxFeed; ///< F of eq. (2) [mm/s]
-    double breakLength = util::kDefaultBreakLength; ///< G01 segments longer than this stay lines [mm] (§3.1)
     /// Arc-length window of the discrete curvature estimator [mm]; 0 = 10 × tolerance.
     double curvatureWindow = 0.0;
     /// Blend corners (corner_blend.h): where fitted elements meet at an angle, a tangent blend
@@ -72,14 +69,22 @@ struct FitOptions {
     /// the baseline the report compares with. Costs about a quarter of the fitting time.
     bool douglasPeuckerBaseline = true;
 
-    /// eq. (2): κmax = α·amax/F², with amax the combined acceleration of all axes, read as the
-    /// Euclidean norm of the axis bounds [1/mm].
-    double kappaMax() const { return alpha * acceleration.norm() / (maxFeed * maxFeed); }
     double blendTolerance() const { return effectiveCornerTolerance(cornerTolerance, tolerance); }
     double window() const { return curvatureWindow > 0.0 ? curvatureWindow : 10.0 * tolerance; }
 
     /// Empty when valid, else one message per problem, naming the option.
     std::string validate() const;
 };
+
+/// eq. (2): κmax = α·amax/F², with amax the combined acceleration of all axes, read as the
+/// Euclidean norm of the axis bounds [1/mm].
+inline double kappaMax(const machine::MachineProfile& m)
+{
+    return m.alpha * m.acceleration.norm() / (m.maxFeed * m.maxFeed);
+}
+
+/// What the fit reads of the machine (α, the axis accelerations, the feed, the break length of
+/// §3.1) that it cannot fit with, one message per problem; empty when it can.
+std::string machineProblemsForFit(const machine::MachineProfile& m);
 
 } // namespace sp::fitting

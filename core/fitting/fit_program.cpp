@@ -143,11 +143,14 @@ struct RunRules {
 
 } // namespace
 
-util::Expected<FittedPath> fitProgram(const gcode::Program& program, const FitOptions& options,
+util::Expected<FittedPath> fitProgram(const gcode::Program& program, const machine::MachineProfile& machine,
+                                      const FitOptions& options,
                                       const util::ProgressSink* progress,
                                       const util::CancelToken* cancel, const FitStatsSink* liveStats)
 {
-    if (const std::string problems = options.validate(); !problems.empty())
+    std::string problems = options.validate();
+    util::appendProblems(problems, machineProblemsForFit(machine));
+    if (!problems.empty())
         return util::makeError(util::ErrorCode::InvalidOptions, problems);
 
     using gcode::BlockKind;
@@ -209,7 +212,7 @@ util::Expected<FittedPath> fitProgram(const gcode::Program& program, const FitOp
             path.stats.points += pts.size();
             std::vector<RunElement> elems;
             std::vector<std::optional<ChainArc>> arcOf;
-            fitRun(pts, m.feed, options, path, &publish, elems, arcOf);
+            fitRun(pts, m.feed, machine, options, path, &publish, elems, arcOf);
             addRunSegments(program, i, j, pts, ptMotion, elems, arcOf, path);
         }
         i = j + 1;

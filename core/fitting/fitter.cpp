@@ -30,9 +30,10 @@ class RunFitter {
 public:
     /// `budget`: the caller only wants a fit of at most this many elements (pieces and
     /// lines); the fit stops once it is known to need more, and stopped() says so.
-    RunFitter(const std::vector<Vec3>& points, const FitOptions& options, FittedPath& path,
-              LivePublisher* live = nullptr, std::size_t budget = static_cast<std::size_t>(-1))
-        : m_p(points), m_opt(options), m_path(path), m_tol(options.tolerance), m_joiner(points, options, path, live),
+    RunFitter(const std::vector<Vec3>& points, const machine::MachineProfile& machine, const FitOptions& options,
+              FittedPath& path, LivePublisher* live = nullptr, std::size_t budget = static_cast<std::size_t>(-1))
+        : m_p(points), m_machine(machine), m_opt(options), m_path(path), m_tol(options.tolerance),
+          m_joiner(points, options, path, live),
           m_budget(budget), m_pieces0(path.stats.pieces), m_lines0(path.stats.lines)
     {
     }
@@ -59,6 +60,7 @@ private:
     }
 
     const std::vector<Vec3>& m_p;
+    const machine::MachineProfile& m_machine;
     const FitOptions& m_opt;
     FittedPath& m_path;
     const double m_tol;
@@ -268,9 +270,9 @@ std::vector<RunElement> RunFitter::run()
     m_kappa = discreteCurvature(m_p, m_s, m_opt.window());
     // Curvature below this bends a break-length chord by less than the tolerance (sagitta
     // κ L²/8): such extrema are noise, not shape.
-    m_floor = 8.0 * m_tol / (m_opt.breakLength * m_opt.breakLength);
+    m_floor = 8.0 * m_tol / (m_machine.breakLength * m_machine.breakLength);
     // §3.1: breaking points by distance (both ends of a long segment) and by curvature.
-    const BreakingPoints breaks = findBreakingPoints(m_p, m_s, m_kappa, m_opt, m_path);
+    const BreakingPoints breaks = findBreakingPoints(m_p, m_s, m_kappa, m_machine, m_opt, m_path);
     const std::vector<char>& brk = breaks.point;
     const std::vector<char>& longSeg = breaks.longSegment;
 
@@ -303,31 +305,26 @@ std::vector<RunElement> RunFitter::run()
 
 } // namespace
 
-std::vector<RunElement> fitPolyline(const std::vector<Vec3>& points, const FitOptions& options,
-                                    FittedPath& path)
+std::vector<RunElement> fitPolyline(const std::vector<Vec3>& points, const machine::MachineProfile& machine,
+                                    const FitOptions& options, FittedPath& path)
 {
-    RunFitter fitter(points, options, path);
+    RunFitter fitter(points, machine, options, path);
     return fitter.run();
 }
 
 namespace {
 // With a budget: empty and *stopped where the fit would take more than `budget` elements.
-std::vector<RunElement> fitPolylineLive(const std::vector<Vec3>& points, const FitOptions& options,
-                                        FittedPath& path, LivePublisher* live,
+std::vector<RunElement> fitPolylineLive(const std::vector<Vec3>& points, const machine::MachineProfile& machine,
+                                        const FitOptions& options, FittedPath& path, LivePublisher* live,
                                         std::size_t budget = static_cast<std::size_t>(-1),
                                         bool* stopped = nullptr)
 {
-    RunFitter fitter(points, options, path, live, budget);
+    RunFitter fitter(points, machine, options, path, live, budget);
     std::vector<RunElement> out = fitter.run();
     if (stopped != nullptr)
         *stopped = fitter.stopped();
     return out;
 }
-} // namespace
-
-namespace {
-
-
 // A point in the coordinates of the plane normal to axis `normal` (2: XY, 1: ZX, 0: YZ): its
 // in-plane axes as X and Y, in the order G18 (Z, X) and G19 (Y, Z) take them, so that a
 // clockwise arc there is the plane's G2; the normal as Z. A cyclic permutation: no mirror.
@@ -347,7 +344,7 @@ std::uint8_t planeBit(int normal) { return normal == 2 ? 1 : normal == 1 ? 2 : 4
 // FitOptions::arcStopBudget. Elements are appended with their point indices shifted by `offset`. `feed`:
 // the run's programmed feed [mm/s], 0 for the machine's maximum.
 void fitStretch(const std::vector<Vec3>& pts, std::size_t offset, int normal, double feed,
-                const FitOptions& options, FittedPath& path, LivePublisher* live,
+                const machine::MachineProfile& machine, const FitOptions& options, FittedPath& path, LivePublisher* live,
                 std::vector<RunElement>& elems, std::vector<std::optional<ChainArc>>& arcOf)
 {
     const FittedPath::Mark mark = path.mark();
@@ -365,8 +362,8 @@ void fitStretch(const std::vector<Vec3>& pts, std::size_t offset, int normal, do
         ac = fitArcChain(normal != 2 ? inPlane : pts, 0, pts.size() - 1, options.tolerance);
         for (std::size_t k = 1; k < ac->elements.size(); ++k)
             arcStops += !ac->elements[k].tangentToPrevious;
-        v = feed > 0.0 ? std::min(feed, options.maxFeed) : options.maxFeed;
-        const Vec3 acc = toPlane(options.acceleration, normal);
+        v = feed > 0.0 ? std::min(feed, machine.maxFeed) : machine.maxFeed;
+        const Vec3 acc = toPlane(machine.acceleration, normal);
         a = std::min(acc.x(), acc.y());
         for (std::size_t k = 1; k < pts.size(); ++k)
             length += (pts[k] - pts[k - 1]).norm();
@@ -378,7 +375,7 @@ void fitStretch(const std::vector<Vec3>& pts, std::size_t offset, int normal, do
     const std::size_t budget = ac && affordable(arcStops) && options.splineBlocks ? ac->elements.size()
                                                                                    : static_cast<std::size_t>(-1);
     bool overBudget = false;
-    std::vector<RunElement> fitted = fitPolylineLive(pts, options, path, live, budget, &overBudget);
+    std::vector<RunElement> fitted = fitPolylineLive(pts, machine, options, path, live, budget, &overBudget);
     if (ac) {
         std::size_t splineCost = options.splineBlocks ? 0 : pts.size() - 1;
         for (const RunElement& el : fitted)
@@ -430,8 +427,8 @@ void fitStretch(const std::vector<Vec3>& pts, std::size_t offset, int normal, do
 // by stretch, so that each stretch in the plane can become arcs. The joins between stretches
 // are plunges, retracts or step-overs meeting a cut, where the tool stops anyway (the plunge
 // rule of the joiner, counted the same way).
-void fitRun(const std::vector<Vec3>& pts, double feed, const FitOptions& options, FittedPath& path,
-            LivePublisher* live, std::vector<RunElement>& elems,
+void fitRun(const std::vector<Vec3>& pts, double feed, const machine::MachineProfile& machine,
+            const FitOptions& options, FittedPath& path, LivePublisher* live, std::vector<RunElement>& elems,
             std::vector<std::optional<ChainArc>>& arcOf)
 {
     const std::size_t n = pts.size();
@@ -461,7 +458,7 @@ void fitRun(const std::vector<Vec3>& pts, double feed, const FitOptions& options
     };
     const bool twoAndAHalf = normal >= 0;
     auto whole = [&] {
-        elems = fitPolylineLive(pts, options, path, live);
+        elems = fitPolylineLive(pts, machine, options, path, live);
         arcOf.assign(elems.size(), std::nullopt);
     };
     if (!twoAndAHalf)
@@ -476,7 +473,7 @@ void fitRun(const std::vector<Vec3>& pts, double feed, const FitOptions& options
         if (s > 0)
             ++path.stats.c0Plunges;
         sub.assign(pts.begin() + static_cast<std::ptrdiff_t>(s), pts.begin() + static_cast<std::ptrdiff_t>(e) + 1);
-        fitStretch(sub, s, flat ? normal : -1, feed, options, path, live, elems, arcOf);
+        fitStretch(sub, s, flat ? normal : -1, feed, machine, options, path, live, elems, arcOf);
         s = e;
     }
     if (path.stats.arcRuns == mark.stats.arcRuns) {

@@ -26,15 +26,17 @@ struct RunElement {
 /// @post every point is within options.tolerance of the elements, and every point of the
 ///       elements within options.tolerance of the polyline (certified; path.stats.maxDeviation
 ///       holds the largest measured value).
-std::vector<RunElement> fitPolyline(const std::vector<Vec3>& points, const FitOptions& options,
-                                    FittedPath& path);
+std::vector<RunElement> fitPolyline(const std::vector<Vec3>& points, const machine::MachineProfile& machine,
+                                    const FitOptions& options, FittedPath& path);
 
 /// Algorithm 2 over a whole program: G1 runs are fitted, everything else (rapids, arcs, G1
 /// blocks with other words) is carried over as it is. Segments chain end to start in program
 /// order. `liveStats`, when given, receives the statistics so far about every 1% of the
-/// motions (from the fitting thread). Errors: InvalidOptions, Cancelled.
+/// motions (from the fitting thread). The machine gives κmax (eq. 2), the break length and the
+/// feed and accelerations an arc's stops are weighed at. Errors: InvalidOptions, Cancelled.
 using FitStatsSink = std::function<void(const FitStats&)>;
-util::Expected<FittedPath> fitProgram(const gcode::Program& program, const FitOptions& options,
+util::Expected<FittedPath> fitProgram(const gcode::Program& program, const machine::MachineProfile& machine,
+                                      const FitOptions& options,
                                       const util::ProgressSink* progress = nullptr,
                                       const util::CancelToken* cancel = nullptr,
                                       const FitStatsSink* liveStats = nullptr);

@@ -22,7 +22,8 @@ namespace sp::fitting {
 ///
 /// `feed`: the run's programmed feed [mm/s]. The elements go to `elems`, each with its arc (in
 /// program coordinates) or nothing in `arcOf`.
-void fitRun(const std::vector<Vec3>& pts, double feed, const FitOptions& options, FittedPath& path,
+void fitRun(const std::vector<Vec3>& pts, double feed, const machine::MachineProfile& machine,
+            const FitOptions& options, FittedPath& path,
             LivePublisher* live, std::vector<RunElement>& elems, std::vector<std::optional<ChainArc>>& arcOf);
 
 } // namespace sp::fitting

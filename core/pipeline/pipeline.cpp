@@ -69,10 +69,6 @@ fitting::FitOptions PipelineOptions::fitOptions() const
     if (arcStopBudget < 0.0)
         f.arcStopBudget = f.extrusion ? std::numeric_limits<double>::infinity() : fitting::FitOptions::kDefaultArcStopBudget;
     f.cornerTolerance = cornerTolerance;
-    f.alpha = machine.alpha;
-    f.acceleration = machine.acceleration;
-    f.maxFeed = machine.maxFeed;
-    f.breakLength = machine.breakLength;
     return f;
 }
 
@@ -101,8 +97,6 @@ planning::PlanOptions PipelineOptions::planOptions() const
 
 std::string PipelineOptions::validate() const
 {
-    // The fitting options repeat the machine's bounds (acceleration, feed, alpha, break
-    // length): each problem is named once.
     std::string out;
     util::appendProblems(out, machine.validate());
     util::appendProblems(out, raster.validate());
@@ -195,7 +189,7 @@ util::Expected<PipelineResult> runPipelineOnProgram(gcode::Program program,
         if (fo.cornerTolerance > 0.0)
             fo.cornerTolerance = std::max(fo.cornerTolerance - allowance, 0.5 * fo.cornerTolerance);
     }
-    auto fitted = fitting::fitProgram(result.program, fo, progress, cancel,
+    auto fitted = fitting::fitProgram(result.program, options.machine, fo, progress, cancel,
                                       options.liveFitStats ? &options.liveFitStats : nullptr);
     if (!fitted)
         return fitted.takeError();
@@ -399,7 +393,7 @@ json reportFit(const PipelineResult& r, const PipelineOptions& options)
         {"tolerance_mm", options.tolerance},
         {"method", options.fitMethod == fitting::FitMethod::Paper ? "paper" : "approximate"},
         {"alpha", options.machine.alpha},
-        {"kappa_max_per_mm", options.fitOptions().kappaMax()},
+        {"kappa_max_per_mm", fitting::kappaMax(options.machine)},
         {"break_length_mm", options.machine.breakLength},
         {"runs", fs.runs},
         {"splines", fs.splines},

@@ -73,7 +73,7 @@ struct PipelineOptions {
     /// The planner's options this profile implies.
     planning::PlanOptions planOptions() const;
 
-    /// The fitting options this profile and tolerance imply.
+    /// The fit's own options (the machine goes to the fit as it is).
     fitting::FitOptions fitOptions() const;
     /// The controller's rules of the G-code export, from the machine profile.
     exporting::DialectOptions dialectOptions() const;

@@ -18,7 +18,7 @@ void planAndInterpolate(benchmark::State& state, const std::string& text)
 {
     auto program = sp::gcode::readProgram(text, {});
     sp::pipeline::PipelineOptions o;
-    auto fitted = sp::fitting::fitProgram(*program, o.fitOptions());
+    auto fitted = sp::fitting::fitProgram(*program, o.machine, o.fitOptions());
     double machineTime = 0.0;
     std::size_t points = 0;
     for (auto _ : state) {
@@ -54,7 +54,7 @@ struct FittedRaster {
     FittedRaster()
     {
         program = std::move(sp::gcode::readProgram(sp::testgen::makeRasterProgram(100000), {})).value();
-        path = std::move(sp::fitting::fitProgram(program, options.fitOptions())).value();
+        path = std::move(sp::fitting::fitProgram(program, options.machine, options.fitOptions())).value();
     }
 };
 const FittedRaster& raster()

@@ -75,7 +75,7 @@ void BM_Fit(benchmark::State& state)
     o.douglasPeuckerBaseline = false; // the baseline is for reports, not part of fitting
     std::size_t points = 0, elements = 0;
     for (auto _ : state) {
-        auto f = sp::fitting::fitProgram(*p, o);
+        auto f = sp::fitting::fitProgram(*p, sp::machine::MachineProfile{}, o);
         points = f->stats.points;
         elements = f->stats.pieces + f->stats.lines;
         benchmark::DoNotOptimize(f->segments.data());
@@ -95,7 +95,7 @@ void BM_FitEngraving(benchmark::State& state)
     o.arcs = state.range(0) != 0;
     std::size_t points = 0, elements = 0;
     for (auto _ : state) {
-        auto f = sp::fitting::fitProgram(*p, o);
+        auto f = sp::fitting::fitProgram(*p, sp::machine::MachineProfile{}, o);
         points = f->stats.points;
         elements = f->stats.pieces + f->stats.lines + f->stats.arcs;
         benchmark::DoNotOptimize(f->segments.data());
@@ -124,7 +124,7 @@ void BM_PeakMemory(benchmark::State& state)
             auto p = sp::gcode::readProgramFile(path);
             sp::fitting::FitOptions o;
             o.douglasPeuckerBaseline = false;
-            auto f = sp::fitting::fitProgram(*p, o);
+            auto f = sp::fitting::fitProgram(*p, sp::machine::MachineProfile{}, o);
             _exit(f.ok() ? 0 : 1);
         }
         int status = 0;

@@ -239,7 +239,7 @@ TEST(Corpus, IndependentTwoSidedCheckOnRealRuns)
         auto flush = [&]() {
             if (pts.size() >= 2) {
                 sp::fitting::FittedPath fp;
-                const auto elems = sp::fitting::fitPolyline(pts, fo, fp);
+                const auto elems = sp::fitting::fitPolyline(pts, sp::machine::MachineProfile{}, fo, fp);
                 const double d = sp::testing::twoSidedDistance(pts, sp::testing::curveOf(pts, elems, fp), 16);
                 EXPECT_LE(d, fo.tolerance * (1 + 1e-6));
                 checked += pts.size();

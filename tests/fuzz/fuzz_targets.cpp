@@ -47,7 +47,7 @@ int gcodeReader(const std::uint8_t* data, std::size_t size)
         fitting::FitOptions fo;
         fo.tolerance = 0.01;
         fo.arcPlanes = 7; // arcs in every plane, for the writers below
-        auto path = fitting::fitProgram(*program, fo);
+        auto path = fitting::fitProgram(*program, machine::MachineProfile{}, fo);
         if (path) {
             check(!(path->stats.maxDeviation > fo.tolerance * (1 + 1e-9)));
             // And the writers, for every dialect (read curves, kept blocks, modal restores).

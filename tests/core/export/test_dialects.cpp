@@ -257,7 +257,7 @@ TEST(Dialects, TheCountingPassCountsWhatIsWritten)
     const std::string text = circleProgram(20.0, 2.5, 120, 0.01);
     auto program = gcode::readProgram(text, {});
     ASSERT_TRUE(program.ok());
-    auto path = fitting::fitProgram(*program, {});
+    auto path = fitting::fitProgram(*program, machine::MachineProfile{}, {});
     ASSERT_TRUE(path.ok());
     for (const exporting::Dialect& d : exporting::dialects()) {
         exporting::GcodeWriteOptions go;

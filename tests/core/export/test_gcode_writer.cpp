@@ -47,7 +47,7 @@ Exported exportProgram(const std::string& text, GcodeDialect dialect)
     fitting::FitOptions fo;
     fo.tolerance = 0.0099; // room for the 4-decimal rounding of the output, as the pipeline leaves
     fo.arcs = false;       // the spline writers' tests; arcs have theirs in test_arc_chain.cpp
-    e.path = std::move(fitting::fitProgram(e.program, fo).value());
+    e.path = std::move(fitting::fitProgram(e.program, machine::MachineProfile{}, fo).value());
     exporting::GcodeWriteOptions go;
     go.dialect = dialect;
     go.headerComment = "test header";
@@ -348,7 +348,7 @@ TEST(GcodeReader, SplineBlocksAndTheirErrors)
 TEST(GcodeWriter, TheHeaderCommentHasNoSemicolonOrParenthesis)
 {
     gcode::Program p = std::move(gcode::readProgram("G21 G90\nG0 X0 Y0 Z0\nG1 X1 F100\n", {}).value());
-    const fitting::FittedPath path = std::move(fitting::fitProgram(p, {}).value());
+    const fitting::FittedPath path = std::move(fitting::fitProgram(p, machine::MachineProfile{}, {}).value());
     exporting::GcodeWriteOptions go;
     go.headerComment = "a; b (c) d";
     const std::string text = exporting::writeGcode(p, path, go).text;
@@ -456,7 +456,7 @@ TEST(GcodeWriter, LinuxCncAsksForThePlannedPathControl)
         auto p = gcode::readProgram(t, {});
         ASSERT_TRUE(p.ok());
         fitting::FitOptions fo;
-        auto path = fitting::fitProgram(*p, fo);
+        auto path = fitting::fitProgram(*p, machine::MachineProfile{}, fo);
         ASSERT_TRUE(path.ok());
         exporting::GcodeWriteOptions go;
         go.dialect = GcodeDialect::LinuxCnc;

@@ -33,7 +33,7 @@ std::string exported(const gcode::Program& program, GcodeDialect dialect, bool a
     fitting::FitOptions fo;
     fo.tolerance = 0.0099;
     fo.arcs = arcs;
-    const fitting::FittedPath path = std::move(fitting::fitProgram(program, fo).value());
+    const fitting::FittedPath path = std::move(fitting::fitProgram(program, machine::MachineProfile{}, fo).value());
     exporting::GcodeWriteOptions go;
     go.dialect = dialect;
     return exporting::writeGcode(program, path, go).text;

@@ -63,6 +63,9 @@ inline std::vector<Vec3> randomPath(std::mt19937& rng, int n)
     return p;
 }
 
+/// The default machine the fitting tests fit for (κmax, the break length, the feed).
+inline const machine::MachineProfile kMachine{};
+
 inline fitting::FitOptions options(double tol = 0.01)
 {
     fitting::FitOptions o;

@@ -218,7 +218,7 @@ TEST(ArcFitting, PlanarRunsBecomeArcsAndAreWrittenAsG2G3)
     ASSERT_TRUE(prog.ok());
     fitting::FitOptions fo;
     fo.tolerance = 0.0099;
-    auto path = fitting::fitProgram(*prog, fo);
+    auto path = fitting::fitProgram(*prog, machine::MachineProfile{}, fo);
     ASSERT_TRUE(path.ok());
     const auto& st = path->stats;
     EXPECT_EQ(st.arcRuns, 1u);
@@ -229,7 +229,7 @@ TEST(ArcFitting, PlanarRunsBecomeArcsAndAreWrittenAsG2G3)
     EXPECT_LE(st.maxDeviation, fo.tolerance);
     fitting::FitOptions off = fo;
     off.arcs = false;
-    auto spl = fitting::fitProgram(*prog, off);
+    auto spl = fitting::fitProgram(*prog, machine::MachineProfile{}, off);
     ASSERT_TRUE(spl.ok());
     EXPECT_EQ(spl->stats.arcs, 0u);
     EXPECT_GT(spl->stats.pieces, st.arcs);
@@ -257,7 +257,7 @@ TEST(ArcFitting, ArcsAreWrittenInTheProgramsModes)
     const std::string text = contourProgram("G21 G17 G90\nG90.1\n");
     auto prog = gcode::readProgram(text, {});
     ASSERT_TRUE(prog.ok());
-    auto path = fitting::fitProgram(*prog, fitting::FitOptions{});
+    auto path = fitting::fitProgram(*prog, machine::MachineProfile{}, fitting::FitOptions{});
     ASSERT_TRUE(path.ok());
     ASSERT_GT(path->stats.arcs, 0u);
     exporting::GcodeWriteOptions go;

@@ -85,8 +85,9 @@ TEST(CornerBlend, NinetyDegreeCornerIsBlendedWithinToleranceAndPassedAtItsVlc)
     EXPECT_EQ(r->path.stats.c0Joins(), 0u);
     // Two-sided, by the independent brute-force checker, on the fitted run.
     fitting::FittedPath fp;
-    fitting::FitOptions fo = machineOptions(true).fitOptions();
-    const auto elems = fitting::fitPolyline(pts, fo, fp);
+    const pipeline::PipelineOptions po = machineOptions(true);
+    const fitting::FitOptions fo = po.fitOptions();
+    const auto elems = fitting::fitPolyline(pts, po.machine, fo, fp);
     ASSERT_EQ(elems.size(), 1u); // line, blend, line: one tangent-continuous spline
     EXPECT_LE(sp::testing::twoSidedDistance(pts, sp::testing::curveOf(pts, elems, fp), 256), fo.tolerance * (1 + 1e-9));
     // The blend deviates from the corner by most of the tolerance: it is as large as allowed.

@@ -21,8 +21,7 @@ TEST(DiscreteCurvature, CornerIsFarAboveKappaMax)
     for (int i = 1; i <= 10; ++i)
         p.emplace_back(5, i * 0.5, 0);
     const auto k = discreteCurvature(p, cumulativeLength(p), 0.1);
-    const FitOptions o = options();
-    EXPECT_GT(k[10], o.kappaMax());
+    EXPECT_GT(k[10], kappaMax(kMachine));
     EXPECT_NEAR(k[5], 0.0, 1e-12);
 }
 
@@ -43,8 +42,8 @@ TEST(DiscreteCurvature, WindowSuppressesRoundingNoise)
     const auto windowed = discreteCurvature(q, s, 0.1);
     const double rawMax = *std::max_element(raw.begin(), raw.end());
     const double winMax = *std::max_element(windowed.begin(), windowed.end());
-    EXPECT_GT(rawMax, options().kappaMax()) << "the noise this window exists for";
-    EXPECT_LT(winMax, options().kappaMax());
+    EXPECT_GT(rawMax, kappaMax(kMachine)) << "the noise this window exists for";
+    EXPECT_LT(winMax, kappaMax(kMachine));
 }
 
 TEST(CurvatureExtrema, FindsProminentPeaksOnly)

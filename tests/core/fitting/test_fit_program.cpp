@@ -13,7 +13,7 @@ fitting::FittedPath fitText(const std::string& text, fitting::FitOptions o = {})
 {
     auto program = gcode::readProgram(text, {});
     EXPECT_TRUE(program.ok());
-    auto path = fitting::fitProgram(*program, o);
+    auto path = fitting::fitProgram(*program, machine::MachineProfile{}, o);
     EXPECT_TRUE(path.ok());
     return *path;
 }

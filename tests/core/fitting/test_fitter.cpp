@@ -2,10 +2,11 @@
 
 namespace {
 
-void expectTwoSided(const std::vector<Vec3>& pts, const FitOptions& o, const char* what)
+void expectTwoSided(const std::vector<Vec3>& pts, const FitOptions& o, const char* what,
+                    const sp::machine::MachineProfile& m = kMachine)
 {
     FittedPath path;
-    const auto elems = fitPolyline(pts, o, path);
+    const auto elems = fitPolyline(pts, m, o, path);
     ASSERT_TRUE(sp::testing::chains(pts, elems)) << what;
     const double independent =
         sp::testing::twoSidedDistance(pts, sp::testing::curveOf(pts, elems, path));
@@ -87,7 +88,7 @@ TEST(Fitting, CompressesSmoothPaths)
 {
     FittedPath path;
     const auto p = circle(20, 2000);
-    fitPolyline(p, options(0.01), path);
+    fitPolyline(p, kMachine, options(0.01), path);
     EXPECT_LT(path.stats.pieces * 10, p.size()) << "a finely sampled circle needs few spans";
 }
 
@@ -98,19 +99,20 @@ TEST(Fitting, CompressesSmoothPaths)
 TEST(Fitting, ATightSmoothCurveIsOneChainNotACornerPerVertex)
 {
     FitOptions o = options(0.01);
-    o.acceleration = Vec3(2000, 2000, 1000);
-    o.maxFeed = 10000.0 / 60.0;
+    sp::machine::MachineProfile m;
+    m.acceleration = Vec3(2000, 2000, 1000);
+    m.maxFeed = 10000.0 / 60.0;
     const double r = 2.0;
     const int n = static_cast<int>(std::ceil(2.0 * M_PI * r / 0.3));
     std::vector<Vec3> p;
     for (int i = 0; i <= n / 2; ++i) // half a turn, open
         p.emplace_back(r * std::cos(i * 2.0 * M_PI / n), r * std::sin(i * 2.0 * M_PI / n), 0);
-    ASSERT_GT(1.0 / r, o.kappaMax());
+    ASSERT_GT(1.0 / r, kappaMax(m));
     FittedPath path;
-    fitPolyline(p, o, path);
+    fitPolyline(p, m, o, path);
     EXPECT_EQ(path.stats.curvatureBreaks, 0u);
     EXPECT_LT(path.stats.pieces, (p.size() - 1) / 2) << "fewer spans than half the segments";
-    expectTwoSided(p, o, "tight circle");
+    expectTwoSided(p, o, "tight circle", m);
 
     // A corner stays a corner at the same sampling: a 90° turn between two 0.3 mm-sampled legs.
     std::vector<Vec3> l;
@@ -119,9 +121,9 @@ TEST(Fitting, ATightSmoothCurveIsOneChainNotACornerPerVertex)
     for (int i = 1; i <= 10; ++i)
         l.emplace_back(3.0, i * 0.3, 0);
     FittedPath corner;
-    fitPolyline(l, o, corner);
+    fitPolyline(l, m, o, corner);
     EXPECT_EQ(corner.stats.curvatureBreaks, 1u);
-    expectTwoSided(l, o, "right angle");
+    expectTwoSided(l, o, "right angle", m);
 }
 
 TEST(Fitting, DegenerateInputs)
@@ -130,7 +132,7 @@ TEST(Fitting, DegenerateInputs)
     {
         FittedPath path; // a single segment
         const std::vector<Vec3> p{{0, 0, 0}, {1, 1, 0}};
-        const auto e = fitPolyline(p, o, path);
+        const auto e = fitPolyline(p, kMachine, o, path);
         ASSERT_EQ(e.size(), 1u);
         EXPECT_FALSE(e[0].spline);
     }
@@ -139,7 +141,7 @@ TEST(Fitting, DegenerateInputs)
         std::vector<Vec3> p;
         for (int i = 0; i < 50; ++i)
             p.emplace_back(i * 0.1, i * 0.05, -i * 0.01);
-        const auto e = fitPolyline(p, o, path);
+        const auto e = fitPolyline(p, kMachine, o, path);
         ASSERT_EQ(e.size(), 1u);
         EXPECT_FALSE(e[0].spline);
         EXPECT_EQ(e[0].last, p.size() - 1);
@@ -152,13 +154,13 @@ TEST(Fitting, DegenerateInputs)
         for (int i = 9; i >= 0; --i)
             p.emplace_back(i * 0.3, 0.02, 0);
         expectTwoSided(p, o, "reversal");
-        fitPolyline(p, o, path);
+        fitPolyline(p, kMachine, o, path);
         EXPECT_GE(path.stats.curvatureBreaks, 1u);
     }
     {
         FittedPath path; // nothing to fit
-        EXPECT_TRUE(fitPolyline({}, o, path).empty());
-        EXPECT_TRUE(fitPolyline({Vec3::Zero()}, o, path).empty());
+        EXPECT_TRUE(fitPolyline({}, kMachine, o, path).empty());
+        EXPECT_TRUE(fitPolyline({Vec3::Zero()}, kMachine, o, path).empty());
     }
 }
 
@@ -166,7 +168,7 @@ TEST(Fitting, ProgramWithRepeatedPointsAndNoMotion)
 {
     auto none = sp::gcode::readProgram("%\n(no motion)\nM30\n%\n", {});
     ASSERT_TRUE(none.ok());
-    auto fitNone = fitProgram(*none, options());
+    auto fitNone = fitProgram(*none, kMachine, options());
     ASSERT_TRUE(fitNone.ok());
     EXPECT_TRUE(fitNone->segments.empty());
 
@@ -181,7 +183,7 @@ TEST(Fitting, ProgramWithRepeatedPointsAndNoMotion)
     }
     auto prog = sp::gcode::readProgram(text, {});
     ASSERT_TRUE(prog.ok());
-    auto fit = fitProgram(*prog, options());
+    auto fit = fitProgram(*prog, kMachine, options());
     ASSERT_TRUE(fit.ok());
     for (const auto& seg : fit->segments)
         EXPECT_TRUE(seg.start.allFinite() && seg.end.allFinite());
@@ -200,7 +202,7 @@ TEST(Fitting, RunsEndAtOtherBlocksAndFeedChanges)
                        "X6 Y2.1 F300\nX7 Y2.8\nM8\nX8 Y3.6\n";
     auto prog = sp::gcode::readProgram(text, {});
     ASSERT_TRUE(prog.ok());
-    auto fit = fitProgram(*prog, options());
+    auto fit = fitProgram(*prog, kMachine, options());
     ASSERT_TRUE(fit.ok());
     // Runs: lines 1-4, 6-7, 8-9, 11 — the comment, the feed change and M8 end runs.
     EXPECT_EQ(fit->stats.runs, 4u);
@@ -217,7 +219,7 @@ TEST(Fitting, InvalidOptionsAreRejected)
     ASSERT_TRUE(prog.ok());
     FitOptions o = options();
     o.tolerance = -1;
-    auto r = fitProgram(*prog, o);
+    auto r = fitProgram(*prog, kMachine, o);
     ASSERT_FALSE(r.ok());
     EXPECT_EQ(r.error().code, sp::util::ErrorCode::InvalidOptions);
     EXPECT_NE(r.error().message.find("tolerance"), std::string::npos);

@@ -228,7 +228,7 @@ TEST(ControlFlow, TheExportWritesTheLinesThatRanWithoutStatements)
     ASSERT_EQ(p.motions.size(), 4u);
     fitting::FitOptions fo;
     fo.tolerance = 0.01;
-    auto path = fitting::fitProgram(p, fo);
+    auto path = fitting::fitProgram(p, machine::MachineProfile{}, fo);
     ASSERT_TRUE(path.ok());
     exporting::GcodeWriteOptions go;
     go.dialect = exporting::GcodeDialect::LinuxCnc;

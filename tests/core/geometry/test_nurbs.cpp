@@ -328,7 +328,7 @@ std::string exportText(const std::string& text, exporting::GcodeDialect dialect,
                        exporting::GcodeWriteResult* result = nullptr)
 {
     const gcode::Program p = read(text);
-    const auto path = fitting::fitProgram(p, fitting::FitOptions{});
+    const auto path = fitting::fitProgram(p, machine::MachineProfile{}, fitting::FitOptions{});
     EXPECT_TRUE(path.ok());
     exporting::GcodeWriteOptions go;
     go.dialect = dialect;

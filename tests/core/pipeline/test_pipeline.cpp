@@ -163,7 +163,7 @@ TEST(Pipeline, TheChoiceOfRepresentationUsesTheFitsPolylineAndChoosesAsWithout)
     auto program = sp::gcode::readProgram(text, {});
     ASSERT_TRUE(program.ok());
     PipelineOptions o;
-    auto fitted = sp::fitting::fitProgram(*program, o.fitOptions());
+    auto fitted = sp::fitting::fitProgram(*program, o.machine, o.fitOptions());
     ASSERT_TRUE(fitted.ok());
     const sp::fitting::FittedPath& path = *fitted;
     ASSERT_EQ(path.polylineStart.size(), path.stats.runs + 1);

@@ -274,7 +274,7 @@ TEST(Planner, FittedSplinesMatchTheOracle)
         sp::fitting::FitOptions fo;
         fo.tolerance = 0.01;
         fo.method = round % 2 ? sp::fitting::FitMethod::Paper : sp::fitting::FitMethod::Approximate;
-        sp::fitting::fitPolyline(pts, fo, path);
+        sp::fitting::fitPolyline(pts, sp::machine::MachineProfile{}, fo, path);
         for (const auto& spline : path.splines) {
             const auto spans = spline.toBezier();
             if (spans.size() < 2)
