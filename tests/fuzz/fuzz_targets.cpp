@@ -39,7 +39,10 @@ int gcodeReader(const std::uint8_t* data, std::size_t size)
         check(!program.error().diagnostics.empty() || !program.error().message.empty());
         return 0;
     }
-    check(program->blocks.size() >= 1 || size == 0);
+    // Any text makes a block but the empty one, and a UTF-8 byte order mark alone, which the
+    // reader skips (a file an editor saved empty).
+    const bool onlyMark = size == 3 && data[0] == 0xEF && data[1] == 0xBB && data[2] == 0xBF;
+    check(program->blocks.size() >= 1 || size == 0 || onlyMark);
     for (const auto& m : program->motions)
         check(m.block < program->blocks.size());
     // Small programs go through the fitter too (its tolerance guarantee must hold).
