@@ -29,7 +29,7 @@ struct PathSegment {
     std::int32_t run = -1;         ///< the G1 run (§3.1 group) it was fitted from; −1: not fitted
     /// A line whose join with the line before it the controller blends (G64 P: a run written as
     /// its polyline, pipeline/representation.h): written as the corner, planned as a blend
-    /// within the corner tolerance (planning::PieceOptions::controllerBlend).
+    /// within the corner tolerance (planning::PlanOptions::controllerBlend).
     bool blendIn = false;
 };
 

@@ -860,7 +860,7 @@ bool Reader::arcMotion(Block& block, int code, const Vec3& target)
         }
         // LinuxCNC's arc_data_ijk: a difference within its tolerances makes the arc a spiral
         // (read so: the radius changes linearly with the angle, arcGeometry()).
-        const double spiral = (m_state.inch ? m_options.arcSpiralToleranceInch : m_options.arcSpiralToleranceMm) * u;
+        const double spiral = (m_state.inch ? m_options.machine.arcSpiralToleranceInch : m_options.machine.arcSpiralToleranceMm) * u;
         const double diff = std::abs(r1 - r0);
         if (diff > 100.0 * spiral || (diff > util::kArcSpiralRelative * std::max(r0, r1) && diff > spiral)) {
             char msg[200];

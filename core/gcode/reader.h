@@ -2,6 +2,7 @@
 /// @file G-code reader: RS274/NGC as CAM systems write it (LinuxCNC and Fanuc flavours).
 
 #include "core/gcode/program.h"
+#include "core/machine/machine_profile.h"
 #include "core/util/cancel.h"
 #include "core/util/expected.h"
 #include "core/util/tolerances.h"
@@ -15,10 +16,9 @@ struct ReadOptions {
     std::size_t maxErrors = 20;   ///< stop after this many errors
     std::size_t maxWarnings = 50; ///< keep at most this many warnings (all are counted)
     Vec3 initialPosition = Vec3::Zero(); ///< tool position before the first move [mm]
-    /// The spiral tolerances of centre-format arcs, as LinuxCNC's
-    /// [RS274NGC]CENTER_ARC_RADIUS_TOLERANCE_INCH and _MM (in program units: inch, mm).
-    double arcSpiralToleranceInch = util::kArcSpiralToleranceInch;
-    double arcSpiralToleranceMm = util::kArcSpiralToleranceMm;
+    /// The machine the program is read for: its reader rules (the spiral tolerances of
+    /// centre-format arcs, as LinuxCNC's [RS274NGC]CENTER_ARC_RADIUS_TOLERANCE_INCH and _MM).
+    machine::MachineProfile machine;
     /// Where a subroutine the program calls but does not define is looked for, as LinuxCNC
     /// looks next to the program (`o<name> call` → DIR/name.ngc). Empty: nowhere.
     /// readProgramFile() sets it to the program's folder.

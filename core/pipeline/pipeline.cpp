@@ -75,23 +75,16 @@ fitting::FitOptions PipelineOptions::fitOptions() const
 gcode::ReadOptions PipelineOptions::readOptions() const
 {
     gcode::ReadOptions r;
-    r.arcSpiralToleranceMm = machine.arcSpiralToleranceMm;
-    r.arcSpiralToleranceInch = machine.arcSpiralToleranceInch;
+    r.machine = machine;
     return r;
 }
 
 planning::PlanOptions PipelineOptions::planOptions() const
 {
     planning::PlanOptions p;
-    p.bounds.acceleration = machine.acceleration;
-    p.bounds.velocity = machine.velocity;
-    p.bounds.period = machine.period;
-    p.bounds.chordError = machine.chordError;
-    p.pieces.maxFeed = machine.maxFeed;
-    p.pieces.rapidFeed = machine.rapidFeed;
-    p.pieces.ignoreProgramFeed = ignoreProgramFeed;
+    p.ignoreProgramFeed = ignoreProgramFeed;
     if (cornerBlend)
-        p.pieces.controllerBlend = effectiveCornerTolerance();
+        p.controllerBlend = effectiveCornerTolerance();
     return p;
 }
 
@@ -115,8 +108,8 @@ util::Expected<OriginalPlans> planOriginalProgram(const PipelineResult& result, 
     const fitting::FittedPath path = originalPath(result.program, result.path, true);
     for (const bool blended : {false, true}) {
         planning::PlanOptions po = options.planOptions();
-        po.pieces.controllerBlend = blended ? out.cornerTolerance : 0.0;
-        auto plan = planning::planPath(result.program, path, po, nullptr, cancel);
+        po.controllerBlend = blended ? out.cornerTolerance : 0.0;
+        auto plan = planning::planPath(path, options.machine, po, nullptr, cancel);
         if (!plan)
             return plan.takeError();
         (blended ? out.blendedCycle : out.exactStopCycle) = plan->time + result.programStats.dwellSeconds;
@@ -201,16 +194,13 @@ util::Expected<PipelineResult> runPipelineOnProgram(gcode::Program program,
         ro.precision = options.exportDecimals;
         ro.tolerance = fo.tolerance;
         ro.optimize = options.optimize;
-        ro.maxFeed = options.machine.maxFeed;
-        ro.ignoreProgramFeed = options.ignoreProgramFeed;
-        ro.servoPeriod = options.machine.period;
         ro.plan = options.planOptions();
         ro.fullTolerance = options.tolerance;
-        result.representation = chooseRepresentation(result.program, result.path, ro);
+        result.representation = chooseRepresentation(result.program, result.path, options.machine, ro);
     }
     result.fitSeconds = secondsSince(t0);
     const auto t1 = std::chrono::steady_clock::now();
-    auto plan = planning::planPath(result.program, result.path, options.planOptions(), progress, cancel);
+    auto plan = planning::planPath(result.path, options.machine, options.planOptions(), progress, cancel);
     if (!plan)
         return plan.takeError();
     result.plan = std::move(plan).value();
@@ -441,7 +431,7 @@ json reportPlan(const PipelineResult& r, const PipelineOptions& options)
         {"interpolation_points", interpolation::setpointCount(r.plan, options.machine.period)},
         {"ignore_program_feed", options.ignoreProgramFeed},
         {"corner_model", options.cornerBlend ? "blend" : "stop"},
-        {"corner_tolerance_mm", options.cornerBlend ? options.planOptions().pieces.controllerBlend : 0.0},
+        {"corner_tolerance_mm", options.cornerBlend ? options.planOptions().controllerBlend : 0.0},
         {"seconds", r.planSeconds},
         {"passes",
          {{"steps", r.plan.passes.steps},

@@ -67,10 +67,11 @@ struct PipelineOptions {
     /// The corner tolerance in force [mm] (fitting::effectiveCornerTolerance()).
     double effectiveCornerTolerance() const { return fitting::effectiveCornerTolerance(cornerTolerance, tolerance); }
 
-    /// How programs are read under this profile (the arc tolerances).
+    /// How programs are read: on this machine (its arc tolerances).
     gcode::ReadOptions readOptions() const;
 
-    /// The planner's options this profile implies.
+    /// The planner's own options (the machine goes to the plan as it is): the program's feeds
+    /// or not, and the corner blend in force.
     planning::PlanOptions planOptions() const;
 
     /// The fit's own options (the machine goes to the fit as it is).

@@ -177,9 +177,9 @@ void planAsWritten(const gcode::Program& program, fitting::FittedPath& path, con
 }
 
 // The feed a run is cut at [mm/s].
-double runFeed(double programmed, const RepresentationOptions& o)
+double runFeed(double programmed, const machine::MachineProfile& machine, const RepresentationOptions& o)
 {
-    return o.ignoreProgramFeed || !(programmed > 0.0) ? o.maxFeed : std::min(programmed, o.maxFeed);
+    return o.plan.ignoreProgramFeed || !(programmed > 0.0) ? machine.maxFeed : std::min(programmed, machine.maxFeed);
 }
 
 // A run as fitted, on LinuxCNC: its feed [mm/s], and the time LinuxCNC's least move times add
@@ -192,7 +192,8 @@ struct LinuxCncRun {
     double penalty = 0.0;
 };
 
-std::vector<LinuxCncRun> linuxCncFitRuns(const fitting::FittedPath& path, const RepresentationOptions& o)
+std::vector<LinuxCncRun> linuxCncFitRuns(const fitting::FittedPath& path, const machine::MachineProfile& machine,
+                                         const RepresentationOptions& o)
 {
     std::vector<LinuxCncRun> t;
     for (const PathSegment& seg : path.segments) {
@@ -201,10 +202,10 @@ std::vector<LinuxCncRun> linuxCncFitRuns(const fitting::FittedPath& path, const 
         const std::size_t r = static_cast<std::size_t>(seg.run);
         if (t.size() <= r)
             t.resize(r + 1);
-        const double f = runFeed(seg.feed, o);
+        const double f = runFeed(seg.feed, machine, o);
         t[r].feed = f;
         auto add = [&](double length, bool g51) {
-            t[r].penalty += linuxCncSeconds(length, g51, f, o.servoPeriod) - length / f;
+            t[r].penalty += linuxCncSeconds(length, g51, f, machine.period) - length / f;
         };
         if (seg.type != SegmentType::BSpline) {
             add((seg.end - seg.start).norm(), false);
@@ -231,7 +232,7 @@ std::vector<LinuxCncRun> linuxCncFitRuns(const fitting::FittedPath& path, const 
 // The planned time of the polyline through pts[keep] at `feed` [mm/s], from rest to rest, its
 // joins blended as the controller blends them [s].
 double polylinePlanSeconds(const std::vector<Vec3>& pts, const std::vector<std::size_t>& keep, double feed,
-                           const planning::PlanOptions& plan)
+                           const machine::MachineProfile& machine, const planning::PlanOptions& plan)
 {
     fitting::FittedPath path;
     path.segments.reserve(keep.size());
@@ -245,9 +246,8 @@ double polylinePlanSeconds(const std::vector<Vec3>& pts, const std::vector<std::
         path.segments.push_back(seg);
     }
     planning::PlanOptions po = plan;
-    po.pieces.ignoreProgramFeed = false;
-    static const gcode::Program kNoProgram;
-    const auto planned = planning::planPath(kNoProgram, path, po, nullptr, nullptr);
+    po.ignoreProgramFeed = false;
+    const auto planned = planning::planPath(path, machine, po, nullptr, nullptr);
     return planned ? planned->time : std::numeric_limits<double>::infinity();
 }
 
@@ -255,6 +255,7 @@ double polylinePlanSeconds(const std::vector<Vec3>& pts, const std::vector<std::
 
 
 RepresentationStats chooseRepresentation(const gcode::Program& program, fitting::FittedPath& path,
+                                         const machine::MachineProfile& machine,
                                          const RepresentationOptions& options)
 {
     RepresentationStats stats;
@@ -273,11 +274,11 @@ RepresentationStats chooseRepresentation(const gcode::Program& program, fitting:
     // to the polyline (both move along about the same length at the same feed, and where
     // neither is held back the fit, smoother, stays).
     const bool linuxCnc = dialect.curvePeriods > 0.0;
-    const std::vector<LinuxCncRun> onLinuxCnc = linuxCnc ? linuxCncFitRuns(path, options) : std::vector<LinuxCncRun>{};
+    const std::vector<LinuxCncRun> onLinuxCnc = linuxCnc ? linuxCncFitRuns(path, machine, options) : std::vector<LinuxCncRun>{};
     // What LinuxCNC's time resolves: each of its moves lasts whole servo periods, at least
     // kLinuxCncMovePeriods of them, so a difference of fewer planned periods than that between
     // two forms of a run says nothing about which LinuxCNC runs faster.
-    const double resolution = dialect.movePeriods * options.servoPeriod;
+    const double resolution = dialect.movePeriods * machine.period;
     stats.runsAsPolyline = replaceRunsByLines(program, path, true, [&](std::int32_t run, const RunPoints& rp) {
         const std::vector<Vec3>& pts = rp.points;
         ++stats.runs;
@@ -319,7 +320,7 @@ RepresentationStats chooseRepresentation(const gcode::Program& program, fitting:
             const double f = onLinuxCnc[r].feed;
             std::vector<std::size_t> lc = linuxCncMerge();
             if (lc != keep &&
-                polylinePlanSeconds(pts, lc, f, options.plan) < polylinePlanSeconds(pts, keep, f, options.plan) + resolution) {
+                polylinePlanSeconds(pts, lc, f, machine, options.plan) < polylinePlanSeconds(pts, keep, f, machine, options.plan) + resolution) {
                 keep = std::move(lc);
                 merged = true;
             }
@@ -333,7 +334,7 @@ RepresentationStats chooseRepresentation(const gcode::Program& program, fitting:
             double polyPenalty = 0.0;
             for (std::size_t k = 0; k + 1 < keep.size(); ++k) {
                 const double l = (pts[keep[k + 1]] - pts[keep[k]]).norm();
-                polyPenalty += linuxCncSeconds(l, false, f, options.servoPeriod) - l / f;
+                polyPenalty += linuxCncSeconds(l, false, f, machine.period) - l / f;
             }
             slowerOnLinuxCnc = options.optimize == Optimize::Blocks ? polyPenalty + resolution < onLinuxCnc[r].penalty
                                                                    : polyPenalty < onLinuxCnc[r].penalty;

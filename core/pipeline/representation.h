@@ -35,11 +35,8 @@ struct RepresentationOptions {
     int precision = -1;     ///< decimals written (as exporting::GcodeWriteOptions::precision)
     double tolerance = util::kDefaultTolerance; ///< the fit's tolerance, rounding allowance taken off [mm]
     Optimize optimize = Optimize::Blocks;
-    double maxFeed = util::kDefaultMaxFeed; ///< the machine's feed limit [mm/s]
-    bool ignoreProgramFeed = false;         ///< every run at maxFeed
-    double servoPeriod = util::kDefaultPeriod; ///< the controller's servo period [s]
-    /// How polylines are planned when they are compared for time (Optimize::Time, LinuxCNC):
-    /// the machine and the corner blend of the export.
+    /// The program's feeds or the machine's (each run's feed), and the corner blend polylines
+    /// are planned with when they are compared for time (Optimize::Time, LinuxCNC).
     planning::PlanOptions plan;
     /// The tolerance as given [mm]: LinuxCNC's merge (linuxCncMergedPolyline()) is tested
     /// against it less the rounding of each line's ends as written, not the whole allowance.
@@ -63,7 +60,9 @@ std::vector<std::size_t> runPolyline(const std::vector<geometry::Vec3>& points, 
 /// polyline by that polyline: one line per polyline segment, each join after the first marked
 /// PathSegment::blendIn (the controller blends it, LinuxCNC asked by G64 P; the planner plans
 /// it as a blend within the corner tolerance).
+/// The feeds and the servo period are `machine`'s.
 RepresentationStats chooseRepresentation(const gcode::Program& program, fitting::FittedPath& path,
+                                         const machine::MachineProfile& machine,
                                          const RepresentationOptions& options);
 
 /// The program as written, on the fitted path's frame: every fitted run of `path` replaced by

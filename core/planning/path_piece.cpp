@@ -101,8 +101,8 @@ void blendLines(const fitting::PathSegment& a, const fitting::PathSegment& b, do
 
 } // namespace
 
-std::vector<PathPiece> buildPieces(const fitting::FittedPath& path,
-                                   const PieceOptions& options)
+std::vector<PathPiece> buildPieces(const fitting::FittedPath& path, const machine::MachineProfile& machine,
+                                   const PlanOptions& options)
 {
     std::vector<PathPiece> pieces;
     // Sized up front: a piece is ~230 bytes, and growing by doubling would hold two copies.
@@ -116,7 +116,7 @@ std::vector<PathPiece> buildPieces(const fitting::FittedPath& path,
     util::adviseHugePagesFor(pieces);
     for (std::size_t si = 0; si < path.segments.size(); ++si) {
         const fitting::PathSegment& seg = path.segments[si];
-        double cap = seg.rapid ? options.rapidFeed : options.maxFeed;
+        double cap = seg.rapid ? machine.rapidFeed : machine.maxFeed;
         if (!seg.rapid && !options.ignoreProgramFeed && seg.feed > 0.0)
             cap = std::min(cap, seg.feed);
         PathPiece base;

@@ -6,6 +6,7 @@
 #include "core/util/defaults.h"
 #include "core/gcode/program.h"
 #include "core/geometry/quadratic_bezier.h"
+#include "core/machine/machine_profile.h"
 #include "core/util/tolerances.h"
 
 #include <vector>
@@ -82,18 +83,19 @@ inline double sigmaAt(const PathPiece& p, double u)
 /// zero there under finite acceleration [rad].
 inline constexpr double kCornerAngle = util::kCornerAngleRad;
 
-struct PieceOptions {
-    double maxFeed = util::kDefaultMaxFeed; ///< [mm/s]
-    double rapidFeed = util::kDefaultRapidFeed; ///< [mm/s]
-    bool ignoreProgramFeed = false;
+/// What the plan takes beside the machine (its feeds and bounds): how the program's feeds and
+/// its corners are run.
+struct PlanOptions {
+    bool ignoreProgramFeed = false; ///< every cut at the machine's maxFeed
     /// The deviation the controller may take where it blends the corner between two lines
     /// (fitting::PathSegment::blendIn) [mm]: planned as one quadratic span tangent to both,
     /// with its control point at the corner, cut at most half of either line. 0: no such blends.
     double controllerBlend = 0.0;
 };
 
-/// The pieces of a fitted path, in order, with their feed caps and the stops between them.
-std::vector<PathPiece> buildPieces(const fitting::FittedPath& path,
-                                   const PieceOptions& options);
+/// The pieces of a fitted path, in order, with their feed caps (the machine's rapid and
+/// cutting feeds, the program's) and the stops between them.
+std::vector<PathPiece> buildPieces(const fitting::FittedPath& path, const machine::MachineProfile& machine,
+                                   const PlanOptions& options);
 
 } // namespace sp::planning

@@ -21,12 +21,12 @@ double arcTimeTo(const Plan& plan, const ProfileArc& arc, double u)
     return arc.axis < 0 ? capTime(p, plan.bounds, arc.u0, u) : curveTime(p, curveOf(plan.bounds, arc), arc.u0, u);
 }
 
-util::Expected<Plan> planPieces(std::vector<PathPiece> pieces, const PlanOptions& options,
+util::Expected<Plan> planPieces(std::vector<PathPiece> pieces, const SpeedBounds& bounds,
                                 const util::ProgressSink* progress, const util::CancelToken* cancel)
 {
     Plan plan;
     plan.pieces = std::move(pieces);
-    plan.bounds = options.bounds;
+    plan.bounds = bounds;
     util::ProgressThrottle throttle(progress, "plan");
     double clock = 0.0;
     std::size_t first = 0;
@@ -37,7 +37,7 @@ util::Expected<Plan> planPieces(std::vector<PathPiece> pieces, const PlanOptions
         if (cancel != nullptr && cancel->cancelled())
             return util::makeError(util::ErrorCode::Cancelled, "planning cancelled");
         const double t0 = clock;
-        planChain(plan.pieces, first, i, options.bounds, plan.arcs, clock, plan.passes);
+        planChain(plan.pieces, first, i, bounds, plan.arcs, clock, plan.passes);
         if (!plan.pieces[first].rapid)
             plan.feedTime += clock - t0;
         if (i < n)
@@ -49,11 +49,11 @@ util::Expected<Plan> planPieces(std::vector<PathPiece> pieces, const PlanOptions
     return plan;
 }
 
-util::Expected<Plan> planPath(const gcode::Program& /*program: the path carries all it needs*/, const fitting::FittedPath& path,
+util::Expected<Plan> planPath(const fitting::FittedPath& path, const machine::MachineProfile& machine,
                               const PlanOptions& options, const util::ProgressSink* progress,
                               const util::CancelToken* cancel)
 {
-    return planPieces(buildPieces(path, options.pieces), options, progress, cancel);
+    return planPieces(buildPieces(path, machine, options), speedBounds(machine), progress, cancel);
 }
 
 } // namespace sp::planning

@@ -13,11 +13,6 @@
 
 namespace sp::planning {
 
-struct PlanOptions {
-    SpeedBounds bounds;        ///< acceleration, axis velocity, period, chord error (feed per piece)
-    PieceOptions pieces;       ///< feeds
-};
-
 /// What the passes did, over every chain and every window planned again: how much of the work
 /// of §4 went into curves the profile is made of (the report's `plan.passes`).
 struct PassCounts {
@@ -66,15 +61,17 @@ double arcX(const Plan& plan, const ProfileArc& arc, double u);
 /// Time from arc.u0 to u along an arc [s] (closed form for integration curves).
 double arcTimeTo(const Plan& plan, const ProfileArc& arc, double u);
 
-/// Plans the motion along the fitted path: the time-optimal speed for the bounds, stopping only
-/// at corners (tangent discontinuities), at rapid/feed changes and at the ends.
-util::Expected<Plan> planPath(const gcode::Program& program, const fitting::FittedPath& path,
+/// Plans the motion along the fitted path on `machine` (its bounds and feeds): the time-optimal
+/// speed for the bounds, stopping only at corners (tangent discontinuities), at rapid/feed
+/// changes and at the ends.
+util::Expected<Plan> planPath(const fitting::FittedPath& path, const machine::MachineProfile& machine,
                               const PlanOptions& options,
                               const util::ProgressSink* progress = nullptr,
                               const util::CancelToken* cancel = nullptr);
 
-/// Plans an explicit list of pieces (for tests and callers that build paths themselves).
-util::Expected<Plan> planPieces(std::vector<PathPiece> pieces, const PlanOptions& options,
+/// Plans an explicit list of pieces, their feed caps set, under `bounds` (for tests and callers
+/// that build paths themselves).
+util::Expected<Plan> planPieces(std::vector<PathPiece> pieces, const SpeedBounds& bounds,
                                 const util::ProgressSink* progress = nullptr,
                                 const util::CancelToken* cancel = nullptr);
 

@@ -21,6 +21,18 @@ struct SpeedBounds {
     double chordError = 0.0;             ///< interpolation chord tolerance δ [mm]; 0 = off
 };
 
+/// The machine's bounds as the planner uses them: its axis accelerations and velocities, its
+/// sampling period and chord error (the feed is set per piece).
+inline SpeedBounds speedBounds(const machine::MachineProfile& machine)
+{
+    SpeedBounds b;
+    b.acceleration = machine.acceleration;
+    b.velocity = machine.velocity;
+    b.period = machine.period;
+    b.chordError = machine.chordError;
+    return b;
+}
+
 /// Largest x = u̇² at which some ü keeps every axis acceleration P_i''·x + P_i'·ü within ±A_i
 /// (the acceleration part of the VLC), given d1 = P'(u) and d2 = P''(u); +inf when the
 /// accelerations do not bound the speed (a straight line).

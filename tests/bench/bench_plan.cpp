@@ -22,7 +22,7 @@ void planAndInterpolate(benchmark::State& state, const std::string& text)
     double machineTime = 0.0;
     std::size_t points = 0;
     for (auto _ : state) {
-        auto plan = sp::planning::planPath(*program, *fitted, o.planOptions());
+        auto plan = sp::planning::planPath(*fitted, o.machine, o.planOptions());
         const auto stats = sp::interpolation::interpolate(*plan, o.machine.period,
                                                           [](const sp::interpolation::Setpoint&) {});
         machineTime = plan->time;
@@ -68,7 +68,7 @@ void BM_Plan(benchmark::State& state)
     const FittedRaster& r = raster();
     std::size_t pieces = 0;
     for (auto _ : state) {
-        auto plan = sp::planning::planPath(r.program, r.path, r.options.planOptions());
+        auto plan = sp::planning::planPath(r.path, r.options.machine, r.options.planOptions());
         pieces = plan->pieces.size();
         benchmark::DoNotOptimize(pieces);
     }
@@ -80,7 +80,7 @@ void BM_Plan(benchmark::State& state)
 void BM_SetpointStream(benchmark::State& state)
 {
     const FittedRaster& r = raster();
-    const auto plan = sp::planning::planPath(r.program, r.path, r.options.planOptions());
+    const auto plan = sp::planning::planPath(r.path, r.options.machine, r.options.planOptions());
     std::size_t points = 0;
     for (auto _ : state) {
         sp::interpolation::SetpointStream stream(*plan, r.options.machine.period);
@@ -97,7 +97,7 @@ void BM_SetpointStream(benchmark::State& state)
 void BM_SetpointsCsv(benchmark::State& state)
 {
     const FittedRaster& r = raster();
-    const auto plan = sp::planning::planPath(r.program, r.path, r.options.planOptions());
+    const auto plan = sp::planning::planPath(r.path, r.options.machine, r.options.planOptions());
     std::size_t points = 0, bytes = 0;
     for (auto _ : state) {
         bytes = 0;

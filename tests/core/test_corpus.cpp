@@ -440,7 +440,7 @@ TEST(Corpus, BearPlanMatchesTheOracle)
         for (std::size_t k = 1; k < ps.size(); ++k)
             ASSERT_FALSE(ps[k].stopBefore);
         ps[0].stopBefore = true;
-        auto plan = sp::planning::planPieces(ps, o.planOptions());
+        auto plan = sp::planning::planPieces(ps, sp::planning::speedBounds(o.machine));
         ASSERT_TRUE(plan.ok());
         const std::size_t n = ps.size();
         std::vector<double> h(n, 1.0), start(n + 1, 0.0);

@@ -457,8 +457,8 @@ TEST(GcodeReader, ArcsFollowLinuxCncsRules)
         const auto& arc = r->arcs[static_cast<std::size_t>(m.arc)];
         EXPECT_LT((arcPoint(arc, g, r->motionStart(r->motions.size() - 1), m.end, 1.0) - m.end).norm(), 1e-9);
     }
-    // The tolerance comes from the machine (ReadOptions): tighter, the 0.05 mm spiral is refused.
+    // The tolerance comes from the machine (ReadOptions::machine): tighter, the 0.05 mm spiral is refused.
     ReadOptions tight;
-    tight.arcSpiralToleranceMm = 0.0004; // 100 times that is below 0.05 mm
+    tight.machine.arcSpiralToleranceMm = 0.0004; // 100 times that is below 0.05 mm
     EXPECT_FALSE(readProgram("G21 G90 G17\nG1 X0 Y0 F100\nG2 X200.05 Y0 I100 J0\n", tight).ok());
 }

@@ -7,7 +7,7 @@
 
 using namespace sp::planning;
 using sp::geometry::Vec3;
-using sp::testing::options;
+using sp::testing::bounds;
 using sp::testing::quadratic;
 using sp::testing::splitSpan;
 
@@ -16,7 +16,7 @@ TEST(Interpolator, StreamFollowsThePlanWithinTheBounds)
     std::mt19937 rng(21);
     std::uniform_real_distribution<double> U(-30, 30);
     for (int round = 0; round < 10; ++round) {
-        PlanOptions o = options();
+        SpeedBounds o = bounds();
         std::vector<PathPiece> pieces = splitSpan(
             quadratic({0, 0, 0}, {U(rng), U(rng), 0.2 * U(rng)}, {U(rng), U(rng), 0.2 * U(rng)}, 120.0), 2);
         pieces.push_back(quadratic(pieces.back().bz.p2, pieces.back().bz.p2 + Vec3(5, 0, 0),
@@ -50,7 +50,7 @@ TEST(SetpointStream, TheFastPathIsTheGeneralOneAndEndsWithThePlan)
     pieces.push_back(quadratic(pieces.back().bz.p2, pieces.back().bz.p2 + Vec3(0, 6, 0),
                                pieces.back().bz.p2 + Vec3(0, 12, 0), 150.0));
     pieces.back().stopBefore = true;
-    auto plan = planPieces(pieces, options());
+    auto plan = planPieces(pieces, bounds());
     ASSERT_TRUE(plan.ok());
     const double T = 0.001;
     sp::interpolation::SetpointStream fast(*plan, T), general(*plan, T, false);

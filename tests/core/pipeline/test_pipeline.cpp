@@ -174,8 +174,8 @@ TEST(Pipeline, TheChoiceOfRepresentationUsesTheFitsPolylineAndChoosesAsWithout)
     sp::fitting::FittedPath withKept = path, without = path;
     without.polylineKeep.clear();
     without.polylineStart.clear();
-    const RepresentationStats a = chooseRepresentation(*program, withKept, ro);
-    const RepresentationStats b = chooseRepresentation(*program, without, ro);
+    const RepresentationStats a = chooseRepresentation(*program, withKept, o.machine, ro);
+    const RepresentationStats b = chooseRepresentation(*program, without, o.machine, ro);
     EXPECT_EQ(a.runs, 2u);
     EXPECT_EQ(a.runsAsPolyline, 1u) << "the jagged run as its polyline, the arc as fitted";
     EXPECT_EQ(a.runsAsPolyline, b.runsAsPolyline);
@@ -195,7 +195,7 @@ TEST(Pipeline, TheChoiceOfRepresentationUsesTheFitsPolylineAndChoosesAsWithout)
     altered.polylineKeep.erase(altered.polylineKeep.begin() + 1);
     for (std::size_t r = 1; r < altered.polylineStart.size(); ++r)
         --altered.polylineStart[r];
-    const RepresentationStats c = chooseRepresentation(*program, altered, ro);
+    const RepresentationStats c = chooseRepresentation(*program, altered, o.machine, ro);
     EXPECT_EQ(c.polylineBlocks + 1, a.polylineBlocks);
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-// Path pieces and planner options that the planning and interpolation tests build on.
+// Path pieces and speed bounds that the planning and interpolation tests build on.
 
 #include "core/planning/planner.h"
 
@@ -17,13 +17,13 @@ inline planning::PathPiece quadratic(const geometry::Vec3& a, const geometry::Ve
     return p;
 }
 
-/// Planner options with axis accelerations A and no chord-error bound.
-inline planning::PlanOptions options(const geometry::Vec3& A = {3000, 3000, 1000})
+/// Speed bounds with axis accelerations A and no chord-error bound.
+inline planning::SpeedBounds bounds(const geometry::Vec3& A = {3000, 3000, 1000})
 {
-    planning::PlanOptions o;
-    o.bounds.acceleration = A;
-    o.bounds.chordError = 0.0;
-    return o;
+    planning::SpeedBounds b;
+    b.acceleration = A;
+    b.chordError = 0.0;
+    return b;
 }
 
 /// Splits a span at its parameter midpoint (de Casteljau), `levels` times: the halves join C1.

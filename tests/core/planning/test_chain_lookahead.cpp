@@ -8,7 +8,7 @@
 #include <deque>
 
 using namespace sp::planning;
-using sp::testing::options;
+using sp::testing::bounds;
 using sp::testing::quadratic;
 using sp::testing::splitSpan;
 
@@ -17,7 +17,7 @@ using sp::testing::splitSpan;
 TEST(ChainLookahead, KeepsAFollowableFirstPlan)
 {
     const std::vector<PathPiece> pieces = splitSpan(quadratic({0, 0, 0}, {10, 6, 0}, {20, 0, 1}, 150.0), 2);
-    const SpeedBounds bounds = options().bounds;
+    const SpeedBounds bounds = sp::testing::bounds();
     std::deque<ProfileArc> once;
     const ChainOutcome o = planChainOnce({pieces, 0, pieces.size(), bounds, 3.0}, once);
     ASSERT_TRUE(o.followable);

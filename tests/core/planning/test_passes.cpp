@@ -8,7 +8,7 @@
 #include <deque>
 
 using namespace sp::planning;
-using sp::testing::options;
+using sp::testing::bounds;
 using sp::testing::quadratic;
 using sp::testing::splitSpan;
 
@@ -46,7 +46,7 @@ void expectCovering(const std::deque<ProfileArc>& arcs, std::size_t first, std::
 TEST(Passes, PlanOneChainFromRestToRest)
 {
     const std::vector<PathPiece> pieces = chainOfEight();
-    const SpeedBounds bounds = options().bounds;
+    const SpeedBounds bounds = sp::testing::bounds();
     std::deque<ProfileArc> arcs;
     const ChainOutcome o = planChainOnce({pieces, 0, pieces.size(), bounds}, arcs);
     EXPECT_TRUE(o.followable);
@@ -78,7 +78,7 @@ TEST(Passes, PlanOneChainFromRestToRest)
 TEST(Passes, PlanAWindowBetweenGivenSpeeds)
 {
     const std::vector<PathPiece> pieces = chainOfEight();
-    const SpeedBounds bounds = options().bounds;
+    const SpeedBounds bounds = sp::testing::bounds();
     std::deque<ProfileArc> rest, moving;
     const ChainOutcome still = planChainOnce({pieces, 2, 6, bounds}, rest);
     ChainRequest r{pieces, 2, 6, bounds};

@@ -30,10 +30,11 @@ TEST(PathPiece, LinesBecomePiecesWithTheirFeedsAndStops)
     path.segments.push_back(lineSegment({0, 0, 5}, {10, 0, 5}, 20.0));
     path.segments.push_back(lineSegment({10, 0, 5}, {20, 0, 5}, 0.0));
     path.segments.push_back(lineSegment({20, 0, 5}, {20, 10, 5}, 500.0));
-    PieceOptions o;
-    o.maxFeed = 100.0;
-    o.rapidFeed = 250.0;
-    const std::vector<PathPiece> pieces = buildPieces(path, o);
+    sp::machine::MachineProfile m;
+    m.maxFeed = 100.0;
+    m.rapidFeed = 250.0;
+    PlanOptions o;
+    const std::vector<PathPiece> pieces = buildPieces(path, m, o);
     ASSERT_EQ(pieces.size(), 4u);
     EXPECT_EQ(pieces[0].feedCap, 250.0);
     EXPECT_EQ(pieces[1].feedCap, 20.0);
@@ -49,7 +50,7 @@ TEST(PathPiece, LinesBecomePiecesWithTheirFeedsAndStops)
         EXPECT_NEAR(pieces[i].length(), (path.segments[i].end - path.segments[i].start).norm(), 1e-12) << i;
     }
     o.ignoreProgramFeed = true;
-    EXPECT_EQ(buildPieces(path, o)[1].feedCap, 100.0);
+    EXPECT_EQ(buildPieces(path, m, o)[1].feedCap, 100.0);
 }
 
 // A corner the controller blends (a polyline written for G64 P) is planned as a blend piece
@@ -60,9 +61,10 @@ TEST(PathPiece, ABlendedCornerGetsABlendPieceAndNoStop)
     path.segments.push_back(lineSegment({0, 0, 0}, {10, 0, 0}, 50.0));
     path.segments.push_back(lineSegment({10, 0, 0}, {10, 10, 0}, 50.0));
     path.segments.back().blendIn = true;
-    PieceOptions o;
+    const sp::machine::MachineProfile m;
+    PlanOptions o;
     o.controllerBlend = 0.01;
-    const std::vector<PathPiece> pieces = buildPieces(path, o);
+    const std::vector<PathPiece> pieces = buildPieces(path, m, o);
     ASSERT_EQ(pieces.size(), 3u);
     EXPECT_FALSE(pieces[1].straight());
     EXPECT_FALSE(pieces[1].stopBefore);
@@ -71,7 +73,7 @@ TEST(PathPiece, ABlendedCornerGetsABlendPieceAndNoStop)
     EXPECT_NEAR((pieces[1].bz.p1 - Vec3(10, 0, 0)).norm(), 0.0, 1e-12);
     EXPECT_LE((pieces[1].bz.point(0.5) - Vec3(10, 0, 0)).norm(), 0.01 + 1e-12);
     o.controllerBlend = 0.0;
-    const std::vector<PathPiece> stopping = buildPieces(path, o);
+    const std::vector<PathPiece> stopping = buildPieces(path, m, o);
     ASSERT_EQ(stopping.size(), 2u);
     EXPECT_TRUE(stopping[1].stopBefore);
 }

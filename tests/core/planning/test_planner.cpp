@@ -10,7 +10,7 @@
 #include <random>
 
 using namespace sp::planning;
-using sp::testing::options;
+using sp::testing::bounds;
 using sp::testing::quadratic;
 using sp::testing::splitSpan;
 using sp::geometry::QuadraticBezier;
@@ -20,13 +20,13 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 // The oracle's time for one piece from rest to rest.
-double oracleTime(const PathPiece& p, const PlanOptions& o, std::size_t steps)
+double oracleTime(const PathPiece& p, const SpeedBounds& o, std::size_t steps)
 {
     ReachabilityProblem rp;
     rp.derivatives = [&p](double u, Vec3& d1, Vec3& d2) { p.derivatives(u, d1, d2); };
     rp.steps = steps;
-    rp.acceleration = o.bounds.acceleration;
-    rp.velocity = o.bounds.velocity;
+    rp.acceleration = o.acceleration;
+    rp.velocity = o.velocity;
     rp.feed = p.feedCap;
     auto r = planByReachability(rp);
     EXPECT_TRUE(r.ok()) << (r.ok() ? "" : r.error().message);
@@ -70,7 +70,7 @@ double worstAccelRatio(const Plan& plan)
 TEST(Planner, LineAlongOneAxisIsBangBang)
 {
     const double L = 100, A = 3000;
-    auto plan = planPieces({quadratic({0, 0, 0}, {L / 2, 0, 0}, {L, 0, 0})}, options({A, A, A}));
+    auto plan = planPieces({quadratic({0, 0, 0}, {L / 2, 0, 0}, {L, 0, 0})}, bounds({A, A, A}));
     ASSERT_TRUE(plan.ok());
     EXPECT_NEAR(plan->time, 2 * std::sqrt(L / A), 1e-9);
 }
@@ -78,7 +78,7 @@ TEST(Planner, LineAlongOneAxisIsBangBang)
 TEST(Planner, LineTrapezoidWithFeed)
 {
     const double L = 100, A = 3000, F = 100;
-    auto plan = planPieces({quadratic({0, 0, 0}, {L / 2, 0, 0}, {L, 0, 0}, F)}, options({A, A, A}));
+    auto plan = planPieces({quadratic({0, 0, 0}, {L / 2, 0, 0}, {L, 0, 0}, F)}, bounds({A, A, A}));
     ASSERT_TRUE(plan.ok());
     EXPECT_NEAR(plan->time, L / F + F / A, 1e-9);
 }
@@ -89,7 +89,7 @@ TEST(Planner, LineTrapezoidWithFeed)
 TEST(Planner, PassCountsSayWhatTheProfileIsMadeOf)
 {
     const double L = 100, A = 3000;
-    auto bang = planPieces({quadratic({0, 0, 0}, {L / 2, 0, 0}, {L, 0, 0})}, options({A, A, A}));
+    auto bang = planPieces({quadratic({0, 0, 0}, {L / 2, 0, 0}, {L, 0, 0})}, bounds({A, A, A}));
     ASSERT_TRUE(bang.ok());
     EXPECT_EQ(bang->passes.steps, 1u);
     EXPECT_EQ(bang->passes.forwardCurves, 1u);
@@ -97,7 +97,7 @@ TEST(Planner, PassCountsSayWhatTheProfileIsMadeOf)
     EXPECT_EQ(bang->passes.stepsOnForward, 1u);
     EXPECT_EQ(bang->passes.stepsOnBackward, 1u);
     EXPECT_EQ(bang->passes.stepsOnCap, 0u);
-    auto trapezoid = planPieces({quadratic({0, 0, 0}, {L / 2, 0, 0}, {L, 0, 0}, 100.0)}, options({A, A, A}));
+    auto trapezoid = planPieces({quadratic({0, 0, 0}, {L / 2, 0, 0}, {L, 0, 0}, 100.0)}, bounds({A, A, A}));
     ASSERT_TRUE(trapezoid.ok());
     EXPECT_EQ(trapezoid->passes.stepsOnCap, 1u);
     EXPECT_EQ(trapezoid->passes.stepsOnForward, 1u);
@@ -114,7 +114,7 @@ TEST(Planner, PassCountsSayWhatTheProfileIsMadeOf)
     }
     for (PathPiece& q : chain)
         q.feedCap = 150.0;
-    auto plan = planPieces(chain, options({2000, 2000, 1000}));
+    auto plan = planPieces(chain, bounds({2000, 2000, 1000}));
     ASSERT_TRUE(plan.ok());
     const PassCounts& c = plan->passes;
     EXPECT_GE(c.steps, chain.size());
@@ -133,7 +133,7 @@ TEST(Planner, DiagonalLineUsesTheTangentialBound)
 {
     const double L = 50;
     const Vec3 d = Vec3(1, 1, 0).normalized() * L;
-    auto plan = planPieces({quadratic({0, 0, 0}, d / 2, d)}, options({3000, 1000, 1000}));
+    auto plan = planPieces({quadratic({0, 0, 0}, d / 2, d)}, bounds({3000, 1000, 1000}));
     ASSERT_TRUE(plan.ok());
     EXPECT_NEAR(plan->time, 2 * std::sqrt(L / (1000 * std::sqrt(2.0))), 1e-9);
 }
@@ -145,11 +145,11 @@ TEST(Planner, SteepLineCruisesAtItsAxisVelocityBound)
     // pieces, each planned at its constant cap (constantCapSpeed()).
     const double L = 50, vc = 125, at = 1250;
     const Vec3 end = Vec3(0.6, 0, -0.8) * L;
-    PlanOptions o = options({3000, 3000, 1000});
-    o.bounds.velocity = {250, 250, 100};
+    SpeedBounds o = bounds({3000, 3000, 1000});
+    o.velocity = {250, 250, 100};
     const std::vector<PathPiece> ps = splitSpan(quadratic({0, 0, 0}, end / 2, end, 10000.0 / 60.0), 3);
     for (const PathPiece& p : ps)
-        EXPECT_NEAR(constantCapSpeed(p, o.bounds), vc, 1e-9);
+        EXPECT_NEAR(constantCapSpeed(p, o), vc, 1e-9);
     auto plan = planPieces(ps, o);
     ASSERT_TRUE(plan.ok());
     EXPECT_NEAR(plan->time, L / vc + vc / at, 1e-9);
@@ -160,7 +160,7 @@ TEST(Planner, LCornerStops)
     std::vector<PathPiece> ps{quadratic({0, 0, 0}, {5, 0, 0}, {10, 0, 0}),
                               quadratic({10, 0, 0}, {10, 5, 0}, {10, 10, 0})};
     ps[1].stopBefore = true;
-    auto plan = planPieces(ps, options({2000, 2000, 2000}));
+    auto plan = planPieces(ps, bounds({2000, 2000, 2000}));
     ASSERT_TRUE(plan.ok());
     EXPECT_EQ(plan->stops, 1u);
     EXPECT_NEAR(plan->time, 2 * 2 * std::sqrt(10.0 / 2000), 1e-9);
@@ -170,7 +170,7 @@ TEST(Planner, SingleSpansMatchTheOracle)
 {
     std::mt19937 rng(5);
     std::uniform_real_distribution<double> U(-20, 20);
-    const PlanOptions o = options();
+    const SpeedBounds o = bounds();
     for (int round = 0; round < 40; ++round) {
         const PathPiece p = quadratic({0, 0, 0}, {U(rng), U(rng), 0.3 * U(rng)}, {U(rng), U(rng), 0.3 * U(rng)},
                                       round % 2 ? 100.0 : 1e6);
@@ -192,7 +192,7 @@ TEST(Planner, ArcMatchesTheOracle)
     p.sweep = 4.0;
     p.rise = 2.0;
     p.feedCap = 1e6;
-    const PlanOptions o = options({2000, 2000, 1000});
+    const SpeedBounds o = bounds({2000, 2000, 1000});
     auto plan = planPieces({p}, o);
     ASSERT_TRUE(plan.ok());
     const double oracle = oracleTime(p, o, 20000);
@@ -205,7 +205,7 @@ TEST(Planner, TangentJunctionsDoNotStopAndMatchTheUnsplitSpan)
 {
     std::mt19937 rng(9);
     std::uniform_real_distribution<double> U(-20, 20);
-    const PlanOptions o = options();
+    const SpeedBounds o = bounds();
     for (int round = 0; round < 10; ++round) {
         const PathPiece p = quadratic({0, 0, 0}, {U(rng), U(rng), 0.3 * U(rng)}, {U(rng), U(rng), 0.3 * U(rng)});
         auto whole = planPieces({p}, o);
@@ -238,7 +238,7 @@ TEST(Planner, ArcWhereTheBackwardPassMeetsTheVlcIsContinuous)
     p.sweep = 0.68664707842418027;
     p.feedCap = 10000.0 / 60.0;
     p.stopBefore = true;
-    PlanOptions o = options({2000, 2000, 1000});
+    SpeedBounds o = bounds({2000, 2000, 1000});
     auto plan = planPieces({p}, o);
     ASSERT_TRUE(plan.ok());
     const auto c = sp::testing::planContinuity(*plan);
@@ -286,7 +286,7 @@ TEST(Planner, FittedSplinesMatchTheOracle)
                 starts.push_back(spline.spanStart(i));
                 lengths.push_back(spline.spanEnd(i) - spline.spanStart(i));
             }
-            PlanOptions o = options();
+            SpeedBounds o = bounds();
             auto plan = planPieces(pieces, o);
             ASSERT_TRUE(plan.ok());
             EXPECT_EQ(plan->stops, 0u) << "a C1 spline is one chain";
@@ -308,7 +308,7 @@ TEST(Planner, FittedSplinesMatchTheOracle)
             rp.u0 = spline.startParameter();
             rp.u1 = spline.endParameter();
             rp.steps = 40000;
-            rp.acceleration = o.bounds.acceleration;
+            rp.acceleration = o.acceleration;
             rp.feed = 80.0;
             auto oracle = planByReachability(rp);
             ASSERT_TRUE(oracle.ok());
