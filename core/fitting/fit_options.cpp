@@ -21,20 +21,4 @@ std::string FitOptions::validate() const
     return out;
 }
 
-std::string machineProblemsForFit(const machine::MachineProfile& m)
-{
-    std::string out;
-    auto bad = [&out](const std::string& msg) { out += (out.empty() ? "" : "; ") + msg; };
-    if (!(m.alpha > 0.0) || !std::isfinite(m.alpha))
-        bad("alpha must be positive");
-    for (int i = 0; i < 3; ++i)
-        if (!(m.acceleration[i] > 0.0) || !std::isfinite(m.acceleration[i]))
-            bad(std::string("acceleration of axis ") + "XYZ"[i] + " must be positive");
-    if (!(m.maxFeed > 0.0) || !std::isfinite(m.maxFeed))
-        bad("max feed must be positive");
-    if (!(m.breakLength > 0.0) || !std::isfinite(m.breakLength))
-        bad("break length must be positive");
-    return out;
-}
-
 } // namespace sp::fitting

@@ -83,8 +83,4 @@ inline double kappaMax(const machine::MachineProfile& m)
     return m.alpha * m.acceleration.norm() / (m.maxFeed * m.maxFeed);
 }
 
-/// What the fit reads of the machine (α, the axis accelerations, the feed, the break length of
-/// §3.1) that it cannot fit with, one message per problem; empty when it can.
-std::string machineProblemsForFit(const machine::MachineProfile& m);
-
 } // namespace sp::fitting

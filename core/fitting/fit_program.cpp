@@ -148,8 +148,9 @@ util::Expected<FittedPath> fitProgram(const gcode::Program& program, const machi
                                       const util::ProgressSink* progress,
                                       const util::CancelToken* cancel, const FitStatsSink* liveStats)
 {
+    // The machine's own rules (machine.validate()): a fit for a machine that cannot be is none.
     std::string problems = options.validate();
-    util::appendProblems(problems, machineProblemsForFit(machine));
+    util::appendProblems(problems, machine.validate());
     if (!problems.empty())
         return util::makeError(util::ErrorCode::InvalidOptions, problems);
 
