@@ -82,14 +82,19 @@ bool parsePolyBlock(std::string_view line, PolyWords& out, std::string& problem,
             if (a < 0 || c.compare(at + 4, 3, "]=(") != 0)
                 return fail(word, "POLY: PO[X], PO[Y] or PO[Z] =( end, a2[, a3] ) expected");
             at += 7;
+            // Numbers separated by commas, none after the last: `(1+2, 3)` is an expression,
+            // not the three numbers 1, +2 and 3.
             double v[3] = {0.0, 0.0, 0.0};
             int n = 0;
+            bool comma = false;
             while (n < 3 && number(c, at, v[n])) {
                 ++n;
-                if (at < c.size() && c[at] == ',')
-                    ++at;
+                comma = at < c.size() && c[at] == ',';
+                if (!comma)
+                    break;
+                ++at;
             }
-            if (n < 2 || at >= c.size() || c[at] != ')')
+            if (n < 2 || comma || at >= c.size() || c[at] != ')')
                 return fail(word, "POLY: PO[…] needs ( end, a2[, a3] ) in plain numbers");
             ++at;
             out.axis[a] = true;
