@@ -31,6 +31,7 @@ add_executable(splinepost_core_tests
   core/util/test_huge_pages.cpp
   core/util/test_number_text.cpp
   core/util/test_parallel.cpp
+  core/util/test_json_text.cpp
   core/geometry/test_polynomial.cpp
   core/geometry/test_quadratic_bezier.cpp
   core/geometry/test_quadratic_bspline.cpp
@@ -38,6 +39,9 @@ add_executable(splinepost_core_tests
   core/geometry/test_nurbs.cpp
   core/gcode/test_reader.cpp
   core/gcode/test_control_flow.cpp
+  core/gcode/test_line_parser.cpp
+  core/gcode/test_code_table.cpp
+  core/gcode/test_siemens_poly.cpp
   core/fitting/test_curvature.cpp
   core/fitting/test_feature_points.cpp
   core/fitting/test_bspline_interpolation.cpp
@@ -49,6 +53,7 @@ add_executable(splinepost_core_tests
   core/fitting/test_element_joiner.cpp
   core/fitting/test_fitter.cpp
   core/fitting/test_fit_program.cpp
+  core/fitting/test_fit_options.cpp
   core/machine/test_machine_profile.cpp
   core/planning/test_reachability.cpp
   core/planning/test_vlc.cpp
@@ -65,13 +70,25 @@ add_executable(splinepost_core_tests
   core/export/test_gcode_writer.cpp
   core/export/test_unknown_start.cpp
   core/export/test_fanuc_check.cpp
-  core/export/test_dialects.cpp
+  core/export/test_dialect.cpp
+  core/export/test_fanuc.cpp
+  core/export/test_g01.cpp
+  core/export/test_grbl.cpp
+  core/export/test_linuxcnc.cpp
+  core/export/test_printer.cpp
+  core/export/test_siemens.cpp
+  core/export/test_setpoints_csv.cpp
   core/export/test_path_json.cpp
+  core/mesh/test_drop_cutter.cpp
+  core/mesh/test_mesh_import.cpp
+  core/mesh/test_raster.cpp
   core/mesh/test_mesh.cpp
   core/pipeline/test_option_table.cpp
   core/pipeline/test_inspection.cpp
   core/pipeline/test_pipeline.cpp
   core/pipeline/test_representation.cpp
+  core/pipeline/test_render_output.cpp
+  core/pipeline/test_verify.cpp
   core/test_corpus.cpp
 )
 target_link_libraries(splinepost_core_tests PRIVATE splinepost_core splinepost_testgen splinepost_oracle GTest::gtest

@@ -1,4 +1,3 @@
-#include "core/gcode/line_parser.h"
 #include "core/gcode/reader.h"
 
 #include <gtest/gtest.h>
@@ -30,18 +29,6 @@ void expectNear(const Vec3& a, const Vec3& b, double tol = 1e-9)
     EXPECT_NEAR(a.x(), b.x(), tol);
     EXPECT_NEAR(a.y(), b.y(), tol);
     EXPECT_NEAR(a.z(), b.z(), tol);
-}
-
-double evaluate(const std::string& expr, ParameterStore& params, bool* ok = nullptr)
-{
-    NormalizedLine line;
-    line.normalize(expr);
-    LineParser p(params);
-    double v = NAN;
-    const bool good = p.evaluate(line, v);
-    if (ok != nullptr)
-        *ok = good;
-    return v;
 }
 
 } // namespace
@@ -197,31 +184,6 @@ TEST(GcodeReader, ParametersAndExpressions)
     EXPECT_NEAR(p.motions[1].end.x(), 45.0, 1e-12);
     // Assignments take effect after the line: X#1 still reads 3 on the line that sets #1=5.
     EXPECT_NEAR(p.motions[2].end.x(), 3.0, 1e-12);
-}
-
-TEST(GcodeExpressions, OperatorsPrecedenceAndFunctions)
-{
-    ParameterStore params;
-    struct Case {
-        const char* expr;
-        double value;
-    } cases[] = {
-        {"[1+2*3]", 7},          {"[[1+2]*3]", 9},      {"[2**3**2]", 64}, // left to right
-        {"[7 MOD 3]", 1},        {"[-7 MOD 3]", 2},     {"[10/4]", 2.5},
-        {"[1 LT 2]", 1},         {"[2 EQ 2.0000001]", 1}, {"[1 AND 0]", 0},
-        {"[1 OR 0]", 1},         {"[1 XOR 1]", 0},      {"SIN[30]", 0.5},
-        {"COS[60]", 0.5},        {"ABS[-2]", 2},        {"SQRT[16]", 4},
-        {"FIX[-2.5]", -3},       {"FUP[2.1]", 3},       {"ROUND[2.5]", 3},
-        {"ATAN[1]/[-1]", 135},   {"LN[EXP[2]]", 2},     {"-[2+3]", -5},
-        {"[1 + 2 GT 2]", 1},     {"ACOS[0]", 90},       {"ASIN[1]", 90},
-        {"TAN[45]", 1},
-    };
-    for (const auto& c : cases) {
-        bool ok = false;
-        const double v = evaluate(c.expr, params, &ok);
-        ASSERT_TRUE(ok) << c.expr;
-        EXPECT_NEAR(v, c.value, 1e-9) << c.expr;
-    }
 }
 
 TEST(GcodeReader, PassthroughBlocksAreKeptInOrder)
