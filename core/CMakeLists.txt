@@ -16,6 +16,12 @@ add_library(splinepost_core STATIC
   gcode/code_table.cpp
   gcode/siemens_poly.cpp
   gcode/reader.cpp
+  gcode/reader_codes.cpp
+  gcode/reader_cycles.cpp
+  gcode/reader_lines.cpp
+  gcode/reader_motion.cpp
+  gcode/reader_splines.cpp
+  gcode/reader_subroutines.cpp
   fitting/fit_options.cpp
   fitting/curvature.cpp
   fitting/bspline_interpolation.cpp

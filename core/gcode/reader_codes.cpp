@@ -1,0 +1,362 @@
+// The reader's codes of one line: which are motion, non-modal and settings, each setting
+// applied, the non-modal codes (dwell, offsets, homes) and the order LinuxCNC executes them in.
+#include "core/gcode/reader_private.h"
+
+namespace sp::gcode::detail {
+
+// The G codes of the line, from the code table: unknown and refused codes and two codes of
+// one modal group are errors (G80 beside a motion code is ignored, as LinuxCNC does); modal
+// settings take effect here; the motion and the non-modal code are kept for later.
+bool Reader::classifyCodes(Block& block, LineCodes& codes)
+{
+    const std::size_t errorsBefore = m_errors.size();
+    int groupCode[16];
+    std::fill(std::begin(groupCode), std::end(groupCode), -1);
+    for (int i = 0; i < m_words.gCount; ++i) {
+        const int g = m_words.gCodes[static_cast<std::size_t>(i)];
+        const std::uint32_t col = m_words.gColumns[static_cast<std::size_t>(i)];
+        const GCodeInfo* info = findGCode(g);
+        if (!info) {
+            error(col, "unknown G code " + gCodeName(g));
+            continue;
+        }
+        if (isSmoothingModeWord(g)) {
+            codes.otherCodes = true; // Fanuc's G05 P10000 / G05.1 Q1: passed through
+            continue;
+        }
+        if (info->role == GRole::Refused) {
+            error(col, gCodeName(g) + " (" + info->what + ") is not supported");
+            continue;
+        }
+        if (info->group >= 0) {
+            int& seen = groupCode[info->group];
+            const bool cancelBeside = info->group == 1 && (g == 800 || seen == 800);
+            if (seen >= 0 && !cancelBeside) {
+                error(col, info->group == 1 ? "two motion codes on one line (" + gCodeName(seen) + " and " +
+                                                  gCodeName(g) + ")"
+                                            : "two G codes of modal group " + std::to_string(info->group) +
+                                                  " on one line (" + gCodeName(seen) + " and " + gCodeName(g) + ")");
+                continue;
+            }
+            if (seen < 0 || seen == 800)
+                seen = g; // G80 gives way to the motion code beside it
+        }
+        if (info->role == GRole::Motion) {
+            codes.motion = g;
+            codes.motionColumn = col;
+        } else if (info->role == GRole::NonModal) {
+            codes.nonModal = g;
+            codes.nonModalColumn = col;
+        } else {
+            applySetting(block, g, codes);
+        }
+    }
+    return m_errors.size() == errorsBefore;
+}
+
+// Fanuc's and Mitsubishi's smoothing-mode words, which the export writes around its G06.2
+// curves: G05 P10000 / G05 P0 (high-precision contour control), G05.1 Q1 / Q0 (AI contour
+// control). A line with G5 and P alone, or G5.1 and Q alone, moves nothing: LinuxCNC's G5
+// and G5.1 need I J (and P Q) and an end point.
+bool Reader::isSmoothingModeWord(int g) const
+{
+    const auto only = [&](char letter) {
+        for (char c = 'A'; c <= 'Z'; ++c)
+            if (c != letter && c != 'G' && c != 'N' && m_words.has(c))
+                return false;
+        return m_words.has(letter);
+    };
+    return (g == 50 && only('P')) || (g == 51 && only('Q'));
+}
+
+// A printer's E word on a line that ran: the E position it reaches and, on a G1, G2 or G3 that
+// made one motion, what it extrudes along it (Program::extrusions). G92 E is an offset.
+void Reader::noteExtrusion(const Block& block)
+{
+    for (int g = 0; g < m_words.gCount; ++g)
+        if (m_words.gCodes[static_cast<std::size_t>(g)] == 920)
+            return;
+    const double e = m_words.get('E');
+    const double delta = m_state.eRelative ? e : e - m_state.ePosition;
+    m_state.ePosition = m_state.eRelative ? m_state.ePosition + e : e;
+    int decimals = 0;
+    while (decimals < 6 && std::abs(std::round(e * std::pow(10.0, decimals)) / std::pow(10.0, decimals) - e) > 1e-9)
+        ++decimals;
+    m_program.extrusionDecimals = std::max(m_program.extrusionDecimals, decimals);
+    const std::size_t mi = m_program.motions.size() - 1;
+    if (block.motion < 0 || static_cast<std::size_t>(block.motion) != mi)
+        return; // no motion, or several (a cycle): its E is the position's only
+    const MotionType type = m_program.motions[mi].type;
+    if (type != MotionType::Linear && type != MotionType::ArcCW && type != MotionType::ArcCCW)
+        return;
+    bool plainCodes = true;
+    for (int g = 0; g < m_words.gCount; ++g) {
+        const int c = m_words.gCodes[static_cast<std::size_t>(g)];
+        plainCodes = plainCodes && (c == 0 || c == 10 || c == 20 || c == 30);
+    }
+    Extrusion x;
+    x.hasE = true;
+    x.onlyE = type == MotionType::Linear && plainCodes && m_words.mCount == 0 &&
+              (m_words.present & ~(kPlainMotionLetters | letterBit('E'))) == 0 && !(block.flags & kBlockDelete) &&
+              !m_normalized.executedComment;
+    x.relative = m_state.eRelative;
+    x.word = e;
+    x.delta = delta;
+    if (m_program.extrusions.size() <= mi)
+        m_program.extrusions.resize(mi + 1);
+    m_program.extrusions[mi] = x;
+}
+
+// A modal setting of the line (GRole::Setting).
+void Reader::applySetting(Block& block, int g, LineCodes& codes)
+{
+    codes.otherCodes = true;
+    switch (g) {
+    case 170: m_state.plane = Plane::XY; break;
+    case 180: m_state.plane = Plane::ZX; break;
+    case 190: m_state.plane = Plane::YZ; break;
+    case 200: setUnits(true); break;
+    case 210: setUnits(false); break;
+    case 900: m_state.absolute = true; m_state.eRelative = false; break;
+    case 910: m_state.absolute = false; m_state.eRelative = true; break;
+    case 901: m_state.arcAbsolute = true; break;
+    case 911: m_state.arcAbsolute = false; break;
+    case 940: case 930: case 950:
+        // The feed mode; a change of it clears F, as in LinuxCNC (the next feed move needs one).
+        if (m_state.inverseTime != (g == 930) || m_state.feedPerRev != (g == 950)) {
+            m_state.feedRaw = 0.0;
+            m_state.feedSet = false;
+        }
+        m_state.inverseTime = g == 930;
+        m_state.feedPerRev = g == 950;
+        break;
+    case 400: m_state.cutterComp = false; break;
+    case 410: case 411: case 420: case 421:
+        codes.compActive = true;
+        m_state.cutterComp = true;
+        break;
+    case 610: case 611: case 640: block.flags |= kPathControl; break;
+    case 290:
+        // A printer's bed levelling: it probes, then moves to where it started; the program's
+        // motion goes on from there.
+        warnOnce(m_warnedPrinterCode, 1, "G29 (bed levelling) is a printer firmware code: passed through as written");
+        break;
+    case 800: m_state.motion = -1; break;
+    case 980: m_state.retractToR = false; break;
+    case 990: m_state.retractToR = true; break;
+    default: break; // tool length, coordinate systems, spindle mode, G8: passed through
+    }
+}
+
+// F, S and the M codes of the line: the feed and spindle state its motion runs with.
+bool Reader::feedAndSpindle()
+{
+    if (m_words.has('F') && !m_state.inverseTime) {
+        const double f = m_words.get('F');
+        if (f < 0.0) {
+            error(m_words.col('F'), "negative feed rate");
+            return false;
+        }
+        m_state.feedRaw = f;
+        m_state.feedSet = f > 0.0;
+    }
+    if (m_words.has('S')) {
+        const double rpm = m_words.get('S');
+        if (!(rpm >= 0.0) || rpm > kMaxSpindleRpm) {
+            error(m_words.col('S'), "spindle speed S must be from 0 to 1000000 rev/min");
+            return false;
+        }
+        m_state.spindleRpm = rpm;
+    }
+    int groupCode[11];
+    std::fill(std::begin(groupCode), std::end(groupCode), -1);
+    // The spindle starts and stops before the motion of its line (RS274/NGC's order of execution).
+    for (int i = 0; i < m_words.mCount; ++i) {
+        const int mc = m_words.mCodes[static_cast<std::size_t>(i)];
+        if (const int group = mCodeGroup(mc); group >= 0) {
+            if (groupCode[group] >= 0) {
+                error(m_words.mColumns[static_cast<std::size_t>(i)],
+                      "two M codes of one modal group on one line (M" + std::to_string(groupCode[group]) +
+                          " and M" + std::to_string(mc) + ")");
+                return false;
+            }
+            groupCode[group] = mc;
+        }
+        if (mc == 82 || mc == 83)
+            m_state.eRelative = mc == 83; // a printer's E mode
+        if (mc == 3 || mc == 4)
+            m_state.spindleTurning = true;
+        else if (mc == 5 || mc == 2 || mc == 30)
+            m_state.spindleTurning = false;
+    }
+    return true;
+}
+
+// A non-modal code (group 0) takes the line's axis words for itself. Returns whether the line
+// is done; `ok` is false after an error.
+bool Reader::nonModalBlock(Block& block, const LineCodes& codes, bool hasAxes, bool& ok)
+{
+    block.kind = BlockKind::Other;
+    const std::uint32_t column = codes.nonModalColumn;
+    switch (codes.nonModal) {
+    case 40: {
+        // RS274/NGC and LinuxCNC: P in seconds; Fanuc's G04 X and printer firmware's S are
+        // seconds too. (Fanuc's G04 P counts milliseconds: such programs should use X.)
+        const char word = m_words.has('P') ? 'P' : m_words.has('X') ? 'X' : m_words.has('S') ? 'S' : 0;
+        if (word == 0) {
+            warning(column, "G4 dwell without P");
+        } else {
+            const double s = m_words.get(word);
+            if (!(s >= 0.0) || s > 1e6)
+                error(m_words.col(word), "dwell time must be from 0 to 1000000 s");
+            else
+                m_program.dwells.push_back({static_cast<std::uint32_t>(m_program.blocks.size()), s});
+        }
+        break;
+    }
+    case 280: case 300:
+    {
+        warnOnce(m_warnedHome, column, "G28/G30: the home position is taken as the program origin");
+        if (hasAxes)
+            addMotion(block, MotionType::Rapid, axisTarget(m_state.absolute), -1);
+        addMotion(block, MotionType::Rapid, Vec3::Zero(), -1);
+        // The home position is the machine's: where the tool is in the program's frame after
+        // it is not known.
+        m_state.known = 0;
+        m_program.motions.back().known = 0;
+        block.flags |= kExtraWords;
+        break;
+    }
+    case 530:
+        warnOnce(m_warnedMachine, column, "G53: machine coordinates are read as program coordinates");
+        if (hasAxes) {
+            const int mode = codes.motion >= 0 ? codes.motion : m_state.motion;
+            if (mode != 0 && mode != 10) {
+                error(column, "G53 needs G0 or G1");
+                ok = false;
+                return true;
+            }
+            const std::size_t first = m_program.motions.size();
+            addMotion(block, mode == 0 ? MotionType::Rapid : MotionType::Linear, axisTarget(true), -1);
+            forgetMovedAxes(first);
+            block.flags |= kExtraWords;
+        }
+        if (codes.motion >= 0)
+            m_state.motion = codes.motion;
+        break;
+    case 920: case 921: case 922: offsetBlock(codes.nonModal); break;
+    default: break; // G10, G92.3: passthrough
+    }
+    // A G4 P dwell takes no axis words: a motion on its line runs after it (LinuxCNC). In
+    // Fanuc's G04 X form the X is the time.
+    if (!(codes.nonModal == 40 && m_words.has('P') && (hasAxes || codes.motion >= 0)))
+        return true;
+    block.flags |= kExtraWords;
+    return false;
+}
+
+// G92 sets the offset so that the tool is where the axis words say; G92.1 and G92.2 clear it.
+void Reader::offsetBlock(int code)
+{
+    if (code == 920 && m_words.has('E'))
+        m_state.ePosition = m_words.get('E'); // a printer's E position, which no offset holds
+    if (code == 920) {
+        const double u = unit();
+        const char axes[3] = {'X', 'Y', 'Z'};
+        bool any = false;
+        for (int a = 0; a < 3; ++a)
+            if (m_words.has(axes[a])) {
+                m_state.offset[a] = m_state.position[a] - m_words.get(axes[a]) * u;
+                any = true;
+                // The program coordinate is the word's now, wherever the tool is.
+                const auto bit = static_cast<std::uint8_t>(1u << a);
+                if (!(m_state.known & bit))
+                    m_state.knownByOffset |= bit;
+                m_state.known |= bit;
+            }
+        if (!any)
+            return;
+    } else {
+        m_state.offset.setZero();
+        m_state.known &= static_cast<std::uint8_t>(~m_state.knownByOffset);
+        m_state.knownByOffset = 0;
+    }
+    m_program.offsetChanges.push_back({static_cast<std::uint32_t>(m_program.blocks.size()), m_state.offset});
+}
+
+// One line, in RS274/NGC's order: codes and modal settings, feed and spindle, the non-modal
+// code, then the motion.
+bool Reader::executeLine(Block& block)
+{
+    LineCodes codes;
+    if (!classifyCodes(block, codes))
+        return false;
+    if (codes.compActive)
+        warnOnce(m_warnedComp, m_words.gColumns[0],
+                 "cutter radius compensation: positions are read as programmed (the "
+                 "compensated path is the controller's)");
+    if (!feedAndSpindle())
+        return false;
+
+    const bool extraAxes = (m_words.present & kExtraAxisLetters) != 0;
+    const bool polar = m_words.hasPolarDistance || m_words.hasPolarAngle;
+    if (polar && (m_words.has('X') || m_words.has('Y'))) {
+        error(m_words.polarColumn, "polar coordinates and X or Y on one line");
+        return false;
+    }
+    if (polar && m_state.plane != Plane::XY) {
+        error(m_words.polarColumn, "polar coordinates need the XY plane (G17)");
+        return false;
+    }
+    // A rotary or extra axis moves too (its XYZ stay); so does a polar word.
+    const bool hasAxes = m_words.has('X') || m_words.has('Y') || m_words.has('Z') || extraAxes || polar;
+    const bool extraWords = (m_words.present & ~kPlainMotionLetters) != 0 || m_words.mCount > 0 ||
+                            codes.otherCodes || (block.flags & kBlockDelete) || m_normalized.executedComment;
+    if (extraAxes)
+        warnOnce(m_warnedExtraAxes, m_words.col(m_words.has('A') ? 'A' : m_words.has('B') ? 'B' : 'C'),
+                 "rotary or extra axis words (A B C U V W) are passed through; such blocks are "
+                 "kept as they are and their XYZ motion is read as linear");
+    if (codes.nonModal >= 0) {
+        bool ok = true;
+        if (nonModalBlock(block, codes, hasAxes, ok))
+            return ok;
+    }
+
+    const int motionCode = codes.motion;
+    if (m_nurbs.active && motionCode >= 0 && motionCode != 62) {
+        error(codes.motionColumn, "motion code inside an unfinished G06.2 curve (it needs its closing knots)");
+        m_nurbs.active = false;
+        return false;
+    }
+    if (m_g52.active || motionCode == 52 || motionCode == 53) {
+        if (m_g52.active && motionCode >= 0 && motionCode != 53) {
+            error(codes.motionColumn, "motion inside a G5.2 curve (close the curve with G5.3 first)");
+            m_g52.active = false;
+            return false;
+        }
+        if (motionCode >= 0 || hasAxes || m_words.has('P') || m_words.has('L'))
+            return linuxNurbsBlock(block, motionCode, codes.motionColumn);
+    }
+    const int previousMotion = m_state.motion;
+    if (motionCode >= 0)
+        m_state.motion = motionCode;
+    const bool modeChanged = m_state.motion != previousMotion;
+    // The initial level of canned cycles (LinuxCNC's cycle_il) holds from the first cycle until a
+    // motion mode that is not a cycle (G0–G3, G80, ...) is set: a G81 after a G83 keeps it.
+    if (!isCannedCycle(m_state.motion))
+        m_state.cycleLevelSet = false;
+    if (m_state.motion == 62 && (hasAxes || m_words.has('K')))
+        return nurbsBlock(block, motionCode == 62);
+    if (!hasAxes)
+        return motionWithoutAxes(block, codes, extraWords, modeChanged);
+    if (m_state.motion < 0) {
+        error(m_words.col(m_words.has('X') ? 'X' : m_words.has('Y') ? 'Y' : 'Z'),
+              "axis words without a motion mode (G0, G1, G2 or G3)");
+        return false;
+    }
+    if (extraWords)
+        block.flags |= kExtraWords;
+    return motionToTarget(block, modeChanged);
+}
+
+} // namespace sp::gcode::detail
