@@ -30,7 +30,7 @@ bool Reader::classifyCodes(Block& block, LineCodes& codes)
         }
         if (info->group >= 0) {
             int& seen = groupCode[info->group];
-            const bool cancelBeside = info->group == 1 && (g == 800 || seen == 800);
+            const bool cancelBeside = info->group == 1 && (g == G_80 || seen == G_80);
             if (seen >= 0 && !cancelBeside) {
                 error(col, info->group == 1 ? "two motion codes on one line (" + gCodeName(seen) + " and " +
                                                   gCodeName(g) + ")"
@@ -38,7 +38,7 @@ bool Reader::classifyCodes(Block& block, LineCodes& codes)
                                                   " on one line (" + gCodeName(seen) + " and " + gCodeName(g) + ")");
                 continue;
             }
-            if (seen < 0 || seen == 800)
+            if (seen < 0 || seen == G_80)
                 seen = g; // G80 gives way to the motion code beside it
         }
         if (info->role == GRole::Motion) {
@@ -66,7 +66,7 @@ bool Reader::isSmoothingModeWord(int g) const
                 return false;
         return m_words.has(letter);
     };
-    return (g == 50 && only('P')) || (g == 51 && only('Q'));
+    return (g == G_5 && only('P')) || (g == G_5_1 && only('Q'));
 }
 
 // A printer's E word on a line that ran: the E position it reaches and, on a G1, G2 or G3 that
@@ -74,7 +74,7 @@ bool Reader::isSmoothingModeWord(int g) const
 void Reader::noteExtrusion(const Block& block)
 {
     for (int g = 0; g < m_words.gCount; ++g)
-        if (m_words.gCodes[static_cast<std::size_t>(g)] == 920)
+        if (m_words.gCodes[static_cast<std::size_t>(g)] == G_92)
             return;
     const double e = m_words.get('E');
     const double delta = m_state.eRelative ? e : e - m_state.ePosition;
@@ -92,7 +92,7 @@ void Reader::noteExtrusion(const Block& block)
     bool plainCodes = true;
     for (int g = 0; g < m_words.gCount; ++g) {
         const int c = m_words.gCodes[static_cast<std::size_t>(g)];
-        plainCodes = plainCodes && (c == 0 || c == 10 || c == 20 || c == 30);
+        plainCodes = plainCodes && (c == G_0 || c == G_1 || c == G_2 || c == G_3);
     }
     Extrusion x;
     x.hasE = true;
@@ -112,38 +112,38 @@ void Reader::applySetting(Block& block, int g, LineCodes& codes)
 {
     codes.otherCodes = true;
     switch (g) {
-    case 170: m_state.plane = Plane::XY; break;
-    case 180: m_state.plane = Plane::ZX; break;
-    case 190: m_state.plane = Plane::YZ; break;
-    case 200: setUnits(true); break;
-    case 210: setUnits(false); break;
-    case 900: m_state.absolute = true; m_state.eRelative = false; break;
-    case 910: m_state.absolute = false; m_state.eRelative = true; break;
-    case 901: m_state.arcAbsolute = true; break;
-    case 911: m_state.arcAbsolute = false; break;
-    case 940: case 930: case 950:
+    case G_17: m_state.plane = Plane::XY; break;
+    case G_18: m_state.plane = Plane::ZX; break;
+    case G_19: m_state.plane = Plane::YZ; break;
+    case G_20: setUnits(true); break;
+    case G_21: setUnits(false); break;
+    case G_90: m_state.absolute = true; m_state.eRelative = false; break;
+    case G_91: m_state.absolute = false; m_state.eRelative = true; break;
+    case G_90_1: m_state.arcAbsolute = true; break;
+    case G_91_1: m_state.arcAbsolute = false; break;
+    case G_94: case G_93: case G_95:
         // The feed mode; a change of it clears F, as in LinuxCNC (the next feed move needs one).
-        if (m_state.inverseTime != (g == 930) || m_state.feedPerRev != (g == 950)) {
+        if (m_state.inverseTime != (g == G_93) || m_state.feedPerRev != (g == G_95)) {
             m_state.feedRaw = 0.0;
             m_state.feedSet = false;
         }
-        m_state.inverseTime = g == 930;
-        m_state.feedPerRev = g == 950;
+        m_state.inverseTime = g == G_93;
+        m_state.feedPerRev = g == G_95;
         break;
-    case 400: m_state.cutterComp = false; break;
-    case 410: case 411: case 420: case 421:
+    case G_40: m_state.cutterComp = false; break;
+    case G_41: case G_41_1: case G_42: case G_42_1:
         codes.compActive = true;
         m_state.cutterComp = true;
         break;
-    case 610: case 611: case 640: block.flags |= kPathControl; break;
-    case 290:
+    case G_61: case G_61_1: case G_64: block.flags |= kPathControl; break;
+    case G_29:
         // A printer's bed levelling: it probes, then moves to where it started; the program's
         // motion goes on from there.
         warnOnce(m_warnedPrinterCode, 1, "G29 (bed levelling) is a printer firmware code: passed through as written");
         break;
-    case 800: m_state.motion = -1; break;
-    case 980: m_state.retractToR = false; break;
-    case 990: m_state.retractToR = true; break;
+    case G_80: m_state.motion = -1; break;
+    case G_98: m_state.retractToR = false; break;
+    case G_99: m_state.retractToR = true; break;
     default: break; // tool length, coordinate systems, spindle mode, G8: passed through
     }
 }
@@ -199,7 +199,7 @@ bool Reader::nonModalBlock(Block& block, const LineCodes& codes, bool hasAxes, b
     block.kind = BlockKind::Other;
     const std::uint32_t column = codes.nonModalColumn;
     switch (codes.nonModal) {
-    case 40: {
+    case G_4: {
         // RS274/NGC and LinuxCNC: P in seconds; Fanuc's G04 X and printer firmware's S are
         // seconds too. (Fanuc's G04 P counts milliseconds: such programs should use X.)
         const char word = m_words.has('P') ? 'P' : m_words.has('X') ? 'X' : m_words.has('S') ? 'S' : 0;
@@ -214,7 +214,7 @@ bool Reader::nonModalBlock(Block& block, const LineCodes& codes, bool hasAxes, b
         }
         break;
     }
-    case 280: case 300:
+    case G_28: case G_30:
     {
         warnOnce(m_warnedHome, column, "G28/G30: the home position is taken as the program origin");
         if (hasAxes)
@@ -227,29 +227,29 @@ bool Reader::nonModalBlock(Block& block, const LineCodes& codes, bool hasAxes, b
         block.flags |= kExtraWords;
         break;
     }
-    case 530:
+    case G_53:
         warnOnce(m_warnedMachine, column, "G53: machine coordinates are read as program coordinates");
         if (hasAxes) {
             const int mode = codes.motion >= 0 ? codes.motion : m_state.motion;
-            if (mode != 0 && mode != 10) {
+            if (mode != G_0 && mode != G_1) {
                 error(column, "G53 needs G0 or G1");
                 ok = false;
                 return true;
             }
             const std::size_t first = m_program.motions.size();
-            addMotion(block, mode == 0 ? MotionType::Rapid : MotionType::Linear, axisTarget(true), -1);
+            addMotion(block, mode == G_0 ? MotionType::Rapid : MotionType::Linear, axisTarget(true), -1);
             forgetMovedAxes(first);
             block.flags |= kExtraWords;
         }
         if (codes.motion >= 0)
             m_state.motion = codes.motion;
         break;
-    case 920: case 921: case 922: offsetBlock(codes.nonModal); break;
+    case G_92: case G_92_1: case G_92_2: offsetBlock(codes.nonModal); break;
     default: break; // G10, G92.3: passthrough
     }
     // A G4 P dwell takes no axis words: a motion on its line runs after it (LinuxCNC). In
     // Fanuc's G04 X form the X is the time.
-    if (!(codes.nonModal == 40 && m_words.has('P') && (hasAxes || codes.motion >= 0)))
+    if (!(codes.nonModal == G_4 && m_words.has('P') && (hasAxes || codes.motion >= 0)))
         return true;
     block.flags |= kExtraWords;
     return false;
@@ -258,9 +258,9 @@ bool Reader::nonModalBlock(Block& block, const LineCodes& codes, bool hasAxes, b
 // G92 sets the offset so that the tool is where the axis words say; G92.1 and G92.2 clear it.
 void Reader::offsetBlock(int code)
 {
-    if (code == 920 && m_words.has('E'))
+    if (code == G_92 && m_words.has('E'))
         m_state.ePosition = m_words.get('E'); // a printer's E position, which no offset holds
-    if (code == 920) {
+    if (code == G_92) {
         const double u = unit();
         const char axes[3] = {'X', 'Y', 'Z'};
         bool any = false;
@@ -323,13 +323,13 @@ bool Reader::executeLine(Block& block)
     }
 
     const int motionCode = codes.motion;
-    if (m_nurbs.active && motionCode >= 0 && motionCode != 62) {
+    if (m_nurbs.active && motionCode >= 0 && motionCode != G_6_2) {
         error(codes.motionColumn, "motion code inside an unfinished G06.2 curve (it needs its closing knots)");
         m_nurbs.active = false;
         return false;
     }
-    if (m_g52.active || motionCode == 52 || motionCode == 53) {
-        if (m_g52.active && motionCode >= 0 && motionCode != 53) {
+    if (m_g52.active || motionCode == G_5_2 || motionCode == G_5_3) {
+        if (m_g52.active && motionCode >= 0 && motionCode != G_5_3) {
             error(codes.motionColumn, "motion inside a G5.2 curve (close the curve with G5.3 first)");
             m_g52.active = false;
             return false;
@@ -345,8 +345,8 @@ bool Reader::executeLine(Block& block)
     // motion mode that is not a cycle (G0–G3, G80, ...) is set: a G81 after a G83 keeps it.
     if (!isCannedCycle(m_state.motion))
         m_state.cycleLevelSet = false;
-    if (m_state.motion == 62 && (hasAxes || m_words.has('K')))
-        return nurbsBlock(block, motionCode == 62);
+    if (m_state.motion == G_6_2 && (hasAxes || m_words.has('K')))
+        return nurbsBlock(block, motionCode == G_6_2);
     if (!hasAxes)
         return motionWithoutAxes(block, codes, extraWords, modeChanged);
     if (m_state.motion < 0) {

@@ -20,21 +20,21 @@ bool Reader::cycleWords(int code, bool modeChanged, int& repeats)
         return fail("a canned cycle needs Z the first time");
     if (modeChanged && !m_words.has('R'))
         return fail("a canned cycle needs R the first time");
-    if (code == 870) {
+    if (code == G_87) {
         if (modeChanged && !(m_words.has('I') && m_words.has('J') && m_words.has('K')))
             return fail("the back-boring cycle G87 needs I, J and K the first time");
         if (!s.spindleTurning)
             return fail("spindle not turning in G87 (it needs M3 or M4)");
     }
-    if ((code == 820 || code == 860 || code == 890) && modeChanged && !m_words.has('P'))
+    if ((code == G_82 || code == G_86 || code == G_89) && modeChanged && !m_words.has('P'))
         return fail("this canned cycle needs its dwell P");
-    if ((code == 730 || code == 830) && modeChanged && !m_words.has('Q'))
+    if ((code == G_73 || code == G_83) && modeChanged && !m_words.has('Q'))
         return fail("a peck-drilling cycle needs its peck depth Q");
     const std::pair<char, double*> sticky[] = {{'Z', &s.cycleZ}, {'R', &s.cycleR}, {'P', &s.cycleP},
                                                {'Q', &s.cycleQ}, {'I', &s.cycleI}, {'J', &s.cycleJ},
                                                {'K', &s.cycleK}};
     for (const auto& [letter, value] : sticky)
-        if (m_words.has(letter) && (code == 870 || (letter != 'I' && letter != 'J' && letter != 'K')))
+        if (m_words.has(letter) && (code == G_87 || (letter != 'I' && letter != 'J' && letter != 'K')))
             *value = m_words.get(letter);
     repeats = 1;
     if (m_words.has('L')) {
@@ -63,18 +63,18 @@ bool Reader::cycleHole(Block& block, int code, double x, double y, const CycleLe
     };
     const double p = m_state.cycleP;
     switch (code) {
-    case 810: return feed(h.bottom) && traverse(h.clear);
-    case 820: return feed(h.bottom) && dwell(p) && traverse(h.clear);
-    case 730: case 830: {
+    case G_81: return feed(h.bottom) && traverse(h.clear);
+    case G_82: return feed(h.bottom) && dwell(p) && traverse(h.clear);
+    case G_73: case G_83: {
         bool ok = true;
         for (double depth = h.r - h.peck; ok && depth > h.bottom; depth -= h.peck)
-            ok = feed(depth) && (code == 730 || traverse(h.r)) && traverse(depth + h.peckClearance);
+            ok = feed(depth) && (code == G_73 || traverse(h.r)) && traverse(depth + h.peckClearance);
         return ok && feed(h.bottom) && traverse(h.clear);
     }
-    case 740: case 840: return feed(h.bottom) && dwell(p) && feed(h.clear);
-    case 850: return feed(h.bottom) && feed(h.r) && traverse(h.clear);
-    case 860: return feed(h.bottom) && dwell(p) && traverse(h.clear);
-    case 870: // back boring: in beside the hole, under it, up to K and back, out the same way
+    case G_74: case G_84: return feed(h.bottom) && dwell(p) && feed(h.clear);
+    case G_85: return feed(h.bottom) && feed(h.r) && traverse(h.clear);
+    case G_86: return feed(h.bottom) && dwell(p) && traverse(h.clear);
+    case G_87: // back boring: in beside the hole, under it, up to K and back, out the same way
         return offsetTraverse(h.r) && offsetTraverse(h.bottom) && traverse(h.bottom) && feed(h.middle) &&
                feed(h.bottom) && offsetTraverse(h.bottom) && offsetTraverse(h.clear) && traverse(h.clear);
     default: return feed(h.bottom) && dwell(p) && feed(h.clear); // 890
@@ -141,19 +141,19 @@ bool Reader::cycleMotion(Block& block, int code, bool modeChanged)
     }
     h.clear = s.retractToR ? h.r : oldZ;
     h.peck = s.cycleQ * u;
-    if ((code == 730 || code == 830) && !(h.peck > 0.0)) {
+    if ((code == G_73 || code == G_83) && !(h.peck > 0.0)) {
         error(m_words.has('Q') ? m_words.col('Q') : col, "peck depth Q must be positive");
         return false;
     }
     // A peck depth far below the hole's depth would make the cycle's moves without end (and a
     // depth below the rounding of Z, a loop that never moves): bounded like G76's passes.
     constexpr double kMaxPecks = 1e6;
-    if ((code == 730 || code == 830) && (h.r - h.bottom) / h.peck * repeats > kMaxPecks) {
+    if ((code == G_73 || code == G_83) && (h.r - h.bottom) / h.peck * repeats > kMaxPecks) {
         error(m_words.has('Q') ? m_words.col('Q') : col, "peck depth Q would make more than 1000000 pecks");
         return false;
     }
     const double peckClearance = 0.010 * util::kMmPerInch; // LinuxCNC's, in either unit [mm]
-    h.peckClearance = m_words.has('P') && (code == 730 || code == 830) ? m_words.get('P') * u : peckClearance;
+    h.peckClearance = m_words.has('P') && (code == G_73 || code == G_83) ? m_words.get('P') * u : peckClearance;
     for (int k = 0; k < repeats; ++k) {
         if (!s.absolute) {
             x += dx;
@@ -184,7 +184,7 @@ bool Reader::cycleMotion(Block& block, int code, bool modeChanged)
 bool Reader::syncedMotion(Block& block, int code, const Vec3& target)
 {
     const std::uint32_t col = m_words.gCount > 0 ? m_words.gColumns[0] : 1;
-    const char* name = code == 330 ? "G33" : "G33.1";
+    const char* name = code == G_33 ? "G33" : "G33.1";
     if (!m_state.spindleTurning) {
         error(col, std::string("spindle not turning in ") + name + " (it needs M3 or M4)");
         return false;
@@ -201,7 +201,7 @@ bool Reader::syncedMotion(Block& block, int code, const Vec3& target)
     const Vec3 start = m_state.position;
     m_syncPitch = m_words.get('K') * unit();
     bool ok = addMotion(block, MotionType::Linear, target, -1);
-    if (ok && code == 331)
+    if (ok && code == G_33_1)
         ok = addMotion(block, MotionType::Linear, start, -1);
     m_syncPitch = 0.0;
     return ok;

@@ -53,7 +53,7 @@ void Reader::readLine(std::uint64_t offset, std::uint32_t length)
                     m_programEnd = true;
             for (int g = 0; g < m_words.gCount; ++g) {
                 const int code = m_words.gCodes[static_cast<std::size_t>(g)];
-                if (code == 0 || code == 10 || code == 20 || code == 30 || code == 51 || code == 62)
+                if (code == G_0 || code == G_1 || code == G_2 || code == G_3 || code == G_5_1 || code == G_6_2)
                     block.flags |= kExplicitMotion;
             }
             // In a program with subroutines or loops the export writes the lines that ran, in

@@ -146,7 +146,7 @@ bool Reader::arcMotion(Block& block, int code, const Vec3& target)
     const char l0 = "IJK"[a0], l1 = "IJK"[a1]; // the center-offset letters of those axes
     const Vec3& start = m_state.position;
     const double u = unit();
-    const bool ccw = code == 30;
+    const bool ccw = code == G_3;
     Vec3 center = start;
     const double s0 = start[a0], s1 = start[a1];
     const double e0 = target[a0], e1 = target[a1];
@@ -238,13 +238,13 @@ bool Reader::motionWithoutAxes(Block& block, const LineCodes& codes, bool extraW
     const int code = codes.motion;
     // A centre-format arc without axis words ends where it starts: a full circle (P turns),
     // as LinuxCNC reads `G2 I.5 J.5`. With R there is no centre to find.
-    if ((code == 20 || code == 30) && !m_words.has('R') &&
+    if ((code == G_2 || code == G_3) && !m_words.has('R') &&
         (m_words.has('I') || m_words.has('J') || m_words.has('K'))) {
         if (extraWords)
             block.flags |= kExtraWords;
         return hasFeed(code, codes.motionColumn) && arcMotion(block, code, m_state.position);
     }
-    if (code == 20 || code == 30) {
+    if (code == G_2 || code == G_3) {
         error(codes.motionColumn, "arc without end point (X, Y or Z)");
         return false;
     }
@@ -252,12 +252,12 @@ bool Reader::motionWithoutAxes(Block& block, const LineCodes& codes, bool extraW
         return cycleMotion(block, code, modeChanged); // at the current position
     // `G0` or `G1` alone (as in `G1 F100`) is a move to where the tool is: LinuxCNC makes
     // it one (of no length), and so does the reading.
-    if (code == 0 || code == 10) {
+    if (code == G_0 || code == G_1) {
         if (extraWords)
             block.flags |= kExtraWords;
-        if (code == 10 && !hasFeed(code, codes.motionColumn))
+        if (code == G_1 && !hasFeed(code, codes.motionColumn))
             return false;
-        return addMotion(block, code == 0 ? MotionType::Rapid : MotionType::Linear, m_state.position, -1);
+        return addMotion(block, code == G_0 ? MotionType::Rapid : MotionType::Linear, m_state.position, -1);
     }
     block.kind = BlockKind::Other;
     if ((m_words.has('I') || m_words.has('J') || m_words.has('K') || m_words.has('R')) && m_state.motion < 20)
@@ -275,11 +275,11 @@ bool Reader::motionToTarget(Block& block, bool modeChanged)
     if (isCannedCycle(mode))
         return cycleMotion(block, mode, modeChanged);
     switch (mode) {
-    case 330: case 331: return syncedMotion(block, mode, target);
-    case 760: return threadingCycle(block, target);
-    case 51: return quadraticBlock(block, target);
-    case 0: return addMotion(block, MotionType::Rapid, target, -1);
-    case 10: return hasFeed(mode, m_words.col(axis)) && addMotion(block, MotionType::Linear, target, -1);
+    case G_33: case G_33_1: return syncedMotion(block, mode, target);
+    case G_76: return threadingCycle(block, target);
+    case G_5_1: return quadraticBlock(block, target);
+    case G_0: return addMotion(block, MotionType::Rapid, target, -1);
+    case G_1: return hasFeed(mode, m_words.col(axis)) && addMotion(block, MotionType::Linear, target, -1);
     default: return hasFeed(mode, m_words.col(axis)) && arcMotion(block, mode, target);
     }
 }
@@ -292,8 +292,8 @@ bool Reader::hasFeed(int mode, std::uint32_t column)
     if (m_state.feedSet || m_state.inverseTime)
         return true;
     error(m_words.has('F') ? m_words.col('F') : column,
-          mode == 10                ? "Cannot do g1 with zero feed rate"
-          : mode == 20 || mode == 30 ? "Cannot make arc with zero feed rate"
+          mode == G_1                ? "Cannot do g1 with zero feed rate"
+          : mode == G_2 || mode == G_3 ? "Cannot make arc with zero feed rate"
                                      : "Cannot feed with zero feed rate");
     return false;
 }

@@ -180,7 +180,7 @@ bool Reader::linuxNurbsBlock(Block& block, int code, std::uint32_t column)
     // every added control point needs P, the current position moves only at G5.3 (so G91
     // control points are offsets from where the curve starts), and G5.3 ends the motion mode.
     block.kind = BlockKind::Motion;
-    if (code == 53) {
+    if (code == G_5_3) {
         if (!m_g52.active) {
             error(column, "G5.3 without a G5.2 curve to close");
             return false;
@@ -199,7 +199,7 @@ bool Reader::linuxNurbsBlock(Block& block, int code, std::uint32_t column)
         return addSplineCurve(block, curve, m_g52.axes, "G5.2", column);
     }
     const std::uint32_t col = column > 0 ? column : 1;
-    if (code == 52) {
+    if (code == G_5_2) {
         if (m_g52.active) {
             error(column, "G5.2 inside an unfinished G5.2 curve (close it with G5.3 first)");
             m_g52.active = false;
@@ -235,13 +235,13 @@ bool Reader::linuxNurbsBlock(Block& block, int code, std::uint32_t column)
     if (m_words.has('X') || m_words.has('Y')) {
         if (!m_words.has('X') || !m_words.has('Y'))
             return fail(m_words.has('X') ? 'X' : 'Y', "a G5.2 control point needs both X and Y");
-        if (code != 52 && !hasP)
+        if (code != G_5_2 && !hasP)
             return fail('X', "a G5.2 control point needs its weight P");
         m_g52.cps.push_back(axisTarget(m_state.absolute));
         m_g52.axes |= axesSetByWords(m_state.absolute);
         m_g52.weights.push_back(w);
     } else if (hasP) {
-        if (code != 52)
+        if (code != G_5_2)
             return fail('P', "G5.2 weight P without a control point");
         m_g52.weights.front() = w;
     }
