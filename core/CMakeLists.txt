@@ -20,6 +20,7 @@ add_library(splinepost_core STATIC
   gcode/reader_cycles.cpp
   gcode/reader_lines.cpp
   gcode/reader_motion.cpp
+  gcode/reader_offsets.cpp
   gcode/reader_splines.cpp
   gcode/reader_subroutines.cpp
   fitting/fit_options.cpp

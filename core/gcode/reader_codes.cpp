@@ -136,6 +136,9 @@ void Reader::applySetting(Block& block, int g, LineCodes& codes)
         m_state.cutterComp = true;
         break;
     case G_61: case G_61_1: case G_64: block.flags |= kPathControl; break;
+    case G_11: // a printer's firmware unretraction: the extruder only
+        warnOnce(m_warnedPrinterCode, 1, "G11 (firmware unretraction) is a printer firmware code: passed through as written");
+        break;
     case G_29:
         // A printer's bed levelling: it probes, then moves to where it started; the program's
         // motion goes on from there.
@@ -144,7 +147,10 @@ void Reader::applySetting(Block& block, int g, LineCodes& codes)
     case G_80: m_state.motion = -1; break;
     case G_98: m_state.retractToR = false; break;
     case G_99: m_state.retractToR = true; break;
-    default: break; // tool length, coordinate systems, spindle mode, G8: passed through
+    default:
+        if (isCoordinateSystemCode(g))
+            selectSystem(g);
+        break; // tool length, spindle mode, G8: passed through
     }
 }
 
@@ -214,38 +220,20 @@ bool Reader::nonModalBlock(Block& block, const LineCodes& codes, bool hasAxes, b
         }
         break;
     }
-    case G_28: case G_30:
-    {
-        warnOnce(m_warnedHome, column, "G28/G30: the home position is taken as the program origin");
-        if (hasAxes)
-            addMotion(block, MotionType::Rapid, axisTarget(m_state.absolute), -1);
-        addMotion(block, MotionType::Rapid, Vec3::Zero(), -1);
-        // The home position is the machine's: where the tool is in the program's frame after
-        // it is not known.
-        m_state.known = 0;
-        m_program.motions.back().known = 0;
-        block.flags |= kExtraWords;
+    case G_28: case G_30: case G_28_1: case G_30_1:
+        ok = homeBlock(block, codes.nonModal, hasAxes, column);
         break;
-    }
     case G_53:
-        warnOnce(m_warnedMachine, column, "G53: machine coordinates are read as program coordinates");
-        if (hasAxes) {
-            const int mode = codes.motion >= 0 ? codes.motion : m_state.motion;
-            if (mode != G_0 && mode != G_1) {
-                error(column, "G53 needs G0 or G1");
-                ok = false;
-                return true;
-            }
-            const std::size_t first = m_program.motions.size();
-            addMotion(block, mode == G_0 ? MotionType::Rapid : MotionType::Linear, axisTarget(true), -1);
-            forgetMovedAxes(first);
-            block.flags |= kExtraWords;
-        }
+        if (hasAxes)
+            ok = machineMove(block, codes);
         if (codes.motion >= 0)
             m_state.motion = codes.motion;
         break;
-    case G_92: case G_92_1: case G_92_2: offsetBlock(codes.nonModal); break;
-    default: break; // G10, G92.3: passthrough
+    case G_10: ok = offsetDataBlock(column); break;
+    case G_52: case G_92: case G_92_1: case G_92_2: case G_92_3:
+        ok = localOffsetBlock(codes.nonModal, column);
+        break;
+    default: break;
     }
     // A G4 P dwell takes no axis words: a motion on its line runs after it (LinuxCNC). In
     // Fanuc's G04 X form the X is the time.
@@ -253,35 +241,6 @@ bool Reader::nonModalBlock(Block& block, const LineCodes& codes, bool hasAxes, b
         return true;
     block.flags |= kExtraWords;
     return false;
-}
-
-// G92 sets the offset so that the tool is where the axis words say; G92.1 and G92.2 clear it.
-void Reader::offsetBlock(int code)
-{
-    if (code == G_92 && m_words.has('E'))
-        m_state.ePosition = m_words.get('E'); // a printer's E position, which no offset holds
-    if (code == G_92) {
-        const double u = unit();
-        const char axes[3] = {'X', 'Y', 'Z'};
-        bool any = false;
-        for (int a = 0; a < 3; ++a)
-            if (m_words.has(axes[a])) {
-                m_state.offset[a] = m_state.position[a] - m_words.get(axes[a]) * u;
-                any = true;
-                // The program coordinate is the word's now, wherever the tool is.
-                const auto bit = static_cast<std::uint8_t>(1u << a);
-                if (!(m_state.known & bit))
-                    m_state.knownByOffset |= bit;
-                m_state.known |= bit;
-            }
-        if (!any)
-            return;
-    } else {
-        m_state.offset.setZero();
-        m_state.known &= static_cast<std::uint8_t>(~m_state.knownByOffset);
-        m_state.knownByOffset = 0;
-    }
-    m_program.offsetChanges.push_back({static_cast<std::uint32_t>(m_program.blocks.size()), m_state.offset});
 }
 
 // One line, in RS274/NGC's order: codes and modal settings, feed and spindle, the non-modal

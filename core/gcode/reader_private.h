@@ -99,7 +99,12 @@ struct ModalState {
     bool spindleTurning = false; ///< M3 or M4 in effect (not M5)
     bool cutterComp = false;  ///< G41/G42 (or .1) in effect, until G40
     Vec3 position = Vec3::Zero(); ///< [mm], start frame
-    Vec3 offset = Vec3::Zero();   ///< G92 offset [mm]: program coordinate = position − offset
+    /// The offsets in force [mm]: program coordinate = position − offset, offset the active
+    /// system's (G54 … G59.3) plus the local one (G52, G92). Positions are the machine's.
+    Vec3 offset = Vec3::Zero();
+    Vec3 workOffset = Vec3::Zero();
+    Vec3 localOffset = Vec3::Zero();
+    int system = 1; ///< G54 … G59.3: 1 … 9
     /// The axes whose position the program has set (Motion::known): none at the start, since
     /// the tool may be anywhere there.
     std::uint8_t known = 0;
@@ -128,6 +133,9 @@ inline const std::unordered_map<std::string, LiveName>& liveNames()
     return names;
 }
 
+/// G54 … G59.3.
+bool isCoordinateSystemCode(int g);
+
 class Reader : private LiveParameters {
 public:
     Reader(Program& program, const ReadOptions& options)
@@ -136,6 +144,7 @@ public:
         m_state.position = options.initialPosition;
         m_program.start = options.initialPosition;
         m_params.setLive(this);
+        m_params.setNumbered(5220, 1.0); // G54, the system LinuxCNC starts in
     }
 
     bool run(const util::ProgressSink* progress, const util::CancelToken* cancel);
@@ -225,7 +234,15 @@ private:
     void applySetting(Block& block, int g, LineCodes& codes);
     bool feedAndSpindle();
     bool nonModalBlock(Block& block, const LineCodes& codes, bool hasAxes, bool& ok);
-    void offsetBlock(int code);
+    bool machineMove(Block& block, const LineCodes& codes);
+    // Coordinate systems, local offsets, machine coordinates and homes (reader_offsets.cpp).
+    Vec3 parameterPoint(int first) const;
+    void setParameterPoint(int first, const Vec3& p);
+    void offsetsChanged();
+    void selectSystem(int g);
+    bool offsetDataBlock(std::uint32_t column);
+    bool localOffsetBlock(int code, std::uint32_t column);
+    bool homeBlock(Block& block, int code, bool hasAxes, std::uint32_t column);
     bool motionWithoutAxes(Block& block, const LineCodes& codes, bool extraWords, bool modeChanged);
     bool motionToTarget(Block& block, bool modeChanged);
     void readLine(std::uint64_t offset, std::uint32_t length);
@@ -303,8 +320,7 @@ private:
     bool m_cancelled = false;
     double m_syncPitch = 0.0; ///< > 0 while a spindle-synchronised move is added [mm/rev]
     bool m_unitsSeen = false;
-    bool m_warnedHome = false, m_warnedMachine = false,
-         m_warnedExtraAxes = false, m_warnedComp = false, m_warnedSplineApprox = false,
+    bool m_warnedExtraAxes = false, m_warnedComp = false, m_warnedSplineApprox = false,
          m_warnedUnknownStart = false, m_warnedPrinterCode = false;
 
     // O-word control flow (only where the program has statements; control_flow.h).

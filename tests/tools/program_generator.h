@@ -33,6 +33,11 @@ std::string makeMixedElementsProgram();
 /// is one LinuxCNC's interpreter accepts.
 std::string makeControlFlowProgram(unsigned seed);
 
+/// A random LinuxCNC program from `seed` that moves through coordinate systems: G10 L2 and L20
+/// on every system (P0–P9), G54–G59.3, G52, G92, G92.1–G92.3, G53 G0/G1, G28/G30 with and
+/// without axis words, G28.1/G30.1, between G0/G1 moves and incremental arcs; inch or mm.
+std::string makeOffsetProgram(unsigned seed);
+
 /// A program that runs `passes` passes of a loop of 10 moves (a subroutine call inside a while
 /// loop): what the reader's executed-blocks speed is measured on.
 std::string makeLoopProgram(std::size_t passes);

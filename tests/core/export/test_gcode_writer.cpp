@@ -1,6 +1,7 @@
 // The G-code writer (gcode_writer.cpp) as every dialect uses it: blocks kept in order, modal
 // G1 restored, inch programs, the program's decimals, comments, the reader's round trip.
 #include "tests/core/export/export_test.h"
+#include "tests/tools/program_generator.h"
 
 #include <gtest/gtest.h>
 
@@ -220,6 +221,24 @@ TEST(GcodeWriter, EveryCommentIsKeptInOrder)
         EXPECT_NE(e.out.text.find(msg), std::string::npos) << "the MSG block as written\n" << e.out.text;
         if (d != GcodeDialect::G01) {
             EXPECT_LT(e.out.motionBlocks, 40u) << "the run is still fitted on both sides of the MSG\n" << e.out.text;
+        }
+    }
+}
+
+// A program that moves through coordinate systems (G10, G54–G59.3, G52, G92, G53, G28) is
+// written with its offset blocks as they were and every position in the system in force
+// there: read back, it moves where the original moves, in every G-code format.
+TEST(GcodeWriter, PositionsAreWrittenInTheCoordinateSystemInForce)
+{
+    for (unsigned seed = 1; seed <= 12; ++seed) {
+        const std::string text = testgen::makeOffsetProgram(seed);
+        for (OutputFormat f : {pipeline::formatOf(GcodeDialect::Fanuc), pipeline::formatOf(GcodeDialect::LinuxCnc),
+                               pipeline::formatOf(GcodeDialect::G01), pipeline::formatOf(GcodeDialect::Siemens)}) {
+            SCOPED_TRACE(std::to_string(seed) + " " + pipeline::outputFormatName(f));
+            const Export e = exportAs(text, f);
+            EXPECT_EQ(count(e.out.text, "G10 L"), count(text, "G10 L"));
+            EXPECT_EQ(count(e.out.text, "G92"), count(text, "G92"));
+            readsBackWithin(e);
         }
     }
 }

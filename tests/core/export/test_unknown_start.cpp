@@ -61,14 +61,17 @@ TEST(UnknownStart, TheReaderKnowsAnAxisOnceTheProgramSetsIt)
 {
     const gcode::Program p = read("G21 G90\nG1 F600\nG0 Z10\nG0 X5 Y5\nG91\nG1 X1\nG90\nG28\nG1 Z2 F100\n"
                                   "G0 X1 Y1\nG53 G0 Z0\nG0 Z3\nG92.1\n");
-    ASSERT_EQ(p.motions.size(), 9u);
-    const std::uint8_t want[] = {0, kKnownZ, kKnownAll, kKnownAll, 0, kKnownZ, kKnownAll, kKnownX | kKnownY, kKnownAll};
-    for (std::size_t i = 0; i < 9; ++i)
+    // G28 makes two rapids, as LinuxCNC does: to the point of its axis words (here none: where
+    // the tool is) and home.
+    ASSERT_EQ(p.motions.size(), 10u);
+    const std::uint8_t want[] = {0,         kKnownZ, kKnownAll, kKnownAll,         kKnownAll,
+                                 0,         kKnownZ, kKnownAll, kKnownX | kKnownY, kKnownAll};
+    for (std::size_t i = 0; i < 10; ++i)
         EXPECT_EQ(p.motions[i].known, want[i]) << "motion " << i << " at line " << p.motionLine(i);
     EXPECT_EQ(p.motions[1].knownBefore, 0) << "G0 Z10 starts where nothing is known";
     EXPECT_TRUE(p.onKnownAxes(3)) << "G91 X1 from a known position";
     EXPECT_FALSE(p.onKnownAxes(1));
-    EXPECT_FALSE(p.onKnownAxes(5)) << "G1 Z2 after G28";
+    EXPECT_FALSE(p.onKnownAxes(6)) << "G1 Z2 after G28";
     EXPECT_TRUE(p.onKnownAxes(0)) << "G1 F600 moves nothing";
     // Incremental moves from an unknown position stay unknown; G92 makes an axis known, G92.1
     // unknown again where the G92 was all that made it known.

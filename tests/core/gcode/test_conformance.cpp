@@ -118,21 +118,19 @@ TEST(Conformance, ReadsWhatLinuxCncsInterpreterReads)
     fs::remove(toolTable, ec);
 }
 
-// Programs no CAM system wrote: nested subroutines, loops, branches, cycles and arcs in every
-// plane, from fixed seeds (tests/tools/control_flow_generator.cpp), each read by rs274 and by
-// SplinePost and compared move by move.
-TEST(Conformance, GeneratedProgramsReadAsLinuxCncsInterpreterReadsThem)
+namespace {
+
+// Writes `count` programs of `generate` from seeds 1…, reads each with rs274 and SplinePost and
+// compares them move by move; the tally is printed under `what`.
+void readGeneratedAsRs274(const char* what, std::string (*generate)(unsigned), unsigned count)
 {
-    if (!sp::testing::rs274Available())
-        GTEST_SKIP() << "rs274 not found (Debian package linuxcnc-uspace)";
-    constexpr unsigned kPrograms = 500;
-    const fs::path dir = sp::testing::processTempPath("generated_ngc");
+    const fs::path dir = sp::testing::processTempPath(std::string("generated_") + what);
     fs::create_directories(dir);
     const std::string toolTable = sp::testing::writeToolTable((dir / "tools.tbl").string());
     std::size_t identical = 0, moves = 0;
-    for (unsigned seed = 1; seed <= kPrograms; ++seed) {
+    for (unsigned seed = 1; seed <= count; ++seed) {
         const fs::path path = dir / ("gen" + std::to_string(seed) + ".ngc");
-        std::ofstream(path) << sp::testgen::makeControlFlowProgram(seed);
+        std::ofstream(path) << generate(seed);
         const sp::testing::Rs274Result canon = sp::testing::runRs274(path.string(), toolTable);
         ASSERT_TRUE(canon.ok) << "the generator wrote a program rs274 refuses (seed " << seed << "): " << canon.error;
         auto ours = sp::gcode::readProgramFile(path.string());
@@ -144,7 +142,30 @@ TEST(Conformance, GeneratedProgramsReadAsLinuxCncsInterpreterReadsThem)
         identical += diff.empty();
         moves += canon.moves.size();
     }
-    std::printf("[ TALLY    ] %u generated programs (%zu moves): %zu read identically\n", kPrograms, moves, identical);
-    if (!HasFailure())
+    std::printf("[ TALLY    ] %u generated %s programs (%zu moves): %zu read identically\n", count, what, moves,
+                identical);
+    if (!::testing::Test::HasFailure())
         fs::remove_all(dir); // kept where a program failed, to be read
+}
+
+} // namespace
+
+// Programs no CAM system wrote: nested subroutines, loops, branches, cycles and arcs in every
+// plane, from fixed seeds (tests/tools/control_flow_generator.cpp), each read by rs274 and by
+// SplinePost and compared move by move.
+TEST(Conformance, GeneratedProgramsReadAsLinuxCncsInterpreterReadsThem)
+{
+    if (!sp::testing::rs274Available())
+        GTEST_SKIP() << "rs274 not found (Debian package linuxcnc-uspace)";
+    readGeneratedAsRs274("control-flow", sp::testgen::makeControlFlowProgram, 500);
+}
+
+// Programs that move through coordinate systems (tests/tools/offset_generator.cpp): work
+// offsets set and selected, local offsets, machine coordinates and homes, read as rs274 reads
+// them, in the program's coordinates of each move.
+TEST(Conformance, GeneratedOffsetProgramsReadAsLinuxCncsInterpreterReadsThem)
+{
+    if (!sp::testing::rs274Available())
+        GTEST_SKIP() << "rs274 not found (Debian package linuxcnc-uspace)";
+    readGeneratedAsRs274("offset", sp::testgen::makeOffsetProgram, 200);
 }
