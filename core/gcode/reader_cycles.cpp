@@ -14,10 +14,15 @@ bool Reader::cycleWords(int code, bool modeChanged, int& repeats)
         error(col, message);
         return false;
     };
-    if (s.plane != Plane::XY)
-        return fail("canned cycles in the XZ or YZ plane are not supported");
-    if (modeChanged && !m_words.has('Z'))
-        return fail("a canned cycle needs Z the first time");
+    // In G18 and G19 the cycle's axis is Y or X, its depth that axis's word, and G87's offsets
+    // and top the I J K letters of the plane's axes and of that axis (interp_cycles.cc).
+    int a0 = 0, a1 = 1, an = 2;
+    planeAxes(s.plane, a0, a1, an);
+    const char depth = "XYZ"[an];
+    if (modeChanged && !m_words.has(depth))
+        return fail(s.plane == Plane::XY   ? "a canned cycle needs Z the first time"
+                    : s.plane == Plane::ZX ? "a canned cycle in G18 needs Y the first time"
+                                           : "a canned cycle in G19 needs X the first time");
     if (modeChanged && !m_words.has('R'))
         return fail("a canned cycle needs R the first time");
     if (code == G_87) {
@@ -30,9 +35,10 @@ bool Reader::cycleWords(int code, bool modeChanged, int& repeats)
         return fail("this canned cycle needs its dwell P");
     if ((code == G_73 || code == G_83) && modeChanged && !m_words.has('Q'))
         return fail("a peck-drilling cycle needs its peck depth Q");
-    const std::pair<char, double*> sticky[] = {{'Z', &s.cycleZ}, {'R', &s.cycleR}, {'P', &s.cycleP},
-                                               {'Q', &s.cycleQ}, {'I', &s.cycleI}, {'J', &s.cycleJ},
-                                               {'K', &s.cycleK}};
+    // cycleI, cycleJ: G87's offsets along the plane's first and second axes; cycleK its top.
+    const std::pair<char, double*> sticky[] = {{depth, &s.cycleZ},     {'R', &s.cycleR},       {'P', &s.cycleP},
+                                               {'Q', &s.cycleQ},       {"IJK"[a0], &s.cycleI}, {"IJK"[a1], &s.cycleJ},
+                                               {"IJK"[an], &s.cycleK}};
     for (const auto& [letter, value] : sticky)
         if (m_words.has(letter) && (code == G_87 || (letter != 'I' && letter != 'J' && letter != 'K')))
             *value = m_words.get(letter);
@@ -48,14 +54,27 @@ bool Reader::cycleWords(int code, bool modeChanged, int& repeats)
     return true;
 }
 
-// One hole of a cycle at (x, y), from R down and back to the clearance height.
+// The point of coordinates (x, y) in the plane and z along its normal.
+Vec3 Reader::inPlane(double x, double y, double z) const
+{
+    int a0 = 0, a1 = 1, an = 2;
+    planeAxes(m_state.plane, a0, a1, an);
+    Vec3 p;
+    p[a0] = x;
+    p[a1] = y;
+    p[an] = z;
+    return p;
+}
+
+// One hole of a cycle at (x, y) of the plane, from R down along the plane's normal and back to
+// the clearance height.
 bool Reader::cycleHole(Block& block, int code, double x, double y, const CycleLevels& h)
 {
-    auto traverse = [&](double z) { return addMotion(block, MotionType::Rapid, Vec3(x, y, z), -1); };
+    auto traverse = [&](double z) { return addMotion(block, MotionType::Rapid, inPlane(x, y, z), -1); };
     auto offsetTraverse = [&](double z) {
-        return addMotion(block, MotionType::Rapid, Vec3(x + h.offsetX, y + h.offsetY, z), -1);
+        return addMotion(block, MotionType::Rapid, inPlane(x + h.offsetX, y + h.offsetY, z), -1);
     };
-    auto feed = [&](double z) { return addMotion(block, MotionType::Linear, Vec3(x, y, z), -1); };
+    auto feed = [&](double z) { return addMotion(block, MotionType::Linear, inPlane(x, y, z), -1); };
     auto dwell = [&](double seconds) {
         if (seconds > 0.0)
             m_program.dwells.push_back({static_cast<std::uint32_t>(m_program.blocks.size()), seconds});
@@ -100,24 +119,27 @@ bool Reader::cycleMotion(Block& block, int code, bool modeChanged)
     const double u = unit();
     const std::uint32_t col = m_words.gCount > 0 ? m_words.gColumns[0] : 1;
     block.flags |= kExtraWords;
-    const double oz = s.offset.z();
+    // x, y: the hole's coordinates in the plane; z along its normal (Z in G17, Y in G18, X in G19).
+    int a0 = 0, a1 = 1, an = 2;
+    planeAxes(s.plane, a0, a1, an);
+    const double oz = s.offset[an];
     if (!s.cycleLevelSet) {
-        s.cycleLevel = s.position.z();
+        s.cycleLevel = s.position[an];
         s.cycleLevelSet = true;
     }
     double oldZ = s.cycleLevel;
     CycleLevels h;
-    double x = s.position.x(), y = s.position.y(), dx = 0.0, dy = 0.0, dr = 0.0, dth = 0.0;
+    double x = s.position[a0], y = s.position[a1], dx = 0.0, dy = 0.0, dr = 0.0, dth = 0.0;
     constexpr double kDeg = 3.14159265358979323846 / 180.0;
     if (s.absolute) {
         h.r = s.cycleR * u + oz;
         h.bottom = s.cycleZ * u + oz;
         const Vec3 t = axisTarget(true);
-        x = t.x();
-        y = t.y();
+        x = t[a0];
+        y = t[a1];
     } else {
-        dx = m_words.has('X') ? m_words.get('X') * u : 0.0;
-        dy = m_words.has('Y') ? m_words.get('Y') * u : 0.0;
+        dx = m_words.has("XYZ"[a0]) ? m_words.get("XYZ"[a0]) * u : 0.0;
+        dy = m_words.has("XYZ"[a1]) ? m_words.get("XYZ"[a1]) * u : 0.0;
         dr = m_words.hasPolarDistance ? m_words.polarDistance * u : 0.0;
         dth = m_words.hasPolarAngle ? m_words.polarAngle * kDeg : 0.0;
         h.r = s.cycleR * u + oldZ;
@@ -132,9 +154,9 @@ bool Reader::cycleMotion(Block& block, int code, bool modeChanged)
     h.middle = s.absolute ? s.cycleK * u + oz : h.bottom + s.cycleK * u;
     h.offsetX = s.cycleI * u;
     h.offsetY = s.cycleJ * u;
-    double currentZ = s.position.z();
+    double currentZ = s.position[an];
     if (oldZ < h.r) {
-        if (!addMotion(block, MotionType::Rapid, Vec3(s.position.x(), s.position.y(), h.r), -1))
+        if (!addMotion(block, MotionType::Rapid, inPlane(s.position[a0], s.position[a1], h.r), -1))
             return false;
         oldZ = h.r;
         currentZ = h.r;
@@ -168,8 +190,8 @@ bool Reader::cycleMotion(Block& block, int code, bool modeChanged)
         // The first repeat goes across at the height the tool is at when that is above R, the
         // others (and the first from at or below R) at the clearance height.
         const double across = k == 0 && currentZ > h.r ? currentZ : h.clear;
-        if (!addMotion(block, MotionType::Rapid, Vec3(x, y, across), -1) ||
-            (across > h.r && !addMotion(block, MotionType::Rapid, Vec3(x, y, h.r), -1)))
+        if (!addMotion(block, MotionType::Rapid, inPlane(x, y, across), -1) ||
+            (across > h.r && !addMotion(block, MotionType::Rapid, inPlane(x, y, h.r), -1)))
             return false;
         if (!cycleHole(block, code, x, y, h))
             return false;

@@ -275,6 +275,7 @@ private:
     bool cycleMotion(Block& block, int code, bool modeChanged);
     bool cycleWords(int code, bool modeChanged, int& repeats);
     bool cycleHole(Block& block, int code, double x, double y, const CycleLevels& h);
+    Vec3 inPlane(double x, double y, double z) const;
     bool syncedMotion(Block& block, int code, const Vec3& target);
     bool threadingCycle(Block& block, const Vec3& target);
     struct ThreadWords {

@@ -121,6 +121,13 @@ private:
 
     void cycle()
     {
+        // The plane (G17 mostly), its axis words, the depth word along its normal, and the
+        // I J K letters of G87's offsets along the plane's axes and of its top.
+        static const char* kPlane[] = {"G17", "G18", "G19"};
+        static const char kFirst[] = {'X', 'Z', 'Y'}, kSecond[] = {'Y', 'X', 'Z'}, kDepth[] = {'Z', 'Y', 'X'};
+        static const char kOff1[] = {'I', 'K', 'J'}, kOff2[] = {'J', 'I', 'K'}, kTop[] = {'K', 'J', 'I'};
+        const int p = coin(0.6) ? 0 : pick(1, 2);
+        const auto w = [&](char letter, double v) { return std::string(" ") + letter + num(v); };
         static const char* kCycles[] = {"G81", "G82", "G83", "G73", "G85", "G87"};
         const char* c = kCycles[pick(0, 5)];
         const bool incremental = coin(0.3);
@@ -130,22 +137,24 @@ private:
         if (c[2] == '3')
             extra = " Q" + num(real(0.3, 1.5));
         if (c[2] == '7') // back boring: beside the hole by I J, up to K (from the bottom in G91)
-            extra = " I" + num(real(-1, 1)) + " J" + num(real(-1, 1)) + " K" +
-                    num(incremental ? real(0.2, 0.5) : real(-3, -1));
+            extra = w(kOff1[p], real(-1, 1)) + w(kOff2[p], real(-1, 1)) +
+                    w(kTop[p], incremental ? real(0.2, 0.5) : real(-3, -1));
         const std::string retract = coin(0.5) ? "G98" : "G99";
         const std::string repeats = coin(0.3) ? " L" + std::to_string(pick(2, 4)) : "";
-        if (incremental) { // R from the start level, Z from R, X and Y steps
-            line(retract + " G91 " + c + " X" + num(real(-5, 5)) + " Y" + num(real(-5, 5)) + " R" + num(real(-1, 1)) +
-                 " Z" + num(real(-4, -0.5)) + extra + repeats);
+        if (p != 0)
+            line(kPlane[p]);
+        if (incremental) { // R from the start level, the depth from R, steps in the plane
+            line(retract + " G91 " + c + w(kFirst[p], real(-5, 5)) + w(kSecond[p], real(-5, 5)) + " R" +
+                 num(real(-1, 1)) + w(kDepth[p], real(-4, -0.5)) + extra + repeats);
             line("G90");
         } else {
             const double r = real(0, 3);
-            line(retract + " " + c + " X" + num(real(-30, 30)) + " Y" + num(real(-30, 30)) + " R" + num(r) + " Z" +
-                 num(r - real(0.5, 4)) + extra + repeats);
+            line(retract + " " + c + w(kFirst[p], real(-30, 30)) + w(kSecond[p], real(-30, 30)) + " R" + num(r) +
+                 w(kDepth[p], r - real(0.5, 4)) + extra + repeats);
             for (int k = pick(0, 2); k > 0; --k) // more holes in the same cycle mode
-                line("X" + num(real(-30, 30)) + (coin(0.5) ? " Y" + num(real(-30, 30)) : ""));
+                line(w(kFirst[p], real(-30, 30)).substr(1) + (coin(0.5) ? w(kSecond[p], real(-30, 30)) : ""));
         }
-        line("G80");
+        line(p != 0 ? "G80 G17" : "G80");
     }
 
     /// Assigns a global; one assigned where it surely runs (`sure`) may be read later.

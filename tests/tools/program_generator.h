@@ -29,7 +29,7 @@ std::string makeMixedElementsProgram();
 /// subroutines with arguments, local and global named parameters and return values; if,
 /// while, do-while, repeat, break and continue; G0/G1 moves with expressions, absolute and
 /// incremental, or from #<_x> #<_z> #5421; semicircles and full circles (helical too) in G17–G19; canned cycles G73,
-/// G81–G83, G85 and G87 with G98/G99, L repeats and G91; inch or mm. Every program ends with M2 and
+/// G81–G83, G85 and G87 in G17–G19 with G98/G99, L repeats and G91; inch or mm. Every program ends with M2 and
 /// is one LinuxCNC's interpreter accepts.
 std::string makeControlFlowProgram(unsigned seed);
 
