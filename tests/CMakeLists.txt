@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(splinepost_testgen STATIC tools/program_generator.cpp tools/control_flow_generator.cpp tools/offset_generator.cpp
+add_library(splinepost_testgen STATIC tools/program_generator.cpp tools/control_flow_generator.cpp tools/offset_generator.cpp tools/subprogram_generator.cpp
             tools/mesh_generator.cpp)
 target_include_directories(splinepost_testgen PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(splinepost_testgen PUBLIC Eigen3::Eigen)

@@ -69,6 +69,72 @@ bool parseOStatement(const NormalizedLine& line, OStatement& out)
 
 namespace {
 
+// A whole number written plainly at s[i…] (digits, an optional point and zeros after it):
+// its value and `i` moved past it; false where it is none.
+bool wholeNumber(const std::string& s, std::size_t& i, long& out)
+{
+    const std::size_t from = i;
+    long v = 0;
+    while (i < s.size() && isDigit(s[i]) && v < 100000000)
+        v = v * 10 + (s[i++] - '0');
+    if (i == from)
+        return false;
+    if (i < s.size() && s[i] == '.')
+        for (++i; i < s.size() && s[i] == '0'; ++i) {
+        }
+    out = v;
+    return i >= s.size() || !isDigit(s[i]);
+}
+
+} // namespace
+
+bool parseSubprogramStatement(const NormalizedLine& line, OStatement& out, std::string& problem)
+{
+    const std::string& s = line.chars;
+    std::size_t i = 0;
+    if (i < s.size() && s[i] == 'N') {
+        ++i;
+        while (i < s.size() && (isDigit(s[i]) || s[i] == '.'))
+            ++i;
+    }
+    const std::size_t at = i;
+    out.column = line.columnAt(at);
+    if (s.compare(at, 1, "O") == 0) {
+        ++i;
+        long n = 0;
+        if (!wholeNumber(s, i, n) || i != s.size())
+            return false;
+        out.kind = OKind::ProgramNumber;
+        out.label = std::to_string(n);
+        return true;
+    }
+    if (s.compare(at, 3, "M99") == 0 && (at + 3 == s.size() || !isDigit(s[at + 3]))) {
+        out.kind = OKind::M99;
+        if (at + 3 != s.size())
+            problem = "M99 takes no other words on its line";
+        return true;
+    }
+    if (s.compare(at, 3, "M98") != 0 || (at + 3 < s.size() && isDigit(s[at + 3])))
+        return false;
+    out.kind = OKind::M98;
+    bool hasP = false;
+    for (i = at + 3; i < s.size() && problem.empty();) {
+        const char letter = s[i++];
+        long v = 0;
+        if ((letter != 'P' && letter != 'L') || !wholeNumber(s, i, v))
+            problem = "M98 takes P (the subprogram) and L (the repeats), each a whole number, and no other words";
+        else if (letter == 'P')
+            out.label = std::to_string(v), hasP = true;
+        else
+            out.repeats = v;
+    }
+    if (problem.empty() && !hasP)
+        problem = "Found 'm98' code with no P-word";
+    return true;
+}
+
+namespace {
+
 // Pairs the statements of a ControlStructure: each opening statement with its closing one,
 // the branches of an if chain with its end, break and continue with their loop.
 class FlowMatcher {
@@ -137,6 +203,7 @@ private:
                 fail(k, name(k) + (s.kind == OKind::Break ? " break" : " continue") + " outside its loop");
             break;
         case OKind::Call: case OKind::Return: case OKind::DoWhile: break;
+        case OKind::ProgramNumber: case OKind::M98: case OKind::M99: break;
         }
     }
 

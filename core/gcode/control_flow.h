@@ -18,6 +18,9 @@ enum class OKind : std::uint8_t {
     While,    ///< the start of a while loop …
     DoWhile,  ///< … or the end of a do loop (`o100 while` after `o100 do`)
     EndWhile, Do, Repeat, EndRepeat, Break, Continue,
+    /// Fanuc-style subprograms, as LinuxCNC 2.9 runs them: `O100` alone starts subprogram 100,
+    /// `M98 P100 L2` calls it L times (parameters are not scoped), `M99` returns.
+    ProgramNumber, M98, M99,
 };
 
 /// One O-word statement of the program.
@@ -33,11 +36,18 @@ struct OStatement {
     /// start of their loop (While, Do or Repeat). −1: none.
     std::int32_t partner = -1;
     std::int32_t end = -1; ///< If, ElseIf, Else: the EndIf of their chain
+    long repeats = 1;      ///< M98: its L
 };
 
 /// Recognises an O-word statement on a normalised line (after an optional N number). Returns
 /// false for lines that are not one (including a Fanuc program number such as `O1000`).
 bool parseOStatement(const NormalizedLine& line, OStatement& out);
+
+/// Recognises a Fanuc-style subprogram statement on a normalised line (after an optional N
+/// number): a program number alone (`O100`), `M98 P… [L…]` or `M99` alone. Returns false for
+/// any other line; true with `problem` set where the line is one but malformed (M98 without P,
+/// P or L not a whole number, other words beside them).
+bool parseSubprogramStatement(const NormalizedLine& line, OStatement& out, std::string& problem);
 
 /// The statements of one program (or subroutine file), matched. `problem` is empty, or the
 /// first structural error found, at `problemAt` (a statement index).

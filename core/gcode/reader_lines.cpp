@@ -49,8 +49,8 @@ void Reader::readLine(std::uint64_t offset, std::uint32_t length)
                 noteExtrusion(block);
             m_params.commit();
             for (int m = 0; m < m_words.mCount; ++m)
-                if (m_words.mCodes[static_cast<std::size_t>(m)] == 2 || m_words.mCodes[static_cast<std::size_t>(m)] == 30)
-                    m_programEnd = true;
+                if (const int mc = m_words.mCodes[static_cast<std::size_t>(m)]; mc == 2 || mc == 30 || mc == 99)
+                    m_programEnd = true; // M99 outside a subprogram call ends the program too
             for (int g = 0; g < m_words.gCount; ++g) {
                 const int code = m_words.gCodes[static_cast<std::size_t>(g)];
                 if (code == G_0 || code == G_1 || code == G_2 || code == G_3 || code == G_5_1 || code == G_6_2)
@@ -228,7 +228,9 @@ bool Reader::run(const util::ProgressSink* progress, const util::CancelToken* ca
             if (li == static_cast<std::int64_t>(m_files[file].endLine))
                 break;
         }
-        if (!m_calls.empty() && m_errors.empty()) {
+        // M2 or M30 inside a call ends the program there (LinuxCNC's too); running off the end
+        // of the file inside one does not.
+        if (!m_calls.empty() && m_errors.empty() && !m_programEnd) {
             setLine(m_calls.back());
             error(1, "the program ends inside this subroutine call");
         }

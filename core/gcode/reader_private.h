@@ -258,6 +258,7 @@ private:
     std::int64_t runStatement(std::uint32_t li, std::int32_t k);
     std::int64_t subroutineStatement(const OStatement& st, std::uint32_t li);
     std::int64_t loopStatement(const OStatement& st, std::uint32_t li, std::int32_t k);
+    std::int64_t subprogramStatement(const OStatement& st, std::uint32_t li);
     /// Adds a motion; `curveAxes`: the axes a spline's control-point blocks set.
     bool addMotion(Block& block, MotionType type, const Vec3& end, std::int32_t arc, std::uint8_t curveAxes = 0);
     std::uint8_t axesSetByWords(bool absolute) const;
@@ -342,6 +343,9 @@ private:
     std::vector<OStatement> m_statements;
     std::unordered_map<std::string, std::int32_t> m_subs; ///< label → Sub statement
     std::vector<std::uint32_t> m_calls; ///< lines of the calls in progress
+    /// Per call in progress: an M98's passes left after this one, −1 for an O-word call.
+    std::vector<long> m_callRepeats;
+    std::unordered_map<std::string, std::int32_t> m_programNumbers; ///< M98 P label → its O line's statement
     std::unordered_map<std::int32_t, long> m_repeats; ///< repeat statement → passes left
     bool m_loopBack = false;             ///< the next repeat is reached from its endrepeat
     // LinuxCNC's doing_break and doing_continue (interp_o_word.cc): set by break and continue,

@@ -2,6 +2,8 @@
 // statements, loops and branches run, subroutines called from the program or from files.
 #include "core/gcode/reader_private.h"
 
+#include <iterator>
+
 namespace sp::gcode::detail {
 
 // Whether the text has a line that may be an O-word statement (its first word, after an
@@ -27,6 +29,9 @@ bool Reader::mayHaveControlFlow(std::string_view text)
         }
         if (i < text.size() && (text[i] == 'O' || text[i] == 'o'))
             return true; // the pre-scan decides (a program number is no statement)
+        if (i + 2 < text.size() && (text[i] == 'M' || text[i] == 'm') && text[i + 1] == '9' && text[i + 2] == '8')
+            return true; // M98: a Fanuc-style subprogram call
+
         const std::size_t eol = text.find('\n', pos);
         if (eol == std::string_view::npos)
             break;
@@ -53,6 +58,10 @@ bool Reader::indexLines(std::uint64_t from, std::uint32_t file)
     m_controlAt.resize(m_lines.size(), -1);
     ControlStructure cs;
     NormalizedLine nl;
+    std::vector<OStatement> subprogram;
+    bool hasM98 = false;
+    std::string firstProblem;
+    std::uint32_t problemLine = 0, problemColumn = 1;
     for (std::uint32_t li = firstLine; li < m_lines.size(); ++li) {
         const auto [off, len] = m_lines[li];
         const std::string_view line(text.data() + off, len);
@@ -60,14 +69,39 @@ bool Reader::indexLines(std::uint64_t from, std::uint32_t file)
         if (first == std::string_view::npos)
             continue;
         const char c = line[first];
-        if (c != 'O' && c != 'o' && c != 'N' && c != 'n')
+        if (c != 'O' && c != 'o' && c != 'N' && c != 'n' && c != 'M' && c != 'm')
             continue;
         nl.normalize(line);
         OStatement st;
-        if (!parseOStatement(nl, st))
-            continue;
-        st.line = li;
-        cs.statements.push_back(std::move(st));
+        std::string problem;
+        if (parseOStatement(nl, st)) {
+            st.line = li;
+            cs.statements.push_back(std::move(st));
+        } else if (parseSubprogramStatement(nl, st, problem)) {
+            st.line = li;
+            hasM98 = hasM98 || st.kind == OKind::M98;
+            if (!problem.empty() && firstProblem.empty()) {
+                firstProblem = problem;
+                problemLine = li;
+                problemColumn = st.column;
+            }
+            subprogram.push_back(std::move(st));
+        }
+    }
+    // Program numbers and M99 are subprogram statements only in a program that calls with
+    // M98; in any other (a Fanuc program's own number, an M99 that ends it) they are blocks.
+    if (hasM98) {
+        if (!firstProblem.empty()) {
+            setLine(problemLine);
+            error(problemColumn, firstProblem);
+            return false;
+        }
+        std::vector<OStatement> all;
+        all.reserve(cs.statements.size() + subprogram.size());
+        std::merge(std::make_move_iterator(cs.statements.begin()), std::make_move_iterator(cs.statements.end()),
+                   std::make_move_iterator(subprogram.begin()), std::make_move_iterator(subprogram.end()),
+                   std::back_inserter(all), [](const OStatement& a, const OStatement& b) { return a.line < b.line; });
+        cs.statements = std::move(all);
     }
     matchControlFlow(cs);
     const std::int32_t base = static_cast<std::int32_t>(m_statements.size());
@@ -82,6 +116,9 @@ bool Reader::indexLines(std::uint64_t from, std::uint32_t file)
     for (const auto& [label, k] : cs.subs)
         if (!m_subs.count(label))
             m_subs[label] = k + base;
+    for (std::int32_t k = base; k < static_cast<std::int32_t>(m_statements.size()); ++k)
+        if (m_statements[static_cast<std::size_t>(k)].kind == OKind::ProgramNumber)
+            m_programNumbers.emplace(m_statements[static_cast<std::size_t>(k)].label, k);
     if (!cs.problem.empty()) {
         const OStatement& at = m_statements[static_cast<std::size_t>(cs.problemAt + base)];
         setLine(at.line);
@@ -159,6 +196,11 @@ std::int64_t Reader::subroutineStatement(const OStatement& st, std::uint32_t li)
     std::vector<double> v;
     switch (st.kind) {
     case OKind::EndSub: case OKind::Return: {
+        if (!m_callRepeats.empty() && m_callRepeats.back() >= 0) {
+            error(st.column, "o" + st.label + (st.kind == OKind::Return ? " return" : " endsub") +
+                                 " inside an M98 subprogram (it returns with M99)");
+            return -1;
+        }
         if (m_calls.empty()) {
             error(st.column, "o" + st.label + (st.kind == OKind::Return ? " return" : " endsub") +
                                  " outside a subroutine call");
@@ -170,6 +212,7 @@ std::int64_t Reader::subroutineStatement(const OStatement& st, std::uint32_t li)
         }
         const std::uint32_t back = m_calls.back();
         m_calls.pop_back();
+        m_callRepeats.pop_back();
         m_params.leaveCall();
         m_params.setNamed("_VALUE", v.empty() ? 0.0 : v[0]);
         m_params.setNamed("_VALUE_RETURNED", v.empty() ? 0.0 : 1.0);
@@ -196,10 +239,63 @@ std::int64_t Reader::subroutineStatement(const OStatement& st, std::uint32_t li)
         }
         m_params.enterCall(v);
         m_calls.push_back(li);
+        m_callRepeats.push_back(-1);
         return stmt(sub).line + 1;
     }
     default: return li + 1;
     }
+}
+
+// M98 P… L…: into subprogram P (its O line), L times; M99: back, or into it again while
+// repeats are left; M99 outside any call ends the program, as in LinuxCNC. The subprogram's
+// parameters are the caller's (no scope of its own).
+std::int64_t Reader::subprogramStatement(const OStatement& st, std::uint32_t li)
+{
+    auto start = [&](const std::string& label) -> std::int64_t {
+        const auto it = m_programNumbers.find(label);
+        if (it == m_programNumbers.end())
+            return -1;
+        return static_cast<std::int64_t>(m_statements[static_cast<std::size_t>(it->second)].line) + 1;
+    };
+    if (st.kind == OKind::ProgramNumber)
+        return li + 1; // the flow runs into a subprogram as LinuxCNC's does
+    if (st.kind == OKind::M98) {
+        const std::int64_t first = start(st.label);
+        if (first < 0) {
+            error(st.column, "M98 P" + st.label + ": the program has no O" + st.label);
+            return -1;
+        }
+        if (m_calls.size() >= kMaxCallDepth) {
+            error(st.column, "subprograms nested deeper than " + std::to_string(kMaxCallDepth) + " calls");
+            return -1;
+        }
+        m_calls.push_back(li);
+        if (st.repeats <= 0) {
+            // L0 runs nothing but leaves its call open, as LinuxCNC 2.9's interpreter does
+            // (measured with rs274): the next M99 returns to the line after this M98, so the
+            // lines between run twice.
+            m_callRepeats.push_back(0);
+            return li + 1;
+        }
+        m_callRepeats.push_back(st.repeats - 1);
+        return first;
+    }
+    if (m_calls.empty()) { // M99 in the main program: its end
+        m_programEnd = true;
+        return -1;
+    }
+    if (m_callRepeats.back() < 0) {
+        error(st.column, "M99 inside an o-word subroutine call (it returns with endsub or return)");
+        return -1;
+    }
+    const std::uint32_t caller = m_calls.back();
+    if (m_callRepeats.back() > 0) {
+        --m_callRepeats.back();
+        return start(m_statements[static_cast<std::size_t>(m_controlAt[caller])].label);
+    }
+    m_calls.pop_back();
+    m_callRepeats.pop_back();
+    return caller + 1;
 }
 
 // `repeat`, `endrepeat`, `break` and `continue`, with LinuxCNC's flags for the last two.
@@ -270,6 +366,8 @@ std::int64_t Reader::runStatement(std::uint32_t li, std::int32_t k)
     switch (st.kind) {
     case OKind::EndSub: case OKind::Return: case OKind::Call:
         return subroutineStatement(st, li);
+    case OKind::ProgramNumber: case OKind::M98: case OKind::M99:
+        return subprogramStatement(st, li);
     case OKind::Repeat: case OKind::EndRepeat: case OKind::Break: case OKind::Continue:
         return loopStatement(st, li, k);
     case OKind::Sub:

@@ -38,6 +38,11 @@ std::string makeControlFlowProgram(unsigned seed);
 /// without axis words, G28.1/G30.1, between G0/G1 moves and incremental arcs; inch or mm.
 std::string makeOffsetProgram(unsigned seed);
 
+/// A random program of Fanuc-style subprograms from `seed`, as LinuxCNC 2.9 runs them: `M98 P…`
+/// with and without `L` (L0 too) from the main program and from subprograms, `O…` subprograms
+/// after M30 ending in M99, incremental moves and arcs, a parameter counted up across calls.
+std::string makeSubprogramProgram(unsigned seed);
+
 /// A program that runs `passes` passes of a loop of 10 moves (a subroutine call inside a while
 /// loop): what the reader's executed-blocks speed is measured on.
 std::string makeLoopProgram(std::size_t passes);

@@ -242,3 +242,20 @@ TEST(GcodeWriter, PositionsAreWrittenInTheCoordinateSystemInForce)
         }
     }
 }
+
+// A program of M98 subprograms is written as it ran (the calls flattened, as O-word calls are):
+// no M98 or M99 is left to call again, and read back it moves where the original moves.
+TEST(GcodeWriter, SubprogramCallsAreWrittenAsTheyRan)
+{
+    for (unsigned seed = 1; seed <= 8; ++seed) {
+        const std::string text = testgen::makeSubprogramProgram(seed);
+        for (OutputFormat f : {pipeline::formatOf(GcodeDialect::Fanuc), pipeline::formatOf(GcodeDialect::LinuxCnc),
+                               pipeline::formatOf(GcodeDialect::G01)}) {
+            SCOPED_TRACE(std::to_string(seed) + " " + pipeline::outputFormatName(f));
+            const Export e = exportAs(text, f);
+            EXPECT_EQ(count(e.out.text, "M98"), 0u) << e.out.text;
+            EXPECT_EQ(count(e.out.text, "M99"), 0u) << e.out.text;
+            readsBackWithin(e);
+        }
+    }
+}

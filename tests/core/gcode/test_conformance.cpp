@@ -169,3 +169,12 @@ TEST(Conformance, GeneratedOffsetProgramsReadAsLinuxCncsInterpreterReadsThem)
         GTEST_SKIP() << "rs274 not found (Debian package linuxcnc-uspace)";
     readGeneratedAsRs274("offset", sp::testgen::makeOffsetProgram, 200);
 }
+
+// Fanuc-style subprograms (tests/tools/subprogram_generator.cpp): M98 calls with L repeats from
+// the main program and from subprograms, M99 returns, read as rs274 runs them.
+TEST(Conformance, GeneratedSubprogramProgramsReadAsLinuxCncsInterpreterReadsThem)
+{
+    if (!sp::testing::rs274Available())
+        GTEST_SKIP() << "rs274 not found (Debian package linuxcnc-uspace)";
+    readGeneratedAsRs274("subprogram", sp::testgen::makeSubprogramProgram, 200);
+}

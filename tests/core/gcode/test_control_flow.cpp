@@ -387,3 +387,51 @@ TEST(ReaderModes, G80BesideAMotionCodeGivesWayAndOtherGroupsMix)
     EXPECT_EQ(p.motions[2].type, MotionType::Linear);
     EXPECT_DOUBLE_EQ(p.motions[3].end.x(), 3.0);
 }
+
+// Fanuc-style subprograms as LinuxCNC 2.9 runs them: M98 P calls O… L times, M99 returns, the
+// parameters are the caller's; each move keeps the line it was read from.
+TEST(ControlFlow, M98CallsASubprogramLTimesAndM99Returns)
+{
+    const Program p = readOk("G21 G90 F100\n"    // 1
+                             "#1 = 0\n"          // 2
+                             "M98 P100 L3\n"     // 3
+                             "G1 X0 Y0\n"        // 4
+                             "M30\n"             // 5
+                             "O0100 (counts)\n"  // 6
+                             "#1 = [#1 + 1]\n"   // 7
+                             "G1 X#1 Y[#1 * 2]\n" // 8
+                             "M99\n");           // 9
+    ASSERT_EQ(p.motions.size(), 4u);
+    for (int k = 0; k < 3; ++k) {
+        EXPECT_EQ(p.motions[static_cast<std::size_t>(k)].end, geometry::Vec3(k + 1.0, 2.0 * (k + 1), 0.0)) << k;
+        EXPECT_EQ(lineOf(p, static_cast<std::size_t>(k)), 8u);
+    }
+    EXPECT_EQ(lineOf(p, 3), 4u);
+}
+
+// M99 outside a call ends the program (nothing after it runs), in a program with M98 calls and
+// in one without; M2 inside a call ends it there.
+TEST(ControlFlow, M99OutsideACallAndM2InsideOneEndTheProgram)
+{
+    EXPECT_EQ(readOk("G21 F100\nG1 X1\nM99\nG1 X2\n").motions.size(), 1u);
+    EXPECT_EQ(readOk("G21 F100\nG1 X1\nM98 P7 L0\nM99\nG1 X2\nO7\nG1 X3\nM99\n").motions.size(), 1u)
+        << "the L0 call's frame takes the M99 back to after the M98, to the M99 again, which ends it";
+    EXPECT_EQ(readOk("G21 F100\no100 sub\nG1 X1\nM2\no100 endsub\no100 call\nG1 X5\nM2\n").motions.size(), 1u);
+}
+
+// What LinuxCNC refuses: M98 without P or to a subprogram the program has not, other words on
+// the M98 line, an M99 inside an o-word subroutine and an endsub inside an M98 subprogram.
+TEST(ControlFlow, M98AndM99ErrorsAreLinuxCncs)
+{
+    const util::Diagnostic noP = readError("G21\nM98\nM2\nO5\nM99\n");
+    EXPECT_EQ(noP.line, 2u);
+    EXPECT_NE(noP.message.find("no P-word"), std::string::npos) << noP.message;
+    const util::Diagnostic missing = readError("G21\nM98 P5\nM2\n");
+    EXPECT_EQ(missing.line, 2u);
+    EXPECT_NE(missing.message.find("no O5"), std::string::npos) << missing.message;
+    EXPECT_NE(readError("G21\nM98 P5 X1\nM2\nO5\nM99\n").message.find("no other words"), std::string::npos);
+    EXPECT_NE(readError("G21\no1 sub\nM99\no1 endsub\no1 call\nM98 P5\nM2\nO5\nM99\n").message.find("M99 inside"),
+              std::string::npos);
+    EXPECT_NE(readError("G21\nM98 P5\nM2\nO5\no1 return\nM99\n").message.find("inside an M98 subprogram"),
+              std::string::npos);
+}

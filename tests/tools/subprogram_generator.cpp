@@ -1,0 +1,86 @@
+// Random Fanuc-style subprogram programs as LinuxCNC 2.9 runs them, for the differential test
+// against its interpreter (tests/core/gcode/test_conformance.cpp): `M98 P… L…` calls from the
+// main program and from subprograms (nested, repeated, L0), `O…` subprograms after the main
+// program's M30, each ending in M99, moving incrementally and by a parameter they count up.
+#include "tests/tools/program_generator.h"
+
+#include <cstdio>
+#include <random>
+#include <string>
+
+namespace sp::testgen {
+
+namespace {
+
+class SubprogramGenerator {
+public:
+    explicit SubprogramGenerator(unsigned seed) : m_rng(seed) {}
+
+    std::string program()
+    {
+        m_scale = coin(0.3) ? 0.04 : 1.0;
+        m_subs = pick(1, 4);
+        line(m_scale < 1.0 ? "G20 G17 G90 G94" : "G21 G17 G90 G94");
+        line("G0 X0 Y0 Z" + num(5.0));
+        line("F" + num(800.0));
+        line("#1 = 0");
+        const int statements = pick(4, 12);
+        for (int i = 0; i < statements; ++i)
+            statement(-1);
+        line("M30");
+        for (int k = 0; k < m_subs; ++k) {
+            line(std::string(coin(0.5) ? "O" : "O0") + std::to_string(100 + k) + (coin(0.3) ? " (subprogram)" : ""));
+            const int body = pick(1, 4);
+            for (int i = 0; i < body; ++i)
+                statement(k);
+            line("M99");
+        }
+        return m_out;
+    }
+
+private:
+    std::mt19937 m_rng;
+    std::string m_out;
+    double m_scale = 1.0;
+    int m_subs = 0;
+
+    int pick(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(m_rng); }
+    bool coin(double p) { return std::uniform_real_distribution<double>(0.0, 1.0)(m_rng) < p; }
+    double real(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(m_rng); }
+    void line(const std::string& s) { m_out += s + "\n"; }
+    std::string num(double v) const
+    {
+        char buf[48];
+        std::snprintf(buf, sizeof buf, "%.4f", v * m_scale);
+        return buf;
+    }
+
+    /// One statement of the main program (sub < 0) or of subprogram `sub`, which calls only
+    /// subprograms after its own (no recursion).
+    void statement(int sub)
+    {
+        const int first = sub + 1;
+        switch (pick(0, 5)) {
+        case 0: case 1:
+            if (first < m_subs) {
+                std::string call = "M98 P" + std::to_string(100 + pick(first, m_subs - 1));
+                const int l = pick(-1, 3);
+                if (l >= 0)
+                    call += " L" + std::to_string(l);
+                line(call);
+                break;
+            }
+            [[fallthrough]];
+        case 2: line("G91 G1 X" + num(real(-3, 3)) + " Y" + num(real(-3, 3)) + "\nG90"); break;
+        case 3: line("#1 = [#1 + 1]\nG1 X[#1 * " + num(0.5) + "] Z" + num(real(-1, 1))); break;
+        case 4: line("G91 G2 X" + num(2.0) + " Y0 I" + num(1.0) + " J0\nG90"); break;
+        default: line(std::string(coin(0.5) ? "G0" : "G1") + " X" + num(real(-20, 20)) + " Y" + num(real(-20, 20))); break;
+        }
+    }
+};
+
+} // namespace
+
+std::string makeSubprogramProgram(unsigned seed) { return SubprogramGenerator(seed).program(); }
+
+} // namespace sp::testgen
