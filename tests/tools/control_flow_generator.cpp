@@ -3,6 +3,7 @@
 // benchmark. Each construct is written so that rs274 accepts it wherever the tool is: arcs are
 // incremental semicircles or full circles, loops count with parameters of their own.
 #include "tests/tools/program_generator.h"
+#include "tests/tools/program_writer.h"
 
 #include <cmath>
 #include <cstdio>
@@ -14,9 +15,9 @@ namespace sp::testgen {
 
 namespace {
 
-class ControlFlowGenerator {
+class ControlFlowGenerator : ProgramWriter {
 public:
-    explicit ControlFlowGenerator(unsigned seed) : m_rng(seed) {}
+    explicit ControlFlowGenerator(unsigned seed) : ProgramWriter(seed) {}
 
     std::string program()
     {
@@ -38,25 +39,12 @@ public:
     }
 
 private:
-    std::mt19937 m_rng;
-    std::string m_out;
     bool m_inch = false;
-    double m_scale = 1.0;
     int m_subs = 0;         ///< subroutines the main program may call
     int m_nextLabel = 100;  ///< numbered O-words of loops and branches
     int m_counters = 0;     ///< loop counters #<_cN> written so far
     std::vector<std::string> m_globals; ///< named globals assigned so far, in the main program
 
-    int pick(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(m_rng); }
-    bool coin(double p) { return std::uniform_real_distribution<double>(0.0, 1.0)(m_rng) < p; }
-    double real(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(m_rng); }
-    void line(const std::string& s) { m_out += s + "\n"; }
-    std::string num(double v) const
-    {
-        char buf[48];
-        std::snprintf(buf, sizeof buf, "%.4f", v * m_scale);
-        return buf;
-    }
     std::string label() { return "o" + std::to_string(m_nextLabel++); }
 
     /// A coordinate in the working box: a number, or an expression of the parameters in scope.

@@ -3,6 +3,7 @@
 // every system, G54–G59.3, G52, G92 and G92.1–G92.3, G53 moves, G28/G30 with and without axis
 // words and G28.1/G30.1, between lines and incremental arcs in mm or inch.
 #include "tests/tools/program_generator.h"
+#include "tests/tools/program_writer.h"
 
 #include <cstdio>
 #include <random>
@@ -12,9 +13,9 @@ namespace sp::testgen {
 
 namespace {
 
-class OffsetGenerator {
+class OffsetGenerator : ProgramWriter {
 public:
-    explicit OffsetGenerator(unsigned seed) : m_rng(seed) {}
+    explicit OffsetGenerator(unsigned seed) : ProgramWriter(seed) {}
 
     std::string program()
     {
@@ -30,20 +31,7 @@ public:
     }
 
 private:
-    std::mt19937 m_rng;
-    std::string m_out;
-    double m_scale = 1.0;
 
-    int pick(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(m_rng); }
-    bool coin(double p) { return std::uniform_real_distribution<double>(0.0, 1.0)(m_rng) < p; }
-    double real(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(m_rng); }
-    void line(const std::string& s) { m_out += s + "\n"; }
-    std::string num(double v) const
-    {
-        char buf[48];
-        std::snprintf(buf, sizeof buf, "%.4f", v * m_scale);
-        return buf;
-    }
     /// Some of X Y Z (at least one) with values in [lo, hi].
     std::string axes(double lo, double hi)
     {

@@ -3,6 +3,7 @@
 // main program and from subprograms (nested, repeated, L0), `O…` subprograms after the main
 // program's M30, each ending in M99, moving incrementally and by a parameter they count up.
 #include "tests/tools/program_generator.h"
+#include "tests/tools/program_writer.h"
 
 #include <cstdio>
 #include <random>
@@ -12,9 +13,9 @@ namespace sp::testgen {
 
 namespace {
 
-class SubprogramGenerator {
+class SubprogramGenerator : ProgramWriter {
 public:
-    explicit SubprogramGenerator(unsigned seed) : m_rng(seed) {}
+    explicit SubprogramGenerator(unsigned seed) : ProgramWriter(seed) {}
 
     std::string program()
     {
@@ -39,21 +40,8 @@ public:
     }
 
 private:
-    std::mt19937 m_rng;
-    std::string m_out;
-    double m_scale = 1.0;
     int m_subs = 0;
 
-    int pick(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(m_rng); }
-    bool coin(double p) { return std::uniform_real_distribution<double>(0.0, 1.0)(m_rng) < p; }
-    double real(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(m_rng); }
-    void line(const std::string& s) { m_out += s + "\n"; }
-    std::string num(double v) const
-    {
-        char buf[48];
-        std::snprintf(buf, sizeof buf, "%.4f", v * m_scale);
-        return buf;
-    }
 
     /// One statement of the main program (sub < 0) or of subprogram `sub`, which calls only
     /// subprograms after its own (no recursion).
