@@ -41,6 +41,21 @@ bool parseOStatement(const NormalizedLine& line, OStatement& out)
         if (labelEnd == std::string::npos)
             return false;
         ++labelEnd;
+    } else if (i < s.size() && s[i] == '[') {
+        // `o[#1] call`: the number is an expression, evaluated when the call runs (calls only).
+        int depth = 0;
+        for (labelEnd = i; labelEnd < s.size(); ++labelEnd) {
+            depth += s[labelEnd] == '[' ? 1 : s[labelEnd] == ']' ? -1 : 0;
+            if (depth == 0)
+                break;
+        }
+        if (labelEnd >= s.size() || s.compare(labelEnd + 1, 4, "CALL") != 0)
+            return false;
+        out.kind = OKind::Call;
+        out.label = s.substr(i, labelEnd + 1 - i);
+        out.argsAt = static_cast<std::uint32_t>(labelEnd + 5);
+        out.column = line.columnAt(oAt);
+        return true;
     } else {
         while (labelEnd < s.size() && isDigit(s[labelEnd]))
             ++labelEnd;

@@ -507,8 +507,11 @@ bool LineParser::parseParameterRef(double& out)
         return false;
     --m_depth;
     if (!name.empty()) {
-        if (!m_params.named(name, out))
-            return fail(at, "named parameter #<" + name + "> is not defined");
+        if (!m_params.named(name, out)) {
+            if (!m_params.assignedOnLine(name))
+                return fail(at, "named parameter #<" + name + "> is not defined");
+            out = 0.0; // assigned earlier on this line, not yet in effect
+        }
         return true;
     }
     out = m_params.numbered(number);

@@ -56,6 +56,16 @@ public:
         return true;
     }
     bool exists(const std::string& name) const { return readOnly(name) || scopeOf(name).count(name) != 0; }
+    /// Whether the line being read assigns `name` before this point: LinuxCNC's interpreter
+    /// then reads it on that line as defined, with its old value or 0 (the assignment takes
+    /// effect after the line).
+    bool assignedOnLine(const std::string& name) const
+    {
+        for (const auto& [pending, v] : m_pendingNamed)
+            if (pending == name)
+                return true;
+        return false;
+    }
 
     /// Assignments on a line take effect after the line has been read (RS274/NGC rule).
     void queueNumbered(int n, double v) { m_pendingNumbered.push_back({n, v}); }

@@ -19,6 +19,12 @@ bool Reader::cycleWords(int code, bool modeChanged, int& repeats)
     int a0 = 0, a1 = 1, an = 2;
     planeAxes(s.plane, a0, a1, an);
     const char depth = "XYZ"[an];
+    for (const char rotary : {'A', 'B', 'C'})
+        if (m_words.has(rotary)) {
+            error(m_words.col(rotary), std::string("Cannot put ") + (rotary == 'A' ? "an " : "a ") +
+                                           static_cast<char>(rotary - 'A' + 'a') + " in canned cycle");
+            return false;
+        }
     if (modeChanged && !m_words.has(depth))
         return fail(s.plane == Plane::XY   ? "a canned cycle needs Z the first time"
                     : s.plane == Plane::ZX ? "a canned cycle in G18 needs Y the first time"

@@ -225,11 +225,22 @@ std::int64_t Reader::subroutineStatement(const OStatement& st, std::uint32_t li)
             error(st.column, "o" + st.label + " call: more than 30 arguments");
             return -1;
         }
-        const std::int32_t sub = findSub(st.label);
+        std::string label = st.label;
+        if (label[0] == '[') { // `o[expression] call`: the number the expression has now
+            NormalizedLine expression;
+            expression.normalize(label);
+            double n = 0.0;
+            if (!m_parser.evaluate(expression, n) || !(n >= 0.0 && n < 1e9) || n != std::round(n)) {
+                error(st.column, "o" + label + " call: the expression must give a whole number from 0 up");
+                return -1;
+            }
+            label = std::to_string(static_cast<long>(n));
+        }
+        const std::int32_t sub = findSub(label);
         if (sub == -2)
             return -1;
         if (sub < 0) {
-            error(st.column, "subroutine o" + st.label + " is not defined" +
+            error(st.column, "subroutine o" + label + " is not defined" +
                                  (m_options.subroutineDir.empty() ? std::string() : " (nor found as a file next to the program)"));
             return -1;
         }

@@ -178,3 +178,33 @@ TEST(Conformance, GeneratedSubprogramProgramsReadAsLinuxCncsInterpreterReadsThem
         GTEST_SKIP() << "rs274 not found (Debian package linuxcnc-uspace)";
     readGeneratedAsRs274("subprogram", sp::testgen::makeSubprogramProgram, 200);
 }
+
+// Forms the reader read otherwise than rs274 until they were measured one by one, each read
+// as rs274 reads it: an O-word call whose number is an expression, a named parameter read on
+// the line that assigns it (its old value, or 0), M2 inside a subroutine, M98 L0 inside a
+// subprogram (its call left open), G28 X0 homing X only.
+TEST(Conformance, FormsOnceReadOtherwiseReadAsRs274)
+{
+    if (!sp::testing::rs274Available())
+        GTEST_SKIP() << "rs274 not found (Debian package linuxcnc-uspace)";
+    const char* programs[] = {
+        "G21 F100\n#1 = 100\no[#1] call\nM2\no100 sub\nG1 X2\no100 endsub\n",
+        "G21 F100\n#<a> = 2 G1 X#<a> Y1\n#<a> = 5 G1 X#<a>\n#1 = 3 G1 X#1\nG1 X#1 Y#<a>\nM2\n",
+        "G21 F100\no100 sub\nG1 X1\nM2\no100 endsub\no100 call\nG1 X5\nM2\n",
+        "G21 G90\nG0 X0 Y0 Z5\nF800\nM98 P100\nG1 X1\nM30\nO100\nM98 P101 L0\nG0 X-6 Y1\nM99\nO101\nG1 X3\nM99\n",
+        "G21 G90 F100\nG0 X3 Y4 Z5\nG28 X0\nG1 Y1\nG30\nG1 X1 Y1 Z1\nM2\n",
+    };
+    const fs::path dir = sp::testing::processTempPath("forms");
+    fs::create_directories(dir);
+    const std::string toolTable = sp::testing::writeToolTable((dir / "tools.tbl").string());
+    for (std::size_t k = 0; k < std::size(programs); ++k) {
+        const fs::path path = dir / ("form" + std::to_string(k) + ".ngc");
+        std::ofstream(path) << programs[k];
+        const sp::testing::Rs274Result canon = sp::testing::runRs274(path.string(), toolTable);
+        ASSERT_TRUE(canon.ok) << programs[k] << canon.error;
+        auto ours = sp::gcode::readProgramFile(path.string());
+        ASSERT_TRUE(ours.ok()) << programs[k] << ours.error().message;
+        EXPECT_EQ(sp::testing::compareMoves(canon.moves, sp::testing::canonicalMoves(*ours)), "") << programs[k];
+    }
+    fs::remove_all(dir);
+}

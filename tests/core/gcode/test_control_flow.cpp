@@ -435,3 +435,12 @@ TEST(ControlFlow, M98AndM99ErrorsAreLinuxCncs)
     EXPECT_NE(readError("G21\nM98 P5\nM2\nO5\no1 return\nM99\n").message.find("inside an M98 subprogram"),
               std::string::npos);
 }
+
+// LinuxCNC refuses a rotary axis word in a canned cycle (its moves are along X Y Z only).
+TEST(ControlFlow, ARotaryWordInACannedCycleIsRefused)
+{
+    const util::Diagnostic d = readError("G21 F100\nG0 Z5\nG81 X1 Y1 Z-1 R1 A1\nM2\n");
+    EXPECT_EQ(d.line, 3u);
+    EXPECT_EQ(d.column, 18u);
+    EXPECT_NE(d.message.find("Cannot put an a in canned cycle"), std::string::npos) << d.message;
+}
