@@ -8,6 +8,18 @@ namespace {
 
 bool isDigit(char c) { return c >= '0' && c <= '9'; }
 
+// Where a normalised line's statement starts: past a sequence number (N10, N10.5), if any.
+std::size_t afterSequenceNumber(const std::string& s)
+{
+    std::size_t i = 0;
+    if (i < s.size() && s[i] == 'N') {
+        ++i;
+        while (i < s.size() && (isDigit(s[i]) || s[i] == '.'))
+            ++i;
+    }
+    return i;
+}
+
 struct Keyword {
     std::string_view word;
     OKind kind;
@@ -26,12 +38,7 @@ constexpr Keyword kKeywords[] = {
 bool parseOStatement(const NormalizedLine& line, OStatement& out)
 {
     const std::string& s = line.chars;
-    std::size_t i = 0;
-    if (i < s.size() && s[i] == 'N') { // a sequence number before the O word
-        ++i;
-        while (i < s.size() && (isDigit(s[i]) || s[i] == '.'))
-            ++i;
-    }
+    std::size_t i = afterSequenceNumber(s);
     if (i >= s.size() || s[i] != 'O')
         return false;
     const std::size_t oAt = i++;
@@ -106,12 +113,7 @@ bool wholeNumber(const std::string& s, std::size_t& i, long& out)
 bool parseSubprogramStatement(const NormalizedLine& line, OStatement& out, std::string& problem)
 {
     const std::string& s = line.chars;
-    std::size_t i = 0;
-    if (i < s.size() && s[i] == 'N') {
-        ++i;
-        while (i < s.size() && (isDigit(s[i]) || s[i] == '.'))
-            ++i;
-    }
+    std::size_t i = afterSequenceNumber(s);
     const std::size_t at = i;
     out.column = line.columnAt(at);
     if (s.compare(at, 1, "O") == 0) {

@@ -147,10 +147,10 @@ void Reader::applySetting(Block& block, int g, LineCodes& codes)
     case G_80: m_state.motion = -1; break;
     case G_98: m_state.retractToR = false; break;
     case G_99: m_state.retractToR = true; break;
-    default:
-        if (isCoordinateSystemCode(g))
-            selectSystem(g);
-        break; // tool length, spindle mode, G8: passed through
+    case G_54: case G_55: case G_56: case G_57: case G_58: case G_59: case G_59_1: case G_59_2: case G_59_3:
+        selectSystem(g);
+        break;
+    default: break; // tool length, spindle mode, G8: passed through
     }
 }
 

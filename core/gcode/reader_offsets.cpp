@@ -15,7 +15,6 @@ namespace {
 
 constexpr int kLocalParameters = 5211; ///< G52/G92: X Y Z; 5210 is 1 while it is applied
 constexpr int kHomeParameters = 5161;  ///< G28: X Y Z; G30's at 5181
-constexpr int kSystemParameter = 5220; ///< the active system, 1 (G54) … 9 (G59.3)
 
 // X of system n (1 … 9): 5221 for G54, 5241 for G55, … 5381 for G59.3.
 constexpr int systemParameters(int n) { return 5201 + 20 * n; }
@@ -37,8 +36,6 @@ int systemOf(int g)
 }
 
 } // namespace
-
-bool isCoordinateSystemCode(int g) { return systemOf(g) > 0; }
 
 Vec3 Reader::parameterPoint(int first) const
 {

@@ -133,8 +133,8 @@ inline const std::unordered_map<std::string, LiveName>& liveNames()
     return names;
 }
 
-/// G54 … G59.3.
-bool isCoordinateSystemCode(int g);
+/// LinuxCNC's parameter of the active coordinate system: 1 (G54) … 9 (G59.3).
+constexpr int kSystemParameter = 5220;
 
 class Reader : private LiveParameters {
 public:
@@ -144,7 +144,7 @@ public:
         m_state.position = options.initialPosition;
         m_program.start = options.initialPosition;
         m_params.setLive(this);
-        m_params.setNumbered(5220, 1.0); // G54, the system LinuxCNC starts in
+        m_params.setNumbered(kSystemParameter, 1.0); // G54, the system LinuxCNC starts in
     }
 
     bool run(const util::ProgressSink* progress, const util::CancelToken* cancel);
