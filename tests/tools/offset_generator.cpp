@@ -19,10 +19,7 @@ public:
 
     std::string program()
     {
-        m_scale = coin(0.3) ? 0.04 : 1.0;
-        line(m_scale < 1.0 ? "G20 G17 G90 G94" : "G21 G17 G90 G94");
-        line("G0 X0 Y0 Z" + num(10.0));
-        line("F" + num(1000.0));
+        begin(10.0, 1000.0);
         const int statements = pick(10, 30);
         for (int i = 0; i < statements; ++i)
             statement();

@@ -24,6 +24,16 @@ protected:
         return buf;
     }
 
+    /// The opening of a program: inch (three in ten) or mm, G17 G90 G94, a rapid to X0 Y0 at
+    /// height `z` and the feed `feed`, both in mm (scaled to inch there).
+    void begin(double z, double feed)
+    {
+        m_scale = coin(0.3) ? 0.04 : 1.0;
+        line(m_scale < 1.0 ? "G20 G17 G90 G94" : "G21 G17 G90 G94");
+        line("G0 X0 Y0 Z" + num(z));
+        line("F" + num(feed));
+    }
+
     std::mt19937 m_rng;
     std::string m_out;
     double m_scale = 1.0;

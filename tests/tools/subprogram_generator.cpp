@@ -19,11 +19,8 @@ public:
 
     std::string program()
     {
-        m_scale = coin(0.3) ? 0.04 : 1.0;
+        begin(5.0, 800.0);
         m_subs = pick(1, 4);
-        line(m_scale < 1.0 ? "G20 G17 G90 G94" : "G21 G17 G90 G94");
-        line("G0 X0 Y0 Z" + num(5.0));
-        line("F" + num(800.0));
         line("#1 = 0");
         const int statements = pick(4, 12);
         for (int i = 0; i < statements; ++i)

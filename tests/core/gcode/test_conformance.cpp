@@ -120,6 +120,32 @@ TEST(Conformance, ReadsWhatLinuxCncsInterpreterReads)
 
 namespace {
 
+// A program read by rs274 and by SplinePost: why one of them refuses it ("" where both read
+// it), else how their moves differ ("" where they do not), and rs274's moves.
+struct Rs274Comparison {
+    std::string refused, diff;
+    std::size_t moves = 0;
+};
+
+Rs274Comparison compareWithRs274(const fs::path& path, const std::string& toolTable)
+{
+    Rs274Comparison c;
+    const sp::testing::Rs274Result canon = sp::testing::runRs274(path.string(), toolTable);
+    if (!canon.ok) {
+        c.refused = "rs274 refuses it: " + canon.error;
+        return c;
+    }
+    auto ours = sp::gcode::readProgramFile(path.string());
+    if (!ours.ok()) {
+        c.refused = "the reader refuses it: " + (ours.error().diagnostics.empty() ? ours.error().message
+                                                                                : ours.error().diagnostics.front().format());
+        return c;
+    }
+    c.diff = sp::testing::compareMoves(canon.moves, sp::testing::canonicalMoves(*ours));
+    c.moves = canon.moves.size();
+    return c;
+}
+
 // Writes `count` programs of `generate` from seeds 1…, reads each with rs274 and SplinePost and
 // compares them move by move; the tally is printed under `what`.
 void readGeneratedAsRs274(const char* what, std::string (*generate)(unsigned), unsigned count)
@@ -131,16 +157,11 @@ void readGeneratedAsRs274(const char* what, std::string (*generate)(unsigned), u
     for (unsigned seed = 1; seed <= count; ++seed) {
         const fs::path path = dir / ("gen" + std::to_string(seed) + ".ngc");
         std::ofstream(path) << generate(seed);
-        const sp::testing::Rs274Result canon = sp::testing::runRs274(path.string(), toolTable);
-        ASSERT_TRUE(canon.ok) << "the generator wrote a program rs274 refuses (seed " << seed << "): " << canon.error;
-        auto ours = sp::gcode::readProgramFile(path.string());
-        ASSERT_TRUE(ours.ok()) << "seed " << seed << ": "
-                               << (ours.error().diagnostics.empty() ? ours.error().message
-                                                                    : ours.error().diagnostics.front().format());
-        const std::string diff = sp::testing::compareMoves(canon.moves, sp::testing::canonicalMoves(*ours));
-        EXPECT_TRUE(diff.empty()) << "seed " << seed << ": " << diff;
-        identical += diff.empty();
-        moves += canon.moves.size();
+        const Rs274Comparison c = compareWithRs274(path, toolTable);
+        ASSERT_EQ(c.refused, "") << "seed " << seed;
+        EXPECT_EQ(c.diff, "") << "seed " << seed;
+        identical += c.diff.empty();
+        moves += c.moves;
     }
     std::printf("[ TALLY    ] %u generated %s programs (%zu moves): %zu read identically\n", count, what, moves,
                 identical);
@@ -200,11 +221,9 @@ TEST(Conformance, FormsOnceReadOtherwiseReadAsRs274)
     for (std::size_t k = 0; k < std::size(programs); ++k) {
         const fs::path path = dir / ("form" + std::to_string(k) + ".ngc");
         std::ofstream(path) << programs[k];
-        const sp::testing::Rs274Result canon = sp::testing::runRs274(path.string(), toolTable);
-        ASSERT_TRUE(canon.ok) << programs[k] << canon.error;
-        auto ours = sp::gcode::readProgramFile(path.string());
-        ASSERT_TRUE(ours.ok()) << programs[k] << ours.error().message;
-        EXPECT_EQ(sp::testing::compareMoves(canon.moves, sp::testing::canonicalMoves(*ours)), "") << programs[k];
+        const Rs274Comparison c = compareWithRs274(path, toolTable);
+        ASSERT_EQ(c.refused, "") << programs[k];
+        EXPECT_EQ(c.diff, "") << programs[k];
     }
     fs::remove_all(dir);
 }
