@@ -86,6 +86,8 @@ int refuseCollisions(const CliArgs& args, const std::vector<Written>& written)
     std::vector<std::string> read = args.inputs;
     if (!args.machineFile.empty())
         read.push_back(args.machineFile);
+    if (!args.toolTableFile.empty())
+        read.push_back(args.toolTableFile);
     for (std::size_t k = 0; k < written.size(); ++k) {
         const Written& w = written[k];
         if (w.path.empty() || (w.path != "-" && util::isStreamPath(w.path)))
@@ -336,7 +338,9 @@ int runVerify(const CliArgs& args)
     const double tol = args.options.tolerance;
     std::vector<gcode::Program> programs;
     for (const std::string& f : args.inputs) {
-        auto p = gcode::readProgramFile(f);
+        // Read as the export was made: with the tool table, a compensated program's path is
+        // the compensated one.
+        auto p = gcode::readProgramFile(f, args.options.readOptions());
         if (!p)
             return reportError(p.error());
         programs.push_back(std::move(p).value());

@@ -62,6 +62,24 @@ int readMachine(const std::string& path, pipeline::PipelineOptions& options)
     return -1;
 }
 
+/// The tool table (--tool-table, in --tool-table-units).
+int readTools(const std::string& path, const std::string& units, pipeline::PipelineOptions& options)
+{
+    if (units != "mm" && units != "inch")
+        return usageError("unknown --tool-table-units '" + units + "' (mm or inch)");
+    auto tools = gcode::readToolTable(path, units == "inch" ? util::kMmPerInch : 1.0);
+    if (!tools) {
+        const auto& e = tools.error();
+        if (e.diagnostics.empty())
+            std::fprintf(stderr, "splinepost: %s\n", e.message.c_str());
+        for (const auto& d : e.diagnostics)
+            std::fprintf(stderr, "%s\n", d.format().c_str());
+        return e.code == util::ErrorCode::InputMissing ? kExitNoInput : kExitDataError;
+    }
+    options.tools = *tools;
+    return -1;
+}
+
 /// Which files the mode needs, and that there is something to write.
 std::string checkFiles(const CliArgs& a)
 {
@@ -133,6 +151,12 @@ int parseArguments(CliArgs& a)
 
     if (isSet("machine"))
         if (const int code = readMachine(value("machine"), a.options); code >= 0)
+            return code;
+    a.toolTableFile = value("tool-table");
+    if (isSet("tool-table"))
+        if (const int code = readTools(a.toolTableFile, isSet("tool-table-units") ? value("tool-table-units") : "mm",
+                                       a.options);
+            code >= 0)
             return code;
     std::string problems;
     for (const pipeline::OptionSpec& s : pipeline::optionTable())

@@ -18,6 +18,7 @@ struct CliArgs {
     std::vector<std::string> inputs; ///< the positional arguments
     std::string output, outputDir, report; ///< empty when not given
     std::string machineFile;               ///< --machine, read as an input
+    std::string toolTableFile;             ///< --tool-table, read as an input
     std::string format;              ///< as written (batch report)
     pipeline::OutputFormat fmt = pipeline::OutputFormat::Json;
     int precision = -1; ///< decimals of G-code output; −1: the unit's default

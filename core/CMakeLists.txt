@@ -17,12 +17,15 @@ add_library(splinepost_core STATIC
   gcode/siemens_poly.cpp
   gcode/reader.cpp
   gcode/reader_codes.cpp
+  gcode/reader_compensation.cpp
+  gcode/reader_compensated_blocks.cpp
   gcode/reader_cycles.cpp
   gcode/reader_lines.cpp
   gcode/reader_motion.cpp
   gcode/reader_offsets.cpp
   gcode/reader_splines.cpp
   gcode/reader_subroutines.cpp
+  gcode/tool_table.cpp
   fitting/fit_options.cpp
   fitting/curvature.cpp
   fitting/bspline_interpolation.cpp

@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_library(splinepost_testgen STATIC tools/program_generator.cpp tools/control_flow_generator.cpp tools/offset_generator.cpp tools/subprogram_generator.cpp
-            tools/mesh_generator.cpp)
+            tools/compensation_generator.cpp tools/mesh_generator.cpp)
 target_include_directories(splinepost_testgen PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(splinepost_testgen PUBLIC Eigen3::Eigen)
 target_link_libraries(splinepost_testgen PRIVATE splinepost_warnings)
@@ -42,6 +42,8 @@ add_executable(splinepost_core_tests
   core/gcode/test_line_parser.cpp
   core/gcode/test_code_table.cpp
   core/gcode/test_siemens_poly.cpp
+  core/gcode/test_compensation.cpp
+  core/gcode/test_tool_table.cpp
   core/fitting/test_curvature.cpp
   core/fitting/test_feature_points.cpp
   core/fitting/test_bspline_interpolation.cpp

@@ -160,17 +160,20 @@ private:
                (blk.motion < 0 ||
                 m_program.motions[static_cast<std::size_t>(blk.motion)].type == MotionType::Nurbs);
     }
-    // A block of the program as it is written: its text, or in a flattened program (O-word
-    // control flow) the words it ran with; statements are not written.
-    std::string_view originalText(std::size_t b)
+    // A block of the program as it is written: its text, or the words it ran with where the
+    // reader wrote it anew (Program::evaluatedBlocks: a flattened program's lines that depend on
+    // parameters, the blocks of a compensated path); statements are not written. `anew`: the
+    // text is the reader's.
+    std::string_view originalText(std::size_t b, bool& anew)
     {
-        if (!m_program.flattened)
-            return m_program.blockText(b);
+        anew = false;
         const auto& ev = m_program.evaluatedBlocks;
         while (m_nextEvaluated < ev.size() && ev[m_nextEvaluated].first < b)
             ++m_nextEvaluated;
-        if (m_nextEvaluated < ev.size() && ev[m_nextEvaluated].first == b)
+        if (m_nextEvaluated < ev.size() && ev[m_nextEvaluated].first == b) {
+            anew = true;
             return ev[m_nextEvaluated].second;
+        }
         return m_program.blockText(b);
     }
     void writeOriginal(std::size_t b)
@@ -203,9 +206,10 @@ private:
         } else if (blk.kind != BlockKind::Empty && blk.kind != BlockKind::Comment) {
             m_modalFeed = -1.0;
         }
-        const std::string_view text = originalText(b);
-        if (m_program.flattened && text.empty())
-            return; // a line of parameter assignments only: its values are in the words after it
+        bool anew = false;
+        const std::string_view text = originalText(b, anew);
+        if ((anew || m_program.flattened) && text.empty())
+            return; // parameter assignments only (their values are in the words after them), or G40 alone
         if (controlsPath() && (blk.flags & gcode::kPathControl)) {
             const std::string kept = withoutPathControl(text);
             if (kept.find_first_not_of(" \t") != std::string::npos)

@@ -150,15 +150,20 @@ struct Program {
     /// they ran (a loop's body once per pass), not the text's lines. An export writes them so,
     /// flattened, without the statements.
     bool flattened = false;
-    /// Moves read while cutter radius compensation (G41/G42, G41.1/G42.1) was on: kept as
-    /// written, never fitted; their path is the programmed one (the offset is the controller's).
+    /// Moves read while cutter radius compensation (G41/G42, G41.1/G42.1) was on: the
+    /// compensated path, as LinuxCNC computes it, where the reader had the tool's radius;
+    /// else kept as written, never fitted, their path the programmed one (the offset is the
+    /// controller's).
     std::size_t compensatedMoves = 0;
     /// Feed moves that start where the program has not set an axis they set or move (the
     /// tool's position before the program's first positioning moves is not known): written
     /// as they are, never fitted (Motion::known).
     std::size_t unknownStartMoves = 0;
-    /// In a flattened program, the blocks whose words depend on parameters, as they ran: their
-    /// G, M and letter words with the values they had, and their comments (ascending index).
+    /// Blocks the export writes as the reader wrote them (ascending index): in a flattened
+    /// program those whose words depend on parameters, as they ran (their G, M and letter words
+    /// with the values they had, and their comments); where the reader computed cutter radius
+    /// compensation, the blocks of the compensated path (their other words, then their motions
+    /// as G0–G3 in absolute coordinates, without G40–G42 and D).
     std::vector<std::pair<std::uint32_t, std::string>> evaluatedBlocks;
 
     std::string_view blockText(std::size_t i) const

@@ -2,6 +2,7 @@
 /// @file G-code reader: RS274/NGC as CAM systems write it (LinuxCNC and Fanuc flavours).
 
 #include "core/gcode/program.h"
+#include "core/gcode/tool_table.h"
 #include "core/machine/machine_profile.h"
 #include "core/util/cancel.h"
 #include "core/util/expected.h"
@@ -26,6 +27,12 @@ struct ReadOptions {
     /// Lines a program with O-word control flow may run (each pass of a loop counts): beyond,
     /// it is an error (an endless loop), not a hang.
     std::size_t maxExecutedLines = 10000000;
+    /// The tools' diameters for cutter radius compensation (G41/G42 with D, or the tool in the
+    /// spindle). Empty: a program's G41/G42 are read as programmed and kept for the controller.
+    ToolTable tools;
+    /// Leave cutter radius compensation to the controller: compensated moves are read as
+    /// programmed and written as read (with their G41/G42), never fitted.
+    bool keepCompensation = false;
 };
 
 /// Reads a program from its text. Inch programs are converted to mm here, once; feeds to mm/s.

@@ -49,6 +49,8 @@ bool Reader::classifyCodes(Block& block, LineCodes& codes)
             codes.nonModalColumn = col;
         } else {
             applySetting(block, g, codes);
+            if (codes.compCode == g)
+                codes.compColumn = col;
         }
     }
     return m_errors.size() == errorsBefore;
@@ -130,10 +132,8 @@ void Reader::applySetting(Block& block, int g, LineCodes& codes)
         m_state.inverseTime = g == G_93;
         m_state.feedPerRev = g == G_95;
         break;
-    case G_40: m_state.cutterComp = false; break;
-    case G_41: case G_41_1: case G_42: case G_42_1:
-        codes.compActive = true;
-        m_state.cutterComp = true;
+    case G_40: case G_41: case G_41_1: case G_42: case G_42_1: // after F, S and M (compensationCode())
+        codes.compCode = g;
         break;
     case G_61: case G_61_1: case G_64: block.flags |= kPathControl; break;
     case G_11: // a printer's firmware unretraction: the extruder only
@@ -174,6 +174,8 @@ bool Reader::feedAndSpindle()
         }
         m_state.spindleRpm = rpm;
     }
+    if (m_words.has('T') && m_words.get('T') >= 0.0)
+        m_state.toolSelected = static_cast<int>(m_words.get('T') + 0.5); // M6 puts it in the spindle
     int groupCode[11];
     std::fill(std::begin(groupCode), std::end(groupCode), -1);
     // The spindle starts and stops before the motion of its line (RS274/NGC's order of execution).
@@ -190,6 +192,10 @@ bool Reader::feedAndSpindle()
         }
         if (mc == 82 || mc == 83)
             m_state.eRelative = mc == 83; // a printer's E mode
+        if (mc == 6)
+            m_state.toolInSpindle = m_state.toolSelected;
+        if (mc == 61 && m_words.has('Q'))
+            m_state.toolInSpindle = static_cast<int>(m_words.get('Q') + 0.5);
         if (mc == 3 || mc == 4)
             m_state.spindleTurning = true;
         else if (mc == 5 || mc == 2 || mc == 30)
@@ -248,14 +254,13 @@ bool Reader::nonModalBlock(Block& block, const LineCodes& codes, bool hasAxes, b
 bool Reader::executeLine(Block& block)
 {
     LineCodes codes;
-    if (!classifyCodes(block, codes))
+    if (!compensationAllows() || !classifyCodes(block, codes))
         return false;
-    if (codes.compActive)
-        warnOnce(m_warnedComp, m_words.gColumns[0],
-                 "cutter radius compensation: positions are read as programmed (the "
-                 "compensated path is the controller's)");
-    if (!feedAndSpindle())
+    const bool compensatedBefore = compensating() || m_comp.side != 0;
+    if (!feedAndSpindle() || !compensationCode(codes))
         return false;
+    // A block the export writes anew: its G40–G42 dropped, its motions the compensated ones.
+    m_compBlock = compensatedBefore || m_comp.side != 0;
 
     const bool extraAxes = (m_words.present & kExtraAxisLetters) != 0;
     const bool polar = m_words.hasPolarDistance || m_words.hasPolarAngle;

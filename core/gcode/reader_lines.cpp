@@ -2,6 +2,8 @@
 // the run over the program with its progress, errors and end.
 #include "core/gcode/reader_private.h"
 
+#include <cstring>
+
 namespace sp::gcode::detail {
 
 // One source line read and executed as one block (appended to the program).
@@ -9,6 +11,7 @@ void Reader::readLine(std::uint64_t offset, std::uint32_t length)
 {
     const std::string& text = m_program.text;
     Block block;
+    m_compBlock = false;
     block.textOffset = offset;
     block.textLength = length;
     block.line = m_line;
@@ -47,6 +50,14 @@ void Reader::readLine(std::uint64_t offset, std::uint32_t length)
                 m_params.discardPending();
             else if (m_words.has('E'))
                 noteExtrusion(block);
+            if (m_compBlock && m_errors.empty()) {
+                bool stops = false;
+                for (int m = 0; m < m_words.mCount; ++m)
+                    if (const int mc = m_words.mCodes[static_cast<std::size_t>(m)];
+                        mc == 0 || mc == 1 || mc == 2 || mc == 30 || mc == 60)
+                        stops = true;
+                m_comp.blocks.push_back({static_cast<std::uint32_t>(m_program.blocks.size()), evaluatedText(line, true), stops});
+            }
             m_params.commit();
             for (int m = 0; m < m_words.mCount; ++m)
                 if (const int mc = m_words.mCodes[static_cast<std::size_t>(m)]; mc == 2 || mc == 30 || mc == 99)
@@ -97,8 +108,10 @@ void Reader::keepUnread(std::size_t pos)
 }
 
 // The words of the line just parsed, with their values, and its comments: what the line does,
-// without the parameters and expressions it was written with.
-std::string Reader::evaluatedText(std::string_view line) const
+// without the parameters and expressions it was written with. `compensated`: without the
+// cutter compensation codes, D, and the motion's code and words, which the export writes as
+// the compensated motions (writeCompensatedBlocks()).
+std::string Reader::evaluatedText(std::string_view line, bool compensated) const
 {
     std::string out;
     auto number = [](double v) { return util::fixedDecimals(v, 6, false); };
@@ -111,11 +124,16 @@ std::string Reader::evaluatedText(std::string_view line) const
     };
     if (m_words.has('N'))
         out += "N" + number(m_words.get('N')) + " ";
-    for (int g = 0; g < m_words.gCount; ++g)
-        code('G', m_words.gCodes[static_cast<std::size_t>(g)]);
+    const bool arc = m_state.motion == G_2 || m_state.motion == G_3;
+    for (int g = 0; g < m_words.gCount; ++g) {
+        const int c = m_words.gCodes[static_cast<std::size_t>(g)];
+        if (!compensated || !(c == G_0 || c == G_1 || c == G_2 || c == G_3 || c == G_40 || c == G_41 ||
+                              c == G_41_1 || c == G_42 || c == G_42_1))
+            code('G', c);
+    }
     static const char kOrder[] = "XYZABCUVWIJKRPQLDHETSF";
     for (const char* c = kOrder; *c; ++c)
-        if (m_words.has(*c))
+        if (m_words.has(*c) && !(compensated && (std::strchr("XYZIJKRD", *c) || (*c == 'P' && arc))))
             out += std::string(1, *c) + number(m_words.get(*c)) + " ";
     for (int m = 0; m < m_words.mCount; ++m)
         code('M', m_words.mCodes[static_cast<std::size_t>(m)] * 10);
@@ -244,6 +262,8 @@ bool Reader::run(const util::ProgressSink* progress, const util::CancelToken* ca
         m_line = m_g52.startLine;
         error(1, "the program ends inside this G5.2 curve (missing G5.3)");
     }
+    if (m_errors.empty())
+        writeCompensatedBlocks();
     throttle.report(1.0);
     return m_errors.empty();
 }

@@ -44,6 +44,8 @@ bool Reader::addMotion(Block& block, MotionType type, const Vec3& end, std::int3
     if (block.motion < 0)
         block.motion = static_cast<std::int32_t>(m_program.motions.size());
     block.kind = BlockKind::Motion;
+    if (type == MotionType::Rapid || type == MotionType::Linear)
+        m_comp.arcNotAllowed = false;
     Motion m;
     m.end = end;
     m.type = type;
@@ -138,16 +140,17 @@ void Reader::forgetMovedAxes(std::size_t firstMotion)
     m_program.motions.back().known = m_state.known;
 }
 
-bool Reader::arcMotion(Block& block, int code, const Vec3& target)
+// The centre of the line's arc from `start` to `target`, from its R or its centre words
+// (LinuxCNC's arc_data_r and arc_data_ijk); false after an error.
+bool Reader::arcCenter(int code, const Vec3& start, const Vec3& target, Vec3& center)
 {
     // Plane axes (first, second) and the normal (helical) axis.
     int a0 = 0, a1 = 1, an = 2;
     planeAxes(m_state.plane, a0, a1, an);
     const char l0 = "IJK"[a0], l1 = "IJK"[a1]; // the center-offset letters of those axes
-    const Vec3& start = m_state.position;
     const double u = unit();
     const bool ccw = code == G_3;
-    Vec3 center = start;
+    center = start;
     const double s0 = start[a0], s1 = start[a1];
     const double e0 = target[a0], e1 = target[a1];
     if (m_words.has('R')) {
@@ -215,6 +218,22 @@ bool Reader::arcMotion(Block& block, int code, const Vec3& target)
         }
     }
     center[an] = start[an];
+    return true;
+}
+
+bool Reader::arcMotion(Block& block, int code, const Vec3& target)
+{
+    if (m_comp.arcNotAllowed) {
+        error(m_words.gCount > 0 ? m_words.gColumns[0] : 1,
+              "The move just after exiting cutter compensation mode must be straight, not an arc");
+        return false;
+    }
+    if (compensating())
+        return compArc(block, code, target);
+    Vec3 center;
+    if (!arcCenter(code, m_state.position, target, center))
+        return false;
+    const bool ccw = code == G_3;
     ArcData arc;
     arc.center = center;
     arc.plane = m_state.plane;
@@ -257,6 +276,8 @@ bool Reader::motionWithoutAxes(Block& block, const LineCodes& codes, bool extraW
             block.flags |= kExtraWords;
         if (code == G_1 && !hasFeed(code, codes.motionColumn))
             return false;
+        if (compensating())
+            return compStraight(block, code == G_0, compensatedTarget());
         return addMotion(block, code == G_0 ? MotionType::Rapid : MotionType::Linear, m_state.position, -1);
     }
     block.kind = BlockKind::Other;
@@ -278,8 +299,13 @@ bool Reader::motionToTarget(Block& block, bool modeChanged)
     case G_33: case G_33_1: return syncedMotion(block, mode, target);
     case G_76: return threadingCycle(block, target);
     case G_5_1: return quadraticBlock(block, target);
-    case G_0: return addMotion(block, MotionType::Rapid, target, -1);
-    case G_1: return hasFeed(mode, m_words.col(axis)) && addMotion(block, MotionType::Linear, target, -1);
+    case G_0:
+        return compensating() ? compStraight(block, true, compensatedTarget()) : addMotion(block, MotionType::Rapid, target, -1);
+    case G_1:
+        if (!hasFeed(mode, m_words.col(axis)))
+            return false;
+        return compensating() ? compStraight(block, false, compensatedTarget())
+                              : addMotion(block, MotionType::Linear, target, -1);
     default: return hasFeed(mode, m_words.col(axis)) && arcMotion(block, mode, target);
     }
 }

@@ -97,7 +97,11 @@ struct ModalState {
     bool feedSet = false;
     double spindleRpm = 0.0;  ///< S as written [rev/min]
     bool spindleTurning = false; ///< M3 or M4 in effect (not M5)
-    bool cutterComp = false;  ///< G41/G42 (or .1) in effect, until G40
+    /// G41/G42 (or .1) in effect, until G40, and left to the controller: read as programmed
+    /// (ReadOptions::keepCompensation, or no tool table to take the radius from).
+    bool cutterComp = false;
+    int toolSelected = 0;  ///< the last T word
+    int toolInSpindle = 0; ///< after M6 (or M61 Q): what a G41 without D takes its radius from
     Vec3 position = Vec3::Zero(); ///< [mm], start frame
     /// The offsets in force [mm]: program coordinate = position − offset, offset the active
     /// system's (G54 … G59.3) plus the local one (G52, G92). Positions are the machine's.
@@ -224,7 +228,8 @@ private:
         int nonModal = -1; ///< the non-modal code (group 0), or −1
         std::uint32_t nonModalColumn = 0;
         bool otherCodes = false; ///< modal settings besides the motion (the block is kept as written)
-        bool compActive = false; ///< cutter compensation starts here
+        int compCode = -1; ///< G40, G41, G41.1, G42 or G42.1 on the line, or −1
+        std::uint32_t compColumn = 0;
     };
     bool executeLine(Block& block);
     bool classifyCodes(Block& block, LineCodes& codes);
@@ -235,6 +240,28 @@ private:
     bool feedAndSpindle();
     bool nonModalBlock(Block& block, const LineCodes& codes, bool hasAxes, bool& ok);
     bool machineMove(Block& block, const LineCodes& codes);
+    // Cutter radius compensation, as LinuxCNC computes it (reader_compensation.cpp).
+    bool compensationCode(const LineCodes& codes);
+    bool compensationAllows();
+    bool compensating() const { return m_comp.side != 0 && m_comp.radius > 0.0; }
+    Vec3 compensatedTarget() const;
+    bool compStraight(Block& block, bool rapid, const Vec3& target);
+    bool compEntryStraight(Block& block, bool rapid, const Vec3& target);
+    bool compArc(Block& block, int code, const Vec3& target);
+    bool compEntryArc(Block& block, int code, const Vec3& target, const Vec3& center);
+    bool compArcAfter(Block& block, int code, const Vec3& target, const Vec3& center);
+    bool compConcaveAfterArc(double px, double py, double opx, double opy, double& midX, double& midY);
+    bool compConcaveBeforeArc(double cx, double cy, double arcRadius, double beta, double theta, int turn,
+                              double& midX, double& midY);
+    bool compEnqueue(Block& block, MotionType type, double x, double y, double z, std::int32_t arc,
+                            double d0, double d1, double turns, int turn);
+    std::int32_t compArcData(double cx, double cy);
+    bool compMoveEndpoint(double x, double y);
+    void compDequeue() { m_comp.queue.clear(); m_comp.endpointValid = false; }
+    void compSetEndpoint(double x, double y) { m_comp.endpoint[0] = x; m_comp.endpoint[1] = y; m_comp.endpointValid = true; }
+    bool compensationOff();
+    void writeCompensatedBlocks();
+    std::string compensatedMotionText(std::size_t mi) const;
     // Coordinate systems, local offsets, machine coordinates and homes (reader_offsets.cpp).
     Vec3 parameterPoint(int first) const;
     void setParameterPoint(int first, const Vec3& p);
@@ -246,7 +273,7 @@ private:
     bool motionWithoutAxes(Block& block, const LineCodes& codes, bool extraWords, bool modeChanged);
     bool motionToTarget(Block& block, bool modeChanged);
     void readLine(std::uint64_t offset, std::uint32_t length);
-    std::string evaluatedText(std::string_view line) const;
+    std::string evaluatedText(std::string_view line, bool compensated = false) const;
     void keepUnread(std::size_t pos);
     void finishBlock(Block& block);
     static bool mayHaveControlFlow(std::string_view text);
@@ -266,6 +293,7 @@ private:
     void unknownStart(const Motion& m);
     void forgetMovedAxes(std::size_t firstMotion);
     bool arcMotion(Block& block, int code, const Vec3& target);
+    bool arcCenter(int code, const Vec3& start, const Vec3& target, Vec3& center);
     /// The levels of a canned cycle's holes [mm, start frame].
     struct CycleLevels {
         double r = 0.0, bottom = 0.0, clear = 0.0; ///< R, Z, and where each hole ends
@@ -309,6 +337,37 @@ private:
         std::uint8_t axes = 0; ///< the axes its control points set (Motion::known)
     } m_g52;
     Vec3 axisTarget(bool absolute) const;
+    /// LinuxCNC's cutter radius compensation state (interp_convert.cc's cutter_comp_* settings
+    /// and interp_queue.cc's queue), in the plane's coordinates: first and second axis of the
+    /// plane (planeAxes()), the third along its normal.
+    struct CutterComp {
+        int side = 0;            ///< 0 off, kLeft, kRight
+        double radius = 0.0;     ///< the tool's [mm]; 0 offsets nothing
+        bool firstMove = true;   ///< the next move is the entry move
+        bool arcNotAllowed = false; ///< the move after G40 must be straight
+        Vec3 programmed = Vec3::Zero(); ///< the programmed point (program_x …) [mm, machine frame]
+        /// A move whose end may still move to the corner the next move makes: its motion, the
+        /// programmed direction (a line's), the sweep it was given and its turn (an arc's).
+        struct Queued {
+            std::size_t motion = 0;
+            double d0 = 0.0, d1 = 0.0;
+            double turns = 0.0;
+            int turn = 0;
+            bool arc = false;
+        };
+        std::vector<Queued> queue;
+        double endpoint[2] = {0.0, 0.0}; ///< where the queued moves start
+        bool endpointValid = false;
+        /// Blocks the export writes anew, with the words they keep (without G40–G42, D and the
+        /// motion's own words): their motions are the compensated path.
+        struct Rewritten {
+            std::uint32_t block = 0;
+            std::string words;      ///< evaluatedText(…, true)
+            bool wordsAfter = false; ///< an M0, M1, M2, M30 or M60: after the motions
+        };
+        std::vector<Rewritten> blocks;
+    } m_comp;
+    static constexpr int kLeft = 1, kRight = 2;
 
     Program& m_program;
     const ReadOptions& m_options;
@@ -323,7 +382,7 @@ private:
     double m_syncPitch = 0.0; ///< > 0 while a spindle-synchronised move is added [mm/rev]
     bool m_unitsSeen = false;
     bool m_warnedExtraAxes = false, m_warnedComp = false, m_warnedSplineApprox = false,
-         m_warnedUnknownStart = false, m_warnedPrinterCode = false;
+         m_warnedUnknownStart = false, m_warnedPrinterCode = false, m_warnedNoTools = false;
 
     // O-word control flow (only where the program has statements; control_flow.h).
     struct SourceFile {
@@ -333,6 +392,7 @@ private:
     static constexpr std::size_t kMaxCallDepth = 10; ///< LinuxCNC's INTERP_SUB_ROUTINE_LEVELS
     static constexpr std::uint32_t kNoLine = 0xffffffffu;
     bool m_controlFlow = false;
+    bool m_compBlock = false; ///< the line just run is one the export writes compensated
     bool m_programEnd = false; ///< M2, M30 or the closing % ran: nothing after it runs
     bool m_contentSeen = false; ///< a line other than a blank one was read
     bool m_openedWithPercent = false; ///< the first such line was %

@@ -90,6 +90,11 @@ void addFileOptions(std::vector<OptionSpec>& t)
     app(t, "report", 0, T::Word, "FILE", "Write a JSON run report to FILE.");
     app(t, "machine", 0, T::Word, "FILE",
         "Machine profile JSON (format splinepost-machine, see docs/formats.md); the options below override it.");
+    app(t, "tool-table", 0, T::Word, "FILE",
+        "LinuxCNC tool table (T1 P1 D6 Z0 per tool, as rs274 -t takes it) with the diameters cutter radius "
+        "compensation needs: with it, G41/G42 moves are read as LinuxCNC compensates them and written without "
+        "G41/G42; without it, they are read as programmed and kept for the controller.");
+    app(t, "tool-table-units", 0, T::Word, "mm|inch", "Units of the tool table's diameters (the machine's).", "mm");
     app(t, "precision", 0, T::Number, "N", "Decimals of G-code output, from 0 to 9.",
         "4 in mm programs, 5 in inch; up to 6 where the program wrote a point so");
     t.back().min = 0;
@@ -170,6 +175,13 @@ void addFitPlanOptions(std::vector<OptionSpec>& t)
     machineNumber(t, "period", "MS", 0.01, 1000.0, "ms", "Interpolation sampling period.", "sampling_period_ms");
     machineNumber(t, "chord-error", "MM", 0.0, 10.0, "mm", "Interpolation chord tolerance; 0 turns that bound off.",
                   "chord_error_mm");
+    flag(t, "keep-compensation",
+         "Leave cutter radius compensation (G41/G42) to the controller: compensated moves are read as "
+         "programmed and written as read, never fitted.",
+         [](P& o, const std::string&) -> std::string {
+             o.keepCompensation = true;
+             return {};
+         });
     flag(t, "ignore-program-feed",
          "Plan every cutting move at the machine's maximum feed (for programs whose F words are placeholders).",
          [](P& o, const std::string&) -> std::string {

@@ -76,6 +76,8 @@ gcode::ReadOptions PipelineOptions::readOptions() const
 {
     gcode::ReadOptions r;
     r.machine = machine;
+    r.tools = tools;
+    r.keepCompensation = keepCompensation;
     return r;
 }
 

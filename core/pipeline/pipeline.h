@@ -36,6 +36,10 @@ struct PipelineOptions {
     /// Plan every cutting move at the machine's maximum feed (programs whose F words are
     /// placeholders); otherwise a lower programmed feed bounds the speed of its block.
     bool ignoreProgramFeed = false;
+    /// Cutter radius compensation: the tools' diameters (--tool-table), and whether it is left
+    /// to the controller (gcode::ReadOptions::tools, keepCompensation).
+    gcode::ToolTable tools;
+    bool keepCompensation = false;
     /// Decimals the output will be written with (G-code formats), or −1 when the output keeps
     /// full precision. The fit then leaves room for that rounding inside the tolerance, so the
     /// written program still meets it (exportAllowance()).

@@ -3,6 +3,7 @@
 // its canonical motion, and compare it with SplinePost's reading of the same program.
 
 #include "core/gcode/program.h"
+#include "core/gcode/tool_table.h"
 #include "core/util/tolerances.h"
 #include "tests/core/temp_path.h"
 
@@ -44,6 +45,29 @@ inline std::string writeToolTable(const std::string& path)
     for (int t = 1; t <= 99; ++t)
         o << "T" << t << " P" << t << " D0 Z0 ;tool " << t << "\n";
     return path;
+}
+
+/// Tools 1–3 with diameters for cutter compensation, as rs274 takes them (in inch: the
+/// standalone interpreter's tool table is in its inch machine units) and as the reader takes them
+/// (the same diameters in mm).
+inline const std::array<double, 3>& compensationDiametersInch()
+{
+    static const std::array<double, 3> d = {0.05, 0.08, 0.125};
+    return d;
+}
+inline std::string writeCompensationToolTable(const std::string& path)
+{
+    std::ofstream o(path);
+    for (std::size_t t = 0; t < compensationDiametersInch().size(); ++t)
+        o << "T" << t + 1 << " P" << t + 1 << " D" << compensationDiametersInch()[t] << " Z0 ;tool " << t + 1 << "\n";
+    return path;
+}
+inline gcode::ToolTable compensationTools()
+{
+    gcode::ToolTable tools;
+    for (std::size_t t = 0; t < compensationDiametersInch().size(); ++t)
+        tools.diameters[static_cast<int>(t + 1)] = compensationDiametersInch()[t] * util::kMmPerInch;
+    return tools;
 }
 
 struct Rs274Result {
@@ -204,10 +228,14 @@ inline std::vector<CanonMove> canonicalMoves(const gcode::Program& p)
 }
 
 /// Empty when the two sequences agree move for move, within the 4 decimals rs274 prints; else
-/// where and how they differ first.
-inline std::string compareMoves(const std::vector<CanonMove>& theirs, const std::vector<CanonMove>& mine)
+/// where and how they differ first. `slack`: a further difference allowed in each position
+/// and feed (a written program's own rounding), in program units.
+inline std::string compareMoves(const std::vector<CanonMove>& theirs, const std::vector<CanonMove>& mine,
+                                double slack = 0.0)
 {
-    auto close = [](double a, double b) { return std::abs(a - b) <= 0.5e-4 + 1e-9 * std::max(1.0, std::abs(a)); };
+    auto close = [slack](double a, double b) {
+        return std::abs(a - b) <= 0.5e-4 + slack + 1e-9 * std::max(1.0, std::abs(a));
+    };
     static const char* kKinds[] = {"STRAIGHT_TRAVERSE", "STRAIGHT_FEED", "ARC_FEED", "NURBS_FEED"};
     const std::size_t n = std::min(theirs.size(), mine.size());
     for (std::size_t i = 0; i < n; ++i) {
@@ -227,7 +255,7 @@ inline std::string compareMoves(const std::vector<CanonMove>& theirs, const std:
             same = same && t.plane == m.plane && t.rotation == m.rotation && close(t.center[0], m.center[0]) &&
                    close(t.center[1], m.center[1]);
         if (t.kind != CanonMove::Traverse)
-            same = same && std::abs(t.feed - m.feed) <= t.feedTolerance + 1e-9 * t.feed;
+            same = same && std::abs(t.feed - m.feed) <= t.feedTolerance + slack + 1e-9 * t.feed;
         if (!same) {
             std::snprintf(buf, sizeof buf,
                           "move %zu (%s): rs274 (%.4f, %.4f, %.4f) centre (%.4f, %.4f) turns %d plane %d F%.4f %s, "

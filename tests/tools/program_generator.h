@@ -43,6 +43,12 @@ std::string makeOffsetProgram(unsigned seed);
 /// after M30 ending in M99, incremental moves and arcs, a parameter counted up across calls.
 std::string makeSubprogramProgram(unsigned seed);
 
+/// A random LinuxCNC program from `seed` that cuts contours under cutter radius compensation:
+/// G41/G42 with a tool number (1–3, sp::testing::compensationTools()) or G41.1/G42.1
+/// with a diameter, entry lines and arcs, contours of lines and arcs both ways, plunges, G91
+/// moves, G40 exits, in G17 or G18, inch or mm. Some gouge, and LinuxCNC refuses them.
+std::string makeCompensationProgram(unsigned seed);
+
 /// A program that runs `passes` passes of a loop of 10 moves (a subroutine call inside a while
 /// loop): what the reader's executed-blocks speed is measured on.
 std::string makeLoopProgram(std::size_t passes);

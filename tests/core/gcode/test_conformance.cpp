@@ -7,6 +7,8 @@
 // differently fails the test unless it is on the list below, with its reason. The tally is
 // printed. Skipped with a message where rs274 or the folders are absent.
 #include "core/gcode/reader.h"
+#include "core/pipeline/pipeline.h"
+#include "core/pipeline/render_output.h"
 
 #include "tests/core/conformance.h"
 #include "tests/tools/program_generator.h"
@@ -125,17 +127,22 @@ namespace {
 struct Rs274Comparison {
     std::string refused, diff;
     std::size_t moves = 0;
+    bool bothRefuse = false; ///< rs274 and the reader refuse it with the same message
+    std::vector<CanonMove> canon; ///< rs274's moves
 };
 
-Rs274Comparison compareWithRs274(const fs::path& path, const std::string& toolTable)
+Rs274Comparison compareWithRs274(const fs::path& path, const std::string& toolTable,
+                                 const sp::gcode::ReadOptions& options = {})
 {
     Rs274Comparison c;
     const sp::testing::Rs274Result canon = sp::testing::runRs274(path.string(), toolTable);
+    auto ours = sp::gcode::readProgramFile(path.string(), options);
     if (!canon.ok) {
         c.refused = "rs274 refuses it: " + canon.error;
+        if (!ours.ok() && !ours.error().diagnostics.empty())
+            c.bothRefuse = ours.error().diagnostics.front().message == canon.error;
         return c;
     }
-    auto ours = sp::gcode::readProgramFile(path.string());
     if (!ours.ok()) {
         c.refused = "the reader refuses it: " + (ours.error().diagnostics.empty() ? ours.error().message
                                                                                 : ours.error().diagnostics.front().format());
@@ -143,6 +150,7 @@ Rs274Comparison compareWithRs274(const fs::path& path, const std::string& toolTa
     }
     c.diff = sp::testing::compareMoves(canon.moves, sp::testing::canonicalMoves(*ours));
     c.moves = canon.moves.size();
+    c.canon = canon.moves;
     return c;
 }
 
@@ -226,4 +234,70 @@ TEST(Conformance, FormsOnceReadOtherwiseReadAsRs274)
         EXPECT_EQ(c.diff, "") << programs[k];
     }
     fs::remove_all(dir);
+}
+
+namespace {
+
+// The g01 export of a program read with `options` (its tool table): the compensated path.
+std::string compensatedExport(const fs::path& path, const sp::gcode::ReadOptions& read)
+{
+    sp::pipeline::PipelineOptions base;
+    base.tools = read.tools;
+    const auto options = sp::pipeline::optionsForExport(base, sp::pipeline::OutputFormat::G01, 6);
+    auto program = sp::gcode::readProgramFile(path.string(), options.readOptions());
+    if (!program.ok())
+        return {};
+    auto r = sp::pipeline::runPipelineOnProgram(std::move(program).value(), options, nullptr, nullptr);
+    return r.ok() ? sp::pipeline::renderOutput(r.value(), options, sp::pipeline::OutputFormat::G01, 6).text : "";
+}
+
+} // namespace
+
+// Contours cut under cutter radius compensation (tests/tools/compensation_generator.cpp): left
+// and right, lines and arcs, inside and outside corners, entry arcs, plunges, incremental moves,
+// G40 exits, in G17 and G18, mm and inch, with tools of three diameters. Each is read as rs274
+// reads it (the compensated path, with the arcs LinuxCNC adds at outside corners), or refused
+// by both with LinuxCNC's message (a gouge, a tool too large for an arc).
+TEST(Conformance, GeneratedCompensationProgramsReadAsLinuxCncsInterpreterReadsThem)
+{
+    if (!sp::testing::rs274Available())
+        GTEST_SKIP() << "rs274 not found (Debian package linuxcnc-uspace)";
+    const fs::path dir = sp::testing::processTempPath("generated_compensation");
+    fs::create_directories(dir);
+    const std::string toolTable = sp::testing::writeCompensationToolTable((dir / "tools.tbl").string());
+    sp::gcode::ReadOptions options;
+    options.tools = sp::testing::compensationTools();
+    constexpr unsigned kCount = 300;
+    std::size_t identical = 0, refused = 0, moves = 0, exportsRun = 0;
+    for (unsigned seed = 1; seed <= kCount; ++seed) {
+        const fs::path path = dir / ("gen" + std::to_string(seed) + ".ngc");
+        std::ofstream(path) << sp::testgen::makeCompensationProgram(seed);
+        const Rs274Comparison c = compareWithRs274(path, toolTable, options);
+        if (!c.refused.empty()) {
+            EXPECT_TRUE(c.bothRefuse) << "seed " << seed << ": " << c.refused;
+            refused += c.bothRefuse;
+            continue;
+        }
+        EXPECT_EQ(c.diff, "") << "seed " << seed;
+        identical += c.diff.empty();
+        moves += c.moves;
+        // What reaches the machine: the g01 export, without G41/G42, runs on LinuxCNC as the
+        // program runs compensated (one in five, to keep the test short).
+        if (seed % 5 == 0 && c.diff.empty()) {
+            const fs::path out = dir / ("gen" + std::to_string(seed) + ".g01.ngc");
+            std::ofstream(out) << compensatedExport(path, options);
+            const sp::testing::Rs274Result back = sp::testing::runRs274(out.string(), toolTable);
+            ASSERT_TRUE(back.ok) << back.error;
+            // Printed at 4 decimals, a coordinate the export wrote at 6 may round the other way (one
+            // unit of the last decimal); its F words have 3 decimals.
+            EXPECT_EQ(sp::testing::compareMoves(c.canon, back.moves, 1e-3), "") << "seed " << seed << " export " << out;
+            exportsRun += 1;
+        }
+    }
+    std::printf("[ TALLY    ] %u generated compensation programs: %zu read identically (%zu moves), %zu refused "
+                "by both with rs274's message; %zu g01 exports run by rs274 as the program compensated\n",
+                kCount, identical, moves, refused, exportsRun);
+    EXPECT_GE(identical, kCount / 2) << "most generated contours cut without gouging";
+    if (!::testing::Test::HasFailure())
+        fs::remove_all(dir);
 }
