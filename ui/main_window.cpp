@@ -1,5 +1,6 @@
 #include "ui/main_window.h"
 
+#include "core/gcode/tool_table.h"
 #include "core/mesh/mesh_import.h"
 #include "core/util/tolerances.h"
 #include "ui/charts/plots_panel.h"
@@ -27,6 +28,7 @@
 #include <QFileInfo>
 #include <QLabel>
 #include <QLocale>
+#include <QInputDialog>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
@@ -172,6 +174,15 @@ void MainWindow::buildActions()
     machine->setObjectName(QStringLiteral("machineAction"));
     machine->setShortcut(QKeySequence(tr("Ctrl+M")));
     tools->addAction(machine);
+    file->addAction(tr("&Tool table…"), this, &MainWindow::openToolTable)->setObjectName(QStringLiteral("toolTableAction"));
+    auto* keep = file->addAction(tr("&Keep cutter compensation for the controller"));
+    keep->setObjectName(QStringLiteral("keepCompensationAction"));
+    keep->setCheckable(true);
+    keep->setToolTip(tr("G41/G42 moves read as programmed and written as read, never fitted"));
+    connect(keep, &QAction::toggled, this, [this](bool on) {
+        m_keepCompensation = on;
+        rerun();
+    });
     file->addSeparator();
     file->addAction(tr("&Quit"), this, &QWidget::close)->setShortcut(QKeySequence::Quit);
 
@@ -419,6 +430,8 @@ pipeline::PipelineOptions MainWindow::currentOptions() const
 {
     pipeline::PipelineOptions o;
     o.machine = m_profile;
+    o.tools = m_tools;
+    o.keepCompensation = m_keepCompensation;
     m_fitting->applyTo(o);
     o.raster.setFeeds(o.machine.maxFeed * util::kSecondsPerMinute);
     // The window shows what an export in the chosen format at the default precision writes,
@@ -557,6 +570,29 @@ void MainWindow::editMachineProfile()
         setMachineProfile(dialog.profile());
         rerun();
     }
+}
+
+// A LinuxCNC tool table: with it, G41/G42 moves are read as LinuxCNC compensates them.
+void MainWindow::openToolTable()
+{
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open tool table"), QString(),
+                                                      tr("Tool tables (*.tbl);;All files (*)"));
+    if (path.isEmpty())
+        return;
+    bool ok = false;
+    const QString units = QInputDialog::getItem(this, tr("Tool table"), tr("Units of its diameters:"),
+                                                {QStringLiteral("mm"), QStringLiteral("inch")}, 0, false, &ok);
+    if (!ok)
+        return;
+    auto table = gcode::readToolTable(path.toStdString(), units == QLatin1String("inch") ? util::kMmPerInch : 1.0);
+    if (!table) {
+        const auto& e = table.error();
+        QMessageBox::warning(this, tr("Tool table"),
+                             QString::fromStdString(e.diagnostics.empty() ? e.message : e.diagnostics.front().format()));
+        return;
+    }
+    m_tools = std::move(table).value();
+    rerun();
 }
 
 void MainWindow::showEvent(QShowEvent* e)

@@ -32,6 +32,7 @@ public:
     void rerun();
     void exportDialog();
     void editMachineProfile();
+    void openToolTable();
 
     RunOutcomePtr outcome() const { return m_outcome; }
     /// The original program of the run shown, planned (null until originalPlanned).
@@ -91,6 +92,8 @@ private:
 
     AppSettings m_settings;
     machine::MachineProfile m_profile;
+    gcode::ToolTable m_tools;        ///< File ▸ Tool table: the diameters G41/G42 take
+    bool m_keepCompensation = false; ///< File ▸ Keep compensation for the controller
     QString m_path;
     QString m_cameraPath; ///< the file the 3D camera was last set up for
     std::size_t m_selected = static_cast<std::size_t>(-1);

@@ -301,3 +301,40 @@ TEST(Conformance, GeneratedCompensationProgramsReadAsLinuxCncsInterpreterReadsTh
     if (!::testing::Test::HasFailure())
         fs::remove_all(dir);
 }
+
+// LinuxCNC's examples that use cutter radius compensation, read with a real radius (tools 1–20 of
+// 1/16 inch) rather than the examples' usual table of zero diameters: the compensated path, as
+// rs274 computes it.
+TEST(Conformance, ExamplesWithCompensationReadAsRs274CompensatesThem)
+{
+    if (!sp::testing::rs274Available())
+        GTEST_SKIP() << "rs274 not found (Debian package linuxcnc-uspace)";
+    const fs::path nc = ncFilesDir();
+    if (nc.empty())
+        GTEST_SKIP() << "LinuxCNC's ncfiles not found";
+    const fs::path dir = sp::testing::processTempPath("example_compensation");
+    fs::create_directories(dir);
+    const std::string toolTable = (dir / "tools.tbl").string();
+    sp::gcode::ReadOptions options;
+    {
+        std::ofstream o(toolTable);
+        for (int t = 1; t <= 20; ++t) {
+            o << "T" << t << " P" << t << " D0.0625 Z0\n";
+            options.tools.diameters[t] = 0.0625 * sp::util::kMmPerInch;
+        }
+    }
+    std::size_t read = 0;
+    for (const char* name : {"comp-g1.ngc", "gmoccapy_2_tools_with_cutter_radius_compensation.ngc", "mmount.ngc"}) {
+        if (!fs::exists(nc / name))
+            continue;
+        fs::copy_file(nc / name, dir / name, fs::copy_options::overwrite_existing);
+        const Rs274Comparison c = compareWithRs274(dir / name, toolTable, options);
+        EXPECT_EQ(c.refused, "") << name;
+        EXPECT_EQ(c.diff, "") << name;
+        std::printf("%-56s %s: %zu moves\n", name, c.refused.empty() && c.diff.empty() ? "identical" : "DIFFERS", c.moves);
+        read += c.refused.empty();
+    }
+    EXPECT_GT(read, 0u) << "none of the examples found in " << nc;
+    if (!::testing::Test::HasFailure())
+        fs::remove_all(dir);
+}
