@@ -271,6 +271,10 @@ std::int64_t Reader::subprogramStatement(const OStatement& st, std::uint32_t li)
     if (st.kind == OKind::ProgramNumber)
         return li + 1; // the flow runs into a subprogram as LinuxCNC's does
     if (st.kind == OKind::M98) {
+        if (m_subs.count(st.label)) { // LinuxCNC finds the o-word sub and will not run it so
+            error(st.column, "'O.... sub' subroutine must be called with 'O.... call'");
+            return -1;
+        }
         const std::int64_t first = start(st.label);
         if (first < 0) {
             error(st.column, "M98 P" + st.label + ": the program has no O" + st.label);

@@ -338,3 +338,28 @@ TEST(Conformance, ExamplesWithCompensationReadAsRs274CompensatesThem)
     if (!::testing::Test::HasFailure())
         fs::remove_all(dir);
 }
+
+// Forms rs274 refuses that the reader once read: M98 without P, an o-word subroutine called with
+// M98 (LinuxCNC will not mix the two styles), cutter compensation turned on twice. Both refuse
+// them, with rs274's message.
+TEST(Conformance, FormsRefusedAsRs274RefusesThem)
+{
+    if (!sp::testing::rs274Available())
+        GTEST_SKIP() << "rs274 not found (Debian package linuxcnc-uspace)";
+    const char* programs[] = {
+        "G21 F100\nM98\nG1 X1\nM30\n",
+        "G21 F100\no100 sub\nG1 X1\no100 endsub\nM98 P100\nM30\nO100\nG1 X2\nM99\n",
+        "G21 F100\nM98 P100\nM30\no100 sub\nG1 X2\no100 endsub\n",
+        "G21 F100\nG0 X-10\nG41 D1\nG1 X0\nG42 D1\nM2\n",
+    };
+    const fs::path dir = sp::testing::processTempPath("refused_forms");
+    fs::create_directories(dir);
+    const std::string toolTable = sp::testing::writeToolTable((dir / "tools.tbl").string());
+    for (std::size_t k = 0; k < std::size(programs); ++k) {
+        const fs::path path = dir / ("form" + std::to_string(k) + ".ngc");
+        std::ofstream(path) << programs[k];
+        const Rs274Comparison c = compareWithRs274(path, toolTable);
+        EXPECT_TRUE(c.bothRefuse) << programs[k] << c.refused;
+    }
+    fs::remove_all(dir);
+}
