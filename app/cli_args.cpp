@@ -46,18 +46,23 @@ std::map<std::string, QCommandLineOption> addTableOptions(QCommandLineParser& pa
     return out;
 }
 
+/// An input the options name that could not be read: its located problems, else its message;
+/// the exit code for it (`bad`: the one for a file that is there but wrong).
+int inputError(const util::Error& e, int bad)
+{
+    if (e.diagnostics.empty())
+        std::fprintf(stderr, "splinepost: %s\n", e.message.c_str());
+    for (const auto& d : e.diagnostics)
+        std::fprintf(stderr, "%s\n", d.format().c_str());
+    return e.code == util::ErrorCode::InputMissing ? kExitNoInput : bad;
+}
+
 /// The machine profile (--machine), read before the options that override it.
 int readMachine(const std::string& path, pipeline::PipelineOptions& options)
 {
     auto profile = pipeline::readCheckedMachineProfile(path);
-    if (!profile) {
-        const auto& e = profile.error();
-        if (e.diagnostics.empty())
-            std::fprintf(stderr, "%s\n", e.message.c_str());
-        for (const auto& d : e.diagnostics)
-            std::fprintf(stderr, "%s\n", d.format().c_str());
-        return e.code == util::ErrorCode::InputMissing ? kExitNoInput : kExitUsage;
-    }
+    if (!profile)
+        return inputError(profile.error(), kExitUsage);
     options.machine = *profile;
     return -1;
 }
@@ -68,14 +73,8 @@ int readTools(const std::string& path, const std::string& units, pipeline::Pipel
     if (units != "mm" && units != "inch")
         return usageError("unknown --tool-table-units '" + units + "' (mm or inch)");
     auto tools = gcode::readToolTable(path, units == "inch" ? util::kMmPerInch : 1.0);
-    if (!tools) {
-        const auto& e = tools.error();
-        if (e.diagnostics.empty())
-            std::fprintf(stderr, "splinepost: %s\n", e.message.c_str());
-        for (const auto& d : e.diagnostics)
-            std::fprintf(stderr, "%s\n", d.format().c_str());
-        return e.code == util::ErrorCode::InputMissing ? kExitNoInput : kExitDataError;
-    }
+    if (!tools)
+        return inputError(tools.error(), kExitDataError);
     options.tools = *tools;
     return -1;
 }

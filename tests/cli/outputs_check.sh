@@ -34,6 +34,10 @@ expect_exit 64 "-o and --report name one file" "$sp" --cli a.ngc -o x.nc --repor
 expect_exit 64 "-o names the input through a symlink" bash -c "ln -sf a.ngc alias.ngc && '$sp' --cli a.ngc -o alias.ngc --format fanuc"
 cmp -s a.ngc keep.ngc || { fail "the input was replaced through a symlink"; cp keep.ngc a.ngc; }
 expect_exit 64 "--report names the machine profile" bash -c "echo '{}' > m.json && '$sp' --cli a.ngc -o y.nc --report m.json --machine m.json"
+expect_exit 64 "-o names the tool table" bash -c "printf 'T1 P1 D6 Z0\n' > t.tbl && cp t.tbl t.keep && '$sp' --cli a.ngc -o t.tbl --format fanuc --tool-table t.tbl"
+cmp -s t.tbl t.keep || fail "the tool table was replaced"
+expect_exit 66 "a missing tool table" "$sp" --cli a.ngc -o y.nc --format fanuc --tool-table missing.tbl
+expect_exit 65 "a tool table with a bad word" bash -c "printf 'T1 P1 Dx\n' > bad.tbl && '$sp' --cli a.ngc -o y.nc --format fanuc --tool-table bad.tbl"
 
 # A batch report gives a failed file's first located message.
 printf 'G21 G90\nG0 X0 Y0 Z0\nG1 X F100\n' > bad.ngc
