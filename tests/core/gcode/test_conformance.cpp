@@ -154,6 +154,22 @@ Rs274Comparison compareWithRs274(const fs::path& path, const std::string& toolTa
     return c;
 }
 
+// Each of `count` programs written to a folder of its own (`what`), read by rs274 and by the reader.
+std::vector<Rs274Comparison> compareForms(const char* what, const char* const* programs, std::size_t count)
+{
+    const fs::path dir = sp::testing::processTempPath(what);
+    fs::create_directories(dir);
+    const std::string toolTable = sp::testing::writeToolTable((dir / "tools.tbl").string());
+    std::vector<Rs274Comparison> out;
+    for (std::size_t k = 0; k < count; ++k) {
+        const fs::path path = dir / ("form" + std::to_string(k) + ".ngc");
+        std::ofstream(path) << programs[k];
+        out.push_back(compareWithRs274(path, toolTable));
+    }
+    fs::remove_all(dir);
+    return out;
+}
+
 // Writes `count` programs of `generate` from seeds 1…, reads each with rs274 and SplinePost and
 // compares them move by move; the tally is printed under `what`.
 void readGeneratedAsRs274(const char* what, std::string (*generate)(unsigned), unsigned count)
@@ -223,17 +239,11 @@ TEST(Conformance, FormsOnceReadOtherwiseReadAsRs274)
         "G21 G90\nG0 X0 Y0 Z5\nF800\nM98 P100\nG1 X1\nM30\nO100\nM98 P101 L0\nG0 X-6 Y1\nM99\nO101\nG1 X3\nM99\n",
         "G21 G90 F100\nG0 X3 Y4 Z5\nG28 X0\nG1 Y1\nG30\nG1 X1 Y1 Z1\nM2\n",
     };
-    const fs::path dir = sp::testing::processTempPath("forms");
-    fs::create_directories(dir);
-    const std::string toolTable = sp::testing::writeToolTable((dir / "tools.tbl").string());
-    for (std::size_t k = 0; k < std::size(programs); ++k) {
-        const fs::path path = dir / ("form" + std::to_string(k) + ".ngc");
-        std::ofstream(path) << programs[k];
-        const Rs274Comparison c = compareWithRs274(path, toolTable);
-        ASSERT_EQ(c.refused, "") << programs[k];
-        EXPECT_EQ(c.diff, "") << programs[k];
+    const std::vector<Rs274Comparison> compared = compareForms("forms", programs, std::size(programs));
+    for (std::size_t k = 0; k < compared.size(); ++k) {
+        EXPECT_EQ(compared[k].refused, "") << programs[k];
+        EXPECT_EQ(compared[k].diff, "") << programs[k];
     }
-    fs::remove_all(dir);
 }
 
 namespace {
@@ -352,14 +362,7 @@ TEST(Conformance, FormsRefusedAsRs274RefusesThem)
         "G21 F100\nM98 P100\nM30\no100 sub\nG1 X2\no100 endsub\n",
         "G21 F100\nG0 X-10\nG41 D1\nG1 X0\nG42 D1\nM2\n",
     };
-    const fs::path dir = sp::testing::processTempPath("refused_forms");
-    fs::create_directories(dir);
-    const std::string toolTable = sp::testing::writeToolTable((dir / "tools.tbl").string());
-    for (std::size_t k = 0; k < std::size(programs); ++k) {
-        const fs::path path = dir / ("form" + std::to_string(k) + ".ngc");
-        std::ofstream(path) << programs[k];
-        const Rs274Comparison c = compareWithRs274(path, toolTable);
-        EXPECT_TRUE(c.bothRefuse) << programs[k] << c.refused;
-    }
-    fs::remove_all(dir);
+    const std::vector<Rs274Comparison> compared = compareForms("refused_forms", programs, std::size(programs));
+    for (std::size_t k = 0; k < compared.size(); ++k)
+        EXPECT_TRUE(compared[k].bothRefuse) << programs[k] << compared[k].refused;
 }
