@@ -201,6 +201,17 @@ add_test(NAME lcnc_runs_linuxcnc_exports
 set_tests_properties(lcnc_runs_linuxcnc_exports PROPERTIES LABELS lcnc SKIP_RETURN_CODE 77 TIMEOUT 900
   RUN_SERIAL TRUE)
 
+# The same controller on a program cut with cutter radius compensation, as written and as
+# exported with the harness's tool table (the compensated path, without G41/G42).
+add_test(NAME lcnc_runs_compensated_export
+  COMMAND ${CMAKE_COMMAND} -DSPLINEPOST=$<TARGET_FILE:splinepost>
+          -DHARNESS=${PROJECT_SOURCE_DIR}/../shared/tools/linuxcnc/lcnc_cycle_time.sh
+          -DCASE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/cli/compensation
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/lcnc_compensation
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/lcnc_compensation_check.cmake)
+set_tests_properties(lcnc_runs_compensated_export PROPERTIES LABELS lcnc SKIP_RETURN_CODE 77 TIMEOUT 300
+  RUN_SERIAL TRUE)
+
 if(SPLINEPOST_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
