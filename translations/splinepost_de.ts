@@ -4,29 +4,26 @@
 <context>
     <name>sp::ui::ExportDialog</name>
     <message>
-        <location filename="../ui/dialogs/export_dialog.cpp" line="+46"/>
-        <location line="+33"/>
+        <location filename="../ui/dialogs/export_dialog.cpp" line="+48"/>
+        <location line="+32"/>
         <location line="+5"/>
         <source>Export</source>
         <translation>Exportieren</translation>
     </message>
     <message>
-        <location line="-33"/>
         <source>Fanuc G06.2 NURBS</source>
-        <translation>Fanuc G06.2 NURBS</translation>
+        <translation type="vanished">Fanuc G06.2 NURBS</translation>
     </message>
     <message>
-        <location line="+1"/>
         <source>LinuxCNC G5.1</source>
-        <translation>LinuxCNC G5.1</translation>
+        <translation type="vanished">LinuxCNC G5.1</translation>
     </message>
     <message>
-        <location line="+1"/>
         <source>G01 (normalised)</source>
-        <translation>G01 (normalisiert)</translation>
+        <translation type="vanished">G01 (normalisiert)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-30"/>
         <source>Path JSON with the plan</source>
         <translation>Bahn-JSON mit der Planung</translation>
     </message>
@@ -94,7 +91,7 @@
 <context>
     <name>sp::ui::FittingPanel</name>
     <message>
-        <location filename="../ui/panels/fitting_panel.cpp" line="+34"/>
+        <location filename="../ui/panels/fitting_panel.cpp" line="+36"/>
         <location line="+156"/>
         <source>Fitting</source>
         <translation>Approximation</translation>
@@ -171,22 +168,19 @@
         <translation>Läufe in konstanter Z-Höhe auch mit Bögen und Geraden annähern (G2/G3), wo sie weniger Sätze als Splines brauchen und ihre Halte wenig Zeit kosten.</translation>
     </message>
     <message>
-        <location line="+4"/>
         <source>Fanuc G06.2 NURBS</source>
-        <translation>Fanuc G06.2 NURBS</translation>
+        <translation type="vanished">Fanuc G06.2 NURBS</translation>
     </message>
     <message>
-        <location line="+1"/>
         <source>LinuxCNC G5.1</source>
-        <translation>LinuxCNC G5.1</translation>
+        <translation type="vanished">LinuxCNC G5.1</translation>
     </message>
     <message>
-        <location line="+1"/>
         <source>G01 (normalised)</source>
-        <translation>G01 (normalisiert)</translation>
+        <translation type="vanished">G01 (normalisiert)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+7"/>
         <source>The G-code the statistics describe: where the fit would cost more blocks than the program&apos;s own lines in this format, the export keeps the lines, and the plan is made of what is written.</source>
         <translation>Der G-Code, den die Statistik beschreibt: Wo die Approximation in diesem Format mehr Sätze kostet als die eigenen Geraden des Programms, behält der Export die Geraden, und geplant wird, was geschrieben wird.</translation>
     </message>
@@ -591,13 +585,13 @@
 <context>
     <name>sp::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="+50"/>
-        <location line="+456"/>
+        <location filename="../ui/main_window.cpp" line="+53"/>
+        <location line="+468"/>
         <source>SplinePost</source>
         <translation>SplinePost</translation>
     </message>
     <message>
-        <location line="-415"/>
+        <location line="-426"/>
         <source>Fitting and planning</source>
         <translation>Approximation und Planung</translation>
     </message>
@@ -628,12 +622,12 @@
     </message>
     <message>
         <location line="+1"/>
-        <location line="+284"/>
+        <location line="+295"/>
         <source>Open</source>
         <translation>Öffnen</translation>
     </message>
     <message>
-        <location line="-277"/>
+        <location line="-288"/>
         <source>Open &amp;recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
@@ -663,7 +657,22 @@
         <translation>Ctrl+M</translation>
     </message>
     <message>
+        <location line="+2"/>
+        <source>&amp;Tool table…</source>
+        <translation>&amp;Werkzeugtabelle…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Keep cutter compensation for the controller</source>
+        <translation>Fräserradiuskorrektur der Steuerung &amp;überlassen</translation>
+    </message>
+    <message>
         <location line="+3"/>
+        <source>G41/G42 moves read as programmed and written as read, never fitted</source>
+        <translation>G41/G42-Bewegungen wie programmiert gelesen und wie gelesen geschrieben, nie angenähert</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
@@ -758,12 +767,33 @@
         <translation>Einpassen</translation>
     </message>
     <message>
-        <location line="+239"/>
+        <location line="+246"/>
         <source>%1 export: %2 blocks (%3× fewer)</source>
         <translation>%1-Export: %2 Sätze (%3× weniger)</translation>
     </message>
     <message>
-        <location line="-341"/>
+        <location line="+29"/>
+        <source>Open tool table</source>
+        <translation>Werkzeugtabelle öffnen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Tool tables (*.tbl);;All files (*)</source>
+        <translation>Werkzeugtabellen (*.tbl);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <location line="+7"/>
+        <source>Tool table</source>
+        <translation>Werkzeugtabelle</translation>
+    </message>
+    <message>
+        <location line="-7"/>
+        <source>Units of its diameters:</source>
+        <translation>Einheit der Durchmesser:</translation>
+    </message>
+    <message>
+        <location line="-382"/>
         <source>&amp;Language</source>
         <translation>&amp;Sprache</translation>
     </message>
@@ -838,7 +868,7 @@
         <translation>Eine solche Stelle gibt es nicht.</translation>
     </message>
     <message>
-        <location line="+124"/>
+        <location line="+126"/>
         <source>%1 does not exist.</source>
         <translation>%1 existiert nicht.</translation>
     </message>
@@ -853,7 +883,7 @@
         <translation>(Werkzeugbahn wird aus dem Netz erzeugt…)</translation>
     </message>
     <message>
-        <location line="+69"/>
+        <location line="+74"/>
         <source>no program</source>
         <translation>kein Programm</translation>
     </message>
@@ -899,7 +929,7 @@
 <context>
     <name>sp::ui::PlotsPanel</name>
     <message>
-        <location filename="../ui/charts/plots_panel.cpp" line="+81"/>
+        <location filename="../ui/charts/plots_panel.cpp" line="+122"/>
         <source>2 s around the selection</source>
         <translation>2 s um die Auswahl</translation>
     </message>
@@ -949,7 +979,7 @@
         <translation>Was die waagerechte Achse des Geschwindigkeitsdiagramms ist: der Weg entlang der Bahn oder die Zeit der Bewegung.</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+42"/>
         <source>Velocity along the path</source>
         <translation>Geschwindigkeit entlang der Bahn</translation>
     </message>
@@ -979,28 +1009,29 @@
         <translation>Das Programm wie geschrieben (G64 P)</translation>
     </message>
     <message>
-        <location line="+7"/>
-        <location line="+68"/>
+        <location line="-27"/>
+        <location line="+34"/>
         <source>arc length [mm]</source>
         <translation>Bogenlänge [mm]</translation>
     </message>
     <message>
-        <location line="-66"/>
+        <location line="+2"/>
+        <location line="+98"/>
         <source>speed [%1]</source>
         <translation>Geschwindigkeit [%1]</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="-91"/>
         <source>Selected place</source>
         <translation>Gewählte Stelle</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+7"/>
         <source>Velocity</source>
         <translation>Geschwindigkeit</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+6"/>
         <source>Axis accelerations at the interpolation points</source>
         <translation>Achsbeschleunigungen an den Interpolationspunkten</translation>
     </message>
@@ -1030,18 +1061,18 @@
         <translation>±A%1</translation>
     </message>
     <message>
-        <location line="+7"/>
-        <location line="+31"/>
+        <location line="-65"/>
+        <location line="+72"/>
         <source>time [s]</source>
         <translation>Zeit [s]</translation>
     </message>
     <message>
-        <location line="-29"/>
+        <location line="+2"/>
         <source>acceleration [mm/s²]</source>
         <translation>Beschleunigung [mm/s²]</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+19"/>
         <source>Accelerations</source>
         <translation>Beschleunigungen</translation>
     </message>

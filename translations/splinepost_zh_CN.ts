@@ -4,29 +4,26 @@
 <context>
     <name>sp::ui::ExportDialog</name>
     <message>
-        <location filename="../ui/dialogs/export_dialog.cpp" line="+46"/>
-        <location line="+33"/>
+        <location filename="../ui/dialogs/export_dialog.cpp" line="+48"/>
+        <location line="+32"/>
         <location line="+5"/>
         <source>Export</source>
         <translation>导出</translation>
     </message>
     <message>
-        <location line="-33"/>
         <source>Fanuc G06.2 NURBS</source>
-        <translation>Fanuc G06.2 NURBS</translation>
+        <translation type="vanished">Fanuc G06.2 NURBS</translation>
     </message>
     <message>
-        <location line="+1"/>
         <source>LinuxCNC G5.1</source>
-        <translation>LinuxCNC G5.1</translation>
+        <translation type="vanished">LinuxCNC G5.1</translation>
     </message>
     <message>
-        <location line="+1"/>
         <source>G01 (normalised)</source>
-        <translation>G01（规范化）</translation>
+        <translation type="vanished">G01（规范化）</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-30"/>
         <source>Path JSON with the plan</source>
         <translation>含规划的路径 JSON</translation>
     </message>
@@ -94,7 +91,7 @@
 <context>
     <name>sp::ui::FittingPanel</name>
     <message>
-        <location filename="../ui/panels/fitting_panel.cpp" line="+34"/>
+        <location filename="../ui/panels/fitting_panel.cpp" line="+36"/>
         <location line="+156"/>
         <source>Fitting</source>
         <translation>拟合</translation>
@@ -171,22 +168,19 @@
         <translation>对 Z 恒定的路径段也用圆弧和直线拟合（G2/G3），在其程序段少于样条且停顿耗时很少时采用。</translation>
     </message>
     <message>
-        <location line="+4"/>
         <source>Fanuc G06.2 NURBS</source>
-        <translation>Fanuc G06.2 NURBS</translation>
+        <translation type="vanished">Fanuc G06.2 NURBS</translation>
     </message>
     <message>
-        <location line="+1"/>
         <source>LinuxCNC G5.1</source>
-        <translation>LinuxCNC G5.1</translation>
+        <translation type="vanished">LinuxCNC G5.1</translation>
     </message>
     <message>
-        <location line="+1"/>
         <source>G01 (normalised)</source>
-        <translation>G01（规范化）</translation>
+        <translation type="vanished">G01（规范化）</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+7"/>
         <source>The G-code the statistics describe: where the fit would cost more blocks than the program&apos;s own lines in this format, the export keeps the lines, and the plan is made of what is written.</source>
         <translation>统计所描述的 G 代码：在此格式下拟合比程序自身的直线需要更多程序段时，导出保留直线，规划针对实际写出的内容。</translation>
     </message>
@@ -591,13 +585,13 @@
 <context>
     <name>sp::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="+50"/>
-        <location line="+456"/>
+        <location filename="../ui/main_window.cpp" line="+53"/>
+        <location line="+468"/>
         <source>SplinePost</source>
         <translation>SplinePost</translation>
     </message>
     <message>
-        <location line="-415"/>
+        <location line="-426"/>
         <source>Fitting and planning</source>
         <translation>拟合与规划</translation>
     </message>
@@ -628,12 +622,12 @@
     </message>
     <message>
         <location line="+1"/>
-        <location line="+284"/>
+        <location line="+295"/>
         <source>Open</source>
         <translation>打开</translation>
     </message>
     <message>
-        <location line="-277"/>
+        <location line="-288"/>
         <source>Open &amp;recent</source>
         <translation>最近打开(&amp;R)</translation>
     </message>
@@ -663,7 +657,22 @@
         <translation>Ctrl+M</translation>
     </message>
     <message>
+        <location line="+2"/>
+        <source>&amp;Tool table…</source>
+        <translation>刀具表(&amp;T)…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Keep cutter compensation for the controller</source>
+        <translation>刀具半径补偿交由控制器(&amp;K)</translation>
+    </message>
+    <message>
         <location line="+3"/>
+        <source>G41/G42 moves read as programmed and written as read, never fitted</source>
+        <translation>G41/G42 运动按编程读取、按读取写出，不拟合</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>&amp;Quit</source>
         <translation>退出(&amp;Q)</translation>
     </message>
@@ -758,12 +767,33 @@
         <translation>适合窗口</translation>
     </message>
     <message>
-        <location line="+239"/>
+        <location line="+246"/>
         <source>%1 export: %2 blocks (%3× fewer)</source>
         <translation>%1 导出：%2 个程序段（少 %3 倍）</translation>
     </message>
     <message>
-        <location line="-341"/>
+        <location line="+29"/>
+        <source>Open tool table</source>
+        <translation>打开刀具表</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Tool tables (*.tbl);;All files (*)</source>
+        <translation>刀具表 (*.tbl);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <location line="+7"/>
+        <source>Tool table</source>
+        <translation>刀具表</translation>
+    </message>
+    <message>
+        <location line="-7"/>
+        <source>Units of its diameters:</source>
+        <translation>直径的单位：</translation>
+    </message>
+    <message>
+        <location line="-382"/>
         <source>&amp;Language</source>
         <translation>语言(&amp;L)</translation>
     </message>
@@ -838,7 +868,7 @@
         <translation>没有这样的位置。</translation>
     </message>
     <message>
-        <location line="+124"/>
+        <location line="+126"/>
         <source>%1 does not exist.</source>
         <translation>%1 不存在。</translation>
     </message>
@@ -853,7 +883,7 @@
         <translation>（正在由网格生成刀具路径…）</translation>
     </message>
     <message>
-        <location line="+69"/>
+        <location line="+74"/>
         <source>no program</source>
         <translation>无程序</translation>
     </message>
@@ -899,7 +929,7 @@
 <context>
     <name>sp::ui::PlotsPanel</name>
     <message>
-        <location filename="../ui/charts/plots_panel.cpp" line="+81"/>
+        <location filename="../ui/charts/plots_panel.cpp" line="+122"/>
         <source>2 s around the selection</source>
         <translation>所选位置前后 2 秒</translation>
     </message>
@@ -949,7 +979,7 @@
         <translation>速度图横轴的含义：沿路径的距离，或运动的时间。</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+42"/>
         <source>Velocity along the path</source>
         <translation>沿路径的速度</translation>
     </message>
@@ -979,28 +1009,29 @@
         <translation>原样的程序 (G64 P)</translation>
     </message>
     <message>
-        <location line="+7"/>
-        <location line="+68"/>
+        <location line="-27"/>
+        <location line="+34"/>
         <source>arc length [mm]</source>
         <translation>弧长 [毫米]</translation>
     </message>
     <message>
-        <location line="-66"/>
+        <location line="+2"/>
+        <location line="+98"/>
         <source>speed [%1]</source>
         <translation>速度 [%1]</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="-91"/>
         <source>Selected place</source>
         <translation>所选位置</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+7"/>
         <source>Velocity</source>
         <translation>速度</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+6"/>
         <source>Axis accelerations at the interpolation points</source>
         <translation>插补点处的各轴加速度</translation>
     </message>
@@ -1030,18 +1061,18 @@
         <translation>±A%1</translation>
     </message>
     <message>
-        <location line="+7"/>
-        <location line="+31"/>
+        <location line="-65"/>
+        <location line="+72"/>
         <source>time [s]</source>
         <translation>时间 [秒]</translation>
     </message>
     <message>
-        <location line="-29"/>
+        <location line="+2"/>
         <source>acceleration [mm/s²]</source>
         <translation>加速度 [毫米/秒²]</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+19"/>
         <source>Accelerations</source>
         <translation>加速度</translation>
     </message>

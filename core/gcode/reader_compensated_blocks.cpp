@@ -15,7 +15,8 @@ std::string Reader::compensatedMotionText(std::size_t mi) const
     const Block& blk = m_program.blocks[m.block];
     const double u = (blk.flags & kInchUnits) ? util::kMmPerInch : 1.0;
     const Vec3 off = m_program.offsetAt(m.block);
-    auto number = [&](double mm) { return util::fixedDecimals(mm / u, 6, false); };
+    // With the point of a whole number ("5."): a Fanuc control reads "5" as 5 least increments.
+    auto number = [&](double mm) { return util::fixedDecimals(mm / u, 6, true); };
     std::string s = kCodes[std::min(static_cast<int>(m.type), 3)]; // Rapid, Linear, ArcCW, ArcCCW
     for (int a = 0; a < 3; ++a)
         if (m.known & (1u << a))

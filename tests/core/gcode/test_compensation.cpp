@@ -165,6 +165,9 @@ TEST(CutterCompensation, TheExportWritesTheCompensatedPathWithoutG41OrG42)
         EXPECT_EQ(text.find("G42"), std::string::npos) << text;
         EXPECT_EQ(text.find("G40"), std::string::npos) << text;
         EXPECT_EQ(text.find(" D1"), std::string::npos) << text;
+        // The corner's arc ends at X11 Y0, written with its point: a Fanuc control reads X11 as
+        // 11 least increments.
+        EXPECT_NE(text.find(" X11. Y0."), std::string::npos) << text;
         auto back = sp::gcode::readProgram(text, {});
         ASSERT_TRUE(back.ok()) << text;
         const Program compensated = read(program);
