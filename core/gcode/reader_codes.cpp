@@ -174,7 +174,7 @@ bool Reader::feedAndSpindle()
         }
         m_state.spindleRpm = rpm;
     }
-    if (m_words.has('T') && m_words.get('T') >= 0.0)
+    if (m_words.has('T') && m_words.get('T') >= 0.0 && m_words.get('T') < 1e9)
         m_state.toolSelected = static_cast<int>(m_words.get('T') + 0.5); // M6 puts it in the spindle
     int groupCode[11];
     std::fill(std::begin(groupCode), std::end(groupCode), -1);
@@ -194,7 +194,7 @@ bool Reader::feedAndSpindle()
             m_state.eRelative = mc == 83; // a printer's E mode
         if (mc == 6)
             m_state.toolInSpindle = m_state.toolSelected;
-        if (mc == 61 && m_words.has('Q'))
+        if (mc == 61 && m_words.has('Q') && m_words.get('Q') >= 0.0 && m_words.get('Q') < 1e9)
             m_state.toolInSpindle = static_cast<int>(m_words.get('Q') + 0.5);
         if (mc == 3 || mc == 4)
             m_state.spindleTurning = true;

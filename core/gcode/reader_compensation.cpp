@@ -17,6 +17,9 @@ constexpr double kHalfPi = kPi / 2.0;
 constexpr double kConcaveCorner = 0.05;
 /// LinuxCNC's TOLERANCE_EQUAL.
 constexpr double kEqual = 0.0001;
+/// The largest tool diameter taken (G41.1 D, in program units): beyond, the offsets are no
+/// longer numbers a machine moves to.
+constexpr double kMaxToolDiameter = 1e6;
 
 // LinuxCNC's find_turn: the signed sweep from (x1, y1) to (x2, y2) about the centre, `turn`
 // turns counter-clockwise (negative: clockwise).
@@ -75,12 +78,20 @@ bool Reader::compensationCode(const LineCodes& codes)
             error(column, "G" + std::to_string(g) + ".1 with no D word");
             return false;
         }
+        if (!(std::abs(m_words.get('D')) <= kMaxToolDiameter)) {
+            error(m_words.col('D'), "G" + std::to_string(g) + ".1 D (the tool's diameter) must be within ±1000000");
+            return false;
+        }
         radius = m_words.get('D') * unit() / 2.0;
     } else {
         int tool = m_state.toolInSpindle;
         if (m_words.has('D')) {
             const double d = m_words.get('D');
-            tool = static_cast<int>(d + 0.5);
+            if (!(std::abs(d) < 1e9)) {
+                error(m_words.col('D'), "G" + std::to_string(g) + " requires D word to be a whole number");
+                return false;
+            }
+            tool = static_cast<int>(std::floor(d + 0.5));
             if (!(std::abs(tool - d) < 0.0001)) {
                 error(m_words.col('D'), "G" + std::to_string(g) + " requires D word to be a whole number");
                 return false;
@@ -185,7 +196,7 @@ bool Reader::compensationAllows()
             refused = "Cannot use g28 or g30 with cutter radius comp";
         else if (g == G_10 && m_words.has('L') && m_words.has('P') &&
                  (m_words.get('L') == 2.0 || m_words.get('L') == 20.0) &&
-                 (m_words.get('P') == 0.0 || static_cast<int>(m_words.get('P')) == m_state.system))
+                 (m_words.get('P') == 0.0 || m_words.get('P') == static_cast<double>(m_state.system)))
             refused = "Cannot change the active coordinate system with cutter radius compensation on";
         else if (g == G_5 || g == G_5_1)
             refused = "Cannot convert spline with cutter radius compensation";

@@ -5,6 +5,7 @@
 #include "core/util/file_io.h"
 
 #include <cctype>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <vector>
@@ -49,8 +50,12 @@ struct LineReader {
                 return;
             }
             i = static_cast<std::size_t>(end - body.c_str());
+            if (!std::isfinite(v) || std::abs(v) > 1e6) {
+                error(at, std::string("tool table word ") + c + " beyond ±1000000");
+                return;
+            }
             if (c == 'T') {
-                if (v < 0.0 || v != static_cast<double>(static_cast<int>(v))) {
+                if (v < 0.0 || v != std::floor(v)) {
                     error(at, "tool number T must be a whole number from 0");
                     return;
                 }

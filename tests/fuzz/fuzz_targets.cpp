@@ -33,6 +33,8 @@ int gcodeReader(const std::uint8_t* data, std::size_t size)
     // Loops and calls run under a budget of executed lines: an endless loop must end as an
     // error, quickly (the default budget is 10 million lines).
     options.maxExecutedLines = 20000;
+    // Tools for cutter radius compensation: G41/G42 D1–D3 are computed, not left to the control.
+    options.tools.diameters = {{1, 2.0}, {2, 6.35}, {3, 0.5}};
     auto program = gcode::readProgram(text(data, size), options);
     if (!program) {
         // A failed read always says where.
@@ -44,7 +46,11 @@ int gcodeReader(const std::uint8_t* data, std::size_t size)
     const bool onlyMark = size == 3 && data[0] == 0xEF && data[1] == 0xBB && data[2] == 0xBF;
     check(program->blocks.size() >= 1 || size == 0 || onlyMark);
     for (const auto& m : program->motions)
-        check(m.block < program->blocks.size());
+        check(m.block < program->blocks.size() && std::isfinite(m.end.x()) && std::isfinite(m.end.y()) &&
+              std::isfinite(m.end.z()));
+    // A compensated path is written anew block by block, in order (the export takes them so).
+    for (std::size_t i = 1; i < program->evaluatedBlocks.size(); ++i)
+        check(program->evaluatedBlocks[i - 1].first < program->evaluatedBlocks[i].first);
     // Small programs go through the fitter too (its tolerance guarantee must hold).
     if (program->motions.size() <= 64) {
         fitting::FitOptions fo;
