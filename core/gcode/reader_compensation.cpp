@@ -64,7 +64,7 @@ bool Reader::compensationCode(const LineCodes& codes)
     const int g = codes.compCode / 10;
     int side = codes.compCode == G_41 || codes.compCode == G_41_1 ? kLeft : kRight;
     double radius = 0.0;
-    if (m_options.keepCompensation || (!dynamic && m_options.tools.empty())) {
+    if (m_options.keepCompensation || (!dynamic && m_tools.empty())) {
         // The controller compensates: the moves are read as programmed, written as read.
         m_state.cutterComp = true;
         if (!m_options.keepCompensation)
@@ -101,13 +101,13 @@ bool Reader::compensationCode(const LineCodes& codes)
                 return false;
             }
         }
-        const auto it = m_options.tools.diameters.find(tool);
-        if (tool != 0 && it == m_options.tools.diameters.end()) {
+        const auto it = m_tools.diameters.find(tool);
+        if (tool != 0 && it == m_tools.diameters.end()) {
             error(m_words.has('D') ? m_words.col('D') : column,
                   "Requested tool " + std::to_string(tool) + " not found in the tool table");
             return false;
         }
-        radius = it == m_options.tools.diameters.end() ? 0.0 : it->second / 2.0;
+        radius = it == m_tools.diameters.end() ? 0.0 : it->second / 2.0;
     }
     if (radius < 0.0) { // a negative diameter offsets to the other side
         radius = -radius;
@@ -122,6 +122,31 @@ bool Reader::compensationCode(const LineCodes& codes)
                   "written without G41/G42 (--keep-compensation leaves it to the controller)",
                   radius);
     warnOnce(m_warnedComp, column, msg);
+    return true;
+}
+
+// G10 L1, L10 and L11 with R: the tool's radius from here on, as compensation takes it (a tool
+// of the table only, as LinuxCNC sets only those). Without a table the data is the controller's.
+bool Reader::toolDataBlock(std::uint32_t column)
+{
+    if (m_tools.empty() || !m_words.has('R'))
+        return true;
+    const double p = m_words.has('P') ? m_words.get('P') : -1.0;
+    const double r = m_words.get('R');
+    if (!(p >= 0.0 && p < 1e9) || p != std::floor(p)) {
+        error(m_words.has('P') ? m_words.col('P') : column, "G10 L1, L10 and L11 need P, a tool number");
+        return false;
+    }
+    const int tool = static_cast<int>(p);
+    if (!m_tools.diameters.count(tool)) {
+        error(m_words.col('P'), "Requested tool " + std::to_string(tool) + " not found in the tool table");
+        return false;
+    }
+    if (!(std::abs(2.0 * r) <= kMaxToolDiameter)) {
+        error(m_words.col('R'), "G10 R (the tool's radius) must be within ±500000");
+        return false;
+    }
+    m_tools.diameters[tool] = 2.0 * r * unit();
     return true;
 }
 

@@ -67,8 +67,8 @@ void Reader::selectSystem(int g)
     offsetsChanged();
 }
 
-// G10 L2 and L20 set a system's offset (P0: the active one); L1, L10 and L11 set tool data,
-// which the reading does not use (tool lengths are the controller's).
+// G10 L2 and L20 set a system's offset (P0: the active one); L1, L10 and L11 set tool data, of
+// which the reading keeps the radius (toolDataBlock(); tool lengths are the controller's).
 bool Reader::offsetDataBlock(std::uint32_t column)
 {
     if (!m_words.has('L') && !m_words.has('P')) {
@@ -78,7 +78,9 @@ bool Reader::offsetDataBlock(std::uint32_t column)
         return true;
     }
     const int l = m_words.has('L') ? static_cast<int>(std::lround(m_words.get('L'))) : -1;
-    if (l == 0 || l == 1 || l == 10 || l == 11)
+    if (l == 1 || l == 10 || l == 11)
+        return toolDataBlock(column);
+    if (l == 0)
         return true;
     if (l != 2 && l != 20) {
         error(column, "Line with G10 does not have L0, L1, L10, L11, L2, or L20");

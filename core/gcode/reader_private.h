@@ -143,7 +143,7 @@ constexpr int kSystemParameter = 5220;
 class Reader : private LiveParameters {
 public:
     Reader(Program& program, const ReadOptions& options)
-        : m_program(program), m_options(options), m_parser(m_params)
+        : m_tools(options.tools), m_program(program), m_options(options), m_parser(m_params)
     {
         m_state.position = options.initialPosition;
         m_program.start = options.initialPosition;
@@ -243,6 +243,7 @@ private:
     // Cutter radius compensation, as LinuxCNC computes it (reader_compensation.cpp).
     bool compensationCode(const LineCodes& codes);
     bool compensationAllows();
+    bool toolDataBlock(std::uint32_t column);
     bool compensating() const { return m_comp.side != 0 && m_comp.radius > 0.0; }
     Vec3 compensatedTarget() const;
     bool compStraight(Block& block, bool rapid, const Vec3& target);
@@ -368,6 +369,7 @@ private:
         std::vector<Rewritten> blocks;
     } m_comp;
     static constexpr int kLeft = 1, kRight = 2;
+    gcode::ToolTable m_tools; ///< ReadOptions::tools, as G10 L1/L10/L11 R change them
 
     Program& m_program;
     const ReadOptions& m_options;

@@ -120,6 +120,19 @@ TEST(CutterCompensation, RefusesWhatLinuxCncRefuses)
     }
 }
 
+// G10 L1 P R gives a tool of the table its radius from there on (as rs274 reads it: the line
+// one radius of 2 beside the programmed one); a tool the table does not hold is refused.
+TEST(CutterCompensation, G10L1SetsTheRadiusOfATool)
+{
+    const Program p = read("G21 F100\nG0 X-10 Y0\nG10 L1 P1 R2\nG41 D1 G1 X0 Y0\nG1 X10 Y0\nG40 G1 X20 Y-5\nM2\n");
+    ASSERT_EQ(p.motions.size(), 4u);
+    expectAt(p, 1, MotionType::Linear, 0.0, 2.0);
+    expectAt(p, 2, MotionType::Linear, 10.0, 2.0);
+    auto bad = sp::gcode::readProgram("G21 F100\nG10 L1 P9 R1\nM2\n", withTools());
+    ASSERT_FALSE(bad.ok());
+    EXPECT_EQ(bad.error().diagnostics.front().message, "Requested tool 9 not found in the tool table");
+}
+
 // Without a tool table (or with --keep-compensation) the controller compensates: the moves
 // are read as programmed, and counted.
 TEST(CutterCompensation, WithoutATableTheProgrammedPathIsKeptForTheController)
