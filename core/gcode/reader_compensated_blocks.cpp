@@ -7,25 +7,29 @@
 namespace sp::gcode::detail {
 
 // Motion `mi` as a block of its own: its code, the axes the program has set, and an arc's centre
-// (incremental from its start, or absolute under G90.1).
-std::string Reader::compensatedMotionText(std::size_t mi) const
+// (incremental from its start, or absolute under G90.1). `machine`: a G53 move, in machine
+// coordinates (the offsets left out).
+std::string Reader::compensatedMotionText(std::size_t mi, bool machine) const
 {
     static const char* kCodes[] = {"G0", "G1", "G2", "G3"};
     const Motion& m = m_program.motions[mi];
     const Block& blk = m_program.blocks[m.block];
     const double u = (blk.flags & kInchUnits) ? util::kMmPerInch : 1.0;
-    const Vec3 off = m_program.offsetAt(m.block);
+    const Vec3 off = machine ? Vec3::Zero() : m_program.offsetAt(m.block);
     // With the point of a whole number ("5."): a Fanuc control reads "5" as 5 least increments.
     auto number = [&](double mm) { return util::fixedDecimals(mm / u, 6, true); };
-    std::string s = kCodes[std::min(static_cast<int>(m.type), 3)]; // Rapid, Linear, ArcCW, ArcCCW
+    std::string s = std::string(machine ? "G53 " : "") + kCodes[std::min(static_cast<int>(m.type), 3)];
+    // A G53 move leaves its axes unknown in the program's frame; in the machine's they are where
+    // it goes: those the program had set before it, and those it moves.
+    const Vec3& start = m_program.motionStart(mi);
+    const std::uint8_t axes = machine ? static_cast<std::uint8_t>(m.knownBefore | m.known) : m.known;
     for (int a = 0; a < 3; ++a)
-        if (m.known & (1u << a))
+        if ((axes & (1u << a)) || (machine && m.end[a] != start[a]))
             s += std::string(" ") + "XYZ"[a] + number(m.end[a] - off[a]);
     if (m.type == MotionType::ArcCW || m.type == MotionType::ArcCCW) {
         const ArcData& arc = m_program.arcs[static_cast<std::size_t>(m.arc)];
         int a0, a1, an;
         planeAxes(arc.plane, a0, a1, an);
-        const Vec3& start = m_program.motionStart(mi);
         const bool absolute = blk.flags & kArcCentersAbsolute;
         for (int a = 0; a < 3; ++a)
             if (a == a0 || a == a1)
@@ -49,7 +53,7 @@ void Reader::writeCompensatedBlocks()
         if (blk.motion >= 0)
             for (std::size_t mi = static_cast<std::size_t>(blk.motion);
                  mi < m_program.motions.size() && m_program.motions[mi].block == r.block; ++mi, ++count)
-                moves += (moves.empty() ? "" : "\n") + compensatedMotionText(mi);
+                moves += (moves.empty() ? "" : "\n") + compensatedMotionText(mi, r.machine);
         if (count > 1)
             blk.flags |= kExtraWords; // a corner's arc and the move: written as they are here
         if (!moves.empty() && (blk.flags & kIncremental))

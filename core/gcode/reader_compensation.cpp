@@ -166,6 +166,7 @@ bool Reader::compensationOff()
         compDequeue(); // and where the next moves start is not known (no gouge check at its entry)
         m_state.position = m_comp.programmed;
         m_comp.arcNotAllowed = true;
+        m_comp.afterOff = true;
     }
     m_comp.side = 0;
     m_comp.radius = 0.0;

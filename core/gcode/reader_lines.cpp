@@ -50,13 +50,21 @@ void Reader::readLine(std::uint64_t offset, std::uint32_t length)
                 m_params.discardPending();
             else if (m_words.has('E'))
                 noteExtrusion(block);
+            if (m_comp.afterOff && block.motion >= 0) {
+                m_comp.afterOff = false;
+                m_compBlock = true;
+            }
             if (m_compBlock && m_errors.empty()) {
                 bool stops = false;
                 for (int m = 0; m < m_words.mCount; ++m)
                     if (const int mc = m_words.mCodes[static_cast<std::size_t>(m)];
                         mc == 0 || mc == 1 || mc == 2 || mc == 30 || mc == 60)
                         stops = true;
-                m_comp.blocks.push_back({static_cast<std::uint32_t>(m_program.blocks.size()), evaluatedText(line, true), stops});
+                bool machine = false;
+                for (int g = 0; g < m_words.gCount; ++g)
+                    machine = machine || m_words.gCodes[static_cast<std::size_t>(g)] == G_53;
+                m_comp.blocks.push_back(
+                    {static_cast<std::uint32_t>(m_program.blocks.size()), evaluatedText(line, true), stops, machine});
             }
             m_params.commit();
             for (int m = 0; m < m_words.mCount; ++m)
@@ -109,8 +117,8 @@ void Reader::keepUnread(std::size_t pos)
 
 // The words of the line just parsed, with their values, and its comments: what the line does,
 // without the parameters and expressions it was written with. `compensated`: without the
-// cutter compensation codes, D, and the motion's code and words, which the export writes as
-// the compensated motions (writeCompensatedBlocks()).
+// cutter compensation codes, D, and the motion's code, G53 and words, which the export writes
+// as the compensated motions (writeCompensatedBlocks()).
 std::string Reader::evaluatedText(std::string_view line, bool compensated) const
 {
     std::string out;
@@ -128,7 +136,7 @@ std::string Reader::evaluatedText(std::string_view line, bool compensated) const
     for (int g = 0; g < m_words.gCount; ++g) {
         const int c = m_words.gCodes[static_cast<std::size_t>(g)];
         if (!compensated || !(c == G_0 || c == G_1 || c == G_2 || c == G_3 || c == G_40 || c == G_41 ||
-                              c == G_41_1 || c == G_42 || c == G_42_1))
+                              c == G_41_1 || c == G_42 || c == G_42_1 || c == G_53))
             code('G', c);
     }
     static const char kOrder[] = "XYZABCUVWIJKRPQLDHETSF";

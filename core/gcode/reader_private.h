@@ -262,7 +262,7 @@ private:
     void compSetEndpoint(double x, double y) { m_comp.endpoint[0] = x; m_comp.endpoint[1] = y; m_comp.endpointValid = true; }
     bool compensationOff();
     void writeCompensatedBlocks();
-    std::string compensatedMotionText(std::size_t mi) const;
+    std::string compensatedMotionText(std::size_t mi, bool machine) const;
     // Coordinate systems, local offsets, machine coordinates and homes (reader_offsets.cpp).
     Vec3 parameterPoint(int first) const;
     void setParameterPoint(int first, const Vec3& p);
@@ -346,6 +346,9 @@ private:
         double radius = 0.0;     ///< the tool's [mm]; 0 offsets nothing
         bool firstMove = true;   ///< the next move is the entry move
         bool arcNotAllowed = false; ///< the move after G40 must be straight
+        /// G40 has run and no move since: the next runs from the tool's place to its programmed
+        /// end, its missing axes the programmed point's, so the export writes it anew too.
+        bool afterOff = false;
         Vec3 programmed = Vec3::Zero(); ///< the programmed point (program_x …) [mm, machine frame]
         /// A move whose end may still move to the corner the next move makes: its motion, the
         /// programmed direction (a line's), the sweep it was given and its turn (an arc's).
@@ -365,6 +368,7 @@ private:
             std::uint32_t block = 0;
             std::string words;      ///< evaluatedText(…, true)
             bool wordsAfter = false; ///< an M0, M1, M2, M30 or M60: after the motions
+            bool machine = false;    ///< G53: the motions in machine coordinates
         };
         std::vector<Rewritten> blocks;
     } m_comp;

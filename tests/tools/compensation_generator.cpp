@@ -109,11 +109,15 @@ private:
         }
         line("G1" + at(v[1 % v.size()]));
         const P exit{c.a + out * std::cos(a0 + 3.0), c.b + out * std::sin(a0 + 3.0)};
-        if (coin(0.5)) {
+        if (coin(0.4)) {
             line("G40 G1" + at(exit));
-        } else {
+        } else if (coin(0.5)) {
             line("G40");
             line("G0" + at(exit));
+        } else {
+            // One axis word: the other is the programmed point's, not where the tool is.
+            line("G40");
+            line("G0 " + m_first + num(exit.a));
         }
         line("G0 " + std::string(m_first == "Z" ? "Y" : "Z") + num(5.0));
     }

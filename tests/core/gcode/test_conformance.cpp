@@ -334,7 +334,8 @@ TEST(Conformance, ExamplesWithCompensationReadAsRs274CompensatesThem)
         }
     }
     std::size_t read = 0;
-    for (const char* name : {"comp-g1.ngc", "gmoccapy_2_tools_with_cutter_radius_compensation.ngc", "mmount.ngc"}) {
+    for (const char* name : {"comp.ngc", "comp311.ngc", "comp311_2.ngc", "comp-g1.ngc", "lathecomp.ngc",
+                             "gmoccapy_2_tools_with_cutter_radius_compensation.ngc", "mmount.ngc"}) {
         if (!fs::exists(nc / name))
             continue;
         fs::copy_file(nc / name, dir / name, fs::copy_options::overwrite_existing);
@@ -343,6 +344,12 @@ TEST(Conformance, ExamplesWithCompensationReadAsRs274CompensatesThem)
         EXPECT_EQ(c.diff, "") << name;
         std::printf("%-56s %s: %zu moves\n", name, c.refused.empty() && c.diff.empty() ? "identical" : "DIFFERS", c.moves);
         read += c.refused.empty();
+        // Its g01 export, without G41/G42, runs on rs274 as the program does compensated.
+        const fs::path out = dir / (std::string(name) + ".g01.ngc");
+        std::ofstream(out) << compensatedExport(dir / name, options);
+        const sp::testing::Rs274Result back = sp::testing::runRs274(out.string(), toolTable);
+        ASSERT_TRUE(back.ok) << back.error;
+        EXPECT_EQ(sp::testing::compareMoves(c.canon, back.moves, 1e-4), "") << name << " export " << out;
     }
     EXPECT_GT(read, 0u) << "none of the examples found in " << nc;
     if (!::testing::Test::HasFailure())
