@@ -49,6 +49,13 @@ void Writer::writeAsLines(const geometry::QuadraticBSpline& sp, double feed, std
             counted(m_out.blocksBy.line);
         }
     }
+    if (first && !sp.controlPoints.empty()) {
+        // A curve of no span (its knots all equal, `POLY F300`): a move to where it ends, so
+        // that its block and its feed are not lost.
+        const std::string words = axes(sp.controlPoints.back(), block);
+        line("G1" + (words.empty() ? "" : " " + words) + feedWord(feed, block));
+        counted(m_out.blocksBy.line);
+    }
     leaveAbsolute();
     m_modalLost = true;
     ++m_out.splinesAsLines;
@@ -194,8 +201,9 @@ bool Writer::writeSegment(const fitting::PathSegment& seg, std::uint32_t b)
     if (seg.type == fitting::SegmentType::BSpline && seg.run < 0) {
         // Read from the program: in the dialect's curve block where it takes it there (G5.1
         // only where it is flat), G1 blocks otherwise.
-        if (!m_d.writesFit || !writeCurve(seg, b))
-            writeAsLines(m_path.splines[static_cast<std::size_t>(seg.spline)], seg.feed, b);
+        const auto& sp = m_path.splines[static_cast<std::size_t>(seg.spline)];
+        if (!m_d.writesFit || sp.spanCount() == 0 || !writeCurve(seg, b))
+            writeAsLines(sp, seg.feed, b);
         return true;
     }
     if (seg.type == fitting::SegmentType::BSpline) {
